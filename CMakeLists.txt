@@ -1,0 +1,123 @@
+cmake_minimum_required(VERSION 3.25)
+project(manitour VERSION 0.1.0 LANGUAGES C CXX)
+
+# ---- Options -------------------------------------------------------------------------------------
+option(MANITOUR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(MANITOUR_WERROR "Treat warnings as errors" ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+add_compile_options(-Wall -Wextra)
+if(MANITOUR_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(MANITOUR_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# ---- Dependencies (Debian 12 packages; see tools/install_deps.sh) --------------------------------
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(urdfdom REQUIRED)
+find_package(assimp REQUIRED)
+find_package(mujoco REQUIRED CONFIG)
+find_package(ompl REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(TBB REQUIRED)
+find_package(orocos_kdl REQUIRED)
+find_package(GTest REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+
+# OMPL 1.5.2 ships no target and a broken .pc file: wrap its variables in one.
+add_library(manitour_ompl INTERFACE)
+target_include_directories(manitour_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(manitour_ompl INTERFACE ${OMPL_LIBRARIES})
+
+add_library(manitour_kdl INTERFACE)
+target_include_directories(manitour_kdl SYSTEM INTERFACE ${orocos_kdl_INCLUDE_DIRS})
+target_link_libraries(manitour_kdl INTERFACE ${orocos_kdl_LIBRARIES})
+
+# ---- Modules ---------------------------------------------------------------------------------------
+# Every folder is one static library built from its *.cc files, so that adding a file needs no edit
+# here. A folder without sources yet is an INTERFACE library.
+set(MANITOUR_MODULES "")
+function(manitour_module name dir)
+  cmake_parse_arguments(M "" "" "DEPS" ${ARGN})
+  file(GLOB srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/${dir}/*.cc)
+  if(srcs)
+    add_library(manitour_${name} STATIC ${srcs})
+    target_include_directories(manitour_${name} PUBLIC ${PROJECT_SOURCE_DIR})
+    target_link_libraries(manitour_${name} PUBLIC ${M_DEPS})
+  else()
+    add_library(manitour_${name} INTERFACE)
+    target_include_directories(manitour_${name} INTERFACE ${PROJECT_SOURCE_DIR})
+    target_link_libraries(manitour_${name} INTERFACE ${M_DEPS})
+  endif()
+  set(MANITOUR_MODULES ${MANITOUR_MODULES} manitour_${name} PARENT_SCOPE)
+endfunction()
+
+# planner/: never links MuJoCo or GL.
+manitour_module(common  planner/common  DEPS Eigen3::Eigen nlohmann_json::nlohmann_json yaml-cpp Threads::Threads)
+manitour_module(gtsp    planner/gtsp    DEPS manitour_common)
+manitour_module(robot   planner/robot   DEPS manitour_common urdfdom::urdfdom_model)
+manitour_module(ik      planner/ik      DEPS manitour_robot TBB::tbb)
+manitour_module(tasks   planner/tasks   DEPS manitour_common)
+manitour_module(surface planner/surface DEPS manitour_common assimp::assimp)
+manitour_module(scene   planner/scene   DEPS manitour_robot manitour_tasks)
+manitour_module(motion  planner/motion  DEPS manitour_robot manitour_ompl)
+manitour_module(plan    planner/plan    DEPS manitour_gtsp manitour_ik manitour_tasks manitour_surface
+                                             manitour_scene manitour_motion TBB::tbb)
+add_library(manitour_planner INTERFACE)
+target_link_libraries(manitour_planner INTERFACE manitour_plan)
+
+# sim/: MuJoCo, OSMesa, ffmpeg (as a process).
+manitour_module(sim     sim             DEPS manitour_planner mujoco::mujoco PkgConfig::OSMESA assimp::assimp
+                                             urdfdom::urdfdom_model)
+
+# ---- The manitour command ----------------------------------------------------------------------------
+file(GLOB tool_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tools/*.cc)
+add_executable(manitour ${tool_srcs})
+target_link_libraries(manitour PRIVATE manitour_sim manitour_planner manitour_kdl CLI11::CLI11)
+target_compile_definitions(manitour PRIVATE MANITOUR_VERSION="${PROJECT_VERSION}")
+
+# ---- Tests ---------------------------------------------------------------------------------------------
+# tests/planner/<module>/*_test.cc link that module; tests/sim/*_test.cc link the sim library; any
+# other test (CLI smoke tests, end to end) links everything and may run build/manitour.
+enable_testing()
+include(GoogleTest)
+file(GLOB_RECURSE test_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/*_test.cc)
+foreach(src ${test_srcs})
+  file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR}/tests ${src})
+  get_filename_component(test_name ${src} NAME_WE)
+  string(REPLACE "/" ";" parts ${rel})
+  list(GET parts 0 top)
+  set(libs manitour_sim manitour_planner manitour_kdl)
+  if(top STREQUAL "planner")
+    list(GET parts 1 module)
+    set(libs manitour_${module})
+  elseif(top STREQUAL "sim")
+    set(libs manitour_sim)
+  endif()
+  add_executable(${test_name} ${src})
+  target_link_libraries(${test_name} PRIVATE ${libs} GTest::gtest GTest::gtest_main)
+  target_include_directories(${test_name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(${test_name} PRIVATE
+    MANITOUR_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MANITOUR_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  if(NOT (top STREQUAL "planner" OR top STREQUAL "sim"))
+    add_dependencies(${test_name} manitour)
+  endif()
+  gtest_discover_tests(${test_name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                       DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
+endforeach()

@@ -1,0 +1,30 @@
+#pragma once
+// Test support: runs the built `manitour` command and captures its output and exit status.
+#include <array>
+#include <cstdio>
+#include <string>
+#include <sys/wait.h>
+
+namespace manitour::testing {
+
+struct CommandResult {
+  int status = -1;     ///< exit status, -1 if killed by a signal
+  std::string output;  ///< stdout (and stderr when merged)
+};
+
+/// Runs `build/manitour ARGS`. With `merge_stderr`, stderr is captured too; otherwise it is dropped.
+inline CommandResult RunManitour(const std::string& args, bool merge_stderr = true) {
+  const std::string cmd = std::string(MANITOUR_BINARY_DIR) + "/manitour " + args +
+                          (merge_stderr ? " 2>&1" : " 2>/dev/null");
+  CommandResult r;
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 4096> buf;
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.output.append(buf.data(), n);
+  const int st = ::pclose(pipe);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+}  // namespace manitour::testing
