@@ -1,0 +1,225 @@
+#include "planner/tasks/task_io.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <array>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+#include <unordered_map>
+
+#include "planner/common/atomic_file.h"
+#include "planner/common/error.h"
+
+namespace manitour::tasks {
+namespace {
+
+constexpr std::array<const char*, 8> kColumns = {"name", "x", "y", "z", "qw", "qx", "qy", "qz"};
+
+std::string Trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r\n");
+  if (b == std::string::npos) return "";
+  const auto e = s.find_last_not_of(" \t\r\n");
+  return s.substr(b, e - b + 1);
+}
+
+std::vector<std::string> SplitCsv(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cell;
+  std::istringstream ss(line);
+  while (std::getline(ss, cell, ',')) out.push_back(Trim(cell));
+  if (!line.empty() && line.back() == ',') out.push_back("");
+  return out;
+}
+
+double ParseNumber(const std::string& cell, const std::string& field, const std::string& source,
+                   int line) {
+  errno = 0;
+  char* end = nullptr;
+  const double v = std::strtod(cell.c_str(), &end);
+  if (cell.empty() || end != cell.c_str() + cell.size() || errno == ERANGE || !std::isfinite(v)) {
+    throw InputError(AtLine(source, line, "column '" + field + "': expected a finite number, found '" +
+                                              cell + "'"));
+  }
+  return v;
+}
+
+// Normalises the quaternion and checks the name; shared by both formats.
+void Finish(Task& t, std::unordered_map<std::string, int>& seen, const std::string& source,
+            int line) {
+  if (t.name.empty()) throw InputError(AtLine(source, line, "task name: expected a name, found ''"));
+  const auto [it, inserted] = seen.emplace(t.name, line);
+  if (!inserted) {
+    throw InputError(AtLine(source, line, "duplicate task name '" + t.name + "' (first on line " +
+                                              std::to_string(it->second) + ")"));
+  }
+  const double n = t.q.coeffs().norm();
+  if (!(n > 1e-12)) {
+    throw InputError(AtLine(source, line, "task '" + t.name +
+                                              "': expected a nonzero quaternion, found (0, 0, 0, 0)"));
+  }
+  t.q.coeffs() /= n;
+}
+
+}  // namespace
+
+std::vector<Task> ParseTasksCsv(const std::string& text, const std::string& source) {
+  std::istringstream in(text);
+  std::string raw;
+  int line = 0;
+  std::vector<int> column_of(kColumns.size(), -1);
+  size_t header_size = 0;
+  bool have_header = false;
+  std::vector<Task> tasks;
+  std::unordered_map<std::string, int> seen;
+  while (std::getline(in, raw)) {
+    ++line;
+    const std::string s = Trim(raw);
+    if (s.empty() || s[0] == '#') continue;
+    const std::vector<std::string> cells = SplitCsv(s);
+    if (!have_header) {
+      header_size = cells.size();
+      for (size_t c = 0; c < cells.size(); ++c) {
+        bool known = false;
+        for (size_t k = 0; k < kColumns.size(); ++k) {
+          if (cells[c] != kColumns[k]) continue;
+          if (column_of[k] >= 0) {
+            throw InputError(AtLine(source, line, "header: column '" + cells[c] + "' appears twice"));
+          }
+          column_of[k] = static_cast<int>(c);
+          known = true;
+        }
+        if (!known) {
+          throw InputError(AtLine(source, line, "header: expected the columns name,x,y,z,qw,qx,qy,qz, "
+                                                "found unknown column '" + cells[c] + "'"));
+        }
+      }
+      for (size_t k = 0; k < kColumns.size(); ++k) {
+        if (column_of[k] < 0) {
+          throw InputError(AtLine(source, line, std::string("header: missing column '") +
+                                                    kColumns[k] + "' (expected name,x,y,z,qw,qx,qy,qz)"));
+        }
+      }
+      have_header = true;
+      continue;
+    }
+    if (cells.size() != header_size) {
+      throw InputError(AtLine(source, line, "expected " + std::to_string(header_size) +
+                                                " columns, found " + std::to_string(cells.size())));
+    }
+    Task t;
+    t.name = cells[column_of[0]];
+    double v[7];
+    for (size_t k = 1; k < kColumns.size(); ++k) {
+      v[k - 1] = ParseNumber(cells[column_of[k]], kColumns[k], source, line);
+    }
+    t.p = Eigen::Vector3d(v[0], v[1], v[2]);
+    t.q = Eigen::Quaterniond(v[3], v[4], v[5], v[6]);
+    Finish(t, seen, source, line);
+    tasks.push_back(std::move(t));
+  }
+  if (!have_header) {
+    throw InputError(AtLine(source, 0, "empty task file: expected a header line name,x,y,z,qw,qx,qy,qz"));
+  }
+  if (tasks.empty()) throw InputError(AtLine(source, 0, "expected at least one task, found none"));
+  return tasks;
+}
+
+namespace {
+
+int LineOf(const YAML::Node& node) { return node.Mark().line + 1; }
+
+std::vector<double> ReadVector(const YAML::Node& node, size_t size, const std::string& key,
+                               const std::string& source) {
+  if (!node.IsSequence() || node.size() != size) {
+    throw InputError(AtLine(source, LineOf(node), "'" + key + "': expected a list of " +
+                                                      std::to_string(size) + " numbers"));
+  }
+  std::vector<double> out;
+  for (const YAML::Node& e : node) {
+    if (!e.IsScalar()) {
+      throw InputError(AtLine(source, LineOf(e), "'" + key + "': expected a number"));
+    }
+    out.push_back(ParseNumber(Trim(e.Scalar()), key, source, LineOf(e)));
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<Task> ParseTasksYaml(const std::string& text, const std::string& source) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(AtLine(source, e.mark.line + 1, "invalid YAML: " + e.msg));
+  }
+  if (!root || root.IsNull()) throw InputError(AtLine(source, 0, "empty task file: expected a list of tasks"));
+  if (root.IsMap()) {
+    for (const auto& kv : root) {
+      if (kv.first.as<std::string>() != "tasks") {
+        throw InputError(AtLine(source, LineOf(kv.first), "unknown key '" + kv.first.as<std::string>() +
+                                                               "' (expected 'tasks')"));
+      }
+    }
+    root = root["tasks"];
+  }
+  if (!root.IsSequence()) {
+    throw InputError(AtLine(source, LineOf(root), "expected a list of tasks {name, xyz, quat}"));
+  }
+  std::vector<Task> tasks;
+  std::unordered_map<std::string, int> seen;
+  for (const YAML::Node& item : root) {
+    const int line = LineOf(item);
+    if (!item.IsMap()) throw InputError(AtLine(source, line, "expected a map {name, xyz, quat}"));
+    for (const auto& kv : item) {
+      const std::string key = kv.first.as<std::string>();
+      if (key != "name" && key != "xyz" && key != "quat") {
+        throw InputError(AtLine(source, LineOf(kv.first),
+                                "unknown key '" + key + "' (expected name, xyz, quat)"));
+      }
+    }
+    for (const char* key : {"name", "xyz", "quat"}) {
+      if (!item[key]) throw InputError(AtLine(source, line, std::string("missing key '") + key + "'"));
+    }
+    Task t;
+    if (!item["name"].IsScalar()) throw InputError(AtLine(source, line, "'name': expected a string"));
+    t.name = item["name"].Scalar();
+    const std::vector<double> xyz = ReadVector(item["xyz"], 3, "xyz", source);
+    const std::vector<double> quat = ReadVector(item["quat"], 4, "quat", source);
+    t.p = Eigen::Vector3d(xyz[0], xyz[1], xyz[2]);
+    t.q = Eigen::Quaterniond(quat[0], quat[1], quat[2], quat[3]);
+    Finish(t, seen, source, line);
+    tasks.push_back(std::move(t));
+  }
+  if (tasks.empty()) throw InputError(AtLine(source, 0, "expected at least one task, found none"));
+  return tasks;
+}
+
+std::vector<Task> ReadTasks(const std::filesystem::path& path) {
+  const std::string ext = path.extension().string();
+  if (ext == ".csv") return ParseTasksCsv(ReadFile(path), path.string());
+  if (ext == ".yaml" || ext == ".yml") return ParseTasksYaml(ReadFile(path), path.string());
+  throw InputError(path.string() + ": task file: expected extension .csv, .yaml or .yml, found '" +
+                   ext + "'");
+}
+
+std::string FormatTasksCsv(const std::vector<Task>& tasks) {
+  std::string out = "name,x,y,z,qw,qx,qy,qz\n";
+  char buf[512];
+  for (const Task& t : tasks) {
+    std::snprintf(buf, sizeof buf, ",%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", t.p.x(), t.p.y(),
+                  t.p.z(), t.q.w(), t.q.x(), t.q.y(), t.q.z());
+    out += t.name;
+    out += buf;
+  }
+  return out;
+}
+
+void WriteTasksCsv(const std::filesystem::path& path, const std::vector<Task>& tasks) {
+  WriteFileAtomic(path, FormatTasksCsv(tasks));
+}
+
+}  // namespace manitour::tasks
