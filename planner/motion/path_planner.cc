@@ -1,0 +1,144 @@
+#include "planner/motion/path_planner.h"
+
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/PathSimplifier.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <mutex>
+
+#include "planner/common/demand.h"
+
+namespace manitour::motion {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+const char* ToString(PathStatus status) {
+  switch (status) {
+    case PathStatus::kStraight: return "straight";
+    case PathStatus::kPlanned: return "planned";
+    case PathStatus::kStartInCollision: return "start_in_collision";
+    case PathStatus::kGoalInCollision: return "goal_in_collision";
+    case PathStatus::kNoPath: return "no_path";
+  }
+  return "no_path";
+}
+
+bool SeedMotionPlanning(uint64_t seed) {
+  static std::mutex mutex;
+  static bool seeded = false;
+  static uint64_t seeded_with = 0;
+  std::lock_guard<std::mutex> lock(mutex);
+  ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+  if (seeded) return seeded_with == seed;
+  ompl::RNG::setSeed(static_cast<std::uint_fast32_t>((seed ^ (seed >> 32)) & 0xffffffffu) | 1u);
+  seeded = true;
+  seeded_with = seed;
+  return true;
+}
+
+bool SegmentIsFree(const CollisionChecker& checker, const Eigen::VectorXd& a,
+                   const Eigen::VectorXd& b, double check_step, double margin_m,
+                   CollisionPair* pair) {
+  MANITOUR_DEMAND(check_step > 0 && a.size() == b.size());
+  const double span = (b - a).cwiseAbs().maxCoeff();
+  const int steps = std::max(1, static_cast<int>(std::ceil(span / check_step)));
+  Eigen::VectorXd q(a.size());
+  for (int i = 0; i <= steps; ++i) {
+    q = a + (b - a) * (static_cast<double>(i) / steps);
+    if (!checker.IsFreeWithMargin(q, margin_m, pair)) return false;
+  }
+  return true;
+}
+
+PathResult PlanPath(const CollisionChecker& checker, const Eigen::VectorXd& q_start,
+                    const Eigen::VectorXd& q_goal, const std::vector<int>& moving,
+                    const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
+                    const PathPlannerOptions& options) {
+  MANITOUR_DEMAND(q_start.size() == q_goal.size() && lower.size() == q_start.size() &&
+                  upper.size() == q_start.size() && !moving.empty());
+  PathResult result;
+  if (!checker.IsFreeWithMargin(q_start, options.margin_m, &result.blocking)) {
+    result.status = PathStatus::kStartInCollision;
+    return result;
+  }
+  if (!checker.IsFreeWithMargin(q_goal, options.margin_m, &result.blocking)) {
+    result.status = PathStatus::kGoalInCollision;
+    return result;
+  }
+  if (SegmentIsFree(checker, q_start, q_goal, options.check_step, options.margin_m)) {
+    result.status = PathStatus::kStraight;
+    result.waypoints = {q_start, q_goal};
+    return result;
+  }
+
+  const unsigned dim = static_cast<unsigned>(moving.size());
+  auto space = std::make_shared<ob::RealVectorStateSpace>(dim);
+  ob::RealVectorBounds bounds(dim);
+  double extent = 0;
+  for (unsigned i = 0; i < dim; ++i) {
+    const int j = moving[i];
+    bounds.setLow(i, lower[j]);
+    bounds.setHigh(i, upper[j]);
+    extent = std::max(extent, upper[j] - lower[j]);
+  }
+  space->setBounds(bounds);
+  og::SimpleSetup setup(space);
+  const Eigen::VectorXd base_q = q_start;
+  auto to_full = [&moving, &base_q, dim](const ob::State* s) {
+    Eigen::VectorXd q = base_q;
+    const auto* rv = s->as<ob::RealVectorStateSpace::StateType>();
+    for (unsigned i = 0; i < dim; ++i) q[moving[i]] = rv->values[i];
+    return q;
+  };
+  const double margin = options.margin_m;
+  setup.setStateValidityChecker([&checker, &to_full, margin, &space](const ob::State* s) {
+    return space->satisfiesBounds(s) && checker.IsFreeWithMargin(to_full(s), margin);
+  });
+  // OMPL's resolution is a fraction of the space's maximum extent.
+  setup.getSpaceInformation()->setStateValidityCheckingResolution(
+      std::min(0.5, options.check_step / std::max(extent, 1e-9)));
+  ob::ScopedState<> start(space), goal(space);
+  for (unsigned i = 0; i < dim; ++i) {
+    start[i] = q_start[moving[i]];
+    goal[i] = q_goal[moving[i]];
+  }
+  setup.setStartAndGoalStates(start, goal);
+  setup.setPlanner(std::make_shared<og::RRTConnect>(setup.getSpaceInformation()));
+  setup.setup();
+
+  int iterations = 0;
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::duration<double>(options.max_time_s);
+  ob::PlannerTerminationCondition ptc([&]() {
+    return ++iterations > options.max_iterations || std::chrono::steady_clock::now() > deadline;
+  });
+  const ob::PlannerStatus status = setup.getPlanner()->solve(ptc);
+  result.iterations = iterations;
+  if (status != ob::PlannerStatus::EXACT_SOLUTION) {
+    result.status = PathStatus::kNoPath;
+    return result;
+  }
+  og::PathGeometric path = *setup.getProblemDefinition()->getSolutionPath()->as<og::PathGeometric>();
+  og::PathSimplifier simplifier(setup.getSpaceInformation());
+  simplifier.reduceVertices(path, static_cast<unsigned>(options.simplify_steps));
+  simplifier.shortcutPath(path, static_cast<unsigned>(options.simplify_steps));
+  simplifier.reduceVertices(path, static_cast<unsigned>(options.simplify_steps));
+  result.status = PathStatus::kPlanned;
+  for (std::size_t i = 0; i < path.getStateCount(); ++i) {
+    result.waypoints.push_back(to_full(path.getState(i)));
+  }
+  result.waypoints.front() = q_start;
+  result.waypoints.back() = q_goal;
+  return result;
+}
+
+}  // namespace manitour::motion

@@ -1,0 +1,65 @@
+#pragma once
+/// @file
+/// Collision-free joint-space paths for a subset of the configuration (the torso + arm at a fixed base
+/// stop, or the base with the arm folded), with OMPL 1.5's RRTConnect and path simplification.
+/// The straight segment is used when it is free (the common case for neighbouring tasks).
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "planner/common/collision_checker.h"
+
+namespace manitour::motion {
+
+struct PathPlannerOptions {
+  /// Clearance (m) every configuration on the path must keep, ≥ 0; default 0.01. Paths tracked by a PD
+  /// servo cut corners, so plan with a margin (DESIGN.md).
+  double margin_m = 0.01;
+  /// Largest joint step (rad or m) between two checked configurations on a segment, > 0; default 0.02.
+  double check_step = 0.02;
+  /// RRTConnect iterations before giving up, > 0; default 20000. Reproducible runs stop on counts.
+  int max_iterations = 20000;
+  /// Safety cap on planning wall time (s), > 0; default 5. Only hit in pathological cases.
+  double max_time_s = 5.0;
+  /// Shortcutting and vertex-reduction steps after planning, ≥ 0; default 200.
+  int simplify_steps = 200;
+};
+
+enum class PathStatus {
+  kStraight,          ///< the straight segment is free
+  kPlanned,           ///< RRTConnect found a path (simplified)
+  kStartInCollision,  ///< the start configuration is not free
+  kGoalInCollision,   ///< the goal configuration is not free
+  kNoPath,            ///< no path within the iteration budget
+};
+const char* ToString(PathStatus status);
+
+struct PathResult {
+  PathStatus status = PathStatus::kNoPath;
+  std::vector<Eigen::VectorXd> waypoints;  ///< full configurations, first = start, last = goal
+  CollisionPair blocking;                  ///< the colliding pair for the collision statuses
+  int iterations = 0;
+  bool ok() const { return status == PathStatus::kStraight || status == PathStatus::kPlanned; }
+};
+
+/// True if every configuration on the straight segment a→b, sampled with `check_step`, is free with
+/// `margin_m`. On failure `pair` (if not null) receives the first colliding pair.
+bool SegmentIsFree(const CollisionChecker& checker, const Eigen::VectorXd& a,
+                   const Eigen::VectorXd& b, double check_step, double margin_m,
+                   CollisionPair* pair = nullptr);
+
+/// Plans from `q_start` to `q_goal` moving only the coordinates in `moving` (indices into q) within
+/// [lower, upper]; the other coordinates stay at their value in q_start (they must equal q_goal's).
+/// Call SeedMotionPlanning() once before the first call for reproducible results.
+PathResult PlanPath(const CollisionChecker& checker, const Eigen::VectorXd& q_start,
+                    const Eigen::VectorXd& q_goal, const std::vector<int>& moving,
+                    const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
+                    const PathPlannerOptions& options = {});
+
+/// Seeds OMPL's global random generator (ompl::RNG::setSeed) and silences its console output. OMPL
+/// accepts one seed per process: later calls with another seed are ignored (and return false).
+bool SeedMotionPlanning(uint64_t seed);
+
+}  // namespace manitour::motion

@@ -1,0 +1,186 @@
+#include "planner/motion/tour_motion.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "planner/common/demand.h"
+
+namespace manitour::motion {
+
+namespace {
+
+double WrapAngle(double a) { return std::remainder(a, 2.0 * M_PI); }
+
+// Coordinates of a full configuration that are joints (everything after the base).
+std::vector<int> JointIndices(Eigen::Index n, int num_base) {
+  std::vector<int> idx(static_cast<size_t>(n - num_base));
+  std::iota(idx.begin(), idx.end(), num_base);
+  return idx;
+}
+
+Leg MakeLeg(LegKind kind, std::vector<TrajectoryPoint> points, const TourStop* to, int from_vertex) {
+  Leg leg;
+  leg.kind = kind;
+  leg.from_vertex = from_vertex;
+  leg.to_vertex = to ? to->vertex : -1;
+  leg.to_task = to ? to->task : "";
+  leg.points = std::move(points);
+  leg.predicted_s = leg.points.empty() ? 0.0 : leg.points.back().t_s;
+  return leg;
+}
+
+}  // namespace
+
+bool SameBase(const Eigen::VectorXd& a, const Eigen::VectorXd& b, int num_base_dofs,
+              const MotionOptions& options) {
+  if (num_base_dofs == 0) return true;
+  MANITOUR_DEMAND(num_base_dofs == 3);
+  return std::hypot(a[0] - b[0], a[1] - b[1]) < options.base_tol_m &&
+         std::abs(WrapAngle(a[2] - b[2])) < options.base_tol_rad;
+}
+
+std::vector<Eigen::VectorXd> RotateDriveRotate(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  std::vector<Eigen::VectorXd> w{a};
+  const double dx = b[0] - a[0], dy = b[1] - a[1];
+  const double dist = std::hypot(dx, dy);
+  Eigen::VectorXd q = a;
+  if (dist > 1e-4) {
+    // Turn towards the goal position, drive straight, turn to the goal yaw.
+    q[2] = a[2] + WrapAngle(std::atan2(dy, dx) - a[2]);
+    if (std::abs(q[2] - a[2]) > 1e-9) w.push_back(q);
+    q[0] = b[0];
+    q[1] = b[1];
+    w.push_back(q);
+  }
+  Eigen::VectorXd end = q;
+  end[2] = q[2] + WrapAngle(b[2] - q[2]);
+  if (std::abs(end[2] - q[2]) > 1e-9 || w.size() == 1) w.push_back(end);
+  return w;
+}
+
+std::vector<TrajectoryPoint> BaseReference(const std::vector<Eigen::VectorXd>& waypoints,
+                                           const BaseLimits& limits, double dt_s) {
+  MANITOUR_DEMAND(!waypoints.empty());
+  const Eigen::Index n = waypoints.front().size();
+  std::vector<TrajectoryPoint> out{{0.0, waypoints.front(), Eigen::VectorXd::Zero(n)}};
+  double t0 = 0;
+  for (size_t k = 1; k < waypoints.size(); ++k) {
+    const Eigen::VectorXd& a = waypoints[k - 1];
+    const Eigen::VectorXd& b = waypoints[k];
+    const double lin = std::hypot(b[0] - a[0], b[1] - a[1]);
+    const double rot = std::abs(b[2] - a[2]);
+    // A segment is a pure translation or a pure rotation (rotate–drive–rotate); a mixed one (from a
+    // planner) is timed by the slower of the two so that neither limit is exceeded.
+    const double t_lin = lin > 0 ? RestToRestTime(lin, limits.v_lin_mps, limits.a_lin_mps2) : 0;
+    const double t_rot = rot > 0 ? RestToRestTime(rot, limits.w_radps, limits.alpha_radps2) : 0;
+    const double duration = std::max(t_lin, t_rot);
+    if (duration <= 0) continue;
+    const bool lin_sets = t_lin >= t_rot;
+    const double d = lin_sets ? lin : rot;
+    const double v = lin_sets ? limits.v_lin_mps : limits.w_radps;
+    const double acc = lin_sets ? limits.a_lin_mps2 : limits.alpha_radps2;
+    const double t_acc = (d >= v * v / acc) ? v / acc : duration / 2;
+    const Eigen::VectorXd delta = b - a;
+    const int steps = std::max(1, static_cast<int>(std::ceil(duration / dt_s - 1e-9)));
+    for (int j = 1; j <= steps; ++j) {
+      const double t = (j == steps) ? duration : j * dt_s;
+      double s, s_dot;
+      ProfileAt(t, duration, t_acc, &s, &s_dot);
+      if (j == steps) s = 1.0, s_dot = 0.0;
+      out.push_back({t0 + t, a + s * delta, s_dot * delta});
+    }
+    out.back().q = b;
+    t0 += duration;
+  }
+  return out;
+}
+
+double BaseMoveTime(const Eigen::VectorXd& a, const Eigen::VectorXd& b, const BaseLimits& limits) {
+  const auto w = RotateDriveRotate(a, b);
+  const auto ref = BaseReference(w, limits, 0.1);
+  return ref.back().t_s;
+}
+
+TourMotion PlanTourMotion(const CollisionChecker& checker, const RobotLimits& limits,
+                          const Eigen::VectorXd& fold, const std::vector<TourStop>& stops,
+                          const MotionOptions& options) {
+  TourMotion tour;
+  if (stops.size() < 2) return tour;
+  const Eigen::Index n = stops.front().q.size();
+  const int nb = limits.num_base_dofs;
+  MANITOUR_DEMAND(limits.lower.size() == n && limits.upper.size() == n &&
+                  limits.v_max.size() == n && limits.a_max.size() == n && fold.size() == n);
+  const std::vector<int> joints = JointIndices(n, nb);
+  // Speed limits for joint-only moves: base coordinates never move in those.
+  Eigen::VectorXd v_joint = limits.v_max, a_joint = limits.a_max;
+  v_joint.head(nb).setOnes();
+  a_joint.head(nb).setOnes();
+
+  auto add_joint_leg = [&](LegKind kind, const Eigen::VectorXd& from, const Eigen::VectorXd& to,
+                           const TourStop* target, int from_vertex) {
+    PathResult path = PlanPath(checker, from, to, joints, limits.lower, limits.upper, options.path);
+    if (!path.ok()) {
+      tour.failures.push_back({static_cast<int>(tour.legs.size()), kind, from, to, path.status,
+                               path.blocking});
+      path.waypoints = {from, to};
+    }
+    tour.legs.push_back(MakeLeg(
+        kind, TimeParametrize(path.waypoints, v_joint, a_joint, options.timing), target, from_vertex));
+  };
+
+  Eigen::VectorXd current = stops.front().q;
+  for (size_t k = 1; k < stops.size(); ++k) {
+    const TourStop& next = stops[k];
+    MANITOUR_DEMAND(next.q.size() == n);
+    Eigen::VectorXd goal = next.q;
+    const int from_vertex = stops[k - 1].vertex;
+    if (nb > 0) goal[2] = current[2] + WrapAngle(goal[2] - current[2]);  // unwrap the yaw
+    if (SameBase(current, goal, nb, options)) {
+      goal.head(nb) = current.head(nb);
+      add_joint_leg(LegKind::kArm, current, goal, &next, from_vertex);
+    } else {
+      // Fold at the current base, drive with the arm folded, unfold at the next base.
+      Eigen::VectorXd folded_here = current;
+      folded_here.tail(n - nb) = fold.tail(n - nb);
+      Eigen::VectorXd folded_there = folded_here;
+      folded_there.head(nb) = goal.head(nb);
+      add_joint_leg(LegKind::kFold, current, folded_here, nullptr, from_vertex);
+
+      std::vector<Eigen::VectorXd> waypoints = RotateDriveRotate(folded_here, folded_there);
+      bool free = true;
+      CollisionPair blocking;
+      for (size_t i = 1; i < waypoints.size() && free; ++i) {
+        free = SegmentIsFree(checker, waypoints[i - 1], waypoints[i], options.path.check_step,
+                             options.path.margin_m, &blocking);
+      }
+      if (!free) {
+        // Detour: plan in (x, y, yaw), then drive each segment as rotate–drive–rotate.
+        PathResult path = PlanPath(checker, folded_here, folded_there, {0, 1, 2}, limits.lower,
+                                   limits.upper, options.path);
+        if (path.ok()) {
+          std::vector<Eigen::VectorXd> rdr{path.waypoints.front()};
+          for (size_t i = 1; i < path.waypoints.size(); ++i) {
+            auto seg = RotateDriveRotate(rdr.back(), path.waypoints[i]);
+            rdr.insert(rdr.end(), seg.begin() + 1, seg.end());
+          }
+          waypoints = std::move(rdr);
+        } else {
+          tour.failures.push_back({static_cast<int>(tour.legs.size()), LegKind::kBase, folded_here,
+                                   folded_there, path.status, blocking});
+        }
+      }
+      tour.legs.push_back(MakeLeg(LegKind::kBase,
+                                  BaseReference(waypoints, options.base, options.timing.dt_s),
+                                  nullptr, from_vertex));
+      const Eigen::VectorXd arrived = tour.legs.back().points.back().q;
+      goal.head(nb) = arrived.head(nb);
+      add_joint_leg(LegKind::kUnfold, arrived, goal, &next, from_vertex);
+    }
+    current = tour.legs.back().points.back().q;
+  }
+  for (const Leg& leg : tour.legs) tour.predicted_s += leg.predicted_s;
+  return tour;
+}
+
+}  // namespace manitour::motion

@@ -1,0 +1,94 @@
+#pragma once
+/// @file
+/// Motions for a whole tour (DESIGN.md step 9): between consecutive configurations either one arm
+/// move at a fixed base stop, or a base change as three legs: fold the arm to the tuck pose, move the
+/// base (rotate–drive–rotate, as a differential drive does; a planned detour when the straight drive
+/// is blocked), unfold to the next configuration. Arm and base never move at the same time (§2.5).
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "planner/common/trajectory.h"
+#include "planner/motion/path_planner.h"
+#include "planner/motion/time_parametrization.h"
+
+namespace manitour::motion {
+
+/// Limits of the robot's full configuration vector [base (num_base_dofs), joints…].
+struct RobotLimits {
+  int num_base_dofs = 3;  ///< 3 (x, y, yaw) for a mobile base, 0 for a fixed one
+  Eigen::VectorXd lower;  ///< position limits (base entries: the workspace bounds, m and rad)
+  Eigen::VectorXd upper;
+  Eigen::VectorXd v_max;  ///< joint speed limits (rad/s or m/s); base entries ignored
+  Eigen::VectorXd a_max;  ///< joint acceleration limits (rad/s² or m/s²); base entries ignored
+};
+
+/// Differential-drive limits. Defaults: PMB2's controller configuration (tiago_facts.md §5): 1.0 m/s
+/// and 0.5 m/s², 1.05 rad/s and 1.05 rad/s².
+struct BaseLimits {
+  double v_lin_mps = 1.0;
+  double a_lin_mps2 = 0.5;
+  double w_radps = 1.05;
+  double alpha_radps2 = 1.05;
+};
+
+/// Default arm acceleration limit (rad/s², m/s² for prismatic joints): no TIAGo source publishes one
+/// (tiago_facts.md §4); 2 rad/s² is what the MuJoCo position servos track within a few mm.
+inline constexpr double kDefaultArmAccel = 2.0;
+inline constexpr double kDefaultPrismaticAccel = 0.2;
+
+struct MotionOptions {
+  PathPlannerOptions path;
+  TimingOptions timing;
+  BaseLimits base;
+  /// Two configurations share a base stop when their base positions differ by less than this (m)
+  /// and their yaws by less than base_tol_rad.
+  double base_tol_m = 1e-4;
+  double base_tol_rad = 1e-4;
+};
+
+/// One configuration of the tour: the first is the start, the last normally the start again.
+struct TourStop {
+  Eigen::VectorXd q;
+  int vertex = -1;   ///< GTSP vertex, -1 for the start configuration
+  std::string task;  ///< the task performed at this configuration ("" for the start)
+};
+
+struct LegFailure {
+  int leg = -1;  ///< index into TourMotion::legs
+  LegKind kind = LegKind::kArm;
+  Eigen::VectorXd from, to;
+  PathStatus status = PathStatus::kNoPath;
+  CollisionPair blocking;
+};
+
+struct TourMotion {
+  std::vector<Leg> legs;
+  std::vector<LegFailure> failures;  ///< legs with no collision-free path (kept as straight moves)
+  double predicted_s = 0.0;          ///< sum of the legs' durations
+};
+
+/// True if a and b share a base stop (see MotionOptions).
+bool SameBase(const Eigen::VectorXd& a, const Eigen::VectorXd& b, int num_base_dofs,
+              const MotionOptions& options);
+
+/// Plans and time-parametrises every leg of the tour. `fold` is a full configuration whose joint part
+/// is the tuck pose (its base part is ignored). Base yaws are unwrapped along the tour, so a
+/// configuration's yaw may come out shifted by a multiple of 2π.
+TourMotion PlanTourMotion(const CollisionChecker& checker, const RobotLimits& limits,
+                          const Eigen::VectorXd& fold, const std::vector<TourStop>& stops,
+                          const MotionOptions& options = {});
+
+/// The time-parametrised rotate–drive–rotate reference of a base move from `a` to `b` (full
+/// configurations with equal joint parts), and its waypoints.
+std::vector<TrajectoryPoint> BaseReference(const std::vector<Eigen::VectorXd>& waypoints,
+                                           const BaseLimits& limits, double dt_s);
+
+/// Rotate–drive–rotate waypoints between two full configurations (yaw of b unwrapped near a's).
+std::vector<Eigen::VectorXd> RotateDriveRotate(const Eigen::VectorXd& a, const Eigen::VectorXd& b);
+
+/// Predicted duration (s) of the rotate–drive–rotate move a→b under `limits`.
+double BaseMoveTime(const Eigen::VectorXd& a, const Eigen::VectorXd& b, const BaseLimits& limits);
+
+}  // namespace manitour::motion

@@ -1,0 +1,149 @@
+// Path planning and tour motions on a planar world: a point "robot" whose two joint coordinates are
+// its position, and a square wall between start and goal. The world is geometry of its own (exact
+// distances), not a stand-in for MuJoCo; the MuJoCo-backed tests live in tests/integration/.
+#include "planner/motion/path_planner.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "planner/motion/tour_motion.h"
+
+namespace manitour::motion {
+namespace {
+
+// Configuration [x, y, yaw, j1, j2]: the point at (j1, j2) must stay out of the square
+// |j1| < 0.5, |j2| < 0.5 (enlarged by the margin). The base coordinates are free everywhere except in
+// the band 2 < x < 3, |y| < 1, which blocks straight base drives along y = 0.
+class PlanarWorld : public CollisionChecker {
+ public:
+  bool IsFree(const Eigen::Ref<const Eigen::VectorXd>& q, CollisionPair* pair) const override {
+    return IsFreeWithMargin(q, 0.0, pair);
+  }
+  bool IsFreeWithMargin(const Eigen::Ref<const Eigen::VectorXd>& q, double margin,
+                        CollisionPair* pair) const override {
+    const double h = 0.5 + margin;
+    bool free = !(std::abs(q[3]) < h && std::abs(q[4]) < h);
+    bool base_free = !(q[0] > 2 - margin && q[0] < 3 + margin && std::abs(q[1]) < 1 + margin);
+    if ((!free || !base_free) && pair) *pair = {free ? "base" : "point", free ? "band" : "wall"};
+    return free && base_free;
+  }
+};
+
+RobotLimits Limits() {
+  RobotLimits l;
+  l.num_base_dofs = 3;
+  l.lower = Eigen::VectorXd::Constant(5, -5.0);
+  l.upper = Eigen::VectorXd::Constant(5, 5.0);
+  l.v_max = Eigen::VectorXd::Constant(5, 1.0);
+  l.a_max = Eigen::VectorXd::Constant(5, 2.0);
+  return l;
+}
+
+Eigen::VectorXd Q(double x, double y, double yaw, double j1, double j2) {
+  Eigen::VectorXd q(5);
+  q << x, y, yaw, j1, j2;
+  return q;
+}
+
+TEST(PathPlannerTest, FreeStraightSegmentIsUsedAsIs) {
+  SeedMotionPlanning(7);
+  PlanarWorld world;
+  const auto l = Limits();
+  auto r = PlanPath(world, Q(0, 0, 0, -1, 1), Q(0, 0, 0, 1, 1), {3, 4}, l.lower, l.upper);
+  EXPECT_EQ(r.status, PathStatus::kStraight);
+  ASSERT_EQ(r.waypoints.size(), 2u);
+}
+
+TEST(PathPlannerTest, GoesAroundTheWallAndEverySegmentIsFree) {
+  SeedMotionPlanning(7);
+  PlanarWorld world;
+  const auto l = Limits();
+  PathPlannerOptions opt;
+  opt.margin_m = 0.05;
+  auto r = PlanPath(world, Q(0, 0, 0, -1, 0), Q(0, 0, 0, 1, 0), {3, 4}, l.lower, l.upper, opt);
+  ASSERT_EQ(r.status, PathStatus::kPlanned);
+  ASSERT_GE(r.waypoints.size(), 3u);
+  EXPECT_TRUE(r.waypoints.front().isApprox(Q(0, 0, 0, -1, 0)));
+  EXPECT_TRUE(r.waypoints.back().isApprox(Q(0, 0, 0, 1, 0)));
+  for (size_t i = 1; i < r.waypoints.size(); ++i) {
+    EXPECT_TRUE(SegmentIsFree(world, r.waypoints[i - 1], r.waypoints[i], 0.005, 0.04));
+    EXPECT_TRUE(r.waypoints[i].head(3).isZero()) << "base coordinates must not move";
+  }
+}
+
+TEST(PathPlannerTest, GoalInCollisionIsReportedWithThePair) {
+  PlanarWorld world;
+  const auto l = Limits();
+  auto r = PlanPath(world, Q(0, 0, 0, -1, 0), Q(0, 0, 0, 0, 0), {3, 4}, l.lower, l.upper);
+  EXPECT_EQ(r.status, PathStatus::kGoalInCollision);
+  EXPECT_EQ(r.blocking.body_b, "wall");
+}
+
+TEST(TourMotionTest, BaseChangeIsFoldDriveUnfoldAndArmNeverMovesWithBase) {
+  SeedMotionPlanning(7);
+  PlanarWorld world;
+  const auto l = Limits();
+  std::vector<TourStop> stops = {{Q(0, 0, 0, 1, 1), -1, ""},
+                                 {Q(0, 0, 0, 1, -1), 0, "t0"},
+                                 {Q(1, 1, 1.0, -1, -1), 1, "t1"},
+                                 {Q(0, 0, 0, 1, 1), -1, ""}};
+  const Eigen::VectorXd fold = Q(0, 0, 0, 0.8, 0.8);
+  TourMotion tour = PlanTourMotion(world, l, fold, stops);
+  EXPECT_TRUE(tour.failures.empty());
+  // arm; fold, base, unfold; fold, base, unfold
+  ASSERT_EQ(tour.legs.size(), 7u);
+  EXPECT_EQ(tour.legs[0].kind, LegKind::kArm);
+  EXPECT_EQ(tour.legs[0].to_task, "t0");
+  EXPECT_EQ(tour.legs[1].kind, LegKind::kFold);
+  EXPECT_EQ(tour.legs[2].kind, LegKind::kBase);
+  EXPECT_EQ(tour.legs[3].kind, LegKind::kUnfold);
+  EXPECT_EQ(tour.legs[3].to_task, "t1");
+  double total = 0;
+  for (const Leg& leg : tour.legs) {
+    total += leg.predicted_s;
+    const auto& first = leg.points.front().q;
+    for (const auto& p : leg.points) {
+      if (leg.kind == LegKind::kBase) {
+        EXPECT_TRUE(p.q.tail(2).isApprox(first.tail(2))) << "arm moved during a base leg";
+      } else {
+        EXPECT_TRUE(p.q.head(3).isApprox(first.head(3))) << "base moved during an arm leg";
+      }
+    }
+  }
+  EXPECT_NEAR(total, tour.predicted_s, 1e-9);
+  // The tour ends at the start configuration, its yaw unwrapped by a multiple of 2π.
+  const Eigen::VectorXd end = tour.legs.back().points.back().q;
+  EXPECT_TRUE(end.tail(2).isApprox(stops.back().q.tail(2), 1e-9));
+  EXPECT_NEAR(end[0], 0.0, 1e-9);
+  EXPECT_NEAR(end[1], 0.0, 1e-9);
+  EXPECT_NEAR(std::remainder(end[2] - stops.back().q[2], 2 * M_PI), 0.0, 1e-9);
+}
+
+TEST(TourMotionTest, BlockedBaseDriveDetours) {
+  SeedMotionPlanning(7);
+  PlanarWorld world;
+  const auto l = Limits();
+  std::vector<TourStop> stops = {{Q(0, 0, 0, 1, 1), -1, ""}, {Q(4, 0, 0, 1, 1), 0, "t0"}};
+  MotionOptions opt;
+  opt.path.margin_m = 0.05;
+  TourMotion tour = PlanTourMotion(world, l, Q(0, 0, 0, 1, 1), stops, opt);
+  ASSERT_TRUE(tour.failures.empty());
+  const Leg* base = nullptr;
+  for (const Leg& leg : tour.legs) {
+    if (leg.kind == LegKind::kBase) base = &leg;
+  }
+  ASSERT_NE(base, nullptr);
+  for (const auto& pt : base->points) EXPECT_TRUE(world.IsFree(pt.q, nullptr)) << pt.q.transpose();
+  EXPECT_NEAR(base->points.back().q[0], 4.0, 1e-9);
+}
+
+TEST(TourMotionTest, RotateDriveRotateUnwrapsYaw) {
+  auto w = RotateDriveRotate(Q(0, 0, 3.0, 0, 0), Q(0, 0, -3.0, 0, 0));
+  ASSERT_EQ(w.size(), 2u);
+  EXPECT_NEAR(w.back()[2], 3.0 + (2 * M_PI - 6.0), 1e-12);  // the short way round
+  EXPECT_GT(BaseMoveTime(Q(0, 0, 0, 0, 0), Q(2, 0, 0, 0, 0), BaseLimits{}), 2.0);
+}
+
+}  // namespace
+}  // namespace manitour::motion
