@@ -35,6 +35,9 @@ struct Leg {
   int to_vertex = -1;    ///< GTSP vertex the leg ends at, -1 for the start pose
   std::string to_task;   ///< name of the task performed at the end of the leg ("" if none)
   double predicted_s = 0.0;  ///< predicted duration (= points.back().t_s)
+  /// The geometric path: full configurations, first = start, last = goal. The reference `points` is
+  /// its time parametrisation (planner/motion), recomputed from it when a plan is read back.
+  std::vector<Eigen::VectorXd> waypoints;
   std::vector<TrajectoryPoint> points;  ///< t_s strictly increasing, first t_s = 0
 };
 

@@ -19,9 +19,11 @@ std::vector<int> JointIndices(Eigen::Index n, int num_base) {
   return idx;
 }
 
-Leg MakeLeg(LegKind kind, std::vector<TrajectoryPoint> points, const TourStop* to, int from_vertex) {
+Leg MakeLeg(LegKind kind, std::vector<Eigen::VectorXd> waypoints,
+            std::vector<TrajectoryPoint> points, const TourStop* to, int from_vertex) {
   Leg leg;
   leg.kind = kind;
+  leg.waypoints = std::move(waypoints);
   leg.from_vertex = from_vertex;
   leg.to_vertex = to ? to->vertex : -1;
   leg.to_task = to ? to->task : "";
@@ -102,6 +104,24 @@ double BaseMoveTime(const Eigen::VectorXd& a, const Eigen::VectorXd& b, const Ba
   return ref.back().t_s;
 }
 
+namespace {
+// Joint-move limits: base coordinates never move in those, so their entries only need to be valid.
+void JointMoveLimits(const RobotLimits& limits, Eigen::VectorXd* v, Eigen::VectorXd* a) {
+  *v = limits.v_max;
+  *a = limits.a_max;
+  v->head(limits.num_base_dofs).setOnes();
+  a->head(limits.num_base_dofs).setOnes();
+}
+}  // namespace
+
+std::vector<TrajectoryPoint> LegReference(const Leg& leg, const RobotLimits& limits,
+                                          const MotionOptions& options) {
+  if (leg.kind == LegKind::kBase) return BaseReference(leg.waypoints, options.base, options.timing.dt_s);
+  Eigen::VectorXd v, a;
+  JointMoveLimits(limits, &v, &a);
+  return TimeParametrize(leg.waypoints, v, a, options.timing);
+}
+
 TourMotion PlanTourMotion(const CollisionChecker& checker, const RobotLimits& limits,
                           const Eigen::VectorXd& fold, const std::vector<TourStop>& stops,
                           const MotionOptions& options) {
@@ -112,10 +132,8 @@ TourMotion PlanTourMotion(const CollisionChecker& checker, const RobotLimits& li
   MANITOUR_DEMAND(limits.lower.size() == n && limits.upper.size() == n &&
                   limits.v_max.size() == n && limits.a_max.size() == n && fold.size() == n);
   const std::vector<int> joints = JointIndices(n, nb);
-  // Speed limits for joint-only moves: base coordinates never move in those.
-  Eigen::VectorXd v_joint = limits.v_max, a_joint = limits.a_max;
-  v_joint.head(nb).setOnes();
-  a_joint.head(nb).setOnes();
+  Eigen::VectorXd v_joint, a_joint;
+  JointMoveLimits(limits, &v_joint, &a_joint);
 
   auto add_joint_leg = [&](LegKind kind, const Eigen::VectorXd& from, const Eigen::VectorXd& to,
                            const TourStop* target, int from_vertex) {
@@ -125,8 +143,9 @@ TourMotion PlanTourMotion(const CollisionChecker& checker, const RobotLimits& li
                                path.blocking});
       path.waypoints = {from, to};
     }
-    tour.legs.push_back(MakeLeg(
-        kind, TimeParametrize(path.waypoints, v_joint, a_joint, options.timing), target, from_vertex));
+    auto points = TimeParametrize(path.waypoints, v_joint, a_joint, options.timing);
+    tour.legs.push_back(MakeLeg(kind, std::move(path.waypoints), std::move(points), target,
+                                from_vertex));
   };
 
   Eigen::VectorXd current = stops.front().q;
@@ -170,9 +189,9 @@ TourMotion PlanTourMotion(const CollisionChecker& checker, const RobotLimits& li
                                    folded_there, path.status, blocking});
         }
       }
-      tour.legs.push_back(MakeLeg(LegKind::kBase,
-                                  BaseReference(waypoints, options.base, options.timing.dt_s),
-                                  nullptr, from_vertex));
+      auto points = BaseReference(waypoints, options.base, options.timing.dt_s);
+      tour.legs.push_back(
+          MakeLeg(LegKind::kBase, std::move(waypoints), std::move(points), nullptr, from_vertex));
       const Eigen::VectorXd arrived = tour.legs.back().points.back().q;
       goal.head(nb) = arrived.head(nb);
       add_joint_leg(LegKind::kUnfold, arrived, goal, &next, from_vertex);

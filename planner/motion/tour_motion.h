@@ -88,6 +88,11 @@ std::vector<TrajectoryPoint> BaseReference(const std::vector<Eigen::VectorXd>& w
 /// Rotate–drive–rotate waypoints between two full configurations (yaw of b unwrapped near a's).
 std::vector<Eigen::VectorXd> RotateDriveRotate(const Eigen::VectorXd& a, const Eigen::VectorXd& b);
 
+/// The time-parametrised reference of a leg from its waypoints (what PlanTourMotion computed; used
+/// when a plan is read back from plan.json).
+std::vector<TrajectoryPoint> LegReference(const Leg& leg, const RobotLimits& limits,
+                                          const MotionOptions& options = {});
+
 /// Predicted duration (s) of the rotate–drive–rotate move a→b under `limits`.
 double BaseMoveTime(const Eigen::VectorXd& a, const Eigen::VectorXd& b, const BaseLimits& limits);
 

@@ -112,6 +112,13 @@ TEST(TourMotionTest, BaseChangeIsFoldDriveUnfoldAndArmNeverMovesWithBase) {
     }
   }
   EXPECT_NEAR(total, tour.predicted_s, 1e-9);
+  // Read back from its waypoints, every leg has the same reference.
+  for (const Leg& leg : tour.legs) {
+    const auto again = LegReference(leg, l);
+    ASSERT_EQ(again.size(), leg.points.size());
+    EXPECT_TRUE(again.back().q.isApprox(leg.points.back().q));
+    EXPECT_DOUBLE_EQ(again.back().t_s, leg.predicted_s);
+  }
   // The tour ends at the start configuration, its yaw unwrapped by a multiple of 2π.
   const Eigen::VectorXd end = tour.legs.back().points.back().q;
   EXPECT_TRUE(end.tail(2).isApprox(stops.back().q.tail(2), 1e-9));
