@@ -1,0 +1,72 @@
+#include "planner/robot/model_info.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <string>
+
+#include "planner/common/error.h"
+#include "planner/robot/kinematics.h"
+
+namespace manitour::robot {
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kTiagoDir = fs::path(MANITOUR_SOURCE_DIR) / "models" / "tiago";
+
+TEST(ModelInfoTest, TiagoMetadataLoadsAndHomeIsTheReferencePose) {
+  const ModelInfo info = LoadModelInfo(kTiagoDir / "tiago.yaml");
+  EXPECT_EQ(info.tool_frame, "tool_tip");
+  EXPECT_TRUE(fs::exists(info.urdf));
+  EXPECT_TRUE(fs::exists(info.collision));
+  EXPECT_EQ(info.base_joints, (std::vector<std::string>{"base_x", "base_y", "base_yaw"}));
+  const RobotModel model = RobotModel::FromUrdfFile(info.urdf);
+  const Eigen::VectorXd home = NamedPose(model, info, "home");
+  EXPECT_TRUE(model.WithinLimits(home));
+  KinematicsData data(model);
+  const Eigen::Vector3d p = ToolPose(model, home, &data).translation();
+  EXPECT_LT((p - Eigen::Vector3d(0.14117, 0.16832, 0.76942)).norm(), 1e-4);
+  for (const auto& [name, joints] : info.named_poses) {
+    EXPECT_TRUE(model.WithinLimits(NamedPose(model, info, name))) << name;
+  }
+  EXPECT_THROW(NamedPose(model, info, "no_such_pose"), InputError);
+}
+
+TEST(ModelInfoTest, TiagoDisabledPairsNameRealLinksAndIncludeTheSrdfPairs) {
+  const std::vector<DisabledCollision> pairs = LoadDisabledCollisions(kTiagoDir / "tiago.collision.yaml");
+  const RobotModel model = RobotModel::FromUrdfFile(kTiagoDir / "tiago.urdf");
+  ASSERT_GT(pairs.size(), 50u);
+  for (const DisabledCollision& p : pairs) {
+    EXPECT_GE(model.LinkIndex(p.link_a), 0) << p.link_a;
+    EXPECT_GE(model.LinkIndex(p.link_b), 0) << p.link_b;
+    EXPECT_NE(p.link_a, p.link_b);
+  }
+  EXPECT_TRUE(IsDisabled(pairs, "gripper_right_finger_link", "gripper_left_finger_link"));
+  EXPECT_TRUE(IsDisabled(pairs, "torso_lift_link", "arm_1_link"));
+  EXPECT_TRUE(IsDisabled(pairs, "arm_5_link", "gripper_link"));
+  // Pairs the SRDF keeps checking.
+  EXPECT_FALSE(IsDisabled(pairs, "arm_4_link", "torso_lift_link"));
+  EXPECT_FALSE(IsDisabled(pairs, "gripper_link", "base_link"));
+  EXPECT_FALSE(IsDisabled(pairs, "arm_3_link", "head_2_link"));
+}
+
+TEST(ModelInfoTest, UnknownKeyIsAnErrorNamingFileAndLine) {
+  const fs::path dir = fs::temp_directory_path() / "manitour_model_info_test";
+  fs::create_directories(dir);
+  const fs::path file = dir / "robot.yaml";
+  std::ofstream(file) << "urdf: robot.urdf\ntool_frme: tip\n";
+  try {
+    LoadModelInfo(file);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_TRUE(std::regex_search(e.what(), std::regex("robot\\.yaml:2: unknown key 'tool_frme'"))) << e.what();
+  }
+  std::ofstream(file) << "disabled_collisions:\n  - [a]\n";
+  EXPECT_THROW(LoadDisabledCollisions(file), InputError);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace manitour::robot
