@@ -1,0 +1,87 @@
+#include "sim/mesh_stl.h"
+
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <Eigen/Geometry>
+#include <assimp/Importer.hpp>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+
+#include "planner/common/demand.h"
+#include "planner/common/error.h"
+
+namespace manitour::sim {
+
+namespace {
+
+void AppendFloat(std::string* out, float v) {
+  char bytes[4];
+  std::memcpy(bytes, &v, 4);
+  out->append(bytes, 4);
+}
+
+}  // namespace
+
+std::string MeshFileToBinaryStl(const std::string& path, const Eigen::Vector3d& scale) {
+  Assimp::Importer importer;
+  const aiScene* scene = importer.ReadFile(
+      path, aiProcess_Triangulate | aiProcess_PreTransformVertices | aiProcess_SortByPType);
+  if (!scene || !scene->mRootNode) {
+    throw InputError(path + ": cannot read mesh: " + importer.GetErrorString());
+  }
+  std::string body;
+  uint32_t count = 0;
+  for (unsigned i = 0; i < scene->mNumMeshes; ++i) {
+    const aiMesh* mesh = scene->mMeshes[i];
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+      const aiFace& face = mesh->mFaces[f];
+      if (face.mNumIndices != 3) continue;
+      Eigen::Vector3d v[3];
+      for (int k = 0; k < 3; ++k) {
+        const aiVector3D& p = mesh->mVertices[face.mIndices[k]];
+        v[k] = Eigen::Vector3d(p.x, p.y, p.z).cwiseProduct(scale);
+      }
+      Eigen::Vector3d n = (v[1] - v[0]).cross(v[2] - v[0]);
+      const double len = n.norm();
+      if (!(len > 0.0)) continue;  // degenerate triangle: MuJoCo would complain
+      n /= len;
+      for (int k = 0; k < 3; ++k) AppendFloat(&body, static_cast<float>(n[k]));
+      for (const auto& p : v) {
+        for (int k = 0; k < 3; ++k) AppendFloat(&body, static_cast<float>(p[k]));
+      }
+      body.append(2, '\0');
+      ++count;
+    }
+  }
+  if (count == 0) throw InputError(path + ": mesh has no triangles (expected a surface mesh)");
+  std::string out(80, '\0');
+  std::memcpy(out.data(), "manitour binary STL", 19);
+  char n[4];
+  std::memcpy(n, &count, 4);
+  out.append(n, 4);
+  out += body;
+  return out;
+}
+
+void BinaryStlBounds(const std::string& stl, Eigen::Vector3d* lo, Eigen::Vector3d* hi) {
+  MANITOUR_DEMAND(stl.size() >= 84);
+  uint32_t count = 0;
+  std::memcpy(&count, stl.data() + 80, 4);
+  MANITOUR_DEMAND(stl.size() >= 84 + 50ull * count);
+  lo->setConstant(std::numeric_limits<double>::infinity());
+  hi->setConstant(-std::numeric_limits<double>::infinity());
+  for (uint32_t t = 0; t < count; ++t) {
+    const char* tri = stl.data() + 84 + 50 * t + 12;
+    for (int k = 0; k < 3; ++k) {
+      float p[3];
+      std::memcpy(p, tri + 12 * k, 12);
+      const Eigen::Vector3d v(p[0], p[1], p[2]);
+      *lo = lo->cwiseMin(v);
+      *hi = hi->cwiseMax(v);
+    }
+  }
+}
+
+}  // namespace manitour::sim

@@ -1,0 +1,20 @@
+#pragma once
+/// @file
+/// Meshes for MuJoCo 2.2.2, which reads only binary STL and OBJ: any format assimp reads is
+/// converted to binary STL bytes (all meshes of the file, node transforms applied, triangulated).
+
+#include <Eigen/Core>
+#include <string>
+
+namespace manitour::sim {
+
+/// Loads `path` with assimp and returns a binary STL (80-byte header, triangle count, triangles)
+/// with every vertex multiplied component-wise by `scale`.
+/// @throws InputError naming the file when assimp cannot read it or it has no triangles.
+std::string MeshFileToBinaryStl(const std::string& path,
+                                const Eigen::Vector3d& scale = Eigen::Vector3d::Ones());
+
+/// Axis-aligned bounds of a binary STL produced by MeshFileToBinaryStl (min, max), in its frame.
+void BinaryStlBounds(const std::string& stl, Eigen::Vector3d* lo, Eigen::Vector3d* hi);
+
+}  // namespace manitour::sim
