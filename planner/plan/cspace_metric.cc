@@ -1,0 +1,134 @@
+#include "planner/plan/cspace_metric.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+#include "planner/common/demand.h"
+#include "planner/common/error.h"
+
+namespace manitour::plan {
+
+const char* ToString(ArmMetric m) { return m == ArmMetric::kMax ? "max" : "l2"; }
+const char* ToString(BaseMetric m) {
+  return m == BaseMetric::kManhattan ? "manhattan" : "rotate-drive-rotate";
+}
+
+ArmMetric ArmMetricFromString(const std::string& name, const std::string& field) {
+  if (name == "max") return ArmMetric::kMax;
+  if (name == "l2") return ArmMetric::kL2;
+  throw InputError(field + ": expected 'max' or 'l2', found '" + name + "'");
+}
+
+BaseMetric BaseMetricFromString(const std::string& name, const std::string& field) {
+  if (name == "manhattan") return BaseMetric::kManhattan;
+  if (name == "rotate-drive-rotate") return BaseMetric::kRotateDriveRotate;
+  throw InputError(field + ": expected 'manhattan' or 'rotate-drive-rotate', found '" + name + "'");
+}
+
+double WrapAngle(double a) {
+  a = std::remainder(a, 2.0 * M_PI);  // in [−π, π]
+  return a;
+}
+
+void CspaceMetricOptions::Validate() const {
+  auto fail = [](const std::string& field, const std::string& expected, const std::string& found) {
+    throw InputError(field + ": expected " + expected + ", found " + found);
+  };
+  auto positive = [&](const char* field, double v) {
+    if (!std::isfinite(v) || v <= 0.0) fail(field, "a number > 0", std::to_string(v));
+  };
+  auto non_negative = [&](const char* field, double v) {
+    if (!std::isfinite(v) || v < 0.0) fail(field, "a number >= 0", std::to_string(v));
+  };
+  if (base_dofs != 0 && base_dofs != 3) {
+    fail("metric.base_dofs", "0 (fixed base) or 3 (x, y, yaw)", std::to_string(base_dofs));
+  }
+  if (joint_velocity_limits.size() == 0) fail("metric.joint_velocity_limits", "one limit per joint", "none");
+  for (int i = 0; i < joint_velocity_limits.size(); ++i) {
+    const double v = joint_velocity_limits[i];
+    if (!std::isfinite(v) || v <= 0.0) {
+      fail("metric.joint_velocity_limits[" + std::to_string(i) + "]", "a number > 0", std::to_string(v));
+    }
+  }
+  if (base_dofs == 3 && fold.size() != joint_velocity_limits.size()) {
+    fail("metric.fold", std::to_string(joint_velocity_limits.size()) + " joint values",
+         std::to_string(fold.size()));
+  }
+  if (fold.size() > 0 && !fold.allFinite()) fail("metric.fold", "finite joint values", "a non-finite value");
+  non_negative("metric.k_config", k_config);
+  non_negative("metric.k_base", k_base);
+  positive("metric.base_linear_speed_mps", base_linear_speed_mps);
+  positive("metric.base_angular_speed_radps", base_angular_speed_radps);
+  non_negative("metric.base_tolerance_m", base_tolerance_m);
+  non_negative("metric.base_tolerance_rad", base_tolerance_rad);
+}
+
+CspaceMetric::CspaceMetric(CspaceMetricOptions options)
+    : options_(std::move(options)), base_dofs_(options_.base_dofs) {
+  options_.Validate();
+  inv_limits_ = options_.joint_velocity_limits.cwiseInverse();
+}
+
+double CspaceMetric::Arm(const Eigen::Ref<const Eigen::VectorXd>& j1,
+                         const Eigen::Ref<const Eigen::VectorXd>& j2) const {
+  MANITOUR_DEMAND(j1.size() == inv_limits_.size() && j2.size() == inv_limits_.size());
+  if (options_.arm == ArmMetric::kMax) {
+    return ((j2 - j1).cwiseAbs().cwiseProduct(inv_limits_)).maxCoeff();
+  }
+  return (j2 - j1).cwiseProduct(inv_limits_).norm();
+}
+
+double CspaceMetric::Base(const Eigen::Vector3d& b1, const Eigen::Vector3d& b2) const {
+  const double dx = b2.x() - b1.x();
+  const double dy = b2.y() - b1.y();
+  const double dyaw = WrapAngle(b2.z() - b1.z());
+  if (options_.base == BaseMetric::kManhattan) {
+    return (std::abs(dx) + std::abs(dy)) / options_.base_linear_speed_mps *
+           (1.0 + options_.k_base * std::abs(dyaw));
+  }
+  const double dist = std::hypot(dx, dy);
+  const double w = options_.base_angular_speed_radps;
+  if (dist <= options_.base_tolerance_m) return std::abs(dyaw) / w;
+  // Facing the goal (forward) or facing away from it (reverse, at the same speed): the cheaper.
+  const double drive = dist / options_.base_linear_speed_mps;
+  double best = std::numeric_limits<double>::infinity();
+  const double forward = std::atan2(dy, dx);
+  for (double heading : {forward, forward + M_PI}) {
+    const double t = std::abs(WrapAngle(heading - b1.z())) / w + drive +
+                     std::abs(WrapAngle(b2.z() - heading)) / w;
+    best = std::min(best, t);
+    if (!options_.base_reverse) break;
+  }
+  return best;
+}
+
+bool CspaceMetric::SameBase(const Eigen::Ref<const Eigen::VectorXd>& c1,
+                            const Eigen::Ref<const Eigen::VectorXd>& c2) const {
+  if (base_dofs_ == 0) return true;
+  return std::abs(c2[0] - c1[0]) <= options_.base_tolerance_m &&
+         std::abs(c2[1] - c1[1]) <= options_.base_tolerance_m &&
+         std::abs(WrapAngle(c2[2] - c1[2])) <= options_.base_tolerance_rad;
+}
+
+CspaceCost CspaceMetric::Evaluate(const Eigen::Ref<const Eigen::VectorXd>& c1,
+                                  const Eigen::Ref<const Eigen::VectorXd>& c2) const {
+  MANITOUR_DEMAND_MSG(c1.size() == size() && c2.size() == size(),
+                      "configuration size differs from the metric's");
+  const int n = static_cast<int>(inv_limits_.size());
+  CspaceCost cost;
+  if (SameBase(c1, c2)) {
+    cost.arm_s = Arm(c1.tail(n), c2.tail(n));
+    cost.total_s = cost.arm_s;
+    return cost;
+  }
+  cost.base_moves = true;
+  cost.fold_s = Arm(c1.tail(n), options_.fold);
+  cost.base_s = Base(c1.head<3>(), c2.head<3>());
+  cost.unfold_s = Arm(options_.fold, c2.tail(n));
+  cost.total_s = cost.fold_s + options_.k_config * cost.base_s + cost.unfold_s;
+  return cost;
+}
+
+}  // namespace manitour::plan

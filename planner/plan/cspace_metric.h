@@ -1,0 +1,118 @@
+#pragma once
+/// @file
+/// The C-space metric d_config (thesis §6.1, eq. 8–11): an estimate, in seconds, of the time the
+/// robot needs to go from configuration c1 to c2.
+///
+/// Configuration layout: [base…, joints…] with `base_dofs` leading base coordinates, either 3
+/// ([x (m), y (m), yaw (rad)], a planar mobile base) or 0 (a fixed-base robot). The TIAGo's vector
+/// is [x, y, yaw, torso, arm_1 … arm_7].
+///
+/// Arm term (joints only, Δ_i = c2_i − c1_i, v_i the joint velocity limit):
+///   kMax (eq. 10): max_i |Δ_i| / v_i          — the slowest joint, acceleration omitted
+///   kL2  (eq. 11): sqrt(Σ_i (Δ_i / v_i)²)      — so kMax ≤ kL2 ≤ √n · kMax
+/// Same base (|Δx|, |Δy| ≤ base_tolerance_m and |wrap(Δyaw)| ≤ base_tolerance_rad):
+///   d_config = arm(c1, c2).
+/// Different bases (a base move is fold arm → drive → unfold arm, §2.5):
+///   d_config = arm(c1 → fold) + k_config · base(c1, c2) + arm(fold → c2)
+/// with the base term in seconds, chosen by BaseMetric:
+///   kManhattan (eq. 9 over the speed limits):
+///       (|Δx| + |Δy|) / v_lin · (1 + k_base · |wrap(Δyaw)|)
+///   kRotateDriveRotate: turn on the spot to face the goal, drive straight, turn to the final yaw:
+///       |wrap(h − yaw1)| / ω + ‖Δxy‖ / v_lin + |wrap(yaw2 − h)| / ω,  h = atan2(Δy, Δx)
+///       (a pure rotation |wrap(Δyaw)| / ω when ‖Δxy‖ ≤ base_tolerance_m). With base_reverse, the
+///       base may also drive backwards at the same speed (h + π), and the cheaper of the two counts,
+///       which keeps the metric symmetric (the GTSP instance is symmetric).
+/// Yaw differences are wrapped to [−π, π]. The metric is symmetric and zero on (c, c).
+///
+/// Self-contained: depends only on Eigen and planner/common.
+
+#include <Eigen/Core>
+#include <string>
+
+namespace manitour::plan {
+
+enum class ArmMetric { kMax, kL2 };
+enum class BaseMetric { kManhattan, kRotateDriveRotate };
+
+/// "max" / "l2"; "manhattan" / "rotate-drive-rotate". From-string versions throw InputError
+/// naming `field` and the value found.
+const char* ToString(ArmMetric m);
+const char* ToString(BaseMetric m);
+ArmMetric ArmMetricFromString(const std::string& name, const std::string& field = "metric.arm");
+BaseMetric BaseMetricFromString(const std::string& name, const std::string& field = "metric.base");
+
+struct CspaceMetricOptions {
+  /// Number of leading base coordinates: 3 ([x, y, yaw]) or 0 (fixed base).
+  int base_dofs = 3;
+  /// Velocity limit of every joint after the base (rad/s or m/s), all > 0. Required.
+  Eigen::VectorXd joint_velocity_limits;
+  /// Joint values of the fold (tuck) pose used while the base moves, same size as the limits.
+  /// Required when base_dofs = 3.
+  Eigen::VectorXd fold;
+  /// Weight of the base term (dimensionless, ≥ 0); 1 when the base term is a faithful time.
+  /// Calibrated against measured replay times (manitour validate-metric).
+  double k_config = 1.0;
+  /// Weight of the heading change in kManhattan (1/rad, ≥ 0): eq. 9's k_base.
+  double k_base = 1.0;
+  ArmMetric arm = ArmMetric::kMax;
+  BaseMetric base = BaseMetric::kManhattan;
+  /// Base speed limits: linear (m/s) and angular (rad/s), > 0. TIAGo (PMB2): 1.0 m/s and 1.05 rad/s.
+  double base_linear_speed_mps = 1.0;
+  double base_angular_speed_radps = 1.05;
+  /// kRotateDriveRotate: allow driving backwards (at base_linear_speed_mps). Without it the
+  /// metric is not symmetric.
+  bool base_reverse = true;
+  /// Two bases closer than this are the same stop (m, rad), ≥ 0.
+  double base_tolerance_m = 1e-6;
+  double base_tolerance_rad = 1e-6;
+
+  /// @throws InputError naming the field for an invalid value.
+  void Validate() const;
+};
+
+/// The parts of one evaluation, in seconds (`total_s` = arm_s if !base_moves, else
+/// fold_s + k_config · base_s + unfold_s).
+struct CspaceCost {
+  bool base_moves = false;
+  double arm_s = 0.0;     ///< arm(c1, c2), set when the base does not move
+  double fold_s = 0.0;    ///< arm(c1 → fold)
+  double base_s = 0.0;    ///< base(c1, c2) before the k_config weight
+  double unfold_s = 0.0;  ///< arm(fold → c2)
+  double total_s = 0.0;
+};
+
+/// Wraps an angle to [−π, π].
+double WrapAngle(double angle_rad);
+
+class CspaceMetric {
+ public:
+  /// Validates the options. @throws InputError naming the field.
+  explicit CspaceMetric(CspaceMetricOptions options);
+
+  /// Size of the configuration vectors this metric takes (base_dofs + joints).
+  int size() const { return base_dofs_ + static_cast<int>(options_.joint_velocity_limits.size()); }
+  const CspaceMetricOptions& options() const { return options_; }
+
+  /// d_config(c1, c2) in seconds. @pre both have size() entries (MANITOUR_DEMAND).
+  double operator()(const Eigen::Ref<const Eigen::VectorXd>& c1,
+                    const Eigen::Ref<const Eigen::VectorXd>& c2) const {
+    return Evaluate(c1, c2).total_s;
+  }
+  /// The same with its parts.
+  CspaceCost Evaluate(const Eigen::Ref<const Eigen::VectorXd>& c1,
+                      const Eigen::Ref<const Eigen::VectorXd>& c2) const;
+
+  /// Arm term between two joint vectors (no base coordinates), seconds.
+  double Arm(const Eigen::Ref<const Eigen::VectorXd>& j1, const Eigen::Ref<const Eigen::VectorXd>& j2) const;
+  /// Base term between two base poses [x, y, yaw], seconds, before k_config.
+  double Base(const Eigen::Vector3d& b1, const Eigen::Vector3d& b2) const;
+  /// True when the base parts agree within the tolerances (always true for a fixed base).
+  bool SameBase(const Eigen::Ref<const Eigen::VectorXd>& c1, const Eigen::Ref<const Eigen::VectorXd>& c2) const;
+
+ private:
+  CspaceMetricOptions options_;
+  int base_dofs_;
+  Eigen::VectorXd inv_limits_;
+};
+
+}  // namespace manitour::plan
