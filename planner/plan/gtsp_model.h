@@ -1,0 +1,45 @@
+#pragma once
+/// @file
+/// The GTSP model of a plan (thesis §4.2, DESIGN.md step 7): one vertex per configuration, one cluster
+/// per reached task plus one for the start configuration, arc costs from the C-space metric (seconds).
+/// Dense up to a size limit, computed on demand (with a cache) beyond.
+
+#include <Eigen/Core>
+#include <functional>
+#include <vector>
+
+#include "planner/gtsp/instance.h"
+#include "planner/plan/plan.h"
+
+namespace manitour::plan {
+
+/// Cost (s) of moving from configuration a to configuration b.
+using ConfigMetric = std::function<double(const Eigen::VectorXd& a, const Eigen::VectorXd& b)>;
+
+struct GtspModelOptions {
+  /// Largest vertex count for a dense matrix (n² doubles); above it costs are computed on demand.
+  /// Default 3000 (72 MB).
+  int dense_limit = 3000;
+  /// Cache entries of the on-demand oracle. Default 1 << 22.
+  std::size_t cache_entries = std::size_t{1} << 22;
+};
+
+/// Builds the instance over `configurations` (vertex i = configurations[i]; configurations[0] is the
+/// start, task −1). Cluster 0 is the start; the other clusters are the reached tasks in increasing
+/// task index. `cluster_task`, if not null, receives the task of every cluster (−1 for the start).
+gtsp::Instance BuildGtspInstance(const std::vector<Configuration>& configurations,
+                                 const ConfigMetric& metric, const GtspModelOptions& options = {},
+                                 std::vector<int>* cluster_task = nullptr);
+
+/// The tour as plan steps: rotated so that it starts at vertex 0 (the start), followed by the start
+/// again; base stops numbered along the tour (a new stop whenever the base changes); predicted
+/// costs from the instance.
+std::vector<TourStep> TourSteps(const gtsp::Instance& instance, const gtsp::Tour& tour,
+                                const std::vector<Configuration>& configurations,
+                                double base_tol_m = 1e-4, double base_tol_rad = 1e-4);
+
+/// Number of distinct base stops of the tour, not counting the start's base (unless a task is
+/// performed from it).
+int CountBaseStops(const std::vector<TourStep>& steps);
+
+}  // namespace manitour::plan

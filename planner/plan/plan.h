@@ -1,0 +1,91 @@
+#pragma once
+/// @file
+/// A complete plan (DESIGN.md steps 1–9): what `manitour plan` computes and writes as plan.json, and
+/// what `manitour replay` reads. Plain data; see plan_io.h for the JSON schema.
+
+#include <Eigen/Core>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "planner/common/trajectory.h"
+#include "planner/motion/tour_motion.h"
+#include "planner/tasks/task.h"
+
+namespace manitour::plan {
+
+/// How the configurations were generated (§5.1, §5.4) or the tour chosen (two-stage baseline).
+enum class Method {
+  kClustered,  ///< ISODATA → fictitious tasks → base candidates (two rounds, then naive)
+  kNaive,      ///< n_config base candidates per real task
+  kTwoStage,   ///< RoboTSP-style: task order by a TSP in T-space, then configurations
+};
+const char* ToString(Method method);
+/// @throws InputError naming `field` for an unknown name.
+Method MethodFromString(const std::string& name, const std::string& field = "--method");
+
+/// A base pose from which the arm tries every task (§5.4).
+struct BaseCandidate {
+  Eigen::Vector3d pose = Eigen::Vector3d::Zero();  ///< x (m), y (m), yaw (rad)
+  int round = 1;       ///< 1, 2: clustering rounds; 3: naive fallback (or the naive method)
+  int fictitious = -1;  ///< index into Plan::fictitious_tasks, -1 if from a real task
+  int task = -1;        ///< index into Plan::tasks when generated on a real task (naive)
+  Eigen::VectorXd q;    ///< the whole-body IK solution that produced it
+};
+
+/// A GTSP vertex: one configuration reaching one task from one base candidate (§4.2).
+struct Configuration {
+  Eigen::VectorXd q;  ///< full configuration
+  int task = -1;      ///< index into Plan::tasks; -1 for the start configuration
+  int base = -1;      ///< index into Plan::base_candidates; -1 for the start configuration
+};
+
+/// A task the plan does not cover, and why.
+struct UnreachedTask {
+  int task = -1;
+  std::string reason;  ///< "out of reach from every base candidate" or "reachable only in collision"
+};
+
+/// One step of the tour: the configuration performing a task (or the start, first and last).
+struct TourStep {
+  int vertex = -1;  ///< index into Plan::configurations
+  int task = -1;    ///< index into Plan::tasks, -1 for the start
+  int base_stop = 0;  ///< index of the base stop along the tour (0 = the start's base)
+  double predicted_cost_s = 0;  ///< C-space metric from the previous step (0 for the first)
+};
+
+/// Counts and timings, the `--json` summary of `manitour plan`.
+struct PlanStats {
+  int tasks = 0;
+  int fictitious_tasks = 0;
+  int base_candidates = 0;
+  int configurations = 0;  ///< GTSP vertices, without the start
+  int base_stops = 0;      ///< distinct bases along the tour, without the start's
+  int ik_solves = 0;
+  double tour_cost_s = 0;  ///< GTSP tour cost (C-space metric)
+  double motion_time_s = 0;  ///< predicted duration of the time-parametrised motions
+  std::map<std::string, double> time_s;  ///< per stage ("clustering", "bases", …) and "total"
+};
+
+struct Plan {
+  std::string scene_file;
+  uint64_t seed = 1;
+  Method method = Method::kClustered;
+  std::string options_json;  ///< resolved options, as a JSON object text
+  std::vector<std::string> joint_names;  ///< q order
+  std::vector<tasks::Task> tasks;        ///< in the world frame
+  std::vector<tasks::Task> fictitious_tasks;  ///< in the world frame
+  std::vector<BaseCandidate> base_candidates;
+  std::vector<Configuration> configurations;  ///< vertex 0 is the start configuration
+  std::vector<TourStep> tour;  ///< start, every reached task once, start
+  std::vector<UnreachedTask> unreached;
+  motion::RobotLimits limits;
+  motion::MotionOptions motion;
+  Eigen::VectorXd fold;
+  std::vector<Leg> legs;  ///< the motions, in tour order
+  std::vector<motion::LegFailure> motion_failures;
+  double standoff_m = 0.05;
+  PlanStats stats;
+};
+
+}  // namespace manitour::plan
