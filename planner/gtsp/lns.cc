@@ -1,0 +1,130 @@
+// Removal and insertion operators of the large-neighbourhood search, and the construction.
+#include <algorithm>
+#include <limits>
+#include <numeric>
+
+#include "planner/common/demand.h"
+#include "planner/gtsp/search_internal.h"
+
+namespace manitour::gtsp::internal {
+namespace {
+
+// Cheapest place for cluster c in `tour`: returns the delta, the vertex and the edge index q
+// (insert after position q). An empty tour takes any vertex.
+double BestInsertion(const Instance& inst, const Tour& tour, int c, double noise,
+                     std::mt19937_64& rng, int& best_w, int& best_q) {
+  const std::vector<int>& members = inst.cluster(c);
+  const int len = static_cast<int>(tour.size());
+  best_w = members[0];
+  best_q = -1;
+  if (len == 0) {
+    best_w = members[std::uniform_int_distribution<std::size_t>(0, members.size() - 1)(rng)];
+    return 0.0;
+  }
+  double best = std::numeric_limits<double>::infinity();
+  std::uniform_real_distribution<double> factor(1.0 - noise, 1.0 + noise);
+  for (int q = 0; q < len; ++q) {
+    const int x = tour[q], y = tour[q + 1 == len ? 0 : q + 1];
+    const double dxy = len == 1 ? 0.0 : inst.Cost(x, y);
+    for (int w : members) {
+      double d = inst.Cost(x, w) + inst.Cost(w, y) - dxy;
+      if (noise > 0.0) d *= factor(rng);
+      if (d < best) best = d, best_w = w, best_q = q;
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+void RemoveClusters(const Instance& inst, Removal how, int k, std::mt19937_64& rng, Tour& tour,
+                    std::vector<int>& removed) {
+  const int m = static_cast<int>(tour.size());
+  k = std::clamp(k, 0, m - 1);
+  removed.clear();
+  if (k == 0) return;
+  std::vector<char> drop(m, 0);
+  switch (how) {
+    case Removal::kSegment: {
+      const int start = std::uniform_int_distribution<int>(0, m - 1)(rng);
+      for (int i = 0; i < k; ++i) drop[(start + i) % m] = 1;
+      break;
+    }
+    case Removal::kWorst: {
+      // Largest removal gains, each scaled by a random factor in [1, 2).
+      std::uniform_real_distribution<double> factor(1.0, 2.0);
+      std::vector<std::pair<double, int>> score(m);
+      for (int i = 0; i < m; ++i) {
+        const int a = tour[(i + m - 1) % m], v = tour[i], b = tour[(i + 1) % m];
+        const double gain = inst.Cost(a, v) + inst.Cost(v, b) - inst.Cost(a, b);
+        score[i] = {-gain * factor(rng), i};
+      }
+      std::nth_element(score.begin(), score.begin() + (k - 1), score.end());
+      for (int i = 0; i < k; ++i) drop[score[i].second] = 1;
+      break;
+    }
+    case Removal::kRelated: {
+      // The k clusters whose vertices are closest to that of a random seed cluster (Shaw).
+      const int seed = std::uniform_int_distribution<int>(0, m - 1)(rng);
+      const int s = tour[seed];
+      std::vector<std::pair<double, int>> score(m);
+      for (int i = 0; i < m; ++i) {
+        score[i] = {i == seed ? -1.0 : inst.Cost(s, tour[i]) + inst.Cost(tour[i], s), i};
+      }
+      std::nth_element(score.begin(), score.begin() + (k - 1), score.end());
+      for (int i = 0; i < k; ++i) drop[score[i].second] = 1;
+      break;
+    }
+    case Removal::kRandom:
+    case Removal::kCount: {
+      std::vector<int> idx(m);
+      std::iota(idx.begin(), idx.end(), 0);
+      for (int i = 0; i < k; ++i) {
+        const int j = std::uniform_int_distribution<int>(i, m - 1)(rng);
+        std::swap(idx[i], idx[j]);
+        drop[idx[i]] = 1;
+      }
+      break;
+    }
+  }
+  Tour kept;
+  kept.reserve(m - k);
+  for (int i = 0; i < m; ++i) {
+    if (drop[i]) removed.push_back(inst.cluster_of(tour[i]));
+    else kept.push_back(tour[i]);
+  }
+  tour.swap(kept);
+}
+
+void InsertClusters(const Instance& inst, Insertion how, std::mt19937_64& rng, Tour& tour,
+                    std::vector<int> removed) {
+  std::shuffle(removed.begin(), removed.end(), rng);
+  const double noise = how == Insertion::kNoisy ? 0.15 : 0.0;
+  for (int c : removed) {
+    int w = -1, q = -1;
+    BestInsertion(inst, tour, c, noise, rng, w, q);
+    tour.insert(tour.begin() + (q + 1), w);
+  }
+}
+
+Tour Construct(const Instance& inst, std::mt19937_64& rng, const Deadline& deadline) {
+  const int m = inst.num_clusters();
+  std::vector<int> order(m);
+  std::iota(order.begin(), order.end(), 0);
+  std::shuffle(order.begin(), order.end(), rng);
+  Tour tour;
+  tour.reserve(m);
+  for (int i = 0; i < m; ++i) {
+    if ((i & 15) == 15 && deadline.Expired()) {
+      for (int j = i; j < m; ++j) tour.push_back(inst.cluster(order[j])[0]);
+      break;
+    }
+    int w = -1, q = -1;
+    BestInsertion(inst, tour, order[i], 0.0, rng, w, q);
+    tour.insert(tour.begin() + (q + 1), w);
+  }
+  MANITOUR_DEMAND(static_cast<int>(tour.size()) == m);
+  return tour;
+}
+
+}  // namespace manitour::gtsp::internal

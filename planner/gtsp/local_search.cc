@@ -1,0 +1,185 @@
+// Local search of the heuristic solver: re-insertion, 2-opt, or-opt and cluster optimisation.
+#include <algorithm>
+#include <cmath>
+
+#include "planner/gtsp/search_internal.h"
+#include "planner/gtsp/solver.h"
+
+namespace manitour::gtsp::internal {
+
+LocalSearch::LocalSearch(const Instance& instance)
+    : instance_(instance),
+      m_(instance.num_clusters()),
+      pos_(instance.num_clusters()),
+      dirty_(instance.num_clusters(), 0) {}
+
+void LocalSearch::Reindex() {
+  for (int i = 0; i < m_; ++i) pos_[instance_.cluster_of(t_[i])] = i;
+  prefix_valid_ = false;
+}
+
+void LocalSearch::UpdatePrefix() {
+  if (prefix_valid_) return;
+  pf_.assign(m_, 0.0);
+  pb_.assign(m_, 0.0);
+  for (int l = 0; l + 1 < m_; ++l) {
+    pf_[l + 1] = pf_[l] + D(t_[l], t_[l + 1]);
+    pb_[l + 1] = pb_[l] + D(t_[l + 1], t_[l]);
+  }
+  prefix_valid_ = true;
+}
+
+void LocalSearch::Mark(int vertex) {
+  const int c = instance_.cluster_of(vertex);
+  if (!dirty_[c]) {
+    dirty_[c] = 1;
+    queue_.push_back(c);
+  }
+}
+
+void LocalSearch::Run(Tour& tour, const std::vector<int>& dirty, const Deadline& deadline) {
+  if (m_ < 3) {
+    OptimizeVertices(instance_, tour);
+    return;
+  }
+  t_ = tour;
+  Reindex();
+  double cost = TourCost(instance_, t_);
+  eps_ = 1e-9 * std::max(1.0, std::fabs(cost) / m_);
+  queue_.clear();
+  std::fill(dirty_.begin(), dirty_.end(), 0);
+  if (dirty.empty()) {
+    for (int i = m_ - 1; i >= 0; --i) Mark(t_[i]);
+  } else {
+    for (int c : dirty) Mark(instance_.cluster(c)[0]);
+  }
+  int steps = 0;
+  for (;;) {
+    while (!queue_.empty()) {
+      if ((++steps & 31) == 0 && deadline.Expired()) break;
+      const int c = queue_.back();
+      queue_.pop_back();
+      dirty_[c] = 0;
+      const int p = pos_[c];
+      if (TryReinsert(p) || TryTwoOpt(p) || TryOrOpt(p, 2) || TryOrOpt(p, 3)) Mark(t_[pos_[c]]);
+    }
+    if (!queue_.empty()) break;  // deadline
+    scratch_ = t_;
+    const double before = TourCost(instance_, t_);
+    const double after = OptimizeVertices(instance_, scratch_);
+    if (!(after < before - eps_)) break;
+    for (int i = 0; i < m_; ++i) {
+      if (scratch_[i] != t_[i]) {
+        Mark(scratch_[(i + m_ - 1) % m_]);
+        Mark(scratch_[i]);
+        Mark(scratch_[(i + 1) % m_]);
+      }
+    }
+    t_.swap(scratch_);
+    Reindex();
+    if (deadline.Expired()) break;
+  }
+  // The tour only ever improved; keep it.
+  tour = t_;
+}
+
+bool LocalSearch::TryReinsert(int p) {
+  const int a = t_[(p + m_ - 1) % m_], v = t_[p], b = t_[(p + 1) % m_];
+  const std::vector<int>& members = instance_.cluster(instance_.cluster_of(v));
+  const double gain = D(a, v) + D(v, b) - D(a, b);
+  double best = -eps_;
+  int best_w = -1, best_q = -1;  // insert best_w after position best_q (q == p-1: in place)
+  for (int w : members) {
+    const double d = D(a, w) + D(w, b) - D(a, b) - gain;
+    if (d < best) best = d, best_w = w, best_q = (p + m_ - 1) % m_;
+  }
+  for (int q = 0; q < m_; ++q) {
+    if (q == p || q == (p + m_ - 1) % m_) continue;
+    const int x = t_[q], y = t_[(q + 1) % m_];
+    const double base = -D(x, y) - gain;
+    for (int w : members) {
+      const double d = D(x, w) + D(w, y) + base;
+      if (d < best) best = d, best_w = w, best_q = q;
+    }
+  }
+  if (best_w < 0) return false;
+  const int x = t_[best_q], y = t_[(best_q + 1) % m_];
+  t_.erase(t_.begin() + p);
+  if (best_q == (p + m_ - 1) % m_) {
+    t_.insert(t_.begin() + p, best_w);
+  } else {
+    const int q = best_q < p ? best_q : best_q - 1;
+    t_.insert(t_.begin() + q + 1, best_w);
+  }
+  Reindex();
+  Mark(a), Mark(b), Mark(x), Mark(y);
+  return true;
+}
+
+bool LocalSearch::TryTwoOpt(int p) {
+  const bool asym = !instance_.symmetric();
+  if (asym) UpdatePrefix();
+  double best = -eps_;
+  int best_e1 = -1, best_e2 = -1;
+  for (int e : {(p + m_ - 1) % m_, p}) {
+    const int u1 = t_[e], v1 = t_[(e + 1) % m_];
+    const double d1 = D(u1, v1);
+    for (int f = 0; f < m_; ++f) {
+      int e1 = std::min(e, f), e2 = std::max(e, f);
+      if (e2 - e1 < 2 || (e1 == 0 && e2 == m_ - 1)) continue;
+      const int a = t_[e1], b = t_[e1 + 1], c = t_[e2], d = t_[(e2 + 1) % m_];
+      double delta = D(a, c) + D(b, d) - (e == e1 ? d1 : D(a, b)) - (e == e2 ? d1 : D(c, d));
+      if (asym) delta += (pb_[e2] - pb_[e1 + 1]) - (pf_[e2] - pf_[e1 + 1]);
+      if (delta < best) best = delta, best_e1 = e1, best_e2 = e2;
+    }
+  }
+  if (best_e1 < 0) return false;
+  Mark(t_[best_e1]), Mark(t_[best_e1 + 1]), Mark(t_[best_e2]), Mark(t_[(best_e2 + 1) % m_]);
+  std::reverse(t_.begin() + best_e1 + 1, t_.begin() + best_e2 + 1);
+  Reindex();
+  return true;
+}
+
+bool LocalSearch::TryOrOpt(int p, int length) {
+  if (m_ < length + 3) return false;
+  auto at = [&](int i) { return t_[((i % m_) + m_) % m_]; };
+  const int s0 = at(p), sl = at(p + length - 1), a = at(p - 1), b = at(p + length);
+  double fwd = 0.0, rev = 0.0;
+  for (int i = 0; i + 1 < length; ++i) {
+    fwd += D(at(p + i), at(p + i + 1));
+    rev += D(at(p + i + 1), at(p + i));
+  }
+  const double gain = D(a, s0) + D(sl, b) - D(a, b);
+  double best = -eps_;
+  int best_q = -1;
+  bool best_rev = false;
+  // Edges (x, y) of the tour without the segment: positions p+length .. p-2 (cyclic).
+  for (int k = 0; k < m_ - length - 1; ++k) {
+    const int q = p + length + k;
+    const int x = at(q), y = at(q + 1);
+    const double base = -D(x, y) - gain;
+    const double df = D(x, s0) + D(sl, y) + base;
+    const double dr = D(x, sl) + D(s0, y) + rev - fwd + base;
+    if (df < best) best = df, best_q = q, best_rev = false;
+    if (dr < best) best = dr, best_q = q, best_rev = true;
+  }
+  if (best_q < 0) return false;
+  const int x = at(best_q), y = at(best_q + 1);
+  // Rebuild: the rest of the tour from b, with the segment after x.
+  scratch_.clear();
+  for (int k = 0; k < m_ - length; ++k) {
+    const int q = p + length + k;
+    scratch_.push_back(at(q));
+    if (q == best_q) {
+      for (int i = 0; i < length; ++i) {
+        scratch_.push_back(best_rev ? at(p + length - 1 - i) : at(p + i));
+      }
+    }
+  }
+  t_.swap(scratch_);
+  Reindex();
+  Mark(a), Mark(b), Mark(x), Mark(y), Mark(s0), Mark(sl);
+  return true;
+}
+
+}  // namespace manitour::gtsp::internal

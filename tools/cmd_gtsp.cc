@@ -1,0 +1,119 @@
+// `manitour gtsp solve` and `manitour gtsp export-atsp`: the GTSP solver on GTSP-LIB files.
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "planner/common/atomic_file.h"
+#include "planner/common/error.h"
+#include "planner/gtsp/gtsplib.h"
+#include "planner/gtsp/solver.h"
+#include "planner/gtsp/transform.h"
+#include "tools/command.h"
+
+namespace manitour::tools {
+namespace {
+
+int RunGtspSolve(int argc, char** argv) {
+  CLI::App app("Solves a GTSP-LIB instance with the native GTSP solver.", argv[0]);
+  std::string file, mode = "default", warm_path, tour_out;
+  double time_limit_s = 0.0, target = -1.0;
+  uint64_t seed = 1;
+  int64_t max_iterations = 0;
+  int threads = 1;
+  bool json = false;
+  app.add_option("FILE", file, "GTSP-LIB instance (.gtsp)")->required();
+  app.add_option("--time-limit", time_limit_s, "seconds (default: the mode's seconds per cluster)");
+  app.add_option("--seed", seed, "random seed");
+  app.add_option("--mode", mode, "fast | default | slow");
+  app.add_option("--max-iterations", max_iterations, "LNS iterations per thread (0: no limit)");
+  app.add_option("--target", target, "stop at this cost or lower");
+  app.add_option("--threads", threads, "search threads");
+  app.add_option("--warm-start", warm_path, "tour file (1-based vertex ids) to start from");
+  app.add_option("--tour-out", tour_out, "write the tour here (TSPLIB TOUR_SECTION)");
+  app.add_flag("--json", json, "print one JSON object");
+  ParseArgs(app, argc, argv);
+
+  gtsp::SolverOptions options = gtsp::SolverOptions::Preset(mode, "--mode");
+  options.time_limit_s = time_limit_s;
+  options.seed = seed;
+  options.max_iterations = max_iterations;
+  options.target_cost = target;
+  options.num_threads = threads;
+  if (time_limit_s < 0.0) throw InputError("--time-limit: expected seconds >= 0, found " + std::to_string(time_limit_s));
+  const gtsp::Instance instance = gtsp::ReadGtspLib(file);
+  gtsp::Tour warm;
+  if (!warm_path.empty()) {
+    warm = gtsp::ReadTourFile(warm_path);
+    const std::string why = gtsp::TourProblem(instance, warm);
+    if (!why.empty()) throw InputError(warm_path + ": not a tour of " + file + ": " + why);
+  }
+  const gtsp::SolveResult r = gtsp::Solve(instance, options, warm_path.empty() ? nullptr : &warm);
+  if (!tour_out.empty()) {
+    std::string text = "NAME : " + instance.name + ".tour\nTYPE : TOUR\nDIMENSION : " +
+                       std::to_string(r.tour.size()) + "\nTOUR_SECTION\n";
+    for (int v : r.tour) text += std::to_string(v + 1) + "\n";
+    WriteFileAtomic(tour_out, text + "-1\nEOF\n");
+  }
+  std::vector<int> one_based;
+  for (int v : r.tour) one_based.push_back(v + 1);
+  if (json) {
+    nlohmann::json j;
+    j["instance"] = instance.name;
+    j["cost"] = r.cost;
+    j["tour"] = one_based;
+    j["time_s"] = r.time_s;
+    j["best_time_s"] = r.best_time_s;
+    j["clusters"] = instance.num_clusters();
+    j["vertices"] = instance.num_vertices();
+    j["iterations"] = r.iterations;
+    j["initial_cost"] = r.initial_cost;
+    j["stop"] = gtsp::ToString(r.stop);
+    j["symmetric"] = instance.symmetric();
+    std::cout << j.dump() << "\n";
+  } else {
+    std::cout << instance.name << ": " << instance.num_clusters() << " clusters, "
+              << instance.num_vertices() << " vertices\ncost " << r.cost << " (first tour "
+              << r.initial_cost << ") after " << r.iterations << " iterations in " << r.time_s
+              << " s (best at " << r.best_time_s << " s), stop: " << gtsp::ToString(r.stop)
+              << "\ntour:";
+    for (int v : one_based) std::cout << " " << v;
+    std::cout << "\n";
+  }
+  return 0;
+}
+
+int RunGtspExportAtsp(int argc, char** argv) {
+  CLI::App app("Writes the Noon-Bean ATSP (or, with --symmetric, its Jonker-Volgenant TSP) of a "
+               "GTSP-LIB instance in TSPLIB format.", argv[0]);
+  std::string file, out;
+  bool symmetric = false, json = false;
+  app.add_option("FILE", file, "GTSP-LIB instance (.gtsp)")->required();
+  app.add_option("OUT", out, "output TSPLIB file")->required();
+  app.add_flag("--symmetric", symmetric, "apply Jonker-Volgenant too: a symmetric TSP of 2n nodes");
+  app.add_flag("--json", json, "print one JSON object");
+  ParseArgs(app, argc, argv);
+  const gtsp::Instance instance = gtsp::ReadGtspLib(file);
+  gtsp::MatrixTsp tsp = gtsp::NoonBean(instance);
+  if (symmetric) tsp = gtsp::JonkerVolgenant(tsp);
+  WriteFileAtomic(out, gtsp::FormatTsplib(tsp, instance.name + (symmetric ? ".stsp" : ".atsp"),
+                                          symmetric));
+  if (json) {
+    nlohmann::json j;
+    j["out"] = out;
+    j["nodes"] = tsp.n;
+    j["offset"] = tsp.offset;
+    j["type"] = symmetric ? "TSP" : "ATSP";
+    std::cout << j.dump() << "\n";
+  } else {
+    std::cout << "wrote " << out << ": " << (symmetric ? "TSP" : "ATSP") << " of " << tsp.n
+              << " nodes; tour cost = GTSP cost + " << tsp.offset << "\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+MANITOUR_COMMAND("gtsp solve", "solve a GTSP-LIB instance (native GTSP solver)", RunGtspSolve);
+MANITOUR_COMMAND("gtsp export-atsp", "write the Noon-Bean ATSP of a GTSP-LIB instance (TSPLIB)",
+                 RunGtspExportAtsp);
+
+}  // namespace manitour::tools
