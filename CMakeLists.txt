@@ -79,8 +79,9 @@ manitour_module(scene   planner/scene   DEPS manitour_robot manitour_tasks)
 manitour_module(motion  planner/motion  DEPS manitour_robot manitour_ompl)
 manitour_module(plan    planner/plan    DEPS manitour_gtsp manitour_ik manitour_tasks manitour_surface
                                              manitour_scene manitour_motion TBB::tbb)
+manitour_module(report  planner/report  DEPS manitour_plan)
 add_library(manitour_planner INTERFACE)
-target_link_libraries(manitour_planner INTERFACE manitour_plan)
+target_link_libraries(manitour_planner INTERFACE manitour_plan manitour_report)
 
 # sim/: MuJoCo, OSMesa, ffmpeg (as a process).
 manitour_module(sim     sim             DEPS manitour_planner mujoco::mujoco PkgConfig::OSMESA assimp::assimp
