@@ -1,0 +1,162 @@
+#include "planner/scene/generate.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+#include "planner/common/atomic_file.h"
+#include "planner/common/demand.h"
+#include "planner/common/error.h"
+#include "planner/tasks/task_io.h"
+
+namespace manitour::scene {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// Shortest decimal that reads back to the same double.
+std::string Num(double v) {
+  if (v == 0) return "0";
+  for (int precision = 6; precision <= 17; ++precision) {
+    std::ostringstream out;
+    out << std::setprecision(precision) << v;
+    if (std::stod(out.str()) == v) return out.str();
+  }
+  std::ostringstream out;
+  out << std::setprecision(17) << v;
+  return out.str();
+}
+
+std::string List(const Eigen::Vector3d& v) {
+  return "[" + Num(v.x()) + ", " + Num(v.y()) + ", " + Num(v.z()) + "]";
+}
+
+// rpy of a rotation in the URDF convention R = Rz(y)·Ry(p)·Rx(r).
+Eigen::Vector3d RpyOf(const Eigen::Matrix3d& R) {
+  const double pitch = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
+  const double roll = std::atan2(R(2, 1), R(2, 2));
+  const double yaw = std::atan2(R(1, 0), R(0, 0));
+  return {roll, pitch, yaw};
+}
+
+}  // namespace
+
+Eigen::Isometry3d GeneratedScene::X_WP() const { return tasks::PoseFromXyzRpy(part_xyz, part_rpy); }
+
+GeneratedScene GenerateScene(const std::string& kind) {
+  if (kind == "pylon") return GeneratePylon();
+  if (kind == "airfoil") return GenerateAirfoil();
+  if (kind == "airfoil-small") {
+    AirfoilOptions options;
+    options.small = true;
+    return GenerateAirfoil(options);
+  }
+  throw InputError("scene kind: expected 'pylon', 'airfoil' or 'airfoil-small', found '" + kind + "'");
+}
+
+std::string FormatSceneYaml(const GeneratedScene& scene, const std::string& urdf) {
+  std::ostringstream out;
+  out << "# manitour scene '" << scene.kind << "', written by `manitour scene generate " << scene.kind
+      << "`.\n# " << scene.description << "\n"
+      << "# Keys, units and defaults: planner/scene/README.md. Task coordinates are in the part frame.\n"
+      << "# robot.start and robot.fold are left to the model's defaults (origin, home pose).\n"
+      << "robot: {urdf: " << urdf << ", tool_frame: tool_tip}\n"
+      << "part: {mesh: part.stl, pose: {xyz: " << List(scene.part_xyz)
+      << ", rpy: " << List(scene.part_rpy) << "}, scale: 1}\n"
+      << "tasks: {file: tasks.csv, kind: axis}\n";
+  if (scene.obstacles.empty()) {
+    out << "obstacles: []\n";
+  } else {
+    out << "obstacles:   # world frame, boxes by full side lengths (m)\n";
+    for (const Obstacle& o : scene.obstacles) {
+      out << "  - {name: " << o.name << ", box: " << List(o.size_m)
+          << ", pose: {xyz: " << List(o.X_WO.translation());
+      const Eigen::Vector3d rpy = RpyOf(o.X_WO.linear());
+      if (!rpy.isZero(0)) out << ", rpy: " << List(rpy);
+      out << "}}\n";
+    }
+  }
+  const IsodataSpec& iso = scene.isodata;
+  out << "tool: {standoff: 0.05}\n"
+      << "metric: {k_tasks: 0.3, k_config: 1.0, k_base: 0.5, arm: max}\n"
+      << "isodata: {k_init: " << iso.k_init << ", n_min: " << iso.n_min << ", i_max: " << iso.i_max
+      << ", sigma_max: " << Num(iso.sigma_max_m) << ", l_min: " << Num(iso.l_min_m)
+      << ", p_max: " << iso.p_max << ", alpha: " << Num(iso.alpha) << "}\n"
+      << "n_config: " << scene.n_config << "\n"
+      << "seed: 1\n";
+  return out.str();
+}
+
+std::string RelativePath(const fs::path& target, const fs::path& from_dir) {
+  const fs::path t = fs::weakly_canonical(fs::absolute(target));
+  const fs::path f = fs::weakly_canonical(fs::absolute(from_dir));
+  const fs::path rel = t.lexically_relative(f);
+  return rel.empty() ? t.string() : rel.generic_string();
+}
+
+fs::path FindRobotUrdf(const fs::path& start) {
+  std::error_code ec;
+  for (fs::path dir = fs::weakly_canonical(fs::absolute(start), ec); !dir.empty();
+       dir = dir.parent_path()) {
+    const fs::path candidate = dir / "models" / "tiago" / "tiago.urdf";
+    if (fs::is_regular_file(candidate, ec)) return candidate;
+    if (dir == dir.parent_path()) break;
+  }
+  return {};
+}
+
+TriMesh LoftAlongY(const std::vector<std::vector<Eigen::Vector2d>>& sections_xz,
+                   const std::vector<double>& ys) {
+  MANITOUR_DEMAND(sections_xz.size() == ys.size() && ys.size() >= 2);
+  const int n = static_cast<int>(sections_xz[0].size());
+  MANITOUR_DEMAND(n >= 3);
+  TriMesh mesh;
+  for (size_t k = 0; k < ys.size(); ++k) {
+    MANITOUR_DEMAND(static_cast<int>(sections_xz[k].size()) == n);
+    for (const Eigen::Vector2d& p : sections_xz[k]) mesh.AddVertex({p.x(), ys[k], p.y()});
+  }
+  auto id = [n](size_t k, int i) { return static_cast<int>(k) * n + (i % n); };
+  for (size_t k = 0; k + 1 < ys.size(); ++k) {
+    for (int i = 0; i < n; ++i) {
+      mesh.Add(id(k, i), id(k, i + 1), id(k + 1, i + 1));
+      mesh.Add(id(k, i), id(k + 1, i + 1), id(k + 1, i));
+    }
+  }
+  // End caps: fans from vertex 0, wound opposite to each other. Every fan triangle must turn the
+  // same way as the polygon (no fold-over).
+  const size_t last = ys.size() - 1;
+  for (size_t k : {size_t{0}, last}) {
+    const std::vector<Eigen::Vector2d>& poly = sections_xz[k];
+    double area2 = 0;
+    for (int i = 0; i < n; ++i) {
+      const Eigen::Vector2d& a = poly[i];
+      const Eigen::Vector2d& b = poly[(i + 1) % n];
+      area2 += a.x() * b.y() - b.x() * a.y();
+    }
+    for (int i = 1; i + 1 < n; ++i) {
+      const Eigen::Vector2d e1 = poly[i] - poly[0], e2 = poly[i + 1] - poly[0];
+      const double turn = e1.x() * e2.y() - e1.y() * e2.x();
+      MANITOUR_DEMAND_MSG(turn * area2 > 0, "end cap is not star-shaped about its vertex 0");
+      if (k == 0) {
+        mesh.Add(id(k, 0), id(k, i + 1), id(k, i));
+      } else {
+        mesh.Add(id(k, 0), id(k, i), id(k, i + 1));
+      }
+    }
+  }
+  OrientOutward(&mesh);
+  return mesh;
+}
+
+void WriteGeneratedScene(const GeneratedScene& scene, const fs::path& out_dir, const fs::path& urdf) {
+  std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  if (ec) throw InputError(out_dir.string() + ": cannot create the folder: " + ec.message());
+  WriteBinaryStl(out_dir / "part.stl", scene.part_P, "binary STL, manitour scene " + scene.kind);
+  tasks::WriteTasksCsv(out_dir / "tasks.csv", scene.tasks_P);
+  WriteFileAtomic(out_dir / "scene.yaml", FormatSceneYaml(scene, RelativePath(urdf, out_dir)));
+}
+
+}  // namespace manitour::scene

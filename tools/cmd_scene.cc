@@ -1,0 +1,80 @@
+// `manitour scene generate pylon|airfoil|airfoil-small --out DIR`: writes a ready scene (binary STL
+// part, CSV tasks, scene.yaml) with planner/scene's generators.
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "planner/common/error.h"
+#include "planner/scene/generate.h"
+#include "tools/command.h"
+
+namespace manitour::tools {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The TIAGo URDF: beside the output folder's ancestors, the working directory's, or the binary's.
+fs::path LocateUrdf(const fs::path& out_dir) {
+  for (const fs::path& start : {out_dir, fs::current_path()}) {
+    if (fs::path p = scene::FindRobotUrdf(start); !p.empty()) return p;
+  }
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    if (fs::path p = scene::FindRobotUrdf(exe.parent_path()); !p.empty()) return p;
+  }
+  throw InputError(
+      "--urdf: models/tiago/tiago.urdf not found above the output folder, the working directory "
+      "or the manitour binary; give its path with --urdf");
+}
+
+int RunSceneGenerate(int argc, char** argv) {
+  CLI::App app{"Writes a ready scene: part.stl (binary), tasks.csv and scene.yaml.", argv[0]};
+  std::string kind;
+  std::string out;
+  std::string urdf;
+  bool json = false;
+  app.add_option("kind", kind, "pylon (18 tasks), airfoil (336 tasks) or airfoil-small (40 tasks)")
+      ->required()
+      ->check(CLI::IsMember({"pylon", "airfoil", "airfoil-small"}));
+  app.add_option("--out", out, "output folder (created)")->required();
+  app.add_option("--urdf", urdf,
+                 "robot URDF to reference (default: models/tiago/tiago.urdf found above --out, "
+                 "the working directory or the binary); written relative to --out");
+  app.add_flag("--json", json, "print one JSON object on stdout");
+  ParseArgs(app, argc, argv);
+
+  const fs::path out_dir(out);
+  const fs::path urdf_path = urdf.empty() ? LocateUrdf(out_dir) : fs::path(urdf);
+  const scene::GeneratedScene generated = scene::GenerateScene(kind);
+  scene::WriteGeneratedScene(generated, out_dir, urdf_path);
+
+  int upper = 0;
+  for (const auto& t : generated.tasks_P) upper += t.name[0] == 'u';
+  if (json) {
+    nlohmann::json j = {{"kind", kind},
+                        {"out", out_dir.string()},
+                        {"scene", (out_dir / "scene.yaml").string()},
+                        {"tasks", generated.tasks_P.size()},
+                        {"triangles", generated.part_P.triangles.size()},
+                        {"obstacles", generated.obstacles.size()},
+                        {"urdf", scene::RelativePath(urdf_path, out_dir)}};
+    std::cout << j.dump() << "\n";
+  } else {
+    std::cout << "scene " << kind << ": " << generated.tasks_P.size() << " tasks";
+    if (upper > 0) {
+      std::cout << " (" << upper << " upper face, " << generated.tasks_P.size() - upper
+                << " vertical face)";
+    }
+    std::cout << ", " << generated.part_P.triangles.size() << " triangles, "
+              << generated.obstacles.size() << " obstacles -> " << (out_dir / "scene.yaml").string()
+              << "\n";
+  }
+  return 0;
+}
+
+MANITOUR_COMMAND("scene generate", "write a ready scene (pylon, airfoil, airfoil-small)",
+                 RunSceneGenerate);
+
+}  // namespace
+}  // namespace manitour::tools
