@@ -1,0 +1,135 @@
+#include "planner/surface/mesh.h"
+
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <cmath>
+#include <map>
+#include <string>
+#include <utility>
+
+#include "planner/common/error.h"
+
+namespace manitour::surface {
+
+Eigen::Vector3d TriangleMesh::FaceNormal(size_t t) const {
+  const Eigen::Vector3i& f = triangles[t];
+  const Eigen::Vector3d n = (vertices[f[1]] - vertices[f[0]]).cross(vertices[f[2]] - vertices[f[0]]);
+  const double len = n.norm();
+  return len > 0.0 ? Eigen::Vector3d(n / len) : Eigen::Vector3d::Zero();
+}
+
+double TriangleMesh::Area(size_t t) const {
+  const Eigen::Vector3i& f = triangles[t];
+  return 0.5 * (vertices[f[1]] - vertices[f[0]]).cross(vertices[f[2]] - vertices[f[0]]).norm();
+}
+
+Eigen::AlignedBox3d TriangleMesh::Bounds() const {
+  Eigen::AlignedBox3d box;
+  for (const auto& v : vertices) box.extend(v);
+  return box;
+}
+
+double TriangleMesh::SignedVolume() const {
+  double six_v = 0.0;
+  for (const auto& f : triangles) {
+    six_v += vertices[f[0]].dot(vertices[f[1]].cross(vertices[f[2]]));
+  }
+  return six_v / 6.0;
+}
+
+bool TriangleMesh::IsClosed() const {
+  if (triangles.empty()) return false;
+  std::map<std::pair<int, int>, int> edges;
+  for (const auto& f : triangles) {
+    for (int k = 0; k < 3; ++k) {
+      int a = f[k], b = f[(k + 1) % 3];
+      if (a > b) std::swap(a, b);
+      ++edges[{a, b}];
+    }
+  }
+  for (const auto& [edge, count] : edges) {
+    if (count != 2) return false;
+  }
+  return true;
+}
+
+std::vector<Eigen::Vector3d> TriangleMesh::VertexNormals() const {
+  std::vector<Eigen::Vector3d> n(vertices.size(), Eigen::Vector3d::Zero());
+  for (const auto& f : triangles) {
+    // Cross product = 2·area·normal: area weighting for free.
+    const Eigen::Vector3d w = (vertices[f[1]] - vertices[f[0]]).cross(vertices[f[2]] - vertices[f[0]]);
+    for (int k = 0; k < 3; ++k) n[f[k]] += w;
+  }
+  for (auto& v : n) {
+    const double len = v.norm();
+    if (len > 0.0) v /= len;
+  }
+  return n;
+}
+
+TriangleMesh TransformMesh(const TriangleMesh& mesh, const Eigen::Isometry3d& X, double scale) {
+  TriangleMesh out = mesh;
+  for (auto& v : out.vertices) v = X * (scale * v);
+  if (scale * X.linear().determinant() < 0.0) {
+    for (auto& f : out.triangles) std::swap(f[1], f[2]);
+  }
+  return out;
+}
+
+bool OrientOutward(TriangleMesh& mesh) {
+  if (!mesh.IsClosed() || mesh.SignedVolume() >= 0.0) return false;
+  for (auto& f : mesh.triangles) std::swap(f[1], f[2]);
+  return true;
+}
+
+namespace {
+
+void AddNode(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent, TriangleMesh& out) {
+  const aiMatrix4x4 X = parent * node->mTransformation;
+  for (unsigned m = 0; m < node->mNumMeshes; ++m) {
+    const aiMesh* mesh = scene->mMeshes[node->mMeshes[m]];
+    const int offset = static_cast<int>(out.vertices.size());
+    for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
+      const aiVector3D p = X * mesh->mVertices[v];
+      out.vertices.emplace_back(p.x, p.y, p.z);
+    }
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+      const aiFace& face = mesh->mFaces[f];
+      if (face.mNumIndices != 3) continue;  // points and lines
+      out.triangles.emplace_back(offset + static_cast<int>(face.mIndices[0]),
+                                 offset + static_cast<int>(face.mIndices[1]),
+                                 offset + static_cast<int>(face.mIndices[2]));
+    }
+  }
+  for (unsigned c = 0; c < node->mNumChildren; ++c) AddNode(scene, node->mChildren[c], X, out);
+}
+
+}  // namespace
+
+TriangleMesh LoadMesh(const std::filesystem::path& path, const MeshLoadOptions& options) {
+  const std::string name = path.string();
+  if (!std::isfinite(options.scale) || options.scale <= 0.0) {
+    throw InputError(name + ": mesh scale: expected a number > 0, found " + std::to_string(options.scale));
+  }
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(name + ": cannot open mesh file");
+  Assimp::Importer importer;
+  const aiScene* scene = importer.ReadFile(
+      name, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
+  if (!scene || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || !scene->mRootNode) {
+    throw InputError(name + ": cannot read mesh: " + importer.GetErrorString());
+  }
+  TriangleMesh mesh;
+  AddNode(scene, scene->mRootNode, aiMatrix4x4(), mesh);
+  if (mesh.triangles.empty()) throw InputError(name + ": mesh has no triangles");
+  for (const auto& v : mesh.vertices) {
+    if (!v.allFinite()) throw InputError(name + ": mesh has a non-finite vertex");
+  }
+  mesh = TransformMesh(mesh, options.pose, options.scale);
+  if (options.orient_outward) OrientOutward(mesh);
+  return mesh;
+}
+
+}  // namespace manitour::surface
