@@ -64,6 +64,19 @@ void TaskError(const Target& target, const Eigen::Isometry3d& goal, const Eigen:
   Jt->row(4) = z_t.transpose() * J.bottomRows<3>();
 }
 
+// Damped least-squares step dq = Jᵀ(JJᵀ + λI)⁻¹ e, plus z projected on the damped null space of J.
+VecU DampedStep(const MatJ& Ju, const VecE& e, const VecU& z, double lambda) {
+  MatE A = Ju * Ju.transpose();
+  A.diagonal().array() += lambda;
+  const Eigen::LLT<MatE> llt(A);
+  VecU dq = Ju.transpose() * llt.solve(e);
+  if (z.squaredNorm() > 0) {
+    const VecE Jz = Ju * z;
+    dq += z - Ju.transpose() * llt.solve(Jz);
+  }
+  return dq;
+}
+
 double RandomIn(double lo, double hi, std::mt19937_64& rng) {
   if (!std::isfinite(lo) || !std::isfinite(hi)) {
     lo = -M_PI;
@@ -158,23 +171,38 @@ bool Solver::Iterate(const Target& target, const BaseRegion* region, Eigen::Ref<
       Ju.col(0) = jx * c + jy * s;
       Ju.col(1) = r * (jy * c - jx * s);
     }
-    const int m = static_cast<int>(e.size());
     const double lambda = options_.damping_error * err2 + options_.damping_min;
-    MatE A = Ju * Ju.transpose();
-    A.diagonal().array() += lambda;
-    const Eigen::LLT<MatE> llt(A);
-    VecU dq = Ju.transpose() * llt.solve(e);
-    // Preferred posture in the (damped) null space of the task.
-    if (options_.posture_gain > 0) {
-      VecU z(k);
+    // Preferred posture in the (damped) null space of the task. It fades out near the solution,
+    // where the damped projector would leak into the task.
+    VecU z = VecU::Zero(k);
+    if (options_.posture_gain > 0 && err2 > 1e-6) {
       for (int i = 0; i < k; ++i) {
         const int j = first + i;
-        z[i] = j < nb ? 0.0 : options_.posture_gain * (preferred_[j] - u[j]);
+        if (j >= nb) z[i] = options_.posture_gain * (preferred_[j] - u[j]);
       }
-      VecE Jz = Ju * z;
-      dq += z - Ju.transpose() * llt.solve(Jz);
     }
-    (void)m;
+    VecU dq = DampedStep(Ju, e, z, lambda);
+    // Joint limits: variables the step would push through a bound stop there; the rest of the step
+    // is solved again without them (one active-set pass), so pinned joints do not stall the others.
+    bool clamped = false;
+    for (int i = 0; i < k; ++i) {
+      const int j = first + i;
+      const double next = u[j] + dq[i];
+      if (next < lo_u_[j] || next > hi_u_[j]) {
+        const double d = std::clamp(next, lo_u_[j], hi_u_[j]) - u[j];
+        e -= Ju.col(i) * d;
+        Ju.col(i).setZero();
+        z[i] = 0;
+        u[j] += d;
+        clamped = true;
+      }
+    }
+    if (clamped) {
+      dq = DampedStep(Ju, e, z, lambda);
+      for (int i = 0; i < k; ++i) {
+        if (Ju.col(i).squaredNorm() == 0.0) dq[i] = 0.0;
+      }
+    }
     const double step = dq.cwiseAbs().maxCoeff();
     if (step > options_.max_step_rad) dq *= options_.max_step_rad / step;
     for (int i = 0; i < k; ++i) {
