@@ -1,0 +1,248 @@
+#include "sim/scene.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "planner/common/demand.h"
+#include "planner/common/error.h"
+#include "sim/mesh_stl.h"
+
+namespace manitour::sim {
+
+namespace {
+
+std::string Num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.17g", v);
+  return buf;
+}
+
+std::string Vec(const Eigen::Vector3d& v) { return Num(v.x()) + " " + Num(v.y()) + " " + Num(v.z()); }
+
+std::string PoseAttributes(const Eigen::Isometry3d& X) {
+  const Eigen::Quaterniond q(X.linear());
+  return "pos=\"" + Vec(X.translation()) + "\" quat=\"" + Num(q.w()) + " " + Num(q.x()) + " " +
+         Num(q.y()) + " " + Num(q.z()) + "\"";
+}
+
+void CheckPose(const Eigen::Isometry3d& X, const std::string& field) {
+  if (!X.matrix().allFinite()) throw InputError(field + ": pose is not finite");
+  const Eigen::Matrix3d R = X.linear();
+  if (!((R.transpose() * R - Eigen::Matrix3d::Identity()).norm() < 1e-6) || R.determinant() < 0) {
+    throw InputError(field + ": pose rotation is not a rotation matrix");
+  }
+}
+
+struct Bounds {
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY);
+  Eigen::Vector3d hi = Eigen::Vector3d::Constant(-INFINITY);
+  void Add(const Eigen::Vector3d& p) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+};
+
+// A mesh asset of the scene (world frame corners added to `bounds`).
+std::string AddMesh(const std::string& path, double scale, const std::string& name,
+                    const Eigen::Isometry3d& X, const std::string& field, MjcfFiles* files,
+                    std::string* asset_xml, Bounds* bounds) {
+  if (!(scale > 0) || !std::isfinite(scale)) {
+    throw InputError(field + ": scale must be a finite number > 0, found " + Num(scale));
+  }
+  if (!std::filesystem::exists(path)) throw InputError(field + ": mesh file not found: " + path);
+  const std::string stl = MeshFileToBinaryStl(path, Eigen::Vector3d::Constant(scale));
+  Eigen::Vector3d lo, hi;
+  BinaryStlBounds(stl, &lo, &hi);
+  for (int c = 0; c < 8; ++c) {
+    bounds->Add(X * Eigen::Vector3d(c & 1 ? hi.x() : lo.x(), c & 2 ? hi.y() : lo.y(),
+                                    c & 4 ? hi.z() : lo.z()));
+  }
+  files->assets[name + ".stl"] = stl;
+  *asset_xml += "    <mesh name=\"" + name + "\" file=\"" + name + ".stl\"/>\n";
+  return name;
+}
+
+std::string CameraXml(const Eigen::Vector3d& center, double radius) {
+  // From the front left, above: robot at the origin faces +x, the part usually lies ahead.
+  const Eigen::Vector3d dir = Eigen::Vector3d(-0.55, -0.75, 0.45).normalized();
+  const double distance = radius / std::tan(22.5 * M_PI / 180.0) * 1.05;
+  const Eigen::Vector3d pos = center + distance * dir;
+  const Eigen::Vector3d forward = (center - pos).normalized();
+  const Eigen::Vector3d x = forward.cross(Eigen::Vector3d::UnitZ()).normalized();
+  const Eigen::Vector3d y = x.cross(forward);
+  return "    <camera name=\"overview\" pos=\"" + Vec(pos) + "\" xyaxes=\"" + Vec(x) + " " + Vec(y) +
+         "\" fovy=\"45\"/>\n";
+}
+
+}  // namespace
+
+const char* ToString(BodyKind kind) {
+  switch (kind) {
+    case BodyKind::kRobot: return "robot";
+    case BodyKind::kPart: return "part";
+    case BodyKind::kObstacle: return "obstacle";
+    case BodyKind::kFloor: return "floor";
+    case BodyKind::kWorld: return "world";
+  }
+  return "world";
+}
+
+MjcfFiles ComposeScene(const SceneSpec& spec, RobotMjcf* robot_out, Eigen::Vector3d* view_center,
+                       double* view_radius) {
+  if (spec.urdf_path.empty()) throw InputError("scene: robot.urdf is required");
+  if (!(spec.timestep_s > 0 && spec.timestep_s <= 0.01)) {
+    throw InputError("scene: timestep_s must be in (0, 0.01] s, found " + Num(spec.timestep_s));
+  }
+  UrdfConversionOptions options = spec.robot;
+  if (!spec.disabled_pairs_path.empty()) {
+    const auto pairs = ReadDisabledPairs(spec.disabled_pairs_path);
+    options.disabled_pairs.insert(options.disabled_pairs.end(), pairs.begin(), pairs.end());
+  }
+  if (!spec.tool_frame.empty()) options.sites.push_back(spec.tool_frame);
+  RobotMjcf robot = ConvertUrdfFile(spec.urdf_path, options);
+
+  MjcfFiles files;
+  files.assets = robot.assets;
+  std::string asset_xml = robot.asset_xml;
+  std::string bodies;
+  Bounds bounds;
+  bounds.Add(spec.camera_focus_robot + Eigen::Vector3d(0.4, 0.4, 0.6));
+  bounds.Add(spec.camera_focus_robot - Eigen::Vector3d(0.4, 0.4, 0.6));
+
+  if (!spec.part.mesh_path.empty()) {
+    CheckPose(spec.part.X_WP, "part.pose");
+    AddMesh(spec.part.mesh_path, spec.part.scale, "part_mesh", spec.part.X_WP, "part.mesh", &files,
+            &asset_xml, &bounds);
+    bodies += "    <body name=\"part\" " + PoseAttributes(spec.part.X_WP) +
+              ">\n      <geom name=\"part\" type=\"mesh\" mesh=\"part_mesh\" material=\"part\" "
+              "contype=\"1\" conaffinity=\"1\" group=\"0\"/>\n    </body>\n";
+  }
+  for (size_t i = 0; i < spec.obstacles.size(); ++i) {
+    const ObstacleSpec& o = spec.obstacles[i];
+    const std::string field = "obstacles[" + std::to_string(i) + "]";
+    const std::string name = o.name.empty() ? "obstacle_" + std::to_string(i) : o.name;
+    CheckPose(o.X_WO, field + ".pose");
+    std::string shape;
+    if (!o.mesh_path.empty()) {
+      shape = "type=\"mesh\" mesh=\"" +
+              AddMesh(o.mesh_path, o.scale, name + "_mesh", o.X_WO, field + ".mesh", &files,
+                      &asset_xml, &bounds) +
+              "\"";
+    } else {
+      if (!(o.box_size_m.minCoeff() > 0) || !o.box_size_m.allFinite()) {
+        throw InputError(field + ".box: expected three side lengths > 0 m, found " +
+                         Vec(o.box_size_m));
+      }
+      shape = "type=\"box\" size=\"" + Vec(o.box_size_m / 2) + "\"";
+      bounds.Add(o.X_WO.translation());
+    }
+    bodies += "    <body name=\"" + name + "\" " + PoseAttributes(o.X_WO) + ">\n      <geom name=\"" +
+              name + "\" " + shape +
+              " material=\"obstacle\" contype=\"1\" conaffinity=\"1\" group=\"0\"/>\n    </body>\n";
+  }
+
+  const Eigen::Vector3d center = (bounds.lo + bounds.hi) / 2;
+  const double radius = std::max(0.5 * (bounds.hi - bounds.lo).norm(), 1.0);
+  const double floor_half = std::max(4.0, 3 * radius + center.head<2>().norm());
+  const Eigen::Vector3d key_light = center + Eigen::Vector3d(1.5, -2.0, 4.0);
+  files.xml =
+      "<mujoco model=\"manitour_scene\">\n"
+      "  <compiler angle=\"radian\" autolimits=\"true\" inertiafromgeom=\"false\"/>\n"
+      "  <option timestep=\"" + Num(spec.timestep_s) + "\" integrator=\"Euler\"/>\n"
+      "  <visual>\n"
+      "    <global offwidth=\"" + std::to_string(spec.offscreen_width) + "\" offheight=\"" +
+      std::to_string(spec.offscreen_height) + "\" azimuth=\"-125\" elevation=\"-25\"/>\n"
+      "    <quality shadowsize=\"4096\"/>\n"
+      "    <headlight ambient=\"0.25 0.25 0.25\" diffuse=\"0.45 0.45 0.45\" "
+      "specular=\"0.1 0.1 0.1\"/>\n"
+      "    <map znear=\"0.01\" zfar=\"60\"/>\n"
+      "  </visual>\n"
+      "  <asset>\n"
+      "    <texture name=\"sky\" type=\"skybox\" builtin=\"gradient\" rgb1=\"0.62 0.74 0.88\" "
+      "rgb2=\"0.12 0.14 0.18\" width=\"256\" height=\"256\"/>\n"
+      "    <texture name=\"grid\" type=\"2d\" builtin=\"checker\" rgb1=\"0.30 0.32 0.34\" "
+      "rgb2=\"0.40 0.42 0.44\" width=\"512\" height=\"512\" mark=\"edge\" "
+      "markrgb=\"0.55 0.55 0.55\"/>\n"
+      "    <material name=\"floor\" texture=\"grid\" texrepeat=\"" + Num(floor_half) + " " +
+      Num(floor_half) + "\" reflectance=\"0.12\"/>\n"
+      "    <material name=\"part\" rgba=\"0.86 0.56 0.22 1\" specular=\"0.3\"/>\n"
+      "    <material name=\"obstacle\" rgba=\"0.35 0.45 0.6 1\"/>\n" +
+      asset_xml +
+      "  </asset>\n"
+      "  <worldbody>\n"
+      "    <light name=\"key\" pos=\"" + Vec(key_light) + "\" dir=\"" +
+      Vec((center - key_light).normalized()) +
+      "\" directional=\"true\" castshadow=\"true\" diffuse=\"0.55 0.55 0.55\"/>\n"
+      "    <light name=\"fill\" pos=\"0 0 5\" dir=\"0.3 0.6 -1\" directional=\"true\" "
+      "castshadow=\"false\" diffuse=\"0.25 0.25 0.25\"/>\n" +
+      CameraXml(center, radius) +
+      "    <body name=\"floor\">\n"
+      "      <geom name=\"floor\" type=\"plane\" size=\"" + Num(floor_half) + " " + Num(floor_half) +
+      " 0.05\" material=\"floor\" contype=\"" + std::to_string(kFloorBit) +
+      "\" conaffinity=\"0\" group=\"0\"/>\n"
+      "    </body>\n" +
+      robot.body_xml + bodies +
+      "  </worldbody>\n"
+      "  <contact>\n" +
+      robot.contact_xml +
+      "  </contact>\n"
+      "  <actuator>\n" +
+      robot.actuator_xml +
+      "  </actuator>\n"
+      "</mujoco>\n";
+  if (view_center) *view_center = center;
+  if (view_radius) *view_radius = radius;
+  if (robot_out) *robot_out = std::move(robot);
+  return files;
+}
+
+std::shared_ptr<const Scene> Scene::Build(const SceneSpec& spec) {
+  std::shared_ptr<Scene> scene(new Scene());
+  scene->files_ = ComposeScene(spec, &scene->robot_, &scene->view_center_, &scene->view_radius_);
+  scene->model_ = CompileMjcf(scene->files_, "scene (" + spec.urdf_path + ")");
+  const mjModel& m = *scene->model_;
+  scene->root_body_ = IdOf(m, mjOBJ_BODY, scene->robot_.root_body);
+  scene->part_body_ = IdOf(m, mjOBJ_BODY, "part");
+  scene->floor_geom_ = IdOf(m, mjOBJ_GEOM, "floor");
+  scene->tool_site_ = spec.tool_frame.empty() ? -1 : IdOf(m, mjOBJ_SITE, spec.tool_frame);
+  MANITOUR_DEMAND(scene->root_body_ > 0 && scene->floor_geom_ >= 0);
+  const int floor_body = m.geom_bodyid[scene->floor_geom_];
+  scene->kinds_.resize(m.nbody, BodyKind::kObstacle);
+  for (int b = 0; b < m.nbody; ++b) {
+    if (b == 0) {
+      scene->kinds_[b] = BodyKind::kWorld;
+    } else if (m.body_rootid[b] == scene->root_body_) {
+      scene->kinds_[b] = BodyKind::kRobot;
+    } else if (b == scene->part_body_) {
+      scene->kinds_[b] = BodyKind::kPart;
+    } else if (b == floor_body) {
+      scene->kinds_[b] = BodyKind::kFloor;
+    }
+  }
+  return scene;
+}
+
+void Scene::Write(const std::string& dir) const { WriteMjcfFiles(files_, dir, "scene.xml"); }
+
+std::vector<int> Scene::QposAddresses(const std::vector<std::string>& joint_names) const {
+  std::vector<int> addresses;
+  for (const auto& name : joint_names) {
+    const int j = IdOf(*model_, mjOBJ_JOINT, name);
+    if (j < 0) throw InputError("joint '" + name + "' is not in the MuJoCo scene");
+    addresses.push_back(model_->jnt_qposadr[j]);
+  }
+  return addresses;
+}
+
+std::vector<int> Scene::ActuatorIds(const std::vector<std::string>& joint_names) const {
+  std::vector<int> ids;
+  for (const auto& name : joint_names) {
+    const int a = IdOf(*model_, mjOBJ_ACTUATOR, name);
+    if (a < 0) throw InputError("joint '" + name + "' has no actuator in the MuJoCo scene");
+    ids.push_back(a);
+  }
+  return ids;
+}
+
+}  // namespace manitour::sim
