@@ -7,6 +7,7 @@
 #include <cmath>
 #include <map>
 #include <string>
+#include <tuple>
 #include <utility>
 
 #include "planner/common/error.h"
@@ -78,6 +79,40 @@ TriangleMesh TransformMesh(const TriangleMesh& mesh, const Eigen::Isometry3d& X,
   return out;
 }
 
+size_t WeldVertices(TriangleMesh& mesh) {
+  std::map<std::tuple<double, double, double>, int> index_of;
+  std::vector<int> remap(mesh.vertices.size());
+  std::vector<Eigen::Vector3d> kept;
+  for (size_t v = 0; v < mesh.vertices.size(); ++v) {
+    const Eigen::Vector3d& p = mesh.vertices[v];
+    const auto [it, inserted] = index_of.emplace(std::make_tuple(p.x(), p.y(), p.z()), static_cast<int>(kept.size()));
+    if (inserted) kept.push_back(p);
+    remap[v] = it->second;
+  }
+  std::vector<Eigen::Vector3i> triangles;
+  triangles.reserve(mesh.triangles.size());
+  std::vector<bool> used(kept.size(), false);
+  for (const auto& f : mesh.triangles) {
+    const Eigen::Vector3i g(remap[f[0]], remap[f[1]], remap[f[2]]);
+    if (g[0] == g[1] || g[1] == g[2] || g[0] == g[2]) continue;
+    triangles.push_back(g);
+    used[g[0]] = used[g[1]] = used[g[2]] = true;
+  }
+  // Drop unused vertices, keeping the order.
+  std::vector<int> compact(kept.size(), -1);
+  std::vector<Eigen::Vector3d> vertices;
+  for (size_t v = 0; v < kept.size(); ++v) {
+    if (!used[v]) continue;
+    compact[v] = static_cast<int>(vertices.size());
+    vertices.push_back(kept[v]);
+  }
+  for (auto& f : triangles) f = Eigen::Vector3i(compact[f[0]], compact[f[1]], compact[f[2]]);
+  const size_t removed = mesh.vertices.size() - vertices.size();
+  mesh.vertices = std::move(vertices);
+  mesh.triangles = std::move(triangles);
+  return removed;
+}
+
 bool OrientOutward(TriangleMesh& mesh) {
   if (!mesh.IsClosed() || mesh.SignedVolume() >= 0.0) return false;
   for (auto& f : mesh.triangles) std::swap(f[1], f[2]);
@@ -123,10 +158,11 @@ TriangleMesh LoadMesh(const std::filesystem::path& path, const MeshLoadOptions& 
   }
   TriangleMesh mesh;
   AddNode(scene, scene->mRootNode, aiMatrix4x4(), mesh);
-  if (mesh.triangles.empty()) throw InputError(name + ": mesh has no triangles");
   for (const auto& v : mesh.vertices) {
     if (!v.allFinite()) throw InputError(name + ": mesh has a non-finite vertex");
   }
+  WeldVertices(mesh);
+  if (mesh.triangles.empty()) throw InputError(name + ": mesh has no triangles");
   mesh = TransformMesh(mesh, options.pose, options.scale);
   if (options.orient_outward) OrientOutward(mesh);
   return mesh;

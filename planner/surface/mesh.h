@@ -31,6 +31,11 @@ struct TriangleMesh {
 /// transform (negative scale) reverses the winding so normals stay outward.
 TriangleMesh TransformMesh(const TriangleMesh& mesh, const Eigen::Isometry3d& X, double scale = 1.0);
 
+/// Merges vertices with exactly equal positions (files such as STL repeat them per face, and
+/// assimp keeps vertices apart when their per-face normals differ), drops triangles that then
+/// repeat a vertex, and unused vertices. Returns the number of vertices removed.
+size_t WeldVertices(TriangleMesh& mesh);
+
 /// Reverses every triangle's winding if the mesh is closed and its signed volume is negative, so
 /// that FaceNormal points outward. Returns true if it flipped.
 bool OrientOutward(TriangleMesh& mesh);
@@ -42,7 +47,8 @@ struct MeshLoadOptions {
 };
 
 /// Loads every mesh of the file (aiProcess_Triangulate | aiProcess_JoinIdenticalVertices), with
-/// each node's transform applied, then the scale and the pose.
+/// each node's transform applied, welds equal vertices (WeldVertices), then applies the scale and
+/// the pose.
 /// @throws InputError naming the file when it cannot be read, has no triangles, or has
 ///   non-finite vertices, or when the scale is not a finite number > 0.
 TriangleMesh LoadMesh(const std::filesystem::path& path, const MeshLoadOptions& options = {});
