@@ -1,5 +1,6 @@
 #include "sim/urdf_to_mjcf.h"
 
+#include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Eigenvalues>
@@ -7,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <mutex>
 #include <random>
 #include <set>
 
@@ -320,6 +322,31 @@ std::vector<double> JointInertiaBound(const mjModel& m, mjData* d) {
   return bound;
 }
 
+// urdfdom reports why it rejects a file through console_bridge only: keep the first error.
+class ErrorRecorder : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && first.empty()) first = text;
+  }
+  std::string first;
+};
+
+urdf::ModelInterfaceSharedPtr ParseUrdf(const std::string& xml, std::string* reason) {
+  static std::mutex mutex;  // the output handler is process-wide
+  std::lock_guard<std::mutex> lock(mutex);
+  ErrorRecorder recorder;
+  console_bridge::useOutputHandler(&recorder);
+  urdf::ModelInterfaceSharedPtr model;
+  try {
+    model = urdf::parseURDF(xml);
+  } catch (const std::exception& e) {
+    recorder.first = e.what();
+  }
+  console_bridge::restorePreviousOutputHandler();
+  *reason = recorder.first;
+  return model;
+}
+
 void ValidateOptions(const UrdfConversionOptions& o) {
   if (!(o.servo_frequency_hz > 0)) throw InputError("servo_frequency_hz must be > 0");
   if (!(o.base_servo_frequency_hz > 0)) throw InputError("base_servo_frequency_hz must be > 0");
@@ -355,13 +382,15 @@ MjcfFiles StandaloneRobotMjcf(const RobotMjcf& robot) {
 RobotMjcf ConvertUrdf(const std::string& urdf_xml, const std::string& source,
                       const UrdfConversionOptions& options) {
   ValidateOptions(options);
-  urdf::ModelInterfaceSharedPtr model;
-  try {
-    model = urdf::parseURDF(urdf_xml);
-  } catch (const std::exception& e) {
-    throw InputError(source + ": not a valid URDF: " + e.what());
+  std::string reason;
+  const urdf::ModelInterfaceSharedPtr model = ParseUrdf(urdf_xml, &reason);
+  if (!model) {
+    for (char& c : reason) {
+      if (c == '\n') c = ' ';
+    }
+    throw InputError(source + ": not a valid URDF: " +
+                     (reason.empty() ? std::string("urdfdom could not parse it") : reason));
   }
-  if (!model) throw InputError(source + ": not a valid URDF (urdfdom could not parse it)");
 
   // First pass: no servos, every geom may touch the floor. Compile it to read the joints' inertia
   // at qpos0 and find the bodies that rest on the floor.

@@ -1,0 +1,102 @@
+// The MuJoCo collision checker on the TIAGo scene.
+#include "sim/collision_checker.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <random>
+#include <thread>
+
+#include "planner/common/atomic_file.h"
+#include "planner/common/random.h"
+#include "tests/sim/tiago_fixture.h"
+
+namespace manitour::sim {
+namespace {
+
+using testing::TiagoHome;
+using testing::TiagoModel;
+using testing::TiagoScene;
+
+bool IsArm(const std::string& body) { return body.rfind("arm_", 0) == 0 || body.rfind("gripper", 0) == 0; }
+bool IsTorsoOrBase(const std::string& body) {
+  return body.rfind("torso", 0) == 0 || body == "base_link";
+}
+
+TEST(TiagoCollisionTest, HomePoseIsFree) {
+  const MujocoCollisionChecker dut(TiagoScene(), TiagoModel().joint_names());
+  CollisionPair pair;
+  EXPECT_TRUE(dut.IsFree(TiagoHome(), &pair)) << pair.body_a << " - " << pair.body_b;
+  Eigen::VectorXd moved = TiagoHome();
+  moved.head<3>() << 2.0, -1.0, 1.2;  // anywhere on the floor
+  EXPECT_TRUE(dut.IsFree(moved, &pair)) << pair.body_a << " - " << pair.body_b;
+}
+
+TEST(TiagoCollisionTest, ArmSwungThroughTheTorsoCollidesAndNamesThePair) {
+  const MujocoCollisionChecker dut(TiagoScene(), TiagoModel().joint_names());
+  Eigen::VectorXd q = TiagoHome();
+  q.segment(4, 7) << 2.7, 0.0, -1.5, 2.2, 0.0, 0.0, 0.0;  // arm_1 at its limit: upper arm into the torso
+  CollisionPair pair;
+  ASSERT_FALSE(dut.IsFree(q, &pair));
+  const bool arm_torso = (IsArm(pair.body_a) && IsTorsoOrBase(pair.body_b)) ||
+                         (IsArm(pair.body_b) && IsTorsoOrBase(pair.body_a));
+  EXPECT_TRUE(arm_torso) << pair.body_a << " - " << pair.body_b;
+  const auto contacts = dut.Contacts(q);
+  ASSERT_FALSE(contacts.empty());
+  EXPECT_EQ(contacts[0].kind_a, BodyKind::kRobot);
+  EXPECT_EQ(contacts[0].kind_b, BodyKind::kRobot);
+  EXPECT_LT(contacts[0].distance_m, 0.0);
+}
+
+TEST(TiagoCollisionTest, PartPlacedOnTheRobotCollides) {
+  const auto dir = std::filesystem::temp_directory_path() / "manitour_part_on_robot";
+  std::filesystem::create_directories(dir);
+  WriteFileAtomic(dir / "cube.obj",
+                  "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
+                  "f 1 3 2\nf 1 4 3\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\nf 2 3 7\nf 2 7 6\n"
+                  "f 3 4 8\nf 3 8 7\nf 4 1 5\nf 4 5 8\n");
+  SceneSpec spec = testing::TiagoSpec();
+  spec.part.mesh_path = (dir / "cube.obj").string();
+  spec.part.scale = 0.3;
+  spec.part.X_WP.translation() << 0.05, -0.15, 0.2;  // a 0.3 m cube in the middle of the base
+  const MujocoCollisionChecker dut(Scene::Build(spec), TiagoModel().joint_names());
+  CollisionPair pair;
+  ASSERT_FALSE(dut.IsFree(TiagoHome(), &pair));
+  EXPECT_TRUE(pair.body_a == "part" || pair.body_b == "part") << pair.body_a << " - " << pair.body_b;
+  Eigen::VectorXd away = TiagoHome();
+  away[0] = -2.0;  // drive away from it
+  EXPECT_TRUE(dut.IsFree(away, &pair)) << pair.body_a << " - " << pair.body_b;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(TiagoCollisionTest, ConcurrentChecksAgreeWithSequentialOnes) {
+  const MujocoCollisionChecker dut(TiagoScene(), TiagoModel().joint_names());
+  const robot::RobotModel& model = TiagoModel();
+  std::mt19937_64 rng(DeriveSeed(3, "threads"));
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<Eigen::VectorXd> qs;
+  for (int k = 0; k < 400; ++k) {
+    Eigen::VectorXd q = TiagoHome();
+    for (int i = 3; i < model.num_q(); ++i) {
+      q[i] = model.lower_limits()[i] + unit(rng) * (model.upper_limits()[i] - model.lower_limits()[i]);
+    }
+    qs.push_back(q);
+  }
+  std::vector<char> sequential(qs.size());
+  for (size_t k = 0; k < qs.size(); ++k) sequential[k] = dut.IsFree(qs[k]);
+  std::vector<char> parallel(qs.size());
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 4; ++t) {
+    threads.emplace_back([&, t] {
+      for (size_t k = t; k < qs.size(); k += 4) parallel[k] = dut.IsFree(qs[k]);
+    });
+  }
+  for (auto& th : threads) th.join();
+  EXPECT_EQ(sequential, parallel);
+  const long n_free = std::count(sequential.begin(), sequential.end(), 1);
+  EXPECT_GT(n_free, 0);  // the sample has both outcomes, so the comparison means something
+  EXPECT_LT(n_free, static_cast<long>(qs.size()));
+}
+
+}  // namespace
+}  // namespace manitour::sim
