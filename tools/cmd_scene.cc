@@ -1,5 +1,6 @@
 // `manitour scene generate pylon|airfoil|airfoil-small --out DIR`: writes a ready scene (binary STL
 // part, CSV tasks, scene.yaml) with planner/scene's generators.
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -69,6 +70,13 @@ int RunSceneGenerate(int argc, char** argv) {
     std::cout << ", " << generated.part_P.triangles.size() << " triangles, "
               << generated.obstacles.size() << " obstacles -> " << (out_dir / "scene.yaml").string()
               << "\n";
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = -lo;
+    for (const auto& t : generated.tasks_P) {
+      lo = lo.cwiseMin(generated.X_WP() * t.p);
+      hi = hi.cwiseMax(generated.X_WP() * t.p);
+    }
+    std::printf("tasks in the world: x %.3f..%.3f m, y %.3f..%.3f m, z %.3f..%.3f m\n", lo.x(),
+                hi.x(), lo.y(), hi.y(), lo.z(), hi.z());
   }
   return 0;
 }

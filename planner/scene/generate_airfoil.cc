@@ -180,13 +180,15 @@ GeneratedScene GenerateAirfoil(const AirfoilOptions& options) {
     if (p_W.x() >= leg_x0 - 0.01 && p_W.x() <= leg_x1 + 0.01) top = std::min(top, p_W.z());
   }
   MANITOUR_DEMAND(std::isfinite(top));
-  top -= 0.01;
+  // Millimetre values keep the scene file readable; the top stays ≥ 9 mm below the part.
+  auto mm = [](double v) { return std::round(v * 1000) / 1000; };
+  top = mm(top - 0.01);
   for (double y : {-0.6, 0.6}) {
     Obstacle leg;
     leg.name = y < 0 ? "stand_left" : "stand_right";
-    leg.size_m = Eigen::Vector3d(leg_x1 - leg_x0, 0.08, top);
+    leg.size_m = Eigen::Vector3d(0.1, 0.08, top);
     leg.X_WO = Eigen::Isometry3d::Identity();
-    leg.X_WO.translation() = Eigen::Vector3d(0.5 * (leg_x0 + leg_x1), y, top / 2);
+    leg.X_WO.translation() = Eigen::Vector3d(mm(0.5 * (leg_x0 + leg_x1)), y, top / 2);
     scene.obstacles.push_back(leg);
   }
 
