@@ -192,3 +192,28 @@ TEST(AirfoilTest, MalformedProfilesAreInputErrors) {
 
 }  // namespace
 }  // namespace manitour::scene
+
+namespace manitour::scene {
+namespace {
+
+// The committed scenes under scenes/ are exactly what the generators write today, and they load.
+TEST(CommittedScenesTest, AreUpToDateAndLoad) {
+  const fs::path root(MANITOUR_SOURCE_DIR);
+  for (const std::string kind : {"pylon", "airfoil", "airfoil-small"}) {
+    const fs::path dir = root / "scenes" / kind;
+    const GeneratedScene generated = GenerateScene(kind);
+    EXPECT_EQ(ReadFile(dir / "part.stl"),
+              FormatBinaryStl(generated.part_P, "binary STL, manitour scene " + kind))
+        << kind << ": regenerate with `manitour scene generate " << kind << " --out scenes/" << kind << "`";
+    EXPECT_EQ(ReadFile(dir / "tasks.csv"), tasks::FormatTasksCsv(generated.tasks_P)) << kind;
+    EXPECT_EQ(ReadFile(dir / "scene.yaml"), FormatSceneYaml(generated, "../../models/tiago/tiago.urdf"))
+        << kind;
+    const Scene scene = LoadScene(dir / "scene.yaml");
+    EXPECT_TRUE(fs::is_regular_file(scene.robot.urdf)) << scene.robot.urdf;
+    EXPECT_TRUE(fs::equivalent(scene.robot.urdf, root / "models" / "tiago" / "tiago.urdf"));
+    EXPECT_EQ(tasks::ReadTasks(scene.tasks.file).size(), ExpectedCount(kind));
+  }
+}
+
+}  // namespace
+}  // namespace manitour::scene
