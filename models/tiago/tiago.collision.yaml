@@ -10,6 +10,8 @@
 #       adjacent - parent and child across a moving joint (or across a link without geometry)
 #       never    - MoveIt SRDF tiago_pal-gripper "Never" (cannot collide within the joint limits)
 #       default  - MoveIt SRDF "Default" (in contact in the default pose, not meaningful)
+#       menagerie - excluded by MuJoCo Menagerie's pal_tiago (arm_2 is the shoulder housing against
+#                  the torso; with the conservative primitives it touches torso_lift in most poses)
 #   Every pair not listed is checked. Source: /work/shared/tiago_facts.md section 6, with the SRDF's
 #   "wheels" extended to the four caster wheels, and "base" meaning base_link. Links of the same rigid
 #   group are listed explicitly so that a reader needing no fusing still skips them.
@@ -132,6 +134,7 @@ disabled_collisions:
   - [base_antenna_right_link, arm_2_link, never]
   - [torso_lift_link, head_1_link, adjacent]
   - [torso_lift_link, arm_1_link, adjacent]
+  - [torso_lift_link, arm_2_link, menagerie]
   - [head_1_link, head_2_link, adjacent]
   - [head_1_link, arm_1_link, never]
   - [head_1_link, arm_2_link, never]
