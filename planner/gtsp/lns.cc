@@ -11,8 +11,9 @@ namespace {
 
 // Cheapest place for cluster c in `tour`: returns the delta, the vertex and the edge index q
 // (insert after position q). An empty tour takes any vertex.
-double BestInsertion(const Instance& inst, const Tour& tour, int c, double noise,
-                     std::mt19937_64& rng, int& best_w, int& best_q) {
+double BestInsertion(const Instance& inst, const ClusterNeighbors* nb, const std::vector<int>* pos,
+                     const Tour& tour, int c, double noise, std::mt19937_64& rng, int& best_w,
+                     int& best_q) {
   const std::vector<int>& members = inst.cluster(c);
   const int len = static_cast<int>(tour.size());
   best_w = members[0];
@@ -23,7 +24,7 @@ double BestInsertion(const Instance& inst, const Tour& tour, int c, double noise
   }
   double best = std::numeric_limits<double>::infinity();
   std::uniform_real_distribution<double> factor(1.0 - noise, 1.0 + noise);
-  for (int q = 0; q < len; ++q) {
+  auto try_edge = [&](int q) {
     const int x = tour[q], y = tour[q + 1 == len ? 0 : q + 1];
     const double dxy = len == 1 ? 0.0 : inst.Cost(x, y);
     for (int w : members) {
@@ -31,7 +32,18 @@ double BestInsertion(const Instance& inst, const Tour& tour, int c, double noise
       if (noise > 0.0) d *= factor(rng);
       if (d < best) best = d, best_w = w, best_q = q;
     }
+  };
+  if (nb && !nb->empty() && len >= 3) {
+    const int* near = nb->of(c);
+    for (int i = 0; i < nb->k; ++i) {
+      const int q = (*pos)[near[i]];
+      if (q < 0) continue;
+      try_edge(q == 0 ? len - 1 : q - 1);
+      try_edge(q);
+    }
+    if (best_q >= 0) return best;
   }
+  for (int q = 0; q < len; ++q) try_edge(q);
   return best;
 }
 
@@ -96,14 +108,19 @@ void RemoveClusters(const Instance& inst, Removal how, int k, std::mt19937_64& r
   tour.swap(kept);
 }
 
-void InsertClusters(const Instance& inst, Insertion how, std::mt19937_64& rng, Tour& tour,
-                    std::vector<int> removed) {
+void InsertClusters(const Instance& inst, const ClusterNeighbors& nb, Insertion how,
+                    std::mt19937_64& rng, Tour& tour, std::vector<int> removed) {
   std::shuffle(removed.begin(), removed.end(), rng);
   const double noise = how == Insertion::kNoisy ? 0.15 : 0.0;
+  std::vector<int> pos(inst.num_clusters(), -1);
+  for (std::size_t i = 0; i < tour.size(); ++i) pos[inst.cluster_of(tour[i])] = static_cast<int>(i);
   for (int c : removed) {
     int w = -1, q = -1;
-    BestInsertion(inst, tour, c, noise, rng, w, q);
+    BestInsertion(inst, &nb, &pos, tour, c, noise, rng, w, q);
     tour.insert(tour.begin() + (q + 1), w);
+    for (std::size_t i = q + 1; i < tour.size(); ++i) {
+      pos[inst.cluster_of(tour[i])] = static_cast<int>(i);
+    }
   }
 }
 
@@ -120,7 +137,7 @@ Tour Construct(const Instance& inst, std::mt19937_64& rng, const Deadline& deadl
       break;
     }
     int w = -1, q = -1;
-    BestInsertion(inst, tour, order[i], 0.0, rng, w, q);
+    BestInsertion(inst, nullptr, nullptr, tour, order[i], 0.0, rng, w, q);
     tour.insert(tour.begin() + (q + 1), w);
   }
   MANITOUR_DEMAND(static_cast<int>(tour.size()) == m);

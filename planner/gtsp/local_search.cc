@@ -7,8 +7,9 @@
 
 namespace manitour::gtsp::internal {
 
-LocalSearch::LocalSearch(const Instance& instance)
+LocalSearch::LocalSearch(const Instance& instance, const ClusterNeighbors& neighbors)
     : instance_(instance),
+      nb_(neighbors),
       m_(instance.num_clusters()),
       pos_(instance.num_clusters()),
       dirty_(instance.num_clusters(), 0) {}
@@ -93,13 +94,23 @@ bool LocalSearch::TryReinsert(int p) {
     const double d = D(a, w) + D(w, b) - D(a, b) - gain;
     if (d < best) best = d, best_w = w, best_q = (p + m_ - 1) % m_;
   }
-  for (int q = 0; q < m_; ++q) {
-    if (q == p || q == (p + m_ - 1) % m_) continue;
+  auto try_edge = [&](int q) {
+    if (q == p || q == (p + m_ - 1) % m_) return;
     const int x = t_[q], y = t_[(q + 1) % m_];
     const double base = -D(x, y) - gain;
     for (int w : members) {
       const double d = D(x, w) + D(w, y) + base;
       if (d < best) best = d, best_w = w, best_q = q;
+    }
+  };
+  if (nb_.empty()) {
+    for (int q = 0; q < m_; ++q) try_edge(q);
+  } else {
+    const int* near = nb_.of(instance_.cluster_of(v));
+    for (int i = 0; i < nb_.k; ++i) {
+      const int q = pos_[near[i]];
+      try_edge((q + m_ - 1) % m_);
+      try_edge(q);
     }
   }
   if (best_w < 0) return false;
@@ -121,16 +132,25 @@ bool LocalSearch::TryTwoOpt(int p) {
   if (asym) UpdatePrefix();
   double best = -eps_;
   int best_e1 = -1, best_e2 = -1;
-  for (int e : {(p + m_ - 1) % m_, p}) {
-    const int u1 = t_[e], v1 = t_[(e + 1) % m_];
-    const double d1 = D(u1, v1);
-    for (int f = 0; f < m_; ++f) {
-      int e1 = std::min(e, f), e2 = std::max(e, f);
-      if (e2 - e1 < 2 || (e1 == 0 && e2 == m_ - 1)) continue;
-      const int a = t_[e1], b = t_[e1 + 1], c = t_[e2], d = t_[(e2 + 1) % m_];
-      double delta = D(a, c) + D(b, d) - (e == e1 ? d1 : D(a, b)) - (e == e2 ? d1 : D(c, d));
-      if (asym) delta += (pb_[e2] - pb_[e1 + 1]) - (pf_[e2] - pf_[e1 + 1]);
-      if (delta < best) best = delta, best_e1 = e1, best_e2 = e2;
+  auto try_pair = [&](int e, int f) {
+    const int e1 = std::min(e, f), e2 = std::max(e, f);
+    if (e2 - e1 < 2 || (e1 == 0 && e2 == m_ - 1)) return;
+    const int a = t_[e1], b = t_[e1 + 1], c = t_[e2], d = t_[(e2 + 1) % m_];
+    double delta = D(a, c) + D(b, d) - D(a, b) - D(c, d);
+    if (asym) delta += (pb_[e2] - pb_[e1 + 1]) - (pf_[e2] - pf_[e1 + 1]);
+    if (delta < best) best = delta, best_e1 = e1, best_e2 = e2;
+  };
+  if (nb_.empty()) {
+    for (int e : {(p + m_ - 1) % m_, p}) {
+      for (int f = 0; f < m_; ++f) try_pair(e, f);
+    }
+  } else {
+    // New arcs between t[p] and a vertex of a nearby cluster.
+    const int* near = nb_.of(instance_.cluster_of(t_[p]));
+    for (int i = 0; i < nb_.k; ++i) {
+      const int j = pos_[near[i]];
+      try_pair(p, j);
+      try_pair((p + m_ - 1) % m_, (j + m_ - 1) % m_);
     }
   }
   if (best_e1 < 0) return false;
@@ -142,7 +162,8 @@ bool LocalSearch::TryTwoOpt(int p) {
 
 bool LocalSearch::TryOrOpt(int p, int length) {
   if (m_ < length + 3) return false;
-  auto at = [&](int i) { return t_[((i % m_) + m_) % m_]; };
+  // Indices stay within (-m, 2m).
+  auto at = [&](int i) { return t_[i < 0 ? i + m_ : (i >= m_ ? i - m_ : i)]; };
   const int s0 = at(p), sl = at(p + length - 1), a = at(p - 1), b = at(p + length);
   double fwd = 0.0, rev = 0.0;
   for (int i = 0; i + 1 < length; ++i) {
@@ -154,14 +175,27 @@ bool LocalSearch::TryOrOpt(int p, int length) {
   int best_q = -1;
   bool best_rev = false;
   // Edges (x, y) of the tour without the segment: positions p+length .. p-2 (cyclic).
-  for (int k = 0; k < m_ - length - 1; ++k) {
-    const int q = p + length + k;
+  auto try_edge = [&](int q) {
     const int x = at(q), y = at(q + 1);
     const double base = -D(x, y) - gain;
     const double df = D(x, s0) + D(sl, y) + base;
     const double dr = D(x, sl) + D(s0, y) + rev - fwd + base;
     if (df < best) best = df, best_q = q, best_rev = false;
     if (dr < best) best = dr, best_q = q, best_rev = true;
+  };
+  if (nb_.empty()) {
+    for (int k = 0; k < m_ - length - 1; ++k) try_edge(p + length + k);
+  } else {
+    for (int end : {s0, sl}) {
+      const int* near = nb_.of(instance_.cluster_of(end));
+      for (int i = 0; i < nb_.k; ++i) {
+        const int j = pos_[near[i]];
+        for (int e : {j - 1, j}) {
+          const int off = ((e - p) % m_ + m_) % m_;  // edge e as p + off
+          if (off >= length && off <= m_ - 2) try_edge(p + off);
+        }
+      }
+    }
   }
   if (best_q < 0) return false;
   const int x = at(best_q), y = at(best_q + 1);

@@ -25,12 +25,23 @@ class Deadline {
   const std::atomic<bool>* stop_;
 };
 
+/// The `k` nearest clusters of every cluster, by the cheapest arc between their vertices in either
+/// direction (exact when n² is small, else between the first vertices of the clusters). Empty when
+/// the instance is too large for it (then the moves scan the whole tour).
+struct ClusterNeighbors {
+  int k = 0;
+  std::vector<int> list;  ///< list[c * k + i]: the i-th nearest cluster of c
+  bool empty() const { return k == 0; }
+  const int* of(int c) const { return &list[static_cast<std::size_t>(c) * k]; }
+};
+ClusterNeighbors ComputeNeighbors(const Instance& instance, int k, const Deadline& deadline);
+
 /// Local search over a tour: cluster re-insertion with the best vertex (GLNS "move"), 2-opt (with
 /// prefix sums, so asymmetric costs are exact), or-opt of 2–3 clusters in both orientations, and the
 /// exact cluster optimisation, driven by a queue of "dirty" clusters (don't-look bits).
 class LocalSearch {
  public:
-  explicit LocalSearch(const Instance& instance);
+  LocalSearch(const Instance& instance, const ClusterNeighbors& neighbors);
   /// Improves `tour` in place to a local optimum (or until the deadline). Moves start from the
   /// clusters in `dirty` (all clusters if `dirty` is empty). Never makes the tour worse.
   void Run(Tour& tour, const std::vector<int>& dirty, const Deadline& deadline);
@@ -45,6 +56,7 @@ class LocalSearch {
   double D(int u, int v) const { return instance_.Cost(u, v); }
 
   const Instance& instance_;
+  const ClusterNeighbors& nb_;
   int m_ = 0;
   double eps_ = 1e-9;
   Tour t_;
@@ -66,8 +78,8 @@ void RemoveClusters(const Instance& instance, Removal how, int k, std::mt19937_6
                     std::vector<int>& removed);
 /// Inserts every cluster of `removed` (in random order) at its cheapest position with its best
 /// vertex; kNoisy perturbs the insertion costs by a factor in [1 - 0.15, 1 + 0.15].
-void InsertClusters(const Instance& instance, Insertion how, std::mt19937_64& rng, Tour& tour,
-                    std::vector<int> removed);
+void InsertClusters(const Instance& instance, const ClusterNeighbors& neighbors, Insertion how,
+                    std::mt19937_64& rng, Tour& tour, std::vector<int> removed);
 /// A first tour: clusters in random order, each inserted at its cheapest position with its best
 /// vertex. If the deadline passes, the remaining clusters are appended (still a valid tour).
 Tour Construct(const Instance& instance, std::mt19937_64& rng, const Deadline& deadline);

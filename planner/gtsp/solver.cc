@@ -70,6 +70,7 @@ struct ChainSetup {
   int64_t stagnation_limit;
   int64_t restart_limit;
   std::atomic<bool>* stop_flag;
+  const internal::ClusterNeighbors* neighbors;
 };
 
 ChainResult RunChain(const ChainSetup& s, uint64_t seed) {
@@ -80,7 +81,7 @@ ChainResult RunChain(const ChainSetup& s, uint64_t seed) {
   const Deadline deadline(s.start + std::chrono::duration_cast<Clock::duration>(
                                         std::chrono::duration<double>(s.time_limit_s)),
                           s.stop_flag);
-  internal::LocalSearch local(inst);
+  internal::LocalSearch local(inst, *s.neighbors);
   ChainResult r;
   Tour cur = s.warm ? *s.warm : internal::Construct(inst, rng, deadline);
   r.initial_cost = TourCost(inst, cur);
@@ -127,7 +128,8 @@ ChainResult RunChain(const ChainSetup& s, uint64_t seed) {
     const int k = std::uniform_int_distribution<int>(lo, size_limits[sop])(rng);
     cand = cur;
     internal::RemoveClusters(inst, static_cast<Removal>(rop), k, rng, cand, removed);
-    internal::InsertClusters(inst, static_cast<Insertion>(iop), rng, cand, removed);
+    internal::InsertClusters(inst, *s.neighbors, static_cast<Insertion>(iop), rng, cand,
+                             removed);
     for (int i = 0; i < m; ++i) pos[inst.cluster_of(cand[i])] = i;
     dirty.clear();
     for (int c : removed) {
@@ -219,6 +221,12 @@ SolveResult Solve(const Instance& instance, const SolverOptions& options, const 
   std::atomic<bool> stop_flag(false);
   setup.stop_flag = &stop_flag;
 
+  const internal::ClusterNeighbors neighbors = internal::ComputeNeighbors(
+      instance, options.neighbors,
+      Deadline(start + std::chrono::duration_cast<Clock::duration>(
+                           std::chrono::duration<double>(0.25 * setup.time_limit_s)),
+               nullptr));
+  setup.neighbors = &neighbors;
   std::vector<ChainResult> chains(options.num_threads);
   std::vector<std::thread> workers;
   for (int i = 1; i < options.num_threads; ++i) {

@@ -44,6 +44,10 @@ struct SolverOptions {
   /// best, ≥ 1. 0 means 20 + clusters / 2. Default 0.
   int64_t restart_iterations = 0;
 
+  /// Candidate lists: moves and insertions of a cluster consider only the edges next to its
+  /// `neighbors` nearest clusters, ≥ 0; 0 = scan the whole tour. Default 12.
+  int neighbors = 12;
+
   static SolverOptions Fast();
   static SolverOptions Default();
   static SolverOptions Slow();

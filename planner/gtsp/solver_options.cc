@@ -50,6 +50,7 @@ void SolverOptions::Validate() const {
   if (!(initial_threshold >= 0.0 && initial_threshold < 1.0)) {
     fail("initial_threshold", "in [0, 1)", initial_threshold);
   }
+  if (neighbors < 0) fail("neighbors", ">= 0", neighbors);
   if (restart_iterations < 0) fail("restart_iterations", ">= 0", static_cast<double>(restart_iterations));
 }
 

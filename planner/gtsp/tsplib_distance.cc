@@ -66,7 +66,7 @@ double TsplibDistance(EdgeWeightType type, const CoordNode& a, const CoordNode& 
       const double q1 = std::cos(b.lat) * std::sin(dlon);
       const double q3 = std::sin(dlon / 2.0);
       const double q4 = std::cos(dlon / 2.0);
-      const double q2 = std::sin(a.lat + b.lat) * q4 * q4 - std::sin(a.lat - b.lat) * q3 * q3;
+      const double q2 = std::sin(b.lat - a.lat) * q4 * q4 + std::sin(a.lat + b.lat) * q3 * q3;
       const double q5 = std::cos(a.lat - b.lat) * q4 * q4 - std::cos(a.lat + b.lat) * q3 * q3;
       return static_cast<double>(static_cast<long long>(
           kGeomRadiusM * std::atan2(std::sqrt(q1 * q1 + q2 * q2), q5) + 1.0));
