@@ -153,7 +153,7 @@ MjcfFiles ComposeScene(const SceneSpec& spec, RobotMjcf* robot_out, Eigen::Vecto
       "  <visual>\n"
       "    <global offwidth=\"" + std::to_string(spec.offscreen_width) + "\" offheight=\"" +
       std::to_string(spec.offscreen_height) + "\" azimuth=\"-125\" elevation=\"-25\"/>\n"
-      "    <quality shadowsize=\"4096\"/>\n"
+      "    <quality shadowsize=\"2048\"/>\n"
       "    <headlight ambient=\"0.25 0.25 0.25\" diffuse=\"0.45 0.45 0.45\" "
       "specular=\"0.1 0.1 0.1\"/>\n"
       "    <map znear=\"0.01\" zfar=\"60\"/>\n"
@@ -164,8 +164,8 @@ MjcfFiles ComposeScene(const SceneSpec& spec, RobotMjcf* robot_out, Eigen::Vecto
       "    <texture name=\"grid\" type=\"2d\" builtin=\"checker\" rgb1=\"0.30 0.32 0.34\" "
       "rgb2=\"0.40 0.42 0.44\" width=\"512\" height=\"512\" mark=\"edge\" "
       "markrgb=\"0.55 0.55 0.55\"/>\n"
-      "    <material name=\"floor\" texture=\"grid\" texrepeat=\"" + Num(floor_half) + " " +
-      Num(floor_half) + "\" reflectance=\"0.12\"/>\n"
+      "    <material name=\"floor\" texture=\"grid\" texrepeat=\"" + Num(2 * floor_half) + " " +
+      Num(2 * floor_half) + "\" reflectance=\"0.12\"/>\n"
       "    <material name=\"part\" rgba=\"0.86 0.56 0.22 1\" specular=\"0.3\"/>\n"
       "    <material name=\"obstacle\" rgba=\"0.35 0.45 0.6 1\"/>\n" +
       asset_xml +
