@@ -35,7 +35,7 @@ TEST(TiagoCollisionTest, HomePoseIsFree) {
 TEST(TiagoCollisionTest, ArmSwungThroughTheTorsoCollidesAndNamesThePair) {
   const MujocoCollisionChecker dut(TiagoScene(), TiagoModel().joint_names());
   Eigen::VectorXd q = TiagoHome();
-  q.segment(4, 7) << 2.7, 0.0, -1.5, 2.2, 0.0, 0.0, 0.0;  // arm_1 at its limit: upper arm into the torso
+  q[4] = 1.5;  // the home pose with arm_1 swung by 1.3 rad: the wrist goes through the torso
   CollisionPair pair;
   ASSERT_FALSE(dut.IsFree(q, &pair));
   const bool arm_torso = (IsArm(pair.body_a) && IsTorsoOrBase(pair.body_b)) ||
