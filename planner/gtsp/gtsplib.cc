@@ -1,5 +1,6 @@
 #include "planner/gtsp/gtsplib.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
@@ -232,12 +233,21 @@ Instance ParseGtspLib(const std::string& text, const std::string& file,
     // A header line "KEY : VALUE".
     if (!lex.AtLineStart()) lex.FailAt(at, "expected a new line, found '" + token + "'");
     const std::string line = lex.RestOfLine();
-    const std::size_t colon = line.find(':');
-    if (colon == std::string::npos) {
-      lex.FailAt(at, "expected 'KEY : VALUE' or a section name, found '" + Trim(line) + "'");
+    std::size_t colon = line.find(':');
+    std::string key, value;
+    if (colon != std::string::npos) {
+      key = Upper(Trim(line.substr(0, colon)));
+      value = Trim(line.substr(colon + 1));
+    } else {
+      // A few GTSP-LIB files omit the colon ("TYPE  AGTSP"): accept it for the known keys.
+      key = Upper(token);
+      value = Trim(Trim(line).substr(token.size()));
+      static const char* const kKeys[] = {"NAME", "TYPE", "COMMENT", "DIMENSION", "GTSP_SETS",
+                                          "EDGE_WEIGHT_TYPE", "EDGE_WEIGHT_FORMAT"};
+      if (std::find(std::begin(kKeys), std::end(kKeys), key) == std::end(kKeys)) {
+        lex.FailAt(at, "expected 'KEY : VALUE' or a section name, found '" + Trim(line) + "'");
+      }
     }
-    const std::string key = Upper(Trim(line.substr(0, colon)));
-    const std::string value = Trim(line.substr(colon + 1));
     if (key == "NAME") {
       name = value;
     } else if (key == "COMMENT" || key == "NODE_COORD_TYPE" || key == "DISPLAY_DATA_TYPE") {

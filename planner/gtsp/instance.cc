@@ -16,13 +16,13 @@ struct Instance::Cache {
   };
   static constexpr std::size_t kStripes = 64;
   explicit Cache(std::size_t entries) {
-    std::size_t size = 1;
-    while (size < entries) size <<= 1;
+    std::size_t size = 2;
+    shift = 63;
+    while (size < entries) size <<= 1, --shift;
     table.resize(size);
-    mask = size - 1;
   }
   std::vector<Entry> table;
-  std::size_t mask = 0;
+  int shift = 63;  // slot = the top log2(size) bits of a Fibonacci hash
   std::mutex stripes[kStripes];
 };
 
@@ -98,7 +98,7 @@ double Instance::CallbackCost(int u, int v) const {
   if (!cache_) return fn_(u, v);
   if (symmetric_ && u > v) std::swap(u, v);
   const uint64_t key = (static_cast<uint64_t>(u) << 32) | static_cast<uint32_t>(v);
-  const std::size_t slot = static_cast<std::size_t>((key * 0x9e3779b97f4a7c15ull) >> 20) & cache_->mask;
+  const std::size_t slot = static_cast<std::size_t>((key * 0x9e3779b97f4a7c15ull) >> cache_->shift);
   std::mutex& lock = cache_->stripes[slot % Cache::kStripes];
   {
     std::lock_guard<std::mutex> guard(lock);

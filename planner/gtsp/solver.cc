@@ -95,7 +95,9 @@ ChainResult RunChain(const ChainSetup& s, uint64_t seed) {
     r.best_cost = cur_cost;
     r.best_time_s = Seconds(s.start, Clock::now());
   }
-  const int kmax = std::max(1, static_cast<int>(std::lround(o.max_removal_fraction * m)));
+  // Small instances need relatively larger removals to leave a local optimum.
+  const int kmax = std::max(std::min(m - 1, 6),
+                            static_cast<int>(std::lround(o.max_removal_fraction * m)));
   const int size_limits[3] = {std::max(1, std::min(kmax, m / 20)),
                               std::max(1, std::min(kmax, m / 7)), kmax};
   Adaptive removal(static_cast<int>(Removal::kCount));

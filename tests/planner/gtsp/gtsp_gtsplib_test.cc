@@ -1,0 +1,118 @@
+#include "planner/gtsp/gtsplib.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <regex>
+
+#include "planner/common/error.h"
+#include "planner/gtsp/tsplib_distance.h"
+#include "tests/planner/gtsp/test_instances.h"
+
+namespace manitour::gtsp {
+namespace {
+
+std::string ErrorOf(const std::string& text) {
+  try {
+    ParseGtspLib(text, "bad.gtsp");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+const char* kHeader =
+    "NAME : tiny\nTYPE : GTSP\nDIMENSION : 4\nGTSP_SETS : 2\nEDGE_WEIGHT_TYPE : EUC_2D\n";
+const char* kCoords = "NODE_COORD_SECTION\n1 0 0\n2 3 4\n3 0 1.5\n4 6 8\n";
+const char* kSets = "GTSP_SET_SECTION\n1 1 3 -1\n2 2 4 -1\nEOF\n";
+
+TEST(GtspLibTest, ParsesCoordinatesWithTsplibRounding) {
+  const Instance dut = ParseGtspLib(std::string(kHeader) + kCoords + kSets, "tiny.gtsp");
+  EXPECT_EQ(dut.name, "tiny");
+  EXPECT_EQ(dut.num_vertices(), 4);
+  EXPECT_EQ(dut.num_clusters(), 2);
+  EXPECT_EQ(dut.cluster_of(2), 0);
+  EXPECT_EQ(dut.Cost(0, 1), 5.0);
+  EXPECT_EQ(dut.Cost(2, 1), 4.0);  // sqrt(9 + 6.25) = 3.905 → nint 4
+  EXPECT_TRUE(dut.symmetric());
+}
+
+TEST(GtspLibTest, DistanceFunctionsFollowTsplib) {
+  CoordNode a{0, 0}, b{3, 4.1}, c{10, 0};
+  EXPECT_EQ(TsplibDistance(EdgeWeightType::kEuc2d, a, b), 5.0);   // 5.08
+  EXPECT_EQ(TsplibDistance(EdgeWeightType::kCeil2d, a, b), 6.0);
+  EXPECT_EQ(TsplibDistance(EdgeWeightType::kAtt, a, c), 4.0);     // sqrt(10) = 3.16 → 4
+}
+
+TEST(GtspLibTest, ExplicitFormatsDescribeTheSameMatrix) {
+  // The symmetric matrix [[0,1,2],[1,0,3],[2,3,0]] in four formats.
+  const std::string head = "TYPE : GTSP\nDIMENSION : 3\nGTSP_SETS : 2\nEDGE_WEIGHT_TYPE : EXPLICIT\n";
+  const std::string sets = "GTSP_SET_SECTION\n1 1 -1\n2 2 3 -1\nEOF\n";
+  const std::vector<std::pair<std::string, std::string>> forms = {
+      {"FULL_MATRIX", "0 1 2\n1 0 3\n2 3 0\n"},
+      {"UPPER_ROW", "1 2\n3\n"},
+      {"LOWER_DIAG_ROW", "0\n1 0\n2 3 0\n"},
+      {"UPPER_DIAG_ROW", "0 1 2\n0 3\n0\n"},
+      {"LOWER_ROW", "1\n2 3\n"}};
+  for (const auto& [format, body] : forms) {
+    const Instance dut = ParseGtspLib(head + "EDGE_WEIGHT_FORMAT : " + format +
+                                          "\nEDGE_WEIGHT_SECTION\n" + body + sets,
+                                      format);
+    EXPECT_EQ(dut.Cost(0, 1), 1.0) << format;
+    EXPECT_EQ(dut.Cost(2, 0), 2.0) << format;
+    EXPECT_EQ(dut.Cost(1, 2), 3.0) << format;
+    EXPECT_EQ(dut.Cost(2, 1), 3.0) << format;
+  }
+}
+
+TEST(GtspLibTest, ParseErrorsNameTheLine) {
+  const std::string coords_bad = "NODE_COORD_SECTION\n1 0 0\n2 3 x\n3 0 1.5\n4 6 8\n";
+  EXPECT_TRUE(std::regex_search(ErrorOf(std::string(kHeader) + coords_bad + kSets),
+                                std::regex("^bad\\.gtsp:8: expected the y coordinate of node 2, "
+                                           "found 'x'")));
+  const std::string sets_bad = "GTSP_SET_SECTION\n1 1 3 -1\n2 2 9 -1\nEOF\n";
+  EXPECT_TRUE(std::regex_search(ErrorOf(std::string(kHeader) + kCoords + sets_bad),
+                                std::regex("^bad\\.gtsp:13: expected a vertex id in \\[1, 4\\]")));
+  const std::string sets_dup = "GTSP_SET_SECTION\n1 1 3 -1\n2 2 3 4 -1\nEOF\n";
+  EXPECT_TRUE(std::regex_search(ErrorOf(std::string(kHeader) + kCoords + sets_dup),
+                                std::regex("^bad\\.gtsp:13: vertex 3 is in set 1 and again")));
+  EXPECT_TRUE(std::regex_search(ErrorOf("NAME : x\nDIMENSION : many\n"),
+                                std::regex("^bad\\.gtsp:2: expected a positive integer for "
+                                           "DIMENSION, found 'many'")));
+  EXPECT_TRUE(std::regex_search(ErrorOf("NAME : x\nEDGE_WEIGHT_TYPE : XRAY1\n"),
+                                std::regex("^bad\\.gtsp:2: unsupported EDGE_WEIGHT_TYPE 'XRAY1'")));
+  EXPECT_TRUE(std::regex_search(ErrorOf("NAME : x\nWHAT IS THIS\n"),
+                                std::regex("^bad\\.gtsp:2: expected 'KEY : VALUE'")));
+  // Truncated: the file ends inside the coordinate section.
+  EXPECT_TRUE(std::regex_search(ErrorOf(std::string(kHeader) + "NODE_COORD_SECTION\n1 0 0\n"),
+                                std::regex("^bad\\.gtsp:\\d+: expected a node id, found the end")));
+  EXPECT_THROW(ReadGtspLib("/nonexistent/x.gtsp"), InputError);
+}
+
+TEST(GtspLibTest, WriteThenReadGivesTheSameInstance) {
+  const Instance a = testing::RandomInstance(9, 3, false, 5);
+  const Instance b = ParseGtspLib(FormatGtspLib(a, "round"), "round.gtsp");
+  ASSERT_EQ(b.num_vertices(), 9);
+  EXPECT_FALSE(b.symmetric());
+  for (int u = 0; u < 9; ++u) {
+    EXPECT_EQ(b.cluster_of(u), a.cluster_of(u));
+    for (int v = 0; v < 9; ++v) {
+      if (u != v) { EXPECT_EQ(b.Cost(u, v), a.Cost(u, v)); }
+    }
+  }
+}
+
+TEST(GtspLibTest, ReadsEveryGtspLibFileUpTo2000Vertices) {
+  const std::filesystem::path dir = std::filesystem::path(testing::GtspLibPath("x")).parent_path();
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().extension() != ".gtsp" || entry.file_size() > 700000) continue;
+    const Instance inst = ReadGtspLib(entry.path().string());
+    EXPECT_GE(inst.num_clusters(), 2) << entry.path();
+    ++files;
+  }
+  EXPECT_GT(files, 100);
+}
+
+}  // namespace
+}  // namespace manitour::gtsp

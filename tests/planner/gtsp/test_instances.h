@@ -1,0 +1,54 @@
+#pragma once
+// Small random GTSP instances and GTSP-LIB paths for the gtsp tests.
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "planner/gtsp/instance.h"
+
+namespace manitour::gtsp::testing {
+
+/// Random instance: n vertices in m non-empty clusters, integer costs in [1, 100]; symmetric or not.
+inline Instance RandomInstance(int n, int m, bool symmetric, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::vector<int> cluster(n);
+  for (int v = 0; v < n; ++v) {
+    cluster[v] = v < m ? v : std::uniform_int_distribution<int>(0, m - 1)(rng);
+  }
+  std::vector<double> cost(static_cast<std::size_t>(n) * n, 0.0);
+  std::uniform_int_distribution<int> w(1, 100);
+  for (int u = 0; u < n; ++u) {
+    for (int v = 0; v < n; ++v) {
+      if (u == v) continue;
+      if (symmetric && v < u) cost[u * n + v] = cost[v * n + u];
+      else cost[u * n + v] = w(rng);
+    }
+  }
+  return Instance::Dense(n, cluster, cost);
+}
+
+/// Path of a GTSP-LIB file in the shared reference folder (tests may read ../shared).
+inline std::string GtspLibPath(const std::string& name) {
+  return std::string(MANITOUR_SOURCE_DIR) + "/../shared/instances/gtsplib/GTSPLIB/" + name +
+         ".gtsp";
+}
+
+/// The `value` column of ../shared/instances/gtsplib/optimum_table.csv for `name` (-1 if absent).
+inline double TableOptimum(const std::string& name) {
+  std::ifstream in(std::string(MANITOUR_SOURCE_DIR) +
+                   "/../shared/instances/gtsplib/optimum_table.csv");
+  std::string line;
+  std::getline(in, line);  // header: instance,n_vertices,m_clusters,symmetric,file_TYPE,...,value
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream row(line);
+    std::string cell;
+    for (int i = 0; i < 8 && std::getline(row, cell, ','); ++i) cells.push_back(cell);
+    if (cells.size() == 8 && cells[0] == name) return std::stod(cells[7]);
+  }
+  return -1.0;
+}
+
+}  // namespace manitour::gtsp::testing
