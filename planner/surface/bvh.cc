@@ -20,11 +20,6 @@ Eigen::Vector3d ClosestOnSegment(const Eigen::Vector3d& p, const Eigen::Vector3d
   return a + t * ab;
 }
 
-double BoxDistance2(const Eigen::AlignedBox3d& box, const Eigen::Vector3d& p) {
-  const Eigen::Vector3d d = (box.min() - p).cwiseMax(p - box.max()).cwiseMax(0.0);
-  return d.squaredNorm();
-}
-
 // Slab test: entry distance of the ray into the box, or +inf if it misses within [0, max_t].
 double RayBox(const Eigen::AlignedBox3d& box, const Eigen::Vector3d& o, const Eigen::Vector3d& inv, double max_t) {
   double t0 = 0.0, t1 = max_t;
@@ -106,37 +101,43 @@ Bvh::Bvh(TriangleMesh mesh) : mesh_(std::move(mesh)) {
     const auto& f = mesh_.triangles[t];
     centroids_[t] = (mesh_.vertices[f[0]] + mesh_.vertices[f[1]] + mesh_.vertices[f[2]]) / 3.0;
   }
-  nodes_.reserve(2 * (n / kLeafSize + 1));
-  Build(0, n, 0);
-  a_.resize(n);
-  b_.resize(n);
-  c_.resize(n);
+  nodes_.reserve(n / kLeafSize + 2);
+  nodes_.emplace_back();  // the root
+  const Ref root = Build(0, n, 0);
+  if (root.count > 0) {
+    // A single leaf: the root holds it as child 0 and has no child 1.
+    Node& r = nodes_[0];
+    for (int k = 0; k < 3; ++k) {
+      r.lo[0][k] = std::nextafter(static_cast<float>(root.box.min()[k]), -INFINITY);
+      r.hi[0][k] = std::nextafter(static_cast<float>(root.box.max()[k]), INFINITY);
+      r.lo[1][k] = r.hi[1][k] = 0.0f;
+    }
+    r.child[0] = root.child;
+    r.count[0] = root.count;
+    r.child[1] = -1;
+    r.count[1] = -1;
+  }
+  tris_.resize(n);
   for (int i = 0; i < n; ++i) {
     const auto& f = mesh_.triangles[order_[i]];
-    a_[i] = mesh_.vertices[f[0]];
-    b_[i] = mesh_.vertices[f[1]];
-    c_[i] = mesh_.vertices[f[2]];
+    tris_[i] = {mesh_.vertices[f[0]], mesh_.vertices[f[1]], mesh_.vertices[f[2]], mesh_.FaceNormal(order_[i])};
   }
   centroids_.clear();
   centroids_.shrink_to_fit();
 }
 
-int Bvh::Build(int first, int count, int depth) {
-  const int index = static_cast<int>(nodes_.size());
-  nodes_.emplace_back();
+Bvh::Ref Bvh::Build(int first, int count, int depth) {
   Eigen::AlignedBox3d box, centre_box;
   for (int i = first; i < first + count; ++i) {
     const auto& f = mesh_.triangles[order_[i]];
     for (int k = 0; k < 3; ++k) box.extend(mesh_.vertices[f[k]]);
     centre_box.extend(centroids_[order_[i]]);
   }
-  nodes_[index].box = box;
   const Eigen::Vector3d extent = centre_box.sizes();
-  if (count <= kLeafSize || extent.maxCoeff() <= 0.0 || depth > 64) {
-    nodes_[index].first = first;
-    nodes_[index].count = count;
-    return index;
-  }
+  if (count <= kLeafSize || extent.maxCoeff() <= 0.0 || depth > 60) return {box, first, count};
+  // The root was reserved by the constructor; every other internal node is appended here.
+  const int index = depth == 0 ? 0 : static_cast<int>(nodes_.size());
+  if (depth > 0) nodes_.emplace_back();
   int axis = 0;
   extent.maxCoeff(&axis);
   const int mid = first + count / 2;
@@ -145,26 +146,61 @@ int Bvh::Build(int first, int count, int depth) {
                      const double cx = centroids_[x][axis], cy = centroids_[y][axis];
                      return cx < cy || (cx == cy && x < y);
                    });
-  const int left = Build(first, mid - first, depth + 1);
-  const int right = Build(mid, first + count - mid, depth + 1);
-  nodes_[index].left = left;
-  nodes_[index].right = right;
-  return index;
+  const Ref children[2] = {Build(first, mid - first, depth + 1), Build(mid, first + count - mid, depth + 1)};
+  Node& node = nodes_[index];
+  for (int c = 0; c < 2; ++c) {
+    for (int k = 0; k < 3; ++k) {
+      // Rounded outwards: the float box contains the double one.
+      node.lo[c][k] = std::nextafter(static_cast<float>(children[c].box.min()[k]), -INFINITY);
+      node.hi[c][k] = std::nextafter(static_cast<float>(children[c].box.max()[k]), INFINITY);
+    }
+    node.child[c] = children[c].child;
+    node.count[c] = children[c].count;
+  }
+  return {box, index, 0};
+}
+
+double Bvh::BoxDistance2(const Node& node, int k, const Eigen::Vector3d& p) const {
+  double d2 = 0.0;
+  for (int a = 0; a < 3; ++a) {
+    const double lo = node.lo[k][a], hi = node.hi[k][a];
+    const double d = std::max(std::max(lo - p[a], p[a] - hi), 0.0);
+    d2 += d * d;
+  }
+  return d2;
+}
+
+double Bvh::RayEntry(const Node& node, int k, const Eigen::Vector3d& o, const Eigen::Vector3d& inv,
+                     double max_t) const {
+  Eigen::AlignedBox3d box(Eigen::Vector3d(node.lo[k][0], node.lo[k][1], node.lo[k][2]),
+                          Eigen::Vector3d(node.hi[k][0], node.hi[k][1], node.hi[k][2]));
+  return RayBox(box, o, inv, max_t);
 }
 
 SurfacePoint Bvh::Closest(const Eigen::Vector3d& p) const {
   double best2 = std::numeric_limits<double>::infinity();
   int best_i = -1;
   Eigen::Vector3d best_point = Eigen::Vector3d::Zero();
-  int stack[128];
+  // Entries are children (a node or a leaf) with their box's squared distance, so that they are
+  // pruned without recomputation once a closer triangle is known.
+  struct Entry {
+    int child;
+    int count;
+    double d2;
+  };
+  Entry stack[192];
   int top = 0;
-  stack[top++] = 0;
+  stack[top++] = {0, 0, 0.0};
   while (top > 0) {
-    const Node& node = nodes_[stack[--top]];
-    if (BoxDistance2(node.box, p) >= best2) continue;
-    if (node.left < 0) {
-      for (int i = node.first; i < node.first + node.count; ++i) {
-        const Eigen::Vector3d q = ClosestPointOnTriangle(p, a_[i], b_[i], c_[i]);
+    const Entry e = stack[--top];
+    if (e.d2 >= best2) continue;
+    if (e.count > 0) {
+      for (int i = e.child; i < e.child + e.count; ++i) {
+        const Tri& t = tris_[i];
+        // The distance to the triangle's plane is a lower bound of the distance to the triangle.
+        const double plane = t.n.dot(p - t.a);
+        if (plane * plane >= best2) continue;
+        const Eigen::Vector3d q = ClosestPointOnTriangle(p, t.a, t.b, t.c);
         const double d2 = (q - p).squaredNorm();
         if (d2 < best2) {
           best2 = d2;
@@ -174,43 +210,25 @@ SurfacePoint Bvh::Closest(const Eigen::Vector3d& p) const {
       }
       continue;
     }
-    // Push the farther child first so the nearer one is searched first.
-    const double dl = BoxDistance2(nodes_[node.left].box, p);
-    const double dr = BoxDistance2(nodes_[node.right].box, p);
-    MANITOUR_DEMAND(top + 2 <= 128);
-    if (dl <= dr) {
-      if (dr < best2) stack[top++] = node.right;
-      if (dl < best2) stack[top++] = node.left;
-    } else {
-      if (dl < best2) stack[top++] = node.left;
-      if (dr < best2) stack[top++] = node.right;
+    const Node& node = nodes_[e.child];
+    double d[2];
+    for (int k = 0; k < 2; ++k) {
+      d[k] = node.count[k] < 0 ? std::numeric_limits<double>::infinity() : BoxDistance2(node, k, p);
     }
+    // Push the farther child first so that the nearer one is searched first.
+    const int near = d[1] < d[0] ? 1 : 0;
+    const int far = 1 - near;
+    MANITOUR_DEMAND(top + 2 <= 192);
+    if (d[far] < best2) stack[top++] = {node.child[far], node.count[far], d[far]};
+    if (d[near] < best2) stack[top++] = {node.child[near], node.count[near], d[near]};
   }
+  MANITOUR_DEMAND(best_i >= 0);
   SurfacePoint out;
   out.point = best_point;
   out.triangle = order_[best_i];
   out.normal = mesh_.FaceNormal(out.triangle);
   out.distance = std::sqrt(best2);
   return out;
-}
-
-template <typename Visit>
-void Bvh::ForEachRayCandidate(const Eigen::Vector3d& origin, const Eigen::Vector3d& inv_dir, double max_t,
-                              Visit&& visit) const {
-  int stack[128];
-  int top = 0;
-  stack[top++] = 0;
-  while (top > 0) {
-    const Node& node = nodes_[stack[--top]];
-    if (!std::isfinite(RayBox(node.box, origin, inv_dir, max_t))) continue;
-    if (node.left < 0) {
-      for (int i = node.first; i < node.first + node.count; ++i) visit(i);
-      continue;
-    }
-    MANITOUR_DEMAND(top + 2 <= 128);
-    stack[top++] = node.right;
-    stack[top++] = node.left;
-  }
 }
 
 std::optional<RayHit> Bvh::Raycast(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
@@ -221,34 +239,37 @@ std::optional<RayHit> Bvh::Raycast(const Eigen::Vector3d& origin, const Eigen::V
   const Eigen::Vector3d inv = d.cwiseInverse();
   double best = max_distance;
   int best_i = -1;
-  // The search range shrinks as hits are found: max_t is re-read through `best`.
-  int stack[128];
+  struct Entry {
+    int child;
+    int count;
+    double t;
+  };
+  Entry stack[192];
   int top = 0;
-  stack[top++] = 0;
+  stack[top++] = {0, 0, 0.0};
   while (top > 0) {
-    const Node& node = nodes_[stack[--top]];
-    const double entry = RayBox(node.box, origin, inv, best);
-    if (!std::isfinite(entry) || entry > best) continue;
-    if (node.left < 0) {
-      for (int i = node.first; i < node.first + node.count; ++i) {
-        const double t = RayTriangle(origin, d, a_[i], b_[i], c_[i]);
-        if (t >= 0.0 && t <= best) {
-          if (t < best || best_i < 0) best_i = i;
+    const Entry e = stack[--top];
+    if (e.t > best) continue;
+    if (e.count > 0) {
+      for (int i = e.child; i < e.child + e.count; ++i) {
+        const double t = RayTriangle(origin, d, tris_[i].a, tris_[i].b, tris_[i].c);
+        if (t >= 0.0 && (t < best || (t == best && best_i < 0))) {
           best = t;
+          best_i = i;
         }
       }
       continue;
     }
-    const double tl = RayBox(nodes_[node.left].box, origin, inv, best);
-    const double tr = RayBox(nodes_[node.right].box, origin, inv, best);
-    MANITOUR_DEMAND(top + 2 <= 128);
-    if (tl <= tr) {
-      if (std::isfinite(tr)) stack[top++] = node.right;
-      if (std::isfinite(tl)) stack[top++] = node.left;
-    } else {
-      if (std::isfinite(tl)) stack[top++] = node.left;
-      if (std::isfinite(tr)) stack[top++] = node.right;
+    const Node& node = nodes_[e.child];
+    double t[2];
+    for (int k = 0; k < 2; ++k) {
+      t[k] = node.count[k] < 0 ? std::numeric_limits<double>::infinity() : RayEntry(node, k, origin, inv, best);
     }
+    const int near = t[1] < t[0] ? 1 : 0;
+    const int far = 1 - near;
+    MANITOUR_DEMAND(top + 2 <= 192);
+    if (std::isfinite(t[far])) stack[top++] = {node.child[far], node.count[far], t[far]};
+    if (std::isfinite(t[near])) stack[top++] = {node.child[near], node.count[near], t[near]};
   }
   if (best_i < 0) return std::nullopt;
   RayHit hit;
@@ -269,11 +290,27 @@ int Bvh::CountCrossings(const Eigen::Vector3d& origin, const Eigen::Vector3d& di
   const double len = direction.norm();
   MANITOUR_DEMAND_MSG(len > 0.0 && std::isfinite(len), "CountCrossings needs a nonzero direction");
   const Eigen::Vector3d d = direction / len;
-  int count = 0;
-  ForEachRayCandidate(origin, d.cwiseInverse(), std::numeric_limits<double>::infinity(), [&](int i) {
-    if (RayTriangle(origin, d, a_[i], b_[i], c_[i]) >= 0.0) ++count;
-  });
-  return count;
+  const Eigen::Vector3d inv = d.cwiseInverse();
+  const double inf = std::numeric_limits<double>::infinity();
+  int crossings = 0;
+  int stack[192];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Node& node = nodes_[stack[--top]];
+    for (int k = 0; k < 2; ++k) {
+      if (node.count[k] < 0 || !std::isfinite(RayEntry(node, k, origin, inv, inf))) continue;
+      if (node.count[k] == 0) {
+        MANITOUR_DEMAND(top < 192);
+        stack[top++] = node.child[k];
+        continue;
+      }
+      for (int i = node.child[k]; i < node.child[k] + node.count[k]; ++i) {
+        if (RayTriangle(origin, d, tris_[i].a, tris_[i].b, tris_[i].c) >= 0.0) ++crossings;
+      }
+    }
+  }
+  return crossings;
 }
 
 bool Bvh::Contains(const Eigen::Vector3d& p) const {

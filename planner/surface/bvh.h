@@ -58,23 +58,34 @@ class Bvh {
   bool Contains(const Eigen::Vector3d& p) const;
 
  private:
+  /// An internal node holds the boxes of its two children (float, rounded outwards, so one
+  /// 64-byte node answers both box tests). count[k] > 0: child k is a leaf of count[k] triangles
+  /// from tris_[child[k]]; count[k] == 0: child k is node child[k]; count[k] < 0: no child.
   struct Node {
-    Eigen::AlignedBox3d box;
-    int left = -1;   ///< child index, -1 for a leaf
-    int right = -1;
-    int first = 0;   ///< leaf: first index into order_
-    int count = 0;   ///< leaf: number of triangles
+    float lo[2][3];
+    float hi[2][3];
+    int child[2];
+    int count[2];
   };
-  int Build(int first, int count, int depth);
-  template <typename Visit>
-  void ForEachRayCandidate(const Eigen::Vector3d& origin, const Eigen::Vector3d& inv_dir, double max_t,
-                           Visit&& visit) const;
+  struct Tri {
+    Eigen::Vector3d a, b, c;
+    Eigen::Vector3d n;  ///< unit normal, zero for a degenerate triangle
+  };
+  struct Ref {
+    Eigen::AlignedBox3d box;
+    int child;
+    int count;
+  };
+  Ref Build(int first, int count, int depth);
+  double BoxDistance2(const Node& node, int k, const Eigen::Vector3d& p) const;
+  double RayEntry(const Node& node, int k, const Eigen::Vector3d& o, const Eigen::Vector3d& inv,
+                  double max_t) const;
 
   TriangleMesh mesh_;
   std::vector<Node> nodes_;
-  std::vector<int> order_;                 ///< triangle indices, leaves are ranges of it
-  std::vector<Eigen::Vector3d> a_, b_, c_;  ///< triangle corners in order_ order
-  std::vector<Eigen::Vector3d> centroids_;
+  std::vector<int> order_;  ///< triangle index of every entry of tris_
+  std::vector<Tri> tris_;   ///< triangles in leaf order
+  std::vector<Eigen::Vector3d> centroids_;  ///< build only
 };
 
 }  // namespace manitour::surface
