@@ -47,6 +47,8 @@ void Sample(const Leg& leg, double t, size_t* segment, Reference* ref) {
   }
 }
 
+const std::string kNoTask;
+
 void ValidateLeg(const Leg& leg, size_t index, size_t n) {
   const std::string where = "legs[" + std::to_string(index) + "]";
   if (leg.points.empty()) throw InputError(where + ": has no trajectory points");
@@ -165,10 +167,10 @@ ReplayResult Replayer::Run(const Eigen::VectorXd& q_start, const std::vector<Leg
       if (done || timeout) {
         out.settled = done;
         out.measured_s = t_now;
-        if (on_step) on_step(m, *d, static_cast<int>(li), d->time, !leg.to_task.empty());
+        if (on_step) on_step(m, *d, static_cast<int>(li), d->time, leg.to_task);
         break;
       }
-      if (on_step) on_step(m, *d, static_cast<int>(li), d->time, false);
+      if (on_step) on_step(m, *d, static_cast<int>(li), d->time, kNoTask);
     }
 
     if (!leg.to_task.empty()) {

@@ -65,10 +65,10 @@ struct ReplayResult {
   double simulated_s = 0.0;  ///< total simulated time
 };
 
-/// Called after every physics step with the leg index, the simulated time and whether the step
-/// ends a task (settled at a leg with to_task), e.g. to take video frames.
+/// Called after every physics step with the leg index, the simulated time and, when the step ends
+/// a task (settled at a leg with to_task), the task's name ("" otherwise), e.g. for video frames.
 using StepCallback = std::function<void(const mjModel&, const mjData&, int leg, double t_s,
-                                        bool at_task)>;
+                                        const std::string& task_done)>;
 
 class Replayer {
  public:

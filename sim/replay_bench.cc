@@ -1,0 +1,127 @@
+#include "sim/replay_bench.h"
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+
+#include "planner/common/error.h"
+#include "planner/robot/kinematics.h"
+#include "planner/robot/model_info.h"
+#include "sim/renderer.h"
+#include "sim/replay.h"
+
+namespace manitour::sim {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string Beside(const std::string& urdf, const std::string& suffix) {
+  const fs::path p(urdf);
+  const fs::path candidate = p.parent_path() / (p.stem().string() + suffix);
+  return fs::exists(candidate) ? candidate.string() : "";
+}
+
+double Seconds(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+std::vector<Leg> SyntheticTour(const robot::RobotModel& model, const std::string& urdf_path,
+                               Eigen::VectorXd* q_start) {
+  Eigen::VectorXd home = model.Neutral();
+  Eigen::VectorXd unfolded = home;
+  const std::string info_path = Beside(urdf_path, ".yaml");
+  robot::ModelInfo info;
+  if (!info_path.empty()) info = robot::LoadModelInfo(info_path);
+  if (info.named_poses.count("home")) home = robot::NamedPose(model, info, "home");
+  if (info.named_poses.count("unfold_arm")) {
+    unfolded = robot::NamedPose(model, info, "unfold_arm");
+  } else {
+    for (int i = model.num_base_joints(); i < model.num_q(); ++i) {
+      unfolded[i] = std::clamp(home[i] + 0.5, model.lower_limits()[i], model.upper_limits()[i]);
+    }
+  }
+  const Eigen::VectorXd v = model.velocity_limits() * 0.8;
+  Eigen::VectorXd driven = home;
+  if (model.num_base_joints() == 3) driven.head<3>() += Eigen::Vector3d(1.0, 0.5, 0.8);
+  Eigen::VectorXd driven_unfolded = unfolded;
+  driven_unfolded.head(model.num_base_joints()) = driven.head(model.num_base_joints());
+  std::vector<Leg> legs = {SmoothLeg(LegKind::kUnfold, home, unfolded, v),
+                           SmoothLeg(LegKind::kFold, unfolded, home, v),
+                           SmoothLeg(LegKind::kBase, home, driven, v),
+                           SmoothLeg(LegKind::kUnfold, driven, driven_unfolded, v),
+                           SmoothLeg(LegKind::kFold, driven_unfolded, driven, v),
+                           SmoothLeg(LegKind::kBase, driven, home, v)};
+  legs[0].to_task = "a";
+  legs[3].to_task = "b";
+  *q_start = home;
+  return legs;
+}
+
+ReplayBenchResult BenchReplay(const ReplayBenchOptions& options) {
+  if (options.frames < 1) throw InputError("--frames must be >= 1");
+  if (options.repeats < 1) throw InputError("--repeats must be >= 1");
+  if (!fs::exists(options.urdf_path)) {
+    throw InputError("--urdf: file not found: '" + options.urdf_path + "'");
+  }
+  robot::RobotModelOptions model_options;
+  const std::string info_path = Beside(options.urdf_path, ".yaml");
+  if (!info_path.empty()) model_options.tool_frame = robot::LoadModelInfo(info_path).tool_frame;
+  const robot::RobotModel model = robot::RobotModel::FromUrdfFile(options.urdf_path, model_options);
+  SceneSpec spec;
+  spec.urdf_path = options.urdf_path;
+  spec.tool_frame = model_options.tool_frame;
+  spec.disabled_pairs_path = options.pairs_path.empty()
+                                 ? Beside(options.urdf_path, ".collision.yaml")
+                                 : options.pairs_path;
+  const auto scene = Scene::Build(spec);
+
+  Eigen::VectorXd q_start;
+  const std::vector<Leg> legs = SyntheticTour(model, options.urdf_path, &q_start);
+  std::map<std::string, Eigen::Isometry3d> targets;
+  robot::KinematicsData kin(model);
+  for (const Leg& leg : legs) {
+    if (!leg.to_task.empty()) targets[leg.to_task] = robot::ToolPose(model, leg.points.back().q, &kin);
+  }
+
+  ReplayBenchResult out;
+  const Replayer replayer(scene, model.joint_names());
+  std::vector<double> walls;
+  ReplayResult r;
+  for (int k = 0; k < options.repeats; ++k) {
+    const auto t0 = std::chrono::steady_clock::now();
+    r = replayer.Run(q_start, legs, targets);
+    walls.push_back(Seconds(t0));
+  }
+  std::sort(walls.begin(), walls.end());
+  out.legs = static_cast<int>(r.legs.size());
+  out.collisions = r.collisions;
+  out.tasks = r.tasks;
+  out.tasks_reached = r.tasks_reached;
+  out.max_pose_error_m = r.max_pose_error_m;
+  out.max_pose_error_rad = r.max_pose_error_rad;
+  out.predicted_s = r.predicted_time_s;
+  out.simulated_s = r.simulated_s;
+  out.wall_s = walls[walls.size() / 2];
+  out.realtime_factor = out.simulated_s / out.wall_s;
+
+  // Frames of the robot at its unfolded pose, from the overview camera.
+  DataPtr d = MakeData(scene->model());
+  const std::vector<int> adr = scene->QposAddresses(model.joint_names());
+  const Eigen::VectorXd& q = legs[0].points.back().q;
+  for (size_t i = 0; i < adr.size(); ++i) d->qpos[adr[i]] = q[i];
+  mj_forward(&scene->model(), d.get());
+  for (const bool fast : {true, false}) {
+    OffscreenRenderer renderer(scene->model(), {options.width, options.height, fast});
+    const CameraView view = OverviewCamera(*scene);
+    for (int k = 0; k < 3; ++k) renderer.Render(d.get(), view);
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int k = 0; k < options.frames; ++k) renderer.Render(d.get(), view);
+    (fast ? out.ms_per_frame_fast : out.ms_per_frame_quality) = 1000.0 * Seconds(t0) / options.frames;
+  }
+  return out;
+}
+
+}  // namespace manitour::sim

@@ -1,0 +1,48 @@
+#pragma once
+/// @file
+/// `manitour bench replay`: speed of the replay without rendering (simulated seconds per wall
+/// second) and of off-screen rendering (ms per frame, fast and full quality), on a synthetic
+/// sequence of arm and base legs of a robot (the TIAGo by default). Figures, never pass/fail.
+
+#include <string>
+#include <vector>
+
+#include "planner/common/trajectory.h"
+#include "planner/robot/robot_model.h"
+
+namespace manitour::sim {
+
+struct ReplayBenchOptions {
+  std::string urdf_path;   ///< required
+  std::string pairs_path;  ///< "" = `<stem>.collision.yaml` beside the URDF when it exists
+  int width = 640;
+  int height = 480;
+  int frames = 60;   ///< frames timed per quality mode (after 3 warm-up frames), >= 1
+  int repeats = 2;   ///< replays of the sequence timed, >= 1
+};
+
+struct ReplayBenchResult {
+  int legs = 0;
+  int collisions = 0;
+  int tasks = 0;
+  int tasks_reached = 0;
+  double max_pose_error_m = 0.0;
+  double max_pose_error_rad = 0.0;
+  double predicted_s = 0.0;
+  double simulated_s = 0.0;     ///< per replay
+  double wall_s = 0.0;          ///< per replay (median)
+  double realtime_factor = 0.0; ///< simulated_s / wall_s
+  double ms_per_frame_fast = 0.0;
+  double ms_per_frame_quality = 0.0;
+};
+
+/// The synthetic tour: from home, unfold (task a), fold, drive (1 m, 0.5 m, 0.8 rad), unfold
+/// (task b), fold, drive back. Uses the named poses `home` and `unfold_arm` of `<stem>.yaml`
+/// beside the URDF when present, else the neutral pose and a 0.5 rad offset of every arm joint.
+std::vector<Leg> SyntheticTour(const robot::RobotModel& model, const std::string& urdf_path,
+                               Eigen::VectorXd* q_start);
+
+/// Runs the benchmark. @throws InputError for a missing file or bad option.
+ReplayBenchResult BenchReplay(const ReplayBenchOptions& options);
+
+}  // namespace manitour::sim
