@@ -35,8 +35,9 @@ OffscreenRenderer::OffscreenRenderer(const mjModel& model, const RenderOptions& 
                        std::to_string(value));
     }
   }
-  model_->vis.global.offwidth = std::max(model_->vis.global.offwidth, options.width);
-  model_->vis.global.offheight = std::max(model_->vis.global.offheight, options.height);
+  // The off-screen buffer is exactly the frame: a larger one costs fill and MSAA resolve time.
+  model_->vis.global.offwidth = options.width;
+  model_->vis.global.offheight = options.height;
   model_->vis.quality.offsamples = options.fast ? 0 : 4;
 
   gl_->context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <filesystem>
 
 #include "planner/common/error.h"
@@ -24,6 +25,12 @@ std::string Beside(const std::string& urdf, const std::string& suffix) {
 
 double Seconds(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+double CpuSeconds() {
+  timespec ts;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
 }  // namespace
@@ -88,14 +95,18 @@ ReplayBenchResult BenchReplay(const ReplayBenchOptions& options) {
 
   ReplayBenchResult out;
   const Replayer replayer(scene, model.joint_names());
-  std::vector<double> walls;
+  std::vector<double> walls, cpus;
   ReplayResult r;
   for (int k = 0; k < options.repeats; ++k) {
     const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = CpuSeconds();
     r = replayer.Run(q_start, legs, targets);
     walls.push_back(Seconds(t0));
+    cpus.push_back(CpuSeconds() - c0);
   }
   std::sort(walls.begin(), walls.end());
+  std::sort(cpus.begin(), cpus.end());
+  out.cpu_realtime_factor = r.simulated_s / cpus[cpus.size() / 2];
   out.legs = static_cast<int>(r.legs.size());
   out.collisions = r.collisions;
   out.tasks = r.tasks;
@@ -118,8 +129,11 @@ ReplayBenchResult BenchReplay(const ReplayBenchOptions& options) {
     const CameraView view = OverviewCamera(*scene);
     for (int k = 0; k < 3; ++k) renderer.Render(d.get(), view);
     const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = CpuSeconds();
     for (int k = 0; k < options.frames; ++k) renderer.Render(d.get(), view);
     (fast ? out.ms_per_frame_fast : out.ms_per_frame_quality) = 1000.0 * Seconds(t0) / options.frames;
+    (fast ? out.cpu_ms_per_frame_fast : out.cpu_ms_per_frame_quality) =
+        1000.0 * (CpuSeconds() - c0) / options.frames;
   }
   return out;
 }

@@ -32,8 +32,13 @@ struct ReplayBenchResult {
   double simulated_s = 0.0;     ///< per replay
   double wall_s = 0.0;          ///< per replay (median)
   double realtime_factor = 0.0; ///< simulated_s / wall_s
-  double ms_per_frame_fast = 0.0;
-  double ms_per_frame_quality = 0.0;
+  double ms_per_frame_fast = 0.0;     ///< wall time
+  double ms_per_frame_quality = 0.0;  ///< wall time
+  /// Process CPU time (all threads, llvmpipe's included): on a loaded machine the wall figures
+  /// above include waiting for a core, these do not.
+  double cpu_realtime_factor = 0.0;
+  double cpu_ms_per_frame_fast = 0.0;
+  double cpu_ms_per_frame_quality = 0.0;
 };
 
 /// The synthetic tour: from home, unfold (task a), fold, drive (1 m, 0.5 m, 0.8 rad), unfold

@@ -42,7 +42,10 @@ int RunBenchReplay(int argc, char** argv) {
         {"width", options.width},
         {"height", options.height},
         {"ms_per_frame_fast", r.ms_per_frame_fast},
-        {"ms_per_frame_quality", r.ms_per_frame_quality}};
+        {"ms_per_frame_quality", r.ms_per_frame_quality},
+        {"cpu_realtime_factor", r.cpu_realtime_factor},
+        {"cpu_ms_per_frame_fast", r.cpu_ms_per_frame_fast},
+        {"cpu_ms_per_frame_quality", r.cpu_ms_per_frame_quality}};
     std::cout << out.dump() << "\n";
   } else {
     std::cout << "replay: " << r.legs << " legs, " << r.simulated_s << " s simulated in "
@@ -52,7 +55,10 @@ int RunBenchReplay(int argc, char** argv) {
               << r.max_pose_error_rad * 180 / M_PI << " deg\n"
               << "render " << options.width << "x" << options.height << ": fast "
               << r.ms_per_frame_fast << " ms/frame (goal <= 10), quality " << r.ms_per_frame_quality
-              << " ms/frame\n";
+              << " ms/frame\n"
+              << "cpu time: " << r.cpu_realtime_factor << "x real time; render fast "
+              << r.cpu_ms_per_frame_fast << " ms/frame, quality " << r.cpu_ms_per_frame_quality
+              << " ms/frame (all threads)\n";
   }
   return 0;
 }
