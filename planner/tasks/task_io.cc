@@ -210,6 +210,10 @@ std::string FormatTasksCsv(const std::vector<Task>& tasks) {
   std::string out = "name,x,y,z,qw,qx,qy,qz\n";
   char buf[512];
   for (const Task& t : tasks) {
+    if (t.name.empty() || t.name.find_first_of(",\r\n") != std::string::npos) {
+      throw InputError("task name '" + t.name +
+                       "': expected a nonempty name without commas or line breaks for CSV");
+    }
     std::snprintf(buf, sizeof buf, ",%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", t.p.x(), t.p.y(),
                   t.p.z(), t.q.w(), t.q.x(), t.q.y(), t.q.z());
     out += t.name;

@@ -30,6 +30,7 @@ std::vector<Task> ParseTasksYaml(const std::string& text, const std::string& sou
 std::vector<Task> ReadTasks(const std::filesystem::path& path);
 
 /// CSV text with the header line and 17 significant digits (round-trips exactly).
+/// @throws InputError for an empty name or one with a comma or a line break.
 std::string FormatTasksCsv(const std::vector<Task>& tasks);
 /// Writes FormatTasksCsv atomically. @throws InputError when the file cannot be written.
 void WriteTasksCsv(const std::filesystem::path& path, const std::vector<Task>& tasks);

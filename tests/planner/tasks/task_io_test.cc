@@ -130,6 +130,12 @@ TEST(TaskIoTest, CsvRoundTripsExactlyThroughAFile) {
   fs::remove_all(path.parent_path());
 }
 
+TEST(TaskIoTest, CsvWriterRejectsNamesItCannotWrite) {
+  std::vector<Task> tasks(1);
+  tasks[0].name = "a,b";
+  ExpectInputError([&] { FormatTasksCsv(tasks); }, "task name 'a,b': expected .*without commas");
+}
+
 TEST(TaskIoTest, ReadTasksRejectsUnknownExtensionAndMissingFile) {
   ExpectInputError([] { ReadTasks("/nonexistent/tasks.txt"); }, "expected extension .csv, .yaml or .yml");
   ExpectInputError([] { ReadTasks("/nonexistent/tasks.csv"); }, "^/nonexistent/tasks.csv: cannot open");
