@@ -176,6 +176,66 @@ TEST_F(TiagoIkTest, InvalidOptionsNameTheField) {
   }
 }
 
+TEST_F(TiagoIkTest, NearbyTargetsGiveNearbySolutions) {
+  // The preferred posture as secondary objective: two targets 1 cm apart are solved by nearby
+  // configurations (the first attempt of each starts from the same posture).
+  Solver dut(model_);
+  std::mt19937_64 rng(14);
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() << 0.75, -0.25, 0.9;
+  int compared = 0;
+  for (int k = 0; k < 10; ++k) {
+    X.translation().y() = -0.3 + 0.05 * k;
+    Eigen::Isometry3d Y = X;
+    Y.translation().z() += 0.01;
+    const IkResult a = dut.SolveFixedBase(Eigen::Vector3d::Zero(), Target::Axis(X, 0.05), rng);
+    const IkResult b = dut.SolveFixedBase(Eigen::Vector3d::Zero(), Target::Axis(Y, 0.05), rng);
+    if (!a.ok() || !b.ok() || a.attempts > 1 || b.attempts > 1) continue;
+    ++compared;
+    EXPECT_LT((a.q - b.q).cwiseAbs().maxCoeff(), 0.2) << "k " << k;
+  }
+  EXPECT_GE(compared, 5);
+}
+
+TEST_F(TiagoIkTest, TimeBudgetStopsAfterTheFirstAttempt) {
+  IkOptions options;
+  options.time_budget_s = 1e-9;
+  Solver dut(model_, options);
+  std::mt19937_64 rng(15);
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() << 0.0, 0.0, 3.5;
+  const IkResult r = dut.SolveFixedBase(Eigen::Vector3d::Zero(), Target::Axis(X), rng);
+  EXPECT_FALSE(r.ok());
+  EXPECT_EQ(r.attempts, 1);
+}
+
+TEST(PlanarIkTest, TargetJustBeyondAJointLimitIsAtLimits) {
+  // Two 5 cm links, joints limited to ±1 rad: the target of q = (1.1, 0) is 5 mm out of reach.
+  const char* urdf = R"(<robot name="planar"><link name="r"/><link name="a"/><link name="b"/><link name="t"/>
+    <joint name="j1" type="revolute"><parent link="r"/><child link="a"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" velocity="1" effort="1"/></joint>
+    <joint name="j2" type="revolute"><parent link="a"/><child link="b"/><origin xyz="0.05 0 0"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" velocity="1" effort="1"/></joint>
+    <joint name="f" type="fixed"><parent link="b"/><child link="t"/><origin xyz="0.05 0 0"/></joint></robot>)";
+  robot::RobotModelOptions mo;
+  mo.tool_frame = "t";
+  mo.fixed_base = true;
+  const RobotModel model = RobotModel::FromUrdfString(urdf, mo);
+  Eigen::VectorXd q(2);
+  q << 1.1, 0.0;
+  robot::KinematicsData data(model);
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = robot::ToolPose(model, q, &data).translation();
+  IkOptions options;
+  options.max_attempts = 5;
+  Solver dut(model, options);
+  std::mt19937_64 rng(16);
+  // An axis target would also constrain the approach; use the position with the matching axis.
+  X.linear() = robot::ToolPose(model, q, &data).linear();
+  const IkResult r = dut.SolveFixedBase(Eigen::Vector3d::Zero(), Target::Pose(X), rng);
+  EXPECT_EQ(r.status, IkStatus::kAtLimits) << ToString(r.status) << " " << r.position_error_m;
+  EXPECT_TRUE(model.WithinLimits(r.q, 0.0));
+  EXPECT_GT(r.position_error_m, 1e-3);
+}
+
 TEST(GenericIkTest, SixAxisArmWithoutTorsoSolvesPoses) {
   const char* urdf = R"(<robot name="six"><link name="root"/>
     <link name="l1"/><link name="l2"/><link name="l3"/><link name="l4"/><link name="l5"/><link name="l6"/><link name="tip"/>
