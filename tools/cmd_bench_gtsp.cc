@@ -68,7 +68,8 @@ int RunBenchGtsp(int argc, char** argv) {
   double per_cluster_s = 0.02;
   int seeds = 1, threads = 1;
   std::string table, mode = "default";
-  bool json = false;
+  bool json = false, full_budget = false;
+  app.add_flag("--full-budget", full_budget, "do not stop a run when it reaches the known optimum");
   app.add_option("FILES", files, "GTSP-LIB instances")->required();
   app.add_option("--time-limit-per-cluster", per_cluster_s, "seconds per cluster (budget)");
   app.add_option("--seeds", seeds, "runs per instance, seeds 1..K");
@@ -94,8 +95,17 @@ int RunBenchGtsp(int argc, char** argv) {
     const gtsp::Instance instance = gtsp::ReadGtspLib(file);
     std::string name = instance.name.empty() ? std::filesystem::path(file).stem().string()
                                              : instance.name;
-    const auto it = optima.find(name);
-    const double opt = it == optima.end() ? -1.0 : it->second;
+    double opt = -1.0;
+    for (const auto& [key, value] : optima) {
+      auto lower = [](std::string x) {
+        for (char& ch : x) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+        return x;
+      };
+      if (lower(key) == lower(name) ||
+          lower(key) == lower(std::filesystem::path(file).stem().string())) {
+        opt = value;
+      }
+    }
     double cost_sum = 0.0, best = 0.0, run_time = 0.0, worst = 0.0;
     nlohmann::json runs = nlohmann::json::array();
     for (int s = 1; s <= seeds; ++s) {
@@ -103,7 +113,7 @@ int RunBenchGtsp(int argc, char** argv) {
       o.time_limit_s = per_cluster_s * instance.num_clusters();
       o.seed = static_cast<uint64_t>(s);
       o.num_threads = threads;
-      if (opt >= 0.0) o.target_cost = opt;
+      if (opt >= 0.0 && !full_budget) o.target_cost = opt;
       const gtsp::SolveResult r = gtsp::Solve(instance, o);
       if (!gtsp::IsValidTour(instance, r.tour)) throw std::runtime_error("invalid tour on " + name);
       cost_sum += r.cost;

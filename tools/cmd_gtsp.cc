@@ -31,6 +31,9 @@ int RunGtspSolve(int argc, char** argv) {
   app.add_option("--tour-out", tour_out, "write the tour here (TSPLIB TOUR_SECTION)");
   double removal = -1.0, threshold = -1.0;
   int neighbors = -1;
+  int64_t restart = -1;
+  app.add_option("--restart-iterations", restart, "return to the best tour after this many "
+                                                   "iterations without a new best");
   app.add_option("--neighbors", neighbors, "candidate list length (0: scan the whole tour)");
   app.add_option("--max-removal", removal, "largest fraction of clusters removed by one LNS step");
   app.add_option("--threshold", threshold, "initial acceptance threshold (fraction of the best)");
@@ -40,6 +43,7 @@ int RunGtspSolve(int argc, char** argv) {
   gtsp::SolverOptions options = gtsp::SolverOptions::Preset(mode, "--mode");
   if (removal >= 0.0) options.max_removal_fraction = removal;
   if (neighbors >= 0) options.neighbors = neighbors;
+  if (restart >= 0) options.restart_iterations = restart;
   if (threshold >= 0.0) options.initial_threshold = threshold;
   options.time_limit_s = time_limit_s;
   options.seed = seed;
