@@ -4,7 +4,7 @@
 
 #include <cmath>
 #include <filesystem>
-#include <regex>
+#include <regex.h>
 
 #include "planner/common/atomic_file.h"
 #include "planner/common/error.h"
@@ -30,7 +30,11 @@ void ExpectInputError(F&& f, const std::string& pattern) {
     f();
     FAIL() << "expected InputError matching " << pattern;
   } catch (const InputError& e) {
-    EXPECT_TRUE(std::regex_search(e.what(), std::regex(pattern))) << e.what();
+    // POSIX extended regex (std::regex trips GCC 12's -Wmaybe-uninitialized under the sanitizers).
+    regex_t re;
+    ASSERT_EQ(regcomp(&re, pattern.c_str(), REG_EXTENDED | REG_NOSUB), 0) << pattern;
+    EXPECT_EQ(regexec(&re, e.what(), 0, nullptr, 0), 0) << e.what() << " !~ " << pattern;
+    regfree(&re);
   }
 }
 
