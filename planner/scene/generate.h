@@ -7,8 +7,9 @@
 /// `scene.yaml` into a folder. Everything is deterministic: no randomness at all.
 ///
 /// Placement suits the TIAGo (tiago_facts.md): the robot starts at the origin facing +x; the parts
-/// stand about 1.0–1.3 m in front of it with their holes at 0.7–1.0 m height, so the base must
-/// drive to a stop in front of the part (the base centre stays ≥ 0.35 m from it).
+/// stand 1.1–1.3 m in front of it with their holes at 0.56–0.98 m height, out of reach from the
+/// start, so the base must drive to a stop in front of the part (the base centre stays ≥ 0.35 m
+/// from it).
 
 #include <Eigen/Geometry>
 #include <filesystem>
@@ -38,8 +39,8 @@ struct GeneratedScene {
 
 /// Engine-pylon-like part: a beam 1.5 m long along the world y axis, 0.25 m tall and 0.2 m deep,
 /// tapered over its last 0.45 m (+y end of the part frame), its front face vertical and facing
-/// the robot (-x), on two legs at working height (beam from 0.75 m to 1.0 m). 18 holes on the front
-/// face, 2 rows (z = 0.82 m and 0.93 m) × 9 columns over 0.6 m, all with the same orientation
+/// the robot (-x), on two legs at working height (beam from 0.80 m to 1.05 m). 18 holes on the front
+/// face, 2 rows (z = 0.88 m and 0.98 m) × 9 columns over 0.6 m, all with the same orientation
 /// (X = +x into the part, Z up). Part frame: on the floor under the beam centre, axes as the world;
 /// pose xyz (1.2, 0, 0): the front face is at x = 1.1 m.
 GeneratedScene GeneratePylon();
@@ -49,18 +50,23 @@ struct AirfoilOptions {
   std::string naca = "2412";    ///< NACA 4-digit profile (camber %, camber position /10, thickness %)
   double chord_m = 0.5;         ///< chord length, > 0
   double span_m = 2.0;          ///< span (world y extent), > 0
-  double pitch_rad = M_PI / 4;  ///< inclination of the chord (leading edge up, away from the robot)
+  double pitch_rad = M_PI / 3;  ///< inclination of the chord (leading edge up, away from the robot)
+  double cut_at_chord = 0.70;   ///< the vertical cut passes through the camber line here, (0, 1)
+  /// World position of the leading edge (the part frame's origin), m.
+  Eigen::Vector3d leading_edge_W = Eigen::Vector3d(1.3, 0.0, 0.87);
   bool small = false;           ///< the reduced set of 40 tasks for CI (a subset of the 336)
 };
 
-/// Wing section: a NACA 4-digit profile cut by a vertical plane at 62 % chord (the back spar face)
+/// Wing section: a NACA 4-digit profile cut by a vertical plane at 70 % chord (the back spar face)
 /// and extruded over the span along the world y axis. The chord is inclined by `pitch_rad`, leading
 /// edge up and away from the robot, so the upper surface faces the robot and up, and the cut is a
 /// vertical face toward the robot (-x) just below it. Holes normal to the surface, X into the part:
-/// 288 on the upper surface (12 chordwise rows × 24 spanwise columns, 8 cm apart over 1.84 m) and
-/// 48 on the vertical face (2 × 24); `small` keeps 32 + 8 of them. Part frame: the profile's own
-/// (x along the chord from the leading edge, z toward the upper surface, y along the span), placed
-/// by the pose xyz (1.25, 0, 0.95), rpy (0, pitch, π).
+/// 288 on the upper surface (12 chordwise rows from 14 % to 58 % chord × 24 spanwise columns, 8 cm
+/// apart over 1.84 m) and 48 on the vertical face (2 × 24); `small` keeps 32 + 8 of them. Part
+/// frame: the profile's own (x along the chord from the leading edge, z toward the upper surface,
+/// y along the span), placed by the pose xyz = leading_edge_W, rpy (0, pitch, π). The defaults
+/// (pitch 60°, leading edge at 0.87 m) keep the upper holes below 0.83 m, where the TIAGo can
+/// approach them 30° downward; the vertical face's holes sit at 0.56–0.6 m.
 /// @throws InputError for a malformed NACA code or non-positive sizes.
 GeneratedScene GenerateAirfoil(const AirfoilOptions& options = {});
 

@@ -14,14 +14,12 @@ namespace manitour::scene {
 
 namespace {
 
-constexpr double kCutAtChord = 0.62;  // the vertical cut passes through the camber line here
 constexpr int kUpperRows = 12;
-constexpr double kFirstRow = 0.10, kLastRow = 0.54;  // chord fractions of the upper rows
+constexpr double kFirstRow = 0.14, kLastRow = 0.58;  // chord fractions of the upper rows
 constexpr int kBackRows = 2;
 constexpr int kColumns = 24;
 constexpr double kColumnStep = 0.08;  // m, spanwise
 constexpr int kSamplesPerSide = 48;
-const Eigen::Vector3d kLeadingEdgeW(1.25, 0.0, 0.95);  // world position of the part frame
 
 // NACA 4-digit profile on a unit chord.
 struct Naca {
@@ -84,7 +82,7 @@ GeneratedScene GenerateAirfoil(const AirfoilOptions& options) {
   // The part frame maps to the world by R = Rz(π)·Ry(pitch): world x = x0 - cp·x - sp·z, so the
   // vertical world plane of the cut is g(x, z) = cp·x + sp·z = D and the part is where g < D.
   auto g = [&](const Eigen::Vector2d& p) { return cp * p.x() + sp * p.y(); };
-  const double D = g(Eigen::Vector2d(kCutAtChord, naca.Camber(kCutAtChord).x()) * c);
+  const double D = g(Eigen::Vector2d(options.cut_at_chord, naca.Camber(options.cut_at_chord).x()) * c);
   auto surface = [&](double x, int side) -> Eigen::Vector2d { return naca.Surface(x, side) * c; };
   const double cut_x[2] = {Bisect([&](double x) { return g(surface(x, +1)) - D; }, 0.05, 0.99),
                            Bisect([&](double x) { return g(surface(x, -1)) - D; }, 0.05, 0.99)};
@@ -127,7 +125,7 @@ GeneratedScene GenerateAirfoil(const AirfoilOptions& options) {
   scene.description = text;
   const double half_span = options.span_m / 2;
   scene.part_P = LoftAlongY({section, section}, {-half_span, half_span});
-  scene.part_xyz = kLeadingEdgeW;
+  scene.part_xyz = options.leading_edge_W;
   scene.part_rpy = Eigen::Vector3d(0, options.pitch_rad, M_PI);
 
   // Columns in the world run from -0.92 to +0.92 m; the part's y axis is the world's -y.

@@ -11,14 +11,14 @@ namespace {
 constexpr double kHalfLength = 0.75;   // beam from y = -0.75 to +0.75
 constexpr double kFrontX = -0.10;      // front face (toward the robot), vertical
 constexpr double kBackX = 0.10;
-constexpr double kBottomZ = 0.75;
-constexpr double kTopZ = 1.00;
+constexpr double kBottomZ = 0.80;
+constexpr double kTopZ = 1.05;
 constexpr double kTaperStartY = 0.30;  // from here to +0.75 the top and the back close in
-constexpr double kTipTopZ = 0.86;
+constexpr double kTipTopZ = 0.91;
 constexpr double kTipBackX = 0.0;
 
 // Holes: 2 rows × 9 columns on the front face.
-constexpr double kRowZ[2] = {0.82, 0.93};
+constexpr double kRowZ[2] = {0.88, 0.98};
 constexpr int kColumns = 9;
 constexpr double kColumnY0 = -0.30;
 constexpr double kColumnStep = 0.075;

@@ -1,13 +1,13 @@
 # manitour scene 'airfoil', written by `manitour scene generate airfoil`.
-# NACA 2412 wing section, chord 0.50 m, span 2.00 m, pitched 45 deg, cut by a vertical back face; holes on the inclined upper face (12 x 24) and on the vertical face (2 x 24).
+# NACA 2412 wing section, chord 0.50 m, span 2.00 m, pitched 60 deg, cut by a vertical back face; holes on the inclined upper face (12 x 24) and on the vertical face (2 x 24).
 # Keys, units and defaults: planner/scene/README.md. Task coordinates are in the part frame.
 # robot.start and robot.fold are left to the model's defaults (origin, home pose).
 robot: {urdf: ../../models/tiago/tiago.urdf, tool_frame: tool_tip}
-part: {mesh: part.stl, pose: {xyz: [1.25, 0, 0.95], rpy: [0, 0.7853981633974483, 3.141592653589793]}, scale: 1}
+part: {mesh: part.stl, pose: {xyz: [1.3, 0, 0.87], rpy: [0, 1.0471975511965976, 3.141592653589793]}, scale: 1}
 tasks: {file: tasks.csv, kind: axis}
 obstacles:   # world frame, boxes by full side lengths (m)
-  - {name: stand_left, box: [0.1, 0.08, 0.717], pose: {xyz: [1.105, -0.6, 0.3585]}}
-  - {name: stand_right, box: [0.1, 0.08, 0.717], pose: {xyz: [1.105, 0.6, 0.3585]}}
+  - {name: stand_left, box: [0.1, 0.08, 0.559], pose: {xyz: [1.199, -0.6, 0.2795]}}
+  - {name: stand_right, box: [0.1, 0.08, 0.559], pose: {xyz: [1.199, 0.6, 0.2795]}}
 tool: {standoff: 0.05}
 metric: {k_tasks: 0.3, k_config: 1.0, k_base: 0.5, arm: max}
 isodata: {k_init: 4, n_min: 1, i_max: 20, sigma_max: 0.25, l_min: 0.3, p_max: 2, alpha: 0.2}

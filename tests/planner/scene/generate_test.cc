@@ -79,7 +79,7 @@ TEST_P(GenerateTest, PlacementSuitsTheTiago) {
   const Eigen::Isometry3d X_WP = generated.X_WP();
   for (const tasks::Task& t : generated.tasks_P) {
     const Eigen::Vector3d p_W = X_WP * t.p;
-    EXPECT_GE(p_W.z(), 0.6) << t.name;
+    EXPECT_GE(p_W.z(), 0.55) << t.name;
     EXPECT_LE(p_W.z(), 1.1) << t.name;
     EXPECT_GE(p_W.x(), 1.0) << t.name;  // the base must drive to reach anything
     EXPECT_LE(p_W.x(), 1.5) << t.name;
@@ -163,7 +163,7 @@ TEST(AirfoilTest, UpperAndBackFacesHoldTheLayoutOfNguyenEtAl) {
   EXPECT_EQ(back, 48);
   const auto [lo, hi] = Bounds(dut.part_P);
   EXPECT_NEAR(hi.y() - lo.y(), 2.0, 1e-9);
-  EXPECT_NEAR(hi.x() - lo.x(), 0.5 * 0.62, 0.03);  // cut at 62 % of the 0.5 m chord
+  EXPECT_NEAR(hi.x() - lo.x(), 0.5 * AirfoilOptions().cut_at_chord, 0.03);  // cut of the 0.5 m chord
 }
 
 TEST(AirfoilTest, SmallIsASubsetOfTheFullLayout) {
