@@ -4,10 +4,13 @@
 #include <chrono>
 #include <ctime>
 #include <filesystem>
+#include <random>
 
 #include "planner/common/error.h"
+#include "planner/common/random.h"
 #include "planner/robot/kinematics.h"
 #include "planner/robot/model_info.h"
+#include "sim/collision_checker.h"
 #include "sim/renderer.h"
 #include "sim/replay.h"
 
@@ -117,6 +120,27 @@ ReplayBenchResult BenchReplay(const ReplayBenchOptions& options) {
   out.simulated_s = r.simulated_s;
   out.wall_s = walls[walls.size() / 2];
   out.realtime_factor = out.simulated_s / out.wall_s;
+
+  // Collision checks at random configurations of the joints after the base.
+  {
+    const MujocoCollisionChecker checker(scene, model.joint_names());
+    std::mt19937_64 rng(DeriveSeed(1, "bench-collision"));
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    std::vector<Eigen::VectorXd> qs(2000, q_start);
+    for (auto& q : qs) {
+      for (int i = model.num_base_joints(); i < model.num_q(); ++i) {
+        q[i] = model.lower_limits()[i] + unit(rng) * (model.upper_limits()[i] - model.lower_limits()[i]);
+      }
+    }
+    int free = 0;
+    const int rounds = 10;
+    const double c0 = CpuSeconds();
+    for (int k = 0; k < rounds; ++k) {
+      for (const auto& q : qs) free += checker.IsFree(q);
+    }
+    out.collision_check_us = 1e6 * (CpuSeconds() - c0) / (rounds * qs.size());
+    out.collision_free_fraction = static_cast<double>(free) / (rounds * qs.size());
+  }
 
   // Frames of the robot at its unfolded pose, from the overview camera.
   DataPtr d = MakeData(scene->model());

@@ -39,6 +39,10 @@ struct ReplayBenchResult {
   double cpu_realtime_factor = 0.0;
   double cpu_ms_per_frame_fast = 0.0;
   double cpu_ms_per_frame_quality = 0.0;
+  /// MujocoCollisionChecker::IsFree, CPU µs per call over random torso/arm configurations
+  /// (base at the origin), and the fraction of them that was free.
+  double collision_check_us = 0.0;
+  double collision_free_fraction = 0.0;
 };
 
 /// The synthetic tour: from home, unfold (task a), fold, drive (1 m, 0.5 m, 0.8 rad), unfold

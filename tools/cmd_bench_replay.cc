@@ -45,7 +45,9 @@ int RunBenchReplay(int argc, char** argv) {
         {"ms_per_frame_quality", r.ms_per_frame_quality},
         {"cpu_realtime_factor", r.cpu_realtime_factor},
         {"cpu_ms_per_frame_fast", r.cpu_ms_per_frame_fast},
-        {"cpu_ms_per_frame_quality", r.cpu_ms_per_frame_quality}};
+        {"cpu_ms_per_frame_quality", r.cpu_ms_per_frame_quality},
+        {"collision_check_us", r.collision_check_us},
+        {"collision_free_fraction", r.collision_free_fraction}};
     std::cout << out.dump() << "\n";
   } else {
     std::cout << "replay: " << r.legs << " legs, " << r.simulated_s << " s simulated in "
@@ -58,7 +60,9 @@ int RunBenchReplay(int argc, char** argv) {
               << " ms/frame\n"
               << "cpu time: " << r.cpu_realtime_factor << "x real time; render fast "
               << r.cpu_ms_per_frame_fast << " ms/frame, quality " << r.cpu_ms_per_frame_quality
-              << " ms/frame (all threads)\n";
+              << " ms/frame (all threads)\n"
+              << "collision check: " << r.collision_check_us << " us CPU per call ("
+              << r.collision_free_fraction * 100 << "% of random arm configurations free)\n";
   }
   return 0;
 }
