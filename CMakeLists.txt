@@ -20,7 +20,10 @@ if(MANITOUR_WERROR)
   add_compile_options(-Werror)
 endif()
 if(MANITOUR_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # GCC 12 reports false -Wmaybe-uninitialized inside libstdc++ (std::regex, std::function) when
+  # instrumenting; keep it a warning there.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+                      -Wno-error=maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
