@@ -86,7 +86,8 @@ struct IkOptions {
 enum class IkStatus {
   kConverged,     ///< within tolerance, within limits (and collision-free when checking is on)
   kNotConverged,  ///< the budget ran out with the residual above tolerance
-  kAtLimits,      ///< not converged and the best attempt ended with joints pinned at their limits
+  kAtLimits,      ///< not converged; the best attempt is near (< 1 cm, < 0.05 rad) with joints
+                  ///< pinned at their limits: the limits, not the reach, block the target
   kInCollision,   ///< attempts converged but every converged solution was in collision
 };
 const char* ToString(IkStatus status);

@@ -4,7 +4,7 @@
 
 #include <cmath>
 #include <random>
-#include <regex>
+#include <regex.h>
 #include <string>
 
 #include "planner/common/error.h"
@@ -12,6 +12,15 @@
 
 namespace manitour::ik {
 namespace {
+
+// POSIX extended regex search (std::regex trips GCC 12's -Wmaybe-uninitialized under the sanitizers).
+bool Matches(const std::string& text, const char* pattern) {
+  regex_t re;
+  if (regcomp(&re, pattern, REG_EXTENDED | REG_NOSUB) != 0) return false;
+  const bool found = regexec(&re, text.c_str(), 0, nullptr, 0) == 0;
+  regfree(&re);
+  return found;
+}
 
 using robot::RobotModel;
 
@@ -172,7 +181,7 @@ TEST_F(TiagoIkTest, InvalidOptionsNameTheField) {
     Solver dut(model_, options);
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
-    EXPECT_TRUE(std::regex_search(e.what(), std::regex("posture_gain"))) << e.what();
+    EXPECT_TRUE(Matches(e.what(), "posture_gain")) << e.what();
   }
 }
 

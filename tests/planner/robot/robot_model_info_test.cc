@@ -4,7 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
-#include <regex>
+#include <regex.h>
 #include <string>
 
 #include "planner/common/error.h"
@@ -12,6 +12,15 @@
 
 namespace manitour::robot {
 namespace {
+
+// POSIX extended regex search (std::regex trips GCC 12's -Wmaybe-uninitialized under the sanitizers).
+bool Matches(const std::string& text, const char* pattern) {
+  regex_t re;
+  if (regcomp(&re, pattern, REG_EXTENDED | REG_NOSUB) != 0) return false;
+  const bool found = regexec(&re, text.c_str(), 0, nullptr, 0) == 0;
+  regfree(&re);
+  return found;
+}
 
 namespace fs = std::filesystem;
 const fs::path kTiagoDir = fs::path(MANITOUR_SOURCE_DIR) / "models" / "tiago";
@@ -61,7 +70,7 @@ TEST(ModelInfoTest, UnknownKeyIsAnErrorNamingFileAndLine) {
     LoadModelInfo(file);
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
-    EXPECT_TRUE(std::regex_search(e.what(), std::regex("robot\\.yaml:2: unknown key 'tool_frme'"))) << e.what();
+    EXPECT_TRUE(Matches(e.what(), "robot\\.yaml:2: unknown key 'tool_frme'")) << e.what();
   }
   std::ofstream(file) << "disabled_collisions:\n  - [a]\n";
   EXPECT_THROW(LoadDisabledCollisions(file), InputError);

@@ -3,13 +3,22 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <regex>
+#include <regex.h>
 #include <string>
 
 #include "planner/common/error.h"
 
 namespace manitour::robot {
 namespace {
+
+// POSIX extended regex search (std::regex trips GCC 12's -Wmaybe-uninitialized under the sanitizers).
+bool Matches(const std::string& text, const char* pattern) {
+  regex_t re;
+  if (regcomp(&re, pattern, REG_EXTENDED | REG_NOSUB) != 0) return false;
+  const bool found = regexec(&re, text.c_str(), 0, nullptr, 0) == 0;
+  regfree(&re);
+  return found;
+}
 
 const std::string kTiagoUrdf = std::string(MANITOUR_SOURCE_DIR) + "/models/tiago/tiago.urdf";
 
@@ -102,7 +111,7 @@ TEST(RobotModelTest, UnknownToolFrameIsAnInputErrorNamingTheFrame) {
     RobotModel::FromUrdfFile(kTiagoUrdf, options);
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
-    EXPECT_TRUE(std::regex_search(e.what(), std::regex("tiago\\.urdf: unknown tool frame 'no_such_link'"))) << e.what();
+    EXPECT_TRUE(Matches(e.what(), "tiago\\.urdf: unknown tool frame 'no_such_link'")) << e.what();
   }
 }
 
@@ -116,7 +125,7 @@ TEST(RobotModelTest, RevoluteWithoutLimitsIsAnInputErrorNamingTheJoint) {
     RobotModel::FromUrdfString(urdf, options, "bad.urdf");
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
-    EXPECT_TRUE(std::regex_search(e.what(), std::regex("bad\\.urdf: .*(limit|elbow)"))) << e.what();
+    EXPECT_TRUE(Matches(e.what(), "bad\\.urdf: .*(limit|elbow)")) << e.what();
   }
 }
 
@@ -130,7 +139,7 @@ TEST(RobotModelTest, RevoluteWithEmptyRangeIsAnInputErrorNamingTheJoint) {
     RobotModel::FromUrdfString(urdf, options, "bad.urdf");
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
-    EXPECT_TRUE(std::regex_search(e.what(), std::regex("bad\\.urdf: revolute joint 'elbow' has no position"))) << e.what();
+    EXPECT_TRUE(Matches(e.what(), "bad\\.urdf: revolute joint 'elbow' has no position")) << e.what();
   }
 }
 
@@ -140,7 +149,7 @@ TEST(RobotModelTest, NotAUrdfIsAnInputErrorNamingTheFile) {
         try {
           RobotModel::FromUrdfString("<mujoco model='x'><worldbody/></mujoco>", {}, "scene.xml");
         } catch (const InputError& e) {
-          EXPECT_TRUE(std::regex_search(e.what(), std::regex("scene\\.xml: not a valid URDF"))) << e.what();
+          EXPECT_TRUE(Matches(e.what(), "scene\\.xml: not a valid URDF")) << e.what();
           throw;
         }
       },
@@ -158,7 +167,7 @@ TEST(RobotModelTest, FloatingJointOnTheChainIsRejected) {
     RobotModel::FromUrdfString(urdf, options, "float.urdf");
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
-    EXPECT_TRUE(std::regex_search(e.what(), std::regex("float\\.urdf: joint 'free' .* is floating"))) << e.what();
+    EXPECT_TRUE(Matches(e.what(), "float\\.urdf: joint 'free' .* is floating")) << e.what();
   }
 }
 
