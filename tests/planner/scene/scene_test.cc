@@ -1,10 +1,10 @@
 #include "planner/scene/scene.h"
 
 #include <gtest/gtest.h>
+#include <regex.h>
 
 #include <cmath>
 #include <filesystem>
-#include <regex>
 #include <string>
 
 #include "planner/common/atomic_file.h"
@@ -14,6 +14,18 @@ namespace manitour::scene {
 namespace {
 
 namespace fs = std::filesystem;
+
+// POSIX extended regex (std::regex trips GCC 12's -Wmaybe-uninitialized under the sanitizers).
+bool Matches(const std::string& text, const std::string& pattern) {
+  regex_t re;
+  if (regcomp(&re, pattern.c_str(), REG_EXTENDED | REG_NOSUB) != 0) {
+    ADD_FAILURE() << "bad regex " << pattern;
+    return false;
+  }
+  const bool found = regexec(&re, text.c_str(), 0, nullptr, 0) == 0;
+  regfree(&re);
+  return found;
+}
 
 class SceneTest : public ::testing::Test {
  protected:
@@ -150,94 +162,94 @@ TEST_F(SceneTest, ExplicitRotationOverridesTheKindDefault) {
 }
 
 TEST_F(SceneTest, UnknownKeysNameTheKeyPathTheFileAndTheLine) {
-  EXPECT_TRUE(std::regex_search(
+  EXPECT_TRUE(Matches(
       ErrorOf("robot: {urdf: r.urdf}\npart:\n  mesh: p.stl\n  colour: red\ntasks: {file: t.csv}\n"),
-      std::regex(R"(scene\.yaml:4: unknown key 'part\.colour')")));
-  EXPECT_TRUE(std::regex_search(ErrorOf(std::string(kMinimal) + "sed: 3\n"),
-                                std::regex(R"(scene\.yaml:5: unknown key 'sed')")));
-  EXPECT_TRUE(std::regex_search(
+      R"(scene\.yaml:4: unknown key 'part\.colour')"));
+  EXPECT_TRUE(Matches(ErrorOf(std::string(kMinimal) + "sed: 3\n"),
+                                R"(scene\.yaml:5: unknown key 'sed')"));
+  EXPECT_TRUE(Matches(
       ErrorOf(std::string(kMinimal) + "obstacles:\n  - {box: [1, 1, 1], pos: {xyz: [0, 0, 0]}}\n"),
-      std::regex(R"(scene\.yaml:\d+: unknown key 'obstacles\[0\]\.pos')")));
-  EXPECT_TRUE(std::regex_search(
+      R"(scene\.yaml:[0-9]+: unknown key 'obstacles\[0\]\.pos')"));
+  EXPECT_TRUE(Matches(
       ErrorOf("robot: {urdf: r.urdf}\npart: {mesh: p.stl, pose: {xyz: [0, 0, 0], ypr: [0, 0, 0]}}\n"
               "tasks: {file: t.csv}\n"),
-      std::regex(R"(unknown key 'part\.pose\.ypr')")));
+      R"(unknown key 'part\.pose\.ypr')"));
 }
 
 TEST_F(SceneTest, MissingRequiredKeysAreNamed) {
-  EXPECT_TRUE(std::regex_search(ErrorOf("part: {mesh: p.stl}\ntasks: {file: t.csv}\n"),
-                                std::regex(R"(scene\.yaml.*missing required key 'robot')")));
-  EXPECT_TRUE(std::regex_search(
+  EXPECT_TRUE(Matches(ErrorOf("part: {mesh: p.stl}\ntasks: {file: t.csv}\n"),
+                                R"(scene\.yaml.*missing required key 'robot')"));
+  EXPECT_TRUE(Matches(
       ErrorOf("robot: {tool_frame: x}\npart: {mesh: p.stl}\ntasks: {file: t.csv}\n"),
-      std::regex(R"(scene\.yaml:1: missing required key 'robot\.urdf')")));
-  EXPECT_TRUE(std::regex_search(ErrorOf("robot: {urdf: r}\npart: {mesh: p.stl}\ntasks: {kind: axis}\n"),
-                                std::regex(R"(missing required key 'tasks\.file')")));
+      R"(scene\.yaml:1: missing required key 'robot\.urdf')"));
+  EXPECT_TRUE(Matches(ErrorOf("robot: {urdf: r}\npart: {mesh: p.stl}\ntasks: {kind: axis}\n"),
+                                R"(missing required key 'tasks\.file')"));
 }
 
 TEST_F(SceneTest, WrongTypesNameTheFieldAndWhatWasFound) {
-  EXPECT_TRUE(std::regex_search(ErrorOf(std::string(kMinimal) + "n_config: two\n"),
-                                std::regex(R"(scene\.yaml:5: field 'n_config': expected an integer.*found 'two')")));
-  EXPECT_TRUE(std::regex_search(ErrorOf(std::string(kMinimal) + "isodata: {sigma_max: [1]}\n"),
-                                std::regex(R"(field 'isodata\.sigma_max': expected a number, found a list of 1)")));
-  EXPECT_TRUE(std::regex_search(
+  EXPECT_TRUE(Matches(ErrorOf(std::string(kMinimal) + "n_config: two\n"),
+                                R"(scene\.yaml:5: field 'n_config': expected an integer.*found 'two')"));
+  EXPECT_TRUE(Matches(ErrorOf(std::string(kMinimal) + "isodata: {sigma_max: [1]}\n"),
+                                R"(field 'isodata\.sigma_max': expected a number, found a list of 1)"));
+  EXPECT_TRUE(Matches(
       ErrorOf("robot: {urdf: r}\npart: {mesh: p.stl, pose: {xyz: [1, 2]}}\ntasks: {file: t}\n"),
-      std::regex(R"(field 'part\.pose\.xyz': expected a list of 3 numbers, found a list of 2)")));
-  EXPECT_TRUE(std::regex_search(
+      R"(field 'part\.pose\.xyz': expected a list of 3 numbers, found a list of 2)"));
+  EXPECT_TRUE(Matches(
       ErrorOf("robot: {urdf: r, start: [0, a]}\npart: {mesh: p}\ntasks: {file: t}\n"),
-      std::regex(R"(field 'robot\.start\[1\]': expected a number, found 'a')")));
-  EXPECT_TRUE(std::regex_search(ErrorOf(std::string(kMinimal) + "metric: {arm: L3}\n"),
-                                std::regex(R"(field 'metric\.arm': expected 'max' or 'l2', found 'L3')")));
-  EXPECT_TRUE(std::regex_search(ErrorOf("robot: {urdf: r}\npart: {mesh: p}\ntasks: {file: t, kind: 6dof}\n"),
-                                std::regex(R"(field 'tasks\.kind': expected 'axis' or 'pose', found '6dof')")));
-  EXPECT_TRUE(std::regex_search(ErrorOf("robot: r.urdf\npart: {mesh: p}\ntasks: {file: t}\n"),
-                                std::regex(R"(field 'robot': expected a map, found 'r\.urdf')")));
-  EXPECT_TRUE(std::regex_search(ErrorOf(std::string(kMinimal) + "seed: -1\n"),
-                                std::regex(R"(field 'seed': expected a non-negative integer, found '-1')")));
+      R"(field 'robot\.start\[1\]': expected a number, found 'a')"));
+  EXPECT_TRUE(Matches(ErrorOf(std::string(kMinimal) + "metric: {arm: L3}\n"),
+                                R"(field 'metric\.arm': expected 'max' or 'l2', found 'L3')"));
+  EXPECT_TRUE(Matches(ErrorOf("robot: {urdf: r}\npart: {mesh: p}\ntasks: {file: t, kind: 6dof}\n"),
+                                R"(field 'tasks\.kind': expected 'axis' or 'pose', found '6dof')"));
+  EXPECT_TRUE(Matches(ErrorOf("robot: r.urdf\npart: {mesh: p}\ntasks: {file: t}\n"),
+                                R"(field 'robot': expected a map, found 'r\.urdf')"));
+  EXPECT_TRUE(Matches(ErrorOf(std::string(kMinimal) + "seed: -1\n"),
+                                R"(field 'seed': expected a non-negative integer, found '-1')"));
 }
 
 TEST_F(SceneTest, OutOfRangeAndNonFiniteValuesAreRejected) {
-  EXPECT_TRUE(std::regex_search(
+  EXPECT_TRUE(Matches(
       ErrorOf("robot: {urdf: r}\npart: {mesh: p, scale: 0}\ntasks: {file: t}\n"),
-      std::regex(R"(field 'part\.scale': expected a number in \(0, inf\), found '0')")));
-  EXPECT_TRUE(std::regex_search(ErrorOf(std::string(kMinimal) + "tool: {standoff: -0.01}\n"),
-                                std::regex(R"(field 'tool\.standoff': expected a number in \[0, inf\))")));
-  EXPECT_TRUE(std::regex_search(ErrorOf(std::string(kMinimal) + "isodata: {k_init: 0}\n"),
-                                std::regex(R"(field 'isodata\.k_init': expected an integer in \[1, )")));
-  EXPECT_TRUE(std::regex_search(ErrorOf(std::string(kMinimal) + "isodata: {alpha: 1}\n"),
-                                std::regex(R"(field 'isodata\.alpha': expected a number in \(0, 1\))")));
-  EXPECT_TRUE(std::regex_search(ErrorOf(std::string(kMinimal) + "metric: {k_config: .nan}\n"),
-                                std::regex(R"(field 'metric\.k_config': expected a finite number, found '\.nan')")));
-  EXPECT_TRUE(std::regex_search(
+      R"(field 'part\.scale': expected a number in \(0, inf\), found '0')"));
+  EXPECT_TRUE(Matches(ErrorOf(std::string(kMinimal) + "tool: {standoff: -0.01}\n"),
+                                R"(field 'tool\.standoff': expected a number in \[0, inf\))"));
+  EXPECT_TRUE(Matches(ErrorOf(std::string(kMinimal) + "isodata: {k_init: 0}\n"),
+                                R"(field 'isodata\.k_init': expected an integer in \[1, )"));
+  EXPECT_TRUE(Matches(ErrorOf(std::string(kMinimal) + "isodata: {alpha: 1}\n"),
+                                R"(field 'isodata\.alpha': expected a number in \(0, 1\))"));
+  EXPECT_TRUE(Matches(ErrorOf(std::string(kMinimal) + "metric: {k_config: .nan}\n"),
+                                R"(field 'metric\.k_config': expected a finite number, found '\.nan')"));
+  EXPECT_TRUE(Matches(
       ErrorOf(std::string(kMinimal) + "obstacles:\n  - {box: [1, 0, 1]}\n"),
-      std::regex(R"(field 'obstacles\[0\]\.box': expected 3 positive side lengths)")));
-  EXPECT_TRUE(std::regex_search(
+      R"(field 'obstacles\[0\]\.box': expected 3 positive side lengths)"));
+  EXPECT_TRUE(Matches(
       ErrorOf("robot: {urdf: r}\npart: {mesh: p, pose: {quat: [0, 0, 0, 0]}}\ntasks: {file: t}\n"),
-      std::regex(R"(field 'part\.pose\.quat': expected a non-zero quaternion)")));
+      R"(field 'part\.pose\.quat': expected a non-zero quaternion)"));
 }
 
 TEST_F(SceneTest, InconsistentChoicesAreRejected) {
-  EXPECT_TRUE(std::regex_search(ErrorOf(std::string(kMinimal) + "obstacles:\n  - {pose: {xyz: [0, 0, 0]}}\n"),
-                                std::regex(R"(field 'obstacles\[0\]': expected a 'box' or a 'mesh' key)")));
-  EXPECT_TRUE(std::regex_search(
+  EXPECT_TRUE(Matches(ErrorOf(std::string(kMinimal) + "obstacles:\n  - {pose: {xyz: [0, 0, 0]}}\n"),
+                                R"(field 'obstacles\[0\]': expected a 'box' or a 'mesh' key)"));
+  EXPECT_TRUE(Matches(
       ErrorOf(std::string(kMinimal) + "obstacles:\n  - {box: [1, 1, 1], mesh: m.stl}\n"),
-      std::regex(R"(expected either 'box' or 'mesh', found both)")));
-  EXPECT_TRUE(std::regex_search(
+      R"(expected either 'box' or 'mesh', found both)"));
+  EXPECT_TRUE(Matches(
       ErrorOf("robot: {urdf: r}\npart: {mesh: p, pose: {rpy: [0, 0, 0], quat: [1, 0, 0, 0]}}\n"
               "tasks: {file: t}\n"),
-      std::regex(R"(expected either 'rpy' or 'quat', found both)")));
-  EXPECT_TRUE(std::regex_search(ErrorOf(std::string(kMinimal) + "obstacles: {box: [1, 1, 1]}\n"),
-                                std::regex(R"(field 'obstacles': expected a list of obstacles, found a map)")));
+      R"(expected either 'rpy' or 'quat', found both)"));
+  EXPECT_TRUE(Matches(ErrorOf(std::string(kMinimal) + "obstacles: {box: [1, 1, 1]}\n"),
+                                R"(field 'obstacles': expected a list of obstacles, found a map)"));
 }
 
 TEST_F(SceneTest, DuplicateKeysAreRejected) {
-  EXPECT_TRUE(std::regex_search(ErrorOf(std::string(kMinimal) + "seed: 1\nseed: 2\n"),
-                                std::regex(R"(scene\.yaml:6: duplicate key 'seed')")));
+  EXPECT_TRUE(Matches(ErrorOf(std::string(kMinimal) + "seed: 1\nseed: 2\n"),
+                                R"(scene\.yaml:6: duplicate key 'seed')"));
 }
 
 TEST_F(SceneTest, BrokenFilesNameTheFile) {
-  EXPECT_TRUE(std::regex_search(ErrorOf("robot: {urdf: [\n"), std::regex(R"(scene\.yaml:\d+: invalid YAML)")));
-  EXPECT_TRUE(std::regex_search(ErrorOf(""), std::regex(R"(scene\.yaml: empty scene file)")));
-  EXPECT_TRUE(std::regex_search(ErrorOf("- a\n- b\n"), std::regex(R"(scene\.yaml: expected a map)")));
+  EXPECT_TRUE(Matches(ErrorOf("robot: {urdf: [\n"), R"(scene\.yaml:[0-9]+: invalid YAML)"));
+  EXPECT_TRUE(Matches(ErrorOf(""), R"(scene\.yaml: empty scene file)"));
+  EXPECT_TRUE(Matches(ErrorOf("- a\n- b\n"), R"(scene\.yaml: expected a map)"));
   try {
     LoadScene(dir_ / "missing.yaml");
     FAIL() << "expected InputError";

@@ -1,11 +1,11 @@
 #include "planner/scene/trimesh.h"
 
 #include <gtest/gtest.h>
+#include <regex.h>
 #include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
-#include <regex>
 
 #include "planner/common/atomic_file.h"
 #include "planner/common/error.h"
@@ -15,6 +15,18 @@ namespace manitour::scene {
 namespace {
 
 namespace fs = std::filesystem;
+
+// POSIX extended regex (std::regex trips GCC 12's -Wmaybe-uninitialized under the sanitizers).
+bool Matches(const std::string& text, const std::string& pattern) {
+  regex_t re;
+  if (regcomp(&re, pattern.c_str(), REG_EXTENDED | REG_NOSUB) != 0) {
+    ADD_FAILURE() << "bad regex " << pattern;
+    return false;
+  }
+  const bool found = regexec(&re, text.c_str(), 0, nullptr, 0) == 0;
+  regfree(&re);
+  return found;
+}
 
 // The cube [0, 1]³ as a loft of two squares.
 TriMesh UnitCube() {
@@ -96,7 +108,7 @@ TEST(TriMeshTest, BinaryStlRoundTripsAndRejectsTruncatedFiles) {
     ReadBinaryStl(dir / "cut.stl");
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
-    EXPECT_TRUE(std::regex_search(e.what(), std::regex(R"(cut\.stl: not a binary STL: 677 bytes, expected 84 \+ 50 \* 12 = 684)")))
+    EXPECT_TRUE(Matches(e.what(), R"(cut\.stl: not a binary STL: 677 bytes, expected 84 \+ 50 \* 12 = 684)"))
         << e.what();
   }
   WriteFileAtomic(dir / "tiny.stl", std::string("solid x\n"));
