@@ -27,9 +27,12 @@ std::map<std::string, double> ReadOptima(const std::string& path) {
     std::string cell;
     bool quoted = false;
     for (char ch : line) {
-      if (ch == '"') quoted = !quoted;
-      else if (ch == ',' && !quoted) cells.push_back(cell), cell.clear();
-      else cell += ch;
+      if (ch == '"')
+        quoted = !quoted;
+      else if (ch == ',' && !quoted)
+        cells.push_back(cell), cell.clear();
+      else
+        cell += ch;
     }
     cells.push_back(cell);
     if (row == 1) {
@@ -46,8 +49,8 @@ std::map<std::string, double> ReadOptima(const std::string& path) {
     try {
       optima[cells[name_col]] = std::stod(cells[value_col]);
     } catch (const std::exception&) {
-      throw InputError(AtLine(path, row, "expected a number in column 'value', found '" +
-                                             cells[value_col] + "'"));
+      throw InputError(AtLine(
+          path, row, "expected a number in column 'value', found '" + cells[value_col] + "'"));
     }
   }
   return optima;
@@ -62,8 +65,10 @@ std::string DefaultTable(const std::string& first_file) {
 }
 
 int RunBenchGtsp(int argc, char** argv) {
-  CLI::App app("Benchmarks the GTSP solver on GTSP-LIB files: cost, gap to the optimum table and "
-               "time per instance, then the mean gap.", argv[0]);
+  CLI::App app(
+      "Benchmarks the GTSP solver on GTSP-LIB files: cost, gap to the optimum table and "
+      "time per instance, then the mean gap.",
+      argv[0]);
   std::vector<std::string> files;
   double per_cluster_s = 0.02;
   int seeds = 1, threads = 1;
@@ -75,15 +80,16 @@ int RunBenchGtsp(int argc, char** argv) {
   app.add_option("--seeds", seeds, "runs per instance, seeds 1..K");
   app.add_option("--threads", threads, "search threads per run");
   app.add_option("--mode", mode, "solver preset: fast | default | slow");
-  app.add_option("--optimum-table", table, "CSV with columns instance,value (default: "
-                                           "optimum_table.csv beside or above the first file)");
+  app.add_option("--optimum-table", table,
+                 "CSV with columns instance,value (default: "
+                 "optimum_table.csv beside or above the first file)");
   app.add_flag("--json", json, "print one JSON object");
   ParseArgs(app, argc, argv);
   if (!(per_cluster_s > 0.0)) throw InputError("--time-limit-per-cluster: expected > 0");
   if (seeds < 1) throw InputError("--seeds: expected >= 1, found " + std::to_string(seeds));
   if (table.empty()) table = DefaultTable(files[0]);
-  const std::map<std::string, double> optima = table.empty() ? std::map<std::string, double>{}
-                                                             : ReadOptima(table);
+  const std::map<std::string, double> optima =
+      table.empty() ? std::map<std::string, double>{} : ReadOptima(table);
   nlohmann::json rows = nlohmann::json::array();
   double gap_sum = 0.0, time_sum = 0.0, worst_gap = 0.0;
   int gap_count = 0;
@@ -93,8 +99,8 @@ int RunBenchGtsp(int argc, char** argv) {
   }
   for (const std::string& file : files) {
     const gtsp::Instance instance = gtsp::ReadGtspLib(file);
-    std::string name = instance.name.empty() ? std::filesystem::path(file).stem().string()
-                                             : instance.name;
+    std::string name =
+        instance.name.empty() ? std::filesystem::path(file).stem().string() : instance.name;
     double opt = -1.0;
     for (const auto& [key, value] : optima) {
       auto lower = [](std::string x) {
@@ -120,8 +126,11 @@ int RunBenchGtsp(int argc, char** argv) {
       best = s == 1 ? r.cost : std::min(best, r.cost);
       run_time += r.time_s;
       if (opt > 0.0) worst = std::max(worst, 100.0 * (r.cost - opt) / opt);
-      runs.push_back({{"seed", s}, {"cost", r.cost}, {"time_s", r.time_s},
-                      {"best_time_s", r.best_time_s}, {"iterations", r.iterations}});
+      runs.push_back({{"seed", s},
+                      {"cost", r.cost},
+                      {"time_s", r.time_s},
+                      {"best_time_s", r.best_time_s},
+                      {"iterations", r.iterations}});
     }
     const double mean_cost = cost_sum / seeds;
     const double gap = opt > 0.0 ? 100.0 * (mean_cost - opt) / opt : 0.0;
@@ -131,10 +140,16 @@ int RunBenchGtsp(int argc, char** argv) {
       ++gap_count;
     }
     time_sum += run_time / seeds;
-    rows.push_back({{"instance", name}, {"clusters", instance.num_clusters()},
-                    {"vertices", instance.num_vertices()}, {"optimum", opt},
-                    {"mean_cost", mean_cost}, {"best_cost", best}, {"gap_percent", gap},
-                    {"worst_gap_percent", worst}, {"mean_time_s", run_time / seeds}, {"runs", runs}});
+    rows.push_back({{"instance", name},
+                    {"clusters", instance.num_clusters()},
+                    {"vertices", instance.num_vertices()},
+                    {"optimum", opt},
+                    {"mean_cost", mean_cost},
+                    {"best_cost", best},
+                    {"gap_percent", gap},
+                    {"worst_gap_percent", worst},
+                    {"mean_time_s", run_time / seeds},
+                    {"runs", runs}});
     if (!json) {
       std::printf("%-16s %6d %7d %12.0f %12.1f %12.0f %9.4f %9.4f %8.3f\n", name.c_str(),
                   instance.num_clusters(), instance.num_vertices(), opt, mean_cost, best, gap,
@@ -155,10 +170,11 @@ int RunBenchGtsp(int argc, char** argv) {
     j["threads"] = threads;
     std::cout << j.dump() << "\n";
   } else {
-    std::printf("mean gap %.4f %%, worst run %.4f %%, mean time %.3f s (%d instances, %d seeds, "
-                "%.4f s per cluster, %d thread(s))\n",
-                mean_gap, worst_gap, mean_time, static_cast<int>(files.size()), seeds,
-                per_cluster_s, threads);
+    std::printf(
+        "mean gap %.4f %%, worst run %.4f %%, mean time %.3f s (%d instances, %d seeds, "
+        "%.4f s per cluster, %d thread(s))\n",
+        mean_gap, worst_gap, mean_time, static_cast<int>(files.size()), seeds, per_cluster_s,
+        threads);
   }
   return 0;
 }

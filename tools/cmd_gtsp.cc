@@ -32,8 +32,9 @@ int RunGtspSolve(int argc, char** argv) {
   double removal = -1.0, threshold = -1.0;
   int neighbors = -1;
   int64_t restart = -1;
-  app.add_option("--restart-iterations", restart, "return to the best tour after this many "
-                                                   "iterations without a new best");
+  app.add_option("--restart-iterations", restart,
+                 "return to the best tour after this many "
+                 "iterations without a new best");
   app.add_option("--neighbors", neighbors, "candidate list length (0: scan the whole tour)");
   app.add_option("--max-removal", removal, "largest fraction of clusters removed by one LNS step");
   app.add_option("--threshold", threshold, "initial acceptance threshold (fraction of the best)");
@@ -50,7 +51,8 @@ int RunGtspSolve(int argc, char** argv) {
   options.max_iterations = max_iterations;
   options.target_cost = target;
   options.num_threads = threads;
-  if (time_limit_s < 0.0) throw InputError("--time-limit: expected seconds >= 0, found " + std::to_string(time_limit_s));
+  if (time_limit_s < 0.0)
+    throw InputError("--time-limit: expected seconds >= 0, found " + std::to_string(time_limit_s));
   const gtsp::Instance instance = gtsp::ReadGtspLib(file);
   gtsp::Tour warm;
   if (!warm_path.empty()) {
@@ -60,8 +62,9 @@ int RunGtspSolve(int argc, char** argv) {
   }
   const gtsp::SolveResult r = gtsp::Solve(instance, options, warm_path.empty() ? nullptr : &warm);
   if (!tour_out.empty()) {
-    std::string text = "NAME : " + instance.name + ".tour\nTYPE : TOUR\nDIMENSION : " +
-                       std::to_string(r.tour.size()) + "\nTOUR_SECTION\n";
+    std::string text = "NAME : " + instance.name +
+                       ".tour\nTYPE : TOUR\nDIMENSION : " + std::to_string(r.tour.size()) +
+                       "\nTOUR_SECTION\n";
     for (int v : r.tour) text += std::to_string(v + 1) + "\n";
     WriteFileAtomic(tour_out, text + "-1\nEOF\n");
   }
@@ -94,8 +97,10 @@ int RunGtspSolve(int argc, char** argv) {
 }
 
 int RunGtspExportAtsp(int argc, char** argv) {
-  CLI::App app("Writes the Noon-Bean ATSP (or, with --symmetric, its Jonker-Volgenant TSP) of a "
-               "GTSP-LIB instance in TSPLIB format.", argv[0]);
+  CLI::App app(
+      "Writes the Noon-Bean ATSP (or, with --symmetric, its Jonker-Volgenant TSP) of a "
+      "GTSP-LIB instance in TSPLIB format.",
+      argv[0]);
   std::string file, out;
   bool symmetric = false, json = false;
   app.add_option("FILE", file, "GTSP-LIB instance (.gtsp)")->required();
@@ -106,8 +111,8 @@ int RunGtspExportAtsp(int argc, char** argv) {
   const gtsp::Instance instance = gtsp::ReadGtspLib(file);
   gtsp::MatrixTsp tsp = gtsp::NoonBean(instance);
   if (symmetric) tsp = gtsp::JonkerVolgenant(tsp);
-  WriteFileAtomic(out, gtsp::FormatTsplib(tsp, instance.name + (symmetric ? ".stsp" : ".atsp"),
-                                          symmetric));
+  WriteFileAtomic(
+      out, gtsp::FormatTsplib(tsp, instance.name + (symmetric ? ".stsp" : ".atsp"), symmetric));
   if (json) {
     nlohmann::json j;
     j["out"] = out;

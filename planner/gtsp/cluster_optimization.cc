@@ -1,4 +1,5 @@
-// The exact cluster optimisation: a shortest path through the layered graph of a fixed cluster order.
+// The exact cluster optimisation: a shortest path through the layered graph of a fixed cluster
+// order.
 #include <limits>
 
 #include "planner/common/demand.h"

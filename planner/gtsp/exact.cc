@@ -22,7 +22,8 @@ ExactResult SolveExact(const Instance& instance, const ExactOptions& options) {
     if (instance.cluster(c).size() < instance.cluster(start).size()) start = c;
   }
   std::vector<int> others;  // cluster ids by mask bit
-  for (int c = 0; c < m; ++c) if (c != start) others.push_back(c);
+  for (int c = 0; c < m; ++c)
+    if (c != start) others.push_back(c);
   const int k = m - 1;
   // Compact vertex index over the non-start clusters, grouped by bit.
   std::vector<int> first(k + 1, 0), verts;
@@ -38,7 +39,8 @@ ExactResult SolveExact(const Instance& instance, const ExactOptions& options) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   std::vector<double> dp(masks * width);
   std::vector<int> bit_of(width);
-  for (int b = 0; b < k; ++b) for (int i = first[b]; i < first[b + 1]; ++i) bit_of[i] = b;
+  for (int b = 0; b < k; ++b)
+    for (int i = first[b]; i < first[b + 1]; ++i) bit_of[i] = b;
 
   double best = kInf;
   for (int s : instance.cluster(start)) {

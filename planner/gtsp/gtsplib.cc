@@ -122,21 +122,26 @@ long long ParseHeaderInt(const Lexer& lex, int at, const std::string& key, const
 void ReadExplicit(Lexer& lex, const std::string& format, int n, std::vector<double>& w) {
   w.assign(static_cast<std::size_t>(n) * n, 0.0);
   auto put = [&](int i, int j, bool mirror) {
-    const double v = lex.NextNumber("an edge weight (" + format + ", row " +
-                                    std::to_string(i + 1) + ")");
+    const double v =
+        lex.NextNumber("an edge weight (" + format + ", row " + std::to_string(i + 1) + ")");
     w[static_cast<std::size_t>(i) * n + j] = v;
     if (mirror) w[static_cast<std::size_t>(j) * n + i] = v;
   };
   if (format == "FULL_MATRIX") {
-    for (int i = 0; i < n; ++i) for (int j = 0; j < n; ++j) put(i, j, false);
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) put(i, j, false);
   } else if (format == "UPPER_ROW" || format == "LOWER_COL") {
-    for (int i = 0; i < n; ++i) for (int j = i + 1; j < n; ++j) put(i, j, true);
+    for (int i = 0; i < n; ++i)
+      for (int j = i + 1; j < n; ++j) put(i, j, true);
   } else if (format == "LOWER_ROW" || format == "UPPER_COL") {
-    for (int i = 0; i < n; ++i) for (int j = 0; j < i; ++j) put(i, j, true);
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < i; ++j) put(i, j, true);
   } else if (format == "UPPER_DIAG_ROW" || format == "LOWER_DIAG_COL") {
-    for (int i = 0; i < n; ++i) for (int j = i; j < n; ++j) put(i, j, true);
+    for (int i = 0; i < n; ++i)
+      for (int j = i; j < n; ++j) put(i, j, true);
   } else if (format == "LOWER_DIAG_ROW" || format == "UPPER_DIAG_COL") {
-    for (int i = 0; i < n; ++i) for (int j = 0; j <= i; ++j) put(i, j, true);
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j <= i; ++j) put(i, j, true);
   } else {
     lex.Fail("unsupported EDGE_WEIGHT_FORMAT '" + format +
              "' (expected FULL_MATRIX, UPPER_ROW, LOWER_ROW, UPPER_DIAG_ROW, LOWER_DIAG_ROW or a "
@@ -187,7 +192,8 @@ Instance ParseGtspLib(const std::string& text, const std::string& file,
         }
         if (keyword == "NODE_COORD_SECTION") have_coords = true;
       } else if (keyword == "EDGE_WEIGHT_SECTION") {
-        if (weight_format.empty()) lex.FailAt(at, "expected EDGE_WEIGHT_FORMAT before EDGE_WEIGHT_SECTION");
+        if (weight_format.empty())
+          lex.FailAt(at, "expected EDGE_WEIGHT_FORMAT before EDGE_WEIGHT_SECTION");
         ReadExplicit(lex, weight_format, static_cast<int>(n), weights);
         have_weights = true;
       } else {
@@ -242,8 +248,13 @@ Instance ParseGtspLib(const std::string& text, const std::string& file,
       // A few GTSP-LIB files omit the colon ("TYPE  AGTSP"): accept it for the known keys.
       key = Upper(token);
       value = Trim(Trim(line).substr(token.size()));
-      static const char* const kKeys[] = {"NAME", "TYPE", "COMMENT", "DIMENSION", "GTSP_SETS",
-                                          "EDGE_WEIGHT_TYPE", "EDGE_WEIGHT_FORMAT"};
+      static const char* const kKeys[] = {"NAME",
+                                          "TYPE",
+                                          "COMMENT",
+                                          "DIMENSION",
+                                          "GTSP_SETS",
+                                          "EDGE_WEIGHT_TYPE",
+                                          "EDGE_WEIGHT_FORMAT"};
       if (std::find(std::begin(kKeys), std::end(kKeys), key) == std::end(kKeys)) {
         lex.FailAt(at, "expected 'KEY : VALUE' or a section name, found '" + Trim(line) + "'");
       }
@@ -295,8 +306,8 @@ Instance ParseGtspLib(const std::string& text, const std::string& file,
       return Instance::Dense(static_cast<int>(n), std::move(cluster_of), std::move(weights));
     }
     if (!have_coords) {
-      lex.FailAt(weight_type_line, "EDGE_WEIGHT_TYPE " + weight_type_name +
-                                       " needs a NODE_COORD_SECTION");
+      lex.FailAt(weight_type_line,
+                 "EDGE_WEIGHT_TYPE " + weight_type_name + " needs a NODE_COORD_SECTION");
     }
     for (CoordNode& node : nodes) PrepareNode(wt, node);
     if (n <= options.max_dense_vertices) {

@@ -3,8 +3,8 @@
 /// GTSP-LIB files (Fischetti, Salazar & Toth 1997; Helsgaun 2015): a TSPLIB header plus `GTSP_SETS`
 /// and a `GTSP_SET_SECTION` ("set_id v₁ v₂ … -1" per set, 1-based ids). Supported edge weights:
 /// EUC_2D, CEIL_2D, ATT, GEO, GEOM (LKH's spherical metres) and EXPLICIT in FULL_MATRIX,
-/// LOWER_DIAG_ROW, LOWER_ROW, UPPER_ROW, UPPER_DIAG_ROW (and the *_COL forms), with TSPLIB's integer
-/// rounding, so that tour lengths match published optima.
+/// LOWER_DIAG_ROW, LOWER_ROW, UPPER_ROW, UPPER_DIAG_ROW (and the *_COL forms), with TSPLIB's
+/// integer rounding, so that tour lengths match published optima.
 #include <string>
 #include <vector>
 
@@ -25,7 +25,8 @@ Instance ParseGtspLib(const std::string& text, const std::string& file,
 /// Reads and parses a GTSP-LIB file. @throws InputError (missing file or malformed content).
 Instance ReadGtspLib(const std::string& path, const GtspLibOptions& options = {});
 
-/// GTSP-LIB text of `instance`: EXPLICIT FULL_MATRIX (TYPE GTSP or AGTSP), costs rounded to integers.
+/// GTSP-LIB text of `instance`: EXPLICIT FULL_MATRIX (TYPE GTSP or AGTSP), costs rounded to
+/// integers.
 /// @throws InputError if the instance has non-integral costs or more than 20000 vertices.
 std::string FormatGtspLib(const Instance& instance, const std::string& name);
 /// Writes FormatGtspLib() to `path` atomically.

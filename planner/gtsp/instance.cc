@@ -8,7 +8,8 @@
 
 namespace manitour::gtsp {
 
-// Direct-mapped cache of callback costs. Entries are guarded by striped mutexes, so threads share it.
+// Direct-mapped cache of callback costs. Entries are guarded by striped mutexes, so threads share
+// it.
 struct Instance::Cache {
   struct Entry {
     uint64_t key = ~0ull;
@@ -31,11 +32,12 @@ Instance& Instance::operator=(Instance&&) noexcept = default;
 Instance::~Instance() = default;
 
 void Instance::SetClusters(int n, std::vector<int> cluster_of_vertex) {
-  if (n < 1) throw InputError("GTSP instance: expected at least 1 vertex, found " + std::to_string(n));
+  if (n < 1)
+    throw InputError("GTSP instance: expected at least 1 vertex, found " + std::to_string(n));
   if (static_cast<int>(cluster_of_vertex.size()) != n) {
     throw InputError("GTSP instance: cluster_of_vertex has " +
-                     std::to_string(cluster_of_vertex.size()) + " entries, expected n = " +
-                     std::to_string(n));
+                     std::to_string(cluster_of_vertex.size()) +
+                     " entries, expected n = " + std::to_string(n));
   }
   int m = 0;
   for (int v = 0; v < n; ++v) {

@@ -1,8 +1,9 @@
 #pragma once
 /// @file
-/// A Generalized TSP instance (thesis §6.2): n vertices partitioned into m clusters, with symmetric or
-/// asymmetric arc costs given by an oracle — a dense n×n matrix where it fits, or a callback (with an
-/// optional cache) where it does not. A tour visits every cluster exactly once, through one vertex.
+/// A Generalized TSP instance (thesis §6.2): n vertices partitioned into m clusters, with symmetric
+/// or asymmetric arc costs given by an oracle — a dense n×n matrix where it fits, or a callback
+/// (with an optional cache) where it does not. A tour visits every cluster exactly once, through
+/// one vertex.
 #include <atomic>
 #include <cstdint>
 #include <functional>
@@ -76,8 +77,8 @@ class Instance {
   std::unique_ptr<Cache> cache_;
 };
 
-/// Why a tour is not a valid GTSP tour of `instance`, or "" if it is (m entries, each a vertex id in
-/// [0, n), every cluster exactly once).
+/// Why a tour is not a valid GTSP tour of `instance`, or "" if it is (m entries, each a vertex id
+/// in [0, n), every cluster exactly once).
 std::string TourProblem(const Instance& instance, const Tour& tour);
 /// True iff TourProblem(instance, tour) is empty.
 bool IsValidTour(const Instance& instance, const Tour& tour);

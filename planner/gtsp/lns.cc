@@ -102,8 +102,10 @@ void RemoveClusters(const Instance& inst, Removal how, int k, std::mt19937_64& r
   Tour kept;
   kept.reserve(m - k);
   for (int i = 0; i < m; ++i) {
-    if (drop[i]) removed.push_back(inst.cluster_of(tour[i]));
-    else kept.push_back(tour[i]);
+    if (drop[i])
+      removed.push_back(inst.cluster_of(tour[i]));
+    else
+      kept.push_back(tour[i]);
   }
   tour.swap(kept);
 }

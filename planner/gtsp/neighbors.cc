@@ -26,8 +26,8 @@ ClusterNeighbors ComputeNeighbors(const Instance& inst, int k, const Deadline& d
       for (int u : inst.cluster(a)) {
         for (int v = 0; v < n; ++v) {
           const int b = inst.cluster_of(v);
-          const double d = inst.symmetric() ? inst.Cost(u, v)
-                                            : std::min(inst.Cost(u, v), inst.Cost(v, u));
+          const double d =
+              inst.symmetric() ? inst.Cost(u, v) : std::min(inst.Cost(u, v), inst.Cost(v, u));
           if (d < row[b]) row[b] = d;
         }
       }
@@ -40,9 +40,8 @@ ClusterNeighbors ComputeNeighbors(const Instance& inst, int k, const Deadline& d
     }
     row[a] = kInf;
     for (int b = 0; b < m; ++b) idx[b] = b;
-    std::partial_sort(idx.begin(), idx.begin() + k, idx.end(), [&](int x, int y) {
-      return row[x] < row[y] || (row[x] == row[y] && x < y);
-    });
+    std::partial_sort(idx.begin(), idx.begin() + k, idx.end(),
+                      [&](int x, int y) { return row[x] < row[y] || (row[x] == row[y] && x < y); });
     std::copy(idx.begin(), idx.begin() + k, list.begin() + static_cast<std::size_t>(a) * k);
   }
   out.k = k;

@@ -11,7 +11,8 @@
 
 namespace manitour::gtsp::internal {
 
-/// A wall-clock deadline plus an optional shared stop flag (set when another thread hit the target).
+/// A wall-clock deadline plus an optional shared stop flag (set when another thread hit the
+/// target).
 class Deadline {
  public:
   using Clock = std::chrono::steady_clock;
@@ -37,8 +38,8 @@ struct ClusterNeighbors {
 ClusterNeighbors ComputeNeighbors(const Instance& instance, int k, const Deadline& deadline);
 
 /// Local search over a tour: cluster re-insertion with the best vertex (GLNS "move"), 2-opt (with
-/// prefix sums, so asymmetric costs are exact), or-opt of 2–3 clusters in both orientations, and the
-/// exact cluster optimisation, driven by a queue of "dirty" clusters (don't-look bits).
+/// prefix sums, so asymmetric costs are exact), or-opt of 2–3 clusters in both orientations, and
+/// the exact cluster optimisation, driven by a queue of "dirty" clusters (don't-look bits).
 class LocalSearch {
  public:
   LocalSearch(const Instance& instance, const ClusterNeighbors& neighbors);

@@ -1,4 +1,5 @@
-// The heuristic solver: iterated large-neighbourhood search with local search, one chain per thread.
+// The heuristic solver: iterated large-neighbourhood search with local search, one chain per
+// thread.
 #include "planner/gtsp/solver.h"
 
 #include <algorithm>
@@ -96,8 +97,8 @@ ChainResult RunChain(const ChainSetup& s, uint64_t seed) {
     r.best_time_s = Seconds(s.start, Clock::now());
   }
   // Small instances need relatively larger removals to leave a local optimum.
-  const int kmax = std::max(std::min(m - 1, 6),
-                            static_cast<int>(std::lround(o.max_removal_fraction * m)));
+  const int kmax =
+      std::max(std::min(m - 1, 6), static_cast<int>(std::lround(o.max_removal_fraction * m)));
   const int size_limits[3] = {std::max(1, std::min(kmax, m / 20)),
                               std::max(1, std::min(kmax, m / 7)), kmax};
   Adaptive removal(static_cast<int>(Removal::kCount));
@@ -130,8 +131,7 @@ ChainResult RunChain(const ChainSetup& s, uint64_t seed) {
     const int k = std::uniform_int_distribution<int>(lo, size_limits[sop])(rng);
     cand = cur;
     internal::RemoveClusters(inst, static_cast<Removal>(rop), k, rng, cand, removed);
-    internal::InsertClusters(inst, *s.neighbors, static_cast<Insertion>(iop), rng, cand,
-                             removed);
+    internal::InsertClusters(inst, *s.neighbors, static_cast<Insertion>(iop), rng, cand, removed);
     for (int i = 0; i < m; ++i) pos[inst.cluster_of(cand[i])] = i;
     dirty.clear();
     for (int c : removed) {
@@ -141,10 +141,9 @@ ChainResult RunChain(const ChainSetup& s, uint64_t seed) {
     }
     local.Run(cand, dirty, deadline);
     const double c = TourCost(inst, cand);
-    const double progress =
-        o.max_iterations > 0
-            ? static_cast<double>(r.iterations) / static_cast<double>(o.max_iterations)
-            : Seconds(s.start, Clock::now()) / s.time_limit_s;
+    const double progress = o.max_iterations > 0 ? static_cast<double>(r.iterations) /
+                                                       static_cast<double>(o.max_iterations)
+                                                 : Seconds(s.start, Clock::now()) / s.time_limit_s;
     const double threshold = o.initial_threshold * std::max(0.0, 1.0 - progress);
     double score = 0.0;
     ++since_best;
@@ -162,6 +161,7 @@ ChainResult RunChain(const ChainSetup& s, uint64_t seed) {
       cur.swap(cand);
       cur_cost = c;
     } else if (c <= r.best_cost + threshold * std::fabs(r.best_cost) && c > cur_cost + eps) {
+      // Worse, but within the threshold of the best: accepted (equal-cost tours are not).
       score = std::max(score, 0.5);
       cur.swap(cand);
       cur_cost = c;
@@ -211,8 +211,8 @@ SolveResult Solve(const Instance& instance, const SolverOptions& options, const 
   setup.options = &options;
   setup.warm = warm_start;
   setup.start = start;
-  setup.time_limit_s = options.time_limit_s > 0.0 ? options.time_limit_s
-                                                  : options.time_per_cluster_s * m;
+  setup.time_limit_s =
+      options.time_limit_s > 0.0 ? options.time_limit_s : options.time_per_cluster_s * m;
   setup.stagnation_limit =
       options.stagnation_iterations > 0
           ? options.stagnation_iterations

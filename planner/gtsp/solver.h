@@ -1,12 +1,12 @@
 #pragma once
 /// @file
-/// The heuristic GTSP solver (thesis §6.2, §7.3; in the family of GLNS, Smith & Imeson 2017, and the
-/// GK memetic algorithm, Gutin & Karapetyan 2010). Iterated large-neighbourhood search: removal of
-/// clusters (random, segment, worst, related) and re-insertion that picks the best vertex of each
-/// cluster, a local search over the cluster order with vertex re-selection (2-opt, or-opt, cluster
-/// re-insertion), and the exact cluster optimisation (layered shortest path for a fixed order);
-/// acceptance by a decreasing threshold and adaptive operator weights. Every intermediate solution is
-/// a valid GTSP tour.
+/// The heuristic GTSP solver (thesis §6.2, §7.3; in the family of GLNS, Smith & Imeson 2017, and
+/// the GK memetic algorithm, Gutin & Karapetyan 2010). Iterated large-neighbourhood search: removal
+/// of clusters (random, segment, worst, related) and re-insertion that picks the best vertex of
+/// each cluster, a local search over the cluster order with vertex re-selection (2-opt, or-opt,
+/// cluster re-insertion), and the exact cluster optimisation (layered shortest path for a fixed
+/// order); acceptance by a decreasing threshold and adaptive operator weights. Every intermediate
+/// solution is a valid GTSP tour.
 #include <cstdint>
 #include <string>
 
@@ -64,12 +64,12 @@ const char* ToString(StopReason reason);
 
 /// Result of Solve(): always a valid tour.
 struct SolveResult {
-  Tour tour;                 ///< best tour found (0-based vertex ids, one per cluster)
-  double cost = 0.0;         ///< TourCost(instance, tour)
-  int64_t iterations = 0;    ///< LNS iterations, summed over threads
-  double time_s = 0.0;       ///< wall-clock time of the solve
-  double best_time_s = 0.0;  ///< when the best tour was first found (s after start)
-  double initial_cost = 0.0; ///< cost of the first complete tour (the warm start if given)
+  Tour tour;                  ///< best tour found (0-based vertex ids, one per cluster)
+  double cost = 0.0;          ///< TourCost(instance, tour)
+  int64_t iterations = 0;     ///< LNS iterations, summed over threads
+  double time_s = 0.0;        ///< wall-clock time of the solve
+  double best_time_s = 0.0;   ///< when the best tour was first found (s after start)
+  double initial_cost = 0.0;  ///< cost of the first complete tour (the warm start if given)
   StopReason stop = StopReason::kTimeLimit;
 };
 
@@ -79,10 +79,10 @@ struct SolveResult {
 SolveResult Solve(const Instance& instance, const SolverOptions& options = SolverOptions::Default(),
                   const Tour* warm_start = nullptr);
 
-/// The exact cluster optimisation (GK's "CO"): for the cluster order of `tour`, chooses the vertex of
-/// every cluster that minimises the tour length, by a shortest path through the layered graph of the
-/// clusters (from each vertex of the smallest cluster). O(min |C| · Σ|C_i||C_i+1|). Returns the new
-/// cost; `tour` keeps its cluster order.
+/// The exact cluster optimisation (GK's "CO"): for the cluster order of `tour`, chooses the vertex
+/// of every cluster that minimises the tour length, by a shortest path through the layered graph of
+/// the clusters (from each vertex of the smallest cluster). O(min |C| · Σ|C_i||C_i+1|). Returns the
+/// new cost; `tour` keeps its cluster order.
 double OptimizeVertices(const Instance& instance, Tour& tour);
 
 }  // namespace manitour::gtsp

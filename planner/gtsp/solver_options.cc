@@ -33,7 +33,8 @@ void SolverOptions::Validate() const {
     throw InputError("SolverOptions." + field + ": expected " + expected + ", found " +
                      std::to_string(found));
   };
-  if (!(time_limit_s >= 0.0) || !std::isfinite(time_limit_s)) fail("time_limit_s", "a finite value >= 0", time_limit_s);
+  if (!(time_limit_s >= 0.0) || !std::isfinite(time_limit_s))
+    fail("time_limit_s", "a finite value >= 0", time_limit_s);
   if (!(time_per_cluster_s > 0.0) || !std::isfinite(time_per_cluster_s)) {
     fail("time_per_cluster_s", "a finite value > 0", time_per_cluster_s);
   }
@@ -41,7 +42,8 @@ void SolverOptions::Validate() const {
   if (stagnation_iterations < 0) {
     fail("stagnation_iterations", ">= 0", static_cast<double>(stagnation_iterations));
   }
-  if (!(stagnation_per_cluster >= 0.0)) fail("stagnation_per_cluster", ">= 0", stagnation_per_cluster);
+  if (!(stagnation_per_cluster >= 0.0))
+    fail("stagnation_per_cluster", ">= 0", stagnation_per_cluster);
   if (std::isnan(target_cost)) fail("target_cost", "a number", target_cost);
   if (num_threads < 1 || num_threads > 256) fail("num_threads", "in [1, 256]", num_threads);
   if (!(max_removal_fraction > 0.0 && max_removal_fraction <= 1.0)) {
@@ -51,16 +53,22 @@ void SolverOptions::Validate() const {
     fail("initial_threshold", "in [0, 1)", initial_threshold);
   }
   if (neighbors < 0) fail("neighbors", ">= 0", neighbors);
-  if (restart_iterations < 0) fail("restart_iterations", ">= 0", static_cast<double>(restart_iterations));
+  if (restart_iterations < 0)
+    fail("restart_iterations", ">= 0", static_cast<double>(restart_iterations));
 }
 
 const char* ToString(StopReason reason) {
   switch (reason) {
-    case StopReason::kTimeLimit: return "time_limit";
-    case StopReason::kIterationLimit: return "iteration_limit";
-    case StopReason::kTargetReached: return "target_reached";
-    case StopReason::kStagnation: return "stagnation";
-    case StopReason::kTrivial: return "trivial";
+    case StopReason::kTimeLimit:
+      return "time_limit";
+    case StopReason::kIterationLimit:
+      return "iteration_limit";
+    case StopReason::kTargetReached:
+      return "target_reached";
+    case StopReason::kStagnation:
+      return "stagnation";
+    case StopReason::kTrivial:
+      return "trivial";
   }
   return "unknown";
 }

@@ -57,7 +57,8 @@ MatrixTsp JonkerVolgenant(const MatrixTsp& atsp) {
   const int n = atsp.n;
   int64_t max_abs = 0;
   for (int i = 0; i < n; ++i) {
-    for (int j = 0; j < n; ++j) if (i != j) max_abs = std::max(max_abs, std::abs(atsp.At(i, j)));
+    for (int j = 0; j < n; ++j)
+      if (i != j) max_abs = std::max(max_abs, std::abs(atsp.At(i, j)));
   }
   const int64_t big = static_cast<int64_t>(n) * max_abs + 1;
   const int64_t inf = 2 * (static_cast<int64_t>(n) + 1) * big;

@@ -18,13 +18,20 @@ double Nint(double x) { return static_cast<double>(static_cast<long long>(x + 0.
 }  // namespace
 
 bool ParseEdgeWeightType(const std::string& name, EdgeWeightType& type) {
-  if (name == "EUC_2D") type = EdgeWeightType::kEuc2d;
-  else if (name == "CEIL_2D") type = EdgeWeightType::kCeil2d;
-  else if (name == "ATT") type = EdgeWeightType::kAtt;
-  else if (name == "GEO") type = EdgeWeightType::kGeo;
-  else if (name == "GEOM") type = EdgeWeightType::kGeom;
-  else if (name == "EXPLICIT") type = EdgeWeightType::kExplicit;
-  else return false;
+  if (name == "EUC_2D")
+    type = EdgeWeightType::kEuc2d;
+  else if (name == "CEIL_2D")
+    type = EdgeWeightType::kCeil2d;
+  else if (name == "ATT")
+    type = EdgeWeightType::kAtt;
+  else if (name == "GEO")
+    type = EdgeWeightType::kGeo;
+  else if (name == "GEOM")
+    type = EdgeWeightType::kGeom;
+  else if (name == "EXPLICIT")
+    type = EdgeWeightType::kExplicit;
+  else
+    return false;
   return true;
 }
 

@@ -14,7 +14,8 @@ namespace {
 using testing::RunManitour;
 
 std::string Instance(const std::string& name) {
-  return std::string(MANITOUR_SOURCE_DIR) + "/../shared/instances/gtsplib/GTSPLIB/" + name + ".gtsp";
+  return std::string(MANITOUR_SOURCE_DIR) + "/../shared/instances/gtsplib/GTSPLIB/" + name +
+         ".gtsp";
 }
 
 TEST(GtspCliTest, SolvePrintsTheJsonContract) {
@@ -37,7 +38,9 @@ TEST(GtspCliTest, SolvePrintsTheJsonContract) {
 TEST(GtspCliTest, WarmStartFromATourFile) {
   const std::string tour = std::string(MANITOUR_BINARY_DIR) + "/gtsp_cli_test.tour";
   ASSERT_EQ(RunManitour("gtsp solve " + Instance("20kroA100") +
-                        " --max-iterations 5 --time-limit 30 --tour-out " + tour).status, 0);
+                        " --max-iterations 5 --time-limit 30 --tour-out " + tour)
+                .status,
+            0);
   const auto r = RunManitour("gtsp solve " + Instance("20kroA100") + " --json --warm-start " +
                                  tour + " --max-iterations 1 --time-limit 30",
                              false);
@@ -62,7 +65,8 @@ TEST(GtspCliTest, MalformedFileIsExitTwoNamingTheLine) {
 
 TEST(GtspCliTest, ExportAtspWritesTsplib) {
   const std::string out = std::string(MANITOUR_BINARY_DIR) + "/gtsp_cli_test.atsp";
-  const auto r = RunManitour("gtsp export-atsp " + Instance("4br17") + " " + out + " --json", false);
+  const auto r =
+      RunManitour("gtsp export-atsp " + Instance("4br17") + " " + out + " --json", false);
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_EQ(nlohmann::json::parse(r.output)["nodes"], 17);
   const gtsp::Instance back = gtsp::ReadGtspLib(out);

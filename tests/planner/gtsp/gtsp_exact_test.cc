@@ -1,11 +1,10 @@
-#include "planner/gtsp/exact.h"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <limits>
 #include <numeric>
 
+#include "planner/gtsp/exact.h"
 #include "planner/gtsp/gtsplib.h"
 #include "tests/planner/gtsp/test_instances.h"
 
@@ -58,9 +57,9 @@ TEST(GtspExactTest, RefusesLargeInstances) {
 // reader's formats and TSPLIB rounding (GEO, ATT, explicit matrices, asymmetric instances).
 TEST(GtspExactTest, MatchesOptimumTableOnSmallGtspLib) {
   const std::vector<std::string> names = {
-      "3burma14", "4br17",   "4gr17",   "4ulysses16", "5gr21",      "5gr24",  "5ulysses22",
-      "6bayg29",  "6bays29", "6fri26",  "7ftv33",     "8ftv35",     "8ftv38", "9dantzig42",
-      "9p43",     "10att48", "10gr48",  "10hk48",     "10ry48p"};
+      "3burma14", "4br17",   "4gr17",  "4ulysses16", "5gr21",  "5gr24",  "5ulysses22",
+      "6bayg29",  "6bays29", "6fri26", "7ftv33",     "8ftv35", "8ftv38", "9dantzig42",
+      "9p43",     "10att48", "10gr48", "10hk48",     "10ry48p"};
   for (const std::string& name : names) {
     const double value = testing::TableOptimum(name);
     ASSERT_GT(value, 0.0) << name << " not in the optimum table";

@@ -1,16 +1,20 @@
-#include "planner/gtsp/gtsplib.h"
-
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <regex>
 
 #include "planner/common/error.h"
+#include "planner/gtsp/gtsplib.h"
 #include "planner/gtsp/tsplib_distance.h"
 #include "tests/planner/gtsp/test_instances.h"
 
 namespace manitour::gtsp {
 namespace {
+
+// True iff `message` starts with `prefix` (std::regex trips GCC 12's -Wmaybe-uninitialized
+// under the sanitizers).
+bool StartsWith(const std::string& message, const std::string& prefix) {
+  return message.compare(0, prefix.size(), prefix) == 0;
+}
 
 std::string ErrorOf(const std::string& text) {
   try {
@@ -39,14 +43,15 @@ TEST(GtspLibTest, ParsesCoordinatesWithTsplibRounding) {
 
 TEST(GtspLibTest, DistanceFunctionsFollowTsplib) {
   CoordNode a{0, 0}, b{3, 4.1}, c{10, 0};
-  EXPECT_EQ(TsplibDistance(EdgeWeightType::kEuc2d, a, b), 5.0);   // 5.08
+  EXPECT_EQ(TsplibDistance(EdgeWeightType::kEuc2d, a, b), 5.0);  // 5.08
   EXPECT_EQ(TsplibDistance(EdgeWeightType::kCeil2d, a, b), 6.0);
-  EXPECT_EQ(TsplibDistance(EdgeWeightType::kAtt, a, c), 4.0);     // sqrt(10) = 3.16 → 4
+  EXPECT_EQ(TsplibDistance(EdgeWeightType::kAtt, a, c), 4.0);  // sqrt(10) = 3.16 → 4
 }
 
 TEST(GtspLibTest, ExplicitFormatsDescribeTheSameMatrix) {
   // The symmetric matrix [[0,1,2],[1,0,3],[2,3,0]] in four formats.
-  const std::string head = "TYPE : GTSP\nDIMENSION : 3\nGTSP_SETS : 2\nEDGE_WEIGHT_TYPE : EXPLICIT\n";
+  const std::string head =
+      "TYPE : GTSP\nDIMENSION : 3\nGTSP_SETS : 2\nEDGE_WEIGHT_TYPE : EXPLICIT\n";
   const std::string sets = "GTSP_SET_SECTION\n1 1 -1\n2 2 3 -1\nEOF\n";
   const std::vector<std::pair<std::string, std::string>> forms = {
       {"FULL_MATRIX", "0 1 2\n1 0 3\n2 3 0\n"},
@@ -55,9 +60,8 @@ TEST(GtspLibTest, ExplicitFormatsDescribeTheSameMatrix) {
       {"UPPER_DIAG_ROW", "0 1 2\n0 3\n0\n"},
       {"LOWER_ROW", "1\n2 3\n"}};
   for (const auto& [format, body] : forms) {
-    const Instance dut = ParseGtspLib(head + "EDGE_WEIGHT_FORMAT : " + format +
-                                          "\nEDGE_WEIGHT_SECTION\n" + body + sets,
-                                      format);
+    const Instance dut = ParseGtspLib(
+        head + "EDGE_WEIGHT_FORMAT : " + format + "\nEDGE_WEIGHT_SECTION\n" + body + sets, format);
     EXPECT_EQ(dut.Cost(0, 1), 1.0) << format;
     EXPECT_EQ(dut.Cost(2, 0), 2.0) << format;
     EXPECT_EQ(dut.Cost(1, 2), 3.0) << format;
@@ -67,25 +71,26 @@ TEST(GtspLibTest, ExplicitFormatsDescribeTheSameMatrix) {
 
 TEST(GtspLibTest, ParseErrorsNameTheLine) {
   const std::string coords_bad = "NODE_COORD_SECTION\n1 0 0\n2 3 x\n3 0 1.5\n4 6 8\n";
-  EXPECT_TRUE(std::regex_search(ErrorOf(std::string(kHeader) + coords_bad + kSets),
-                                std::regex("^bad\\.gtsp:8: expected the y coordinate of node 2, "
-                                           "found 'x'")));
+  EXPECT_TRUE(StartsWith(ErrorOf(std::string(kHeader) + coords_bad + kSets),
+                         "bad.gtsp:8: expected the y coordinate of node 2, "
+                         "found 'x'"));
   const std::string sets_bad = "GTSP_SET_SECTION\n1 1 3 -1\n2 2 9 -1\nEOF\n";
-  EXPECT_TRUE(std::regex_search(ErrorOf(std::string(kHeader) + kCoords + sets_bad),
-                                std::regex("^bad\\.gtsp:13: expected a vertex id in \\[1, 4\\]")));
+  EXPECT_TRUE(StartsWith(ErrorOf(std::string(kHeader) + kCoords + sets_bad),
+                         "bad.gtsp:13: expected a vertex id in [1, 4]"));
   const std::string sets_dup = "GTSP_SET_SECTION\n1 1 3 -1\n2 2 3 4 -1\nEOF\n";
-  EXPECT_TRUE(std::regex_search(ErrorOf(std::string(kHeader) + kCoords + sets_dup),
-                                std::regex("^bad\\.gtsp:13: vertex 3 is in set 1 and again")));
-  EXPECT_TRUE(std::regex_search(ErrorOf("NAME : x\nDIMENSION : many\n"),
-                                std::regex("^bad\\.gtsp:2: expected a positive integer for "
-                                           "DIMENSION, found 'many'")));
-  EXPECT_TRUE(std::regex_search(ErrorOf("NAME : x\nEDGE_WEIGHT_TYPE : XRAY1\n"),
-                                std::regex("^bad\\.gtsp:2: unsupported EDGE_WEIGHT_TYPE 'XRAY1'")));
-  EXPECT_TRUE(std::regex_search(ErrorOf("NAME : x\nWHAT IS THIS\n"),
-                                std::regex("^bad\\.gtsp:2: expected 'KEY : VALUE'")));
+  EXPECT_TRUE(StartsWith(ErrorOf(std::string(kHeader) + kCoords + sets_dup),
+                         "bad.gtsp:13: vertex 3 is in set 1 and again"));
+  EXPECT_TRUE(StartsWith(ErrorOf("NAME : x\nDIMENSION : many\n"),
+                         "bad.gtsp:2: expected a positive integer for "
+                         "DIMENSION, found 'many'"));
+  EXPECT_TRUE(StartsWith(ErrorOf("NAME : x\nEDGE_WEIGHT_TYPE : XRAY1\n"),
+                         "bad.gtsp:2: unsupported EDGE_WEIGHT_TYPE 'XRAY1'"));
+  EXPECT_TRUE(
+      StartsWith(ErrorOf("NAME : x\nWHAT IS THIS\n"), "bad.gtsp:2: expected 'KEY : VALUE'"));
   // Truncated: the file ends inside the coordinate section.
-  EXPECT_TRUE(std::regex_search(ErrorOf(std::string(kHeader) + "NODE_COORD_SECTION\n1 0 0\n"),
-                                std::regex("^bad\\.gtsp:\\d+: expected a node id, found the end")));
+  const std::string truncated = ErrorOf(std::string(kHeader) + "NODE_COORD_SECTION\n1 0 0\n");
+  EXPECT_TRUE(StartsWith(truncated, "bad.gtsp:"));
+  EXPECT_NE(truncated.find("expected a node id, found the end of the file"), std::string::npos);
   EXPECT_THROW(ReadGtspLib("/nonexistent/x.gtsp"), InputError);
 }
 
@@ -97,7 +102,9 @@ TEST(GtspLibTest, WriteThenReadGivesTheSameInstance) {
   for (int u = 0; u < 9; ++u) {
     EXPECT_EQ(b.cluster_of(u), a.cluster_of(u));
     for (int v = 0; v < 9; ++v) {
-      if (u != v) { EXPECT_EQ(b.Cost(u, v), a.Cost(u, v)); }
+      if (u != v) {
+        EXPECT_EQ(b.Cost(u, v), a.Cost(u, v));
+      }
     }
   }
 }

@@ -1,10 +1,9 @@
-#include "planner/gtsp/instance.h"
-
 #include <gtest/gtest.h>
 
 #include <atomic>
 
 #include "planner/common/error.h"
+#include "planner/gtsp/instance.h"
 #include "tests/planner/gtsp/test_instances.h"
 
 namespace manitour::gtsp {
@@ -27,7 +26,8 @@ TEST(GtspInstanceTest, DenseDetectsSymmetryAndGroupsClusters) {
 TEST(GtspInstanceTest, TourValidityAndCost) {
   // Three clusters {0,1}, {2}, {3,4} on a line: cost |u - v|.
   std::vector<double> cost(25);
-  for (int u = 0; u < 5; ++u) for (int v = 0; v < 5; ++v) cost[u * 5 + v] = std::abs(u - v);
+  for (int u = 0; u < 5; ++u)
+    for (int v = 0; v < 5; ++v) cost[u * 5 + v] = std::abs(u - v);
   const Instance dut = Instance::Dense(5, {0, 0, 1, 2, 2}, cost);
   EXPECT_TRUE(IsValidTour(dut, {1, 2, 3}));
   EXPECT_DOUBLE_EQ(TourCost(dut, {1, 2, 3}), 1 + 1 + 2);

@@ -1,10 +1,9 @@
-#include "planner/gtsp/solver.h"
-
 #include <gtest/gtest.h>
 
 #include "planner/common/error.h"
 #include "planner/gtsp/exact.h"
 #include "planner/gtsp/gtsplib.h"
+#include "planner/gtsp/solver.h"
 #include "tests/planner/gtsp/test_instances.h"
 
 namespace manitour::gtsp {

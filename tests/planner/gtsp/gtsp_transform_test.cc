@@ -1,9 +1,8 @@
-#include "planner/gtsp/transform.h"
-
 #include <gtest/gtest.h>
 
 #include "planner/gtsp/exact.h"
 #include "planner/gtsp/gtsplib.h"
+#include "planner/gtsp/transform.h"
 #include "tests/planner/gtsp/test_instances.h"
 
 namespace manitour::gtsp {
@@ -79,7 +78,9 @@ TEST(GtspTransformTest, TsplibTextReadsBackAsTheSameMatrix) {
   ASSERT_EQ(back.num_vertices(), 8);
   for (int i = 0; i < 8; ++i) {
     for (int j = 0; j < 8; ++j) {
-      if (i != j) { EXPECT_EQ(back.Cost(i, j), atsp.At(i, j)); }
+      if (i != j) {
+        EXPECT_EQ(back.Cost(i, j), atsp.At(i, j));
+      }
     }
   }
 }

@@ -10,7 +10,8 @@
 
 namespace manitour::gtsp::testing {
 
-/// Random instance: n vertices in m non-empty clusters, integer costs in [1, 100]; symmetric or not.
+/// Random instance: n vertices in m non-empty clusters, integer costs in [1, 100]; symmetric or
+/// not.
 inline Instance RandomInstance(int n, int m, bool symmetric, uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::vector<int> cluster(n);
@@ -22,8 +23,10 @@ inline Instance RandomInstance(int n, int m, bool symmetric, uint64_t seed) {
   for (int u = 0; u < n; ++u) {
     for (int v = 0; v < n; ++v) {
       if (u == v) continue;
-      if (symmetric && v < u) cost[u * n + v] = cost[v * n + u];
-      else cost[u * n + v] = w(rng);
+      if (symmetric && v < u)
+        cost[u * n + v] = cost[v * n + u];
+      else
+        cost[u * n + v] = w(rng);
     }
   }
   return Instance::Dense(n, cluster, cost);
