@@ -56,12 +56,11 @@ DataPtr MujocoCollisionChecker::Collide(const mjModel& m,
   return d;
 }
 
-bool MujocoCollisionChecker::Counts(const mjModel& m, const mjContact& c, bool with_margin) const {
+bool MujocoCollisionChecker::Counts(const mjContact& c, bool with_margin) const {
+  // With a margin, the robot's floor contacts count only on penetration: the base stands on it.
   if (!with_margin) return true;
   const int floor = scene_->floor_geom();
-  if (c.geom1 == floor || c.geom2 == floor) return c.dist < 0;
-  (void)m;
-  return true;
+  return (c.geom1 != floor && c.geom2 != floor) || c.dist < 0;
 }
 
 bool MujocoCollisionChecker::IsFreeWithMargin(const Eigen::Ref<const Eigen::VectorXd>& q,
@@ -75,7 +74,7 @@ bool MujocoCollisionChecker::IsFreeWithMargin(const Eigen::Ref<const Eigen::Vect
   bool free = true;
   for (int i = 0; i < d->ncon && free; ++i) {
     const mjContact& c = d->contact[i];
-    if (!Counts(m, c, margin_m > 0)) continue;
+    if (!Counts(c, margin_m > 0)) continue;
     free = false;
     if (pair) {
       *pair = {scene_->BodyName(m.geom_bodyid[c.geom1]), scene_->BodyName(m.geom_bodyid[c.geom2])};
@@ -98,7 +97,7 @@ std::vector<SceneContact> MujocoCollisionChecker::Contacts(
   DataPtr d = Collide(m, q);
   for (int i = 0; i < d->ncon; ++i) {
     const mjContact& c = d->contact[i];
-    if (!Counts(m, c, margin_m > 0)) continue;
+    if (!Counts(c, margin_m > 0)) continue;
     const int b1 = m.geom_bodyid[c.geom1], b2 = m.geom_bodyid[c.geom2];
     out.push_back({scene_->BodyName(b1), scene_->BodyName(b2), scene_->Kind(b1), scene_->Kind(b2),
                    c.dist, Eigen::Vector3d(c.pos[0], c.pos[1], c.pos[2])});

@@ -57,7 +57,7 @@ class MujocoCollisionChecker : public CollisionChecker {
   void Return(DataPtr data) const;
   // Runs kinematics + collision at q; returns the data (to be returned to the pool).
   DataPtr Collide(const mjModel& m, const Eigen::Ref<const Eigen::VectorXd>& q) const;
-  bool Counts(const mjModel& m, const mjContact& c, bool with_margin) const;
+  bool Counts(const mjContact& c, bool with_margin) const;
 
   std::shared_ptr<const Scene> scene_;
   std::vector<std::string> joint_names_;

@@ -29,22 +29,27 @@ std::string Quote(const std::string& s) {
   return out + "'";
 }
 
+// Checked before the renderer (and its GL context) is made.
+const VideoOptions& Validated(const VideoOptions& options) {
+  if (!(options.fps > 0 && options.fps <= 240)) {
+    throw InputError("video fps must be in (0, 240], found " + std::to_string(options.fps));
+  }
+  if (!options.mp4_path.empty() && (options.render.width % 2 || options.render.height % 2)) {
+    throw InputError("video width and height must be even for H.264, found " +
+                     std::to_string(options.render.width) + "x" +
+                     std::to_string(options.render.height));
+  }
+  return options;
+}
+
 }  // namespace
 
 VideoRecorder::VideoRecorder(const Scene& scene, const VideoOptions& options)
     : scene_(scene),
-      options_(options),
+      options_(Validated(options)),
       renderer_(scene.model(), options.render),
       overview_(OverviewCamera(scene)) {
-  if (!(options.fps > 0 && options.fps <= 240)) {
-    throw InputError("video fps must be in (0, 240], found " + std::to_string(options.fps));
-  }
   if (!options.mp4_path.empty()) {
-    if (options.render.width % 2 || options.render.height % 2) {
-      throw InputError("video width and height must be even for H.264, found " +
-                       std::to_string(options.render.width) + "x" +
-                       std::to_string(options.render.height));
-    }
     const fs::path out(options.mp4_path);
     if (out.has_parent_path()) fs::create_directories(out.parent_path());
     tmp_path_ = options.mp4_path + ".tmp." + std::to_string(::getpid()) + ".mp4";

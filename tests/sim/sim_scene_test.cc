@@ -19,7 +19,7 @@ using testing::TiagoHome;
 using testing::TiagoModel;
 using testing::TiagoScene;
 
-TEST(SceneTest, TiagoHasPlanarBaseJointsFirstAndEveryLinkAsBody) {
+TEST(MujocoSceneTest, TiagoHasPlanarBaseJointsFirstAndEveryLinkAsBody) {
   const Scene& dut = *TiagoScene();
   const mjModel& m = dut.model();
   EXPECT_EQ(NameOf(m, mjOBJ_JOINT, 0), "base_x");
@@ -40,7 +40,7 @@ TEST(SceneTest, TiagoHasPlanarBaseJointsFirstAndEveryLinkAsBody) {
   }
 }
 
-TEST(SceneTest, JointLimitsMatchThePlannerModel) {
+TEST(MujocoSceneTest, JointLimitsMatchThePlannerModel) {
   const mjModel& m = TiagoScene()->model();
   for (const auto& joint : TiagoModel().joints()) {
     const int j = IdOf(m, mjOBJ_JOINT, joint.name);
@@ -55,7 +55,7 @@ TEST(SceneTest, JointLimitsMatchThePlannerModel) {
   }
 }
 
-TEST(SceneTest, WheelsAndCastersRestOnTheFloor) {
+TEST(MujocoSceneTest, WheelsAndCastersRestOnTheFloor) {
   const auto& resting = TiagoScene()->robot().floor_resting_bodies;
   for (const char* body : {"wheel_left_link", "wheel_right_link"}) {
     EXPECT_NE(std::find(resting.begin(), resting.end(), body), resting.end()) << body;
@@ -65,7 +65,7 @@ TEST(SceneTest, WheelsAndCastersRestOnTheFloor) {
   }
 }
 
-TEST(SceneTest, PlannerFkEqualsMujocoToolSiteAt1000RandomConfigurations) {
+TEST(MujocoSceneTest, PlannerFkEqualsMujocoToolSiteAt1000RandomConfigurations) {
   const robot::RobotModel& model = TiagoModel();
   const Scene& scene = *TiagoScene();
   const mjModel& m = scene.model();
@@ -99,7 +99,7 @@ TEST(SceneTest, PlannerFkEqualsMujocoToolSiteAt1000RandomConfigurations) {
   EXPECT_LT(worst_r, 1e-9);
 }
 
-TEST(SceneTest, WrittenSceneReloadsFromDiskWithTheSameModelSizes) {
+TEST(MujocoSceneTest, WrittenSceneReloadsFromDiskWithTheSameModelSizes) {
   const Scene& scene = *TiagoScene();
   const auto dir = std::filesystem::temp_directory_path() / "manitour_scene_test";
   std::filesystem::remove_all(dir);
@@ -114,7 +114,7 @@ TEST(SceneTest, WrittenSceneReloadsFromDiskWithTheSameModelSizes) {
   std::filesystem::remove_all(dir);
 }
 
-TEST(SceneTest, PartAndObstaclesBecomeNamedBodies) {
+TEST(MujocoSceneTest, PartAndObstaclesBecomeNamedBodies) {
   const auto dir = std::filesystem::temp_directory_path() / "manitour_scene_part";
   std::filesystem::create_directories(dir);
   // A 1 m cube as an OBJ file (assimp reads it; converted to binary STL).
@@ -141,7 +141,7 @@ TEST(SceneTest, PartAndObstaclesBecomeNamedBodies) {
   std::filesystem::remove_all(dir);
 }
 
-TEST(SceneTest, NonPositivePartScaleIsAnErrorNamingTheField) {
+TEST(MujocoSceneTest, NonPositivePartScaleIsAnErrorNamingTheField) {
   SceneSpec spec = testing::TiagoSpec();
   spec.part.mesh_path = testing::ModelPath("tiago.urdf");
   spec.part.scale = 0.0;
