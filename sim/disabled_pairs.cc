@@ -2,7 +2,8 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <regex>
+#include <algorithm>
+#include <cctype>
 
 #include "planner/common/atomic_file.h"
 #include "planner/common/error.h"
@@ -11,23 +12,43 @@ namespace manitour::sim {
 
 namespace {
 
+// Value of attribute `name="…"` in an element's attribute text, or false when absent.
+bool Attribute(const std::string& attributes, const std::string& name, std::string* value) {
+  for (size_t at = attributes.find(name); at != std::string::npos;
+       at = attributes.find(name, at + 1)) {
+    const bool starts_word = at == 0 || std::isspace(static_cast<unsigned char>(attributes[at - 1]));
+    size_t p = at + name.size();
+    while (p < attributes.size() && std::isspace(static_cast<unsigned char>(attributes[p]))) ++p;
+    if (!starts_word || p >= attributes.size() || attributes[p] != '=') continue;
+    ++p;
+    while (p < attributes.size() && std::isspace(static_cast<unsigned char>(attributes[p]))) ++p;
+    if (p >= attributes.size() || (attributes[p] != '"' && attributes[p] != '\'')) continue;
+    const size_t close = attributes.find(attributes[p], p + 1);
+    if (close == std::string::npos) return false;
+    *value = attributes.substr(p + 1, close - p - 1);
+    return true;
+  }
+  return false;
+}
+
 std::vector<LinkPair> ParseSrdf(const std::string& text, const std::string& source) {
+  // No std::regex here: GCC 12 warns inside <regex> under the sanitizer build.
   std::vector<LinkPair> pairs;
-  static const std::regex element(R"(<\s*disable_collisions\b([^>]*)>)");
-  static const std::regex link1(R"(\blink1\s*=\s*"([^"]*)\")");
-  static const std::regex link2(R"(\blink2\s*=\s*"([^"]*)\")");
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), element);
-       it != std::sregex_iterator(); ++it) {
-    const std::string attributes = (*it)[1].str();
-    std::smatch a, b;
-    const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + it->position(),
-                                                     '\n'));
-    if (!std::regex_search(attributes, a, link1) || !std::regex_search(attributes, b, link2)) {
+  const std::string tag = "<disable_collisions";
+  for (size_t at = text.find(tag); at != std::string::npos; at = text.find(tag, at + 1)) {
+    const size_t close = text.find('>', at);
+    const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n'));
+    if (close == std::string::npos) {
+      throw InputError(AtLine(source, line, "unterminated disable_collisions element"));
+    }
+    const std::string attributes = text.substr(at + tag.size(), close - at - tag.size());
+    std::string a, b;
+    if (!Attribute(attributes, "link1", &a) || !Attribute(attributes, "link2", &b)) {
       throw InputError(AtLine(source, line,
                               "disable_collisions needs attributes link1 and link2, found '" +
                                   attributes + "'"));
     }
-    pairs.emplace_back(a[1].str(), b[1].str());
+    pairs.emplace_back(a, b);
   }
   return pairs;
 }
