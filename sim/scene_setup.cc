@@ -128,7 +128,10 @@ plan::PlannerOptions PlannerOptionsFor(const SceneSetup& setup) {
   o.metric.base_linear_speed_mps = o.motion.base.v_lin_mps;
   o.metric.base_angular_speed_radps = o.motion.base.w_radps;
   o.gtsp = gtsp::SolverOptions::Default();
+  // Reproducible: stop on stagnation or iterations; the scene's time limit is only a safety cap.
   o.gtsp.time_limit_s = s.planner.time_limit_s;
+  o.gtsp.stagnation_per_cluster = 20;
+  o.gtsp.max_iterations = 200000;
   return o;
 }
 

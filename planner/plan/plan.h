@@ -63,6 +63,7 @@ struct PlanStats {
   int base_stops = 0;      ///< distinct bases along the tour, without the start's
   int ik_solves = 0;
   double tour_cost_s = 0;  ///< GTSP tour cost (C-space metric)
+  bool tour_optimal = false;  ///< proved optimal by the exact GTSP solver
   double motion_time_s = 0;  ///< predicted duration of the time-parametrised motions
   std::map<std::string, double> time_s;  ///< per stage ("clustering", "bases", …) and "total"
 };

@@ -105,6 +105,7 @@ json PlanSummaryJson(const Plan& plan) {
           {"ik_solves", plan.stats.ik_solves},
           {"unreached_tasks", unreached},
           {"tour_cost_s", plan.stats.tour_cost_s},
+          {"tour_optimal", plan.stats.tour_optimal},
           {"motion_time_s", plan.stats.motion_time_s},
           {"motion_failures", plan.motion_failures.size()},
           {"time_s", plan.stats.time_s}};
@@ -286,6 +287,7 @@ Plan PlanFromJson(const json& j, const std::string& source) {
     p.stats.base_stops = s.value("base_stops", 0);
     p.stats.ik_solves = s.value("ik_solves", 0);
     p.stats.tour_cost_s = s.value("tour_cost_s", 0.0);
+    p.stats.tour_optimal = s.value("tour_optimal", false);
     p.stats.motion_time_s = s.value("motion_time_s", 0.0);
     if (s.contains("time_s")) p.stats.time_s = s.at("time_s").get<std::map<std::string, double>>();
   }

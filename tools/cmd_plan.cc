@@ -1,0 +1,92 @@
+// `manitour plan SCENE.yaml`: DESIGN.md steps 1–9, written to DIR/plan.json.
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "planner/common/error.h"
+#include "planner/common/progress.h"
+#include "planner/plan/plan_io.h"
+#include "planner/plan/planner.h"
+#include "sim/scene_setup.h"
+#include "tools/command.h"
+#include "tools/run_helpers.h"
+
+namespace manitour::tools {
+namespace {
+
+void PrintSummary(const plan::Plan& p, const std::string& out) {
+  const auto& s = p.stats;
+  std::printf("%s plan of %s (seed %llu)\n", plan::ToString(p.method), p.scene_file.c_str(),
+              static_cast<unsigned long long>(p.seed));
+  std::printf("  tasks            %d (%zu unreached)\n", s.tasks, p.unreached.size());
+  std::printf("  fictitious tasks %d\n", s.fictitious_tasks);
+  std::printf("  base candidates  %d\n", s.base_candidates);
+  std::printf("  configurations   %d (GTSP vertices; %d IK solves)\n", s.configurations, s.ik_solves);
+  std::printf("  base stops       %d\n", s.base_stops);
+  std::printf("  tour cost        %.2f s (metric)%s\n", s.tour_cost_s,
+              s.tour_optimal ? ", proved optimal" : "");
+  std::printf("  motion time      %.2f s (time-parametrised, %zu legs, %zu without a path)\n",
+              s.motion_time_s, p.legs.size(), p.motion_failures.size());
+  std::printf("  time            ");
+  for (const auto& [stage, t] : s.time_s) std::printf(" %s %.2f s;", stage.c_str(), t);
+  std::printf("\n");
+  for (const auto& u : p.unreached) {
+    std::printf("  unreached: %s: %s\n", p.tasks[static_cast<size_t>(u.task)].name.c_str(),
+                u.reason.c_str());
+  }
+  for (const auto& f : p.motion_failures) {
+    std::printf("  no path for leg %d (%s): %s (%s with %s)\n", f.leg, ToString(f.kind),
+                motion::ToString(f.status), f.blocking.body_a.c_str(), f.blocking.body_b.c_str());
+  }
+  std::printf("  wrote %s\n", out.c_str());
+}
+
+int RunPlan(int argc, char** argv) {
+  CLI::App app("Plans a scene: clusters the tasks, generates configurations, solves the GTSP for the "
+               "order, base stops and arm configurations, and plans the motions.",
+               argv[0]);
+  std::string scene_file, out_dir, method = "clustered", export_gtsp;
+  uint64_t seed = 0;
+  int threads = -1;
+  bool json = false, no_motions = false, compare = false;
+  app.add_option("SCENE", scene_file, "scene file (scene.yaml)")->required();
+  app.add_option("--out", out_dir, "output folder for plan.json (default: renders/<scene folder>)");
+  app.add_option("--method", method, "clustered | naive | two-stage");
+  app.add_option("--seed", seed, "top-level seed (default: the scene's)");
+  app.add_option("--threads", threads, "worker threads (default: the scene's; 0 = all cores)");
+  app.add_option("--export-gtsp", export_gtsp, "also write the GTSP instance (GTSP-LIB, ms)");
+  app.add_flag("--no-motions", no_motions, "skip motion planning (step 9)");
+  app.add_flag("--compare", compare, "plan with every method and replay each (comparison table)");
+  app.add_flag("--json", json, "print one JSON object");
+  ParseArgs(app, argc, argv);
+  if (json) Progress::SetEnabled(false);
+
+  sim::SceneSetup setup = sim::LoadSceneSetup(scene_file);
+  if (out_dir.empty()) out_dir = DefaultOutDir(scene_file);
+  if (compare) return RunCompare(setup, scene_file, out_dir, seed, threads, json);
+
+  plan::PlannerOptions options = sim::PlannerOptionsFor(setup);
+  options.configs.method = plan::MethodFromString(method, "--method");
+  if (seed != 0) options.configs.seed = seed;
+  if (threads >= 0) options.configs.threads = threads;
+  options.plan_motions = !no_motions;
+  options.export_gtsp_path = export_gtsp;
+  const plan::Plan p = PlanScene(setup, scene_file, options);
+  const std::string out = out_dir + "/plan.json";
+  plan::WritePlan(out, p);
+  if (json) {
+    nlohmann::json j = plan::PlanSummaryJson(p);
+    j["plan"] = out;
+    std::cout << j.dump() << "\n";
+  } else {
+    PrintSummary(p, out);
+  }
+  return p.unreached.empty() && p.motion_failures.empty() ? 0 : 1;
+}
+
+}  // namespace
+
+MANITOUR_COMMAND("plan", "plan a scene (tasks → configurations → GTSP tour → motions) into plan.json",
+                 RunPlan);
+
+}  // namespace manitour::tools

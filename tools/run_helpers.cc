@@ -1,0 +1,71 @@
+#include "tools/run_helpers.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "planner/common/atomic_file.h"
+#include "planner/plan/plan_io.h"
+
+namespace manitour::tools {
+
+std::string DefaultOutDir(const std::string& scene_file) {
+  const auto dir = std::filesystem::absolute(scene_file).parent_path();
+  return "renders/" + dir.filename().string();
+}
+
+plan::Plan PlanScene(const sim::SceneSetup& setup, const std::string& scene_file,
+                     const plan::PlannerOptions& options) {
+  plan::PlanInputs in;
+  in.model = setup.model.get();
+  in.checker = setup.checker.get();
+  in.part = setup.part.get();
+  in.tasks = setup.tasks;
+  in.start = setup.start;
+  in.fold = setup.fold;
+  in.scene_file = scene_file;
+  in.options_json = sim::OptionsJson(setup, options);
+  return plan::MakePlan(in, options);
+}
+
+int RunCompare(const sim::SceneSetup& setup, const std::string& scene_file, const std::string& out_dir,
+               uint64_t seed, int threads, bool json) {
+  nlohmann::json rows = nlohmann::json::array();
+  int status = 0;
+  for (plan::Method m : {plan::Method::kClustered, plan::Method::kNaive, plan::Method::kTwoStage}) {
+    plan::PlannerOptions options = sim::PlannerOptionsFor(setup);
+    options.configs.method = m;
+    if (seed != 0) options.configs.seed = seed;
+    if (threads >= 0) options.configs.threads = threads;
+    const plan::Plan p = PlanScene(setup, scene_file, options);
+    plan::WritePlan(out_dir + "/" + plan::ToString(m) + "/plan.json", p);
+    if (!p.unreached.empty() || !p.motion_failures.empty()) status = 1;
+    rows.push_back({{"method", plan::ToString(m)},
+                    {"configurations", p.stats.configurations},
+                    {"base_candidates", p.stats.base_candidates},
+                    {"base_stops", p.stats.base_stops},
+                    {"unreached_tasks", p.unreached.size()},
+                    {"time_s", p.stats.time_s.at("total")},
+                    {"tour_cost_s", p.stats.tour_cost_s},
+                    {"motion_time_s", p.stats.motion_time_s}});
+  }
+  nlohmann::json result = {{"compare", rows}};
+  WriteFileAtomic(out_dir + "/compare.json", result.dump(1) + "\n");
+  if (json) {
+    std::cout << result.dump() << "\n";
+  } else {
+    std::printf("%-10s %8s %6s %6s %9s %9s %12s %12s\n", "method", "configs", "bases", "stops",
+                "unreached", "time_s", "tour_cost_s", "motion_s");
+    for (const auto& r : rows) {
+      std::printf("%-10s %8d %6d %6d %9d %9.2f %12.2f %12.2f\n",
+                  r["method"].get<std::string>().c_str(), r["configurations"].get<int>(),
+                  r["base_candidates"].get<int>(), r["base_stops"].get<int>(),
+                  r["unreached_tasks"].get<int>(), r["time_s"].get<double>(),
+                  r["tour_cost_s"].get<double>(), r["motion_time_s"].get<double>());
+    }
+  }
+  return status;
+}
+
+}  // namespace manitour::tools
