@@ -130,8 +130,8 @@ plan::PlannerOptions PlannerOptionsFor(const SceneSetup& setup) {
   o.gtsp = gtsp::SolverOptions::Default();
   // Reproducible: stop on stagnation or iterations; the scene's time limit is only a safety cap.
   o.gtsp.time_limit_s = s.planner.time_limit_s;
-  o.gtsp.stagnation_per_cluster = 20;
-  o.gtsp.max_iterations = 200000;
+  o.gtsp.stagnation_per_cluster = 3;
+  o.gtsp.max_iterations = 20000;
   return o;
 }
 

@@ -69,3 +69,44 @@ int RunCompare(const sim::SceneSetup& setup, const std::string& scene_file, cons
 }
 
 }  // namespace manitour::tools
+
+#include "planner/report/html_report.h"
+#include "sim/replay_io.h"
+
+namespace manitour::tools {
+
+nlohmann::json ReplayAndReport(const sim::SceneSetup& setup, const plan::Plan& plan,
+                               const nlohmann::json& plan_json, const ReplayRun& run,
+                               const nlohmann::json& compare) {
+  sim::PlanReplayOptions o;
+  o.video_path = run.video;
+  o.frames_dir = run.frames_dir;
+  o.render.fast = run.fast;
+  o.fps = run.fps;
+  o.follow_robot = run.follow;
+  const sim::PlanReplay replay = sim::ReplayPlan(setup, plan, o);
+  nlohmann::json j = sim::ReplayJson(replay, o);
+  std::string json_path = run.replay_json;
+  if (json_path.empty() && !run.report_dir.empty()) json_path = run.report_dir + "/replay.json";
+  if (!json_path.empty()) WriteFileAtomic(json_path, j.dump(1) + "\n");
+  if (!run.report_dir.empty()) {
+    report::ReportInputs in;
+    in.title = "manitour: " + plan.scene_file;
+    in.plan = plan_json;
+    in.replay = j;
+    in.compare = compare;
+    const auto& vertices = setup.part->mesh().vertices;
+    const size_t step = std::max<size_t>(1, vertices.size() / 3000);
+    for (size_t i = 0; i < vertices.size(); i += step) in.part_points.push_back(vertices[i].head<2>());
+    for (const auto& f : replay.keyframes) {
+      in.key_frames.emplace_back(std::filesystem::path(f).filename().string(), f);
+    }
+    if (!run.video.empty()) {
+      in.video = std::filesystem::relative(run.video, run.report_dir).string();
+    }
+    report::WriteReport(run.report_dir + "/report.html", in);
+  }
+  return j;
+}
+
+}  // namespace manitour::tools

@@ -1,0 +1,79 @@
+#include "sim/replay_io.h"
+
+#include <chrono>
+#include <map>
+
+#include "planner/ik/ik_types.h"
+
+namespace manitour::sim {
+
+PlanReplay ReplayPlan(const SceneSetup& setup, const plan::Plan& plan,
+                      const PlanReplayOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::map<std::string, Eigen::Isometry3d> poses;
+  for (const auto& t : plan.tasks) poses[t.name] = ik::Target::Axis(t.Pose(), plan.standoff_m).Goal();
+  Replayer replayer(setup.sim_scene, plan.joint_names, options.replay);
+  PlanReplay out;
+  const Eigen::VectorXd q_start = plan.configurations.at(0).q;
+  if (options.video_path.empty() && options.frames_dir.empty()) {
+    out.result = replayer.Run(q_start, plan.legs, poses);
+  } else {
+    VideoOptions vo;
+    vo.mp4_path = options.video_path;
+    vo.keyframe_dir = options.frames_dir;
+    vo.fps = options.fps;
+    vo.render = options.render;
+    vo.follow_robot = options.follow_robot;
+    VideoRecorder recorder(*setup.sim_scene, vo);
+    out.result = replayer.Run(q_start, plan.legs, poses,
+                              [&recorder](const mjModel& m, const mjData& d, int leg, double t,
+                                          const std::string& task) { recorder.OnStep(m, d, leg, t, task); });
+    recorder.Finish();
+    out.keyframes = recorder.keyframes();
+    out.video_frames = recorder.frames();
+  }
+  out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+nlohmann::json ReplayJson(const PlanReplay& replay, const PlanReplayOptions& options) {
+  using nlohmann::json;
+  const ReplayResult& r = replay.result;
+  json legs = json::array(), contacts = json::array();
+  for (size_t i = 0; i < r.legs.size(); ++i) {
+    const LegReplay& l = r.legs[i];
+    json lc = json::array();
+    for (const auto& c : l.contacts) {
+      json cj = {{"leg", i}, {"kind", ToString(l.kind)}, {"time_s", c.t_s}, {"body_a", c.body_a},
+                 {"body_b", c.body_b}, {"depth_m", c.depth_m}};
+      lc.push_back(cj);
+      contacts.push_back(cj);
+    }
+    legs.push_back({{"kind", ToString(l.kind)},
+                    {"task", l.to_task},
+                    {"predicted_s", l.predicted_s},
+                    {"measured_s", l.measured_s},
+                    {"settled", l.settled},
+                    {"max_tracking_error", l.max_tracking_error},
+                    {"pose_error_m", l.pose_error_m},
+                    {"pose_error_rad", l.pose_error_rad},
+                    {"reached", l.reached},
+                    {"contacts", lc}});
+  }
+  return {{"collisions", r.collisions},
+          {"tasks_reached", r.tasks_reached},
+          {"tasks", r.tasks},
+          {"max_pose_error_m", r.max_pose_error_m},
+          {"max_pose_error_rad", r.max_pose_error_rad},
+          {"predicted_time_s", r.predicted_time_s},
+          {"measured_time_s", r.measured_time_s},
+          {"simulated_s", r.simulated_s},
+          {"wall_s", replay.wall_s},
+          {"contacts", contacts},
+          {"legs", legs},
+          {"video", options.video_path},
+          {"video_frames", replay.video_frames},
+          {"frames", replay.keyframes}};
+}
+
+}  // namespace manitour::sim

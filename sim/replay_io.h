@@ -1,0 +1,45 @@
+#pragma once
+/// @file
+/// Replaying a plan read from plan.json (DESIGN.md steps 10–13): the scene it names is loaded, the
+/// legs are fed to the MuJoCo actuators, the tool is scored at every task, optionally filmed, and
+/// the result written as replay.json:
+/// `{collisions, tasks_reached, tasks, max_pose_error_m, max_pose_error_rad, predicted_time_s,
+///   measured_time_s, simulated_s, wall_s, contacts: [{leg, kind, time_s, body_a, body_b, depth_m}],
+///   legs: [{kind, task, predicted_s, measured_s, settled, max_tracking_error, pose_error_m,
+///           pose_error_rad, reached, contacts}], video, frames: [..]}`.
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "planner/plan/plan.h"
+#include "sim/replay.h"
+#include "sim/scene_setup.h"
+#include "sim/video.h"
+
+namespace manitour::sim {
+
+struct PlanReplayOptions {
+  ReplayOptions replay;
+  std::string video_path;  ///< MP4 ("" = none)
+  std::string frames_dir;  ///< key frames ("" = none)
+  RenderOptions render;
+  double fps = 30.0;
+  bool follow_robot = false;
+};
+
+struct PlanReplay {
+  ReplayResult result;
+  std::vector<std::string> keyframes;
+  int video_frames = 0;
+  double wall_s = 0.0;
+};
+
+/// Replays `plan` in the scene of `setup` (the plan's scene).
+PlanReplay ReplayPlan(const SceneSetup& setup, const plan::Plan& plan,
+                      const PlanReplayOptions& options);
+
+/// replay.json of a replay.
+nlohmann::json ReplayJson(const PlanReplay& replay, const PlanReplayOptions& options);
+
+}  // namespace manitour::sim

@@ -1,0 +1,86 @@
+// `manitour demo`: the pylon scene end to end (plan, replay, video, report) into renders/pylon/.
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+
+#include "planner/common/error.h"
+#include "planner/plan/plan_io.h"
+#include "tools/command.h"
+#include "tools/run_helpers.h"
+
+namespace manitour::tools {
+namespace {
+
+namespace fs = std::filesystem;
+
+// scenes/pylon/scene.yaml from the working directory, else beside the binary (build/../scenes).
+std::string FindDemoScene() {
+  if (fs::exists("scenes/pylon/scene.yaml")) return "scenes/pylon/scene.yaml";
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  for (fs::path dir = exe.parent_path(); !ec && !dir.empty() && dir != dir.root_path();
+       dir = dir.parent_path()) {
+    if (fs::exists(dir / "scenes/pylon/scene.yaml")) return (dir / "scenes/pylon/scene.yaml").string();
+  }
+  throw InputError("scenes/pylon/scene.yaml: not found (run from the repository, or pass --scene)");
+}
+
+int RunDemo(int argc, char** argv) {
+  CLI::App app("Plans, replays and renders the pylon scene into renders/pylon/: plan.json, "
+               "replay.json, video.mp4, frames/, report.html.",
+               argv[0]);
+  std::string scene_file, out = "renders/pylon";
+  bool fast = false;
+  app.add_option("--scene", scene_file, "another scene file (default: scenes/pylon/scene.yaml)");
+  app.add_option("--out", out, "output folder");
+  app.add_flag("--fast", fast, "render without MSAA, shadows and reflections");
+  ParseArgs(app, argc, argv);
+  if (scene_file.empty()) scene_file = FindDemoScene();
+  const auto t0 = std::chrono::steady_clock::now();
+  auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+
+  std::fprintf(stderr, "[1/3] loading %s and planning …\n", scene_file.c_str());
+  const sim::SceneSetup setup = sim::LoadSceneSetup(scene_file);
+  const plan::Plan p = PlanScene(setup, scene_file, sim::PlannerOptionsFor(setup));
+  plan::WritePlan(out + "/plan.json", p);
+  std::fprintf(stderr,
+               "      %d tasks, %d configurations, %d base stop(s), tour %.1f s (metric)%s, "
+               "motions %.1f s; planned in %.1f s\n",
+               p.stats.tasks, p.stats.configurations, p.stats.base_stops, p.stats.tour_cost_s,
+               p.stats.tour_optimal ? " proved optimal" : "", p.stats.motion_time_s,
+               p.stats.time_s.at("total"));
+  for (const auto& u : p.unreached) {
+    std::fprintf(stderr, "      unreached: %s: %s\n", p.tasks[static_cast<size_t>(u.task)].name.c_str(),
+                 u.reason.c_str());
+  }
+  std::fprintf(stderr, "[2/3] replaying in MuJoCo and filming (%.0f s of motion) …\n",
+               p.stats.motion_time_s);
+  ReplayRun run;
+  run.video = out + "/video.mp4";
+  run.frames_dir = out + "/frames";
+  run.report_dir = out;
+  run.fast = fast;
+  const nlohmann::json r = ReplayAndReport(setup, p, plan::PlanToJson(p), run);
+  std::fprintf(stderr, "[3/3] report written\n");
+  std::printf("pylon demo: %d/%d tasks reached, %d collision(s), measured %.2f s against %.2f s "
+              "predicted, max tool error %.3f mm; %.0f s in all\n",
+              r["tasks_reached"].get<int>(), r["tasks"].get<int>(), r["collisions"].get<int>(),
+              r["measured_time_s"].get<double>(), r["predicted_time_s"].get<double>(),
+              1000 * r["max_pose_error_m"].get<double>(), elapsed());
+  std::printf("  %s/report.html\n  %s/video.mp4\n  %s/plan.json, %s/replay.json, %s/frames/\n",
+              out.c_str(), out.c_str(), out.c_str(), out.c_str(), out.c_str());
+  const bool ok = r["collisions"].get<int>() == 0 && r["tasks_reached"] == r["tasks"] &&
+                  p.unreached.empty();
+  return ok ? 0 : 1;
+}
+
+}  // namespace
+
+MANITOUR_COMMAND("demo", "the pylon scene end to end: plan, replay, video and report in renders/pylon/",
+                 RunDemo);
+
+}  // namespace manitour::tools
