@@ -1,0 +1,114 @@
+// End to end through the manitour command: plan the committed scenes, replay them in MuJoCo, and the
+// error contract on bad input. These run the real pipeline (IK, GTSP, OMPL, MuJoCo).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "planner/common/atomic_file.h"
+#include "tests/support/cli.h"
+
+namespace manitour {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using testing::RunManitour;
+
+fs::path TempDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("manitour_pipeline_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+TEST(PipelineTest, PylonPlanReachesEveryTaskFromOneBaseStopWithAnOptimalTour) {
+  const fs::path dir = TempDir("pylon");
+  const auto r = RunManitour("plan scenes/pylon/scene.yaml --json --out " + dir.string(), false);
+  ASSERT_EQ(r.status, 0) << r.output;
+  const json s = json::parse(r.output);
+  EXPECT_EQ(s["tasks"], 18);
+  EXPECT_TRUE(s["unreached_tasks"].empty());
+  EXPECT_EQ(s["base_stops"], 1);
+  EXPECT_LE(s["configurations"].get<int>(), 40);
+  EXPECT_TRUE(s["tour_optimal"].get<bool>());
+  EXPECT_EQ(s["motion_failures"], 0);
+  ASSERT_TRUE(fs::exists(dir / "plan.json"));
+
+  // The replay: no collision, every task within 2 mm and 1°, measured time close to predicted.
+  const auto rr = RunManitour("replay " + (dir / "plan.json").string() + " --json", false);
+  ASSERT_EQ(rr.status, 0) << rr.output;
+  const json rep = json::parse(rr.output);
+  EXPECT_EQ(rep["collisions"], 0);
+  EXPECT_EQ(rep["tasks"], 18);
+  EXPECT_EQ(rep["tasks_reached"], 18);
+  EXPECT_LE(rep["max_pose_error_m"].get<double>(), 0.002);
+  EXPECT_LE(rep["max_pose_error_rad"].get<double>(), M_PI / 180);
+  const double predicted = rep["predicted_time_s"], measured = rep["measured_time_s"];
+  EXPECT_NEAR(measured, predicted, 0.05 * predicted);
+  EXPECT_TRUE(fs::exists(dir / "replay.json"));
+  fs::remove_all(dir);
+}
+
+TEST(PipelineTest, SameSeedGivesTheSamePlan) {
+  const fs::path a = TempDir("seed_a"), b = TempDir("seed_b");
+  ASSERT_EQ(RunManitour("plan scenes/pylon/scene.yaml --json --seed 7 --out " + a.string(), false).status, 0);
+  ASSERT_EQ(RunManitour("plan scenes/pylon/scene.yaml --json --seed 7 --out " + b.string(), false).status, 0);
+  json pa = json::parse(ReadFile(a / "plan.json")), pb = json::parse(ReadFile(b / "plan.json"));
+  pa["stats"].erase("time_s");  // wall-clock timings are the only thing allowed to differ
+  pb["stats"].erase("time_s");
+  EXPECT_EQ(pa.dump(), pb.dump());
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
+TEST(PipelineTest, ReducedAirfoilIsPlannedAndReplayedWithoutCollisions) {
+  const fs::path dir = TempDir("airfoil_small");
+  const auto r = RunManitour("plan scenes/airfoil-small/scene.yaml --json --out " + dir.string(), false);
+  ASSERT_EQ(r.status, 0) << r.output;
+  const json s = json::parse(r.output);
+  EXPECT_EQ(s["tasks"], 40);
+  EXPECT_TRUE(s["unreached_tasks"].empty());
+  const auto rr = RunManitour("replay " + (dir / "plan.json").string() + " --json", false);
+  ASSERT_EQ(rr.status, 0) << rr.output;
+  const json rep = json::parse(rr.output);
+  EXPECT_EQ(rep["collisions"], 0);
+  EXPECT_EQ(rep["tasks_reached"], 40);
+  fs::remove_all(dir);
+}
+
+TEST(PipelineTest, MissingSceneIsOneLineErrorWithStatus2) {
+  const auto r = RunManitour("plan /nonexistent/scene.yaml");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.output.rfind("manitour: error: ", 0), 0u) << r.output;
+  EXPECT_NE(r.output.find("/nonexistent/scene.yaml"), std::string::npos);
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+}
+
+TEST(PipelineTest, UnknownSceneKeyIsNamedAndNothingIsWritten) {
+  const fs::path dir = TempDir("badkey");
+  std::string yaml = ReadFile("scenes/pylon/scene.yaml");
+  yaml += "colour: red\n";
+  // Keep the scene's relative paths valid by writing it beside the original.
+  const fs::path scene = fs::path("scenes/pylon") / "bad_key_test.yaml";
+  WriteFileAtomic(scene, yaml);
+  const auto r = RunManitour("plan " + scene.string() + " --out " + dir.string());
+  fs::remove(scene);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("unknown key 'colour'"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "plan.json"));
+  fs::remove_all(dir);
+}
+
+TEST(PipelineTest, ReplayOfSomethingElseIsAnError) {
+  const fs::path dir = TempDir("notplan");
+  WriteFileAtomic(dir / "x.json", std::string("{\"a\": 1}"));
+  const auto r = RunManitour("replay " + (dir / "x.json").string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("not a manitour plan"), std::string::npos) << r.output;
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace manitour
