@@ -41,6 +41,10 @@ int RunCompare(const sim::SceneSetup& setup, const std::string& scene_file, cons
     const plan::Plan p = PlanScene(setup, scene_file, options);
     plan::WritePlan(out_dir + "/" + plan::ToString(m) + "/plan.json", p);
     if (!p.unreached.empty() || !p.motion_failures.empty()) status = 1;
+    ReplayRun run;
+    run.replay_json = out_dir + "/" + plan::ToString(m) + "/replay.json";
+    const nlohmann::json replay = ReplayAndReport(setup, p, plan::PlanToJson(p), run);
+    if (replay["collisions"].get<int>() != 0) status = 1;
     rows.push_back({{"method", plan::ToString(m)},
                     {"configurations", p.stats.configurations},
                     {"base_candidates", p.stats.base_candidates},
@@ -48,21 +52,24 @@ int RunCompare(const sim::SceneSetup& setup, const std::string& scene_file, cons
                     {"unreached_tasks", p.unreached.size()},
                     {"time_s", p.stats.time_s.at("total")},
                     {"tour_cost_s", p.stats.tour_cost_s},
-                    {"motion_time_s", p.stats.motion_time_s}});
+                    {"motion_time_s", p.stats.motion_time_s},
+                    {"measured_time_s", replay["measured_time_s"]},
+                    {"collisions", replay["collisions"]}});
   }
   nlohmann::json result = {{"compare", rows}};
   WriteFileAtomic(out_dir + "/compare.json", result.dump(1) + "\n");
   if (json) {
     std::cout << result.dump() << "\n";
   } else {
-    std::printf("%-10s %8s %6s %6s %9s %9s %12s %12s\n", "method", "configs", "bases", "stops",
-                "unreached", "time_s", "tour_cost_s", "motion_s");
+    std::printf("%-10s %8s %6s %6s %9s %9s %12s %12s %12s\n", "method", "configs", "bases", "stops",
+                "unreached", "time_s", "tour_cost_s", "motion_s", "measured_s");
     for (const auto& r : rows) {
-      std::printf("%-10s %8d %6d %6d %9d %9.2f %12.2f %12.2f\n",
+      std::printf("%-10s %8d %6d %6d %9d %9.2f %12.2f %12.2f %12.2f\n",
                   r["method"].get<std::string>().c_str(), r["configurations"].get<int>(),
                   r["base_candidates"].get<int>(), r["base_stops"].get<int>(),
                   r["unreached_tasks"].get<int>(), r["time_s"].get<double>(),
-                  r["tour_cost_s"].get<double>(), r["motion_time_s"].get<double>());
+                  r["tour_cost_s"].get<double>(), r["motion_time_s"].get<double>(),
+                  r["measured_time_s"].get<double>());
     }
   }
   return status;
