@@ -5,6 +5,7 @@
 #include "planner/common/error.h"
 #include "planner/surface/mesh.h"
 #include "planner/tasks/task_io.h"
+#include "sim/metric_validation.h"
 
 namespace manitour::sim {
 
@@ -125,7 +126,11 @@ plan::PlannerOptions PlannerOptionsFor(const SceneSetup& setup) {
   o.metric.k_config = s.metric.k_config;
   o.metric.k_base = s.metric.k_base;
   o.metric.arm = s.metric.arm == scene::ArmMetric::kMax ? plan::ArmMetric::kMax : plan::ArmMetric::kL2;
+  if (!s.metric.calibration.empty()) ApplyCalibration(s.metric.calibration.string(), &o.metric);
   o.metric.base_linear_speed_mps = o.motion.base.v_lin_mps;
+  // The base moves as a differential drive (rotate, drive, rotate): the metric's base term is that
+  // move's time, which counts the turns that eq. 9's Manhattan term leaves out.
+  o.metric.base = plan::BaseMetric::kRotateDriveRotate;
   o.metric.base_angular_speed_radps = o.motion.base.w_radps;
   o.gtsp = gtsp::SolverOptions::Default();
   // Reproducible: stop on stagnation or iterations; the scene's time limit is only a safety cap.

@@ -1,0 +1,259 @@
+#include "sim/metric_validation.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/QR>
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <random>
+
+#include "planner/common/atomic_file.h"
+#include "planner/common/error.h"
+#include "planner/common/progress.h"
+#include "planner/common/random.h"
+#include "planner/motion/tour_motion.h"
+#include "planner/report/svg.h"
+#include "sim/replay.h"
+
+namespace manitour::sim {
+
+namespace {
+
+std::vector<double> Ranks(const std::vector<double>& v) {
+  std::vector<size_t> idx(v.size());
+  std::iota(idx.begin(), idx.end(), 0);
+  std::sort(idx.begin(), idx.end(), [&](size_t a, size_t b) { return v[a] < v[b]; });
+  std::vector<double> r(v.size());
+  for (size_t i = 0; i < idx.size();) {
+    size_t j = i;
+    while (j + 1 < idx.size() && v[idx[j + 1]] == v[idx[i]]) ++j;
+    for (size_t k = i; k <= j; ++k) r[idx[k]] = 0.5 * static_cast<double>(i + j);
+    i = j + 1;
+  }
+  return r;
+}
+
+// Features of a pair: [arm part, L1 / v_lin, L1 · |Δyaw| / v_lin] from the metric's parts.
+Eigen::Vector3d Features(const plan::CspaceCost& c, const MetricPair& p, const plan::Plan& plan,
+                         double v_lin) {
+  if (!c.base_moves) return {c.arm_s, 0, 0};
+  // Rotate–drive–rotate base term: already a time; only k_config applies.
+  if (v_lin <= 0) return {c.fold_s + c.unfold_s, c.base_s, 0};
+  const Eigen::VectorXd& qa = plan.configurations[static_cast<size_t>(p.a)].q;
+  const Eigen::VectorXd& qb = plan.configurations[static_cast<size_t>(p.b)].q;
+  const double l1 = std::abs(qa[0] - qb[0]) + std::abs(qa[1] - qb[1]);
+  const double dyaw = std::abs(std::remainder(qa[2] - qb[2], 2 * M_PI));
+  return {c.fold_s + c.unfold_s, l1 / v_lin, l1 * dyaw / v_lin};
+}
+
+MetricFit Fit(const MetricValidation& v, const plan::Plan& plan, plan::ArmMetric arm, double v_lin) {
+  MetricFit f;
+  f.arm = arm;
+  const size_t n = v.pairs.size();
+  if (n < 3) return f;
+  Eigen::MatrixXd A(static_cast<Eigen::Index>(n), 3);
+  Eigen::VectorXd y(static_cast<Eigen::Index>(n));
+  for (size_t i = 0; i < n; ++i) {
+    const auto& p = v.pairs[i];
+    A.row(static_cast<Eigen::Index>(i)) =
+        Features(arm == plan::ArmMetric::kMax ? p.max_cost : p.l2_cost, p, plan, v_lin).transpose();
+    y[static_cast<Eigen::Index>(i)] = p.measured_s;
+  }
+  const Eigen::Vector3d c = A.colPivHouseholderQr().solve(y);
+  f.arm_scale = c[0] > 1e-9 ? c[0] : 1.0;
+  f.k_config = std::max(0.0, c[1]) / f.arm_scale;
+  f.k_base = c[1] > 1e-9 ? std::max(0.0, c[2]) / c[1] : 0.0;
+  std::vector<double> pred(n), meas(n);
+  double rel = 0;
+  for (size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3d x = A.row(static_cast<Eigen::Index>(i)).transpose();
+    pred[i] = f.arm_scale * (x[0] + f.k_config * (x[1] + f.k_base * x[2]));
+    meas[i] = y[static_cast<Eigen::Index>(i)];
+    rel += std::abs(pred[i] - meas[i]) / std::max(meas[i], 1e-6);
+  }
+  f.spearman = Spearman(pred, meas);
+  f.pearson = Pearson(pred, meas);
+  f.mean_abs_rel_error = rel / static_cast<double>(n);
+  return f;
+}
+
+}  // namespace
+
+double Pearson(const std::vector<double>& x, const std::vector<double>& y) {
+  const size_t n = std::min(x.size(), y.size());
+  if (n < 2) return 0;
+  const double mx = std::accumulate(x.begin(), x.begin() + n, 0.0) / n;
+  const double my = std::accumulate(y.begin(), y.begin() + n, 0.0) / n;
+  double sxy = 0, sxx = 0, syy = 0;
+  for (size_t i = 0; i < n; ++i) {
+    sxy += (x[i] - mx) * (y[i] - my);
+    sxx += (x[i] - mx) * (x[i] - mx);
+    syy += (y[i] - my) * (y[i] - my);
+  }
+  return sxx > 0 && syy > 0 ? sxy / std::sqrt(sxx * syy) : 0;
+}
+
+double Spearman(const std::vector<double>& x, const std::vector<double>& y) {
+  return Pearson(Ranks(x), Ranks(y));
+}
+
+MetricValidation ValidateMetric(const SceneSetup& setup, const plan::Plan& plan,
+                                const plan::PlannerOptions& options,
+                                const MetricValidationOptions& vo) {
+  MetricValidation v;
+  const auto& cfg = plan.configurations;
+  const int nb = setup.model->num_base_joints();
+  plan::CspaceMetricOptions mo = options.metric;
+  mo.base_dofs = nb;
+  mo.joint_velocity_limits = setup.model->velocity_limits().tail(setup.model->num_q() - nb);
+  mo.fold = setup.fold.tail(setup.model->num_q() - nb);
+  plan::CspaceMetricOptions mo_l2 = mo;
+  mo.arm = plan::ArmMetric::kMax;
+  mo_l2.arm = plan::ArmMetric::kL2;
+  const plan::CspaceMetric metric_max(mo), metric_l2(mo_l2);
+  const plan::CspaceMetric& metric = options.metric.arm == plan::ArmMetric::kMax ? metric_max : metric_l2;
+
+  // Sample pairs among the task configurations (vertex 0 is the start).
+  std::mt19937_64 rng(DeriveSeed(vo.seed, "validate-metric"));
+  std::vector<int> vertices;
+  for (size_t i = 1; i < cfg.size(); ++i) vertices.push_back(static_cast<int>(i));
+  if (vertices.size() < 2) throw InputError(plan.scene_file + ": too few configurations to validate the metric");
+  std::uniform_int_distribution<size_t> pick(0, vertices.size() - 1);
+  Replayer replayer(setup.sim_scene, plan.joint_names);
+  motion::SeedMotionPlanning(DeriveSeed(vo.seed, "motion"));
+  Progress progress("validate-metric", static_cast<size_t>(vo.pairs));
+  for (int k = 0, tries = 0; k < vo.pairs && tries < 20 * vo.pairs; ++tries) {
+    const bool want_change = k % 2 == 1;
+    const int a = vertices[pick(rng)];
+    int b = -1;
+    for (int t = 0; t < 50 && b < 0; ++t) {
+      const int c = vertices[pick(rng)];
+      if (c == a) continue;
+      if (metric.SameBase(cfg[static_cast<size_t>(a)].q, cfg[static_cast<size_t>(c)].q) != want_change) b = c;
+    }
+    if (b < 0) continue;
+    std::vector<motion::TourStop> stops = {{cfg[static_cast<size_t>(a)].q, a, ""},
+                                           {cfg[static_cast<size_t>(b)].q, b, ""}};
+    const motion::TourMotion tm =
+        motion::PlanTourMotion(*setup.checker, plan.limits, setup.fold, stops, options.motion);
+    if (!tm.failures.empty()) {
+      ++v.skipped;
+      continue;
+    }
+    const ReplayResult r = replayer.Run(stops[0].q, tm.legs);
+    if (r.collisions > 0) {
+      ++v.skipped;
+      continue;
+    }
+    MetricPair p;
+    p.a = a;
+    p.b = b;
+    p.base_change = want_change;
+    p.measured_s = r.measured_time_s;
+    p.max_cost = metric_max.Evaluate(stops[0].q, stops[1].q);
+    p.l2_cost = metric_l2.Evaluate(stops[0].q, stops[1].q);
+    v.pairs.push_back(p);
+    progress.Update(static_cast<size_t>(++k));
+  }
+  progress.Finish();
+  std::vector<double> pred, meas;
+  double rel = 0;
+  for (const auto& p : v.pairs) {
+    pred.push_back((options.metric.arm == plan::ArmMetric::kMax ? p.max_cost : p.l2_cost).total_s);
+    meas.push_back(p.measured_s);
+    rel += std::abs(pred.back() - meas.back()) / std::max(meas.back(), 1e-6);
+  }
+  v.spearman = Spearman(pred, meas);
+  v.pearson = Pearson(pred, meas);
+  v.mean_abs_rel_error = v.pairs.empty() ? 0 : rel / static_cast<double>(v.pairs.size());
+  // v_lin ≤ 0 tells Features that the base term is rotate–drive–rotate (k_base unused).
+  const double v_lin = options.metric.base == plan::BaseMetric::kRotateDriveRotate
+                           ? 0.0
+                           : options.metric.base_linear_speed_mps;
+  v.fit_max = Fit(v, plan, plan::ArmMetric::kMax, v_lin);
+  v.fit_l2 = Fit(v, plan, plan::ArmMetric::kL2, v_lin);
+  v.best = v.fit_l2.spearman > v.fit_max.spearman ? v.fit_l2 : v.fit_max;
+
+  if (!vo.plot_path.empty()) {
+    report::ScatterSeries same{"same base", "#1f77b4", {}, {}}, change{"base change", "#d62728", {}, {}};
+    for (const auto& p : v.pairs) {
+      const plan::CspaceCost& c = v.best.arm == plan::ArmMetric::kMax ? p.max_cost : p.l2_cost;
+      const Eigen::Vector3d x = Features(c, p, plan, v_lin);
+      const double predicted = v.best.arm_scale * (x[0] + v.best.k_config * (x[1] + v.best.k_base * x[2]));
+      (p.base_change ? change : same).x.push_back(predicted);
+      (p.base_change ? change : same).y.push_back(p.measured_s);
+    }
+    report::ScatterOptions so;
+    so.title = "C-space metric (calibrated, arm " + std::string(plan::ToString(v.best.arm)) +
+               ") against measured replay time";
+    so.x_label = "predicted (s)";
+    so.y_label = "measured in MuJoCo (s)";
+    WriteFileAtomic(vo.plot_path, report::ScatterSvg({same, change}, so));
+  }
+  if (!vo.calibration_path.empty()) {
+    char text[512];
+    std::snprintf(text, sizeof text,
+                  "# C-space metric constants fitted by `manitour validate-metric` on %d pairs\n"
+                  "# (Spearman %.3f, Pearson %.3f after calibration). A scene names this file as\n"
+                  "# metric: {calibration: FILE}.\nmetric: {k_config: %.6g, k_base: %.6g, arm: %s}\n",
+                  static_cast<int>(v.pairs.size()), v.best.spearman, v.best.pearson, v.best.k_config,
+                  v.best.k_base, plan::ToString(v.best.arm));
+    WriteFileAtomic(vo.calibration_path, std::string(text));
+  }
+  return v;
+}
+
+nlohmann::json MetricValidationJson(const MetricValidation& v, const MetricValidationOptions& vo) {
+  auto fit = [](const MetricFit& f) {
+    return nlohmann::json{{"arm", plan::ToString(f.arm)}, {"arm_scale", f.arm_scale},
+                          {"k_config", f.k_config},       {"k_base", f.k_base},
+                          {"spearman", f.spearman},       {"pearson", f.pearson},
+                          {"mean_abs_rel_error", f.mean_abs_rel_error}};
+  };
+  int changes = 0;
+  for (const auto& p : v.pairs) changes += p.base_change;
+  return {{"pairs", v.pairs.size()},
+          {"base_change_pairs", changes},
+          {"skipped", v.skipped},
+          {"spearman", v.spearman},
+          {"pearson", v.pearson},
+          {"mean_abs_rel_error", v.mean_abs_rel_error},
+          {"fitted", fit(v.best)},
+          {"fit_max", fit(v.fit_max)},
+          {"fit_l2", fit(v.fit_l2)},
+          {"plot", vo.plot_path},
+          {"calibration", vo.calibration_path}};
+}
+
+void ApplyCalibration(const std::string& path, plan::CspaceMetricOptions* options) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw InputError(path + ": cannot read calibration: " + e.what());
+  }
+  const YAML::Node m = root["metric"];
+  if (!m || !m.IsMap()) throw InputError(path + ": expected a map 'metric: {k_config, k_base, arm}'");
+  for (const auto& kv : m) {
+    const std::string key = kv.first.as<std::string>();
+    try {
+      if (key == "k_config") {
+        options->k_config = kv.second.as<double>();
+      } else if (key == "k_base") {
+        options->k_base = kv.second.as<double>();
+      } else if (key == "arm") {
+        options->arm = plan::ArmMetricFromString(kv.second.as<std::string>(), path + ": metric.arm");
+      } else {
+        throw InputError(path + ": unknown key 'metric." + key + "'");
+      }
+    } catch (const YAML::Exception& e) {
+      throw InputError(path + ": metric." + key + ": " + e.what());
+    }
+  }
+  if (!(options->k_config >= 0) || !(options->k_base >= 0)) {
+    throw InputError(path + ": k_config and k_base must be finite and >= 0");
+  }
+}
+
+}  // namespace manitour::sim

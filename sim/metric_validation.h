@@ -1,0 +1,65 @@
+#pragma once
+/// @file
+/// Validation and calibration of the C-space metric (issue 7, thesis §6.1; DESIGN.md: "its constants
+/// are calibrated against measured replay times, not guessed"). Pairs of GTSP vertices of a scene
+/// (same base and base change) are planned with the real motion planner and replayed in MuJoCo; the
+/// metric's prediction is compared with the measured time, and k_config, k_base are fitted by least
+/// squares: measured ≈ a·arm + b·L1/v + c·L1·|Δyaw|/v, so k_config = b/a and k_base = c/b (the metric
+/// is in arm-seconds; `a` is the arm time scale, reported as `arm_scale`).
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "planner/plan/cspace_metric.h"
+#include "planner/plan/plan.h"
+#include "sim/scene_setup.h"
+
+namespace manitour::sim {
+
+struct MetricValidationOptions {
+  int pairs = 200;          ///< pairs to sample (half same base, half base change), ≥ 4
+  uint64_t seed = 1;
+  std::string plot_path;    ///< SVG scatter ("" = none)
+  std::string calibration_path;  ///< calibration YAML to write ("" = none)
+};
+
+struct MetricPair {
+  int a = -1, b = -1;       ///< vertices
+  bool base_change = false;
+  double measured_s = 0;    ///< replayed (settled) duration of all legs
+  plan::CspaceCost max_cost, l2_cost;  ///< metric parts with the scene's constants
+};
+
+struct MetricFit {
+  plan::ArmMetric arm = plan::ArmMetric::kMax;
+  double arm_scale = 1, k_config = 1, k_base = 0;
+  double spearman = 0, pearson = 0, mean_abs_rel_error = 0;  ///< after calibration
+};
+
+struct MetricValidation {
+  std::vector<MetricPair> pairs;
+  int skipped = 0;  ///< pairs without a collision-free motion or that collided in replay
+  double spearman = 0, pearson = 0, mean_abs_rel_error = 0;  ///< with the scene's constants
+  MetricFit fit_max, fit_l2;
+  MetricFit best;  ///< the better of the two (higher Spearman)
+};
+
+/// Runs the validation on the configurations of `plan` (a plan of the scene; motions not needed).
+MetricValidation ValidateMetric(const SceneSetup& setup, const plan::Plan& plan,
+                                const plan::PlannerOptions& options,
+                                const MetricValidationOptions& vo);
+
+/// The `--json` object: pairs, spearman, pearson, mean_abs_rel_error, fitted {…}, plot.
+nlohmann::json MetricValidationJson(const MetricValidation& v, const MetricValidationOptions& vo);
+
+/// Spearman rank correlation (average ranks for ties) and Pearson correlation.
+double Spearman(const std::vector<double>& x, const std::vector<double>& y);
+double Pearson(const std::vector<double>& x, const std::vector<double>& y);
+
+/// Reads a calibration file (`metric: {k_config, k_base, arm}`) into `options`.
+/// @throws InputError naming the file and key.
+void ApplyCalibration(const std::string& path, plan::CspaceMetricOptions* options);
+
+}  // namespace manitour::sim

@@ -1,0 +1,62 @@
+// `manitour validate-metric SCENE.yaml [--pairs N]`: the C-space metric against measured replay times.
+#include <cstdio>
+#include <iostream>
+
+#include "planner/common/progress.h"
+#include "sim/metric_validation.h"
+#include "tools/command.h"
+#include "tools/run_helpers.h"
+
+namespace manitour::tools {
+namespace {
+
+int RunValidateMetric(int argc, char** argv) {
+  CLI::App app("Samples pairs of the scene's configurations (same base and base change), plans and "
+               "replays each motion in MuJoCo, compares the C-space metric with the measured time and "
+               "fits k_config and k_base; writes a scatter plot (SVG) and a calibration file.",
+               argv[0]);
+  std::string scene_file, out_dir;
+  sim::MetricValidationOptions vo;
+  bool json = false;
+  app.add_option("SCENE", scene_file, "scene file")->required();
+  app.add_option("--pairs", vo.pairs, "configuration pairs to replay")->check(CLI::Range(4, 100000));
+  app.add_option("--seed", vo.seed, "seed of the pair sampling");
+  app.add_option("--out", out_dir, "output folder (default: renders/<scene folder>)");
+  app.add_flag("--json", json, "print one JSON object");
+  ParseArgs(app, argc, argv);
+  if (json) Progress::SetEnabled(false);
+  if (out_dir.empty()) out_dir = DefaultOutDir(scene_file);
+  vo.plot_path = out_dir + "/metric_validation.svg";
+  vo.calibration_path = out_dir + "/calibration.yaml";
+
+  const sim::SceneSetup setup = sim::LoadSceneSetup(scene_file);
+  plan::PlannerOptions options = sim::PlannerOptionsFor(setup);
+  options.plan_motions = false;
+  const plan::Plan p = PlanScene(setup, scene_file, options);
+  const sim::MetricValidation v = sim::ValidateMetric(setup, p, options, vo);
+  const nlohmann::json j = sim::MetricValidationJson(v, vo);
+  if (json) {
+    std::cout << j.dump() << "\n";
+  } else {
+    std::printf("metric validation on %s: %zu pairs (%d base changes, %d skipped)\n",
+                scene_file.c_str(), v.pairs.size(), j["base_change_pairs"].get<int>(), v.skipped);
+    std::printf("  scene constants:  Spearman %.3f  Pearson %.3f  mean |rel. error| %.1f %%\n",
+                v.spearman, v.pearson, 100 * v.mean_abs_rel_error);
+    for (const sim::MetricFit* f : {&v.fit_max, &v.fit_l2}) {
+      std::printf("  fitted (arm %-3s): Spearman %.3f  Pearson %.3f  mean |rel. error| %.1f %%  "
+                  "k_config %.3f  k_base %.3f  arm scale %.3f\n",
+                  plan::ToString(f->arm), f->spearman, f->pearson, 100 * f->mean_abs_rel_error,
+                  f->k_config, f->k_base, f->arm_scale);
+    }
+    std::printf("  wrote %s and %s\n", vo.plot_path.c_str(), vo.calibration_path.c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+MANITOUR_COMMAND("validate-metric",
+                 "compare the C-space metric with measured MuJoCo motion times and fit its constants",
+                 RunValidateMetric);
+
+}  // namespace manitour::tools
