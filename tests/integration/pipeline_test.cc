@@ -78,6 +78,25 @@ TEST(PipelineTest, ReducedAirfoilIsPlannedAndReplayedWithoutCollisions) {
   fs::remove_all(dir);
 }
 
+TEST(PipelineTest, ValidateMetricReplaysPairsAndWritesPlotAndCalibration) {
+  const fs::path dir = TempDir("validate");
+  const auto r = RunManitour(
+      "validate-metric scenes/airfoil-small/scene.yaml --pairs 8 --json --out " + dir.string(), false);
+  ASSERT_EQ(r.status, 0) << r.output;
+  const json v = json::parse(r.output);
+  EXPECT_EQ(v["pairs"].get<int>() + v["skipped"].get<int>(), 8);
+  EXPECT_GE(v["pairs"].get<int>(), 6);
+  EXPECT_GE(v["base_change_pairs"].get<int>(), 1);
+  for (const char* k : {"spearman", "pearson"}) {
+    EXPECT_GE(v[k].get<double>(), -1.0);
+    EXPECT_LE(v[k].get<double>(), 1.0);
+  }
+  EXPECT_GT(v["fitted"]["k_config"].get<double>(), 0.0);
+  EXPECT_TRUE(fs::exists(v["plot"].get<std::string>()));
+  EXPECT_NE(ReadFile(v["calibration"].get<std::string>()).find("metric: {k_config: "), std::string::npos);
+  fs::remove_all(dir);
+}
+
 TEST(PipelineTest, MissingSceneIsOneLineErrorWithStatus2) {
   const auto r = RunManitour("plan /nonexistent/scene.yaml");
   EXPECT_EQ(r.status, 2);
