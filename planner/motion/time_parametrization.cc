@@ -56,6 +56,20 @@ void ProfileAt(double t, double duration, double t_acc, double* s, double* s_dot
   }
 }
 
+void AppendSegment(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double t0, double duration,
+                   double t_acc, double dt_s, std::vector<TrajectoryPoint>* out) {
+  const Eigen::VectorXd delta = b - a;
+  const int steps = std::max(1, static_cast<int>(std::ceil(duration / dt_s - 1e-9)));
+  for (int j = 1; j <= steps; ++j) {
+    const double t = (j == steps) ? duration : j * dt_s;
+    double s, s_dot;
+    ProfileAt(t, duration, t_acc, &s, &s_dot);
+    if (j == steps) s = 1.0, s_dot = 0.0;
+    out->push_back({t0 + t, a + s * delta, s_dot * delta});
+  }
+  out->back().q = b;
+}
+
 double SegmentDuration(const Eigen::Ref<const Eigen::VectorXd>& a,
                        const Eigen::Ref<const Eigen::VectorXd>& b,
                        const Eigen::Ref<const Eigen::VectorXd>& v_max,
@@ -105,16 +119,7 @@ std::vector<TrajectoryPoint> TimeParametrize(const std::vector<Eigen::VectorXd>&
       if (speed_ok || attempt > 60) break;
       duration *= 1.02;
     }
-    const Eigen::VectorXd delta = b - a;
-    const int steps = std::max(1, static_cast<int>(std::ceil(duration / options.dt_s - 1e-9)));
-    for (int j = 1; j <= steps; ++j) {
-      const double t = (j == steps) ? duration : j * options.dt_s;
-      double s, s_dot;
-      ProfileAt(t, duration, t_acc, &s, &s_dot);
-      if (j == steps) s = 1.0, s_dot = 0.0;
-      out.push_back({t0 + t, a + s * delta, s_dot * delta});
-    }
-    out.back().q = b;
+    AppendSegment(a, b, t0, duration, t_acc, options.dt_s, &out);
     t0 += duration;
   }
   return out;

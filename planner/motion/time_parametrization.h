@@ -23,6 +23,11 @@ double RestToRestTime(double distance, double v_max, double a_max);
 /// `duration` whose acceleration phase lasts `t_acc` (t_acc = duration / 2 for a triangle).
 void ProfileAt(double t, double duration, double t_acc, double* s, double* s_dot);
 
+/// Appends the samples of one straight rest-to-rest segment a→b of `duration` (acceleration phase
+/// `t_acc`) starting at time `t0`, every `dt_s` and exactly at its end (position b, zero velocity).
+void AppendSegment(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double t0, double duration,
+                   double t_acc, double dt_s, std::vector<TrajectoryPoint>* out);
+
 struct TimingOptions {
   /// Sampling period of the returned reference (s), (0, 0.1]; default 0.01.
   double dt_s = 0.01;

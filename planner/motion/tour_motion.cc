@@ -83,16 +83,7 @@ std::vector<TrajectoryPoint> BaseReference(const std::vector<Eigen::VectorXd>& w
     const double v = lin_sets ? limits.v_lin_mps : limits.w_radps;
     const double acc = lin_sets ? limits.a_lin_mps2 : limits.alpha_radps2;
     const double t_acc = (d >= v * v / acc) ? v / acc : duration / 2;
-    const Eigen::VectorXd delta = b - a;
-    const int steps = std::max(1, static_cast<int>(std::ceil(duration / dt_s - 1e-9)));
-    for (int j = 1; j <= steps; ++j) {
-      const double t = (j == steps) ? duration : j * dt_s;
-      double s, s_dot;
-      ProfileAt(t, duration, t_acc, &s, &s_dot);
-      if (j == steps) s = 1.0, s_dot = 0.0;
-      out.push_back({t0 + t, a + s * delta, s_dot * delta});
-    }
-    out.back().q = b;
+    AppendSegment(a, b, t0, duration, t_acc, dt_s, &out);
     t0 += duration;
   }
   return out;
