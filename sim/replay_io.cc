@@ -1,8 +1,10 @@
 #include "sim/replay_io.h"
 
 #include <chrono>
+#include <cmath>
 #include <map>
 
+#include "planner/common/progress.h"
 #include "planner/ik/ik_types.h"
 
 namespace manitour::sim {
@@ -15,8 +17,14 @@ PlanReplay ReplayPlan(const SceneSetup& setup, const plan::Plan& plan,
   Replayer replayer(setup.sim_scene, plan.joint_names, options.replay);
   PlanReplay out;
   const Eigen::VectorXd q_start = plan.configurations.at(0).q;
+  // Progress on a terminal, in simulated seconds.
+  double total_s = 0;
+  for (const auto& leg : plan.legs) total_s += leg.predicted_s;
+  Progress progress("replay (simulated s)", static_cast<size_t>(std::ceil(total_s)));
   if (options.video_path.empty() && options.frames_dir.empty()) {
-    out.result = replayer.Run(q_start, plan.legs, poses);
+    out.result = replayer.Run(q_start, plan.legs, poses,
+                              [&progress](const mjModel&, const mjData&, int, double t,
+                                          const std::string&) { progress.Update(static_cast<size_t>(t)); });
   } else {
     VideoOptions vo;
     vo.mp4_path = options.video_path;
@@ -26,12 +34,16 @@ PlanReplay ReplayPlan(const SceneSetup& setup, const plan::Plan& plan,
     vo.follow_robot = options.follow_robot;
     VideoRecorder recorder(*setup.sim_scene, vo);
     out.result = replayer.Run(q_start, plan.legs, poses,
-                              [&recorder](const mjModel& m, const mjData& d, int leg, double t,
-                                          const std::string& task) { recorder.OnStep(m, d, leg, t, task); });
+                              [&recorder, &progress](const mjModel& m, const mjData& d, int leg,
+                                                     double t, const std::string& task) {
+                                recorder.OnStep(m, d, leg, t, task);
+                                progress.Update(static_cast<size_t>(t));
+                              });
     recorder.Finish();
     out.keyframes = recorder.keyframes();
     out.video_frames = recorder.frames();
   }
+  progress.Finish();
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;
 }
