@@ -71,7 +71,7 @@ struct ToolSpec {
 
 /// C-space and T-space metric constants (thesis §5.2, §6.1).
 struct MetricSpec {
-  double k_tasks_m_per_rad = 0.3;  ///< d_tasks = ‖ΔO‖ + k_tasks·θ, m/rad, ≥ 0
+  double k_tasks_m_per_rad = 0.3;  ///< d_tasks = sqrt(‖ΔO‖² + k_tasks·θ²) (eq. 3), m²/rad², ≥ 0
   double k_config = 1.0;           ///< weight of the base term against the arm term, ≥ 0
   double k_base = 0.5;             ///< weight of the base heading change, 1/rad, ≥ 0
   ArmMetric arm = ArmMetric::kMax;
