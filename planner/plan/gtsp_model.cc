@@ -45,7 +45,7 @@ gtsp::Instance BuildGtspInstance(const std::vector<Configuration>& configuration
 
 std::vector<TourStep> TourSteps(const gtsp::Instance& instance, const gtsp::Tour& tour,
                                 const std::vector<Configuration>& configurations,
-                                double base_tol_m, double base_tol_rad) {
+                                double base_tol_m, double base_tol_rad, int num_base_dofs) {
   MANITOUR_DEMAND(!tour.empty());
   const auto start = std::find(tour.begin(), tour.end(), 0);
   MANITOUR_DEMAND_MSG(start != tour.end(), "the tour must visit the start configuration");
@@ -64,8 +64,9 @@ std::vector<TourStep> TourSteps(const gtsp::Instance& instance, const gtsp::Tour
       s.predicted_cost_s = instance.Cost(u, v);
       const Eigen::VectorXd& a = configurations[static_cast<size_t>(u)].q;
       const Eigen::VectorXd& b = configurations[static_cast<size_t>(v)].q;
-      const bool same = std::hypot(a[0] - b[0], a[1] - b[1]) < base_tol_m &&
-                        std::abs(std::remainder(a[2] - b[2], 2 * M_PI)) < base_tol_rad;
+      const bool same = num_base_dofs == 0 ||
+                        (std::hypot(a[0] - b[0], a[1] - b[1]) < base_tol_m &&
+                         std::abs(std::remainder(a[2] - b[2], 2 * M_PI)) < base_tol_rad);
       if (!same) ++stop;
     }
     s.base_stop = stop;

@@ -34,9 +34,11 @@ gtsp::Instance BuildGtspInstance(const std::vector<Configuration>& configuration
 /// The tour as plan steps: rotated so that it starts at vertex 0 (the start), followed by the start
 /// again; base stops numbered along the tour (a new stop whenever the base changes); predicted
 /// costs from the instance.
+/// `num_base_dofs` is 3 ([x, y, yaw] lead every configuration) or 0 (a fixed base: one stop).
 std::vector<TourStep> TourSteps(const gtsp::Instance& instance, const gtsp::Tour& tour,
                                 const std::vector<Configuration>& configurations,
-                                double base_tol_m = 1e-4, double base_tol_rad = 1e-4);
+                                double base_tol_m = 1e-4, double base_tol_rad = 1e-4,
+                                int num_base_dofs = 3);
 
 /// Number of distinct base stops of the tour, not counting the start's base (unless a task is
 /// performed from it).

@@ -159,7 +159,7 @@ Plan MakePlan(const PlanInputs& in, const PlannerOptions& options) {
     }
   }
   plan.tour = TourSteps(instance, tour, plan.configurations, mo.base_tolerance_m + 1e-9,
-                        mo.base_tolerance_rad + 1e-9);
+                        mo.base_tolerance_rad + 1e-9, nb);
   plan.stats.tour_cost_s = gtsp::TourCost(instance, tour);
   plan.stats.time_s["gtsp_solve"] = Since(t0);
 
