@@ -25,6 +25,11 @@ if(MANITOUR_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
                       -Wno-error=maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
+  # Eigen stops trusting malloc's alignment under ASan (__SANITIZE_ADDRESS__) and switches to its own
+  # aligned allocator; Debian's KDL and OMPL are built with the normal one, and Eigen instantiations
+  # are shared across the libraries, so memory allocated on one side was freed on the other.
+  # glibc's and ASan's malloc both return 16-byte-aligned blocks on x86-64: keep the normal allocator.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
 # ---- Dependencies (Debian 12 packages; see tools/install_deps.sh) --------------------------------

@@ -102,6 +102,11 @@ void PreloadKdlOnce(int argc, char** argv) {
   if (const char* old = std::getenv("LD_PRELOAD"); old != nullptr && *old != '\0') preload += std::string(":") + old;
   setenv("LD_PRELOAD", preload.c_str(), 1);
   setenv("MANITOUR_BENCH_IK_PRELOADED", "1", 1);
+  // In a sanitizer build the preloaded library comes before the ASan runtime, which ASan refuses by
+  // default; the order is harmless here (KDL is not instrumented).
+  std::string asan = "verify_asan_link_order=0";
+  if (const char* old = std::getenv("ASAN_OPTIONS"); old != nullptr && *old != '\0') asan = std::string(old) + ":" + asan;
+  setenv("ASAN_OPTIONS", asan.c_str(), 1);
   std::vector<std::string> args = {"manitour", "bench", "ik"};
   for (int i = 1; i < argc; ++i) args.push_back(argv[i]);
   std::vector<char*> cargs;
