@@ -1,3 +1,4 @@
+#include "tests/support/regex.h"
 #include "planner/scene/trimesh.h"
 
 #include <gtest/gtest.h>
@@ -16,17 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// POSIX extended regex (std::regex trips GCC 12's -Wmaybe-uninitialized under the sanitizers).
-bool Matches(const std::string& text, const std::string& pattern) {
-  regex_t re;
-  if (regcomp(&re, pattern.c_str(), REG_EXTENDED | REG_NOSUB) != 0) {
-    ADD_FAILURE() << "bad regex " << pattern;
-    return false;
-  }
-  const bool found = regexec(&re, text.c_str(), 0, nullptr, 0) == 0;
-  regfree(&re);
-  return found;
-}
+using manitour::testing::Matches;
 
 // The cube [0, 1]³ as a loft of two squares.
 TriMesh UnitCube() {

@@ -1,3 +1,4 @@
+#include "tests/support/regex.h"
 #include "planner/surface/mesh.h"
 
 #include <gtest/gtest.h>
@@ -24,19 +25,7 @@ fs::path TempDir() {
   return dir;
 }
 
-template <typename F>
-void ExpectInputError(F&& f, const std::string& pattern) {
-  try {
-    f();
-    FAIL() << "expected InputError matching " << pattern;
-  } catch (const InputError& e) {
-    // POSIX extended regex (std::regex trips GCC 12's -Wmaybe-uninitialized under the sanitizers).
-    regex_t re;
-    ASSERT_EQ(regcomp(&re, pattern.c_str(), REG_EXTENDED | REG_NOSUB), 0) << pattern;
-    EXPECT_EQ(regexec(&re, e.what(), 0, nullptr, 0), 0) << e.what() << " !~ " << pattern;
-    regfree(&re);
-  }
-}
+using manitour::testing::ExpectInputError;
 
 TEST(MeshTest, PrimitivesAreClosedWithOutwardNormals) {
   const TriangleMesh box = MakeBox({1.0, 2.0, 3.0});
