@@ -13,6 +13,7 @@
 #include "planner/common/progress.h"
 #include "planner/common/random.h"
 #include "planner/motion/tour_motion.h"
+#include "planner/plan/planner.h"
 #include "planner/report/svg.h"
 #include "sim/replay.h"
 
@@ -47,17 +48,16 @@ Eigen::Vector3d Features(const plan::CspaceCost& c, const MetricPair& p, const p
   return {c.fold_s + c.unfold_s, l1 / v_lin, l1 * dyaw / v_lin};
 }
 
-MetricFit Fit(const MetricValidation& v, const plan::Plan& plan, plan::ArmMetric arm, double v_lin) {
+MetricFit Fit(const MetricValidation& v, const plan::Plan& plan, size_t variant, double v_lin) {
   MetricFit f;
-  f.arm = arm;
+  f.variant = MetricVariants()[variant];
   const size_t n = v.pairs.size();
   if (n < 3) return f;
   Eigen::MatrixXd A(static_cast<Eigen::Index>(n), 3);
   Eigen::VectorXd y(static_cast<Eigen::Index>(n));
   for (size_t i = 0; i < n; ++i) {
     const auto& p = v.pairs[i];
-    A.row(static_cast<Eigen::Index>(i)) =
-        Features(arm == plan::ArmMetric::kMax ? p.max_cost : p.l2_cost, p, plan, v_lin).transpose();
+    A.row(static_cast<Eigen::Index>(i)) = Features(p.costs[variant], p, plan, v_lin).transpose();
     y[static_cast<Eigen::Index>(i)] = p.measured_s;
   }
   const Eigen::Vector3d c = A.colPivHouseholderQr().solve(y);
@@ -79,6 +79,15 @@ MetricFit Fit(const MetricValidation& v, const plan::Plan& plan, plan::ArmMetric
 }
 
 }  // namespace
+
+std::vector<MetricVariant> MetricVariants() {
+  using plan::ArmMetric;
+  using plan::TimeProfile;
+  return {{ArmMetric::kMax, TimeProfile::kTrapezoid},
+          {ArmMetric::kL2, TimeProfile::kTrapezoid},
+          {ArmMetric::kMax, TimeProfile::kVelocity},
+          {ArmMetric::kL2, TimeProfile::kVelocity}};
+}
 
 double Pearson(const std::vector<double>& x, const std::vector<double>& y) {
   const size_t n = std::min(x.size(), y.size());
@@ -103,16 +112,15 @@ MetricValidation ValidateMetric(const SceneSetup& setup, const plan::Plan& plan,
                                 const MetricValidationOptions& vo) {
   MetricValidation v;
   const auto& cfg = plan.configurations;
-  const int nb = setup.model->num_base_joints();
-  plan::CspaceMetricOptions mo = options.metric;
-  mo.base_dofs = nb;
-  mo.joint_velocity_limits = setup.model->velocity_limits().tail(setup.model->num_q() - nb);
-  mo.fold = setup.fold.tail(setup.model->num_q() - nb);
-  plan::CspaceMetricOptions mo_l2 = mo;
-  mo.arm = plan::ArmMetric::kMax;
-  mo_l2.arm = plan::ArmMetric::kL2;
-  const plan::CspaceMetric metric_max(mo), metric_l2(mo_l2);
-  const plan::CspaceMetric& metric = options.metric.arm == plan::ArmMetric::kMax ? metric_max : metric_l2;
+  const plan::CspaceMetricOptions mo = plan::ResolveMetricOptions(*setup.model, options, setup.fold);
+  const plan::CspaceMetric metric(mo);  // the scene's
+  std::vector<plan::CspaceMetric> variants;
+  for (const MetricVariant& var : MetricVariants()) {
+    plan::CspaceMetricOptions o = mo;
+    o.arm = var.arm;
+    o.profile = var.profile;
+    variants.emplace_back(o);
+  }
 
   // Sample pairs among the task configurations (vertex 0 is the start).
   std::mt19937_64 rng(DeriveSeed(vo.seed, "validate-metric"));
@@ -151,8 +159,7 @@ MetricValidation ValidateMetric(const SceneSetup& setup, const plan::Plan& plan,
     p.b = b;
     p.base_change = want_change;
     p.measured_s = r.measured_time_s;
-    p.max_cost = metric_max.Evaluate(stops[0].q, stops[1].q);
-    p.l2_cost = metric_l2.Evaluate(stops[0].q, stops[1].q);
+    for (const plan::CspaceMetric& m : variants) p.costs.push_back(m.Evaluate(stops[0].q, stops[1].q));
     v.pairs.push_back(p);
     progress.Update(static_cast<size_t>(++k));
   }
@@ -160,7 +167,7 @@ MetricValidation ValidateMetric(const SceneSetup& setup, const plan::Plan& plan,
   std::vector<double> pred, meas;
   double rel = 0;
   for (const auto& p : v.pairs) {
-    pred.push_back((options.metric.arm == plan::ArmMetric::kMax ? p.max_cost : p.l2_cost).total_s);
+    pred.push_back(metric(cfg[static_cast<size_t>(p.a)].q, cfg[static_cast<size_t>(p.b)].q));
     meas.push_back(p.measured_s);
     rel += std::abs(pred.back() - meas.back()) / std::max(meas.back(), 1e-6);
   }
@@ -171,22 +178,25 @@ MetricValidation ValidateMetric(const SceneSetup& setup, const plan::Plan& plan,
   const double v_lin = options.metric.base == plan::BaseMetric::kRotateDriveRotate
                            ? 0.0
                            : options.metric.base_linear_speed_mps;
-  v.fit_max = Fit(v, plan, plan::ArmMetric::kMax, v_lin);
-  v.fit_l2 = Fit(v, plan, plan::ArmMetric::kL2, v_lin);
-  v.best = v.fit_l2.spearman > v.fit_max.spearman ? v.fit_l2 : v.fit_max;
+  size_t best = 0;
+  for (size_t i = 0; i < variants.size(); ++i) {
+    v.fits.push_back(Fit(v, plan, i, v_lin));
+    if (v.fits[i].spearman > v.fits[best].spearman) best = i;
+  }
+  v.best = v.fits[best];
 
   if (!vo.plot_path.empty()) {
     report::ScatterSeries same{"same base", "#1f77b4", {}, {}}, change{"base change", "#d62728", {}, {}};
     for (const auto& p : v.pairs) {
-      const plan::CspaceCost& c = v.best.arm == plan::ArmMetric::kMax ? p.max_cost : p.l2_cost;
+      const plan::CspaceCost& c = p.costs[best];
       const Eigen::Vector3d x = Features(c, p, plan, v_lin);
       const double predicted = v.best.arm_scale * (x[0] + v.best.k_config * (x[1] + v.best.k_base * x[2]));
       (p.base_change ? change : same).x.push_back(predicted);
       (p.base_change ? change : same).y.push_back(p.measured_s);
     }
     report::ScatterOptions so;
-    so.title = "C-space metric (calibrated, arm " + std::string(plan::ToString(v.best.arm)) +
-               ") against measured replay time";
+    so.title = "C-space metric (calibrated, arm " + std::string(plan::ToString(v.best.variant.arm)) +
+               ", " + plan::ToString(v.best.variant.profile) + " profile) against measured replay time";
     so.x_label = "predicted (s)";
     so.y_label = "measured in MuJoCo (s)";
     WriteFileAtomic(vo.plot_path, report::ScatterSvg({same, change}, so));
@@ -196,9 +206,11 @@ MetricValidation ValidateMetric(const SceneSetup& setup, const plan::Plan& plan,
     std::snprintf(text, sizeof text,
                   "# C-space metric constants fitted by `manitour validate-metric` on %d pairs\n"
                   "# (Spearman %.3f, Pearson %.3f after calibration). A scene names this file as\n"
-                  "# metric: {calibration: FILE}.\nmetric: {k_config: %.6g, k_base: %.6g, arm: %s}\n",
+                  "# metric: {calibration: FILE}.\n"
+                  "metric: {k_config: %.6g, k_base: %.6g, arm: %s, profile: %s}\n",
                   static_cast<int>(v.pairs.size()), v.best.spearman, v.best.pearson, v.best.k_config,
-                  v.best.k_base, plan::ToString(v.best.arm));
+                  v.best.k_base, plan::ToString(v.best.variant.arm),
+                  plan::ToString(v.best.variant.profile));
     WriteFileAtomic(vo.calibration_path, std::string(text));
   }
   return v;
@@ -206,13 +218,17 @@ MetricValidation ValidateMetric(const SceneSetup& setup, const plan::Plan& plan,
 
 nlohmann::json MetricValidationJson(const MetricValidation& v, const MetricValidationOptions& vo) {
   auto fit = [](const MetricFit& f) {
-    return nlohmann::json{{"arm", plan::ToString(f.arm)}, {"arm_scale", f.arm_scale},
+    return nlohmann::json{{"arm", plan::ToString(f.variant.arm)},
+                          {"profile", plan::ToString(f.variant.profile)},
+                          {"arm_scale", f.arm_scale},
                           {"k_config", f.k_config},       {"k_base", f.k_base},
                           {"spearman", f.spearman},       {"pearson", f.pearson},
                           {"mean_abs_rel_error", f.mean_abs_rel_error}};
   };
   int changes = 0;
   for (const auto& p : v.pairs) changes += p.base_change;
+  nlohmann::json fits = nlohmann::json::array();
+  for (const MetricFit& f : v.fits) fits.push_back(fit(f));
   return {{"pairs", v.pairs.size()},
           {"base_change_pairs", changes},
           {"skipped", v.skipped},
@@ -220,8 +236,7 @@ nlohmann::json MetricValidationJson(const MetricValidation& v, const MetricValid
           {"pearson", v.pearson},
           {"mean_abs_rel_error", v.mean_abs_rel_error},
           {"fitted", fit(v.best)},
-          {"fit_max", fit(v.fit_max)},
-          {"fit_l2", fit(v.fit_l2)},
+          {"fits", fits},
           {"plot", vo.plot_path},
           {"calibration", vo.calibration_path}};
 }
@@ -234,7 +249,7 @@ void ApplyCalibration(const std::string& path, plan::CspaceMetricOptions* option
     throw InputError(path + ": cannot read calibration: " + e.what());
   }
   const YAML::Node m = root["metric"];
-  if (!m || !m.IsMap()) throw InputError(path + ": expected a map 'metric: {k_config, k_base, arm}'");
+  if (!m || !m.IsMap()) throw InputError(path + ": expected a map 'metric: {k_config, k_base, arm, profile}'");
   for (const auto& kv : m) {
     const std::string key = kv.first.as<std::string>();
     try {
@@ -244,6 +259,9 @@ void ApplyCalibration(const std::string& path, plan::CspaceMetricOptions* option
         options->k_base = kv.second.as<double>();
       } else if (key == "arm") {
         options->arm = plan::ArmMetricFromString(kv.second.as<std::string>(), path + ": metric.arm");
+      } else if (key == "profile") {
+        options->profile =
+            plan::TimeProfileFromString(kv.second.as<std::string>(), path + ": metric.profile");
       } else {
         throw InputError(path + ": unknown key 'metric." + key + "'");
       }

@@ -5,7 +5,9 @@
 /// (same base and base change) are planned with the real motion planner and replayed in MuJoCo; the
 /// metric's prediction is compared with the measured time, and k_config, k_base are fitted by least
 /// squares: measured ≈ a·arm + b·L1/v + c·L1·|Δyaw|/v, so k_config = b/a and k_base = c/b (the metric
-/// is in arm-seconds; `a` is the arm time scale, reported as `arm_scale`).
+/// is in arm-seconds; `a` is the arm time scale, reported as `arm_scale`; with the rotate–drive–rotate
+/// base term, measured ≈ a·arm + b·base). Every variant of the metric — arm term max or l2, time
+/// profile velocity or trapezoid — is fitted; the best (highest Spearman) is the calibration.
 
 #include <cstdint>
 #include <nlohmann/json.hpp>
@@ -25,15 +27,24 @@ struct MetricValidationOptions {
   std::string calibration_path;  ///< calibration YAML to write ("" = none)
 };
 
+/// One form of the metric: arm term and time profile.
+struct MetricVariant {
+  plan::ArmMetric arm = plan::ArmMetric::kMax;
+  plan::TimeProfile profile = plan::TimeProfile::kTrapezoid;
+};
+/// The four variants, in the order of MetricPair::costs and MetricValidation::fits.
+std::vector<MetricVariant> MetricVariants();
+
 struct MetricPair {
   int a = -1, b = -1;       ///< vertices
   bool base_change = false;
   double measured_s = 0;    ///< replayed (settled) duration of all legs
-  plan::CspaceCost max_cost, l2_cost;  ///< metric parts with the scene's constants
+  /// Metric parts with the scene's constants, one per MetricVariants() entry.
+  std::vector<plan::CspaceCost> costs;
 };
 
 struct MetricFit {
-  plan::ArmMetric arm = plan::ArmMetric::kMax;
+  MetricVariant variant;
   double arm_scale = 1, k_config = 1, k_base = 0;
   double spearman = 0, pearson = 0, mean_abs_rel_error = 0;  ///< after calibration
 };
@@ -41,9 +52,9 @@ struct MetricFit {
 struct MetricValidation {
   std::vector<MetricPair> pairs;
   int skipped = 0;  ///< pairs without a collision-free motion or that collided in replay
-  double spearman = 0, pearson = 0, mean_abs_rel_error = 0;  ///< with the scene's constants
-  MetricFit fit_max, fit_l2;
-  MetricFit best;  ///< the better of the two (higher Spearman)
+  double spearman = 0, pearson = 0, mean_abs_rel_error = 0;  ///< the scene's metric and constants
+  std::vector<MetricFit> fits;  ///< one per MetricVariants() entry
+  MetricFit best;               ///< the fit with the highest Spearman (ties: the first)
 };
 
 /// Runs the validation on the configurations of `plan` (a plan of the scene; motions not needed).
@@ -51,14 +62,14 @@ MetricValidation ValidateMetric(const SceneSetup& setup, const plan::Plan& plan,
                                 const plan::PlannerOptions& options,
                                 const MetricValidationOptions& vo);
 
-/// The `--json` object: pairs, spearman, pearson, mean_abs_rel_error, fitted {…}, plot.
+/// The `--json` object: pairs, spearman, pearson, mean_abs_rel_error, fitted {…}, fits […], plot.
 nlohmann::json MetricValidationJson(const MetricValidation& v, const MetricValidationOptions& vo);
 
 /// Spearman rank correlation (average ranks for ties) and Pearson correlation.
 double Spearman(const std::vector<double>& x, const std::vector<double>& y);
 double Pearson(const std::vector<double>& x, const std::vector<double>& y);
 
-/// Reads a calibration file (`metric: {k_config, k_base, arm}`) into `options`.
+/// Reads a calibration file (`metric: {k_config, k_base, arm, profile}`) into `options`.
 /// @throws InputError naming the file and key.
 void ApplyCalibration(const std::string& path, plan::CspaceMetricOptions* options);
 

@@ -113,7 +113,7 @@ plan::PlannerOptions PlannerOptionsFor(const SceneSetup& setup) {
   c.target_kind = axis ? ik::TargetKind::kAxis : ik::TargetKind::kPose;
   o.task_metric.kind = s.metric.rotation == scene::RotationDistance::kAxis ? tasks::TaskKind::kAxis
                                                                            : tasks::TaskKind::kPose;
-  o.task_metric.k_tasks = s.metric.k_tasks_m_per_rad;
+  o.task_metric.k_tasks = s.metric.k_tasks;
   c.isodata.metric = o.task_metric;
   c.isodata.k_init = s.isodata.k_init;
   c.isodata.n_min = s.isodata.n_min;
@@ -126,12 +126,17 @@ plan::PlannerOptions PlannerOptionsFor(const SceneSetup& setup) {
   o.metric.k_config = s.metric.k_config;
   o.metric.k_base = s.metric.k_base;
   o.metric.arm = s.metric.arm == scene::ArmMetric::kMax ? plan::ArmMetric::kMax : plan::ArmMetric::kL2;
+  o.metric.profile = s.metric.profile == scene::TimeProfile::kVelocity ? plan::TimeProfile::kVelocity
+                                                                       : plan::TimeProfile::kTrapezoid;
   if (!s.metric.calibration.empty()) ApplyCalibration(s.metric.calibration.string(), &o.metric);
   o.metric.base_linear_speed_mps = o.motion.base.v_lin_mps;
   // The base moves as a differential drive (rotate, drive, rotate): the metric's base term is that
   // move's time, which counts the turns that eq. 9's Manhattan term leaves out.
   o.metric.base = plan::BaseMetric::kRotateDriveRotate;
   o.metric.base_angular_speed_radps = o.motion.base.w_radps;
+  o.metric.base_linear_accel_mps2 = o.motion.base.a_lin_mps2;
+  o.metric.base_angular_accel_radps2 = o.motion.base.alpha_radps2;
+  o.metric.base_reverse = o.motion.base.reverse;
   o.gtsp = gtsp::SolverOptions::Default();
   // Reproducible: stop on stagnation or iterations; the scene's time limit is only a safety cap.
   o.gtsp.time_limit_s = s.planner.time_limit_s;
@@ -156,7 +161,8 @@ std::string OptionsJson(const SceneSetup& setup, const plan::PlannerOptions& o) 
         {"alpha", c.isodata.alpha}, {"k_tasks", c.isodata.metric.k_tasks}}},
       {"metric",
        {{"k_config", o.metric.k_config}, {"k_base", o.metric.k_base},
-        {"arm", plan::ToString(o.metric.arm)}, {"base", plan::ToString(o.metric.base)}}},
+        {"arm", plan::ToString(o.metric.arm)}, {"base", plan::ToString(o.metric.base)},
+        {"profile", plan::ToString(o.metric.profile)}}},
       {"gtsp",
        {{"time_limit_s", o.gtsp.time_limit_s}, {"max_iterations", o.gtsp.max_iterations},
         {"stagnation_iterations", o.gtsp.stagnation_iterations}}},

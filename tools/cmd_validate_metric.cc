@@ -42,12 +42,14 @@ int RunValidateMetric(int argc, char** argv) {
                 scene_file.c_str(), v.pairs.size(), j["base_change_pairs"].get<int>(), v.skipped);
     std::printf("  scene constants:  Spearman %.3f  Pearson %.3f  mean |rel. error| %.1f %%\n",
                 v.spearman, v.pearson, 100 * v.mean_abs_rel_error);
-    for (const sim::MetricFit* f : {&v.fit_max, &v.fit_l2}) {
-      std::printf("  fitted (arm %-3s): Spearman %.3f  Pearson %.3f  mean |rel. error| %.1f %%  "
+    for (const sim::MetricFit& f : v.fits) {
+      std::printf("  fitted (arm %-3s, %-9s): Spearman %.3f  Pearson %.3f  mean |rel. error| %.1f %%  "
                   "k_config %.3f  k_base %.3f  arm scale %.3f\n",
-                  plan::ToString(f->arm), f->spearman, f->pearson, 100 * f->mean_abs_rel_error,
-                  f->k_config, f->k_base, f->arm_scale);
+                  plan::ToString(f.variant.arm), plan::ToString(f.variant.profile), f.spearman,
+                  f.pearson, 100 * f.mean_abs_rel_error, f.k_config, f.k_base, f.arm_scale);
     }
+    std::printf("  calibration: arm %s, %s profile\n", plan::ToString(v.best.variant.arm),
+                plan::ToString(v.best.variant.profile));
     std::printf("  wrote %s and %s\n", vo.plot_path.c_str(), vo.calibration_path.c_str());
   }
   return 0;

@@ -7,13 +7,6 @@
 
 namespace manitour::motion {
 
-double RestToRestTime(double distance, double v_max, double a_max) {
-  MANITOUR_DEMAND(distance >= 0 && v_max > 0 && a_max > 0);
-  const double d_acc = v_max * v_max / a_max;  // distance covered by accelerating and braking fully
-  if (distance >= d_acc) return distance / v_max + v_max / a_max;
-  return 2.0 * std::sqrt(distance / a_max);
-}
-
 namespace {
 
 // Acceleration-phase duration of a profile of `duration` limited by (v, a) for unit distance,

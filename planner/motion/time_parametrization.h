@@ -11,13 +11,13 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "planner/common/motion_time.h"
 #include "planner/common/trajectory.h"
 
 namespace manitour::motion {
 
-/// Duration (s) of a rest-to-rest move of `distance` (≥ 0) with speed limit `v_max` (> 0) and
-/// acceleration limit `a_max` (> 0): trapezoidal when the cruise speed is reached, else triangular.
-double RestToRestTime(double distance, double v_max, double a_max);
+/// Duration of a rest-to-rest move (planner/common/motion_time.h), shared with the C-space metric.
+using manitour::RestToRestTime;
 
 /// Normalised position s(t) ∈ [0, 1] and its time derivative of the rest-to-rest profile of duration
 /// `duration` whose acceleration phase lasts `t_acc` (t_acc = duration / 2 for a triangle).

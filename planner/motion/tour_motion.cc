@@ -42,22 +42,28 @@ bool SameBase(const Eigen::VectorXd& a, const Eigen::VectorXd& b, int num_base_d
          std::abs(WrapAngle(a[2] - b[2])) < options.base_tol_rad;
 }
 
-std::vector<Eigen::VectorXd> RotateDriveRotate(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+DiffDriveLimits BaseLimits::diff_drive() const {
+  return {v_lin_mps, a_lin_mps2, w_radps, alpha_radps2, reverse};
+}
+
+std::vector<Eigen::VectorXd> RotateDriveRotate(const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                                               const BaseLimits& limits) {
+  // Turn towards the goal position (or away from it, driving backwards, when that is faster),
+  // drive straight, turn to the goal yaw: the move whose time the C-space metric predicts.
+  const RotateDriveRotateMove m =
+      PlanRotateDriveRotate(a[2], b[0] - a[0], b[1] - a[1], b[2], limits.diff_drive(), 1e-4);
   std::vector<Eigen::VectorXd> w{a};
-  const double dx = b[0] - a[0], dy = b[1] - a[1];
-  const double dist = std::hypot(dx, dy);
   Eigen::VectorXd q = a;
-  if (dist > 1e-4) {
-    // Turn towards the goal position, drive straight, turn to the goal yaw.
-    q[2] = a[2] + WrapAngle(std::atan2(dy, dx) - a[2]);
-    if (std::abs(q[2] - a[2]) > 1e-9) w.push_back(q);
+  if (m.distance > 0) {
+    q[2] = a[2] + m.turn1;
+    if (std::abs(m.turn1) > 1e-9) w.push_back(q);
     q[0] = b[0];
     q[1] = b[1];
     w.push_back(q);
   }
   Eigen::VectorXd end = q;
-  end[2] = q[2] + WrapAngle(b[2] - q[2]);
-  if (std::abs(end[2] - q[2]) > 1e-9 || w.size() == 1) w.push_back(end);
+  end[2] = q[2] + m.turn2;
+  if (std::abs(m.turn2) > 1e-9 || w.size() == 1) w.push_back(end);
   return w;
 }
 
@@ -90,7 +96,7 @@ std::vector<TrajectoryPoint> BaseReference(const std::vector<Eigen::VectorXd>& w
 }
 
 double BaseMoveTime(const Eigen::VectorXd& a, const Eigen::VectorXd& b, const BaseLimits& limits) {
-  const auto w = RotateDriveRotate(a, b);
+  const auto w = RotateDriveRotate(a, b, limits);
   const auto ref = BaseReference(w, limits, 0.1);
   return ref.back().t_s;
 }
@@ -157,7 +163,7 @@ TourMotion PlanTourMotion(const CollisionChecker& checker, const RobotLimits& li
       folded_there.head(nb) = goal.head(nb);
       add_joint_leg(LegKind::kFold, current, folded_here, nullptr, from_vertex);
 
-      std::vector<Eigen::VectorXd> waypoints = RotateDriveRotate(folded_here, folded_there);
+      std::vector<Eigen::VectorXd> waypoints = RotateDriveRotate(folded_here, folded_there, options.base);
       bool free = true;
       CollisionPair blocking;
       for (size_t i = 1; i < waypoints.size() && free; ++i) {
@@ -171,7 +177,7 @@ TourMotion PlanTourMotion(const CollisionChecker& checker, const RobotLimits& li
         if (path.ok()) {
           std::vector<Eigen::VectorXd> rdr{path.waypoints.front()};
           for (size_t i = 1; i < path.waypoints.size(); ++i) {
-            auto seg = RotateDriveRotate(rdr.back(), path.waypoints[i]);
+            auto seg = RotateDriveRotate(rdr.back(), path.waypoints[i], options.base);
             rdr.insert(rdr.end(), seg.begin() + 1, seg.end());
           }
           waypoints = std::move(rdr);

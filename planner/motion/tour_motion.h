@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/common/motion_time.h"
 #include "planner/common/trajectory.h"
 #include "planner/motion/path_planner.h"
 #include "planner/motion/time_parametrization.h"
@@ -31,6 +32,11 @@ struct BaseLimits {
   double a_lin_mps2 = 0.5;
   double w_radps = 1.05;
   double alpha_radps2 = 1.05;
+  /// The base drives backwards when turning to face the goal would take longer (a differential
+  /// drive can); the C-space metric assumes the same.
+  bool reverse = true;
+
+  DiffDriveLimits diff_drive() const;
 };
 
 /// Default arm acceleration limit (rad/s², m/s² for prismatic joints): no TIAGo source publishes one
@@ -85,8 +91,10 @@ TourMotion PlanTourMotion(const CollisionChecker& checker, const RobotLimits& li
 std::vector<TrajectoryPoint> BaseReference(const std::vector<Eigen::VectorXd>& waypoints,
                                            const BaseLimits& limits, double dt_s);
 
-/// Rotate–drive–rotate waypoints between two full configurations (yaw of b unwrapped near a's).
-std::vector<Eigen::VectorXd> RotateDriveRotate(const Eigen::VectorXd& a, const Eigen::VectorXd& b);
+/// Rotate–drive–rotate waypoints between two full configurations (yaw of b unwrapped near a's):
+/// turn, drive (forwards, or backwards when `limits.reverse` and faster), turn.
+std::vector<Eigen::VectorXd> RotateDriveRotate(const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                                               const BaseLimits& limits);
 
 /// The time-parametrised reference of a leg from its waypoints (what PlanTourMotion computed; used
 /// when a plan is read back from plan.json).

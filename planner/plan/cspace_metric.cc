@@ -7,12 +7,21 @@
 
 #include "planner/common/demand.h"
 #include "planner/common/error.h"
+#include "planner/common/motion_time.h"
 
 namespace manitour::plan {
 
 const char* ToString(ArmMetric m) { return m == ArmMetric::kMax ? "max" : "l2"; }
 const char* ToString(BaseMetric m) {
   return m == BaseMetric::kManhattan ? "manhattan" : "rotate-drive-rotate";
+}
+
+const char* ToString(TimeProfile p) { return p == TimeProfile::kVelocity ? "velocity" : "trapezoid"; }
+
+TimeProfile TimeProfileFromString(const std::string& name, const std::string& field) {
+  if (name == "velocity") return TimeProfile::kVelocity;
+  if (name == "trapezoid") return TimeProfile::kTrapezoid;
+  throw InputError(field + ": expected 'velocity' or 'trapezoid', found '" + name + "'");
 }
 
 ArmMetric ArmMetricFromString(const std::string& name, const std::string& field) {
@@ -52,6 +61,21 @@ void CspaceMetricOptions::Validate() const {
       fail("metric.joint_velocity_limits[" + std::to_string(i) + "]", "a number > 0", std::to_string(v));
     }
   }
+  if (profile == TimeProfile::kTrapezoid) {
+    if (joint_acceleration_limits.size() != joint_velocity_limits.size()) {
+      fail("metric.joint_acceleration_limits", std::to_string(joint_velocity_limits.size()) + " limits",
+           std::to_string(joint_acceleration_limits.size()));
+    }
+    for (int i = 0; i < joint_acceleration_limits.size(); ++i) {
+      const double a = joint_acceleration_limits[i];
+      if (!std::isfinite(a) || a <= 0.0) {
+        fail("metric.joint_acceleration_limits[" + std::to_string(i) + "]", "a number > 0",
+             std::to_string(a));
+      }
+    }
+    positive("metric.base_linear_accel_mps2", base_linear_accel_mps2);
+    positive("metric.base_angular_accel_radps2", base_angular_accel_radps2);
+  }
   if (base_dofs == 3 && fold.size() != joint_velocity_limits.size()) {
     fail("metric.fold", std::to_string(joint_velocity_limits.size()) + " joint values",
          std::to_string(fold.size()));
@@ -69,15 +93,29 @@ CspaceMetric::CspaceMetric(CspaceMetricOptions options)
     : options_(std::move(options)), base_dofs_(options_.base_dofs) {
   options_.Validate();
   inv_limits_ = options_.joint_velocity_limits.cwiseInverse();
+  accel_limits_ = options_.profile == TimeProfile::kTrapezoid
+                      ? options_.joint_acceleration_limits
+                      : Eigen::VectorXd::Constant(inv_limits_.size(),
+                                                  std::numeric_limits<double>::infinity());
 }
 
 double CspaceMetric::Arm(const Eigen::Ref<const Eigen::VectorXd>& j1,
                          const Eigen::Ref<const Eigen::VectorXd>& j2) const {
   MANITOUR_DEMAND(j1.size() == inv_limits_.size() && j2.size() == inv_limits_.size());
-  if (options_.arm == ArmMetric::kMax) {
-    return ((j2 - j1).cwiseAbs().cwiseProduct(inv_limits_)).maxCoeff();
+  if (options_.profile == TimeProfile::kVelocity) {
+    if (options_.arm == ArmMetric::kMax) {
+      return ((j2 - j1).cwiseAbs().cwiseProduct(inv_limits_)).maxCoeff();
+    }
+    return (j2 - j1).cwiseProduct(inv_limits_).norm();
   }
-  return (j2 - j1).cwiseProduct(inv_limits_).norm();
+  double max_t = 0.0, sum_t2 = 0.0;
+  for (Eigen::Index i = 0; i < j1.size(); ++i) {
+    const double t = RestToRestTime(std::abs(j2[i] - j1[i]), options_.joint_velocity_limits[i],
+                                    accel_limits_[i]);
+    max_t = std::max(max_t, t);
+    sum_t2 += t * t;
+  }
+  return options_.arm == ArmMetric::kMax ? max_t : std::sqrt(sum_t2);
 }
 
 double CspaceMetric::Base(const Eigen::Vector3d& b1, const Eigen::Vector3d& b2) const {
@@ -88,20 +126,15 @@ double CspaceMetric::Base(const Eigen::Vector3d& b1, const Eigen::Vector3d& b2) 
     return (std::abs(dx) + std::abs(dy)) / options_.base_linear_speed_mps *
            (1.0 + options_.k_base * std::abs(dyaw));
   }
-  const double dist = std::hypot(dx, dy);
-  const double w = options_.base_angular_speed_radps;
-  if (dist <= options_.base_tolerance_m) return std::abs(dyaw) / w;
-  // Facing the goal (forward) or facing away from it (reverse, at the same speed): the cheaper.
-  const double drive = dist / options_.base_linear_speed_mps;
-  double best = std::numeric_limits<double>::infinity();
-  const double forward = std::atan2(dy, dx);
-  for (double heading : {forward, forward + M_PI}) {
-    const double t = std::abs(WrapAngle(heading - b1.z())) / w + drive +
-                     std::abs(WrapAngle(b2.z() - heading)) / w;
-    best = std::min(best, t);
-    if (!options_.base_reverse) break;
-  }
-  return best;
+  const bool trapezoid = options_.profile == TimeProfile::kTrapezoid;
+  const double inf = std::numeric_limits<double>::infinity();
+  DiffDriveLimits limits;
+  limits.v_lin = options_.base_linear_speed_mps;
+  limits.a_lin = trapezoid ? options_.base_linear_accel_mps2 : inf;
+  limits.w = options_.base_angular_speed_radps;
+  limits.alpha = trapezoid ? options_.base_angular_accel_radps2 : inf;
+  limits.reverse = options_.base_reverse;
+  return PlanRotateDriveRotate(b1.z(), dx, dy, b2.z(), limits, options_.base_tolerance_m).time_s;
 }
 
 bool CspaceMetric::SameBase(const Eigen::Ref<const Eigen::VectorXd>& c1,

@@ -7,9 +7,13 @@
 /// ([x (m), y (m), yaw (rad)], a planar mobile base) or 0 (a fixed-base robot). The TIAGo's vector
 /// is [x, y, yaw, torso, arm_1 … arm_7].
 ///
-/// Arm term (joints only, Δ_i = c2_i − c1_i, v_i the joint velocity limit):
-///   kMax (eq. 10): max_i |Δ_i| / v_i          — the slowest joint, acceleration omitted
-///   kL2  (eq. 11): sqrt(Σ_i (Δ_i / v_i)²)      — so kMax ≤ kL2 ≤ √n · kMax
+/// Arm term (joints only, Δ_i = c2_i − c1_i), over per-joint times t_i chosen by TimeProfile:
+///   kVelocity (eq. 10–11 as published): t_i = |Δ_i| / v_i, v_i the joint velocity limit
+///   kTrapezoid: t_i = the rest-to-rest time of |Δ_i| under v_i and the acceleration limit a_i
+///       (trapezoidal, or triangular for short moves): the time the synchronised straight-line
+///       motion of planner/motion takes, which the velocity-only term underestimates for short moves
+///   kMax (eq. 10): max_i t_i                 — the slowest joint sets the time
+///   kL2  (eq. 11): sqrt(Σ_i t_i²)            — so kMax ≤ kL2 ≤ √n · kMax
 /// Same base (|Δx|, |Δy| ≤ base_tolerance_m and |wrap(Δyaw)| ≤ base_tolerance_rad):
 ///   d_config = arm(c1, c2).
 /// Different bases (a base move is fold arm → drive → unfold arm, §2.5):
@@ -18,10 +22,12 @@
 ///   kManhattan (eq. 9 over the speed limits):
 ///       (|Δx| + |Δy|) / v_lin · (1 + k_base · |wrap(Δyaw)|)
 ///   kRotateDriveRotate: turn on the spot to face the goal, drive straight, turn to the final yaw:
-///       |wrap(h − yaw1)| / ω + ‖Δxy‖ / v_lin + |wrap(yaw2 − h)| / ω,  h = atan2(Δy, Δx)
-///       (a pure rotation |wrap(Δyaw)| / ω when ‖Δxy‖ ≤ base_tolerance_m). With base_reverse, the
-///       base may also drive backwards at the same speed (h + π), and the cheaper of the two counts,
-///       which keeps the metric symmetric (the GTSP instance is symmetric).
+///       T(|wrap(h − yaw1)|, ω) + T(‖Δxy‖, v_lin) + T(|wrap(yaw2 − h)|, ω),  h = atan2(Δy, Δx)
+///       with T the rest-to-rest time of the profile (kVelocity: distance / speed; kTrapezoid: with
+///       the base accelerations); a pure rotation when ‖Δxy‖ ≤ base_tolerance_m. With base_reverse,
+///       the base may also drive backwards (h + π), and the cheaper of the two counts, which keeps
+///       the metric symmetric (the GTSP instance is symmetric) and is what planner/motion executes.
+///   (kManhattan is eq. 9 and always velocity-only.)
 /// Yaw differences are wrapped to [−π, π]. The metric is symmetric and zero on (c, c).
 ///
 /// Self-contained: depends only on Eigen and planner/common.
@@ -33,19 +39,28 @@ namespace manitour::plan {
 
 enum class ArmMetric { kMax, kL2 };
 enum class BaseMetric { kManhattan, kRotateDriveRotate };
+enum class TimeProfile { kVelocity, kTrapezoid };
 
 /// "max" / "l2"; "manhattan" / "rotate-drive-rotate". From-string versions throw InputError
 /// naming `field` and the value found.
 const char* ToString(ArmMetric m);
 const char* ToString(BaseMetric m);
+const char* ToString(TimeProfile p);
 ArmMetric ArmMetricFromString(const std::string& name, const std::string& field = "metric.arm");
 BaseMetric BaseMetricFromString(const std::string& name, const std::string& field = "metric.base");
+/// "velocity" / "trapezoid".
+TimeProfile TimeProfileFromString(const std::string& name, const std::string& field = "metric.profile");
 
 struct CspaceMetricOptions {
   /// Number of leading base coordinates: 3 ([x, y, yaw]) or 0 (fixed base).
   int base_dofs = 3;
   /// Velocity limit of every joint after the base (rad/s or m/s), all > 0. Required.
   Eigen::VectorXd joint_velocity_limits;
+  /// Per-joint times: velocity only (the thesis's eq. 10–11) or rest-to-rest with accelerations.
+  TimeProfile profile = TimeProfile::kVelocity;
+  /// Acceleration limit of every joint after the base (rad/s² or m/s²), all > 0, same size as the
+  /// velocity limits. Required with kTrapezoid, ignored otherwise.
+  Eigen::VectorXd joint_acceleration_limits;
   /// Joint values of the fold (tuck) pose used while the base moves, same size as the limits.
   /// Required when base_dofs = 3.
   Eigen::VectorXd fold;
@@ -59,6 +74,10 @@ struct CspaceMetricOptions {
   /// Base speed limits: linear (m/s) and angular (rad/s), > 0. TIAGo (PMB2): 1.0 m/s and 1.05 rad/s.
   double base_linear_speed_mps = 1.0;
   double base_angular_speed_radps = 1.05;
+  /// Base acceleration limits (m/s², rad/s²), > 0; used by kRotateDriveRotate with kTrapezoid.
+  /// TIAGo (PMB2): 0.5 m/s² and 1.05 rad/s².
+  double base_linear_accel_mps2 = 0.5;
+  double base_angular_accel_radps2 = 1.05;
   /// kRotateDriveRotate: allow driving backwards (at base_linear_speed_mps). Without it the
   /// metric is not symmetric.
   bool base_reverse = true;
@@ -113,6 +132,7 @@ class CspaceMetric {
   CspaceMetricOptions options_;
   int base_dofs_;
   Eigen::VectorXd inv_limits_;
+  Eigen::VectorXd accel_limits_;  ///< +∞ entries with kVelocity
 };
 
 }  // namespace manitour::plan

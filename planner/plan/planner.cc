@@ -50,6 +50,24 @@ gtsp::Tour TwoStageTour(const gtsp::Instance& instance, const std::vector<int>& 
 
 }  // namespace
 
+CspaceMetricOptions ResolveMetricOptions(const robot::RobotModel& model, const PlannerOptions& options,
+                                         const Eigen::VectorXd& fold) {
+  CspaceMetricOptions mo = options.metric;
+  const int nb = model.num_base_joints();
+  const int joints = model.num_q() - nb;
+  mo.base_dofs = nb;
+  if (mo.joint_velocity_limits.size() == 0) mo.joint_velocity_limits = model.velocity_limits().tail(joints);
+  if (mo.joint_acceleration_limits.size() == 0) {
+    // The accelerations the motions are timed with (only the joint types matter here).
+    mo.joint_acceleration_limits =
+        MotionLimits(model, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(), options.arm_accel,
+                     options.prismatic_accel)
+            .a_max.tail(joints);
+  }
+  if (mo.fold.size() == 0) mo.fold = fold.tail(joints);
+  return mo;
+}
+
 motion::RobotLimits MotionLimits(const robot::RobotModel& model, const Eigen::Vector2d& lo,
                                  const Eigen::Vector2d& hi, double arm_accel,
                                  double prismatic_accel) {
@@ -103,13 +121,8 @@ Plan MakePlan(const PlanInputs& in, const PlannerOptions& options) {
 
   // Step 7: the GTSP instance over the C-space metric.
   auto t0 = Clock::now();
-  CspaceMetricOptions mo = options.metric;
-  mo.base_dofs = model.num_base_joints();
-  const int nb = model.num_base_joints();
-  if (mo.joint_velocity_limits.size() == 0) {
-    mo.joint_velocity_limits = model.velocity_limits().tail(model.num_q() - nb);
-  }
-  if (mo.fold.size() == 0) mo.fold = in.fold.tail(model.num_q() - nb);
+  const CspaceMetricOptions mo = ResolveMetricOptions(model, options, in.fold);
+  const int nb = mo.base_dofs;
   const CspaceMetric metric(mo);
   std::vector<int> cluster_task;
   gtsp::Instance instance = BuildGtspInstance(

@@ -56,6 +56,12 @@ struct PlanInputs {
 /// found no path in Plan::motion_failures.
 Plan MakePlan(const PlanInputs& inputs, const PlannerOptions& options);
 
+/// The C-space metric options of a plan: `options.metric` with what it leaves empty filled from
+/// the model (velocity limits, the acceleration limits of the motions) and from `fold` (a full
+/// configuration whose joint part is the tuck pose).
+CspaceMetricOptions ResolveMetricOptions(const robot::RobotModel& model, const PlannerOptions& options,
+                                         const Eigen::VectorXd& fold);
+
 /// Limits for motion planning from the model: joint limits, speeds, accelerations; the base's
 /// position bounds from `workspace_lo/hi` (x, y), yaw within ±4π.
 motion::RobotLimits MotionLimits(const robot::RobotModel& model, const Eigen::Vector2d& workspace_lo,

@@ -106,12 +106,18 @@ Obstacle ReadObstacle(const YAML::Node& node, const Where& where, const std::fil
 
 void ReadMetric(const YAML::Node& node, const Where& where, const std::filesystem::path& base,
                 MetricSpec* metric, bool* rotation_given) {
-  MapFields f(node, where, {"k_tasks", "k_config", "k_base", "arm", "rotation", "calibration"});
-  if (YAML::Node n = f.Optional("k_tasks")) metric->k_tasks_m_per_rad = ReadDouble(n, f.Child("k_tasks"), 0, kInf);
+  MapFields f(node, where, {"k_tasks", "k_config", "k_base", "arm", "profile", "rotation",
+                                "calibration"});
+  if (YAML::Node n = f.Optional("k_tasks")) metric->k_tasks = ReadDouble(n, f.Child("k_tasks"), 0, kInf);
   if (YAML::Node n = f.Optional("k_config")) metric->k_config = ReadDouble(n, f.Child("k_config"), 0, kInf);
   if (YAML::Node n = f.Optional("k_base")) metric->k_base = ReadDouble(n, f.Child("k_base"), 0, kInf);
   if (YAML::Node n = f.Optional("arm")) {
     metric->arm = ReadChoice(n, f.Child("arm"), {"max", "l2"}) == 0 ? ArmMetric::kMax : ArmMetric::kL2;
+  }
+  if (YAML::Node n = f.Optional("profile")) {
+    metric->profile = ReadChoice(n, f.Child("profile"), {"velocity", "trapezoid"}) == 0
+                          ? TimeProfile::kVelocity
+                          : TimeProfile::kTrapezoid;
   }
   if (YAML::Node n = f.Optional("rotation")) {
     metric->rotation = ReadChoice(n, f.Child("rotation"), {"axis", "full"}) == 0

@@ -32,6 +32,10 @@ enum class ArmMetric { kMax, kL2 };
 /// 2·atan2(‖v‖, |s|) (`kFull`) or the angle between approach (X) axes (`kAxis`).
 enum class RotationDistance { kFull, kAxis };
 
+/// Per-joint times of the C-space metric: velocity only (thesis eq. 10–11) or rest to rest with the
+/// acceleration limits the motions are timed with.
+enum class TimeProfile { kVelocity, kTrapezoid };
+
 struct RobotSpec {
   std::filesystem::path urdf;          ///< required; resolved against the scene folder
   std::string tool_frame = "tool_tip"; ///< URDF link whose X axis is the tool's approach direction
@@ -71,10 +75,11 @@ struct ToolSpec {
 
 /// C-space and T-space metric constants (thesis §5.2, §6.1).
 struct MetricSpec {
-  double k_tasks_m_per_rad = 0.3;  ///< d_tasks = sqrt(‖ΔO‖² + k_tasks·θ²) (eq. 3), m²/rad², ≥ 0
+  double k_tasks = 0.3;  ///< d_tasks = sqrt(‖ΔO‖² + k_tasks·θ²) (eq. 3), m²/rad², ≥ 0
   double k_config = 1.0;           ///< weight of the base term against the arm term, ≥ 0
   double k_base = 0.5;             ///< weight of the base heading change, 1/rad, ≥ 0
   ArmMetric arm = ArmMetric::kMax;
+  TimeProfile profile = TimeProfile::kTrapezoid;
   /// Rotation term of d_tasks; when the file does not set it: `kAxis` for axis tasks, `kFull` for
   /// pose tasks.
   RotationDistance rotation = RotationDistance::kAxis;

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "planner/common/error.h"
+#include "planner/motion/tour_motion.h"
 
 namespace manitour::plan {
 namespace {
@@ -124,6 +125,59 @@ TEST(CspaceMetricTest, RotateDriveRotateTimes) {
   EXPECT_NEAR(CspaceMetric(opt).Base({0, 0, 0}, {-2, 0, 0}), 2 * M_PI + 2.0, 1e-12);
 }
 
+// TiagoOptions with the trapezoid profile and the accelerations planner/motion times motions with.
+CspaceMetricOptions TrapezoidOptions() {
+  CspaceMetricOptions opt = TiagoOptions();
+  opt.profile = TimeProfile::kTrapezoid;
+  opt.joint_acceleration_limits = Eigen::VectorXd::Constant(8, motion::kDefaultArmAccel);
+  opt.joint_acceleration_limits[0] = motion::kDefaultPrismaticAccel;
+  opt.base = BaseMetric::kRotateDriveRotate;
+  return opt;
+}
+
+TEST(CspaceMetricTest, TrapezoidArmTermCountsAccelerationPhases) {
+  CspaceMetricOptions opt = TrapezoidOptions();
+  Eigen::VectorXd a = Eigen::VectorXd::Zero(11), b = a;
+  b[3] = 0.07;  // torso 0.07 m at 0.07 m/s, 0.2 m/s²: trapezoid, 1 s + 0.35 s
+  b[4] = 1.35;  // arm_1 1.35 rad at 2.7 rad/s, 2 rad/s²: triangle, 2·sqrt(1.35 / 2)
+  const double torso = 1.0 + 0.07 / 0.2, arm1 = 2.0 * std::sqrt(1.35 / 2.0);
+  EXPECT_NEAR(CspaceMetric(opt)(a, b), std::max(torso, arm1), 1e-12);
+  opt.arm = ArmMetric::kL2;
+  EXPECT_NEAR(CspaceMetric(opt)(a, b), std::hypot(torso, arm1), 1e-12);
+  // Acceleration only adds time: the trapezoid metric bounds the velocity-only one from above.
+  std::mt19937_64 rng(5);
+  for (ArmMetric arm : {ArmMetric::kMax, ArmMetric::kL2}) {
+    CspaceMetricOptions t = TrapezoidOptions(), v = TrapezoidOptions();
+    t.arm = v.arm = arm;
+    v.profile = TimeProfile::kVelocity;
+    const CspaceMetric trapezoid(t), velocity(v);
+    for (int i = 0; i < 200; ++i) {
+      const Eigen::VectorXd c1 = RandomConfig(rng, 11), c2 = RandomConfig(rng, 11);
+      EXPECT_GT(trapezoid(c1, c2), velocity(c1, c2));
+      EXPECT_NEAR(trapezoid(c1, c2), trapezoid(c2, c1), 1e-12);
+    }
+  }
+}
+
+TEST(CspaceMetricTest, TrapezoidMetricIsTheTimeOfTheStraightMotion) {
+  // What the metric predicts is what planner/motion's time parametrisation gives a straight arm
+  // move, and a rotate–drive–rotate base move, under the same limits.
+  const CspaceMetric dut(TrapezoidOptions());
+  const CspaceMetricOptions& o = dut.options();
+  Eigen::VectorXd v(11), acc(11);
+  v << 1, 1, 1, o.joint_velocity_limits;
+  acc << 1, 1, 1, o.joint_acceleration_limits;
+  motion::BaseLimits base;  // PMB2 defaults, as in the metric's defaults
+  std::mt19937_64 rng(9);
+  for (int i = 0; i < 100; ++i) {
+    Eigen::VectorXd c1 = RandomConfig(rng, 11), c2 = RandomConfig(rng, 11);
+    c2.head<3>() = c1.head<3>();
+    EXPECT_NEAR(dut(c1, c2), motion::SegmentDuration(c1, c2, v, acc), 1e-12);
+    c2.head<3>() = RandomConfig(rng, 3);
+    EXPECT_NEAR(dut.Base(c1.head<3>(), c2.head<3>()), motion::BaseMoveTime(c1, c2, base), 1e-9);
+  }
+}
+
 TEST(CspaceMetricTest, FixedBaseRobotHasNoBaseTerm) {
   CspaceMetricOptions opt;
   opt.base_dofs = 0;
@@ -161,6 +215,17 @@ TEST(CspaceMetricTest, OptionsAreValidatedByName) {
   opt = TiagoOptions();
   opt.base_linear_speed_mps = 0;
   expect_field(opt, "metric.base_linear_speed_mps");
+  opt = TrapezoidOptions();
+  opt.joint_acceleration_limits.resize(0);
+  expect_field(opt, "metric.joint_acceleration_limits");
+  opt = TrapezoidOptions();
+  opt.joint_acceleration_limits[2] = -1;
+  expect_field(opt, "metric.joint_acceleration_limits[2]");
+  opt = TrapezoidOptions();
+  opt.base_angular_accel_radps2 = 0;
+  expect_field(opt, "metric.base_angular_accel_radps2");
+  EXPECT_EQ(TimeProfileFromString("trapezoid"), TimeProfile::kTrapezoid);
+  EXPECT_THROW(TimeProfileFromString("jerk"), InputError);
   EXPECT_EQ(ArmMetricFromString("l2"), ArmMetric::kL2);
   EXPECT_EQ(BaseMetricFromString(ToString(BaseMetric::kRotateDriveRotate)), BaseMetric::kRotateDriveRotate);
   EXPECT_THROW(ArmMetricFromString("l1"), InputError);

@@ -104,7 +104,7 @@ planner: {ik_branches: 2, time_limit_s: 5.5, threads: 2}
   EXPECT_TRUE(dut.obstacles[1].X_WO.linear().isApprox(
       Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ()).toRotationMatrix(), 1e-12));
   EXPECT_DOUBLE_EQ(dut.tool.standoff_m, 0.07);
-  EXPECT_DOUBLE_EQ(dut.metric.k_tasks_m_per_rad, 0.4);
+  EXPECT_DOUBLE_EQ(dut.metric.k_tasks, 0.4);
   EXPECT_DOUBLE_EQ(dut.metric.k_config, 1.5);
   EXPECT_DOUBLE_EQ(dut.metric.k_base, 0.25);
   EXPECT_EQ(dut.metric.arm, ArmMetric::kL2);
