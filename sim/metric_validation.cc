@@ -5,6 +5,7 @@
 #include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numeric>
 #include <random>
 
@@ -80,6 +81,14 @@ MetricFit Fit(const MetricValidation& v, const plan::Plan& plan, size_t variant,
 
 }  // namespace
 
+const char* ToString(PairSampling s) { return s == PairSampling::kNeighbours ? "neighbours" : "uniform"; }
+
+PairSampling PairSamplingFromString(const std::string& name, const std::string& field) {
+  if (name == "neighbours") return PairSampling::kNeighbours;
+  if (name == "uniform") return PairSampling::kUniform;
+  throw InputError(field + ": expected 'neighbours' or 'uniform', found '" + name + "'");
+}
+
 std::vector<MetricVariant> MetricVariants() {
   using plan::ArmMetric;
   using plan::TimeProfile;
@@ -134,11 +143,40 @@ MetricValidation ValidateMetric(const SceneSetup& setup, const plan::Plan& plan,
   for (int k = 0, tries = 0; k < vo.pairs && tries < 20 * vo.pairs; ++tries) {
     const bool want_change = k % 2 == 1;
     const int a = vertices[pick(rng)];
+    const Eigen::VectorXd& qa = cfg[static_cast<size_t>(a)].q;
     int b = -1;
-    for (int t = 0; t < 50 && b < 0; ++t) {
-      const int c = vertices[pick(rng)];
-      if (c == a) continue;
-      if (metric.SameBase(cfg[static_cast<size_t>(a)].q, cfg[static_cast<size_t>(c)].q) != want_change) b = c;
+    if (vo.sampling == PairSampling::kUniform) {
+      for (int t = 0; t < 50 && b < 0; ++t) {
+        const int c = vertices[pick(rng)];
+        if (c == a) continue;
+        if (metric.SameBase(qa, cfg[static_cast<size_t>(c)].q) != want_change) b = c;
+      }
+    } else {
+      // The `neighbours` clusters (tasks) nearest to a among the eligible vertices, then a random
+      // eligible vertex of a random one of them.
+      std::map<int, double> nearest;  // task → smallest cost from a
+      std::vector<int> eligible;
+      for (int c : vertices) {
+        const Eigen::VectorXd& qc = cfg[static_cast<size_t>(c)].q;
+        const int task = cfg[static_cast<size_t>(c)].task;
+        if (task == cfg[static_cast<size_t>(a)].task || metric.SameBase(qa, qc) == want_change) continue;
+        eligible.push_back(c);
+        const double d = metric(qa, qc);
+        auto [it, fresh] = nearest.emplace(task, d);
+        if (!fresh) it->second = std::min(it->second, d);
+      }
+      std::vector<std::pair<double, int>> by_cost;
+      for (const auto& [task, d] : nearest) by_cost.emplace_back(d, task);
+      std::sort(by_cost.begin(), by_cost.end());
+      if (by_cost.size() > static_cast<size_t>(vo.neighbours)) by_cost.resize(static_cast<size_t>(vo.neighbours));
+      if (!by_cost.empty()) {
+        const int task = by_cost[std::uniform_int_distribution<size_t>(0, by_cost.size() - 1)(rng)].second;
+        std::vector<int> in_task;
+        for (int c : eligible) {
+          if (cfg[static_cast<size_t>(c)].task == task) in_task.push_back(c);
+        }
+        b = in_task[std::uniform_int_distribution<size_t>(0, in_task.size() - 1)(rng)];
+      }
     }
     if (b < 0) continue;
     std::vector<motion::TourStop> stops = {{cfg[static_cast<size_t>(a)].q, a, ""},
@@ -159,7 +197,10 @@ MetricValidation ValidateMetric(const SceneSetup& setup, const plan::Plan& plan,
     p.b = b;
     p.base_change = want_change;
     p.measured_s = r.measured_time_s;
+    p.planned_s = tm.predicted_s;
+    for (const auto& leg : tm.legs) p.segments += static_cast<int>(leg.waypoints.size()) - 1;
     for (const plan::CspaceMetric& m : variants) p.costs.push_back(m.Evaluate(stops[0].q, stops[1].q));
+    p.predicted_s = metric(stops[0].q, stops[1].q);
     v.pairs.push_back(p);
     progress.Update(static_cast<size_t>(++k));
   }
@@ -167,7 +208,7 @@ MetricValidation ValidateMetric(const SceneSetup& setup, const plan::Plan& plan,
   std::vector<double> pred, meas;
   double rel = 0;
   for (const auto& p : v.pairs) {
-    pred.push_back(metric(cfg[static_cast<size_t>(p.a)].q, cfg[static_cast<size_t>(p.b)].q));
+    pred.push_back(p.predicted_s);
     meas.push_back(p.measured_s);
     rel += std::abs(pred.back() - meas.back()) / std::max(meas.back(), 1e-6);
   }
@@ -227,9 +268,15 @@ nlohmann::json MetricValidationJson(const MetricValidation& v, const MetricValid
   };
   int changes = 0;
   for (const auto& p : v.pairs) changes += p.base_change;
-  nlohmann::json fits = nlohmann::json::array();
+  nlohmann::json fits = nlohmann::json::array(), detail = nlohmann::json::array();
+  for (const MetricPair& p : v.pairs) {
+    detail.push_back({{"a", p.a}, {"b", p.b}, {"base_change", p.base_change},
+                      {"measured_s", p.measured_s}, {"planned_s", p.planned_s},
+                      {"segments", p.segments}, {"predicted_s", p.predicted_s}});
+  }
   for (const MetricFit& f : v.fits) fits.push_back(fit(f));
   return {{"pairs", v.pairs.size()},
+          {"sampling", ToString(vo.sampling)},
           {"base_change_pairs", changes},
           {"skipped", v.skipped},
           {"spearman", v.spearman},
@@ -237,6 +284,7 @@ nlohmann::json MetricValidationJson(const MetricValidation& v, const MetricValid
           {"mean_abs_rel_error", v.mean_abs_rel_error},
           {"fitted", fit(v.best)},
           {"fits", fits},
+          {"pair_detail", detail},
           {"plot", vo.plot_path},
           {"calibration", vo.calibration_path}};
 }

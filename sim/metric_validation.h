@@ -20,9 +20,25 @@
 
 namespace manitour::sim {
 
+/// How validation pairs are drawn from the GTSP vertices.
+enum class PairSampling {
+  /// A random vertex and a vertex of one of its `neighbours` nearest clusters (by the metric,
+  /// among the vertices on the same base, or on another base for a base change): the edges the
+  /// GTSP chooses among (its solver's candidate lists), hence the ones a tour is made of.
+  kNeighbours,
+  /// Two random vertices: mostly long moves that a tour never makes, many of which need a
+  /// collision-avoiding detour that no C-space metric sees.
+  kUniform,
+};
+const char* ToString(PairSampling s);
+/// "neighbours" / "uniform". @throws InputError naming `field`.
+PairSampling PairSamplingFromString(const std::string& name, const std::string& field = "--sampling");
+
 struct MetricValidationOptions {
   int pairs = 200;          ///< pairs to sample (half same base, half base change), ≥ 4
   uint64_t seed = 1;
+  PairSampling sampling = PairSampling::kNeighbours;
+  int neighbours = 12;      ///< kNeighbours: nearest clusters to draw from, ≥ 1
   std::string plot_path;    ///< SVG scatter ("" = none)
   std::string calibration_path;  ///< calibration YAML to write ("" = none)
 };
@@ -39,6 +55,9 @@ struct MetricPair {
   int a = -1, b = -1;       ///< vertices
   bool base_change = false;
   double measured_s = 0;    ///< replayed (settled) duration of all legs
+  double planned_s = 0;     ///< the motion planner's predicted duration of the same legs
+  double predicted_s = 0;   ///< the scene's metric (its variant and constants)
+  int segments = 0;         ///< straight segments of the planned legs (1 per leg when straight)
   /// Metric parts with the scene's constants, one per MetricVariants() entry.
   std::vector<plan::CspaceCost> costs;
 };

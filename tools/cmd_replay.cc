@@ -21,7 +21,8 @@ int RunReplay(int argc, char** argv) {
   app.add_option("--video", run.video, "write an MP4 (H.264) here");
   app.add_option("--frames", run.frames_dir, "write a PNG key frame per task into this folder");
   app.add_option("--report", run.report_dir, "write report.html and replay.json into this folder");
-  app.add_option("--out", run.replay_json, "write replay.json here (default: beside the plan)");
+  app.add_option("--out", run.replay_json,
+                 "write replay.json to this file, or into this folder (default: beside the plan)");
   app.add_option("--fps", run.fps, "video frames per simulated second")->check(CLI::Range(1.0, 240.0));
   app.add_flag("--fast", run.fast, "render without MSAA, shadows and reflections");
   app.add_flag("--follow", run.follow, "camera follows the robot");
@@ -34,6 +35,8 @@ int RunReplay(int argc, char** argv) {
   const sim::SceneSetup setup = sim::LoadSceneSetup(plan.scene_file);
   if (run.replay_json.empty()) {
     run.replay_json = (std::filesystem::path(plan_file).parent_path() / "replay.json").string();
+  } else if (std::filesystem::is_directory(run.replay_json)) {
+    run.replay_json = (std::filesystem::path(run.replay_json) / "replay.json").string();
   }
   const nlohmann::json r = ReplayAndReport(setup, plan, plan_json, run);
   const bool ok = r["collisions"].get<int>() == 0 && r["tasks_reached"] == r["tasks"];

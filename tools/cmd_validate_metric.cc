@@ -21,9 +21,16 @@ int RunValidateMetric(int argc, char** argv) {
   app.add_option("SCENE", scene_file, "scene file")->required();
   app.add_option("--pairs", vo.pairs, "configuration pairs to replay")->check(CLI::Range(4, 100000));
   app.add_option("--seed", vo.seed, "seed of the pair sampling");
+  std::string sampling = "neighbours";
+  app.add_option("--sampling", sampling,
+                 "neighbours: pairs among each vertex's nearest clusters (the edges a tour is made "
+                 "of); uniform: any two vertices (default neighbours)");
+  app.add_option("--neighbours", vo.neighbours, "nearest clusters per vertex with --sampling neighbours")
+      ->check(CLI::Range(1, 100000));
   app.add_option("--out", out_dir, "output folder (default: renders/<scene folder>)");
   app.add_flag("--json", json, "print one JSON object");
   ParseArgs(app, argc, argv);
+  vo.sampling = sim::PairSamplingFromString(sampling);
   if (json) Progress::SetEnabled(false);
   if (out_dir.empty()) out_dir = DefaultOutDir(scene_file);
   vo.plot_path = out_dir + "/metric_validation.svg";
@@ -38,8 +45,9 @@ int RunValidateMetric(int argc, char** argv) {
   if (json) {
     std::cout << j.dump() << "\n";
   } else {
-    std::printf("metric validation on %s: %zu pairs (%d base changes, %d skipped)\n",
-                scene_file.c_str(), v.pairs.size(), j["base_change_pairs"].get<int>(), v.skipped);
+    std::printf("metric validation on %s: %zu pairs (%s, %d base changes, %d skipped)\n",
+                scene_file.c_str(), v.pairs.size(), sim::ToString(vo.sampling),
+                j["base_change_pairs"].get<int>(), v.skipped);
     std::printf("  scene constants:  Spearman %.3f  Pearson %.3f  mean |rel. error| %.1f %%\n",
                 v.spearman, v.pearson, 100 * v.mean_abs_rel_error);
     for (const sim::MetricFit& f : v.fits) {

@@ -15,6 +15,7 @@ void WriteFileAtomic(const fs::path& path, const std::function<void(std::ostream
   std::error_code ec;
   if (path.has_parent_path()) fs::create_directories(path.parent_path(), ec);
   if (ec) throw InputError(path.string() + ": cannot create folder: " + ec.message());
+  if (fs::is_directory(path, ec)) throw InputError(path.string() + ": is a folder, expected a file name");
   const fs::path tmp = path.string() + ".tmp." + std::to_string(::getpid());
   try {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
@@ -28,8 +29,9 @@ void WriteFileAtomic(const fs::path& path, const std::function<void(std::ostream
   }
   fs::rename(tmp, path, ec);
   if (ec) {
+    const std::string why = ec.message();
     fs::remove(tmp, ec);
-    throw InputError(path.string() + ": cannot rename temporary file: " + ec.message());
+    throw InputError(path.string() + ": cannot rename temporary file: " + why);
   }
 }
 

@@ -164,4 +164,28 @@ CspaceCost CspaceMetric::Evaluate(const Eigen::Ref<const Eigen::VectorXd>& c1,
   return cost;
 }
 
+IndexedCspaceMetric::IndexedCspaceMetric(const CspaceMetric& metric,
+                                         const std::vector<Eigen::VectorXd>* configurations)
+    : metric_(&metric), q_(configurations) {
+  const int nb = metric.options().base_dofs;
+  const int n = metric.size() - nb;
+  fold_s_.reserve(q_->size());
+  for (const Eigen::VectorXd& q : *q_) {
+    MANITOUR_DEMAND_MSG(q.size() == metric.size(), "configuration size differs from the metric's");
+    fold_s_.push_back(nb > 0 ? metric.Arm(q.tail(n), metric.options().fold) : 0.0);
+  }
+}
+
+double IndexedCspaceMetric::operator()(int u, int v) const {
+  const Eigen::VectorXd& a = (*q_)[static_cast<size_t>(u)];
+  const Eigen::VectorXd& b = (*q_)[static_cast<size_t>(v)];
+  const CspaceMetricOptions& o = metric_->options();
+  if (metric_->SameBase(a, b)) {
+    const int n = metric_->size() - o.base_dofs;
+    return metric_->Arm(a.tail(n), b.tail(n));
+  }
+  return fold_s_[static_cast<size_t>(u)] +
+         o.k_config * metric_->Base(a.head<3>(), b.head<3>()) + fold_s_[static_cast<size_t>(v)];
+}
+
 }  // namespace manitour::plan

@@ -34,6 +34,7 @@
 
 #include <Eigen/Core>
 #include <string>
+#include <vector>
 
 namespace manitour::plan {
 
@@ -133,6 +134,21 @@ class CspaceMetric {
   int base_dofs_;
   Eigen::VectorXd inv_limits_;
   Eigen::VectorXd accel_limits_;  ///< +∞ entries with kVelocity
+};
+
+/// d_config over a fixed list of configurations, by index: the same values as the metric, with the
+/// fold and unfold terms of every configuration computed once (a base change between u and v costs
+/// fold[u] + k_config · base(u, v) + fold[v], the metric being symmetric). Holds a pointer to
+/// `configurations`, which must outlive it and not change.
+class IndexedCspaceMetric {
+ public:
+  IndexedCspaceMetric(const CspaceMetric& metric, const std::vector<Eigen::VectorXd>* configurations);
+  double operator()(int u, int v) const;
+
+ private:
+  const CspaceMetric* metric_;
+  const std::vector<Eigen::VectorXd>* q_;
+  std::vector<double> fold_s_;
 };
 
 }  // namespace manitour::plan

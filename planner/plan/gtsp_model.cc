@@ -12,6 +12,15 @@ namespace manitour::plan {
 gtsp::Instance BuildGtspInstance(const std::vector<Configuration>& configurations,
                                  const ConfigMetric& metric, const GtspModelOptions& options,
                                  std::vector<int>* cluster_task) {
+  return BuildGtspInstance(
+      configurations,
+      [&configurations, metric](int u, int v) { return metric(configurations[u].q, configurations[v].q); },
+      options, cluster_task);
+}
+
+gtsp::Instance BuildGtspInstance(const std::vector<Configuration>& configurations,
+                                 const VertexMetric& metric, const GtspModelOptions& options,
+                                 std::vector<int>* cluster_task) {
   MANITOUR_DEMAND(!configurations.empty() && configurations.front().task == -1);
   const int n = static_cast<int>(configurations.size());
   std::map<int, int> cluster_of_task;  // task → cluster, in increasing task order
@@ -30,16 +39,16 @@ gtsp::Instance BuildGtspInstance(const std::vector<Configuration>& configuration
   if (n <= options.dense_limit) {
     std::vector<double> costs(static_cast<size_t>(n) * n, 0.0);
     for (int u = 0; u < n; ++u) {
-      for (int v = 0; v < n; ++v) {
-        if (u != v) costs[static_cast<size_t>(u) * n + v] = metric(configurations[u].q, configurations[v].q);
+      for (int v = options.symmetric ? u + 1 : 0; v < n; ++v) {
+        if (u == v) continue;
+        const double c = metric(u, v);
+        costs[static_cast<size_t>(u) * n + v] = c;
+        if (options.symmetric) costs[static_cast<size_t>(v) * n + u] = c;
       }
     }
     return gtsp::Instance::Dense(n, std::move(cluster_of_vertex), std::move(costs));
   }
-  auto cost = [&configurations, metric](int u, int v) {
-    return metric(configurations[u].q, configurations[v].q);
-  };
-  return gtsp::Instance::FromCallback(n, std::move(cluster_of_vertex), cost, /*symmetric=*/false,
+  return gtsp::Instance::FromCallback(n, std::move(cluster_of_vertex), metric, options.symmetric,
                                       options.cache_entries);
 }
 

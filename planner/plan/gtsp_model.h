@@ -15,6 +15,8 @@ namespace manitour::plan {
 
 /// Cost (s) of moving from configuration a to configuration b.
 using ConfigMetric = std::function<double(const Eigen::VectorXd& a, const Eigen::VectorXd& b)>;
+/// Cost (s) of moving from configurations[u] to configurations[v], by index.
+using VertexMetric = std::function<double(int u, int v)>;
 
 struct GtspModelOptions {
   /// Largest vertex count for a dense matrix (n² doubles); above it costs are computed on demand.
@@ -22,11 +24,18 @@ struct GtspModelOptions {
   int dense_limit = 3000;
   /// Cache entries of the on-demand oracle. Default 1 << 22.
   std::size_t cache_entries = std::size_t{1} << 22;
+  /// The metric is symmetric (the C-space metric is): half of the dense matrix is evaluated and
+  /// the instance is marked symmetric. Default true.
+  bool symmetric = true;
 };
 
 /// Builds the instance over `configurations` (vertex i = configurations[i]; configurations[0] is the
 /// start, task −1). Cluster 0 is the start; the other clusters are the reached tasks in increasing
 /// task index. `cluster_task`, if not null, receives the task of every cluster (−1 for the start).
+gtsp::Instance BuildGtspInstance(const std::vector<Configuration>& configurations,
+                                 const VertexMetric& metric, const GtspModelOptions& options = {},
+                                 std::vector<int>* cluster_task = nullptr);
+/// The same with a metric over configuration vectors.
 gtsp::Instance BuildGtspInstance(const std::vector<Configuration>& configurations,
                                  const ConfigMetric& metric, const GtspModelOptions& options = {},
                                  std::vector<int>* cluster_task = nullptr);

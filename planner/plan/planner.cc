@@ -124,10 +124,12 @@ Plan MakePlan(const PlanInputs& in, const PlannerOptions& options) {
   const CspaceMetricOptions mo = ResolveMetricOptions(model, options, in.fold);
   const int nb = mo.base_dofs;
   const CspaceMetric metric(mo);
+  std::vector<Eigen::VectorXd> vertex_q;
+  for (const Configuration& c : plan.configurations) vertex_q.push_back(c.q);
+  const IndexedCspaceMetric indexed(metric, &vertex_q);
   std::vector<int> cluster_task;
   gtsp::Instance instance = BuildGtspInstance(
-      plan.configurations,
-      [&metric](const Eigen::VectorXd& a, const Eigen::VectorXd& b) { return metric(a, b); }, {},
+      plan.configurations, [&indexed](int u, int v) { return indexed(u, v); }, GtspModelOptions{},
       &cluster_task);
   plan.stats.time_s["gtsp_model"] = Since(t0);
   if (!options.export_gtsp_path.empty()) {

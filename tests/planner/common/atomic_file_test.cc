@@ -46,6 +46,18 @@ TEST(AtomicFileTest, FailedWriteLeavesTargetUntouchedAndNoTemporary) {
   fs::remove_all(dir);
 }
 
+TEST(AtomicFileTest, WritingOntoAFolderSaysSoAndLeavesNoTemporary) {
+  const fs::path dir = TempDir();
+  try {
+    WriteFileAtomic(dir, std::string("x"));
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("is a folder"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(fs::is_empty(dir));
+  fs::remove_all(dir);
+}
+
 TEST(AtomicFileTest, ReadingMissingFileNamesIt) {
   try {
     ReadFile("/nonexistent/manitour/file.yaml");

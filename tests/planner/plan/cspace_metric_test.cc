@@ -178,6 +178,27 @@ TEST(CspaceMetricTest, TrapezoidMetricIsTheTimeOfTheStraightMotion) {
   }
 }
 
+TEST(CspaceMetricTest, IndexedMetricEqualsTheMetric) {
+  for (TimeProfile profile : {TimeProfile::kVelocity, TimeProfile::kTrapezoid}) {
+    CspaceMetricOptions opt = TrapezoidOptions();
+    opt.profile = profile;
+    opt.k_config = 0.7;
+    const CspaceMetric metric(opt);
+    std::mt19937_64 rng(11);
+    std::vector<Eigen::VectorXd> q;
+    for (int i = 0; i < 40; ++i) {
+      q.push_back(RandomConfig(rng, 11));
+      if (i % 3 && i > 0) q.back().head<3>() = q[static_cast<size_t>(i - 1)].head<3>();  // same stops
+    }
+    const IndexedCspaceMetric indexed(metric, &q);
+    for (int u = 0; u < 40; ++u) {
+      for (int v = 0; v < 40; ++v) {
+        EXPECT_NEAR(indexed(u, v), metric(q[static_cast<size_t>(u)], q[static_cast<size_t>(v)]), 1e-12);
+      }
+    }
+  }
+}
+
 TEST(CspaceMetricTest, FixedBaseRobotHasNoBaseTerm) {
   CspaceMetricOptions opt;
   opt.base_dofs = 0;
