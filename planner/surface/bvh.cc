@@ -3,14 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numeric>
 
 #include "planner/common/demand.h"
 
 namespace manitour::surface {
 namespace {
-
-constexpr int kLeafSize = 4;
 
 Eigen::Vector3d ClosestOnSegment(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   const Eigen::Vector3d ab = b - a;
@@ -55,6 +52,17 @@ double RayTriangle(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const Eig
   return e2.dot(qv) * inv;
 }
 
+// max that maps to MAXPS, so that loops over the four children vectorise.
+inline float Max(float a, float b) { return a > b ? a : b; }
+
+// Entry distance of the ray into child k's box (see RayBox).
+double RayEntry(const internal::WideNode& node, int k, const Eigen::Vector3d& o, const Eigen::Vector3d& inv,
+                double max_t) {
+  const Eigen::AlignedBox3d box(Eigen::Vector3d(node.lo[0][k], node.lo[1][k], node.lo[2][k]),
+                                Eigen::Vector3d(node.hi[0][k], node.hi[1][k], node.hi[2][k]));
+  return RayBox(box, o, inv, max_t);
+}
+
 }  // namespace
 
 Eigen::Vector3d ClosestPointOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
@@ -94,135 +102,121 @@ Eigen::Vector3d ClosestPointOnTriangle(const Eigen::Vector3d& p, const Eigen::Ve
 Bvh::Bvh(TriangleMesh mesh) : mesh_(std::move(mesh)) {
   const int n = static_cast<int>(mesh_.triangles.size());
   MANITOUR_DEMAND_MSG(n > 0, "a BVH needs at least one triangle");
-  order_.resize(n);
-  std::iota(order_.begin(), order_.end(), 0);
-  centroids_.resize(n);
+  // Float data is relative to the mesh's centre, where float resolves the finest detail.
+  const Eigen::Vector3d origin = mesh_.Bounds().center();
+  std::vector<Eigen::AlignedBox3d> boxes(n);
   for (int t = 0; t < n; ++t) {
     const auto& f = mesh_.triangles[t];
-    centroids_[t] = (mesh_.vertices[f[0]] + mesh_.vertices[f[1]] + mesh_.vertices[f[2]]) / 3.0;
+    for (int k = 0; k < 3; ++k) boxes[t].extend(Eigen::Vector3d(mesh_.vertices[f[k]] - origin));
   }
-  nodes_.reserve(n / kLeafSize + 2);
-  nodes_.emplace_back();  // the root
-  const Ref root = Build(0, n, 0);
-  if (root.count > 0) {
-    // A single leaf: the root holds it as child 0 and has no child 1.
-    Node& r = nodes_[0];
-    for (int k = 0; k < 3; ++k) {
-      r.lo[0][k] = std::nextafter(static_cast<float>(root.box.min()[k]), -INFINITY);
-      r.hi[0][k] = std::nextafter(static_cast<float>(root.box.max()[k]), INFINITY);
-      r.lo[1][k] = r.hi[1][k] = 0.0f;
-    }
-    r.child[0] = root.child;
-    r.count[0] = root.count;
-    r.child[1] = -1;
-    r.count[1] = -1;
-  }
-  tris_.resize(n);
+  internal::WideBvh tree = internal::BuildWideBvh(boxes);
+  nodes_ = std::move(tree.nodes);
+  order_ = std::move(tree.order);
+  bounds_ = internal::TriangleBounds(origin);
+  corners_.resize(n);
+  std::vector<int> renumbered(mesh_.vertices.size(), -1);
   for (int i = 0; i < n; ++i) {
     const auto& f = mesh_.triangles[order_[i]];
-    tris_[i] = {mesh_.vertices[f[0]], mesh_.vertices[f[1]], mesh_.vertices[f[2]], mesh_.FaceNormal(order_[i])};
-  }
-  centroids_.clear();
-  centroids_.shrink_to_fit();
-}
-
-Bvh::Ref Bvh::Build(int first, int count, int depth) {
-  Eigen::AlignedBox3d box, centre_box;
-  for (int i = first; i < first + count; ++i) {
-    const auto& f = mesh_.triangles[order_[i]];
-    for (int k = 0; k < 3; ++k) box.extend(mesh_.vertices[f[k]]);
-    centre_box.extend(centroids_[order_[i]]);
-  }
-  const Eigen::Vector3d extent = centre_box.sizes();
-  if (count <= kLeafSize || extent.maxCoeff() <= 0.0 || depth > 60) return {box, first, count};
-  // The root was reserved by the constructor; every other internal node is appended here.
-  const int index = depth == 0 ? 0 : static_cast<int>(nodes_.size());
-  if (depth > 0) nodes_.emplace_back();
-  int axis = 0;
-  extent.maxCoeff(&axis);
-  const int mid = first + count / 2;
-  std::nth_element(order_.begin() + first, order_.begin() + mid, order_.begin() + first + count,
-                   [&](int x, int y) {
-                     const double cx = centroids_[x][axis], cy = centroids_[y][axis];
-                     return cx < cy || (cx == cy && x < y);
-                   });
-  const Ref children[2] = {Build(first, mid - first, depth + 1), Build(mid, first + count - mid, depth + 1)};
-  Node& node = nodes_[index];
-  for (int c = 0; c < 2; ++c) {
     for (int k = 0; k < 3; ++k) {
-      // Rounded outwards: the float box contains the double one.
-      node.lo[c][k] = std::nextafter(static_cast<float>(children[c].box.min()[k]), -INFINITY);
-      node.hi[c][k] = std::nextafter(static_cast<float>(children[c].box.max()[k]), INFINITY);
+      int& v = renumbered[f[k]];
+      if (v < 0) {
+        v = static_cast<int>(verts_.size());
+        verts_.push_back(mesh_.vertices[f[k]]);
+      }
+      corners_[i][k] = v;
     }
-    node.child[c] = children[c].child;
-    node.count[c] = children[c].count;
+    bounds_.Add(mesh_.vertices[f[0]], mesh_.vertices[f[1]], mesh_.vertices[f[2]]);
   }
-  return {box, index, 0};
-}
-
-double Bvh::BoxDistance2(const Node& node, int k, const Eigen::Vector3d& p) const {
-  double d2 = 0.0;
-  for (int a = 0; a < 3; ++a) {
-    const double lo = node.lo[k][a], hi = node.hi[k][a];
-    const double d = std::max(std::max(lo - p[a], p[a] - hi), 0.0);
-    d2 += d * d;
-  }
-  return d2;
-}
-
-double Bvh::RayEntry(const Node& node, int k, const Eigen::Vector3d& o, const Eigen::Vector3d& inv,
-                     double max_t) const {
-  Eigen::AlignedBox3d box(Eigen::Vector3d(node.lo[k][0], node.lo[k][1], node.lo[k][2]),
-                          Eigen::Vector3d(node.hi[k][0], node.hi[k][1], node.hi[k][2]));
-  return RayBox(box, o, inv, max_t);
 }
 
 SurfacePoint Bvh::Closest(const Eigen::Vector3d& p) const {
+  MANITOUR_DEMAND_MSG(p.allFinite(), "Closest needs a finite query point");
+  using internal::kBvhWidth;
+  // Boxes and triangle bounds are tested in float against p rounded to float (relative to the
+  // origin of the float data). A child or triangle is skipped when its float lower bound of the
+  // squared distance exceeds `limit` ≥ (best + ‖p − p_f‖)² · (1 + 1e-6): the margin covers the
+  // few relative ulp of float rounding, so nothing that may be closer than the best is skipped.
+  const internal::TriangleBounds::Query query = bounds_.MakeQuery(p);
+  const float px = query.q[0], py = query.q[1], pz = query.q[2];
+  const double round_m = query.round_m;
+  constexpr float kMaxFloat = std::numeric_limits<float>::max();
   double best2 = std::numeric_limits<double>::infinity();
   int best_i = -1;
   Eigen::Vector3d best_point = Eigen::Vector3d::Zero();
-  // Entries are children (a node or a leaf) with their box's squared distance, so that they are
-  // pruned without recomputation once a closer triangle is known.
+  float limit = kMaxFloat;
+  // Children still to search, with their box's float distance².
   struct Entry {
     int child;
     int count;
-    double d2;
+    float d2;
   };
-  Entry stack[192];
+  constexpr int kStack = 256;  // ≥ (kBvhWidth − 1) · depth + 1 for the build's depth ≤ 64
+  Entry stack[kStack];
   int top = 0;
-  stack[top++] = {0, 0, 0.0};
+  stack[top++] = {0, 0, 0.0f};
   while (top > 0) {
     const Entry e = stack[--top];
-    if (e.d2 >= best2) continue;
+    if (!(e.d2 <= limit)) continue;
     if (e.count > 0) {
       for (int i = e.child; i < e.child + e.count; ++i) {
-        const Tri& t = tris_[i];
-        // The distance to the triangle's plane is a lower bound of the distance to the triangle.
-        const double plane = t.n.dot(p - t.a);
-        if (plane * plane >= best2) continue;
-        const Eigen::Vector3d q = ClosestPointOnTriangle(p, t.a, t.b, t.c);
+        if (!(bounds_.LowerBound2(i, query) <= limit)) continue;
+        const Eigen::Vector3d q = ClosestOnEntry(i, p);
         const double d2 = (q - p).squaredNorm();
         if (d2 < best2) {
           best2 = d2;
           best_i = i;
           best_point = q;
+          const double r = std::sqrt(best2) + round_m;
+          const double bound = r * r * (1.0 + 1e-6);
+          limit = bound >= kMaxFloat ? kMaxFloat
+                                     : std::nextafter(static_cast<float>(bound), kMaxFloat);
         }
       }
       continue;
     }
-    const Node& node = nodes_[e.child];
-    double d[2];
-    for (int k = 0; k < 2; ++k) {
-      d[k] = node.count[k] < 0 ? std::numeric_limits<double>::infinity() : BoxDistance2(node, k, p);
+    const internal::WideNode& node = nodes_[e.child];
+    // Four box distances at once (the compiler turns this loop into packed SSE).
+    alignas(16) float d2[kBvhWidth];
+    for (int k = 0; k < kBvhWidth; ++k) {
+      const float dx = Max(Max(node.lo[0][k] - px, px - node.hi[0][k]), 0.0f);
+      const float dy = Max(Max(node.lo[1][k] - py, py - node.hi[1][k]), 0.0f);
+      const float dz = Max(Max(node.lo[2][k] - pz, pz - node.hi[2][k]), 0.0f);
+      d2[k] = dx * dx + dy * dy + dz * dz;
     }
-    // Push the farther child first so that the nearer one is searched first.
-    const int near = d[1] < d[0] ? 1 : 0;
-    const int far = 1 - near;
-    MANITOUR_DEMAND(top + 2 <= 192);
-    if (d[far] < best2) stack[top++] = {node.child[far], node.count[far], d[far]};
-    if (d[near] < best2) stack[top++] = {node.child[near], node.count[near], d[near]};
+    // Push the kept children farthest first, so that the nearest is searched first.
+    int kept[kBvhWidth];
+    int m = 0;
+    for (int k = 0; k < kBvhWidth; ++k) {
+      if (node.count[k] < 0 || !(d2[k] <= limit)) continue;
+      int j = m++;
+      for (; j > 0 && d2[kept[j - 1]] < d2[k]; --j) kept[j] = kept[j - 1];
+      kept[j] = k;
+    }
+    MANITOUR_DEMAND(top + m <= kStack);
+    for (int j = 0; j < m; ++j) {
+      const int child = node.child[kept[j]], count = node.count[kept[j]];
+      // Start loading what the child will need while the nearer ones are searched.
+      if (count == 0) {
+        __builtin_prefetch(&nodes_[child]);
+        __builtin_prefetch(reinterpret_cast<const char*>(&nodes_[child]) + 64);
+      } else {
+        for (int i = child; i < child + count; ++i) __builtin_prefetch(&bounds_.planes(i));
+      }
+      stack[top++] = {child, count, d2[kept[j]]};
+    }
   }
-  MANITOUR_DEMAND(best_i >= 0);
+  if (best_i < 0) {
+    // Only when the float distances overflow (coordinates beyond ~1e19 m): every triangle.
+    for (int i = 0; i < static_cast<int>(corners_.size()); ++i) {
+      const Eigen::Vector3d q = ClosestOnEntry(i, p);
+      const double d2 = (q - p).squaredNorm();
+      if (best_i < 0 || d2 < best2) {
+        best2 = d2;
+        best_i = i;
+        best_point = q;
+      }
+    }
+  }
   SurfacePoint out;
   out.point = best_point;
   out.triangle = order_[best_i];
@@ -237,6 +231,7 @@ std::optional<RayHit> Bvh::Raycast(const Eigen::Vector3d& origin, const Eigen::V
   MANITOUR_DEMAND_MSG(len > 0.0 && std::isfinite(len), "Raycast needs a nonzero direction");
   const Eigen::Vector3d d = direction / len;
   const Eigen::Vector3d inv = d.cwiseInverse();
+  const Eigen::Vector3d box_origin = origin - bounds_.origin();  // the boxes' frame
   double best = max_distance;
   int best_i = -1;
   struct Entry {
@@ -244,7 +239,8 @@ std::optional<RayHit> Bvh::Raycast(const Eigen::Vector3d& origin, const Eigen::V
     int count;
     double t;
   };
-  Entry stack[192];
+  constexpr int kStack = 256;
+  Entry stack[kStack];
   int top = 0;
   stack[top++] = {0, 0, 0.0};
   while (top > 0) {
@@ -252,7 +248,8 @@ std::optional<RayHit> Bvh::Raycast(const Eigen::Vector3d& origin, const Eigen::V
     if (e.t > best) continue;
     if (e.count > 0) {
       for (int i = e.child; i < e.child + e.count; ++i) {
-        const double t = RayTriangle(origin, d, tris_[i].a, tris_[i].b, tris_[i].c);
+        const Eigen::Vector3i& c = corners_[i];
+        const double t = RayTriangle(origin, d, verts_[c[0]], verts_[c[1]], verts_[c[2]]);
         if (t >= 0.0 && (t < best || (t == best && best_i < 0))) {
           best = t;
           best_i = i;
@@ -260,16 +257,20 @@ std::optional<RayHit> Bvh::Raycast(const Eigen::Vector3d& origin, const Eigen::V
       }
       continue;
     }
-    const Node& node = nodes_[e.child];
-    double t[2];
-    for (int k = 0; k < 2; ++k) {
-      t[k] = node.count[k] < 0 ? std::numeric_limits<double>::infinity() : RayEntry(node, k, origin, inv, best);
+    const internal::WideNode& node = nodes_[e.child];
+    double t[internal::kBvhWidth];
+    int kept[internal::kBvhWidth];
+    int m = 0;
+    for (int k = 0; k < internal::kBvhWidth; ++k) {
+      if (node.count[k] < 0) continue;
+      t[k] = RayEntry(node, k, box_origin, inv, best);
+      if (!std::isfinite(t[k])) continue;
+      int j = m++;
+      for (; j > 0 && t[kept[j - 1]] < t[k]; --j) kept[j] = kept[j - 1];
+      kept[j] = k;
     }
-    const int near = t[1] < t[0] ? 1 : 0;
-    const int far = 1 - near;
-    MANITOUR_DEMAND(top + 2 <= 192);
-    if (std::isfinite(t[far])) stack[top++] = {node.child[far], node.count[far], t[far]};
-    if (std::isfinite(t[near])) stack[top++] = {node.child[near], node.count[near], t[near]};
+    MANITOUR_DEMAND(top + m <= kStack);
+    for (int j = 0; j < m; ++j) stack[top++] = {node.child[kept[j]], node.count[kept[j]], t[kept[j]]};
   }
   if (best_i < 0) return std::nullopt;
   RayHit hit;
@@ -291,22 +292,25 @@ int Bvh::CountCrossings(const Eigen::Vector3d& origin, const Eigen::Vector3d& di
   MANITOUR_DEMAND_MSG(len > 0.0 && std::isfinite(len), "CountCrossings needs a nonzero direction");
   const Eigen::Vector3d d = direction / len;
   const Eigen::Vector3d inv = d.cwiseInverse();
+  const Eigen::Vector3d box_origin = origin - bounds_.origin();  // the boxes' frame
   const double inf = std::numeric_limits<double>::infinity();
   int crossings = 0;
-  int stack[192];
+  constexpr int kStack = 256;
+  int stack[kStack];
   int top = 0;
   stack[top++] = 0;
   while (top > 0) {
-    const Node& node = nodes_[stack[--top]];
-    for (int k = 0; k < 2; ++k) {
-      if (node.count[k] < 0 || !std::isfinite(RayEntry(node, k, origin, inv, inf))) continue;
+    const internal::WideNode& node = nodes_[stack[--top]];
+    for (int k = 0; k < internal::kBvhWidth; ++k) {
+      if (node.count[k] < 0 || !std::isfinite(RayEntry(node, k, box_origin, inv, inf))) continue;
       if (node.count[k] == 0) {
-        MANITOUR_DEMAND(top < 192);
+        MANITOUR_DEMAND(top < kStack);
         stack[top++] = node.child[k];
         continue;
       }
       for (int i = node.child[k]; i < node.child[k] + node.count[k]; ++i) {
-        if (RayTriangle(origin, d, tris_[i].a, tris_[i].b, tris_[i].c) >= 0.0) ++crossings;
+        const Eigen::Vector3i& c = corners_[i];
+        if (RayTriangle(origin, d, verts_[c[0]], verts_[c[1]], verts_[c[2]]) >= 0.0) ++crossings;
       }
     }
   }

@@ -1,14 +1,17 @@
 #pragma once
 /// @file
-/// A bounding-volume hierarchy (axis-aligned boxes, binary, median split on the longest axis) over
-/// the triangles of a mesh, for exact closest-point queries and ray / segment casts.
+/// A bounding-volume hierarchy (axis-aligned boxes, 4 children per node, binned SAH build; see
+/// bvh_build.h) over the triangles of a mesh, for exact closest-point queries and ray / segment
+/// casts.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <optional>
 #include <vector>
 
+#include "planner/surface/bvh_build.h"
 #include "planner/surface/mesh.h"
+#include "planner/surface/triangle_bound.h"
 
 namespace manitour::surface {
 
@@ -39,10 +42,12 @@ class Bvh {
   explicit Bvh(TriangleMesh mesh);
 
   const TriangleMesh& mesh() const { return mesh_; }
-  /// Number of nodes (for statistics).
+  /// Number of (4-wide) nodes, for statistics.
   size_t node_count() const { return nodes_.size(); }
 
-  /// The closest point of the surface to `p` (exact; ties go to the first triangle found).
+  /// The closest point of the surface to `p` (exact: the point and distance are those of
+  /// ClosestPointOnTriangle on the nearest triangle; ties go to the first triangle found).
+  /// @pre p is finite (MANITOUR_DEMAND).
   SurfacePoint Closest(const Eigen::Vector3d& p) const;
 
   /// The first triangle hit by the ray origin + s·direction/‖direction‖, 0 ≤ s ≤ max_distance (m),
@@ -58,34 +63,20 @@ class Bvh {
   bool Contains(const Eigen::Vector3d& p) const;
 
  private:
-  /// An internal node holds the boxes of its two children (float, rounded outwards, so one
-  /// 64-byte node answers both box tests). count[k] > 0: child k is a leaf of count[k] triangles
-  /// from tris_[child[k]]; count[k] == 0: child k is node child[k]; count[k] < 0: no child.
-  struct Node {
-    float lo[2][3];
-    float hi[2][3];
-    int child[2];
-    int count[2];
-  };
-  struct Tri {
-    Eigen::Vector3d a, b, c;
-    Eigen::Vector3d n;  ///< unit normal, zero for a degenerate triangle
-  };
-  struct Ref {
-    Eigen::AlignedBox3d box;
-    int child;
-    int count;
-  };
-  Ref Build(int first, int count, int depth);
-  double BoxDistance2(const Node& node, int k, const Eigen::Vector3d& p) const;
-  double RayEntry(const Node& node, int k, const Eigen::Vector3d& o, const Eigen::Vector3d& inv,
-                  double max_t) const;
+  /// ClosestPointOnTriangle on entry i of the leaf order.
+  Eigen::Vector3d ClosestOnEntry(int i, const Eigen::Vector3d& p) const {
+    const Eigen::Vector3i& c = corners_[i];
+    return ClosestPointOnTriangle(p, verts_[c[0]], verts_[c[1]], verts_[c[2]]);
+  }
 
   TriangleMesh mesh_;
-  std::vector<Node> nodes_;
-  std::vector<int> order_;  ///< triangle index of every entry of tris_
-  std::vector<Tri> tris_;   ///< triangles in leaf order
-  std::vector<Eigen::Vector3d> centroids_;  ///< build only
+  std::vector<internal::WideNode> nodes_;  ///< boxes relative to bounds_.origin()
+  std::vector<int> order_;  ///< mesh triangle of every leaf entry
+  // The exact geometry in leaf order, compact so that it stays in cache: the corners of every
+  // leaf entry, indices into the vertices, which are renumbered by first use.
+  std::vector<Eigen::Vector3i> corners_;
+  std::vector<Eigen::Vector3d> verts_;
+  internal::TriangleBounds bounds_;  ///< float lower bounds of the leaf entries
 };
 
 }  // namespace manitour::surface
