@@ -2,11 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <random>
 
 #include "planner/surface/primitives.h"
+#include "planner/surface/triangle_bound.h"
 
 namespace manitour::surface {
 namespace {
@@ -88,6 +90,57 @@ TEST(BvhTest, MatchesBruteForceOnASphere) {
     EXPECT_NEAR((sp.point - p).norm(), sp.distance, 1e-14);
     EXPECT_NEAR(sp.distance, std::abs(p.norm() - 0.7), facet);
     EXPECT_GT(sp.normal.dot(sp.point), 0.0);  // outward
+  }
+}
+
+// The float lower bound never exceeds the exact squared distance (up to its stated factor), for
+// ordinary, thin and tiny triangles, far and near points, and an origin away from the triangles.
+TEST(BvhTest, TriangleLowerBoundNeverExceedsTheDistance) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const Eigen::Vector3d origin(0.3, -0.2, 0.9);
+  internal::TriangleBounds bounds(origin);
+  std::vector<std::array<Eigen::Vector3d, 3>> tris;
+  for (int i = 0; i < 300; ++i) {
+    const double scale = i % 3 == 0 ? 1e-4 : 1.0;  // a third of them sub-millimetre
+    const Eigen::Vector3d a(u(rng), u(rng), u(rng));
+    Eigen::Vector3d b = a + scale * Eigen::Vector3d(u(rng), u(rng), u(rng));
+    Eigen::Vector3d c = a + scale * Eigen::Vector3d(u(rng), u(rng), u(rng));
+    if (i % 5 == 1) c = a + (b - a) * 0.5 + 1e-9 * Eigen::Vector3d(u(rng), u(rng), u(rng));  // sliver
+    bounds.Add(a, b, c);
+    tris.push_back({a, b, c});
+  }
+  int tight = 0;
+  for (int q = 0; q < 300; ++q) {
+    const double reach = q % 2 == 0 ? 0.01 : 3.0;
+    const Eigen::Vector3d p = tris[q % tris.size()][0] + reach * Eigen::Vector3d(u(rng), u(rng), u(rng));
+    const internal::TriangleBounds::Query query = bounds.MakeQuery(p);
+    for (size_t i = 0; i < tris.size(); ++i) {
+      const auto& t = tris[i];
+      const double d2 = (ClosestPointOnTriangle(p, t[0], t[1], t[2]) - p).squaredNorm();
+      const double lb = bounds.LowerBound2(i, query);
+      ASSERT_LE(lb, d2 * (1.0 + 1e-6) + 1e-30) << "triangle " << i << ", query " << q;
+      if (lb > 0.5 * d2) ++tight;
+    }
+  }
+  // Not the trivial bound: most pairs are bounded within a factor 2.
+  EXPECT_GT(tight, 300 * 300 / 2);
+}
+
+// Far from the origin (the float data is relative to the mesh's centre) and with long slivers,
+// the BVH still returns the exact nearest triangle.
+TEST(BvhTest, MatchesBruteForceFarFromTheOriginWithSlivers) {
+  TriangleMesh mesh = MakeUvSphere(0.5, 96, 48);  // thin triangles near the poles
+  const Eigen::Vector3d offset(2500.0, -1800.0, 40.0);
+  for (auto& v : mesh.vertices) v += offset;
+  const Bvh dut(mesh);
+  std::mt19937_64 rng(8);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int i = 0; i < 300; ++i) {
+    const double reach = i % 2 == 0 ? 0.52 : 5.0;
+    const Eigen::Vector3d p = offset + reach * Eigen::Vector3d(u(rng), u(rng), u(rng));
+    const SurfacePoint sp = dut.Closest(p);
+    EXPECT_NEAR(sp.distance, BruteForceDistance(mesh, p), 1e-12) << "query " << i;
   }
 }
 
