@@ -2,6 +2,9 @@
 
 #include <GL/osmesa.h>
 
+#include <algorithm>
+#include <array>
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
 
@@ -10,6 +13,29 @@
 
 namespace manitour::sim {
 
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double Ms(Clock::time_point t0, Clock::time_point t1) {
+  return std::chrono::duration<double, std::milli>(t1 - t0).count();
+}
+
+// Floors are drawn as a grid of quads (OpenGL lights per vertex): MJCF's 0.05 m spacing on an 8 m
+// floor is 25 600 quads per pass. With directional lights the grid hardly changes the image
+// (measured: mean pixel difference < 0.05/255 at 50 quads a side), so the spacing is capped at
+// that many quads per side, and at 10 in fast mode. Planes only render with this size; their
+// collision is infinite and uses the physics model, not this copy.
+void CapPlaneGrid(mjModel* m, int max_quads_per_side) {
+  for (int i = 0; i < m->ngeom; ++i) {
+    mjtNum* size = m->geom_size + 3 * i;
+    if (m->geom_type[i] != mjGEOM_PLANE || size[0] <= 0 || size[1] <= 0) continue;
+    size[2] = std::max(size[2], 2 * std::max(size[0], size[1]) / max_quads_per_side);
+  }
+}
+
+}  // namespace
+
 struct OffscreenRenderer::Gl {
   OSMesaContext context = nullptr;
   std::vector<unsigned char> buffer;  // OSMesa's default framebuffer (unused by MuJoCo's FBO)
@@ -17,6 +43,7 @@ struct OffscreenRenderer::Gl {
   mjvScene scene;
   mjvOption option;
   mjvCamera camera;
+  int skybox = -1;  // texture id of the skybox, -1 without one
 };
 
 CameraView OverviewCamera(const Scene& scene, double fovy_deg) {
@@ -36,9 +63,21 @@ OffscreenRenderer::OffscreenRenderer(const mjModel& model, const RenderOptions& 
     }
   }
   // The off-screen buffer is exactly the frame: a larger one costs fill and MSAA resolve time.
-  model_->vis.global.offwidth = options.width;
-  model_->vis.global.offheight = options.height;
-  model_->vis.quality.offsamples = options.fast ? 0 : 4;
+  mjModel* m = model_.get();
+  m->vis.global.offwidth = options.width;
+  m->vis.global.offheight = options.height;
+  m->vis.quality.offsamples = options.fast ? 0 : 4;
+  CapPlaneGrid(m, options.fast ? 10 : 50);
+  if (options.fast) {
+    // Tessellation of the built-in shapes (display lists made by mjr_makeContext): vertex work
+    // that llvmpipe does on the CPU for every frame.
+    m->vis.quality.numquads = 1;
+    m->vis.quality.numslices = std::min(m->vis.quality.numslices, 16);
+    m->vis.quality.numstacks = std::min(m->vis.quality.numstacks, 8);
+  }
+  for (int i = 0; i < m->ntex; ++i) {
+    if (m->tex_type[i] == mjTEXTURE_SKYBOX) gl_->skybox = i;
+  }
 
   gl_->context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
   if (!gl_->context) throw std::runtime_error("OSMesa: cannot create a GL context");
@@ -48,16 +87,32 @@ OffscreenRenderer::OffscreenRenderer(const mjModel& model, const RenderOptions& 
     OSMesaDestroyContext(gl_->context);
     throw std::runtime_error("OSMesa: cannot make the GL context current");
   }
+  if (const GLubyte* name = glGetString(GL_RENDERER)) {
+    gl_renderer_ = reinterpret_cast<const char*>(name);
+  }
   mjv_defaultOption(&gl_->option);
   mjv_defaultCamera(&gl_->camera);
   mjv_defaultScene(&gl_->scene);
   mjr_defaultContext(&gl_->con);
-  mjv_makeScene(model_.get(), &gl_->scene, 4000);
-  mjr_makeContext(model_.get(), &gl_->con, mjFONTSCALE_100);
+  // Group 3 holds collision duplicates of visual geoms: never drawn (see the header).
+  for (int g = 0; g < mjNGROUP; ++g) gl_->option.geomgroup[g] = g <= 2;
+  mjv_makeScene(m, &gl_->scene, 4000);
+  mjr_makeContext(m, &gl_->con, mjFONTSCALE_100);
   mjr_setBuffer(mjFB_OFFSCREEN, &gl_->con);
   if (options.fast) {
-    gl_->scene.flags[mjRND_SHADOW] = 0;
-    gl_->scene.flags[mjRND_REFLECTION] = 0;
+    for (const int flag : {mjRND_SHADOW, mjRND_REFLECTION, mjRND_SKYBOX, mjRND_HAZE, mjRND_FOG}) {
+      gl_->scene.flags[flag] = 0;
+    }
+    // Trilinear filtering is the dearest part of texturing on llvmpipe: one mipmap level is
+    // enough for a floor checker. Cube maps get plain bilinear (they may have no mipmaps).
+    for (int i = 0; i < gl_->con.ntexture; ++i) {
+      const bool flat = gl_->con.textureType[i] == mjTEXTURE_2D;
+      const GLenum target = flat ? GL_TEXTURE_2D : GL_TEXTURE_CUBE_MAP;
+      glBindTexture(target, gl_->con.texture[i]);
+      glTexParameteri(target, GL_TEXTURE_MIN_FILTER, flat ? GL_LINEAR_MIPMAP_NEAREST : GL_LINEAR);
+    }
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glBindTexture(GL_TEXTURE_CUBE_MAP, 0);
   }
   rgb_.resize(static_cast<size_t>(options.width) * options.height * 3);
 }
@@ -68,7 +123,61 @@ OffscreenRenderer::~OffscreenRenderer() {
   OSMesaDestroyContext(gl_->context);
 }
 
-const std::vector<uint8_t>& OffscreenRenderer::Render(mjData* data, const CameraView& view) {
+// The skybox costs a cube-map lookup at every pixel (a quarter of a fast frame). In fast mode the
+// background pixels (depth still at the far plane) get a vertical gradient instead, sampled from
+// the skybox texture's side face at the elevation of each band of the screen.
+void OffscreenRenderer::DrawSkyGradient(const mjvCamera& camera) {
+  if (gl_->skybox < 0) return;
+  const mjModel& m = *model_;
+  const int w = m.tex_width[gl_->skybox];
+  const unsigned char* face = m.tex_rgb + m.tex_adr[gl_->skybox];  // face 0: a side, row 0 up
+  const double half_fovy = 0.5 * m.vis.global.fovy * M_PI / 180.0;
+  const double pitch = camera.elevation * M_PI / 180.0;
+  constexpr int kBands = 8;
+  std::array<std::array<float, 3>, kBands + 1> color;
+  for (int b = 0; b <= kBands; ++b) {
+    const double y = -1.0 + 2.0 * b / kBands;  // normalised device coordinate, bottom to top
+    const double elevation = pitch + std::atan(y * std::tan(half_fovy));
+    const double v = 0.5 - 0.5 * std::tan(std::clamp(elevation, -M_PI / 4, M_PI / 4));
+    const int row = std::clamp(static_cast<int>(v * w), 0, w - 1);
+    const unsigned char* texel = face + 3 * (static_cast<size_t>(row) * w + w / 2);
+    for (int k = 0; k < 3; ++k) color[b][k] = texel[k] / 255.0f;
+  }
+  glPushAttrib(GL_ALL_ATTRIB_BITS);
+  glMatrixMode(GL_PROJECTION);
+  glPushMatrix();
+  glLoadIdentity();
+  glMatrixMode(GL_MODELVIEW);
+  glPushMatrix();
+  glLoadIdentity();
+  for (const GLenum cap : {GL_LIGHTING, GL_TEXTURE_2D, GL_TEXTURE_CUBE_MAP, GL_BLEND, GL_FOG,
+                           GL_CULL_FACE, GL_STENCIL_TEST, GL_ALPHA_TEST, GL_TEXTURE_GEN_S,
+                           GL_TEXTURE_GEN_T, GL_TEXTURE_GEN_R, GL_COLOR_MATERIAL}) {
+    glDisable(cap);
+  }
+  glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  glShadeModel(GL_SMOOTH);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);  // only where nothing was drawn: the depth buffer is still 1
+  glDepthMask(GL_FALSE);
+  glDepthRange(0.0, 1.0);
+  glBegin(GL_QUAD_STRIP);
+  for (int b = 0; b <= kBands; ++b) {
+    const float y = -1.0f + 2.0f * b / kBands;
+    glColor3fv(color[b].data());
+    glVertex3f(-1.0f, y, 1.0f);
+    glVertex3f(1.0f, y, 1.0f);
+  }
+  glEnd();
+  glMatrixMode(GL_PROJECTION);
+  glPopMatrix();
+  glMatrixMode(GL_MODELVIEW);
+  glPopMatrix();
+  glPopAttrib();
+}
+
+void OffscreenRenderer::Render(mjData* data, const CameraView& view, std::vector<uint8_t>* rgb) {
+  const auto t0 = Clock::now();
   mjvCamera& cam = gl_->camera;
   cam.type = mjCAMERA_FREE;
   for (int k = 0; k < 3; ++k) cam.lookat[k] = view.lookat[k];
@@ -76,10 +185,24 @@ const std::vector<uint8_t>& OffscreenRenderer::Render(mjData* data, const Camera
   cam.azimuth = view.azimuth_deg;
   cam.elevation = view.elevation_deg;
   mjv_updateScene(model_.get(), data, &gl_->option, nullptr, &cam, mjCAT_ALL, &gl_->scene);
+  const auto t1 = Clock::now();
   const mjrRect viewport = {0, 0, options_.width, options_.height};
   mjr_setBuffer(mjFB_OFFSCREEN, &gl_->con);
   mjr_render(viewport, &gl_->scene, &gl_->con);
-  mjr_readPixels(rgb_.data(), nullptr, viewport, &gl_->con);
+  if (options_.fast) DrawSkyGradient(cam);
+  glFinish();  // mjr_readPixels would wait as well; here the wait is counted as drawing
+  const auto t2 = Clock::now();
+  rgb->resize(static_cast<size_t>(options_.width) * options_.height * 3);
+  mjr_readPixels(rgb->data(), nullptr, viewport, &gl_->con);
+  const auto t3 = Clock::now();
+  ++timings_.frames;
+  timings_.scene_ms += Ms(t0, t1);
+  timings_.draw_ms += Ms(t1, t2);
+  timings_.read_ms += Ms(t2, t3);
+}
+
+const std::vector<uint8_t>& OffscreenRenderer::Render(mjData* data, const CameraView& view) {
+  Render(data, view, &rgb_);
   return rgb_;
 }
 

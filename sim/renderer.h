@@ -4,6 +4,14 @@
 /// mjr_makeContext, MuJoCo renders into its off-screen buffer and mjr_readPixels returns RGB rows
 /// bottom-up. libEGL must never be loaded in the same process (MuJoCo would pick it and fail with
 /// `gladLoadGL error`). A renderer belongs to the thread that created it.
+///
+/// On Debian 12 OSMesa is llvmpipe (GL_RENDERER "llvmpipe (LLVM 15.0.6, 256 bits)"): every pixel
+/// costs CPU, and the rasteriser runs on LP_NUM_THREADS threads (default: one per core; 0 =
+/// in the calling thread). The environment variable is read when the first context is made.
+///
+/// Geom groups drawn (urdf_to_mjcf and scene.cc put the geoms in them): 0 world (floor, part,
+/// obstacles), 1 robot visuals, 2 robot collision geoms of links without a visual. Hidden: 3
+/// (collision duplicates of visual geoms), 4 and 5.
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -19,8 +27,19 @@ namespace manitour::sim {
 struct RenderOptions {
   int width = 640;    ///< pixels, in [16, 4096]
   int height = 480;   ///< pixels, in [16, 4096]
-  /// Fast mode: no MSAA, no shadows, no reflections (about 4× faster on llvmpipe).
+  /// Fast mode (previews, benchmarks): no MSAA, shadows, reflections or haze; the skybox becomes a
+  /// flat two-colour gradient of its own colours; coarser tessellation of planes, boxes and round
+  /// primitives; nearest-mipmap texture filtering. About 2.5× cheaper than quality on llvmpipe at
+  /// 640×480. Quality (the default, used for videos): 4× MSAA, shadows, reflections, skybox.
   bool fast = false;
+};
+
+/// Where a renderer's frame time went: wall milliseconds summed over `frames` frames.
+struct RenderTimings {
+  int frames = 0;
+  double scene_ms = 0.0;  ///< mjv_updateScene (abstract scene from mjData)
+  double draw_ms = 0.0;   ///< mjr_render and glFinish (GL submission and rasterisation)
+  double read_ms = 0.0;   ///< mjr_readPixels (MSAA resolve and copy of RGB)
 };
 
 /// A free camera looking at `lookat` (world, m) from `distance_m`, at an azimuth (about +z, from
@@ -47,18 +66,29 @@ class OffscreenRenderer {
   /// step) and returns width × height × 3 RGB bytes, bottom row first.
   const std::vector<uint8_t>& Render(mjData* data, const CameraView& view);
 
+  /// As above, into `rgb` (resized to width × height × 3): lets a caller keep several frames in
+  /// flight without copying.
+  void Render(mjData* data, const CameraView& view, std::vector<uint8_t>* rgb);
+
   /// Renders and writes a PNG (top row first).
   void RenderPng(mjData* data, const CameraView& view, const std::string& path);
 
   int width() const { return options_.width; }
   int height() const { return options_.height; }
+  const RenderTimings& timings() const { return timings_; }
+  /// GL_RENDERER of the context, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)".
+  const std::string& gl_renderer() const { return gl_renderer_; }
 
  private:
   struct Gl;
+  void DrawSkyGradient(const mjvCamera& camera);
+
   RenderOptions options_;
-  ModelPtr model_;  // own copy: off-screen size and multisampling are set on it
+  ModelPtr model_;  // own copy: off-screen size, multisampling and tessellation are set on it
   std::unique_ptr<Gl> gl_;
   std::vector<uint8_t> rgb_;
+  RenderTimings timings_;
+  std::string gl_renderer_;
 };
 
 }  // namespace manitour::sim

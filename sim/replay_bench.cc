@@ -6,6 +6,9 @@
 #include <filesystem>
 #include <random>
 
+#include <sys/resource.h>
+#include <unistd.h>
+
 #include "planner/common/error.h"
 #include "planner/common/random.h"
 #include "planner/robot/kinematics.h"
@@ -13,6 +16,7 @@
 #include "sim/collision_checker.h"
 #include "sim/renderer.h"
 #include "sim/replay.h"
+#include "sim/video.h"
 
 namespace manitour::sim {
 
@@ -34,6 +38,21 @@ double CpuSeconds() {
   timespec ts;
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
   return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+// CPU seconds of waited-for child processes (ffmpeg after pclose).
+double ChildCpuSeconds() {
+  rusage u;
+  getrusage(RUSAGE_CHILDREN, &u);
+  return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+RenderTimings PerFrame(RenderTimings t, int frames) {
+  t.scene_ms /= frames;
+  t.draw_ms /= frames;
+  t.read_ms /= frames;
+  t.frames = frames;
+  return t;
 }
 
 }  // namespace
@@ -152,12 +171,61 @@ ReplayBenchResult BenchReplay(const ReplayBenchOptions& options) {
     OffscreenRenderer renderer(scene->model(), {options.width, options.height, fast});
     const CameraView view = OverviewCamera(*scene);
     for (int k = 0; k < 3; ++k) renderer.Render(d.get(), view);
+    const RenderTimings warm = renderer.timings();
     const auto t0 = std::chrono::steady_clock::now();
     const double c0 = CpuSeconds();
     for (int k = 0; k < options.frames; ++k) renderer.Render(d.get(), view);
     (fast ? out.ms_per_frame_fast : out.ms_per_frame_quality) = 1000.0 * Seconds(t0) / options.frames;
     (fast ? out.cpu_ms_per_frame_fast : out.cpu_ms_per_frame_quality) =
         1000.0 * (CpuSeconds() - c0) / options.frames;
+    RenderTimings split = renderer.timings();
+    split.scene_ms -= warm.scene_ms;
+    split.draw_ms -= warm.draw_ms;
+    split.read_ms -= warm.read_ms;
+    (fast ? out.split_fast : out.split_quality) = PerFrame(split, options.frames);
+    out.gl_renderer = renderer.gl_renderer();
+  }
+
+  // A fast video of the unfold and fold legs: frames spread over their reference points, so the
+  // encoder sees motion.
+  if (options.width % 2 == 0 && options.height % 2 == 0) {
+    std::vector<Eigen::VectorXd> poses;
+    for (int l = 0; l < 2; ++l) {
+      for (const auto& p : legs[l].points) poses.push_back(p.q);
+    }
+    const auto dir = fs::temp_directory_path() /
+                     ("manitour_bench_video_" + std::to_string(::getpid()));
+    VideoOptions vo;
+    vo.mp4_path = (dir / "bench.mp4").string();
+    vo.fps = 30.0;
+    vo.render = {options.width, options.height, true};
+    const mjModel& m = scene->model();
+    double c0 = 0.0, children0 = 0.0, wait0 = 0.0;
+    std::chrono::steady_clock::time_point t0;
+    {
+      VideoRecorder recorder(*scene, vo);
+      const int warmup = 3, total = warmup + options.frames;
+      for (int k = 0; k < total; ++k) {
+        if (k == warmup) {
+          children0 = ChildCpuSeconds();
+          wait0 = recorder.encoder_wait_ms_total();
+          t0 = std::chrono::steady_clock::now();
+          c0 = CpuSeconds();
+        }
+        const Eigen::VectorXd& qk = poses[k * (poses.size() - 1) / (total - 1)];
+        for (size_t i = 0; i < adr.size(); ++i) d->qpos[adr[i]] = qk[i];
+        mj_kinematics(&m, d.get());
+        recorder.OnStep(m, *d, 0, k / vo.fps, "");
+      }
+      recorder.Finish();
+      out.encoder_wait_ms_per_frame = (recorder.encoder_wait_ms_total() - wait0) / options.frames;
+    }
+    out.ms_per_video_frame_fast = 1000.0 * Seconds(t0) / options.frames;
+    out.cpu_ms_per_video_frame_fast =
+        1000.0 * (CpuSeconds() - c0 + ChildCpuSeconds() - children0) / options.frames;
+    out.video_measured = true;
+    std::error_code ec;
+    fs::remove_all(dir, ec);
   }
   return out;
 }

@@ -1,14 +1,16 @@
 #pragma once
 /// @file
 /// `manitour bench replay`: speed of the replay without rendering (simulated seconds per wall
-/// second) and of off-screen rendering (ms per frame, fast and full quality), on a synthetic
-/// sequence of arm and base legs of a robot (the TIAGo by default). Figures, never pass/fail.
+/// second), of off-screen rendering (ms per frame, fast and full quality, split into scene update,
+/// drawing and read-back) and of a fast video (render + ffmpeg), on a synthetic sequence of arm
+/// and base legs of a robot (the TIAGo by default). Figures, never pass/fail.
 
 #include <string>
 #include <vector>
 
 #include "planner/common/trajectory.h"
 #include "planner/robot/robot_model.h"
+#include "sim/renderer.h"
 
 namespace manitour::sim {
 
@@ -17,7 +19,7 @@ struct ReplayBenchOptions {
   std::string pairs_path;  ///< "" = `<stem>.collision.yaml` beside the URDF when it exists
   int width = 640;
   int height = 480;
-  int frames = 60;   ///< frames timed per quality mode (after 3 warm-up frames), >= 1
+  int frames = 60;   ///< frames timed per quality mode (after 3 warm-up frames) and of video, >= 1
   int repeats = 2;   ///< replays of the sequence timed, >= 1
 };
 
@@ -39,6 +41,18 @@ struct ReplayBenchResult {
   double cpu_realtime_factor = 0.0;
   double cpu_ms_per_frame_fast = 0.0;
   double cpu_ms_per_frame_quality = 0.0;
+  /// Wall ms per frame of each stage (mjv_updateScene, mjr_render + glFinish, mjr_readPixels).
+  RenderTimings split_fast, split_quality;  ///< summed over `frames` frames
+  std::string gl_renderer;  ///< GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
+  /// Fast video of the robot moving (unfold and fold), through VideoRecorder into an MP4 in the
+  /// temporary folder: wall ms per frame from the first timed frame (after 3 warm-up frames) to
+  /// the closed file, the part of it the renderer waited for ffmpeg, and CPU ms per frame of this
+  /// process plus ffmpeg (all of ffmpeg's run, start-up included). Only for even sizes (H.264),
+  /// else video_measured is false.
+  bool video_measured = false;
+  double ms_per_video_frame_fast = 0.0;
+  double encoder_wait_ms_per_frame = 0.0;
+  double cpu_ms_per_video_frame_fast = 0.0;
   /// MujocoCollisionChecker::IsFree, CPU µs per call over random torso/arm configurations
   /// (base at the origin), and the fraction of them that was free.
   double collision_check_us = 0.0;

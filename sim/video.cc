@@ -3,10 +3,14 @@
 #include <unistd.h>
 
 #include <chrono>
-#include <csignal>
 #include <cmath>
+#include <condition_variable>
+#include <csignal>
+#include <deque>
 #include <filesystem>
+#include <mutex>
 #include <stdexcept>
+#include <thread>
 
 #include "planner/common/error.h"
 #include "sim/png.h"
@@ -44,11 +48,97 @@ const VideoOptions& Validated(const VideoOptions& options) {
 
 }  // namespace
 
+// Frame buffers travel between the render thread (Acquire, fill, Submit) and one writer thread
+// (fwrite into ffmpeg's stdin). When a write fails the writer stops and Acquire returns nullptr.
+class VideoRecorder::FramePipe {
+ public:
+  FramePipe(FILE* out, size_t frame_bytes) : out_(out), buffers_(kBuffers) {
+    for (auto& b : buffers_) {
+      b.resize(frame_bytes);
+      free_.push_back(&b);
+    }
+    writer_ = std::thread([this] { Run(); });
+  }
+  ~FramePipe() { Close(); }
+  FramePipe(const FramePipe&) = delete;
+  FramePipe& operator=(const FramePipe&) = delete;
+
+  // A buffer to render the next frame into; nullptr once writing has failed.
+  std::vector<uint8_t>* Acquire() {
+    const auto t0 = std::chrono::steady_clock::now();
+    std::unique_lock<std::mutex> lock(mutex_);
+    changed_.wait(lock, [this] { return failed_ || !free_.empty(); });
+    wait_ms_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                    .count();
+    if (failed_) return nullptr;
+    std::vector<uint8_t>* b = free_.front();
+    free_.pop_front();
+    return b;
+  }
+
+  void Submit(std::vector<uint8_t>* frame) {
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      full_.push_back(frame);
+    }
+    changed_.notify_all();
+  }
+
+  // Writes what was submitted, stops the writer. Returns false when a write failed.
+  bool Close() {
+    if (writer_.joinable()) {
+      {
+        const std::lock_guard<std::mutex> lock(mutex_);
+        closing_ = true;
+      }
+      changed_.notify_all();
+      writer_.join();
+    }
+    return !failed_;
+  }
+
+  double wait_ms() const { return wait_ms_; }
+
+ private:
+  static constexpr int kBuffers = 3;  // one rendering, one writing, one queued
+
+  void Run() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    while (true) {
+      changed_.wait(lock, [this] { return closing_ || !full_.empty(); });
+      if (full_.empty()) return;  // closing, everything written
+      std::vector<uint8_t>* frame = full_.front();
+      full_.pop_front();
+      lock.unlock();
+      const bool ok = std::fwrite(frame->data(), 1, frame->size(), out_) == frame->size();
+      lock.lock();
+      if (!ok) {
+        failed_ = true;
+        changed_.notify_all();
+        return;
+      }
+      free_.push_back(frame);
+      changed_.notify_all();
+    }
+  }
+
+  FILE* out_;
+  std::vector<std::vector<uint8_t>> buffers_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::deque<std::vector<uint8_t>*> free_, full_;
+  bool closing_ = false;
+  bool failed_ = false;
+  double wait_ms_ = 0.0;  // render thread only
+  std::thread writer_;
+};
+
 VideoRecorder::VideoRecorder(const Scene& scene, const VideoOptions& options)
     : scene_(scene),
       options_(Validated(options)),
       renderer_(scene.model(), options.render),
       overview_(OverviewCamera(scene)) {
+  if (!options.keyframe_dir.empty()) fs::create_directories(options.keyframe_dir);
   if (!options.mp4_path.empty()) {
     const fs::path out(options.mp4_path);
     if (out.has_parent_path()) fs::create_directories(out.parent_path());
@@ -60,19 +150,22 @@ VideoRecorder::VideoRecorder(const Scene& scene, const VideoOptions& options)
         " -i - -vf vflip -c:v libx264 -preset veryfast -pix_fmt yuv420p -f mp4 " +
         Quote(tmp_path_);
     std::signal(SIGPIPE, SIG_IGN);  // a dying ffmpeg must not kill the replay
-    pipe_ = ::popen(cmd.c_str(), "w");
-    if (!pipe_) throw InputError("cannot start ffmpeg for " + options.mp4_path);
+    ffmpeg_ = ::popen(cmd.c_str(), "w");
+    if (!ffmpeg_) throw InputError("cannot start ffmpeg for " + options.mp4_path);
+    pipe_ = std::make_unique<FramePipe>(
+        ffmpeg_, static_cast<size_t>(options.render.width) * options.render.height * 3);
   }
-  if (!options.keyframe_dir.empty()) fs::create_directories(options.keyframe_dir);
 }
 
 VideoRecorder::~VideoRecorder() {
-  if (pipe_) {
-    ::pclose(pipe_);
+  if (ffmpeg_) {
+    ClosePipe();
     std::error_code ec;
     fs::remove(tmp_path_, ec);
   }
 }
+
+double VideoRecorder::encoder_wait_ms_total() const { return pipe_ ? pipe_->wait_ms() : 0.0; }
 
 CameraView VideoRecorder::ViewFor(const mjData& d) const {
   CameraView view = overview_;
@@ -90,14 +183,14 @@ void VideoRecorder::OnStep(const mjModel& m, const mjData& d, int leg, double t_
   (void)leg;
   // mjv_updateScene takes a mutable mjData but only reads the state it draws.
   mjData* data = const_cast<mjData*>(&d);
-  while (pipe_ && frames_ <= std::floor(t_s * options_.fps + 1e-9)) {
+  while (ffmpeg_ && frames_ <= std::floor(t_s * options_.fps + 1e-9)) {
+    std::vector<uint8_t>* frame = pipe_->Acquire();
+    if (!frame) throw std::runtime_error("ffmpeg stopped accepting frames for " + options_.mp4_path);
     const auto t0 = std::chrono::steady_clock::now();
-    const std::vector<uint8_t>& rgb = renderer_.Render(data, ViewFor(d));
+    renderer_.Render(data, ViewFor(d), frame);
     render_ms_ +=
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    if (std::fwrite(rgb.data(), 1, rgb.size(), pipe_) != rgb.size()) {
-      throw std::runtime_error("ffmpeg stopped accepting frames for " + options_.mp4_path);
-    }
+    pipe_->Submit(frame);
     ++frames_;
   }
   if (!task_done.empty()) {
@@ -113,10 +206,18 @@ void VideoRecorder::OnStep(const mjModel& m, const mjData& d, int leg, double t_
   }
 }
 
+// Stops the writer thread, then closes ffmpeg's stdin and waits for it. Returns its status
+// (non-zero also when a frame could not be written).
+int VideoRecorder::ClosePipe() {
+  const bool written = pipe_->Close();
+  const int status = ::pclose(ffmpeg_);
+  ffmpeg_ = nullptr;
+  return written ? status : -1;
+}
+
 void VideoRecorder::Finish() {
-  if (!pipe_) return;
-  const int status = ::pclose(pipe_);
-  pipe_ = nullptr;
+  if (!ffmpeg_) return;
+  const int status = ClosePipe();
   if (status != 0) {
     std::error_code ec;
     fs::remove(tmp_path_, ec);

@@ -4,6 +4,10 @@
 /// rate, piped as raw RGB into ffmpeg (`-f rawvideo -pix_fmt rgb24 … -vf vflip -c:v libx264
 /// -pix_fmt yuv420p`) for an MP4, and a PNG key frame at each task. Plug OnStep into
 /// Replayer::Run as its StepCallback.
+///
+/// A writer thread feeds ffmpeg while the next frame renders (three frame buffers in turn), so a
+/// frame costs max(render, write) rather than their sum; OnStep waits only when the encoder falls
+/// two frames behind.
 
 #include <cstdio>
 #include <memory>
@@ -44,16 +48,22 @@ class VideoRecorder {
 
   int frames() const { return frames_; }
   const std::vector<std::string>& keyframes() const { return keyframes_; }
-  double render_ms_total() const { return render_ms_; }  ///< time spent rendering frames
+  double render_ms_total() const { return render_ms_; }  ///< wall ms spent rendering frames
+  /// Wall ms OnStep spent waiting for ffmpeg to take a frame (0 while the encoder keeps up).
+  double encoder_wait_ms_total() const;
+  const OffscreenRenderer& renderer() const { return renderer_; }
 
  private:
+  class FramePipe;
   CameraView ViewFor(const mjData& d) const;
+  int ClosePipe();
 
   const Scene& scene_;
   VideoOptions options_;
   OffscreenRenderer renderer_;
   CameraView overview_;
-  FILE* pipe_ = nullptr;
+  FILE* ffmpeg_ = nullptr;
+  std::unique_ptr<FramePipe> pipe_;  // writer thread into ffmpeg_
   std::string tmp_path_;
   int frames_ = 0;
   int tasks_ = 0;
