@@ -71,13 +71,15 @@ int RunBenchGtsp(int argc, char** argv) {
       argv[0]);
   std::vector<std::string> files;
   double per_cluster_s = 0.02;
-  int seeds = 1, threads = 1;
+  int seeds = 3, threads = 1;
   std::string table, mode = "default";
   bool json = false, full_budget = false;
   app.add_flag("--full-budget", full_budget, "do not stop a run when it reaches the known optimum");
   app.add_option("FILES", files, "GTSP-LIB instances")->required();
   app.add_option("--time-limit-per-cluster", per_cluster_s, "seconds per cluster (budget)");
-  app.add_option("--seeds", seeds, "runs per instance, seeds 1..K");
+  app.add_option("--seeds", seeds,
+                 "runs per instance, seeds 1..K (default 3); the table shows the mean gap, the "
+                 "worst gap over the seeds and the mean time");
   app.add_option("--threads", threads, "search threads per run");
   app.add_option("--mode", mode, "solver preset: fast | default | slow");
   app.add_option("--optimum-table", table,

@@ -36,6 +36,12 @@ int RunGtspSolve(int argc, char** argv) {
                  "return to the best tour after this many "
                  "iterations without a new best");
   app.add_option("--neighbors", neighbors, "candidate list length (0: scan the whole tour)");
+  int population = -1;
+  int64_t child_iterations = -1;
+  app.add_option("--population", population,
+                 "memetic population size (1: a single LNS walk; 0: automatic)");
+  app.add_option("--child-iterations", child_iterations,
+                 "LNS iterations per population member (0: clusters / 2)");
   app.add_option("--max-removal", removal, "largest fraction of clusters removed by one LNS step");
   app.add_option("--threshold", threshold, "initial acceptance threshold (fraction of the best)");
   app.add_flag("--json", json, "print one JSON object");
@@ -44,6 +50,8 @@ int RunGtspSolve(int argc, char** argv) {
   gtsp::SolverOptions options = gtsp::SolverOptions::Preset(mode, "--mode");
   if (removal >= 0.0) options.max_removal_fraction = removal;
   if (neighbors >= 0) options.neighbors = neighbors;
+  if (population != -1) options.population_size = population;
+  if (child_iterations != -1) options.child_iterations = child_iterations;
   if (restart >= 0) options.restart_iterations = restart;
   if (threshold >= 0.0) options.initial_threshold = threshold;
   options.time_limit_s = time_limit_s;

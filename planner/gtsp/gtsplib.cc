@@ -310,6 +310,13 @@ Instance ParseGtspLib(const std::string& text, const std::string& file,
                  "EDGE_WEIGHT_TYPE " + weight_type_name + " needs a NODE_COORD_SECTION");
     }
     for (CoordNode& node : nodes) PrepareNode(wt, node);
+    std::vector<double> xy;
+    xy.reserve(2 * nodes.size());
+    for (const CoordNode& node : nodes) {
+      const bool sphere = wt == EdgeWeightType::kGeo || wt == EdgeWeightType::kGeom;
+      xy.push_back(sphere ? node.lon * std::cos(node.lat) : node.x);
+      xy.push_back(sphere ? node.lat : node.y);
+    }
     if (n <= options.max_dense_vertices) {
       std::vector<double> w(static_cast<std::size_t>(n) * n, 0.0);
       for (long long i = 0; i < n; ++i) {
@@ -319,13 +326,17 @@ Instance ParseGtspLib(const std::string& text, const std::string& file,
           w[j * n + i] = d;
         }
       }
-      return Instance::Dense(static_cast<int>(n), std::move(cluster_of), std::move(w));
+      Instance dense = Instance::Dense(static_cast<int>(n), std::move(cluster_of), std::move(w));
+      dense.SetPoints(std::move(xy));
+      return dense;
     }
     auto shared = std::make_shared<const std::vector<CoordNode>>(std::move(nodes));
-    return Instance::FromCallback(
+    Instance oracle = Instance::FromCallback(
         static_cast<int>(n), std::move(cluster_of),
         [shared, wt](int u, int v) { return TsplibDistance(wt, (*shared)[u], (*shared)[v]); },
         /*symmetric=*/true);
+    oracle.SetPoints(std::move(xy));
+    return oracle;
   }();
   result.name = name;
   return result;

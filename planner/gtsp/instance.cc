@@ -113,6 +113,20 @@ double Instance::CallbackCost(int u, int v) const {
   return value;
 }
 
+void Instance::SetPoints(std::vector<double> xy) {
+  if (!xy.empty() && xy.size() != 2 * static_cast<std::size_t>(n_)) {
+    throw InputError("GTSP instance: points has " + std::to_string(xy.size()) +
+                     " values, expected 2 * n = " + std::to_string(2 * n_));
+  }
+  for (std::size_t i = 0; i < xy.size(); ++i) {
+    if (!std::isfinite(xy[i])) {
+      throw InputError("GTSP instance: point of vertex " + std::to_string(i / 2) +
+                       " is not finite");
+    }
+  }
+  points_ = std::move(xy);
+}
+
 std::string TourProblem(const Instance& instance, const Tour& tour) {
   const int m = instance.num_clusters();
   if (static_cast<int>(tour.size()) != m) {

@@ -62,6 +62,14 @@ class Instance {
   /// Optional name (e.g. the GTSP-LIB NAME), for reports.
   std::string name;
 
+  /// Optional planar positions of the vertices (x, y per vertex, e.g. GTSP-LIB coordinates): a
+  /// hint for the candidate lists and the construction of large instances; costs still come from
+  /// the matrix or the oracle. Empty, or 2·n finite values.
+  /// @throws InputError on another size or a non-finite value.
+  void SetPoints(std::vector<double> xy);
+  /// The positions given by SetPoints(): xy[2v], xy[2v + 1]; empty if none.
+  const std::vector<double>& points() const { return points_; }
+
  private:
   Instance() = default;
   void SetClusters(int n, std::vector<int> cluster_of_vertex);
@@ -73,6 +81,7 @@ class Instance {
   std::vector<int> cluster_of_;
   std::vector<std::vector<int>> clusters_;
   std::vector<double> matrix_;
+  std::vector<double> points_;
   CostFn fn_;
   std::unique_ptr<Cache> cache_;
 };

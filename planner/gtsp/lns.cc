@@ -1,4 +1,4 @@
-// Removal and insertion operators of the large-neighbourhood search, and the construction.
+// Removal and insertion operators of the large-neighbourhood search.
 #include <algorithm>
 #include <limits>
 #include <numeric>
@@ -7,7 +7,6 @@
 #include "planner/gtsp/search_internal.h"
 
 namespace manitour::gtsp::internal {
-namespace {
 
 // Cheapest place for cluster c in `tour`: returns the delta, the vertex and the edge index q
 // (insert after position q). An empty tour takes any vertex.
@@ -46,8 +45,6 @@ double BestInsertion(const Instance& inst, const ClusterNeighbors* nb, const std
   for (int q = 0; q < len; ++q) try_edge(q);
   return best;
 }
-
-}  // namespace
 
 void RemoveClusters(const Instance& inst, Removal how, int k, std::mt19937_64& rng, Tour& tour,
                     std::vector<int>& removed) {
@@ -124,26 +121,6 @@ void InsertClusters(const Instance& inst, const ClusterNeighbors& nb, Insertion 
       pos[inst.cluster_of(tour[i])] = static_cast<int>(i);
     }
   }
-}
-
-Tour Construct(const Instance& inst, std::mt19937_64& rng, const Deadline& deadline) {
-  const int m = inst.num_clusters();
-  std::vector<int> order(m);
-  std::iota(order.begin(), order.end(), 0);
-  std::shuffle(order.begin(), order.end(), rng);
-  Tour tour;
-  tour.reserve(m);
-  for (int i = 0; i < m; ++i) {
-    if ((i & 15) == 15 && deadline.Expired()) {
-      for (int j = i; j < m; ++j) tour.push_back(inst.cluster(order[j])[0]);
-      break;
-    }
-    int w = -1, q = -1;
-    BestInsertion(inst, nullptr, nullptr, tour, order[i], 0.0, rng, w, q);
-    tour.insert(tour.begin() + (q + 1), w);
-  }
-  MANITOUR_DEMAND(static_cast<int>(tour.size()) == m);
-  return tour;
 }
 
 }  // namespace manitour::gtsp::internal

@@ -12,7 +12,8 @@ LocalSearch::LocalSearch(const Instance& instance, const ClusterNeighbors& neigh
       nb_(neighbors),
       m_(instance.num_clusters()),
       pos_(instance.num_clusters()),
-      dirty_(instance.num_clusters(), 0) {}
+      dirty_(instance.num_clusters(), 0),
+      touched_flag_(instance.num_clusters(), 0) {}
 
 void LocalSearch::Reindex() {
   for (int i = 0; i < m_; ++i) pos_[instance_.cluster_of(t_[i])] = i;
@@ -36,6 +37,40 @@ void LocalSearch::Mark(int vertex) {
     dirty_[c] = 1;
     queue_.push_back(c);
   }
+  if (!touched_flag_[c]) {
+    touched_flag_[c] = 1;
+    touched_.push_back(c);
+  }
+}
+
+bool LocalSearch::OptimizeTouchedWindows() {
+  // Windows of ±kWindowMargin positions around the touched clusters, merged where they overlap.
+  std::vector<int> at;
+  at.reserve(touched_.size());
+  for (int c : touched_) at.push_back(pos_[c]), touched_flag_[c] = 0;
+  touched_.clear();
+  if (at.empty()) return false;
+  std::sort(at.begin(), at.end());
+  bool improved = false;
+  auto run = [&](int from, int len) {
+    len = std::min(len, m_ - 2);
+    if (OptimizeWindow(instance_, t_, from, len) > eps_) {
+      improved = true;
+      for (int k = -1; k <= len; ++k) Mark(t_[((from + k) % m_ + m_) % m_]);
+    }
+  };
+  int from = at[0] - kWindowMargin, to = at[0] + kWindowMargin;
+  for (std::size_t i = 1; i < at.size(); ++i) {
+    if (at[i] - kWindowMargin <= to + 1) {
+      to = at[i] + kWindowMargin;
+    } else {
+      run(from, to - from + 1);
+      from = at[i] - kWindowMargin, to = at[i] + kWindowMargin;
+    }
+  }
+  run(from, to - from + 1);
+  prefix_valid_ = false;
+  return improved;
 }
 
 void LocalSearch::Run(Tour& tour, const std::vector<int>& dirty, const Deadline& deadline) {
@@ -49,6 +84,8 @@ void LocalSearch::Run(Tour& tour, const std::vector<int>& dirty, const Deadline&
   eps_ = 1e-9 * std::max(1.0, std::fabs(cost) / m_);
   queue_.clear();
   std::fill(dirty_.begin(), dirty_.end(), 0);
+  for (int c : touched_) touched_flag_[c] = 0;
+  touched_.clear();
   if (dirty.empty()) {
     for (int i = m_ - 1; i >= 0; --i) Mark(t_[i]);
   } else {
@@ -65,6 +102,11 @@ void LocalSearch::Run(Tour& tour, const std::vector<int>& dirty, const Deadline&
       if (TryReinsert(p) || TryTwoOpt(p) || TryOrOpt(p, 2) || TryOrOpt(p, 3)) Mark(t_[pos_[c]]);
     }
     if (!queue_.empty()) break;  // deadline
+    if (m_ > kWindowedClusters) {
+      if (!OptimizeTouchedWindows()) break;
+      if (deadline.Expired()) break;
+      continue;
+    }
     scratch_ = t_;
     const double before = TourCost(instance_, t_);
     const double after = OptimizeVertices(instance_, scratch_);

@@ -1,10 +1,87 @@
 // Nearest clusters of every cluster, the candidate lists of the local search and the insertion.
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "planner/gtsp/search_internal.h"
 
 namespace manitour::gtsp::internal {
+
+namespace {
+
+// The k nearest clusters of every cluster by the planar distance between cluster centroids, from
+// a uniform grid of about two centroids per cell searched in growing rings: O(m·k) for spread
+// points.
+ClusterNeighbors GridNeighbors(const Instance& inst, int k, const Deadline& deadline) {
+  ClusterNeighbors out;
+  const int m = inst.num_clusters();
+  const std::vector<double>& xy = inst.points();
+  std::vector<double> cx(m, 0.0), cy(m, 0.0);
+  double lo_x = std::numeric_limits<double>::infinity(), lo_y = lo_x, hi_x = -lo_x, hi_y = -lo_x;
+  for (int c = 0; c < m; ++c) {
+    for (int v : inst.cluster(c)) cx[c] += xy[2 * v], cy[c] += xy[2 * v + 1];
+    cx[c] /= static_cast<double>(inst.cluster(c).size());
+    cy[c] /= static_cast<double>(inst.cluster(c).size());
+    lo_x = std::min(lo_x, cx[c]), hi_x = std::max(hi_x, cx[c]);
+    lo_y = std::min(lo_y, cy[c]), hi_y = std::max(hi_y, cy[c]);
+  }
+  const int side = std::max(1, static_cast<int>(std::sqrt(m / 2.0)));
+  const double span = std::max({hi_x - lo_x, hi_y - lo_y, 1e-12});
+  const double cell = span / side * (1.0 + 1e-9);
+  auto cell_of = [&](double v, double lo) {
+    return std::min(side - 1, static_cast<int>((v - lo) / cell));
+  };
+  // Counting sort of the clusters into cells.
+  std::vector<int> start(static_cast<std::size_t>(side) * side + 1, 0), items(m);
+  std::vector<int> home(m);
+  for (int c = 0; c < m; ++c) {
+    home[c] = cell_of(cy[c], lo_y) * side + cell_of(cx[c], lo_x);
+    ++start[home[c] + 1];
+  }
+  for (std::size_t i = 1; i < start.size(); ++i) start[i] += start[i - 1];
+  std::vector<int> fill(start.begin(), start.end() - 1);
+  for (int c = 0; c < m; ++c) items[fill[home[c]]++] = c;
+
+  std::vector<int> list(static_cast<std::size_t>(m) * k);
+  std::vector<std::pair<double, int>> found;
+  for (int a = 0; a < m; ++a) {
+    if ((a & 255) == 255 && deadline.Expired()) return out;
+    const int gx = home[a] % side, gy = home[a] / side;
+    found.clear();
+    // Ring r holds the cells at Chebyshev distance r; after ring r every centroid closer than
+    // r·cell has been seen.
+    for (int r = 0; r < 2 * side; ++r) {
+      for (int y = gy - r; y <= gy + r; ++y) {
+        if (y < 0 || y >= side) continue;
+        const bool edge = y == gy - r || y == gy + r;
+        for (int x = gx - r; x <= gx + r; x += edge ? 1 : 2 * r) {
+          if (x >= 0 && x < side) {
+            const int g = y * side + x;
+            for (int i = start[g]; i < start[g + 1]; ++i) {
+              const int b = items[i];
+              if (b == a) continue;
+              const double dx = cx[b] - cx[a], dy = cy[b] - cy[a];
+              found.emplace_back(dx * dx + dy * dy, b);
+            }
+          }
+          if (r == 0) break;
+        }
+      }
+      if (static_cast<int>(found.size()) >= k) {
+        std::nth_element(found.begin(), found.begin() + (k - 1), found.end());
+        const double reach = r * cell;
+        if (found[k - 1].first <= reach * reach) break;
+      }
+    }
+    std::partial_sort(found.begin(), found.begin() + k, found.end());
+    for (int i = 0; i < k; ++i) list[static_cast<std::size_t>(a) * k + i] = found[i].second;
+  }
+  out.k = k;
+  out.list = std::move(list);
+  return out;
+}
+
+}  // namespace
 
 ClusterNeighbors ComputeNeighbors(const Instance& inst, int k, const Deadline& deadline) {
   ClusterNeighbors out;
@@ -14,6 +91,7 @@ ClusterNeighbors ComputeNeighbors(const Instance& inst, int k, const Deadline& d
   if (k <= 0) return out;
   const double nn = static_cast<double>(n) * n, mm = static_cast<double>(m) * m;
   const bool exact = nn <= 3e7;
+  if (!exact && !inst.points().empty()) return GridNeighbors(inst, k, deadline);
   if (!exact && mm > 4e8) return out;
   constexpr double kInf = std::numeric_limits<double>::infinity();
   std::vector<int> list(static_cast<std::size_t>(m) * k);

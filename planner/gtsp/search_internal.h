@@ -4,6 +4,7 @@
 /// cluster order with vertex re-selection, and the removal / insertion operators of the LNS.
 #include <atomic>
 #include <chrono>
+#include <cstdint>
 #include <random>
 #include <vector>
 
@@ -27,8 +28,9 @@ class Deadline {
 };
 
 /// The `k` nearest clusters of every cluster, by the cheapest arc between their vertices in either
-/// direction (exact when n² is small, else between the first vertices of the clusters). Empty when
-/// the instance is too large for it (then the moves scan the whole tour).
+/// direction (exact when n² is small; else by the planar distance of the cluster centroids when
+/// the instance has points, or between the first vertices of the clusters). Empty when the
+/// instance is too large for it (then the moves scan the whole tour).
 struct ClusterNeighbors {
   int k = 0;
   std::vector<int> list;  ///< list[c * k + i]: the i-th nearest cluster of c
@@ -39,7 +41,8 @@ ClusterNeighbors ComputeNeighbors(const Instance& instance, int k, const Deadlin
 
 /// Local search over a tour: cluster re-insertion with the best vertex (GLNS "move"), 2-opt (with
 /// prefix sums, so asymmetric costs are exact), or-opt of 2–3 clusters in both orientations, and
-/// the exact cluster optimisation, driven by a queue of "dirty" clusters (don't-look bits).
+/// the exact cluster optimisation (over the whole tour, or above 1000 clusters in windows around
+/// the changed clusters), driven by a queue of "dirty" clusters (don't-look bits).
 class LocalSearch {
  public:
   LocalSearch(const Instance& instance, const ClusterNeighbors& neighbors);
@@ -52,6 +55,8 @@ class LocalSearch {
   bool TryTwoOpt(int p);
   bool TryOrOpt(int p, int length);
   void Mark(int vertex);
+  // The cluster optimisation of large tours: OptimizeWindow() around the touched clusters.
+  bool OptimizeTouchedWindows();
   void Reindex();
   void UpdatePrefix();
   double D(int u, int v) const { return instance_.Cost(u, v); }
@@ -64,10 +69,20 @@ class LocalSearch {
   std::vector<int> pos_;     // position of each cluster in t_
   std::vector<char> dirty_;  // per cluster
   std::vector<int> queue_;
+  std::vector<int> touched_;        // clusters marked since the last cluster optimisation
+  std::vector<char> touched_flag_;  // per cluster
+  // Above this many clusters the cluster optimisation is windowed, not over the whole tour.
+  static constexpr int kWindowedClusters = 1000;
+  static constexpr int kWindowMargin = 4;
   std::vector<double> pf_, pb_;  // prefix sums of forward / backward arc costs
   bool prefix_valid_ = false;
   Tour scratch_;
 };
+
+/// The exact vertex choice of the `len` consecutive positions from..from+len-1 (cyclic) of `tour`,
+/// the vertices before and after them fixed: a shortest path through their layers. 1 ≤ len ≤
+/// m − 2. Changes `tour` only if that is strictly shorter; returns the gain (≥ 0).
+double OptimizeWindow(const Instance& instance, Tour& tour, int from, int len);
 
 /// Removal heuristics of the LNS.
 enum class Removal { kRandom, kSegment, kWorst, kRelated, kCount };
@@ -77,12 +92,104 @@ enum class Insertion { kCheapest, kNoisy, kCount };
 /// Removes `k` clusters from `tour` (which keeps at least one vertex); their ids go to `removed`.
 void RemoveClusters(const Instance& instance, Removal how, int k, std::mt19937_64& rng, Tour& tour,
                     std::vector<int>& removed);
+/// Cheapest place for cluster `c` in `tour` (a partial tour): returns the cost increase, sets the
+/// vertex `best_w` and the edge `best_q` (insert after position best_q; -1 for an empty tour).
+/// With candidate lists (`nb` not empty, `pos` the positions of the clusters in the tour, -1 if
+/// absent) only the edges next to c's nearby clusters are tried, unless none is in the tour.
+/// `noise` > 0 scales each cost by a random factor in [1 - noise, 1 + noise].
+double BestInsertion(const Instance& instance, const ClusterNeighbors* nb,
+                     const std::vector<int>* pos, const Tour& tour, int c, double noise,
+                     std::mt19937_64& rng, int& best_w, int& best_q);
 /// Inserts every cluster of `removed` (in random order) at its cheapest position with its best
 /// vertex; kNoisy perturbs the insertion costs by a factor in [1 - 0.15, 1 + 0.15].
 void InsertClusters(const Instance& instance, const ClusterNeighbors& neighbors, Insertion how,
                     std::mt19937_64& rng, Tour& tour, std::vector<int> removed);
 /// A first tour: clusters in random order, each inserted at its cheapest position with its best
-/// vertex. If the deadline passes, the remaining clusters are appended (still a valid tour).
-Tour Construct(const Instance& instance, std::mt19937_64& rng, const Deadline& deadline);
+/// vertex (with candidate lists when `neighbors` is not empty). If the deadline passes, the
+/// remaining clusters are appended (still a valid tour).
+Tour Construct(const Instance& instance, const ClusterNeighbors& neighbors, std::mt19937_64& rng,
+               const Deadline& deadline);
+/// A first tour in O(m log m + n·max|C|) for large instances: the clusters in the order of their
+/// representatives along a Hilbert curve (the instance's vertex points) or, without points, a
+/// greedy nearest-neighbour walk over the candidate lists; then the exact vertex choice.
+Tour ConstructLarge(const Instance& instance, const ClusterNeighbors& neighbors,
+                    const Deadline& deadline);
+
+/// Roulette-wheel choice among adaptive weights, with scores smoothed per segment
+/// (Ropke–Pisinger).
+class Adaptive {
+ public:
+  explicit Adaptive(int n) : w_(n, 1.0), score_(n, 0.0), uses_(n, 0) {}
+  int Pick(std::mt19937_64& rng) const;
+  void Reward(int i, double score) {
+    score_[i] += score;
+    ++uses_[i];
+  }
+  void EndSegment();
+
+ private:
+  std::vector<double> w_, score_;
+  std::vector<int> uses_;
+};
+
+/// One trajectory of the large-neighbourhood search: the current tour, the best tour since the
+/// last Reset(), adaptive operator weights (kept across resets) and the restart to the best.
+class LnsWalk {
+ public:
+  /// `restart_limit`: iterations without a new walk best before the walk returns to its best.
+  LnsWalk(const Instance& instance, const ClusterNeighbors& neighbors, LocalSearch& local,
+          double max_removal_fraction, int64_t restart_limit);
+  /// Starts from `tour` (a valid tour, ideally a local optimum).
+  void Reset(const Tour& tour);
+  /// One destroy–repair–improve step. A candidate replaces the current tour if it is better, or
+  /// worse but within `threshold` × |best| of the walk's best. Returns true on a new walk best.
+  bool Step(std::mt19937_64& rng, double threshold, const Deadline& deadline);
+  const Tour& best() const { return best_; }
+  double best_cost() const { return best_cost_; }
+
+ private:
+  const Instance& inst_;
+  const ClusterNeighbors& nb_;
+  LocalSearch& local_;
+  int m_;
+  int64_t restart_limit_;
+  int size_limits_[3];
+  Adaptive removal_, insertion_, size_;
+  int64_t steps_ = 0, since_improvement_ = 0;
+  double eps_ = 1e-9;
+  Tour cur_, best_, cand_;
+  double cur_cost_ = 0.0, best_cost_ = 0.0;
+  std::vector<int> removed_, dirty_, pos_;
+};
+
+/// GK-style ordered crossover on the cluster sequences: a random segment of `a` (with its
+/// vertices), then the other clusters in the cyclic order in which `b` visits them (with b's
+/// vertices), starting after the segment's last cluster. For symmetric instances `b` is read in
+/// the direction that agrees with more of a's successions. The result is a valid tour when a and
+/// b are.
+Tour OrderedCrossover(const Instance& instance, const Tour& a, const Tour& b, std::mt19937_64& rng);
+
+/// A population of distinct tours (GK memetic algorithm): binary-tournament parents,
+/// replacement of the worst, duplicates (same cost) rejected.
+class Population {
+ public:
+  explicit Population(double eps) : eps_(eps) {}
+  /// Adds `tour` if its cost differs from every member's; when `capacity` is reached it replaces
+  /// the worst member, and only if it is better. Returns true if added.
+  bool Offer(const Tour& tour, double cost, std::size_t capacity);
+  /// A member chosen by a binary tournament (the better of two random members).
+  const Tour& Tournament(std::mt19937_64& rng) const;
+  std::size_t size() const { return members_.size(); }
+  /// Keeps only the best member.
+  void KeepBest();
+
+ private:
+  struct Member {
+    Tour tour;
+    double cost;
+  };
+  double eps_;
+  std::vector<Member> members_;
+};
 
 }  // namespace manitour::gtsp::internal

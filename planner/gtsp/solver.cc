@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <thread>
 
 #include "planner/common/error.h"
@@ -22,37 +23,6 @@ double Seconds(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
 }
 
-// Roulette-wheel choice among adaptive weights, with scores smoothed per segment (Ropke–Pisinger).
-class Adaptive {
- public:
-  explicit Adaptive(int n) : w_(n, 1.0), score_(n, 0.0), uses_(n, 0) {}
-  int Pick(std::mt19937_64& rng) const {
-    double total = 0.0;
-    for (double w : w_) total += w;
-    double r = std::uniform_real_distribution<double>(0.0, total)(rng);
-    for (std::size_t i = 0; i + 1 < w_.size(); ++i) {
-      if ((r -= w_[i]) < 0.0) return static_cast<int>(i);
-    }
-    return static_cast<int>(w_.size()) - 1;
-  }
-  void Reward(int i, double score) {
-    score_[i] += score;
-    ++uses_[i];
-  }
-  void EndSegment() {
-    for (std::size_t i = 0; i < w_.size(); ++i) {
-      if (uses_[i] > 0) w_[i] = 0.7 * w_[i] + 0.3 * (score_[i] / uses_[i]);
-      w_[i] = std::max(w_[i], 0.05);
-      score_[i] = 0.0;
-      uses_[i] = 0;
-    }
-  }
-
- private:
-  std::vector<double> w_, score_;
-  std::vector<int> uses_;
-};
-
 struct ChainResult {
   Tour best;
   double best_cost = 0.0;
@@ -70,9 +40,17 @@ struct ChainSetup {
   double time_limit_s;
   int64_t stagnation_limit;
   int64_t restart_limit;
+  int population;            // 1: a single LNS walk
+  int64_t child_iterations;  // LNS iterations per population member
   std::atomic<bool>* stop_flag;
   const internal::ClusterNeighbors* neighbors;
 };
+
+// From this many clusters on, the first tour follows a space-filling curve (near-linear) instead
+// of the randomised cheapest insertion.
+constexpr int kLargeClusters = 1500;
+// Up to this many clusters the automatic population size is 12; above, a single LNS walk.
+constexpr int kAutoPopulationClusters = 1500;
 
 ChainResult RunChain(const ChainSetup& s, uint64_t seed) {
   const Instance& inst = *s.instance;
@@ -83,101 +61,104 @@ ChainResult RunChain(const ChainSetup& s, uint64_t seed) {
                                         std::chrono::duration<double>(s.time_limit_s)),
                           s.stop_flag);
   internal::LocalSearch local(inst, *s.neighbors);
+  internal::LnsWalk walk(inst, *s.neighbors, local, o.max_removal_fraction, s.restart_limit);
   ChainResult r;
-  Tour cur = s.warm ? *s.warm : internal::Construct(inst, rng, deadline);
-  r.initial_cost = TourCost(inst, cur);
-  r.best = cur;
+  auto construct = [&]() {
+    return m >= kLargeClusters ? internal::ConstructLarge(inst, *s.neighbors, deadline)
+                               : internal::Construct(inst, *s.neighbors, rng, deadline);
+  };
+  Tour first = s.warm ? *s.warm : construct();
+  r.initial_cost = TourCost(inst, first);
+  r.best = first;
   r.best_cost = r.initial_cost;
-  local.Run(cur, {}, deadline);
-  double cur_cost = TourCost(inst, cur);
   const double eps = 1e-9 * std::max(1.0, std::fabs(r.initial_cost) / m);
-  if (cur_cost < r.best_cost) {
-    r.best = cur;
-    r.best_cost = cur_cost;
-    r.best_time_s = Seconds(s.start, Clock::now());
-  }
-  // Small instances need relatively larger removals to leave a local optimum.
-  const int kmax =
-      std::max(std::min(m - 1, 6), static_cast<int>(std::lround(o.max_removal_fraction * m)));
-  const int size_limits[3] = {std::max(1, std::min(kmax, m / 20)),
-                              std::max(1, std::min(kmax, m / 7)), kmax};
-  Adaptive removal(static_cast<int>(Removal::kCount));
-  Adaptive insertion(static_cast<int>(Insertion::kCount));
-  Adaptive size(3);
-  int64_t since_best = 0, since_restart = 0;
-  std::vector<int> removed, dirty, pos(m);
-  Tour cand;
-  for (;;) {
+  int64_t since_best = 0;
+  auto offer = [&](const Tour& t, double cost) {
+    if (cost < r.best_cost - eps) {
+      r.best = t;
+      r.best_cost = cost;
+      r.best_time_s = Seconds(s.start, Clock::now());
+      since_best = 0;
+    }
+  };
+  local.Run(first, {}, deadline);
+  offer(first, TourCost(inst, first));
+
+  // The stagnation stop applies once the population is built.
+  bool population_built = s.population <= 1;
+  auto stopped = [&]() {
     if (o.target_cost >= 0.0 && r.best_cost <= o.target_cost + eps) {
       r.stop = StopReason::kTargetReached;
       if (s.stop_flag) s.stop_flag->store(true);
-      break;
+      return true;
     }
     if (o.max_iterations > 0 && r.iterations >= o.max_iterations) {
       r.stop = StopReason::kIterationLimit;
-      break;
+      return true;
     }
-    if (s.stagnation_limit > 0 && since_best >= s.stagnation_limit) {
+    if (population_built && s.stagnation_limit > 0 && since_best >= s.stagnation_limit) {
       r.stop = StopReason::kStagnation;
-      break;
+      return true;
     }
     if (deadline.Expired()) {
       r.stop = StopReason::kTimeLimit;
-      break;
+      return true;
     }
-    ++r.iterations;
-    const int rop = removal.Pick(rng), iop = insertion.Pick(rng), sop = size.Pick(rng);
-    const int lo = sop == 0 ? 1 : size_limits[sop - 1];
-    const int k = std::uniform_int_distribution<int>(lo, size_limits[sop])(rng);
-    cand = cur;
-    internal::RemoveClusters(inst, static_cast<Removal>(rop), k, rng, cand, removed);
-    internal::InsertClusters(inst, *s.neighbors, static_cast<Insertion>(iop), rng, cand, removed);
-    for (int i = 0; i < m; ++i) pos[inst.cluster_of(cand[i])] = i;
-    dirty.clear();
-    for (int c : removed) {
-      dirty.push_back(c);
-      dirty.push_back(inst.cluster_of(cand[(pos[c] + 1) % m]));
-      dirty.push_back(inst.cluster_of(cand[(pos[c] + m - 1) % m]));
+    return false;
+  };
+  // `budget` LNS iterations from `start`; the walk's best is then walk.best().
+  auto improve = [&](const Tour& start, int64_t budget) {
+    walk.Reset(start);
+    for (int64_t i = 0; i < budget && !stopped(); ++i) {
+      ++r.iterations;
+      ++since_best;
+      const double progress =
+          o.max_iterations > 0
+              ? static_cast<double>(r.iterations) / static_cast<double>(o.max_iterations)
+              : Seconds(s.start, Clock::now()) / s.time_limit_s;
+      const double threshold = o.initial_threshold * std::max(0.0, 1.0 - progress);
+      if (walk.Step(rng, threshold, deadline)) offer(walk.best(), walk.best_cost());
     }
-    local.Run(cand, dirty, deadline);
-    const double c = TourCost(inst, cand);
-    const double progress = o.max_iterations > 0 ? static_cast<double>(r.iterations) /
-                                                       static_cast<double>(o.max_iterations)
-                                                 : Seconds(s.start, Clock::now()) / s.time_limit_s;
-    const double threshold = o.initial_threshold * std::max(0.0, 1.0 - progress);
-    double score = 0.0;
-    ++since_best;
-    ++since_restart;
-    if (c < r.best_cost - eps) {
-      r.best = cand;
-      r.best_cost = c;
-      r.best_time_s = Seconds(s.start, Clock::now());
-      since_best = 0;
-      since_restart = 0;
-      score = 3.0;
+  };
+  if (s.population <= 1) {
+    improve(first, std::numeric_limits<int64_t>::max());
+    return r;
+  }
+
+  // Memetic layer: a population of LNS-improved tours; children by ordered crossover, each
+  // improved by the local search and a short LNS walk; the worst member is replaced.
+  const std::size_t capacity = static_cast<std::size_t>(s.population);
+  internal::Population pop(eps);
+  auto fill = [&](const Tour* start) {
+    for (std::size_t attempt = 0; pop.size() < capacity && attempt < 2 * capacity; ++attempt) {
+      if (stopped()) return;
+      Tour t = start && attempt == 0 ? *start : construct();
+      if (!start || attempt > 0) local.Run(t, {}, deadline);
+      improve(t, s.child_iterations);
+      pop.Offer(walk.best(), walk.best_cost(), capacity);
     }
-    if (c < cur_cost - eps) {
-      score = std::max(score, 1.5);
-      cur.swap(cand);
-      cur_cost = c;
-    } else if (c <= r.best_cost + threshold * std::fabs(r.best_cost) && c > cur_cost + eps) {
-      // Worse, but within the threshold of the best: accepted (equal-cost tours are not).
-      score = std::max(score, 0.5);
-      cur.swap(cand);
-      cur_cost = c;
-    }
-    removal.Reward(rop, score);
-    insertion.Reward(iop, score);
-    size.Reward(sop, score);
-    if (r.iterations % 50 == 0) {
-      removal.EndSegment();
-      insertion.EndSegment();
-      size.EndSegment();
-    }
-    if (since_restart >= s.restart_limit) {
-      cur = r.best;
-      cur_cost = r.best_cost;
-      since_restart = 0;
+  };
+  fill(&first);
+  population_built = true;
+  since_best = 0;
+  int64_t generations_since_best = 0;
+  double last_best = r.best_cost;
+  while (!stopped()) {
+    const Tour& a = pop.Tournament(rng);
+    const Tour* b = &pop.Tournament(rng);
+    for (int retry = 0; retry < 3 && b == &a; ++retry) b = &pop.Tournament(rng);
+    Tour child = internal::OrderedCrossover(inst, a, *b, rng);
+    local.Run(child, {}, deadline);
+    improve(child, s.child_iterations);
+    pop.Offer(walk.best(), walk.best_cost(), capacity);
+    if (r.best_cost < last_best) {
+      last_best = r.best_cost;
+      generations_since_best = 0;
+    } else if (++generations_since_best >= 3 * s.population) {
+      // The population has converged: keep its best, rebuild the others.
+      pop.KeepBest();
+      fill(nullptr);
+      generations_since_best = 0;
     }
   }
   return r;
@@ -220,6 +201,10 @@ SolveResult Solve(const Instance& instance, const SolverOptions& options, const 
                  ? std::max<int64_t>(200, std::llround(options.stagnation_per_cluster * m))
                  : 0);
   setup.restart_limit = options.restart_iterations > 0 ? options.restart_iterations : 20 + m / 2;
+  setup.population = options.population_size > 0 ? options.population_size
+                                                 : (m <= kAutoPopulationClusters ? 12 : 1);
+  setup.child_iterations =
+      options.child_iterations > 0 ? options.child_iterations : std::max<int64_t>(20, m / 2);
   std::atomic<bool> stop_flag(false);
   setup.stop_flag = &stop_flag;
 

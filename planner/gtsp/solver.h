@@ -5,8 +5,11 @@
 /// of clusters (random, segment, worst, related) and re-insertion that picks the best vertex of
 /// each cluster, a local search over the cluster order with vertex re-selection (2-opt, or-opt,
 /// cluster re-insertion), and the exact cluster optimisation (layered shortest path for a fixed
-/// order); acceptance by a decreasing threshold and adaptive operator weights. Every intermediate
-/// solution is a valid GTSP tour.
+/// order); acceptance by a decreasing threshold and adaptive operator weights. On top, a GK-style
+/// memetic layer: a population of LNS-improved tours, children by ordered crossover of the cluster
+/// sequences, each improved by the local search and a short LNS walk. Large instances (1500+
+/// clusters) start from a space-filling-curve tour. Every intermediate solution is a valid GTSP
+/// tour.
 #include <cstdint>
 #include <string>
 
@@ -27,7 +30,8 @@ struct SolverOptions {
   /// `stagnation_per_cluster` decides. Default 0.
   int64_t stagnation_iterations = 0;
   /// Used when stagnation_iterations == 0: stagnation limit = this × clusters (at least 200);
-  /// 0 disables the stagnation stop. Default 0 (run to the time or iteration limit).
+  /// 0 disables the stagnation stop. Default 0 (run to the time or iteration limit). With a
+  /// population (population_size ≠ 1) the stagnation count starts once it is built.
   double stagnation_per_cluster = 0.0;
   /// Stop as soon as a tour of cost ≤ target_cost is found; a negative value disables. Default -1.
   double target_cost = -1.0;
@@ -35,7 +39,8 @@ struct SolverOptions {
   uint64_t seed = 1;
   /// Independent search threads, ≥ 1; the best result is returned (ties: lowest thread). Default 1.
   int num_threads = 1;
-  /// Largest fraction of the clusters removed by one LNS step, in (0, 1]. Default 0.3.
+  /// Largest fraction of the clusters removed by one LNS step, in (0, 1]; at most 100 clusters
+  /// are removed (at least min(6, clusters - 1)). Default 0.3.
   double max_removal_fraction = 0.3;
   /// Initial acceptance threshold: a candidate is accepted if cost ≤ best × (1 + threshold), the
   /// threshold decreasing linearly to 0 over the run. ≥ 0. Default 0.002.
@@ -43,6 +48,14 @@ struct SolverOptions {
   /// Restart from the best tour after this many iterations without accepting an improvement of the
   /// best, ≥ 1. 0 means 20 + clusters / 2. Default 0.
   int64_t restart_iterations = 0;
+
+  /// Memetic layer (GK): number of tours kept in the population, ≥ 0. 1 = a single LNS walk (no
+  /// crossover); 0 means 12 up to 1500 clusters, else 1. Children come from an ordered crossover
+  /// of two tournament-chosen members and replace the worst member. Default 0.
+  int population_size = 0;
+  /// LNS iterations spent on every new population member (initial or child), ≥ 0; 0 means
+  /// max(20, clusters / 2). Unused with population_size 1. Default 0.
+  int64_t child_iterations = 0;
 
   /// Candidate lists: moves and insertions of a cluster consider only the edges next to its
   /// `neighbors` nearest clusters, ≥ 0; 0 = scan the whole tour. Default 12.

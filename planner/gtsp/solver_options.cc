@@ -53,6 +53,12 @@ void SolverOptions::Validate() const {
     fail("initial_threshold", "in [0, 1)", initial_threshold);
   }
   if (neighbors < 0) fail("neighbors", ">= 0", neighbors);
+  if (population_size < 0 || population_size > 1000) {
+    fail("population_size", "in [0, 1000]", population_size);
+  }
+  if (child_iterations < 0) {
+    fail("child_iterations", ">= 0", static_cast<double>(child_iterations));
+  }
   if (restart_iterations < 0)
     fail("restart_iterations", ">= 0", static_cast<double>(restart_iterations));
 }
