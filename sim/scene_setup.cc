@@ -142,6 +142,7 @@ plan::PlannerOptions PlannerOptionsFor(const SceneSetup& setup) {
   o.gtsp.time_limit_s = s.planner.time_limit_s;
   o.gtsp.stagnation_per_cluster = 3;
   o.gtsp.max_iterations = 20000;
+  o.motion_feedback_rounds = s.planner.motion_feedback;
   return o;
 }
 
@@ -165,7 +166,8 @@ std::string OptionsJson(const SceneSetup& setup, const plan::PlannerOptions& o) 
         {"profile", plan::ToString(o.metric.profile)}}},
       {"gtsp",
        {{"time_limit_s", o.gtsp.time_limit_s}, {"max_iterations", o.gtsp.max_iterations},
-        {"stagnation_iterations", o.gtsp.stagnation_iterations}}},
+        {"stagnation_iterations", o.gtsp.stagnation_iterations},
+        {"motion_feedback", o.motion_feedback_rounds}}},
       {"motion",
        {{"margin_m", o.motion.path.margin_m}, {"arm_accel", o.arm_accel},
         {"prismatic_accel", o.prismatic_accel}}},

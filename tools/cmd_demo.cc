@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "planner/common/atomic_file.h"
 #include "planner/common/error.h"
 #include "planner/plan/plan_io.h"
 #include "tools/command.h"
@@ -32,10 +33,12 @@ int RunDemo(int argc, char** argv) {
                "replay.json, video.mp4, frames/, report.html.",
                argv[0]);
   std::string scene_file, out = "renders/pylon";
-  bool fast = false;
+  bool fast = false, no_compare = false;
   app.add_option("--scene", scene_file, "another scene file (default: scenes/pylon/scene.yaml)");
   app.add_option("--out", out, "output folder");
   app.add_flag("--fast", fast, "render without MSAA, shadows and reflections");
+  app.add_flag("--no-compare", no_compare,
+               "skip the naive and two-stage baselines (the report's comparison table)");
   ParseArgs(app, argc, argv);
   if (scene_file.empty()) scene_file = FindDemoScene();
   const auto t0 = std::chrono::steady_clock::now();
@@ -43,7 +46,7 @@ int RunDemo(int argc, char** argv) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };
 
-  std::fprintf(stderr, "[1/3] loading %s and planning …\n", scene_file.c_str());
+  std::fprintf(stderr, "[1/4] loading %s and planning …\n", scene_file.c_str());
   const sim::SceneSetup setup = sim::LoadSceneSetup(scene_file);
   const plan::Plan p = PlanScene(setup, scene_file, sim::PlannerOptionsFor(setup));
   plan::WritePlan(out + "/plan.json", p);
@@ -57,15 +60,29 @@ int RunDemo(int argc, char** argv) {
     std::fprintf(stderr, "      unreached: %s: %s\n", p.tasks[static_cast<size_t>(u.task)].name.c_str(),
                  u.reason.c_str());
   }
-  std::fprintf(stderr, "[2/3] replaying in MuJoCo and filming (%.0f s of motion) …\n",
+  nlohmann::json others = nullptr;
+  int status = 0;
+  if (!no_compare) {
+    std::fprintf(stderr, "[2/4] baselines for the comparison: naive and two-stage, planned and replayed …\n");
+    others = nlohmann::json::array();
+    for (plan::Method m : {plan::Method::kNaive, plan::Method::kTwoStage}) {
+      others.push_back(PlanAndReplayMethod(setup, scene_file, out + "/compare", m, 0, -1, &status));
+    }
+  }
+  std::fprintf(stderr, "[3/4] replaying in MuJoCo and filming (%.0f s of motion) …\n",
                p.stats.motion_time_s);
   ReplayRun run;
   run.video = out + "/video.mp4";
   run.frames_dir = out + "/frames";
   run.report_dir = out;
   run.fast = fast;
-  const nlohmann::json r = ReplayAndReport(setup, p, plan::PlanToJson(p), run);
-  std::fprintf(stderr, "[3/3] report written\n");
+  nlohmann::json rows;
+  const nlohmann::json r = ReplayAndReport(setup, p, plan::PlanToJson(p), run, others, &rows);
+  std::fprintf(stderr, "[4/4] report written\n");
+  if (!rows.is_null()) {
+    WriteFileAtomic(out + "/compare.json", nlohmann::json({{"compare", rows}}).dump(1) + "\n");
+    PrintCompareTable(rows);
+  }
   std::printf("pylon demo: %d/%d tasks reached, %d collision(s), measured %.2f s against %.2f s "
               "predicted, max tool error %.3f mm; %.0f s in all\n",
               r["tasks_reached"].get<int>(), r["tasks"].get<int>(), r["collisions"].get<int>(),
@@ -73,6 +90,11 @@ int RunDemo(int argc, char** argv) {
               1000 * r["max_pose_error_m"].get<double>(), elapsed());
   std::printf("  %s/report.html\n  %s/video.mp4\n  %s/plan.json, %s/replay.json, %s/frames/\n",
               out.c_str(), out.c_str(), out.c_str(), out.c_str(), out.c_str());
+  if (!rows.is_null()) std::printf("  %s/compare.json, %s/compare/<method>/\n", out.c_str(), out.c_str());
+  if (status != 0) {
+    std::fprintf(stderr, "warning: a baseline plan has unreached tasks, failed motions or collisions "
+                         "(see %s/compare/)\n", out.c_str());
+  }
   const bool ok = r["collisions"].get<int>() == 0 && r["tasks_reached"] == r["tasks"] &&
                   p.unreached.empty();
   return ok ? 0 : 1;

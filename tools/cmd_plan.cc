@@ -47,13 +47,16 @@ int RunPlan(int argc, char** argv) {
                argv[0]);
   std::string scene_file, out_dir, method = "clustered", export_gtsp;
   uint64_t seed = 0;
-  int threads = -1;
+  int threads = -1, feedback = -1;
   bool json = false, no_motions = false, compare = false;
   app.add_option("SCENE", scene_file, "scene file (scene.yaml)")->required();
   app.add_option("--out", out_dir, "output folder for plan.json (default: renders/<scene folder>)");
   app.add_option("--method", method, "clustered | naive | two-stage");
   app.add_option("--seed", seed, "top-level seed (default: the scene's)");
   app.add_option("--threads", threads, "worker threads (default: the scene's; 0 = all cores)");
+  app.add_option("--motion-feedback", feedback,
+                 "GTSP re-solves with planned arc durations (default: the scene's planner.motion_feedback; 0 = none)")
+      ->check(CLI::Range(0, 100));
   app.add_option("--export-gtsp", export_gtsp, "also write the GTSP instance (GTSP-LIB, ms)");
   app.add_flag("--no-motions", no_motions, "skip motion planning (step 9)");
   app.add_flag("--compare", compare, "plan with every method and replay each (comparison table)");
@@ -69,6 +72,7 @@ int RunPlan(int argc, char** argv) {
   options.configs.method = plan::MethodFromString(method, "--method");
   if (seed != 0) options.configs.seed = seed;
   if (threads >= 0) options.configs.threads = threads;
+  if (feedback >= 0) options.motion_feedback_rounds = feedback;
   options.plan_motions = !no_motions;
   options.export_gtsp_path = export_gtsp;
   const plan::Plan p = PlanScene(setup, scene_file, options);

@@ -29,48 +29,78 @@ plan::Plan PlanScene(const sim::SceneSetup& setup, const std::string& scene_file
   return plan::MakePlan(in, options);
 }
 
+nlohmann::json CompareRow(const plan::Plan& p, const nlohmann::json& replay) {
+  return {{"method", plan::ToString(p.method)},
+          {"configurations", p.stats.configurations},
+          {"base_candidates", p.stats.base_candidates},
+          {"base_stops", p.stats.base_stops},
+          {"unreached_tasks", p.unreached.size()},
+          {"time_s", p.stats.time_s.at("total")},
+          {"tour_cost_s", p.stats.tour_cost_s},
+          {"motion_time_s", p.stats.motion_time_s},
+          {"measured_time_s", replay["measured_time_s"]},
+          {"collisions", replay["collisions"]}};
+}
+
+nlohmann::json PlanAndReplayMethod(const sim::SceneSetup& setup, const std::string& scene_file,
+                                   const std::string& out_dir, plan::Method method, uint64_t seed,
+                                   int threads, int* status) {
+  plan::PlannerOptions options = sim::PlannerOptionsFor(setup);
+  options.configs.method = method;
+  if (seed != 0) options.configs.seed = seed;
+  if (threads >= 0) options.configs.threads = threads;
+  const plan::Plan p = PlanScene(setup, scene_file, options);
+  const std::string dir = out_dir + "/" + plan::ToString(method);
+  plan::WritePlan(dir + "/plan.json", p);
+  if (!p.unreached.empty() || !p.motion_failures.empty()) *status = 1;
+  ReplayRun run;
+  run.replay_json = dir + "/replay.json";
+  const nlohmann::json replay = ReplayAndReport(setup, p, plan::PlanToJson(p), run);
+  if (replay["collisions"].get<int>() != 0) *status = 1;
+  return CompareRow(p, replay);
+}
+
+void PrintCompareTable(const nlohmann::json& rows) {
+  std::printf("%-10s %8s %6s %6s %9s %9s %12s %12s %12s\n", "method", "configs", "bases", "stops",
+              "unreached", "time_s", "tour_cost_s", "motion_s", "measured_s");
+  for (const auto& r : rows) {
+    std::printf("%-10s %8d %6d %6d %9d %9.2f %12.2f %12.2f %12.2f\n",
+                r["method"].get<std::string>().c_str(), r["configurations"].get<int>(),
+                r["base_candidates"].get<int>(), r["base_stops"].get<int>(),
+                r["unreached_tasks"].get<int>(), r["time_s"].get<double>(),
+                r["tour_cost_s"].get<double>(), r["motion_time_s"].get<double>(),
+                r["measured_time_s"].get<double>());
+  }
+}
+
 int RunCompare(const sim::SceneSetup& setup, const std::string& scene_file, const std::string& out_dir,
                uint64_t seed, int threads, bool json) {
-  nlohmann::json rows = nlohmann::json::array();
   int status = 0;
-  for (plan::Method m : {plan::Method::kClustered, plan::Method::kNaive, plan::Method::kTwoStage}) {
-    plan::PlannerOptions options = sim::PlannerOptionsFor(setup);
-    options.configs.method = m;
-    if (seed != 0) options.configs.seed = seed;
-    if (threads >= 0) options.configs.threads = threads;
-    const plan::Plan p = PlanScene(setup, scene_file, options);
-    plan::WritePlan(out_dir + "/" + plan::ToString(m) + "/plan.json", p);
-    if (!p.unreached.empty() || !p.motion_failures.empty()) status = 1;
-    ReplayRun run;
-    run.replay_json = out_dir + "/" + plan::ToString(m) + "/replay.json";
-    const nlohmann::json replay = ReplayAndReport(setup, p, plan::PlanToJson(p), run);
-    if (replay["collisions"].get<int>() != 0) status = 1;
-    rows.push_back({{"method", plan::ToString(m)},
-                    {"configurations", p.stats.configurations},
-                    {"base_candidates", p.stats.base_candidates},
-                    {"base_stops", p.stats.base_stops},
-                    {"unreached_tasks", p.unreached.size()},
-                    {"time_s", p.stats.time_s.at("total")},
-                    {"tour_cost_s", p.stats.tour_cost_s},
-                    {"motion_time_s", p.stats.motion_time_s},
-                    {"measured_time_s", replay["measured_time_s"]},
-                    {"collisions", replay["collisions"]}});
+  // The baselines first; the clustered plan last, replayed into the report with the whole table.
+  nlohmann::json others = nlohmann::json::array();
+  for (plan::Method m : {plan::Method::kNaive, plan::Method::kTwoStage}) {
+    others.push_back(PlanAndReplayMethod(setup, scene_file, out_dir, m, seed, threads, &status));
   }
-  nlohmann::json result = {{"compare", rows}};
+  plan::PlannerOptions options = sim::PlannerOptionsFor(setup);
+  if (seed != 0) options.configs.seed = seed;
+  if (threads >= 0) options.configs.threads = threads;
+  const plan::Plan p = PlanScene(setup, scene_file, options);
+  const std::string dir = out_dir + "/" + plan::ToString(p.method);
+  plan::WritePlan(dir + "/plan.json", p);
+  if (!p.unreached.empty() || !p.motion_failures.empty()) status = 1;
+  ReplayRun run;
+  run.replay_json = dir + "/replay.json";
+  run.report_dir = out_dir;
+  nlohmann::json rows;
+  const nlohmann::json replay = ReplayAndReport(setup, p, plan::PlanToJson(p), run, others, &rows);
+  if (replay["collisions"].get<int>() != 0) status = 1;
+  nlohmann::json result = {{"compare", rows}, {"report", out_dir + "/report.html"}};
   WriteFileAtomic(out_dir + "/compare.json", result.dump(1) + "\n");
   if (json) {
     std::cout << result.dump() << "\n";
   } else {
-    std::printf("%-10s %8s %6s %6s %9s %9s %12s %12s %12s\n", "method", "configs", "bases", "stops",
-                "unreached", "time_s", "tour_cost_s", "motion_s", "measured_s");
-    for (const auto& r : rows) {
-      std::printf("%-10s %8d %6d %6d %9d %9.2f %12.2f %12.2f %12.2f\n",
-                  r["method"].get<std::string>().c_str(), r["configurations"].get<int>(),
-                  r["base_candidates"].get<int>(), r["base_stops"].get<int>(),
-                  r["unreached_tasks"].get<int>(), r["time_s"].get<double>(),
-                  r["tour_cost_s"].get<double>(), r["motion_time_s"].get<double>(),
-                  r["measured_time_s"].get<double>());
-    }
+    PrintCompareTable(rows);
+    std::printf("  wrote %s/compare.json and %s/report.html\n", out_dir.c_str(), out_dir.c_str());
   }
   return status;
 }
@@ -84,7 +114,7 @@ namespace manitour::tools {
 
 nlohmann::json ReplayAndReport(const sim::SceneSetup& setup, const plan::Plan& plan,
                                const nlohmann::json& plan_json, const ReplayRun& run,
-                               const nlohmann::json& compare) {
+                               const nlohmann::json& other_methods, nlohmann::json* compare_rows) {
   sim::PlanReplayOptions o;
   o.video_path = run.video;
   o.frames_dir = run.frames_dir;
@@ -96,12 +126,18 @@ nlohmann::json ReplayAndReport(const sim::SceneSetup& setup, const plan::Plan& p
   std::string json_path = run.replay_json;
   if (json_path.empty() && !run.report_dir.empty()) json_path = run.report_dir + "/replay.json";
   if (!json_path.empty()) WriteFileAtomic(json_path, j.dump(1) + "\n");
+  nlohmann::json rows = nullptr;
+  if (!other_methods.is_null()) {
+    rows = nlohmann::json::array({CompareRow(plan, j)});
+    for (const auto& r : other_methods) rows.push_back(r);
+    if (compare_rows) *compare_rows = rows;
+  }
   if (!run.report_dir.empty()) {
     report::ReportInputs in;
     in.title = "manitour: " + plan.scene_file;
     in.plan = plan_json;
     in.replay = j;
-    in.compare = compare;
+    if (!rows.is_null()) in.compare = {{"compare", rows}};
     const auto& vertices = setup.part->mesh().vertices;
     const size_t step = std::max<size_t>(1, vertices.size() / 3000);
     for (size_t i = 0; i < vertices.size(); i += step) in.part_points.push_back(vertices[i].head<2>());

@@ -18,8 +18,8 @@ plan::Plan PlanScene(const sim::SceneSetup& setup, const std::string& scene_file
                      const plan::PlannerOptions& options);
 
 /// `plan --compare`: clustered, naive and two-stage on the same scene, each planned and replayed;
-/// writes DIR/<method>/plan.json and DIR/compare.json, prints the table (or JSON). Returns the exit
-/// status.
+/// writes DIR/<method>/{plan,replay}.json, DIR/compare.json and DIR/report.html (the clustered plan
+/// with the comparison table), prints the table (or JSON). Returns the exit status.
 int RunCompare(const sim::SceneSetup& setup, const std::string& scene_file, const std::string& out_dir,
                uint64_t seed, int threads, bool json);
 
@@ -38,8 +38,26 @@ struct ReplayRun {
 };
 
 /// Replays a plan, writes replay.json and the report as asked; returns replay.json's object.
+/// `other_methods` (rows of CompareRow, or null): the report shows the comparison table, this
+/// plan's row first; the whole table is also stored in `compare_rows` if not null.
 nlohmann::json ReplayAndReport(const sim::SceneSetup& setup, const plan::Plan& plan,
                                const nlohmann::json& plan_json, const ReplayRun& run,
-                               const nlohmann::json& compare = nullptr);
+                               const nlohmann::json& other_methods = nullptr,
+                               nlohmann::json* compare_rows = nullptr);
+
+/// One row of the comparison table: method, configurations, base_candidates, base_stops,
+/// unreached_tasks, time_s (planning), tour_cost_s (metric), motion_time_s (predicted),
+/// measured_time_s and collisions (replay).
+nlohmann::json CompareRow(const plan::Plan& plan, const nlohmann::json& replay);
+
+/// Plans `method` on the scene (seed / threads override the scene's when ≥ 0 / ≠ 0), writes
+/// DIR/<method>/plan.json and replay.json, and returns its comparison row; sets *status to 1 on a
+/// collision, an unreached task or a failed motion.
+nlohmann::json PlanAndReplayMethod(const sim::SceneSetup& setup, const std::string& scene_file,
+                                   const std::string& out_dir, plan::Method method, uint64_t seed,
+                                   int threads, int* status);
+
+/// The comparison table on stdout.
+void PrintCompareTable(const nlohmann::json& rows);
 
 }  // namespace manitour::tools

@@ -65,6 +65,10 @@ struct PlanStats {
   double tour_cost_s = 0;  ///< GTSP tour cost (C-space metric)
   bool tour_optimal = false;  ///< proved optimal by the exact GTSP solver
   double motion_time_s = 0;  ///< predicted duration of the time-parametrised motions
+  /// GTSP re-solves with planned motion durations (PlannerOptions::motion_feedback_rounds), and
+  /// the arcs whose cost became their planned duration.
+  int motion_feedback_rounds = 0;
+  int motion_feedback_arcs = 0;
   std::map<std::string, double> time_s;  ///< per stage ("clustering", "bases", …) and "total"
 };
 

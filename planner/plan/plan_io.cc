@@ -107,6 +107,8 @@ json PlanSummaryJson(const Plan& plan) {
           {"tour_cost_s", plan.stats.tour_cost_s},
           {"tour_optimal", plan.stats.tour_optimal},
           {"motion_time_s", plan.stats.motion_time_s},
+          {"motion_feedback_rounds", plan.stats.motion_feedback_rounds},
+          {"motion_feedback_arcs", plan.stats.motion_feedback_arcs},
           {"motion_failures", plan.motion_failures.size()},
           {"time_s", plan.stats.time_s}};
 }
@@ -289,6 +291,8 @@ Plan PlanFromJson(const json& j, const std::string& source) {
     p.stats.tour_cost_s = s.value("tour_cost_s", 0.0);
     p.stats.tour_optimal = s.value("tour_optimal", false);
     p.stats.motion_time_s = s.value("motion_time_s", 0.0);
+    p.stats.motion_feedback_rounds = s.value("motion_feedback_rounds", 0);
+    p.stats.motion_feedback_arcs = s.value("motion_feedback_arcs", 0);
     if (s.contains("time_s")) p.stats.time_s = s.at("time_s").get<std::map<std::string, double>>();
   }
   return p;

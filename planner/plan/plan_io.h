@@ -21,7 +21,9 @@
 ///              "predicted_s", "waypoints": [[n], …]} ],
 ///   "motion_failures": [ {"leg", "kind", "status", "bodies": [a, b]} ],
 ///   "stats": {"tasks", "fictitious_tasks", "base_candidates", "configurations", "base_stops",
-///             "ik_solves", "tour_cost_s", "motion_time_s", "time_s": {"<stage>": s, "total": s}} }
+///             "ik_solves", "tour_cost_s" (C-space metric), "tour_optimal", "motion_time_s",
+///             "motion_feedback_rounds", "motion_feedback_arcs",
+///             "time_s": {"<stage>": s, "total": s}} }
 /// ```
 /// Legs store their geometric path; the time-parametrised reference is recomputed on reading
 /// (motion::LegReference), so plan.json stays small and the replay sees exactly the planned profile.

@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <unordered_map>
 
 #include "planner/common/demand.h"
 #include "planner/common/random.h"
@@ -119,7 +123,8 @@ Plan MakePlan(const PlanInputs& in, const PlannerOptions& options) {
   plan.configurations.insert(plan.configurations.end(), gen.configurations.begin(),
                              gen.configurations.end());
 
-  // Step 7: the GTSP instance over the C-space metric.
+  // Step 7: the GTSP instance over the C-space metric. Arc costs are the metric's, except for
+  // the arcs whose motion has been planned (step 9's feedback): those cost the planned duration.
   auto t0 = Clock::now();
   const CspaceMetricOptions mo = ResolveMetricOptions(model, options, in.fold);
   const int nb = mo.base_dofs;
@@ -127,56 +132,75 @@ Plan MakePlan(const PlanInputs& in, const PlannerOptions& options) {
   std::vector<Eigen::VectorXd> vertex_q;
   for (const Configuration& c : plan.configurations) vertex_q.push_back(c.q);
   const IndexedCspaceMetric indexed(metric, &vertex_q);
+  const int64_t num_vertices = static_cast<int64_t>(plan.configurations.size());
+  std::unordered_map<int64_t, double> planned;  // key min(u,v)·n + max(u,v): the metric is symmetric
+  auto arc_key = [num_vertices](int u, int v) {
+    return static_cast<int64_t>(std::min(u, v)) * num_vertices + std::max(u, v);
+  };
+  const VertexMetric arc_cost = [&](int u, int v) {
+    if (!planned.empty()) {
+      const auto it = planned.find(arc_key(u, v));
+      if (it != planned.end()) return it->second;
+    }
+    return indexed(u, v);
+  };
   std::vector<int> cluster_task;
-  gtsp::Instance instance = BuildGtspInstance(
-      plan.configurations, [&indexed](int u, int v) { return indexed(u, v); }, GtspModelOptions{},
-      &cluster_task);
+  auto instance = std::make_unique<gtsp::Instance>(
+      BuildGtspInstance(plan.configurations, arc_cost, GtspModelOptions{}, &cluster_task));
   plan.stats.time_s["gtsp_model"] = Since(t0);
   if (!options.export_gtsp_path.empty()) {
     // GTSP-LIB weights are integers: the costs in milliseconds, rounded.
-    const int n = instance.num_vertices();
+    const int n = instance->num_vertices();
     std::vector<double> ms(static_cast<size_t>(n) * n, 0.0);
     for (int u = 0; u < n; ++u) {
       for (int v = 0; v < n; ++v) {
-        if (u != v) ms[static_cast<size_t>(u) * n + v] = std::round(1000.0 * instance.Cost(u, v));
+        if (u != v) ms[static_cast<size_t>(u) * n + v] = std::round(1000.0 * instance->Cost(u, v));
       }
     }
     const gtsp::Instance rounded =
-        gtsp::Instance::Dense(n, instance.cluster_of_vertex(), std::move(ms));
+        gtsp::Instance::Dense(n, instance->cluster_of_vertex(), std::move(ms));
     gtsp::WriteGtspLib(rounded, "manitour_plan_ms", options.export_gtsp_path);
   }
 
-  // Step 8: the tour.
-  t0 = Clock::now();
-  gtsp::Tour tour;
-  if (instance.num_clusters() == 1) {
-    tour = {0};
-  } else if (options.configs.method == Method::kTwoStage) {
-    robot::KinematicsData data(model);
-    tasks::Task start_task;
-    start_task.name = "start";
-    const Eigen::Isometry3d X_WT = robot::ToolPose(model, in.start, &data);
-    start_task.p = X_WT.translation();
-    start_task.q = Eigen::Quaterniond(X_WT.linear());
-    tour = TwoStageTour(instance, cluster_task, in.tasks, start_task, options);
-  } else {
-    gtsp::SolverOptions so = options.gtsp;
+  // Step 8: the tour (re-solved from the previous tour after each round of motion feedback).
+  const bool joint_gtsp = options.configs.method != Method::kTwoStage;
+  const double exact_work = std::ldexp(1.0, std::max(0, instance->num_clusters() - 1)) *
+                            instance->num_vertices() * static_cast<double>(instance->num_vertices());
+  const bool exact_ok = joint_gtsp && options.exact_max_clusters > 0 &&
+                        instance->num_clusters() <= options.exact_max_clusters &&
+                        exact_work <= options.exact_max_work;
+  // The exact solver's optimal tour of the current instance (nullopt if it gave up).
+  auto solve_exact = [&]() -> std::optional<gtsp::ExactResult> {
+    gtsp::ExactOptions eo;
+    eo.max_clusters = options.exact_max_clusters;
+    gtsp::ExactResult exact = gtsp::SolveExact(*instance, eo);
+    if (!exact.optimal()) return std::nullopt;
+    return exact;
+  };
+  auto solve_tour = [&](const gtsp::Tour* warm, const gtsp::SolverOptions& solver_options) {
+    if (instance->num_clusters() == 1) return gtsp::Tour{0};
+    if (!joint_gtsp) {
+      robot::KinematicsData data(model);
+      tasks::Task start_task;
+      start_task.name = "start";
+      const Eigen::Isometry3d X_WT = robot::ToolPose(model, in.start, &data);
+      start_task.p = X_WT.translation();
+      start_task.q = Eigen::Quaterniond(X_WT.linear());
+      return TwoStageTour(*instance, cluster_task, in.tasks, start_task, options);
+    }
+    gtsp::SolverOptions so = solver_options;
     so.seed = DeriveSeed(options.configs.seed, "gtsp");
-    tour = gtsp::Solve(instance, so).tour;
-    if (options.exact_max_clusters > 0 && instance.num_clusters() <= options.exact_max_clusters) {
-      gtsp::ExactOptions eo;
-      eo.max_clusters = options.exact_max_clusters;
-      const gtsp::ExactResult exact = gtsp::SolveExact(instance, eo);
-      if (exact.optimal()) {
-        plan.stats.tour_optimal = true;
-        if (exact.cost < gtsp::TourCost(instance, tour) - 1e-9) tour = exact.tour;
-      }
+    return gtsp::Solve(*instance, so, warm).tour;
+  };
+  t0 = Clock::now();
+  gtsp::Tour tour = solve_tour(nullptr, options.gtsp);
+  if (exact_ok) {
+    if (const auto exact = solve_exact()) {
+      plan.stats.tour_optimal = true;
+      if (exact->cost < gtsp::TourCost(*instance, tour) - 1e-9) tour = exact->tour;
     }
   }
-  plan.tour = TourSteps(instance, tour, plan.configurations, mo.base_tolerance_m + 1e-9,
-                        mo.base_tolerance_rad + 1e-9, nb);
-  plan.stats.tour_cost_s = gtsp::TourCost(instance, tour);
-  plan.stats.time_s["gtsp_solve"] = Since(t0);
+  double solve_s = Since(t0);
 
   // Step 9: motions.
   Eigen::Vector2d lo = in.start.head<2>(), hi = lo;
@@ -193,20 +217,103 @@ Plan MakePlan(const PlanInputs& in, const PlannerOptions& options) {
     hi.array() += 2.0;
   }
   plan.limits = MotionLimits(model, lo, hi, options.arm_accel, options.prismatic_accel);
-  if (options.plan_motions) {
-    t0 = Clock::now();
+  double motions_s = 0.0;
+  auto stops_of = [&](const std::vector<TourStep>& steps) {
     std::vector<motion::TourStop> stops;
-    for (const auto& s : plan.tour) {
+    for (const auto& s : steps) {
       stops.push_back({plan.configurations[static_cast<size_t>(s.vertex)].q, s.vertex,
                        s.task >= 0 ? in.tasks[static_cast<size_t>(s.task)].name : ""});
     }
-    motion::TourMotion tm = motion::PlanTourMotion(*in.checker, plan.limits, in.fold, stops,
-                                                   options.motion);
+    return stops;
+  };
+  auto steps_of = [&](const gtsp::Tour& t) {
+    return TourSteps(*instance, t, plan.configurations, mo.base_tolerance_m + 1e-9,
+                     mo.base_tolerance_rad + 1e-9, nb);
+  };
+  if (options.plan_motions && joint_gtsp && options.motion_feedback_rounds > 0 &&
+      instance->num_clusters() > 1) {
+    // Motion feedback (lazy arc evaluation): plan the motion of every arc of the tour not planned
+    // before; an arc that takes markedly longer than its metric cost (a detour around the part, a
+    // blocked drive) costs its planned duration from then on, and the GTSP is re-solved from the
+    // tour. The tour kept is the one whose arcs, all planned, take the least time.
+    std::unordered_map<int64_t, bool> evaluated;
+    gtsp::SolverOptions light = options.gtsp;  // re-solves repair the tour: one LNS walk
+    light.population_size = 1;
+    light.stagnation_per_cluster = std::min(light.stagnation_per_cluster, 1.0);
+    gtsp::Tour best_tour = tour;
+    double best_cost = std::numeric_limits<double>::infinity();
+    bool proven = false;  // best_tour is optimal for the metric with the planned durations
+    for (int round = 0;; ++round) {
+      t0 = Clock::now();
+      const std::vector<motion::TourStop> stops = stops_of(steps_of(tour));
+      int raised = 0;
+      for (size_t k = 1; k < stops.size(); ++k) {
+        const int u = stops[k - 1].vertex, v = stops[k].vertex;
+        if (u == v || !evaluated.emplace(arc_key(u, v), true).second) continue;
+        const motion::TourMotion arc = motion::PlanTourMotion(
+            *in.checker, plan.limits, in.fold, {stops[k - 1], stops[k]}, options.motion);
+        if (arc.predicted_s > options.motion_feedback_tolerance * indexed(u, v) + 0.01) {
+          planned[arc_key(u, v)] = arc.predicted_s;
+          ++raised;
+        }
+      }
+      motions_s += Since(t0);
+      // Every arc of `tour` is planned now: its cost with the planned durations is its time.
+      double cost = 0.0;
+      for (size_t i = 0; i < tour.size(); ++i) cost += arc_cost(tour[i], tour[(i + 1) % tour.size()]);
+      if (cost < best_cost - 1e-9) {
+        best_cost = cost;
+        best_tour = tour;
+      }
+      if (round == 0 && raised == 0 && plan.stats.tour_optimal) {
+        proven = true;  // the metric's optimum has no detour
+        break;
+      }
+      if (round >= options.motion_feedback_rounds || (raised == 0 && !exact_ok)) break;
+      t0 = Clock::now();
+      if (raised > 0) {
+        instance = std::make_unique<gtsp::Instance>(
+            BuildGtspInstance(plan.configurations, arc_cost, GtspModelOptions{}, nullptr));
+      }
+      const gtsp::Tour previous = best_tour;
+      gtsp::Tour next = solve_tour(&previous, light);
+      ++plan.stats.motion_feedback_rounds;
+      if (gtsp::TourCost(*instance, next) >= best_cost - 1e-9) {
+        // The heuristic finds nothing better than the best tour: the exact solver decides.
+        const auto exact = exact_ok ? solve_exact() : std::nullopt;
+        if (exact && exact->cost >= best_cost - 1e-9) proven = true;
+        if (!exact || proven) {
+          solve_s += Since(t0);
+          break;
+        }
+        next = exact->tour;
+      }
+      solve_s += Since(t0);
+      tour = std::move(next);
+    }
+    bool best_optimal = proven;
+    tour = best_tour;
+    plan.stats.tour_optimal = best_optimal;
+    plan.stats.motion_feedback_arcs = static_cast<int>(planned.size());
+  }
+  plan.tour = steps_of(tour);
+  if (options.plan_motions) {
+    t0 = Clock::now();
+    motion::TourMotion tm =
+        motion::PlanTourMotion(*in.checker, plan.limits, in.fold, stops_of(plan.tour), options.motion);
     plan.legs = std::move(tm.legs);
     plan.motion_failures = std::move(tm.failures);
     plan.stats.motion_time_s = tm.predicted_s;
-    plan.stats.time_s["motions"] = Since(t0);
+    motions_s += Since(t0);
   }
+  // The tour's cost under the C-space metric alone (comparable between methods).
+  plan.stats.tour_cost_s = 0.0;
+  for (size_t i = 0; i < tour.size(); ++i) {
+    plan.stats.tour_cost_s += indexed(tour[i], tour[(i + 1) % tour.size()]);
+  }
+  if (tour.size() == 1) plan.stats.tour_cost_s = 0.0;
+  plan.stats.time_s["gtsp_solve"] = solve_s;
+  if (options.plan_motions) plan.stats.time_s["motions"] = motions_s;
 
   plan.stats.tasks = static_cast<int>(in.tasks.size());
   plan.stats.fictitious_tasks = static_cast<int>(plan.fictitious_tasks.size());

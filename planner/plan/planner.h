@@ -32,7 +32,19 @@ struct PlannerOptions {
   /// Prove the tour optimal with the exact solver when the instance has at most this many clusters
   /// (0 disables). Default 20.
   int exact_max_clusters = 20;
+  /// ... and at most this much work, estimated as 2^(clusters − 1) · vertices² (the dynamic
+  /// programme's transitions): a few seconds at the default 2·10⁹; the naive method's hundreds of
+  /// vertices per cluster would take minutes.
+  double exact_max_work = 2e9;
   bool plan_motions = true;
+  /// Motion feedback (clustered and naive methods; lazy arc evaluation): the motion of every arc
+  /// of the tour is planned; arcs whose planned duration exceeds tolerance × metric + 10 ms
+  /// (detours the straight-line metric cannot see) cost their planned duration from then on, and
+  /// the GTSP is re-solved from the best tour (one LNS walk); at most this many re-solves (0: the
+  /// metric's tour as is). The tour kept is the one whose planned arcs take the least time.
+  /// Default 8 (airfoil: 258 s of motion without, 231 s with; ~8 s of planning).
+  int motion_feedback_rounds = 8;
+  double motion_feedback_tolerance = 1.01;
   /// When not empty, the GTSP instance is also written there in GTSP-LIB format.
   std::string export_gtsp_path;
   motion::MotionOptions motion;

@@ -145,10 +145,13 @@ void ReadIsodata(const YAML::Node& node, const Where& where, IsodataSpec* iso) {
 }
 
 void ReadPlanner(const YAML::Node& node, const Where& where, PlannerSpec* planner) {
-  MapFields f(node, where, {"ik_branches", "time_limit_s", "threads"});
+  MapFields f(node, where, {"ik_branches", "time_limit_s", "threads", "motion_feedback"});
   if (YAML::Node n = f.Optional("ik_branches")) planner->ik_branches = ReadInt(n, f.Child("ik_branches"), 1, 64);
   if (YAML::Node n = f.Optional("time_limit_s")) planner->time_limit_s = ReadDouble(n, f.Child("time_limit_s"), 0, kInf, true);
   if (YAML::Node n = f.Optional("threads")) planner->threads = ReadInt(n, f.Child("threads"), 0, 1024);
+  if (YAML::Node n = f.Optional("motion_feedback")) {
+    planner->motion_feedback = ReadInt(n, f.Child("motion_feedback"), 0, 100);
+  }
 }
 
 }  // namespace

@@ -102,6 +102,8 @@ struct PlannerSpec {
   int ik_branches = 1;        ///< IK solutions kept per (base candidate, task), ≥ 1
   double time_limit_s = 10.0; ///< GTSP solver time limit, > 0
   int threads = 0;            ///< worker threads, ≥ 0; 0 means all cores
+  /// GTSP re-solves with the planned durations of the tour's arcs, ≥ 0 (0: none)
+  int motion_feedback = 8;
 };
 
 /// A loaded scene. Paths are absolute or relative to the working directory (already resolved).

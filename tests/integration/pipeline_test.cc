@@ -51,6 +51,25 @@ TEST(PipelineTest, PylonPlanReachesEveryTaskFromOneBaseStopWithAnOptimalTour) {
   fs::remove_all(dir);
 }
 
+// Motion feedback re-solves the GTSP with the planned durations of the tour's detours: on the
+// pylon (whose metric-optimal tour has RRT detours around the part) it gives faster motions.
+TEST(PipelineTest, MotionFeedbackShortensThePylonMotions) {
+  const fs::path a = TempDir("feedback_off"), b = TempDir("feedback_on");
+  const auto off = RunManitour("plan scenes/pylon/scene.yaml --json --motion-feedback 0 --out " + a.string(), false);
+  const auto on = RunManitour("plan scenes/pylon/scene.yaml --json --out " + b.string(), false);
+  ASSERT_EQ(off.status, 0) << off.output;
+  ASSERT_EQ(on.status, 0) << on.output;
+  const json s0 = json::parse(off.output), s1 = json::parse(on.output);
+  EXPECT_EQ(s0["motion_feedback_rounds"], 0);
+  EXPECT_GT(s1["motion_feedback_rounds"].get<int>(), 0);
+  EXPECT_GT(s1["motion_feedback_arcs"].get<int>(), 0);
+  EXPECT_LT(s1["motion_time_s"].get<double>(), s0["motion_time_s"].get<double>());
+  EXPECT_EQ(s1["base_stops"], 1);
+  EXPECT_EQ(s1["motion_failures"], 0);
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
 TEST(PipelineTest, SameSeedGivesTheSamePlan) {
   const fs::path a = TempDir("seed_a"), b = TempDir("seed_b");
   ASSERT_EQ(RunManitour("plan scenes/pylon/scene.yaml --json --seed 7 --out " + a.string(), false).status, 0);
