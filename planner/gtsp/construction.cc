@@ -32,16 +32,10 @@ uint64_t HilbertIndex(uint32_t x, uint32_t y, int order) {
 // Clusters along a Hilbert curve through their centroids.
 std::vector<int> HilbertOrder(const Instance& inst) {
   const int m = inst.num_clusters();
-  const std::vector<double>& xy = inst.points();
-  std::vector<double> cx(m, 0.0), cy(m, 0.0);
-  double lo_x = std::numeric_limits<double>::infinity(), lo_y = lo_x, hi_x = -lo_x, hi_y = -lo_x;
-  for (int c = 0; c < m; ++c) {
-    for (int v : inst.cluster(c)) cx[c] += xy[2 * v], cy[c] += xy[2 * v + 1];
-    cx[c] /= static_cast<double>(inst.cluster(c).size());
-    cy[c] /= static_cast<double>(inst.cluster(c).size());
-    lo_x = std::min(lo_x, cx[c]), hi_x = std::max(hi_x, cx[c]);
-    lo_y = std::min(lo_y, cy[c]), hi_y = std::max(hi_y, cy[c]);
-  }
+  const ClusterCentroids centroids = ComputeClusterCentroids(inst);
+  const std::vector<double>&cx = centroids.x, &cy = centroids.y;
+  const double lo_x = centroids.lo_x, lo_y = centroids.lo_y, hi_x = centroids.hi_x,
+               hi_y = centroids.hi_y;
   constexpr int kOrder = 16;
   const double span = std::max({hi_x - lo_x, hi_y - lo_y, 1e-12});
   const double scale = ((1u << kOrder) - 1) / span;

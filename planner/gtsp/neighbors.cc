@@ -3,9 +3,29 @@
 #include <cmath>
 #include <limits>
 
+#include "planner/common/demand.h"
 #include "planner/gtsp/search_internal.h"
 
 namespace manitour::gtsp::internal {
+
+ClusterCentroids ComputeClusterCentroids(const Instance& inst) {
+  const int m = inst.num_clusters();
+  const std::vector<double>& xy = inst.points();
+  MANITOUR_DEMAND(xy.size() == 2 * static_cast<std::size_t>(inst.num_vertices()));
+  ClusterCentroids out;
+  out.x.assign(m, 0.0);
+  out.y.assign(m, 0.0);
+  out.lo_x = out.lo_y = std::numeric_limits<double>::infinity();
+  out.hi_x = out.hi_y = -out.lo_x;
+  for (int c = 0; c < m; ++c) {
+    for (int v : inst.cluster(c)) out.x[c] += xy[2 * v], out.y[c] += xy[2 * v + 1];
+    out.x[c] /= static_cast<double>(inst.cluster(c).size());
+    out.y[c] /= static_cast<double>(inst.cluster(c).size());
+    out.lo_x = std::min(out.lo_x, out.x[c]), out.hi_x = std::max(out.hi_x, out.x[c]);
+    out.lo_y = std::min(out.lo_y, out.y[c]), out.hi_y = std::max(out.hi_y, out.y[c]);
+  }
+  return out;
+}
 
 namespace {
 
@@ -15,16 +35,10 @@ namespace {
 ClusterNeighbors GridNeighbors(const Instance& inst, int k, const Deadline& deadline) {
   ClusterNeighbors out;
   const int m = inst.num_clusters();
-  const std::vector<double>& xy = inst.points();
-  std::vector<double> cx(m, 0.0), cy(m, 0.0);
-  double lo_x = std::numeric_limits<double>::infinity(), lo_y = lo_x, hi_x = -lo_x, hi_y = -lo_x;
-  for (int c = 0; c < m; ++c) {
-    for (int v : inst.cluster(c)) cx[c] += xy[2 * v], cy[c] += xy[2 * v + 1];
-    cx[c] /= static_cast<double>(inst.cluster(c).size());
-    cy[c] /= static_cast<double>(inst.cluster(c).size());
-    lo_x = std::min(lo_x, cx[c]), hi_x = std::max(hi_x, cx[c]);
-    lo_y = std::min(lo_y, cy[c]), hi_y = std::max(hi_y, cy[c]);
-  }
+  const ClusterCentroids centroids = ComputeClusterCentroids(inst);
+  const std::vector<double>&cx = centroids.x, &cy = centroids.y;
+  const double lo_x = centroids.lo_x, lo_y = centroids.lo_y, hi_x = centroids.hi_x,
+               hi_y = centroids.hi_y;
   const int side = std::max(1, static_cast<int>(std::sqrt(m / 2.0)));
   const double span = std::max({hi_x - lo_x, hi_y - lo_y, 1e-12});
   const double cell = span / side * (1.0 + 1e-9);

@@ -27,6 +27,14 @@ class Deadline {
   const std::atomic<bool>* stop_;
 };
 
+/// The planar centroids of the clusters (the mean of their vertices' Instance::points()) and
+/// their bounding box. @pre the instance has points (MANITOUR_DEMAND).
+struct ClusterCentroids {
+  std::vector<double> x, y;
+  double lo_x = 0, lo_y = 0, hi_x = 0, hi_y = 0;
+};
+ClusterCentroids ComputeClusterCentroids(const Instance& instance);
+
 /// The `k` nearest clusters of every cluster, by the cheapest arc between their vertices in either
 /// direction (exact when n² is small; else by the planar distance of the cluster centroids when
 /// the instance has points, or between the first vertices of the clusters). Empty when the
