@@ -139,6 +139,8 @@ MetricValidation ValidateMetric(const SceneSetup& setup, const plan::Plan& plan,
   std::uniform_int_distribution<size_t> pick(0, vertices.size() - 1);
   Replayer replayer(setup.sim_scene, plan.joint_names);
   motion::SeedMotionPlanning(DeriveSeed(vo.seed, "motion"));
+  motion::MotionOptions motion_options = options.motion;  // each pair's motion seeded by itself
+  if (motion_options.path.seed == 0) motion_options.path.seed = DeriveSeed(vo.seed, "motion");
   Progress progress("validate-metric", static_cast<size_t>(vo.pairs));
   for (int k = 0, tries = 0; k < vo.pairs && tries < 20 * vo.pairs; ++tries) {
     const bool want_change = k % 2 == 1;
@@ -182,7 +184,7 @@ MetricValidation ValidateMetric(const SceneSetup& setup, const plan::Plan& plan,
     std::vector<motion::TourStop> stops = {{cfg[static_cast<size_t>(a)].q, a, ""},
                                            {cfg[static_cast<size_t>(b)].q, b, ""}};
     const motion::TourMotion tm =
-        motion::PlanTourMotion(*setup.checker, plan.limits, setup.fold, stops, options.motion);
+        motion::PlanTourMotion(*setup.checker, plan.limits, setup.fold, stops, motion_options);
     if (!tm.failures.empty()) {
       ++v.skipped;
       continue;

@@ -32,6 +32,30 @@ const char* ToString(PathStatus status) {
   return "no_path";
 }
 
+namespace {
+// A nonzero 32-bit seed from the options' seed and the problem (splitmix64 steps).
+std::uint_fast32_t ProblemSeed(uint64_t seed, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                               const std::vector<int>& moving) {
+  uint64_t h = seed;
+  auto mix = [&h](uint64_t x) {
+    h ^= x + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
+    uint64_t z = h + 0x9e3779b97f4a7c15ull;
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    h = z ^ (z >> 31);
+  };
+  for (const Eigen::VectorXd* q : {&a, &b}) {
+    for (Eigen::Index i = 0; i < q->size(); ++i) {
+      // Rounded to 1e-9 (rad or m), so that a leg ending a few ulp off its goal (a time
+      // parametrisation's last sample) starts the next problem with the same seed.
+      mix(static_cast<uint64_t>(std::llround((*q)[i] * 1e9)));
+    }
+  }
+  for (int j : moving) mix(static_cast<uint64_t>(j));
+  return static_cast<std::uint_fast32_t>((h ^ (h >> 32)) & 0xffffffffu) | 1u;
+}
+}  // namespace
+
 bool SeedMotionPlanning(uint64_t seed) {
   static std::mutex mutex;
   static bool seeded = false;
@@ -78,6 +102,16 @@ PathResult PlanPath(const CollisionChecker& checker, const Eigen::VectorXd& q_st
     result.status = PathStatus::kStraight;
     result.waypoints = {q_start, q_goal};
     return result;
+  }
+
+  // Seeded per problem: OMPL draws the seeds of the RNGs made below (sampler, planner, simplifier)
+  // from its global generator, which is reset here and held until they are all made and used.
+  static std::mutex seeded_mutex;
+  std::unique_lock<std::mutex> seeded_lock(seeded_mutex, std::defer_lock);
+  if (options.seed != 0) {
+    seeded_lock.lock();
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);  // resetting the generator is reported as an error
+    ompl::RNG::setSeed(ProblemSeed(options.seed, q_start, q_goal, moving));
   }
 
   const unsigned dim = static_cast<unsigned>(moving.size());

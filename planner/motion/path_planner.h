@@ -25,6 +25,11 @@ struct PathPlannerOptions {
   double max_time_s = 5.0;
   /// Shortcutting and vertex-reduction steps after planning, ≥ 0; default 200.
   int simplify_steps = 200;
+  /// When nonzero, every planning problem is seeded from this seed, its start, goal and moving
+  /// coordinates: the same problem gives the same path whatever was planned before in the
+  /// process (OMPL's global seed generator is reset for the call; such calls are serialised).
+  /// 0: OMPL's process-wide sequence (SeedMotionPlanning). Default 0.
+  uint64_t seed = 0;
 };
 
 enum class PathStatus {

@@ -112,6 +112,10 @@ Plan MakePlan(const PlanInputs& in, const PlannerOptions& options) {
   plan.motion = options.motion;
 
   motion::SeedMotionPlanning(DeriveSeed(options.configs.seed, "motion"));  // also silences OMPL
+  // Every motion problem seeded by itself: an arc planned twice (motion feedback, then the tour)
+  // gets the same path, and a plan does not depend on what the process planned before.
+  motion::MotionOptions motion_options = options.motion;
+  if (motion_options.path.seed == 0) motion_options.path.seed = DeriveSeed(options.configs.seed, "motion");
   // Steps 2–6: configurations.
   ConfigGenResult gen =
       GenerateConfigurations(model, *in.checker, in.tasks, in.part, options.configs);
@@ -251,7 +255,7 @@ Plan MakePlan(const PlanInputs& in, const PlannerOptions& options) {
         const int u = stops[k - 1].vertex, v = stops[k].vertex;
         if (u == v || !evaluated.emplace(arc_key(u, v), true).second) continue;
         const motion::TourMotion arc = motion::PlanTourMotion(
-            *in.checker, plan.limits, in.fold, {stops[k - 1], stops[k]}, options.motion);
+            *in.checker, plan.limits, in.fold, {stops[k - 1], stops[k]}, motion_options);
         if (arc.predicted_s > options.motion_feedback_tolerance * indexed(u, v) + 0.01) {
           planned[arc_key(u, v)] = arc.predicted_s;
           ++raised;
@@ -300,7 +304,7 @@ Plan MakePlan(const PlanInputs& in, const PlannerOptions& options) {
   if (options.plan_motions) {
     t0 = Clock::now();
     motion::TourMotion tm =
-        motion::PlanTourMotion(*in.checker, plan.limits, in.fold, stops_of(plan.tour), options.motion);
+        motion::PlanTourMotion(*in.checker, plan.limits, in.fold, stops_of(plan.tour), motion_options);
     plan.legs = std::move(tm.legs);
     plan.motion_failures = std::move(tm.failures);
     plan.stats.motion_time_s = tm.predicted_s;

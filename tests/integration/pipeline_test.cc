@@ -2,6 +2,7 @@
 // error contract on bad input. These run the real pipeline (IK, GTSP, OMPL, MuJoCo).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -110,7 +111,15 @@ TEST(PipelineTest, ValidateMetricReplaysPairsAndWritesPlotAndCalibration) {
     EXPECT_GE(v[k].get<double>(), -1.0);
     EXPECT_LE(v[k].get<double>(), 1.0);
   }
-  EXPECT_GT(v["fitted"]["k_config"].get<double>(), 0.0);
+  // The fit: a positive arm time scale, non-negative constants, and the calibration is the variant
+  // (arm max/l2 × profile) whose Spearman is highest.
+  EXPECT_GT(v["fitted"]["arm_scale"].get<double>(), 0.0);
+  EXPECT_GE(v["fitted"]["k_config"].get<double>(), 0.0);
+  EXPECT_GE(v["fitted"]["k_base"].get<double>(), 0.0);
+  ASSERT_EQ(v["fits"].size(), 4u);
+  double best_spearman = -2.0;
+  for (const json& f : v["fits"]) best_spearman = std::max(best_spearman, f["spearman"].get<double>());
+  EXPECT_DOUBLE_EQ(v["fitted"]["spearman"].get<double>(), best_spearman);
   EXPECT_TRUE(fs::exists(v["plot"].get<std::string>()));
   EXPECT_NE(ReadFile(v["calibration"].get<std::string>()).find("metric: {k_config: "), std::string::npos);
   fs::remove_all(dir);
