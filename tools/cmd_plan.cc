@@ -27,6 +27,10 @@ void PrintSummary(const plan::Plan& p, const std::string& out) {
               s.tour_optimal ? ", proved optimal" : "");
   std::printf("  motion time      %.2f s (time-parametrised, %zu legs, %zu without a path)\n",
               s.motion_time_s, p.legs.size(), p.motion_failures.size());
+  if (s.motion_feedback_rounds > 0) {
+    std::printf("  motion feedback  %d GTSP re-solve(s), %d arc(s) costed by their planned detour\n",
+                s.motion_feedback_rounds, s.motion_feedback_arcs);
+  }
   std::printf("  time            ");
   for (const auto& [stage, t] : s.time_s) std::printf(" %s %.2f s;", stage.c_str(), t);
   std::printf("\n");

@@ -9,6 +9,7 @@
 #include <unordered_map>
 
 #include "planner/common/demand.h"
+#include "planner/common/progress.h"
 #include "planner/common/random.h"
 #include "planner/gtsp/exact.h"
 #include "planner/gtsp/gtsplib.h"
@@ -247,7 +248,9 @@ Plan MakePlan(const PlanInputs& in, const PlannerOptions& options) {
     gtsp::Tour best_tour = tour;
     double best_cost = std::numeric_limits<double>::infinity();
     bool proven = false;  // best_tour is optimal for the metric with the planned durations
+    Progress progress("motion feedback", static_cast<std::size_t>(options.motion_feedback_rounds) + 1);
     for (int round = 0;; ++round) {
+      progress.Update(static_cast<std::size_t>(round));
       t0 = Clock::now();
       const std::vector<motion::TourStop> stops = stops_of(steps_of(tour));
       int raised = 0;
@@ -296,6 +299,7 @@ Plan MakePlan(const PlanInputs& in, const PlannerOptions& options) {
       tour = std::move(next);
     }
     bool best_optimal = proven;
+    progress.Finish();
     tour = best_tour;
     plan.stats.tour_optimal = best_optimal;
     plan.stats.motion_feedback_arcs = static_cast<int>(planned.size());
