@@ -142,10 +142,16 @@ Plan MakePlan(const PlanInputs& in, const PlannerOptions& options) {
   auto arc_key = [num_vertices](int u, int v) {
     return static_cast<int64_t>(std::min(u, v)) * num_vertices + std::max(u, v);
   };
+  // Planned fold (and, reversed, unfold) moves longer than the metric's fold term: every base
+  // change from or to that vertex makes the same move, so all its base-change arcs pay the excess.
+  std::vector<double> fold_excess;
   const VertexMetric arc_cost = [&](int u, int v) {
     if (!planned.empty()) {
       const auto it = planned.find(arc_key(u, v));
       if (it != planned.end()) return it->second;
+    }
+    if (!fold_excess.empty() && !indexed.SameBase(u, v)) {
+      return indexed(u, v) + fold_excess[static_cast<size_t>(u)] + fold_excess[static_cast<size_t>(v)];
     }
     return indexed(u, v);
   };
@@ -262,6 +268,20 @@ Plan MakePlan(const PlanInputs& in, const PlannerOptions& options) {
         if (arc.predicted_s > options.motion_feedback_tolerance * indexed(u, v) + 0.01) {
           planned[arc_key(u, v)] = arc.predicted_s;
           ++raised;
+        }
+        if (nb > 0 && arc.legs.size() == 3 && arc.legs.front().kind == LegKind::kFold) {
+          // A base change: its fold leg is u's fold move, its unfold leg v's (reversed).
+          if (fold_excess.empty()) fold_excess.assign(plan.configurations.size(), 0.0);
+          const std::pair<int, double> ends[2] = {{u, arc.legs.front().predicted_s},
+                                                  {v, arc.legs.back().predicted_s}};
+          for (const auto& [w, fold_s] : ends) {
+            const double excess = fold_s - indexed.fold_s(w);
+            if (excess > (options.motion_feedback_tolerance - 1.0) * indexed.fold_s(w) + 0.01 &&
+                excess > fold_excess[static_cast<size_t>(w)] + 1e-9) {
+              fold_excess[static_cast<size_t>(w)] = excess;
+              ++raised;
+            }
+          }
         }
       }
       motions_s += Since(t0);

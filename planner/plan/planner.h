@@ -42,7 +42,9 @@ struct PlannerOptions {
   /// (detours the straight-line metric cannot see) cost their planned duration from then on, and
   /// the GTSP is re-solved from the best tour (one LNS walk); at most this many re-solves (0: the
   /// metric's tour as is). The tour kept is the one whose planned arcs take the least time.
-  /// Default 8 (airfoil: 258 s of motion without, 231 s with; ~8 s of planning).
+  /// A planned fold (or unfold) move longer than the metric's fold term raises every base-change
+  /// arc of its vertex by the excess (they all make that move). Default 8 (airfoil: 258 s of
+  /// motion without, 235 s with; ~10 s of planning).
   int motion_feedback_rounds = 8;
   double motion_feedback_tolerance = 1.01;
   /// When not empty, the GTSP instance is also written there in GTSP-LIB format.
