@@ -42,19 +42,29 @@ nlohmann::json CompareRow(const plan::Plan& p, const nlohmann::json& replay) {
           {"collisions", replay["collisions"]}};
 }
 
-nlohmann::json PlanAndReplayMethod(const sim::SceneSetup& setup, const std::string& scene_file,
-                                   const std::string& out_dir, plan::Method method, uint64_t seed,
-                                   int threads, int* status) {
+namespace {
+// Plans the scene with `method` (seed and threads: 0 and −1 keep the scene's) into
+// out_dir/<method>/plan.json; unreached tasks or failed motions set *status to 1.
+plan::Plan PlanMethod(const sim::SceneSetup& setup, const std::string& scene_file,
+                      const std::string& out_dir, plan::Method method, uint64_t seed, int threads,
+                      int* status) {
   plan::PlannerOptions options = sim::PlannerOptionsFor(setup);
   options.configs.method = method;
   if (seed != 0) options.configs.seed = seed;
   if (threads >= 0) options.configs.threads = threads;
-  const plan::Plan p = PlanScene(setup, scene_file, options);
-  const std::string dir = out_dir + "/" + plan::ToString(method);
-  plan::WritePlan(dir + "/plan.json", p);
+  plan::Plan p = PlanScene(setup, scene_file, options);
+  plan::WritePlan(out_dir + "/" + plan::ToString(method) + "/plan.json", p);
   if (!p.unreached.empty() || !p.motion_failures.empty()) *status = 1;
+  return p;
+}
+}  // namespace
+
+nlohmann::json PlanAndReplayMethod(const sim::SceneSetup& setup, const std::string& scene_file,
+                                   const std::string& out_dir, plan::Method method, uint64_t seed,
+                                   int threads, int* status) {
+  const plan::Plan p = PlanMethod(setup, scene_file, out_dir, method, seed, threads, status);
   ReplayRun run;
-  run.replay_json = dir + "/replay.json";
+  run.replay_json = out_dir + "/" + plan::ToString(method) + "/replay.json";
   const nlohmann::json replay = ReplayAndReport(setup, p, plan::PlanToJson(p), run);
   if (replay["collisions"].get<int>() != 0) *status = 1;
   return CompareRow(p, replay);
@@ -81,15 +91,10 @@ int RunCompare(const sim::SceneSetup& setup, const std::string& scene_file, cons
   for (plan::Method m : {plan::Method::kNaive, plan::Method::kTwoStage}) {
     others.push_back(PlanAndReplayMethod(setup, scene_file, out_dir, m, seed, threads, &status));
   }
-  plan::PlannerOptions options = sim::PlannerOptionsFor(setup);
-  if (seed != 0) options.configs.seed = seed;
-  if (threads >= 0) options.configs.threads = threads;
-  const plan::Plan p = PlanScene(setup, scene_file, options);
-  const std::string dir = out_dir + "/" + plan::ToString(p.method);
-  plan::WritePlan(dir + "/plan.json", p);
-  if (!p.unreached.empty() || !p.motion_failures.empty()) status = 1;
+  const plan::Plan p =
+      PlanMethod(setup, scene_file, out_dir, plan::Method::kClustered, seed, threads, &status);
   ReplayRun run;
-  run.replay_json = dir + "/replay.json";
+  run.replay_json = out_dir + "/" + plan::ToString(p.method) + "/replay.json";
   run.report_dir = out_dir;
   nlohmann::json rows;
   const nlohmann::json replay = ReplayAndReport(setup, p, plan::PlanToJson(p), run, others, &rows);

@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "planner/common/demand.h"
 #include "planner/common/progress.h"
@@ -51,6 +52,13 @@ gtsp::Tour TwoStageTour(const gtsp::Instance& instance, const std::vector<int>& 
   for (int c : order.tour) tour.push_back(instance.cluster(c).front());
   gtsp::OptimizeVertices(instance, tour);
   return tour;
+}
+
+// Σ cost(t[i], t[i+1 mod m]) of the closed tour (0 for one vertex).
+double CycleCost(const gtsp::Tour& tour, const VertexMetric& cost) {
+  double total = 0.0;
+  for (size_t i = 0; tour.size() > 1 && i < tour.size(); ++i) total += cost(tour[i], tour[(i + 1) % tour.size()]);
+  return total;
 }
 
 }  // namespace
@@ -247,7 +255,7 @@ Plan MakePlan(const PlanInputs& in, const PlannerOptions& options) {
     // before; an arc that takes markedly longer than its metric cost (a detour around the part, a
     // blocked drive) costs its planned duration from then on, and the GTSP is re-solved from the
     // tour. The tour kept is the one whose arcs, all planned, take the least time.
-    std::unordered_map<int64_t, bool> evaluated;
+    std::unordered_set<int64_t> evaluated;
     gtsp::SolverOptions light = options.gtsp;  // re-solves repair the tour: one LNS walk
     light.population_size = 1;
     light.stagnation_per_cluster = std::min(light.stagnation_per_cluster, 1.0);
@@ -262,7 +270,7 @@ Plan MakePlan(const PlanInputs& in, const PlannerOptions& options) {
       int raised = 0;
       for (size_t k = 1; k < stops.size(); ++k) {
         const int u = stops[k - 1].vertex, v = stops[k].vertex;
-        if (u == v || !evaluated.emplace(arc_key(u, v), true).second) continue;
+        if (u == v || !evaluated.insert(arc_key(u, v)).second) continue;
         const motion::TourMotion arc = motion::PlanTourMotion(
             *in.checker, plan.limits, in.fold, {stops[k - 1], stops[k]}, motion_options);
         if (arc.predicted_s > options.motion_feedback_tolerance * indexed(u, v) + 0.01) {
@@ -286,8 +294,7 @@ Plan MakePlan(const PlanInputs& in, const PlannerOptions& options) {
       }
       motions_s += Since(t0);
       // Every arc of `tour` is planned now: its cost with the planned durations is its time.
-      double cost = 0.0;
-      for (size_t i = 0; i < tour.size(); ++i) cost += arc_cost(tour[i], tour[(i + 1) % tour.size()]);
+      const double cost = CycleCost(tour, arc_cost);
       if (cost < best_cost - 1e-9) {
         best_cost = cost;
         best_tour = tour;
@@ -318,10 +325,9 @@ Plan MakePlan(const PlanInputs& in, const PlannerOptions& options) {
       solve_s += Since(t0);
       tour = std::move(next);
     }
-    bool best_optimal = proven;
     progress.Finish();
     tour = best_tour;
-    plan.stats.tour_optimal = best_optimal;
+    plan.stats.tour_optimal = proven;
     plan.stats.motion_feedback_arcs = static_cast<int>(planned.size());
   }
   plan.tour = steps_of(tour);
@@ -335,11 +341,7 @@ Plan MakePlan(const PlanInputs& in, const PlannerOptions& options) {
     motions_s += Since(t0);
   }
   // The tour's cost under the C-space metric alone (comparable between methods).
-  plan.stats.tour_cost_s = 0.0;
-  for (size_t i = 0; i < tour.size(); ++i) {
-    plan.stats.tour_cost_s += indexed(tour[i], tour[(i + 1) % tour.size()]);
-  }
-  if (tour.size() == 1) plan.stats.tour_cost_s = 0.0;
+  plan.stats.tour_cost_s = CycleCost(tour, [&indexed](int u, int v) { return indexed(u, v); });
   plan.stats.time_s["gtsp_solve"] = solve_s;
   if (options.plan_motions) plan.stats.time_s["motions"] = motions_s;
 
