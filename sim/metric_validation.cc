@@ -138,7 +138,6 @@ MetricValidation ValidateMetric(const SceneSetup& setup, const plan::Plan& plan,
   if (vertices.size() < 2) throw InputError(plan.scene_file + ": too few configurations to validate the metric");
   std::uniform_int_distribution<size_t> pick(0, vertices.size() - 1);
   Replayer replayer(setup.sim_scene, plan.joint_names);
-  motion::SeedMotionPlanning(DeriveSeed(vo.seed, "motion"));
   motion::MotionOptions motion_options = options.motion;  // each pair's motion seeded by itself
   if (motion_options.path.seed == 0) motion_options.path.seed = DeriveSeed(vo.seed, "motion");
   Progress progress("validate-metric", static_cast<size_t>(vo.pairs));

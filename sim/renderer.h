@@ -28,9 +28,9 @@ struct RenderOptions {
   int width = 640;    ///< pixels, in [16, 4096]
   int height = 480;   ///< pixels, in [16, 4096]
   /// Fast mode (previews, benchmarks): no MSAA, shadows, reflections or haze; the skybox becomes a
-  /// flat two-colour gradient of its own colours; coarser tessellation of planes, boxes and round
-  /// primitives; nearest-mipmap texture filtering. About 2.5× cheaper than quality on llvmpipe at
-  /// 640×480. Quality (the default, used for videos): 4× MSAA, shadows, reflections, skybox.
+  /// vertical gradient sampled from its own side face; coarser tessellation of planes, boxes and
+  /// round primitives; nearest-mipmap texture filtering. About 8× cheaper than quality on llvmpipe
+  /// at 640×480 (`manitour bench replay`: 5.2 against 43 ms). Quality (the default, used for videos): 4× MSAA, shadows, reflections, skybox.
   bool fast = false;
 };
 

@@ -42,7 +42,7 @@ struct ReplayBenchResult {
   double cpu_ms_per_frame_fast = 0.0;
   double cpu_ms_per_frame_quality = 0.0;
   /// Wall ms per frame of each stage (mjv_updateScene, mjr_render + glFinish, mjr_readPixels).
-  RenderTimings split_fast, split_quality;  ///< summed over `frames` frames
+  RenderTimings split_fast, split_quality;  ///< per frame, averaged over `frames` frames
   std::string gl_renderer;  ///< GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
   /// Fast video of the robot moving (unfold and fold), through VideoRecorder into an MP4 in the
   /// temporary folder: wall ms per frame from the first timed frame (after 3 warm-up frames) to

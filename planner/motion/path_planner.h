@@ -57,7 +57,8 @@ bool SegmentIsFree(const CollisionChecker& checker, const Eigen::VectorXd& a,
 
 /// Plans from `q_start` to `q_goal` moving only the coordinates in `moving` (indices into q) within
 /// [lower, upper]; the other coordinates stay at their value in q_start (they must equal q_goal's).
-/// Call SeedMotionPlanning() once before the first call for reproducible results.
+/// Reproducible: set options.seed (each problem seeded by itself), or call SeedMotionPlanning()
+/// once before the first call (one sequence for the process).
 PathResult PlanPath(const CollisionChecker& checker, const Eigen::VectorXd& q_start,
                     const Eigen::VectorXd& q_goal, const std::vector<int>& moving,
                     const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,

@@ -120,7 +120,6 @@ Plan MakePlan(const PlanInputs& in, const PlannerOptions& options) {
   plan.fold = in.fold;
   plan.motion = options.motion;
 
-  motion::SeedMotionPlanning(DeriveSeed(options.configs.seed, "motion"));  // also silences OMPL
   // Every motion problem seeded by itself: an arc planned twice (motion feedback, then the tour)
   // gets the same path, and a plan does not depend on what the process planned before.
   motion::MotionOptions motion_options = options.motion;

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "planner/motion/tour_motion.h"
@@ -70,6 +71,38 @@ TEST(PathPlannerTest, GoesAroundTheWallAndEverySegmentIsFree) {
     EXPECT_TRUE(SegmentIsFree(world, r.waypoints[i - 1], r.waypoints[i], 0.005, 0.04));
     EXPECT_TRUE(r.waypoints[i].head(3).isZero()) << "base coordinates must not move";
   }
+}
+
+// With options.seed set, a problem gets the same path whatever was planned before it, and
+// another seed draws another one.
+TEST(PathPlannerTest, SeededProblemGivesTheSamePathAfterOtherPlanning) {
+  PlanarWorld world;
+  const auto l = Limits();
+  PathPlannerOptions opt;
+  opt.margin_m = 0.05;
+  opt.seed = 11;
+  const Eigen::VectorXd a = Q(0, 0, 0, -1, 0), b = Q(0, 0, 0, 1, 0);
+  const PathResult first = PlanPath(world, a, b, {3, 4}, l.lower, l.upper, opt);
+  ASSERT_EQ(first.status, PathStatus::kPlanned);
+  for (int k = 0; k < 3; ++k) {  // other problems in between, seeded and not
+    PathPlannerOptions other = opt;
+    other.seed = k == 0 ? 0 : 100 + k;
+    PlanPath(world, Q(0, 0, 0, -1, 0.2 * k), Q(0, 0, 0, 1, -0.1), {3, 4}, l.lower, l.upper, other);
+  }
+  const PathResult again = PlanPath(world, a, b, {3, 4}, l.lower, l.upper, opt);
+  ASSERT_EQ(again.waypoints.size(), first.waypoints.size());
+  for (size_t i = 0; i < first.waypoints.size(); ++i) {
+    EXPECT_EQ(again.waypoints[i], first.waypoints[i]) << "waypoint " << i;
+  }
+  bool differs = false;
+  for (uint64_t seed = 12; seed < 20 && !differs; ++seed) {
+    PathPlannerOptions o2 = opt;
+    o2.seed = seed;
+    const PathResult r = PlanPath(world, a, b, {3, 4}, l.lower, l.upper, o2);
+    differs = r.waypoints.size() != first.waypoints.size() ||
+              !std::equal(r.waypoints.begin(), r.waypoints.end(), first.waypoints.begin());
+  }
+  EXPECT_TRUE(differs) << "the seed has no effect";
 }
 
 TEST(PathPlannerTest, GoalInCollisionIsReportedWithThePair) {
