@@ -64,13 +64,17 @@ set(MANITOUR_MODULES "")
 function(manitour_module name dir)
   cmake_parse_arguments(M "" "" "DEPS" ${ARGN})
   file(GLOB srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/${dir}/*.cc)
+  # Headers: "planner/plan/planner.h" from the source root (installed under include/manitour/) and
+  # <manitour/manitour.h> from include/ (installed under include/).
+  set(include_dirs $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                   $<INSTALL_INTERFACE:include/manitour> $<INSTALL_INTERFACE:include>)
   if(srcs)
     add_library(manitour_${name} STATIC ${srcs})
-    target_include_directories(manitour_${name} PUBLIC ${PROJECT_SOURCE_DIR})
+    target_include_directories(manitour_${name} PUBLIC ${include_dirs})
     target_link_libraries(manitour_${name} PUBLIC ${M_DEPS})
   else()
     add_library(manitour_${name} INTERFACE)
-    target_include_directories(manitour_${name} INTERFACE ${PROJECT_SOURCE_DIR})
+    target_include_directories(manitour_${name} INTERFACE ${include_dirs})
     target_link_libraries(manitour_${name} INTERFACE ${M_DEPS})
   endif()
   set(MANITOUR_MODULES ${MANITOUR_MODULES} manitour_${name} PARENT_SCOPE)
@@ -95,11 +99,35 @@ target_link_libraries(manitour_planner INTERFACE manitour_plan manitour_report)
 manitour_module(sim     sim             DEPS manitour_planner mujoco::mujoco PkgConfig::OSMESA assimp::assimp
                                              urdfdom::urdfdom_model)
 
+# The whole library (planner + simulator), as installed: manitour::manitour.
+add_library(manitour_library INTERFACE)
+set_target_properties(manitour_library PROPERTIES EXPORT_NAME manitour)
+target_link_libraries(manitour_library INTERFACE manitour_sim manitour_planner)
+add_library(manitour::manitour ALIAS manitour_library)
+
+# ---- Install: headers, static libraries and a CMake package (find_package(manitour)) -----------
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS ${MANITOUR_MODULES} manitour_planner manitour_library manitour_ompl
+        EXPORT manitourTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY planner sim DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/manitour
+        FILES_MATCHING PATTERN "*.h")
+install(DIRECTORY include/manitour DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
+install(EXPORT manitourTargets NAMESPACE manitour:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/manitour)
+configure_package_config_file(cmake/manitourConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/manitourConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/manitour)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/manitourConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/manitourConfig.cmake ${PROJECT_BINARY_DIR}/manitourConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/manitour)
+
 # ---- The manitour command ----------------------------------------------------------------------------
 file(GLOB tool_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tools/*.cc)
 add_executable(manitour ${tool_srcs})
 target_link_libraries(manitour PRIVATE manitour_sim manitour_planner manitour_kdl CLI11::CLI11)
 target_compile_definitions(manitour PRIVATE MANITOUR_VERSION="${PROJECT_VERSION}")
+install(TARGETS manitour RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # ---- Tests ---------------------------------------------------------------------------------------------
 # tests/planner/<module>/*_test.cc link that module; tests/sim/*_test.cc link the sim library; any
@@ -130,3 +158,10 @@ foreach(src ${test_srcs})
   gtest_discover_tests(${test_name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                        DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
 endforeach()
+
+# The installed package, used by a consumer project of its own (tests/install/): installs into the
+# build tree, configures and builds the consumer against it, plans the pylon with it.
+add_test(NAME InstallTest.ConsumerPlansThePylon
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DCXX_COMPILER=${CMAKE_CXX_COMPILER} -P ${PROJECT_SOURCE_DIR}/tests/install/run.cmake)
+set_tests_properties(InstallTest.ConsumerPlansThePylon PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)

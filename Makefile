@@ -5,7 +5,7 @@ ASAN_DIR    ?= build/asan
 JOBS        ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build demo test test-asan bench clean format
+.PHONY: all deps configure build demo test test-asan bench clean format check-format
 
 all: build
 
@@ -42,3 +42,6 @@ clean:
 
 format:
 	clang-format -i $$(git ls-files '*.h' '*.cc')
+
+check-format:
+	@tools/check_format.sh

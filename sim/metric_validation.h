@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/plan/calibration.h"
 #include "planner/plan/cspace_metric.h"
 #include "planner/plan/plan.h"
 #include "sim/scene_setup.h"
@@ -88,8 +89,7 @@ nlohmann::json MetricValidationJson(const MetricValidation& v, const MetricValid
 double Spearman(const std::vector<double>& x, const std::vector<double>& y);
 double Pearson(const std::vector<double>& x, const std::vector<double>& y);
 
-/// Reads a calibration file (`metric: {k_config, k_base, arm, profile}`) into `options`.
-/// @throws InputError naming the file and key.
-void ApplyCalibration(const std::string& path, plan::CspaceMetricOptions* options);
+/// Reads a calibration file into `options` (planner/plan/calibration.h).
+using plan::ApplyCalibration;
 
 }  // namespace manitour::sim

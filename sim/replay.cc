@@ -1,5 +1,7 @@
 #include "sim/replay.h"
 
+#include "sim/mujoco_warnings.h"
+
 #include <cmath>
 #include <set>
 
@@ -198,6 +200,7 @@ ReplayResult Replayer::Run(const Eigen::VectorXd& q_start, const std::vector<Leg
     result.legs.push_back(std::move(out));
   }
   result.simulated_s = d->time;
+  result.mujoco_warnings = WarningCounts(*d);
   return result;
 }
 

@@ -63,6 +63,9 @@ struct ReplayResult {
   double predicted_time_s = 0.0;
   double measured_time_s = 0.0;
   double simulated_s = 0.0;  ///< total simulated time
+  /// MuJoCo's warnings during the replay by kind (sim/mujoco_warnings.h): an instability of the
+  /// simulation (bad qacc, full contact buffer …) makes its measurements suspect. Empty when none.
+  std::map<std::string, int> mujoco_warnings;
 };
 
 /// Called after every physics step with the leg index, the simulated time and, when the step ends

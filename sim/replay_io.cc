@@ -81,6 +81,7 @@ nlohmann::json ReplayJson(const PlanReplay& replay, const PlanReplayOptions& opt
           {"measured_time_s", r.measured_time_s},
           {"simulated_s", r.simulated_s},
           {"wall_s", replay.wall_s},
+          {"mujoco_warnings", r.mujoco_warnings},
           {"contacts", contacts},
           {"legs", legs},
           {"video", options.video_path},

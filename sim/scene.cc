@@ -1,5 +1,7 @@
 #include "sim/scene.h"
 
+#include "sim/mujoco_warnings.h"
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -198,6 +200,7 @@ MjcfFiles ComposeScene(const SceneSpec& spec, RobotMjcf* robot_out, Eigen::Vecto
 }
 
 std::shared_ptr<const Scene> Scene::Build(const SceneSpec& spec) {
+  InstallMujocoWarningHook();
   std::shared_ptr<Scene> scene(new Scene());
   scene->files_ = ComposeScene(spec, &scene->robot_, &scene->view_center_, &scene->view_radius_);
   scene->model_ = CompileMjcf(scene->files_, "scene (" + spec.urdf_path + ")");

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "planner/plan/planner.h"
+#include "planner/plan/problem.h"
 #include "planner/robot/model_info.h"
 #include "planner/robot/robot_model.h"
 #include "planner/scene/scene.h"
@@ -22,16 +23,10 @@
 
 namespace manitour::sim {
 
-struct SceneSetup {
-  scene::Scene scene;
-  std::unique_ptr<robot::RobotModel> model;
-  std::optional<robot::ModelInfo> model_info;  ///< `<urdf stem>.yaml` beside the URDF, if present
+/// A scene loaded for planning (plan::Problem) with its MuJoCo scene and collision checker.
+struct SceneSetup : plan::Problem {
   std::shared_ptr<const Scene> sim_scene;
   std::unique_ptr<MujocoCollisionChecker> checker;
-  std::unique_ptr<surface::Bvh> part;
-  std::vector<tasks::Task> tasks;  ///< world frame
-  Eigen::VectorXd start;           ///< full configuration
-  Eigen::VectorXd fold;            ///< full configuration (base part = start's)
 };
 
 /// Loads `scene_file` and builds everything. @throws InputError naming the file and field at fault.
@@ -41,9 +36,10 @@ SceneSetup LoadSceneSetup(const std::filesystem::path& scene_file);
 SceneSpec SceneSpecFor(const scene::Scene& scene, const std::optional<robot::ModelInfo>& info);
 
 /// The planner options the scene sets (method and seed may be overridden by the caller).
-plan::PlannerOptions PlannerOptionsFor(const SceneSetup& setup);
+inline const plan::PlannerOptions& PlannerOptionsFor(const SceneSetup& setup) { return setup.options; }
 
-/// The resolved options as JSON (for plan.json).
-std::string OptionsJson(const SceneSetup& setup, const plan::PlannerOptions& options);
+/// MakePlan on a loaded scene, against its MuJoCo collision checker.
+plan::Plan PlanScene(const SceneSetup& setup, const plan::PlannerOptions& options,
+                     const plan::PlanControl& control = {});
 
 }  // namespace manitour::sim

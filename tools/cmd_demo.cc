@@ -9,6 +9,7 @@
 #include "planner/common/error.h"
 #include "planner/plan/plan_io.h"
 #include "tools/command.h"
+#include "sim/pipeline.h"
 #include "tools/run_helpers.h"
 
 namespace manitour::tools {
@@ -48,7 +49,7 @@ int RunDemo(int argc, char** argv) {
 
   std::fprintf(stderr, "[1/4] loading %s and planning …\n", scene_file.c_str());
   const sim::SceneSetup setup = sim::LoadSceneSetup(scene_file);
-  const plan::Plan p = PlanScene(setup, scene_file, sim::PlannerOptionsFor(setup));
+  const plan::Plan p = sim::PlanScene(setup, setup.options);
   plan::WritePlan(out + "/plan.json", p);
   std::fprintf(stderr,
                "      %d tasks, %d configurations, %d base stop(s), tour %.1f s (metric)%s, "
@@ -60,29 +61,28 @@ int RunDemo(int argc, char** argv) {
     std::fprintf(stderr, "      unreached: %s: %s\n", p.tasks[static_cast<size_t>(u.task)].name.c_str(),
                  u.reason.c_str());
   }
-  nlohmann::json others = nullptr;
-  int status = 0;
-  if (!no_compare) {
-    std::fprintf(stderr, "[2/4] baselines for the comparison: naive and two-stage, planned and replayed …\n");
-    others = nlohmann::json::array();
-    for (plan::Method m : {plan::Method::kNaive, plan::Method::kTwoStage}) {
-      others.push_back(PlanAndReplayMethod(setup, scene_file, out + "/compare", m, 0, -1, &status));
-    }
-  }
-  std::fprintf(stderr, "[3/4] replaying in MuJoCo and filming (%.0f s of motion) …\n",
-               p.stats.motion_time_s);
-  ReplayRun run;
+  sim::ReplayOutputs run;
   run.video = out + "/video.mp4";
   run.frames_dir = out + "/frames";
   run.report_dir = out;
   run.fast = fast;
-  nlohmann::json rows;
-  const nlohmann::json r = ReplayAndReport(setup, p, plan::PlanToJson(p), run, others, &rows);
-  std::fprintf(stderr, "[4/4] report written\n");
-  if (!rows.is_null()) {
-    WriteFileAtomic(out + "/compare.json", nlohmann::json({{"compare", rows}}).dump(1) + "\n");
-    PrintCompareTable(rows);
+  nlohmann::json r;
+  bool baselines_clean = true;
+  if (no_compare) {
+    std::fprintf(stderr, "[2/4] (baselines skipped)\n[3/4] replaying in MuJoCo and filming (%.0f s of motion) …\n",
+                 p.stats.motion_time_s);
+    r = sim::ReplayAndReport(setup, p, run);
+  } else {
+    std::fprintf(stderr, "[2/4] baselines for the comparison: naive and two-stage, planned and replayed;\n"
+                         "[3/4] then replaying in MuJoCo and filming (%.0f s of motion) …\n",
+                 p.stats.motion_time_s);
+    const sim::Comparison c =
+        sim::CompareMethods(setup, setup.options, p, run, out + "/compare", out + "/compare.json");
+    r = c.replay;
+    baselines_clean = c.all_clean;
+    PrintCompareTable(c.rows);
   }
+  std::fprintf(stderr, "[4/4] report written\n");
   std::printf("pylon demo: %d/%d tasks reached, %d collision(s), measured %.2f s against %.2f s "
               "predicted, max tool error %.3f mm; %.0f s in all\n",
               r["tasks_reached"].get<int>(), r["tasks"].get<int>(), r["collisions"].get<int>(),
@@ -90,8 +90,8 @@ int RunDemo(int argc, char** argv) {
               1000 * r["max_pose_error_m"].get<double>(), elapsed());
   std::printf("  %s/report.html\n  %s/video.mp4\n  %s/plan.json, %s/replay.json, %s/frames/\n",
               out.c_str(), out.c_str(), out.c_str(), out.c_str(), out.c_str());
-  if (!rows.is_null()) std::printf("  %s/compare.json, %s/compare/<method>/\n", out.c_str(), out.c_str());
-  if (status != 0) {
+  if (!no_compare) std::printf("  %s/compare.json, %s/compare/<method>/\n", out.c_str(), out.c_str());
+  if (!baselines_clean) {
     std::fprintf(stderr, "warning: a baseline plan has unreached tasks, failed motions or collisions "
                          "(see %s/compare/)\n", out.c_str());
   }

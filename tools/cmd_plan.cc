@@ -5,8 +5,10 @@
 
 #include "planner/common/error.h"
 #include "planner/common/progress.h"
+#include "planner/common/stop_condition.h"
 #include "planner/plan/plan_io.h"
 #include "planner/plan/planner.h"
+#include "sim/pipeline.h"
 #include "sim/scene_setup.h"
 #include "tools/command.h"
 #include "tools/run_helpers.h"
@@ -45,6 +47,26 @@ void PrintSummary(const plan::Plan& p, const std::string& out) {
   std::printf("  wrote %s\n", out.c_str());
 }
 
+// `plan --compare`: the clustered plan and the naive and two-stage baselines, each planned and
+// replayed, into DIR/<method>/, DIR/compare.json and DIR/report.html.
+int RunCompare(const sim::SceneSetup& setup, const plan::PlannerOptions& options, const std::string& out_dir,
+               bool json) {
+  const plan::Plan p = sim::PlanScene(setup, options);
+  plan::WritePlan(out_dir + "/clustered/plan.json", p);
+  sim::ReplayOutputs main;
+  main.replay_json = out_dir + "/clustered/replay.json";
+  main.report_dir = out_dir;
+  const sim::Comparison c =
+      sim::CompareMethods(setup, options, p, main, out_dir, out_dir + "/compare.json");
+  if (json) {
+    std::cout << nlohmann::json({{"compare", c.rows}, {"report", out_dir + "/report.html"}}).dump() << "\n";
+  } else {
+    PrintCompareTable(c.rows);
+    std::printf("  wrote %s/compare.json and %s/report.html\n", out_dir.c_str(), out_dir.c_str());
+  }
+  return c.all_clean ? 0 : 1;
+}
+
 int RunPlan(int argc, char** argv) {
   CLI::App app("Plans a scene: clusters the tasks, generates configurations, solves the GTSP for the "
                "order, base stops and arm configurations, and plans the motions.",
@@ -67,21 +89,35 @@ int RunPlan(int argc, char** argv) {
   app.add_flag("--json", json, "print one JSON object");
   ParseArgs(app, argc, argv);
   if (json) Progress::SetEnabled(false);
+  // Ctrl-C stops the plan early: the best tour so far is planned and written, or nothing.
+  InstallInterruptHandler();
 
-  sim::SceneSetup setup = sim::LoadSceneSetup(scene_file);
+  const sim::SceneSetup setup = sim::LoadSceneSetup(scene_file);
   if (out_dir.empty()) out_dir = DefaultOutDir(scene_file);
-  if (compare) return RunCompare(setup, scene_file, out_dir, seed, threads, json);
 
-  plan::PlannerOptions options = sim::PlannerOptionsFor(setup);
-  options.configs.method = plan::MethodFromString(method, "--method");
+  plan::PlannerOptions options = setup.options;
+  options.configs.method = compare ? plan::Method::kClustered : plan::MethodFromString(method, "--method");
   if (seed != 0) options.configs.seed = seed;
   if (threads >= 0) options.configs.threads = threads;
   if (feedback >= 0) options.motion_feedback_rounds = feedback;
+  if (compare) return RunCompare(setup, options, out_dir, json);
   options.plan_motions = !no_motions;
   options.export_gtsp_path = export_gtsp;
-  const plan::Plan p = PlanScene(setup, scene_file, options);
+  plan::PlanControl control;
+  control.stop = StopCondition::OnInterrupt();
+  const plan::Plan p = sim::PlanScene(setup, options, control);
+  if (!p.complete()) {
+    std::fprintf(stderr, "manitour: interrupted during %s: no tour yet, nothing written\n",
+                 p.stats.interrupted_in.c_str());
+    return 130;
+  }
   const std::string out = out_dir + "/plan.json";
   plan::WritePlan(out, p);
+  if (p.stats.interrupted) {
+    std::fprintf(stderr, "manitour: interrupted during %s: wrote the best plan so far to %s\n",
+                 p.stats.interrupted_in.c_str(), out.c_str());
+    return 130;
+  }
   if (json) {
     nlohmann::json j = plan::PlanSummaryJson(p);
     j["plan"] = out;

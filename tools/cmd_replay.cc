@@ -5,6 +5,7 @@
 #include "planner/common/progress.h"
 #include "planner/plan/plan_io.h"
 #include "tools/command.h"
+#include "sim/pipeline.h"
 #include "tools/run_helpers.h"
 
 namespace manitour::tools {
@@ -15,7 +16,7 @@ int RunReplay(int argc, char** argv) {
                "time of every leg; optionally a video, key frames and an HTML report.",
                argv[0]);
   std::string plan_file;
-  ReplayRun run;
+  sim::ReplayOutputs run;
   bool json = false;
   app.add_option("PLAN", plan_file, "plan.json written by `manitour plan`")->required();
   app.add_option("--video", run.video, "write an MP4 (H.264) here");
@@ -31,14 +32,13 @@ int RunReplay(int argc, char** argv) {
   if (json) Progress::SetEnabled(false);
 
   const plan::Plan plan = plan::ReadPlan(plan_file);
-  const nlohmann::json plan_json = plan::PlanToJson(plan);
   const sim::SceneSetup setup = sim::LoadSceneSetup(plan.scene_file);
   if (run.replay_json.empty()) {
     run.replay_json = (std::filesystem::path(plan_file).parent_path() / "replay.json").string();
   } else if (std::filesystem::is_directory(run.replay_json)) {
     run.replay_json = (std::filesystem::path(run.replay_json) / "replay.json").string();
   }
-  const nlohmann::json r = ReplayAndReport(setup, plan, plan_json, run);
+  const nlohmann::json r = sim::ReplayAndReport(setup, plan, run);
   const bool ok = r["collisions"].get<int>() == 0 && r["tasks_reached"] == r["tasks"];
   if (json) {
     nlohmann::json s = r;

@@ -39,7 +39,7 @@ int RunValidateMetric(int argc, char** argv) {
   const sim::SceneSetup setup = sim::LoadSceneSetup(scene_file);
   plan::PlannerOptions options = sim::PlannerOptionsFor(setup);
   options.plan_motions = false;
-  const plan::Plan p = PlanScene(setup, scene_file, options);
+  const plan::Plan p = sim::PlanScene(setup, options);
   const sim::MetricValidation v = sim::ValidateMetric(setup, p, options, vo);
   const nlohmann::json j = sim::MetricValidationJson(v, vo);
   if (json) {

@@ -8,7 +8,7 @@ packages=(
   libmujoco-dev libeigen3-dev liburdfdom-dev libassimp-dev libompl-dev libosmesa6-dev ffmpeg
   libqhull-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev libyaml-cpp-dev libcli11-dev
-  libfmt-dev libtbb-dev liborocos-kdl-dev
+  libfmt-dev libtbb-dev liborocos-kdl-dev clang-format
 )
 
 missing=()

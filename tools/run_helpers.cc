@@ -2,72 +2,12 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <iostream>
-#include <nlohmann/json.hpp>
-
-#include "planner/common/atomic_file.h"
-#include "planner/plan/plan_io.h"
 
 namespace manitour::tools {
 
 std::string DefaultOutDir(const std::string& scene_file) {
   const auto dir = std::filesystem::absolute(scene_file).parent_path();
   return "renders/" + dir.filename().string();
-}
-
-plan::Plan PlanScene(const sim::SceneSetup& setup, const std::string& scene_file,
-                     const plan::PlannerOptions& options) {
-  plan::PlanInputs in;
-  in.model = setup.model.get();
-  in.checker = setup.checker.get();
-  in.part = setup.part.get();
-  in.tasks = setup.tasks;
-  in.start = setup.start;
-  in.fold = setup.fold;
-  in.scene_file = scene_file;
-  in.options_json = sim::OptionsJson(setup, options);
-  return plan::MakePlan(in, options);
-}
-
-nlohmann::json CompareRow(const plan::Plan& p, const nlohmann::json& replay) {
-  return {{"method", plan::ToString(p.method)},
-          {"configurations", p.stats.configurations},
-          {"base_candidates", p.stats.base_candidates},
-          {"base_stops", p.stats.base_stops},
-          {"unreached_tasks", p.unreached.size()},
-          {"time_s", p.stats.time_s.at("total")},
-          {"tour_cost_s", p.stats.tour_cost_s},
-          {"motion_time_s", p.stats.motion_time_s},
-          {"measured_time_s", replay["measured_time_s"]},
-          {"collisions", replay["collisions"]}};
-}
-
-namespace {
-// Plans the scene with `method` (seed and threads: 0 and −1 keep the scene's) into
-// out_dir/<method>/plan.json; unreached tasks or failed motions set *status to 1.
-plan::Plan PlanMethod(const sim::SceneSetup& setup, const std::string& scene_file,
-                      const std::string& out_dir, plan::Method method, uint64_t seed, int threads,
-                      int* status) {
-  plan::PlannerOptions options = sim::PlannerOptionsFor(setup);
-  options.configs.method = method;
-  if (seed != 0) options.configs.seed = seed;
-  if (threads >= 0) options.configs.threads = threads;
-  plan::Plan p = PlanScene(setup, scene_file, options);
-  plan::WritePlan(out_dir + "/" + plan::ToString(method) + "/plan.json", p);
-  if (!p.unreached.empty() || !p.motion_failures.empty()) *status = 1;
-  return p;
-}
-}  // namespace
-
-nlohmann::json PlanAndReplayMethod(const sim::SceneSetup& setup, const std::string& scene_file,
-                                   const std::string& out_dir, plan::Method method, uint64_t seed,
-                                   int threads, int* status) {
-  const plan::Plan p = PlanMethod(setup, scene_file, out_dir, method, seed, threads, status);
-  ReplayRun run;
-  run.replay_json = out_dir + "/" + plan::ToString(method) + "/replay.json";
-  const nlohmann::json replay = ReplayAndReport(setup, p, plan::PlanToJson(p), run);
-  if (replay["collisions"].get<int>() != 0) *status = 1;
-  return CompareRow(p, replay);
 }
 
 void PrintCompareTable(const nlohmann::json& rows) {
@@ -81,80 +21,6 @@ void PrintCompareTable(const nlohmann::json& rows) {
                 r["tour_cost_s"].get<double>(), r["motion_time_s"].get<double>(),
                 r["measured_time_s"].get<double>());
   }
-}
-
-int RunCompare(const sim::SceneSetup& setup, const std::string& scene_file, const std::string& out_dir,
-               uint64_t seed, int threads, bool json) {
-  int status = 0;
-  // The baselines first; the clustered plan last, replayed into the report with the whole table.
-  nlohmann::json others = nlohmann::json::array();
-  for (plan::Method m : {plan::Method::kNaive, plan::Method::kTwoStage}) {
-    others.push_back(PlanAndReplayMethod(setup, scene_file, out_dir, m, seed, threads, &status));
-  }
-  const plan::Plan p =
-      PlanMethod(setup, scene_file, out_dir, plan::Method::kClustered, seed, threads, &status);
-  ReplayRun run;
-  run.replay_json = out_dir + "/" + plan::ToString(p.method) + "/replay.json";
-  run.report_dir = out_dir;
-  nlohmann::json rows;
-  const nlohmann::json replay = ReplayAndReport(setup, p, plan::PlanToJson(p), run, others, &rows);
-  if (replay["collisions"].get<int>() != 0) status = 1;
-  nlohmann::json result = {{"compare", rows}, {"report", out_dir + "/report.html"}};
-  WriteFileAtomic(out_dir + "/compare.json", result.dump(1) + "\n");
-  if (json) {
-    std::cout << result.dump() << "\n";
-  } else {
-    PrintCompareTable(rows);
-    std::printf("  wrote %s/compare.json and %s/report.html\n", out_dir.c_str(), out_dir.c_str());
-  }
-  return status;
-}
-
-}  // namespace manitour::tools
-
-#include "planner/report/html_report.h"
-#include "sim/replay_io.h"
-
-namespace manitour::tools {
-
-nlohmann::json ReplayAndReport(const sim::SceneSetup& setup, const plan::Plan& plan,
-                               const nlohmann::json& plan_json, const ReplayRun& run,
-                               const nlohmann::json& other_methods, nlohmann::json* compare_rows) {
-  sim::PlanReplayOptions o;
-  o.video_path = run.video;
-  o.frames_dir = run.frames_dir;
-  o.render.fast = run.fast;
-  o.fps = run.fps;
-  o.follow_robot = run.follow;
-  const sim::PlanReplay replay = sim::ReplayPlan(setup, plan, o);
-  nlohmann::json j = sim::ReplayJson(replay, o);
-  std::string json_path = run.replay_json;
-  if (json_path.empty() && !run.report_dir.empty()) json_path = run.report_dir + "/replay.json";
-  if (!json_path.empty()) WriteFileAtomic(json_path, j.dump(1) + "\n");
-  nlohmann::json rows = nullptr;
-  if (!other_methods.is_null()) {
-    rows = nlohmann::json::array({CompareRow(plan, j)});
-    for (const auto& r : other_methods) rows.push_back(r);
-    if (compare_rows) *compare_rows = rows;
-  }
-  if (!run.report_dir.empty()) {
-    report::ReportInputs in;
-    in.title = "manitour: " + plan.scene_file;
-    in.plan = plan_json;
-    in.replay = j;
-    if (!rows.is_null()) in.compare = {{"compare", rows}};
-    const auto& vertices = setup.part->mesh().vertices;
-    const size_t step = std::max<size_t>(1, vertices.size() / 3000);
-    for (size_t i = 0; i < vertices.size(); i += step) in.part_points.push_back(vertices[i].head<2>());
-    for (const auto& f : replay.keyframes) {
-      in.key_frames.emplace_back(std::filesystem::path(f).filename().string(), f);
-    }
-    if (!run.video.empty()) {
-      in.video = std::filesystem::relative(run.video, run.report_dir).string();
-    }
-    report::WriteReport(run.report_dir + "/report.html", in);
-  }
-  return j;
 }
 
 }  // namespace manitour::tools

@@ -12,7 +12,7 @@
 #       default  - MoveIt SRDF "Default" (in contact in the default pose, not meaningful)
 #       menagerie - excluded by MuJoCo Menagerie's pal_tiago (arm_2 is the shoulder housing against
 #                  the torso; with the conservative primitives it touches torso_lift in most poses)
-#   Every pair not listed is checked. Source: /work/shared/tiago_facts.md section 6, with the SRDF's
+#   Every pair not listed is checked. Source: the TIAGo reference notes (tiago_facts.md) section 6, with the SRDF's
 #   "wheels" extended to the four caster wheels, and "base" meaning base_link. Links of the same rigid
 #   group are listed explicitly so that a reader needing no fusing still skips them.
 robot: tiago

@@ -36,21 +36,18 @@
 #include <string>
 #include <vector>
 
+#include "planner/common/metric_kinds.h"
+
 namespace manitour::plan {
 
-enum class ArmMetric { kMax, kL2 };
-enum class BaseMetric { kManhattan, kRotateDriveRotate };
-enum class TimeProfile { kVelocity, kTrapezoid };
-
-/// "max" / "l2"; "manhattan" / "rotate-drive-rotate". From-string versions throw InputError
-/// naming `field` and the value found.
-const char* ToString(ArmMetric m);
-const char* ToString(BaseMetric m);
-const char* ToString(TimeProfile p);
-ArmMetric ArmMetricFromString(const std::string& name, const std::string& field = "metric.arm");
-BaseMetric BaseMetricFromString(const std::string& name, const std::string& field = "metric.base");
-/// "velocity" / "trapezoid".
-TimeProfile TimeProfileFromString(const std::string& name, const std::string& field = "metric.profile");
+// The metric kinds and their names (planner/common/metric_kinds.h).
+using manitour::ArmMetric;
+using manitour::ArmMetricFromString;
+using manitour::BaseMetric;
+using manitour::BaseMetricFromString;
+using manitour::TimeProfile;
+using manitour::TimeProfileFromString;
+using manitour::ToString;
 
 struct CspaceMetricOptions {
   /// Number of leading base coordinates: 3 ([x, y, yaw]) or 0 (fixed base).

@@ -70,6 +70,9 @@ struct PlanStats {
   int motion_feedback_rounds = 0;
   int motion_feedback_arcs = 0;
   std::map<std::string, double> time_s;  ///< per stage ("clustering", "bases", …) and "total"
+  /// The caller's stop condition fired (PlanControl::stop) in stage `interrupted_in`.
+  bool interrupted = false;
+  std::string interrupted_in;
 };
 
 struct Plan {
@@ -91,6 +94,9 @@ struct Plan {
   std::vector<motion::LegFailure> motion_failures;
   double standoff_m = 0.05;
   PlanStats stats;
+
+  /// False when planning stopped before it had a tour (PlanControl::stop): nothing to replay.
+  bool complete() const { return !tour.empty(); }
 };
 
 }  // namespace manitour::plan

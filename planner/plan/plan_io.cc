@@ -96,7 +96,7 @@ json PlanSummaryJson(const Plan& plan) {
   for (const auto& u : plan.unreached) {
     unreached.push_back({{"task", plan.tasks.at(static_cast<size_t>(u.task)).name}, {"reason", u.reason}});
   }
-  return {{"method", ToString(plan.method)},
+  json j = {{"method", ToString(plan.method)},
           {"tasks", plan.stats.tasks},
           {"fictitious_tasks", plan.stats.fictitious_tasks},
           {"base_candidates", plan.stats.base_candidates},
@@ -111,6 +111,12 @@ json PlanSummaryJson(const Plan& plan) {
           {"motion_feedback_arcs", plan.stats.motion_feedback_arcs},
           {"motion_failures", plan.motion_failures.size()},
           {"time_s", plan.stats.time_s}};
+  // Only a plan stopped early by its caller (PlanControl::stop) carries these.
+  if (plan.stats.interrupted) {
+    j["interrupted"] = true;
+    j["interrupted_in"] = plan.stats.interrupted_in;
+  }
+  return j;
 }
 
 json PlanToJson(const Plan& plan) {
@@ -293,6 +299,8 @@ Plan PlanFromJson(const json& j, const std::string& source) {
     p.stats.motion_time_s = s.value("motion_time_s", 0.0);
     p.stats.motion_feedback_rounds = s.value("motion_feedback_rounds", 0);
     p.stats.motion_feedback_arcs = s.value("motion_feedback_arcs", 0);
+    p.stats.interrupted = s.value("interrupted", false);
+    p.stats.interrupted_in = s.value("interrupted_in", std::string());
     if (s.contains("time_s")) p.stats.time_s = s.at("time_s").get<std::map<std::string, double>>();
   }
   return p;

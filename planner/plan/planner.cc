@@ -3,20 +3,17 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <limits>
-#include <memory>
-#include <optional>
-#include <unordered_map>
-#include <unordered_set>
+#include <utility>
 
 #include "planner/common/demand.h"
 #include "planner/common/progress.h"
 #include "planner/common/random.h"
-#include "planner/gtsp/exact.h"
-#include "planner/gtsp/gtsplib.h"
+#include "planner/plan/arc_costs.h"
+#include "planner/plan/gtsp_export.h"
 #include "planner/plan/gtsp_model.h"
+#include "planner/plan/motion_feedback.h"
+#include "planner/plan/tour_solver.h"
 #include "planner/robot/kinematics.h"
-#include "planner/tasks/tspace_metric.h"
 
 namespace manitour::plan {
 
@@ -25,43 +22,127 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double Since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-// The two-stage baseline (RoboTSP-style): a TSP over the tasks in T-space (the start's tool pose
-// stands for the start), then the best configurations for that fixed order (layered shortest path).
-gtsp::Tour TwoStageTour(const gtsp::Instance& instance, const std::vector<int>& cluster_task,
-                        const std::vector<tasks::Task>& tasks, const tasks::Task& start_task,
-                        const PlannerOptions& options) {
-  const int m = instance.num_clusters();
-  std::vector<tasks::Task> nodes;
-  for (int c = 0; c < m; ++c) {
-    nodes.push_back(cluster_task[c] < 0 ? start_task : tasks[static_cast<size_t>(cluster_task[c])]);
-  }
-  std::vector<double> d(static_cast<size_t>(m) * m, 0.0);
-  for (int i = 0; i < m; ++i) {
-    for (int j = 0; j < m; ++j) {
-      if (i != j) d[static_cast<size_t>(i) * m + j] = tasks::TaskDistance(nodes[i], nodes[j], options.task_metric);
-    }
-  }
-  std::vector<int> singleton(static_cast<size_t>(m));
-  for (int c = 0; c < m; ++c) singleton[c] = c;
-  gtsp::Instance tsp = gtsp::Instance::Dense(m, singleton, std::move(d));
-  gtsp::SolverOptions o = options.gtsp;
-  o.seed = DeriveSeed(options.configs.seed, "two-stage");
-  const gtsp::SolveResult order = gtsp::Solve(tsp, o);
-  // One vertex per cluster in that order, then the exact vertex choice for the order.
-  gtsp::Tour tour;
-  for (int c : order.tour) tour.push_back(instance.cluster(c).front());
-  gtsp::OptimizeVertices(instance, tour);
-  return tour;
+// The tool pose of the start configuration (the two-stage baseline's start node).
+tasks::Task StartTask(const robot::RobotModel& model, const Eigen::VectorXd& start) {
+  robot::KinematicsData data(model);
+  tasks::Task t;
+  t.name = "start";
+  const Eigen::Isometry3d X_WT = robot::ToolPose(model, start, &data);
+  t.p = X_WT.translation();
+  t.q = Eigen::Quaterniond(X_WT.linear());
+  return t;
 }
 
-// Σ cost(t[i], t[i+1 mod m]) of the closed tour (0 for one vertex).
-double CycleCost(const gtsp::Tour& tour, const VertexMetric& cost) {
-  double total = 0.0;
-  for (size_t i = 0; tour.size() > 1 && i < tour.size(); ++i) total += cost(tour[i], tour[(i + 1) % tour.size()]);
-  return total;
+// The floor region the base planner samples: every configuration's and task's (x, y), 2 m around.
+std::pair<Eigen::Vector2d, Eigen::Vector2d> Workspace(const PlanInputs& in,
+                                                      const std::vector<Configuration>& configurations,
+                                                      int num_base_dofs) {
+  Eigen::Vector2d lo = in.start.head<2>(), hi = lo;
+  if (num_base_dofs != 3) return {lo, hi};
+  for (const auto& c : configurations) {
+    lo = lo.cwiseMin(c.q.head<2>());
+    hi = hi.cwiseMax(c.q.head<2>());
+  }
+  for (const auto& t : in.tasks) {
+    lo = lo.cwiseMin(t.p.head<2>());
+    hi = hi.cwiseMax(t.p.head<2>());
+  }
+  lo.array() -= 2.0;
+  hi.array() += 2.0;
+  return {lo, hi};
+}
+
+// A plan with what is known before planning: the inputs and the options.
+Plan NewPlan(const PlanInputs& in, const PlannerOptions& options) {
+  Plan plan;
+  plan.scene_file = in.scene_file;
+  plan.seed = options.configs.seed;
+  plan.method = options.configs.method;
+  plan.options_json = in.options_json;
+  plan.joint_names = in.model->joint_names();
+  plan.tasks = in.tasks;
+  plan.standoff_m = options.configs.standoff_m;
+  plan.fold = in.fold;
+  plan.motion = options.motion;
+  return plan;
+}
+
+TourSolverOptions TourOptionsFor(const PlannerOptions& options) {
+  TourSolverOptions t;
+  t.joint = options.configs.method != Method::kTwoStage;
+  t.gtsp = options.gtsp;
+  t.seed = options.configs.seed;
+  t.exact_max_clusters = options.exact_max_clusters;
+  t.exact_max_work = options.exact_max_work;
+  t.task_metric = options.task_metric;
+  return t;
+}
+
+MotionFeedbackOptions FeedbackOptionsFor(const PlannerOptions& options) {
+  MotionFeedbackOptions f;
+  f.max_rounds = options.motion_feedback_rounds;
+  f.tolerance = options.motion_feedback_tolerance;
+  f.resolve = options.gtsp;  // re-solves repair the tour: one LNS walk
+  f.resolve.population_size = 1;
+  f.resolve.stagnation_per_cluster = std::min(f.resolve.stagnation_per_cluster, 1.0);
+  return f;
+}
+
+void FillStats(const ConfigGenResult& gen, Plan* plan) {
+  PlanStats& s = plan->stats;
+  s.tasks = static_cast<int>(plan->tasks.size());
+  s.fictitious_tasks = static_cast<int>(plan->fictitious_tasks.size());
+  s.base_candidates = static_cast<int>(plan->base_candidates.size());
+  s.configurations = static_cast<int>(plan->configurations.size()) - 1;
+  s.base_stops = CountBaseStops(plan->tour);
+  s.ik_solves = gen.ik_solves;
 }
 
 }  // namespace
+
+ConfigGenOptions DefaultConfigGenOptions() {
+  ConfigGenOptions c;
+  c.isodata.k_init = 4;
+  c.isodata.l_min = 0.2;
+  c.isodata.alpha = 0.2;
+  c.isodata.metric = DefaultTaskMetric();
+  c.fixed_base_ik.max_attempts = 8;
+  return c;
+}
+
+tasks::TaskMetricOptions DefaultTaskMetric() {
+  tasks::TaskMetricOptions t;
+  t.k_tasks = 0.3;
+  t.kind = tasks::TaskKind::kAxis;
+  return t;
+}
+
+CspaceMetricOptions DefaultPlanMetric() {
+  CspaceMetricOptions m;
+  m.k_config = 1.0;
+  m.k_base = 0.5;
+  m.arm = ArmMetric::kMax;
+  m.profile = TimeProfile::kTrapezoid;
+  // The base moves as a differential drive (rotate, drive, rotate): the metric's base term is that
+  // move's time, which counts the turns that eq. 9's Manhattan term leaves out.
+  const motion::BaseLimits base;
+  m.base = BaseMetric::kRotateDriveRotate;
+  m.base_linear_speed_mps = base.v_lin_mps;
+  m.base_angular_speed_radps = base.w_radps;
+  m.base_linear_accel_mps2 = base.a_lin_mps2;
+  m.base_angular_accel_radps2 = base.alpha_radps2;
+  m.base_reverse = base.reverse;
+  return m;
+}
+
+gtsp::SolverOptions DefaultPlanGtsp() {
+  gtsp::SolverOptions g = gtsp::SolverOptions::Default();
+  // Reproducible: stop on stagnation or iterations; the time limit is only a safety cap.
+  g.time_limit_s = 10.0;
+  g.stagnation_per_cluster = 3;
+  g.max_iterations = 20000;
+  return g;
+}
 
 CspaceMetricOptions ResolveMetricOptions(const robot::RobotModel& model, const PlannerOptions& options,
                                          const Eigen::VectorXd& fold) {
@@ -105,251 +186,121 @@ motion::RobotLimits MotionLimits(const robot::RobotModel& model, const Eigen::Ve
   return l;
 }
 
-Plan MakePlan(const PlanInputs& in, const PlannerOptions& options) {
+Plan MakePlan(const PlanInputs& in, const PlannerOptions& options, const PlanControl& control) {
   MANITOUR_DEMAND(in.model && in.checker);
   const robot::RobotModel& model = *in.model;
   const auto t_total = Clock::now();
-  Plan plan;
-  plan.scene_file = in.scene_file;
-  plan.seed = options.configs.seed;
-  plan.method = options.configs.method;
-  plan.options_json = in.options_json;
-  plan.joint_names = model.joint_names();
-  plan.tasks = in.tasks;
-  plan.standoff_m = options.configs.standoff_m;
-  plan.fold = in.fold;
-  plan.motion = options.motion;
-
+  const auto report = [&control](const char* stage, int done, int total) {
+    if (control.progress) control.progress(stage, done, total);
+  };
+  const auto stopped = [&](const char* stage, Plan* plan) {
+    if (!control.stop()) return false;
+    plan->stats.interrupted = true;
+    plan->stats.interrupted_in = stage;
+    return true;
+  };
+  Plan plan = NewPlan(in, options);
   // Every motion problem seeded by itself: an arc planned twice (motion feedback, then the tour)
   // gets the same path, and a plan does not depend on what the process planned before.
   motion::MotionOptions motion_options = options.motion;
   if (motion_options.path.seed == 0) motion_options.path.seed = DeriveSeed(options.configs.seed, "motion");
-  // Steps 2–6: configurations.
-  ConfigGenResult gen =
-      GenerateConfigurations(model, *in.checker, in.tasks, in.part, options.configs);
+
+  // Steps 2–6: clustering, fictitious tasks, base candidates, reachability (configurations.h).
+  report("configurations", 0, 0);
+  const ConfigGenResult gen = GenerateConfigurations(model, *in.checker, in.tasks, in.part, options.configs);
   plan.fictitious_tasks = gen.fictitious;
   plan.base_candidates = gen.bases;
   plan.unreached = gen.unreached;
   plan.stats.time_s = gen.time_s;
   plan.configurations.push_back({in.start, -1, -1});
-  plan.configurations.insert(plan.configurations.end(), gen.configurations.begin(),
-                             gen.configurations.end());
+  plan.configurations.insert(plan.configurations.end(), gen.configurations.begin(), gen.configurations.end());
+  if (stopped("configurations", &plan)) {
+    FillStats(gen, &plan);
+    return plan;
+  }
 
-  // Step 7: the GTSP instance over the C-space metric. Arc costs are the metric's, except for
-  // the arcs whose motion has been planned (step 9's feedback): those cost the planned duration.
+  // Step 7: the GTSP instance over the C-space metric (arc_costs.h: corrected by motion feedback).
   auto t0 = Clock::now();
   const CspaceMetricOptions mo = ResolveMetricOptions(model, options, in.fold);
   const int nb = mo.base_dofs;
   const CspaceMetric metric(mo);
   std::vector<Eigen::VectorXd> vertex_q;
   for (const Configuration& c : plan.configurations) vertex_q.push_back(c.q);
-  const IndexedCspaceMetric indexed(metric, &vertex_q);
-  const int64_t num_vertices = static_cast<int64_t>(plan.configurations.size());
-  std::unordered_map<int64_t, double> planned;  // key min(u,v)·n + max(u,v): the metric is symmetric
-  auto arc_key = [num_vertices](int u, int v) {
-    return static_cast<int64_t>(std::min(u, v)) * num_vertices + std::max(u, v);
-  };
-  // Planned fold (and, reversed, unfold) moves longer than the metric's fold term: every base
-  // change from or to that vertex makes the same move, so all its base-change arcs pay the excess.
-  std::vector<double> fold_excess;
-  const VertexMetric arc_cost = [&](int u, int v) {
-    if (!planned.empty()) {
-      const auto it = planned.find(arc_key(u, v));
-      if (it != planned.end()) return it->second;
-    }
-    if (!fold_excess.empty() && !indexed.SameBase(u, v)) {
-      return indexed(u, v) + fold_excess[static_cast<size_t>(u)] + fold_excess[static_cast<size_t>(v)];
-    }
-    return indexed(u, v);
-  };
-  std::vector<int> cluster_task;
-  auto instance = std::make_unique<gtsp::Instance>(
-      BuildGtspInstance(plan.configurations, arc_cost, GtspModelOptions{}, &cluster_task));
+  ArcCosts costs(metric, &vertex_q);
+  const TourSolverOptions tso = TourOptionsFor(options);
+  TourSolver solver(plan.configurations, [&costs](int u, int v) { return costs(u, v); }, in.tasks,
+                    StartTask(model, in.start), tso);
   plan.stats.time_s["gtsp_model"] = Since(t0);
-  if (!options.export_gtsp_path.empty()) {
-    // GTSP-LIB weights are integers: the costs in milliseconds, rounded.
-    const int n = instance->num_vertices();
-    std::vector<double> ms(static_cast<size_t>(n) * n, 0.0);
-    for (int u = 0; u < n; ++u) {
-      for (int v = 0; v < n; ++v) {
-        if (u != v) ms[static_cast<size_t>(u) * n + v] = std::round(1000.0 * instance->Cost(u, v));
-      }
-    }
-    const gtsp::Instance rounded =
-        gtsp::Instance::Dense(n, instance->cluster_of_vertex(), std::move(ms));
-    gtsp::WriteGtspLib(rounded, "manitour_plan_ms", options.export_gtsp_path);
-  }
+  if (!options.export_gtsp_path.empty()) WriteGtspMilliseconds(solver.instance(), options.export_gtsp_path);
 
-  // Step 8: the tour (re-solved from the previous tour after each round of motion feedback).
-  const bool joint_gtsp = options.configs.method != Method::kTwoStage;
-  const double exact_work = std::ldexp(1.0, std::max(0, instance->num_clusters() - 1)) *
-                            instance->num_vertices() * static_cast<double>(instance->num_vertices());
-  const bool exact_ok = joint_gtsp && options.exact_max_clusters > 0 &&
-                        instance->num_clusters() <= options.exact_max_clusters &&
-                        exact_work <= options.exact_max_work;
-  // The exact solver's optimal tour of the current instance (nullopt if it gave up).
-  auto solve_exact = [&]() -> std::optional<gtsp::ExactResult> {
-    gtsp::ExactOptions eo;
-    eo.max_clusters = options.exact_max_clusters;
-    gtsp::ExactResult exact = gtsp::SolveExact(*instance, eo);
-    if (!exact.optimal()) return std::nullopt;
-    return exact;
-  };
-  auto solve_tour = [&](const gtsp::Tour* warm, const gtsp::SolverOptions& solver_options) {
-    if (instance->num_clusters() == 1) return gtsp::Tour{0};
-    if (!joint_gtsp) {
-      robot::KinematicsData data(model);
-      tasks::Task start_task;
-      start_task.name = "start";
-      const Eigen::Isometry3d X_WT = robot::ToolPose(model, in.start, &data);
-      start_task.p = X_WT.translation();
-      start_task.q = Eigen::Quaterniond(X_WT.linear());
-      return TwoStageTour(*instance, cluster_task, in.tasks, start_task, options);
-    }
-    gtsp::SolverOptions so = solver_options;
-    so.seed = DeriveSeed(options.configs.seed, "gtsp");
-    return gtsp::Solve(*instance, so, warm).tour;
-  };
+  // Step 8: the tour, proved optimal by the exact solver on small instances.
+  report("gtsp", 0, 1);
   t0 = Clock::now();
-  gtsp::Tour tour = solve_tour(nullptr, options.gtsp);
-  if (exact_ok) {
-    if (const auto exact = solve_exact()) {
+  gtsp::Tour tour = solver.Solve(nullptr, options.gtsp);
+  if (solver.exact_allowed()) {
+    if (const auto exact = solver.SolveExact()) {
       plan.stats.tour_optimal = true;
-      if (exact->cost < gtsp::TourCost(*instance, tour) - 1e-9) tour = exact->tour;
+      if (exact->cost < gtsp::TourCost(solver.instance(), tour) - 1e-9) tour = exact->tour;
     }
   }
   double solve_s = Since(t0);
+  report("gtsp", 1, 1);
 
-  // Step 9: motions.
-  Eigen::Vector2d lo = in.start.head<2>(), hi = lo;
-  if (nb == 3) {
-    for (const auto& c : plan.configurations) {
-      lo = lo.cwiseMin(c.q.head<2>());
-      hi = hi.cwiseMax(c.q.head<2>());
-    }
-    for (const auto& t : in.tasks) {
-      lo = lo.cwiseMin(t.p.head<2>());
-      hi = hi.cwiseMax(t.p.head<2>());
-    }
-    lo.array() -= 2.0;
-    hi.array() += 2.0;
-  }
+  // Step 9: motions, first fed back into the GTSP (motion_feedback.h), then for the tour kept.
+  const auto [lo, hi] = Workspace(in, plan.configurations, nb);
   plan.limits = MotionLimits(model, lo, hi, options.arm_accel, options.prismatic_accel);
-  double motions_s = 0.0;
-  auto stops_of = [&](const std::vector<TourStep>& steps) {
+  const auto steps_of = [&](const gtsp::Tour& t) {
+    return TourSteps(solver.instance(), t, plan.configurations, mo.base_tolerance_m + 1e-9,
+                     mo.base_tolerance_rad + 1e-9, nb);
+  };
+  const auto stops_of = [&](const gtsp::Tour& t) {
     std::vector<motion::TourStop> stops;
-    for (const auto& s : steps) {
+    for (const auto& s : steps_of(t)) {
       stops.push_back({plan.configurations[static_cast<size_t>(s.vertex)].q, s.vertex,
                        s.task >= 0 ? in.tasks[static_cast<size_t>(s.task)].name : ""});
     }
     return stops;
   };
-  auto steps_of = [&](const gtsp::Tour& t) {
-    return TourSteps(*instance, t, plan.configurations, mo.base_tolerance_m + 1e-9,
-                     mo.base_tolerance_rad + 1e-9, nb);
-  };
-  if (options.plan_motions && joint_gtsp && options.motion_feedback_rounds > 0 &&
-      instance->num_clusters() > 1) {
-    // Motion feedback (lazy arc evaluation): plan the motion of every arc of the tour not planned
-    // before; an arc that takes markedly longer than its metric cost (a detour around the part, a
-    // blocked drive) costs its planned duration from then on, and the GTSP is re-solved from the
-    // tour. The tour kept is the one whose arcs, all planned, take the least time.
-    std::unordered_set<int64_t> evaluated;
-    gtsp::SolverOptions light = options.gtsp;  // re-solves repair the tour: one LNS walk
-    light.population_size = 1;
-    light.stagnation_per_cluster = std::min(light.stagnation_per_cluster, 1.0);
-    gtsp::Tour best_tour = tour;
-    double best_cost = std::numeric_limits<double>::infinity();
-    bool proven = false;  // best_tour is optimal for the metric with the planned durations
+  double motions_s = 0.0;
+  if (options.plan_motions && tso.joint && options.motion_feedback_rounds > 0 &&
+      solver.instance().num_clusters() > 1 && !stopped("gtsp", &plan)) {
+    MotionFeedback feedback(*in.checker, plan.limits, in.fold, motion_options, stops_of,
+                            FeedbackOptionsFor(options));
     Progress progress("motion feedback", static_cast<std::size_t>(options.motion_feedback_rounds) + 1);
-    for (int round = 0;; ++round) {
-      progress.Update(static_cast<std::size_t>(round));
-      t0 = Clock::now();
-      const std::vector<motion::TourStop> stops = stops_of(steps_of(tour));
-      int raised = 0;
-      for (size_t k = 1; k < stops.size(); ++k) {
-        const int u = stops[k - 1].vertex, v = stops[k].vertex;
-        if (u == v || !evaluated.insert(arc_key(u, v)).second) continue;
-        const motion::TourMotion arc = motion::PlanTourMotion(
-            *in.checker, plan.limits, in.fold, {stops[k - 1], stops[k]}, motion_options);
-        if (arc.predicted_s > options.motion_feedback_tolerance * indexed(u, v) + 0.01) {
-          planned[arc_key(u, v)] = arc.predicted_s;
-          ++raised;
-        }
-        if (nb > 0 && arc.legs.size() == 3 && arc.legs.front().kind == LegKind::kFold) {
-          // A base change: its fold leg is u's fold move, its unfold leg v's (reversed).
-          if (fold_excess.empty()) fold_excess.assign(plan.configurations.size(), 0.0);
-          const std::pair<int, double> ends[2] = {{u, arc.legs.front().predicted_s},
-                                                  {v, arc.legs.back().predicted_s}};
-          for (const auto& [w, fold_s] : ends) {
-            const double excess = fold_s - indexed.fold_s(w);
-            if (excess > (options.motion_feedback_tolerance - 1.0) * indexed.fold_s(w) + 0.01 &&
-                excess > fold_excess[static_cast<size_t>(w)] + 1e-9) {
-              fold_excess[static_cast<size_t>(w)] = excess;
-              ++raised;
-            }
-          }
-        }
-      }
-      motions_s += Since(t0);
-      // Every arc of `tour` is planned now: its cost with the planned durations is its time.
-      const double cost = CycleCost(tour, arc_cost);
-      if (cost < best_cost - 1e-9) {
-        best_cost = cost;
-        best_tour = tour;
-      }
-      if (round == 0 && raised == 0 && plan.stats.tour_optimal) {
-        proven = true;  // the metric's optimum has no detour
-        break;
-      }
-      if (round >= options.motion_feedback_rounds || (raised == 0 && !exact_ok)) break;
-      t0 = Clock::now();
-      if (raised > 0) {
-        instance = std::make_unique<gtsp::Instance>(
-            BuildGtspInstance(plan.configurations, arc_cost, GtspModelOptions{}, nullptr));
-      }
-      const gtsp::Tour previous = best_tour;
-      gtsp::Tour next = solve_tour(&previous, light);
-      ++plan.stats.motion_feedback_rounds;
-      if (gtsp::TourCost(*instance, next) >= best_cost - 1e-9) {
-        // The heuristic finds nothing better than the best tour: the exact solver decides.
-        const auto exact = exact_ok ? solve_exact() : std::nullopt;
-        if (exact && exact->cost >= best_cost - 1e-9) proven = true;
-        if (!exact || proven) {
-          solve_s += Since(t0);
-          break;
-        }
-        next = exact->tour;
-      }
-      solve_s += Since(t0);
-      tour = std::move(next);
-    }
+    const MotionFeedbackResult fr =
+        feedback.Run(tour, plan.stats.tour_optimal, &costs, &solver, control.stop, [&](int round) {
+          progress.Update(static_cast<std::size_t>(round));
+          report("motion feedback", round, options.motion_feedback_rounds + 1);
+        });
     progress.Finish();
-    tour = best_tour;
-    plan.stats.tour_optimal = proven;
-    plan.stats.motion_feedback_arcs = static_cast<int>(planned.size());
+    tour = fr.tour;
+    plan.stats.tour_optimal = fr.proven;
+    plan.stats.motion_feedback_rounds = fr.resolves;
+    plan.stats.motion_feedback_arcs = costs.planned_arcs();
+    motions_s += fr.motions_s;
+    solve_s += fr.solve_s;
+    if (fr.stopped) {
+      plan.stats.interrupted = true;
+      plan.stats.interrupted_in = "motion feedback";
+    }
   }
   plan.tour = steps_of(tour);
   if (options.plan_motions) {
+    report("motions", 0, 1);
     t0 = Clock::now();
     motion::TourMotion tm =
-        motion::PlanTourMotion(*in.checker, plan.limits, in.fold, stops_of(plan.tour), motion_options);
+        motion::PlanTourMotion(*in.checker, plan.limits, in.fold, stops_of(tour), motion_options);
     plan.legs = std::move(tm.legs);
     plan.motion_failures = std::move(tm.failures);
     plan.stats.motion_time_s = tm.predicted_s;
     motions_s += Since(t0);
+    report("motions", 1, 1);
   }
   // The tour's cost under the C-space metric alone (comparable between methods).
-  plan.stats.tour_cost_s = CycleCost(tour, [&indexed](int u, int v) { return indexed(u, v); });
+  plan.stats.tour_cost_s = CycleCost(tour, [&costs](int u, int v) { return costs.Metric(u, v); });
   plan.stats.time_s["gtsp_solve"] = solve_s;
   if (options.plan_motions) plan.stats.time_s["motions"] = motions_s;
-
-  plan.stats.tasks = static_cast<int>(in.tasks.size());
-  plan.stats.fictitious_tasks = static_cast<int>(plan.fictitious_tasks.size());
-  plan.stats.base_candidates = static_cast<int>(plan.base_candidates.size());
-  plan.stats.configurations = static_cast<int>(plan.configurations.size()) - 1;
-  plan.stats.base_stops = CountBaseStops(plan.tour);
-  plan.stats.ik_solves = gen.ik_solves;
+  FillStats(gen, &plan);
   plan.stats.time_s["total"] = Since(t_total);
   return plan;
 }

@@ -5,10 +5,12 @@
 /// implements it on the MuJoCo scene) and the part's surface; the planner never links MuJoCo.
 
 #include <Eigen/Core>
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "planner/common/collision_checker.h"
+#include "planner/common/stop_condition.h"
 #include "planner/gtsp/solver.h"
 #include "planner/motion/tour_motion.h"
 #include "planner/plan/configurations.h"
@@ -19,16 +21,23 @@
 
 namespace manitour::plan {
 
+/// The defaults of `manitour plan` for a scene file that sets nothing (planner/scene/README.md):
+/// PlannerOptions{} is what the command runs.
+ConfigGenOptions DefaultConfigGenOptions();       ///< ISODATA k_init 4, alpha 0.2, l_min 0.2 m, k_tasks 0.3; 8 fixed-base IK attempts
+tasks::TaskMetricOptions DefaultTaskMetric();      ///< k_tasks 0.3, axis distance
+CspaceMetricOptions DefaultPlanMetric();           ///< trapezoid, rotate-drive-rotate at the motions' base limits, k_base 0.5
+gtsp::SolverOptions DefaultPlanGtsp();             ///< Default() preset, stagnation 3 × clusters, 20,000 iterations, 10 s cap
+
 struct PlannerOptions {
-  ConfigGenOptions configs;  ///< method, seed, threads, n_config, IK, ISODATA, projection
-  /// The C-space metric; joint_velocity_limits and fold are filled from the model and `fold`
-  /// when empty.
-  CspaceMetricOptions metric;
+  ConfigGenOptions configs = DefaultConfigGenOptions();  ///< method, seed, threads, n_config, IK, ISODATA, projection
+  /// The C-space metric; joint_velocity_limits, joint_acceleration_limits and fold are filled from
+  /// the model and `fold` when empty (ResolveMetricOptions).
+  CspaceMetricOptions metric = DefaultPlanMetric();
   /// T-space metric of the two-stage baseline's task order.
-  tasks::TaskMetricOptions task_metric;
+  tasks::TaskMetricOptions task_metric = DefaultTaskMetric();
   /// GTSP solver; its seed is derived from configs.seed. Reproducible: it stops on iterations
   /// (max_iterations) or stagnation; time_limit_s is only a safety cap.
-  gtsp::SolverOptions gtsp = gtsp::SolverOptions::Default();
+  gtsp::SolverOptions gtsp = DefaultPlanGtsp();
   /// Prove the tour optimal with the exact solver when the instance has at most this many clusters
   /// (0 disables). Default 20.
   int exact_max_clusters = 20;
@@ -37,22 +46,30 @@ struct PlannerOptions {
   /// vertices per cluster would take minutes.
   double exact_max_work = 2e9;
   bool plan_motions = true;
-  /// Motion feedback (clustered and naive methods; lazy arc evaluation): the motion of every arc
-  /// of the tour is planned; arcs whose planned duration exceeds tolerance × metric + 10 ms
-  /// (detours the straight-line metric cannot see) cost their planned duration from then on, and
-  /// the GTSP is re-solved from the best tour (one LNS walk); at most this many re-solves (0: the
-  /// metric's tour as is). The tour kept is the one whose planned arcs take the least time.
-  /// A planned fold (or unfold) move longer than the metric's fold term raises every base-change
-  /// arc of its vertex by the excess (they all make that move). Default 8 (airfoil: 258 s of
-  /// motion without, 235 s with; ~10 s of planning).
+  /// Motion feedback (clustered and naive methods; motion_feedback.h): at most this many GTSP
+  /// re-solves with the planned durations of the tour's arcs (0: the metric's tour as is); an arc
+  /// is re-costed when its planned duration exceeds tolerance × metric + 10 ms. Default 8 (airfoil:
+  /// 258 s of motion without, 235 s with; ~10 s of planning).
   int motion_feedback_rounds = 8;
   double motion_feedback_tolerance = 1.01;
-  /// When not empty, the GTSP instance is also written there in GTSP-LIB format.
+  /// When not empty, the GTSP instance is also written there in GTSP-LIB format (costs in ms).
   std::string export_gtsp_path;
   motion::MotionOptions motion;
   /// Arm acceleration limits (rad/s², m/s² for prismatic joints), see motion/tour_motion.h.
   double arm_accel = motion::kDefaultArmAccel;
   double prismatic_accel = motion::kDefaultPrismaticAccel;
+};
+
+/// Progress of a plan: `stage` ("configurations", "gtsp", "motion feedback", "motions"), `done` of
+/// `total` steps (total 0 when unknown). Called on the planning thread.
+using PlanProgress = std::function<void(const std::string& stage, int done, int total)>;
+
+/// How a caller steers a running plan.
+struct PlanControl {
+  /// Checked between stages and feedback rounds (and inside the GTSP solve): when it fires, the
+  /// plan stops early with what it has (Plan::stats.interrupted). Default: never.
+  StopCondition stop;
+  PlanProgress progress;  ///< may be empty
 };
 
 struct PlanInputs {
@@ -66,9 +83,12 @@ struct PlanInputs {
   std::string options_json;  ///< resolved options to record in plan.json
 };
 
-/// Plans. Unreachable tasks are listed in Plan::unreached (the tour covers the rest); motions that
-/// found no path in Plan::motion_failures.
-Plan MakePlan(const PlanInputs& inputs, const PlannerOptions& options);
+/// Plans (DESIGN.md steps 2–9). Unreachable tasks are listed in Plan::unreached (the tour covers
+/// the rest); motions that found no path in Plan::motion_failures. When `control.stop` fires the
+/// plan is returned early with stats.interrupted set: with its best tour and its motions if it had
+/// a tour by then (stats.interrupted_in names the stage), else without a tour (Plan::complete()
+/// false). @throws InputError for invalid options.
+Plan MakePlan(const PlanInputs& inputs, const PlannerOptions& options, const PlanControl& control = {});
 
 /// The C-space metric options of a plan: `options.metric` with what it leaves empty filled from
 /// the model (velocity limits, the acceleration limits of the motions) and from `fold` (a full

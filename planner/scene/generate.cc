@@ -94,8 +94,8 @@ std::string FormatSceneYaml(const GeneratedScene& scene, const std::string& urdf
 std::string RelativePath(const fs::path& target, const fs::path& from_dir) {
   const fs::path t = fs::weakly_canonical(fs::absolute(target));
   const fs::path f = fs::weakly_canonical(fs::absolute(from_dir));
-  // Relative only within a common top-level folder (/work/main/scenes → /work/main/models);
-  // otherwise (/tmp/x → /work/main/…) the absolute path reads better and survives moves of either.
+  // Relative only within a common top-level folder (repo/scenes → repo/models);
+  // otherwise (/tmp/x → /home/me/…) the absolute path reads better and survives moves of either.
   auto first = [](const fs::path& p) { return std::next(p.begin()) == p.end() ? fs::path() : *std::next(p.begin()); };
   const fs::path rel = t.lexically_relative(f);
   if (rel.empty() || first(t) != first(f)) return t.generic_string();

@@ -215,7 +215,6 @@ Scene ParseScene(const std::string& yaml_text, const std::filesystem::path& path
 
 Scene LoadScene(const std::filesystem::path& path) { return ParseScene(ReadFile(path), path); }
 
-const char* ToString(ArmMetric arm) { return arm == ArmMetric::kMax ? "max" : "l2"; }
 const char* ToString(RotationDistance rotation) {
   return rotation == RotationDistance::kAxis ? "axis" : "full";
 }

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/common/metric_kinds.h"
 #include "planner/tasks/task.h"
 
 namespace manitour::scene {
@@ -24,17 +25,15 @@ namespace manitour::scene {
 /// (5-DOF: drilling, deburring, inspection); `kPose` tasks fix the full orientation (6-DOF).
 using TaskKind = tasks::TaskKind;
 
-/// Arm term of the C-space metric (thesis §6.1): the largest velocity-scaled joint difference
-/// (`kMax`, joints move together) or their Euclidean norm (`kL2`).
-enum class ArmMetric { kMax, kL2 };
+/// Terms of the C-space metric (thesis §6.1), shared with the planner.
+using manitour::ArmMetric;
+using manitour::TimeProfile;
+using manitour::ToString;
 
 /// Rotation term of the T-space metric (DESIGN.md "Rotation distance"): the full rotation angle
 /// 2·atan2(‖v‖, |s|) (`kFull`) or the angle between approach (X) axes (`kAxis`).
 enum class RotationDistance { kFull, kAxis };
 
-/// Per-joint times of the C-space metric: velocity only (thesis eq. 10–11) or rest to rest with the
-/// acceleration limits the motions are timed with.
-enum class TimeProfile { kVelocity, kTrapezoid };
 
 struct RobotSpec {
   std::filesystem::path urdf;          ///< required; resolved against the scene folder
@@ -131,7 +130,6 @@ Scene LoadScene(const std::filesystem::path& path);
 /// resolved against its parent folder. @throws InputError as LoadScene.
 Scene ParseScene(const std::string& yaml_text, const std::filesystem::path& path);
 
-const char* ToString(ArmMetric arm);
 const char* ToString(RotationDistance rotation);
 
 }  // namespace manitour::scene

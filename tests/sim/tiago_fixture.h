@@ -6,6 +6,7 @@
 
 #include "planner/robot/robot_model.h"
 #include "sim/scene.h"
+#include "tests/support/mujoco_warnings.h"
 
 namespace manitour::sim::testing {
 

@@ -14,7 +14,7 @@ namespace {
 using testing::RunManitour;
 
 std::string Instance(const std::string& name) {
-  return std::string(MANITOUR_SOURCE_DIR) + "/../shared/instances/gtsplib/GTSPLIB/" + name +
+  return std::string(MANITOUR_SOURCE_DIR) + "/tests/data/gtsplib/" + name +
          ".gtsp";
 }
 

@@ -109,7 +109,9 @@ TEST(GtspLibTest, WriteThenReadGivesTheSameInstance) {
   }
 }
 
-TEST(GtspLibTest, ReadsEveryGtspLibFileUpTo2000Vertices) {
+// tests/data/gtsplib holds at least one file of every edge-weight type and explicit format that
+// GTSP-LIB uses (EUC_2D, CEIL_2D, GEO, GEOM, ATT; FULL_MATRIX, LOWER/UPPER_DIAG_ROW, UPPER_ROW).
+TEST(GtspLibTest, ReadsEveryTestDataFile) {
   const std::filesystem::path dir = std::filesystem::path(testing::GtspLibPath("x")).parent_path();
   int files = 0;
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
@@ -118,7 +120,7 @@ TEST(GtspLibTest, ReadsEveryGtspLibFileUpTo2000Vertices) {
     EXPECT_GE(inst.num_clusters(), 2) << entry.path();
     ++files;
   }
-  EXPECT_GT(files, 100);
+  EXPECT_GE(files, 27);
 }
 
 }  // namespace

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/planar_world.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -13,23 +15,7 @@
 namespace manitour::motion {
 namespace {
 
-// Configuration [x, y, yaw, j1, j2]: the point at (j1, j2) must stay out of the square
-// |j1| < 0.5, |j2| < 0.5 (enlarged by the margin). The base coordinates are free everywhere except in
-// the band 2 < x < 3, |y| < 1, which blocks straight base drives along y = 0.
-class PlanarWorld : public CollisionChecker {
- public:
-  bool IsFree(const Eigen::Ref<const Eigen::VectorXd>& q, CollisionPair* pair) const override {
-    return IsFreeWithMargin(q, 0.0, pair);
-  }
-  bool IsFreeWithMargin(const Eigen::Ref<const Eigen::VectorXd>& q, double margin,
-                        CollisionPair* pair) const override {
-    const double h = 0.5 + margin;
-    bool free = !(std::abs(q[3]) < h && std::abs(q[4]) < h);
-    bool base_free = !(q[0] > 2 - margin && q[0] < 3 + margin && std::abs(q[1]) < 1 + margin);
-    if ((!free || !base_free) && pair) *pair = {free ? "base" : "point", free ? "band" : "wall"};
-    return free && base_free;
-  }
-};
+using testing::PlanarWorld;
 
 RobotLimits Limits() {
   RobotLimits l;

@@ -1,0 +1,105 @@
+#include "planner/plan/motion_feedback.h"
+
+#include <chrono>
+#include <limits>
+#include <utility>
+
+namespace manitour::plan {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double Since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+}  // namespace
+
+double CycleCost(const gtsp::Tour& tour, const std::function<double(int, int)>& cost) {
+  double total = 0.0;
+  for (size_t i = 0; tour.size() > 1 && i < tour.size(); ++i) total += cost(tour[i], tour[(i + 1) % tour.size()]);
+  return total;
+}
+
+MotionFeedback::MotionFeedback(const CollisionChecker& checker, const motion::RobotLimits& limits,
+                               const Eigen::VectorXd& fold, const motion::MotionOptions& motion,
+                               std::function<std::vector<motion::TourStop>(const gtsp::Tour&)> stops_of,
+                               MotionFeedbackOptions options)
+    : checker_(checker),
+      limits_(limits),
+      fold_(fold),
+      motion_(motion),
+      stops_of_(std::move(stops_of)),
+      options_(std::move(options)) {}
+
+int MotionFeedback::PlanNewArcs(const gtsp::Tour& tour, ArcCosts* costs) {
+  const std::vector<motion::TourStop> stops = stops_of_(tour);
+  const double tol = options_.tolerance;
+  int raised = 0;
+  for (size_t k = 1; k < stops.size(); ++k) {
+    const int u = stops[k - 1].vertex, v = stops[k].vertex;
+    if (u == v || !evaluated_.insert(costs->Key(u, v)).second) continue;
+    const motion::TourMotion arc =
+        motion::PlanTourMotion(checker_, limits_, fold_, {stops[k - 1], stops[k]}, motion_);
+    if (arc.predicted_s > tol * costs->Metric(u, v) + 0.01) {
+      costs->SetPlanned(u, v, arc.predicted_s);
+      ++raised;
+    }
+    if (limits_.num_base_dofs > 0 && arc.legs.size() == 3 && arc.legs.front().kind == LegKind::kFold) {
+      // A base change: its fold leg is u's fold move, its unfold leg v's (reversed).
+      const std::pair<int, double> ends[2] = {{u, arc.legs.front().predicted_s},
+                                              {v, arc.legs.back().predicted_s}};
+      for (const auto& [w, fold_s] : ends) {
+        const double excess = fold_s - costs->FoldTerm(w);
+        if (excess > (tol - 1.0) * costs->FoldTerm(w) + 0.01 && costs->RaiseFold(w, excess)) ++raised;
+      }
+    }
+  }
+  return raised;
+}
+
+MotionFeedbackResult MotionFeedback::Run(gtsp::Tour tour, bool tour_optimal, ArcCosts* costs,
+                                         TourSolver* solver, const StopCondition& stop,
+                                         const std::function<void(int)>& on_round) {
+  MotionFeedbackResult r;
+  r.tour = tour;
+  double best_cost = std::numeric_limits<double>::infinity();
+  const auto cost = [costs](int u, int v) { return (*costs)(u, v); };
+  for (int round = 0;; ++round) {
+    if (on_round) on_round(round);
+    if (stop()) {
+      r.stopped = true;
+      break;
+    }
+    auto t0 = Clock::now();
+    const int raised = PlanNewArcs(tour, costs);
+    r.motions_s += Since(t0);
+    // Every arc of `tour` is planned now: its cost with the planned durations is its time.
+    const double tour_cost = CycleCost(tour, cost);
+    if (tour_cost < best_cost - 1e-9) {
+      best_cost = tour_cost;
+      r.tour = tour;
+    }
+    if (round == 0 && raised == 0 && tour_optimal) {
+      r.proven = true;  // the metric's optimum has no detour
+      break;
+    }
+    if (round >= options_.max_rounds || (raised == 0 && !solver->exact_allowed())) break;
+    t0 = Clock::now();
+    if (raised > 0) solver->Rebuild();
+    const gtsp::Tour previous = r.tour;
+    gtsp::Tour next = solver->Solve(&previous, options_.resolve);
+    ++r.resolves;
+    if (gtsp::TourCost(solver->instance(), next) >= best_cost - 1e-9) {
+      // The heuristic finds nothing better than the best tour: the exact solver decides.
+      const auto exact = solver->exact_allowed() ? solver->SolveExact() : std::nullopt;
+      if (exact && exact->cost >= best_cost - 1e-9) r.proven = true;
+      if (!exact || r.proven) {
+        r.solve_s += Since(t0);
+        break;
+      }
+      next = exact->tour;
+    }
+    r.solve_s += Since(t0);
+    tour = std::move(next);
+  }
+  return r;
+}
+
+}  // namespace manitour::plan

@@ -1,0 +1,75 @@
+#pragma once
+/// @file
+/// Motion feedback (DESIGN.md step 9; lazy arc evaluation): the motion of every arc of the tour is
+/// planned; an arc that takes markedly longer than its metric cost (a detour around the part, a
+/// blocked drive) costs its planned duration from then on, a planned fold or unfold longer than the
+/// metric's fold term raises every base-change arc of its vertex, and the GTSP is re-solved from
+/// the best tour. The tour kept is the one whose arcs, all planned, take the least time; on small
+/// instances the exact solver proves it optimal for the updated costs.
+
+#include <functional>
+#include <unordered_set>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "planner/common/collision_checker.h"
+#include "planner/common/stop_condition.h"
+#include "planner/gtsp/instance.h"
+#include "planner/motion/tour_motion.h"
+#include "planner/plan/arc_costs.h"
+#include "planner/plan/tour_solver.h"
+
+namespace manitour::plan {
+
+struct MotionFeedbackOptions {
+  /// GTSP re-solves at most, ≥ 0 (0: plan the first tour's arcs and stop).
+  int max_rounds = 8;
+  /// An arc is re-costed when its planned duration exceeds tolerance × metric + 10 ms.
+  double tolerance = 1.01;
+  /// The re-solves' GTSP options (the planner passes a single LNS walk).
+  gtsp::SolverOptions resolve;
+};
+
+struct MotionFeedbackResult {
+  gtsp::Tour tour;          ///< the best tour, every arc planned
+  bool proven = false;      ///< optimal for the metric with the planned durations
+  int resolves = 0;         ///< GTSP re-solves made
+  double motions_s = 0.0;   ///< time spent planning arcs (s)
+  double solve_s = 0.0;     ///< time spent in GTSP re-solves and exact proofs (s)
+  bool stopped = false;     ///< the stop condition fired before the rounds ended
+};
+
+/// The state of one feedback run: which arcs were planned. Holds references to its inputs, which
+/// must outlive it.
+class MotionFeedback {
+ public:
+  /// `stop_of(step)` gives the motion stop of a tour step; `steps_of(tour)` the steps of a tour.
+  MotionFeedback(const CollisionChecker& checker, const motion::RobotLimits& limits,
+                 const Eigen::VectorXd& fold, const motion::MotionOptions& motion,
+                 std::function<std::vector<motion::TourStop>(const gtsp::Tour&)> stops_of,
+                 MotionFeedbackOptions options);
+
+  /// Runs from `tour` (the metric's tour; `tour_optimal`: proved optimal by the exact solver),
+  /// raising `costs` and rebuilding `solver`'s instance as arcs are planned. `on_round(round)` is
+  /// called before each round.
+  MotionFeedbackResult Run(gtsp::Tour tour, bool tour_optimal, ArcCosts* costs, TourSolver* solver,
+                           const StopCondition& stop, const std::function<void(int)>& on_round);
+
+ private:
+  /// Plans every arc of `tour` not planned before; returns how many costs it raised.
+  int PlanNewArcs(const gtsp::Tour& tour, ArcCosts* costs);
+
+  const CollisionChecker& checker_;
+  const motion::RobotLimits& limits_;
+  const Eigen::VectorXd& fold_;
+  const motion::MotionOptions& motion_;
+  std::function<std::vector<motion::TourStop>(const gtsp::Tour&)> stops_of_;
+  MotionFeedbackOptions options_;
+  std::unordered_set<int64_t> evaluated_;
+};
+
+/// Σ cost(t[i], t[i+1 mod m]) of the closed tour (0 for one vertex).
+double CycleCost(const gtsp::Tour& tour, const std::function<double(int, int)>& cost);
+
+}  // namespace manitour::plan

@@ -1,0 +1,75 @@
+#include "planner/plan/tour_solver.h"
+
+#include <cmath>
+#include <utility>
+
+#include "planner/common/random.h"
+
+namespace manitour::plan {
+
+TourSolver::TourSolver(const std::vector<Configuration>& configurations, VertexMetric cost,
+                       const std::vector<tasks::Task>& tasks, const tasks::Task& start_task,
+                       TourSolverOptions options)
+    : configurations_(configurations),
+      cost_(std::move(cost)),
+      tasks_(tasks),
+      start_task_(start_task),
+      options_(std::move(options)) {
+  instance_ = std::make_unique<gtsp::Instance>(
+      BuildGtspInstance(configurations_, cost_, GtspModelOptions{}, &cluster_task_));
+  const double n = instance_->num_vertices();
+  const double work = std::ldexp(1.0, std::max(0, instance_->num_clusters() - 1)) * n * n;
+  exact_allowed_ = options_.joint && options_.exact_max_clusters > 0 &&
+                   instance_->num_clusters() <= options_.exact_max_clusters &&
+                   work <= options_.exact_max_work;
+}
+
+void TourSolver::Rebuild() {
+  instance_ = std::make_unique<gtsp::Instance>(
+      BuildGtspInstance(configurations_, cost_, GtspModelOptions{}, nullptr));
+}
+
+gtsp::Tour TourSolver::Solve(const gtsp::Tour* warm, const gtsp::SolverOptions& gtsp) const {
+  if (instance_->num_clusters() == 1) return gtsp::Tour{0};
+  if (!options_.joint) return TwoStageTour();
+  gtsp::SolverOptions so = gtsp;
+  so.seed = DeriveSeed(options_.seed, "gtsp");
+  return gtsp::Solve(*instance_, so, warm).tour;
+}
+
+std::optional<gtsp::ExactResult> TourSolver::SolveExact() const {
+  gtsp::ExactOptions eo;
+  eo.max_clusters = options_.exact_max_clusters;
+  gtsp::ExactResult exact = gtsp::SolveExact(*instance_, eo);
+  if (!exact.optimal()) return std::nullopt;
+  return exact;
+}
+
+// A TSP over the tasks in T-space (the start's tool pose stands for the start), then the best
+// configurations for that fixed order (layered shortest path).
+gtsp::Tour TourSolver::TwoStageTour() const {
+  const gtsp::Instance& instance = *instance_;
+  const int m = instance.num_clusters();
+  std::vector<tasks::Task> nodes;
+  for (int c = 0; c < m; ++c) {
+    nodes.push_back(cluster_task_[c] < 0 ? start_task_ : tasks_[static_cast<size_t>(cluster_task_[c])]);
+  }
+  std::vector<double> d(static_cast<size_t>(m) * m, 0.0);
+  for (int i = 0; i < m; ++i) {
+    for (int j = 0; j < m; ++j) {
+      if (i != j) d[static_cast<size_t>(i) * m + j] = tasks::TaskDistance(nodes[i], nodes[j], options_.task_metric);
+    }
+  }
+  std::vector<int> singleton(static_cast<size_t>(m));
+  for (int c = 0; c < m; ++c) singleton[c] = c;
+  const gtsp::Instance tsp = gtsp::Instance::Dense(m, singleton, std::move(d));
+  gtsp::SolverOptions o = options_.gtsp;
+  o.seed = DeriveSeed(options_.seed, "two-stage");
+  const gtsp::SolveResult order = gtsp::Solve(tsp, o);
+  gtsp::Tour tour;
+  for (int c : order.tour) tour.push_back(instance.cluster(c).front());
+  gtsp::OptimizeVertices(instance, tour);
+  return tour;
+}
+
+}  // namespace manitour::plan

@@ -1,0 +1,66 @@
+#pragma once
+/// @file
+/// Step 8 (DESIGN.md): the tour over the plan's GTSP instance. The joint methods (clustered, naive)
+/// solve the GTSP with the heuristic solver and, on instances small enough, prove or improve the
+/// tour with the exact solver; the two-stage baseline (RoboTSP-style) orders the tasks by a TSP in
+/// T-space first and then picks the best configurations for that order. The instance is rebuilt
+/// when the arc costs change (motion feedback) and re-solved from a warm start.
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "planner/gtsp/exact.h"
+#include "planner/gtsp/instance.h"
+#include "planner/gtsp/solver.h"
+#include "planner/plan/gtsp_model.h"
+#include "planner/plan/plan.h"
+#include "planner/tasks/tspace_metric.h"
+
+namespace manitour::plan {
+
+struct TourSolverOptions {
+  bool joint = true;  ///< false: the two-stage baseline's order, then the configurations
+  gtsp::SolverOptions gtsp;  ///< the heuristic; its seed is replaced by one derived from `seed`
+  uint64_t seed = 1;
+  /// Exact proof when the instance has at most this many clusters (0: never) and at most this much
+  /// work, 2^(clusters − 1) · vertices² (see PlannerOptions).
+  int exact_max_clusters = 20;
+  double exact_max_work = 2e9;
+  tasks::TaskMetricOptions task_metric;  ///< the two-stage baseline's T-space metric
+};
+
+class TourSolver {
+ public:
+  /// Builds the instance over `configurations` (vertex 0 the start) with `cost`. `tasks` are the
+  /// plan's tasks and `start_task` the start's tool pose (the two-stage baseline's TSP nodes).
+  /// The references must outlive the solver.
+  TourSolver(const std::vector<Configuration>& configurations, VertexMetric cost,
+             const std::vector<tasks::Task>& tasks, const tasks::Task& start_task,
+             TourSolverOptions options);
+
+  const gtsp::Instance& instance() const { return *instance_; }
+  /// True when the exact solver is tried on this instance (joint method, small enough).
+  bool exact_allowed() const { return exact_allowed_; }
+
+  /// The heuristic tour (or the two-stage one), from `warm` when given, with `gtsp` options.
+  gtsp::Tour Solve(const gtsp::Tour* warm, const gtsp::SolverOptions& gtsp) const;
+  /// The exact solver's optimal tour of the current instance, nullopt when it gave up.
+  std::optional<gtsp::ExactResult> SolveExact() const;
+  /// Rebuilds the instance after the arc costs changed.
+  void Rebuild();
+
+ private:
+  gtsp::Tour TwoStageTour() const;
+
+  const std::vector<Configuration>& configurations_;
+  VertexMetric cost_;
+  const std::vector<tasks::Task>& tasks_;
+  tasks::Task start_task_;
+  TourSolverOptions options_;
+  std::unique_ptr<gtsp::Instance> instance_;
+  std::vector<int> cluster_task_;
+  bool exact_allowed_ = false;
+};
+
+}  // namespace manitour::plan

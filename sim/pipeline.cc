@@ -1,0 +1,95 @@
+#include "sim/pipeline.h"
+
+#include <algorithm>
+#include <filesystem>
+
+#include "planner/common/atomic_file.h"
+#include "planner/plan/plan_io.h"
+#include "planner/report/html_report.h"
+#include "sim/replay_io.h"
+
+namespace manitour::sim {
+
+nlohmann::json CompareRow(const plan::Plan& p, const nlohmann::json& replay) {
+  return {{"method", plan::ToString(p.method)},
+          {"configurations", p.stats.configurations},
+          {"base_candidates", p.stats.base_candidates},
+          {"base_stops", p.stats.base_stops},
+          {"unreached_tasks", p.unreached.size()},
+          {"time_s", p.stats.time_s.at("total")},
+          {"tour_cost_s", p.stats.tour_cost_s},
+          {"motion_time_s", p.stats.motion_time_s},
+          {"measured_time_s", replay["measured_time_s"]},
+          {"collisions", replay["collisions"]}};
+}
+
+nlohmann::json ReplayAndReport(const SceneSetup& setup, const plan::Plan& plan, const ReplayOutputs& out,
+                               const nlohmann::json& other_rows, nlohmann::json* rows) {
+  PlanReplayOptions o;
+  o.video_path = out.video;
+  o.frames_dir = out.frames_dir;
+  o.render.fast = out.fast;
+  o.fps = out.fps;
+  o.follow_robot = out.follow;
+  const PlanReplay replay = ReplayPlan(setup, plan, o);
+  const nlohmann::json j = ReplayJson(replay, o);
+  std::string json_path = out.replay_json;
+  if (json_path.empty() && !out.report_dir.empty()) json_path = out.report_dir + "/replay.json";
+  if (!json_path.empty()) WriteFileAtomic(json_path, j.dump(1) + "\n");
+  nlohmann::json compare = nullptr;
+  if (!other_rows.is_null()) {
+    compare = nlohmann::json::array({CompareRow(plan, j)});
+    for (const auto& r : other_rows) compare.push_back(r);
+    if (rows) *rows = compare;
+  }
+  if (!out.report_dir.empty()) {
+    report::ReportInputs in;
+    in.title = "manitour: " + plan.scene_file;
+    in.plan = plan::PlanToJson(plan);
+    in.replay = j;
+    if (!compare.is_null()) in.compare = {{"compare", compare}};
+    const auto& vertices = setup.part->mesh().vertices;
+    const size_t step = std::max<size_t>(1, vertices.size() / 3000);
+    for (size_t i = 0; i < vertices.size(); i += step) in.part_points.push_back(vertices[i].head<2>());
+    for (const auto& f : replay.keyframes) {
+      in.key_frames.emplace_back(std::filesystem::path(f).filename().string(), f);
+    }
+    if (!out.video.empty()) in.video = std::filesystem::relative(out.video, out.report_dir).string();
+    report::WriteReport(out.report_dir + "/report.html", in);
+  }
+  return j;
+}
+
+namespace {
+bool Clean(const plan::Plan& p, const nlohmann::json& replay) {
+  return p.unreached.empty() && p.motion_failures.empty() && replay["collisions"].get<int>() == 0;
+}
+}  // namespace
+
+Comparison CompareMethods(const SceneSetup& setup, const plan::PlannerOptions& options,
+                          const plan::Plan& main, const ReplayOutputs& main_outputs,
+                          const std::string& baselines_dir, const std::string& compare_json) {
+  Comparison c;
+  nlohmann::json baselines = nlohmann::json::array();
+  for (plan::Method m : {plan::Method::kNaive, plan::Method::kTwoStage}) {
+    plan::PlannerOptions o = options;
+    o.configs.method = m;
+    const plan::Plan p = PlanScene(setup, o);
+    const std::string dir = baselines_dir + "/" + plan::ToString(m);
+    plan::WritePlan(dir + "/plan.json", p);
+    ReplayOutputs ro;
+    ro.replay_json = dir + "/replay.json";
+    const nlohmann::json replay = ReplayAndReport(setup, p, ro);
+    c.all_clean = c.all_clean && Clean(p, replay);
+    baselines.push_back(CompareRow(p, replay));
+  }
+  // The main plan's replay goes last: its report carries the whole table.
+  c.replay = ReplayAndReport(setup, main, main_outputs, baselines, &c.rows);
+  c.all_clean = c.all_clean && Clean(main, c.replay);
+  nlohmann::json result = {{"compare", c.rows}};
+  if (!main_outputs.report_dir.empty()) result["report"] = main_outputs.report_dir + "/report.html";
+  WriteFileAtomic(compare_json, result.dump(1) + "\n");
+  return c;
+}
+
+}  // namespace manitour::sim

@@ -1,0 +1,130 @@
+#include "planner/plan/motion_feedback.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include "planner/plan/gtsp_model.h"
+#include "tests/support/planar_world.h"
+
+namespace manitour::plan {
+namespace {
+
+// The point (j1, j2) must stay out of the square |j1|, |j2| < 0.5: an arm move whose straight line
+// crosses it takes a detour the metric does not see.
+using SquareWorld = testing::PlanarWorld;
+
+Eigen::VectorXd Q(double j1, double j2) {
+  Eigen::VectorXd q(5);
+  q << 0, 0, 0, j1, j2;
+  return q;
+}
+
+struct Problem {
+  Problem() {
+    limits.num_base_dofs = 3;
+    limits.lower = Eigen::VectorXd::Constant(5, -5.0);
+    limits.upper = Eigen::VectorXd::Constant(5, 5.0);
+    limits.v_max = Eigen::VectorXd::Constant(5, 1.0);
+    limits.a_max = Eigen::VectorXd::Constant(5, 2.0);
+    fold = Q(-1, -1);
+    motion.path.seed = 7;
+    CspaceMetricOptions mo;
+    mo.joint_velocity_limits = Eigen::Vector2d(1, 1);
+    mo.joint_acceleration_limits = Eigen::Vector2d(2, 2);
+    mo.profile = TimeProfile::kTrapezoid;
+    mo.fold = Eigen::Vector2d(-1, -1);
+    metric = std::make_unique<CspaceMetric>(mo);
+    // Start at (−1, 1); task 0 at (1, 1); task 1 at (1, −1) or (−1, −1); task 2 at (0, 1.2) or (0, −1.2).
+    configurations = {{Q(-1, 1), -1, -1}, {Q(1, 1), 0, 0},  {Q(1, -1), 1, 0},
+                      {Q(-1, -1), 1, 0},  {Q(0, 1.2), 2, 0}, {Q(0, -1.2), 2, 0}};
+    for (const auto& c : configurations) q.push_back(c.q);
+    tasks.resize(3);
+    for (int i = 0; i < 3; ++i) tasks[i].name = "t" + std::to_string(i);
+  }
+  SquareWorld world;
+  motion::RobotLimits limits;
+  Eigen::VectorXd fold;
+  motion::MotionOptions motion;
+  std::unique_ptr<CspaceMetric> metric;
+  std::vector<Configuration> configurations;
+  std::vector<Eigen::VectorXd> q;
+  std::vector<tasks::Task> tasks;
+};
+
+TEST(MotionFeedbackTest, KeepsATourWhoseArcsArePlannedAndProvesItOptimalForTheUpdatedCosts) {
+  Problem p;
+  ArcCosts costs(*p.metric, &p.q);
+  TourSolverOptions so;
+  so.gtsp.max_iterations = 200;
+  TourSolver solver(p.configurations, [&costs](int u, int v) { return costs(u, v); }, p.tasks,
+                    tasks::Task{}, so);
+  ASSERT_TRUE(solver.exact_allowed());
+  const auto exact = solver.SolveExact();
+  ASSERT_TRUE(exact.has_value());
+  const auto stops_of = [&](const gtsp::Tour& t) {
+    std::vector<motion::TourStop> stops;
+    for (const auto& s : TourSteps(solver.instance(), t, p.configurations, 1e-6, 1e-6, 3)) {
+      stops.push_back({p.configurations[static_cast<size_t>(s.vertex)].q, s.vertex, ""});
+    }
+    return stops;
+  };
+  MotionFeedbackOptions fo;
+  fo.max_rounds = 6;
+  fo.resolve.max_iterations = 200;
+  MotionFeedback dut(p.world, p.limits, p.fold, p.motion, stops_of, fo);
+  int rounds_seen = 0;
+  const MotionFeedbackResult r =
+      dut.Run(exact->tour, true, &costs, &solver, StopCondition{}, [&](int) { ++rounds_seen; });
+  EXPECT_FALSE(r.stopped);
+  EXPECT_GE(rounds_seen, 1);
+  // Some straight line of the first tour or of a later one crosses the square: at least one arc
+  // now costs its (longer) planned duration.
+  ASSERT_GE(costs.planned_arcs(), 1);
+  // The kept tour costs no more, with the planned durations, than the exact optimum of the final
+  // costs (it is that optimum when proven).
+  solver.Rebuild();
+  const auto final_exact = solver.SolveExact();
+  ASSERT_TRUE(final_exact.has_value());
+  const double kept = CycleCost(r.tour, [&costs](int u, int v) { return costs(u, v); });
+  if (r.proven) {
+    EXPECT_NEAR(kept, final_exact->cost, 1e-9);
+  }
+  EXPECT_GE(kept, final_exact->cost - 1e-9);
+  // Every arc of the kept tour was planned: planning it again changes no cost.
+  for (size_t i = 0; i < r.tour.size(); ++i) {
+    const int u = r.tour[i], v = r.tour[(i + 1) % r.tour.size()];
+    const motion::TourMotion arc =
+        motion::PlanTourMotion(p.world, p.limits, p.fold,
+                               {{p.q[static_cast<size_t>(u)], u, ""}, {p.q[static_cast<size_t>(v)], v, ""}},
+                               p.motion);
+    EXPECT_LE(arc.predicted_s, std::max(costs(u, v), 1.01 * costs.Metric(u, v) + 0.01) + 1e-9)
+        << "arc " << u << "-" << v;
+  }
+}
+
+TEST(MotionFeedbackTest, AFiredStopConditionEndsBeforeAnyArcIsPlanned) {
+  Problem p;
+  ArcCosts costs(*p.metric, &p.q);
+  TourSolver solver(p.configurations, [&costs](int u, int v) { return costs(u, v); }, p.tasks,
+                    tasks::Task{}, TourSolverOptions{});
+  const gtsp::Tour tour = solver.SolveExact()->tour;
+  MotionFeedback dut(p.world, p.limits, p.fold, p.motion,
+                     [](const gtsp::Tour&) { return std::vector<motion::TourStop>{}; }, {});
+  const MotionFeedbackResult r = dut.Run(tour, false, &costs, &solver, StopCondition::After(0), {});
+  EXPECT_TRUE(r.stopped);
+  EXPECT_EQ(r.tour, tour);
+  EXPECT_EQ(costs.planned_arcs(), 0);
+}
+
+TEST(MotionFeedbackTest, CycleCostClosesTheTour) {
+  const auto cost = [](int u, int v) { return 10.0 * u + v; };
+  EXPECT_EQ(CycleCost({}, cost), 0.0);
+  EXPECT_EQ(CycleCost({3}, cost), 0.0);
+  EXPECT_EQ(CycleCost({0, 1, 2}, cost), 1.0 + 12.0 + 20.0);
+}
+
+}  // namespace
+}  // namespace manitour::plan

@@ -1,0 +1,63 @@
+// Ctrl-C on `manitour plan`: the command stops early, exits 130 and says whether it wrote the best
+// plan so far (then a complete, readable plan.json) or nothing (then no plan.json at all).
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <regex>
+#include <string>
+#include <sys/wait.h>
+
+#include "planner/plan/plan_io.h"
+
+namespace manitour {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string Run(const std::string& cmd) {
+  std::string out;
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  if (!pipe) return out;
+  std::array<char, 4096> buf;
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) out.append(buf.data(), n);
+  ::pclose(pipe);
+  return out;
+}
+
+void InterruptAfter(double seconds, const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("manitour_interrupt_" + name);
+  fs::remove_all(dir);
+  const std::string cmd = "sh -c '" + std::string(MANITOUR_BINARY_DIR) +
+                          "/manitour plan scenes/airfoil-small/scene.yaml --out " + dir.string() +
+                          " 2>&1 & pid=$!; sleep " + std::to_string(seconds) +
+                          "; kill -INT $pid; wait $pid; echo \"exit=$?\"'";
+  const std::string out = Run(cmd);
+  SCOPED_TRACE(out);
+  EXPECT_NE(out.find("exit=130"), std::string::npos);
+  std::smatch m;
+  const bool wrote = std::regex_search(out, m, std::regex("interrupted during [a-z ]+: wrote the best plan so far"));
+  const bool nothing = std::regex_search(out, m, std::regex("interrupted during [a-z ]+: no tour yet, nothing written"));
+  EXPECT_NE(wrote, nothing) << "exactly one of the two outcomes must be reported";
+  EXPECT_EQ(fs::exists(dir / "plan.json"), wrote);
+  if (wrote) {
+    const plan::Plan p = plan::ReadPlan(dir / "plan.json");
+    EXPECT_TRUE(p.complete());
+    EXPECT_TRUE(p.stats.interrupted);
+  }
+  // Nothing half-written: no temporary files left beside the outputs.
+  if (fs::exists(dir)) {
+    for (const auto& e : fs::directory_iterator(dir)) {
+      EXPECT_EQ(e.path().filename(), "plan.json") << e.path();
+    }
+  }
+}
+
+TEST(InterruptTest, EarlyInterruptWritesNothingOrAWholePlanAndSaysWhich) { InterruptAfter(0.8, "early"); }
+
+TEST(InterruptTest, LateInterruptWritesNothingOrAWholePlanAndSaysWhich) { InterruptAfter(3.0, "late"); }
+
+}  // namespace
+}  // namespace manitour
