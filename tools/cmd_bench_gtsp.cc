@@ -73,10 +73,13 @@ int RunBenchGtsp(int argc, char** argv) {
   double per_cluster_s = 0.02;
   int seeds = 3, threads = 1;
   std::string table, mode = "default";
-  bool json = false, full_budget = false;
+  bool json = false, full_budget = false, cpu_time = false;
   app.add_flag("--full-budget", full_budget, "do not stop a run when it reaches the known optimum");
   app.add_option("FILES", files, "GTSP-LIB instances")->required();
   app.add_option("--time-limit-per-cluster", per_cluster_s, "seconds per cluster (budget)");
+  app.add_flag("--cpu-time", cpu_time,
+               "the budget counts the CPU time of the search threads, not the wall clock (for a "
+               "shared machine)");
   app.add_option("--seeds", seeds,
                  "runs per instance, seeds 1..K (default 3); the table shows the mean gap, the "
                  "worst gap over the seeds and the mean time");
@@ -121,6 +124,7 @@ int RunBenchGtsp(int argc, char** argv) {
       o.time_limit_s = per_cluster_s * instance.num_clusters();
       o.seed = static_cast<uint64_t>(s);
       o.num_threads = threads;
+      o.cpu_time = cpu_time;
       if (opt >= 0.0 && !full_budget) o.target_cost = opt;
       const gtsp::SolveResult r = gtsp::Solve(instance, o);
       if (!gtsp::IsValidTour(instance, r.tour)) throw std::runtime_error("invalid tour on " + name);
@@ -132,7 +136,8 @@ int RunBenchGtsp(int argc, char** argv) {
                       {"cost", r.cost},
                       {"time_s", r.time_s},
                       {"best_time_s", r.best_time_s},
-                      {"iterations", r.iterations}});
+                      {"iterations", r.iterations},
+                      {"stop", gtsp::ToString(r.stop)}});
     }
     const double mean_cost = cost_sum / seeds;
     const double gap = opt > 0.0 ? 100.0 * (mean_cost - opt) / opt : 0.0;
@@ -170,13 +175,14 @@ int RunBenchGtsp(int argc, char** argv) {
     j["time_limit_per_cluster_s"] = per_cluster_s;
     j["seeds"] = seeds;
     j["threads"] = threads;
+    j["cpu_time"] = cpu_time;
     std::cout << j.dump() << "\n";
   } else {
     std::printf(
         "mean gap %.4f %%, worst run %.4f %%, mean time %.3f s (%d instances, %d seeds, "
-        "%.4f s per cluster, %d thread(s))\n",
+        "%.4f %s s per cluster, %d thread(s))\n",
         mean_gap, worst_gap, mean_time, static_cast<int>(files.size()), seeds, per_cluster_s,
-        threads);
+        cpu_time ? "CPU" : "wall-clock", threads);
   }
   return 0;
 }

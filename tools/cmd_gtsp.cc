@@ -4,6 +4,7 @@
 
 #include "planner/common/atomic_file.h"
 #include "planner/common/error.h"
+#include "planner/common/stop_condition.h"
 #include "planner/gtsp/gtsplib.h"
 #include "planner/gtsp/solver.h"
 #include "planner/gtsp/transform.h"
@@ -68,7 +69,10 @@ int RunGtspSolve(int argc, char** argv) {
     const std::string why = gtsp::TourProblem(instance, warm);
     if (!why.empty()) throw InputError(warm_path + ": not a tour of " + file + ": " + why);
   }
-  const gtsp::SolveResult r = gtsp::Solve(instance, options, warm_path.empty() ? nullptr : &warm);
+  // Ctrl-C (SIGINT) or SIGTERM ends the search with the best tour so far; a second one kills.
+  InstallInterruptHandler();
+  const gtsp::SolveResult r = gtsp::Solve(instance, options, warm_path.empty() ? nullptr : &warm,
+                                          StopCondition::OnInterrupt());
   if (!tour_out.empty()) {
     std::string text = "NAME : " + instance.name +
                        ".tour\nTYPE : TOUR\nDIMENSION : " + std::to_string(r.tour.size()) +
@@ -90,6 +94,8 @@ int RunGtspSolve(int argc, char** argv) {
     j["iterations"] = r.iterations;
     j["initial_cost"] = r.initial_cost;
     j["stop"] = gtsp::ToString(r.stop);
+    j["interrupted"] = r.stop == gtsp::StopReason::kInterrupted;
+    j["hit_time_limit"] = r.hit_time_limit;
     j["symmetric"] = instance.symmetric();
     std::cout << j.dump() << "\n";
   } else {
@@ -97,9 +103,12 @@ int RunGtspSolve(int argc, char** argv) {
               << instance.num_vertices() << " vertices\ncost " << r.cost << " (first tour "
               << r.initial_cost << ") after " << r.iterations << " iterations in " << r.time_s
               << " s (best at " << r.best_time_s << " s), stop: " << gtsp::ToString(r.stop)
-              << "\ntour:";
+              << (r.hit_time_limit ? " (the time cap was hit)" : "") << "\ntour:";
     for (int v : one_based) std::cout << " " << v;
     std::cout << "\n";
+    if (r.stop == gtsp::StopReason::kInterrupted) {
+      std::cout << "interrupted: the best tour found before the signal\n";
+    }
   }
   return 0;
 }

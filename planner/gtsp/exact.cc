@@ -6,7 +6,8 @@
 
 namespace manitour::gtsp {
 
-ExactResult SolveExact(const Instance& instance, const ExactOptions& options) {
+ExactResult SolveExact(const Instance& instance, const ExactOptions& options,
+                       const StopCondition& stop) {
   ExactResult result;
   const int m = instance.num_clusters();
   if (m > options.max_clusters || m > 30) return result;
@@ -49,6 +50,11 @@ ExactResult SolveExact(const Instance& instance, const ExactOptions& options) {
       dp[(std::size_t{1} << bit_of[i]) * width + i] = instance.Cost(s, verts[i]);
     }
     for (std::size_t mask = 1; mask < masks; ++mask) {
+      if ((mask & 4095) == 0 && !stop.never() && stop()) {
+        result.status = ExactResult::Status::kInterrupted;
+        result.tour.clear();
+        return result;
+      }
       const double* row = &dp[mask * width];
       for (int b = 0; b < k; ++b) {
         if (!(mask >> b & 1)) continue;

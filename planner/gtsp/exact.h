@@ -5,6 +5,7 @@
 /// Used to prove optimality in tests and on small plans.
 #include <cstdint>
 
+#include "planner/common/stop_condition.h"
 #include "planner/gtsp/instance.h"
 
 namespace manitour::gtsp {
@@ -17,14 +18,17 @@ struct ExactOptions {
 };
 
 struct ExactResult {
-  enum class Status { kOptimal, kTooLarge };
+  /// kInterrupted: the StopCondition fired before the proof (no tour).
+  enum class Status { kOptimal, kTooLarge, kInterrupted };
   Status status = Status::kTooLarge;
   Tour tour;          ///< an optimal tour when status == kOptimal
   double cost = 0.0;  ///< its cost
   bool optimal() const { return status == Status::kOptimal; }
 };
 
-/// Solves `instance` to optimality, or returns kTooLarge without work if it exceeds the limits.
-ExactResult SolveExact(const Instance& instance, const ExactOptions& options = {});
+/// Solves `instance` to optimality, or returns kTooLarge without work if it exceeds the limits, or
+/// kInterrupted (without a tour) soon after `stop` fires (checked every few thousand subsets).
+ExactResult SolveExact(const Instance& instance, const ExactOptions& options = {},
+                       const StopCondition& stop = {});
 
 }  // namespace manitour::gtsp

@@ -8,23 +8,53 @@
 #include <random>
 #include <vector>
 
+#include "planner/common/stop_condition.h"
 #include "planner/gtsp/instance.h"
 
 namespace manitour::gtsp::internal {
 
-/// A wall-clock deadline plus an optional shared stop flag (set when another thread hit the
-/// target).
+/// Why the threads of one Solve() stop, shared by them.
+struct StopState {
+  std::atomic<bool> stop{false};         ///< every thread: return now with the best tour
+  std::atomic<bool> timed_out{false};    ///< the time cap cut a step short somewhere
+  std::atomic<bool> interrupted{false};  ///< the caller's StopCondition fired
+};
+
+/// CPU time used by the calling thread, in seconds (CLOCK_THREAD_CPUTIME_ID).
+double ThreadCpuSeconds();
+
+/// A time cap — on the wall clock, or on the CPU time of the thread that evaluates it — plus the
+/// shared stop state and, on the caller's thread only, the caller's StopCondition (so its
+/// callback runs on the thread that called Solve()).
 class Deadline {
  public:
   using Clock = std::chrono::steady_clock;
-  Deadline(Clock::time_point end, const std::atomic<bool>* stop) : end_(end), stop_(stop) {}
+  Deadline(Clock::time_point end, StopState* state, const StopCondition* user = nullptr)
+      : end_(end), state_(state), user_(user != nullptr && !user->never() ? user : nullptr) {}
+  /// Expires once ThreadCpuSeconds() (on the evaluating thread) reaches `cpu_end_s`.
+  static Deadline OnThreadCpu(double cpu_end_s, StopState* state, const StopCondition* user) {
+    Deadline d(Clock::time_point::max(), state, user);
+    d.cpu_end_s_ = cpu_end_s;
+    return d;
+  }
   bool Expired() const {
-    return (stop_ && stop_->load(std::memory_order_relaxed)) || Clock::now() >= end_;
+    if (state_ && state_->stop.load(std::memory_order_relaxed)) return true;
+    if (cpu_end_s_ >= 0.0 ? ThreadCpuSeconds() >= cpu_end_s_ : Clock::now() >= end_) {
+      if (state_) state_->timed_out.store(true), state_->stop.store(true);
+      return true;
+    }
+    if (user_ && (*user_)()) {
+      if (state_) state_->interrupted.store(true), state_->stop.store(true);
+      return true;
+    }
+    return false;
   }
 
  private:
   Clock::time_point end_;
-  const std::atomic<bool>* stop_;
+  double cpu_end_s_ = -1.0;  // < 0: the wall clock
+  StopState* state_;
+  const StopCondition* user_;
 };
 
 /// The planar centroids of the clusters (the mean of their vertices' Instance::points()) and

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <ctime>
 #include <limits>
 #include <thread>
 
@@ -37,12 +38,15 @@ struct ChainSetup {
   const SolverOptions* options;
   const Tour* warm;
   Clock::time_point start;
+  double cpu_start_s;  // ThreadCpuSeconds() of the caller's thread at the start
   double time_limit_s;
+  int64_t iteration_limit;  // 0: none (the acceptance schedule then follows the clock)
   int64_t stagnation_limit;
   int64_t restart_limit;
   int population;            // 1: a single LNS walk
   int64_t child_iterations;  // LNS iterations per population member
-  std::atomic<bool>* stop_flag;
+  internal::StopState* stop_state;
+  const StopCondition* user_stop;  // evaluated by chain 0 only (the caller's thread)
   const internal::ClusterNeighbors* neighbors;
 };
 
@@ -52,14 +56,22 @@ constexpr int kLargeClusters = 1500;
 // Up to this many clusters the automatic population size is 12; above, a single LNS walk.
 constexpr int kAutoPopulationClusters = 1500;
 
-ChainResult RunChain(const ChainSetup& s, uint64_t seed) {
+ChainResult RunChain(const ChainSetup& s, uint64_t seed, bool caller_thread) {
   const Instance& inst = *s.instance;
   const SolverOptions& o = *s.options;
   const int m = inst.num_clusters();
   std::mt19937_64 rng(seed);
-  const Deadline deadline(s.start + std::chrono::duration_cast<Clock::duration>(
-                                        std::chrono::duration<double>(s.time_limit_s)),
-                          s.stop_flag);
+  const StopCondition* user = caller_thread ? s.user_stop : nullptr;
+  // With CPU time, the caller's thread counts from Solve()'s start, another from its own.
+  const double cpu_start = caller_thread ? s.cpu_start_s : internal::ThreadCpuSeconds();
+  const Deadline deadline =
+      o.cpu_time ? Deadline::OnThreadCpu(cpu_start + s.time_limit_s, s.stop_state, user)
+                 : Deadline(s.start + std::chrono::duration_cast<Clock::duration>(
+                                          std::chrono::duration<double>(s.time_limit_s)),
+                            s.stop_state, user);
+  auto elapsed_s = [&]() {
+    return o.cpu_time ? internal::ThreadCpuSeconds() - cpu_start : Seconds(s.start, Clock::now());
+  };
   internal::LocalSearch local(inst, *s.neighbors);
   internal::LnsWalk walk(inst, *s.neighbors, local, o.max_removal_fraction, s.restart_limit);
   ChainResult r;
@@ -89,10 +101,10 @@ ChainResult RunChain(const ChainSetup& s, uint64_t seed) {
   auto stopped = [&]() {
     if (o.target_cost >= 0.0 && r.best_cost <= o.target_cost + eps) {
       r.stop = StopReason::kTargetReached;
-      if (s.stop_flag) s.stop_flag->store(true);
+      s.stop_state->stop.store(true);
       return true;
     }
-    if (o.max_iterations > 0 && r.iterations >= o.max_iterations) {
+    if (s.iteration_limit > 0 && r.iterations >= s.iteration_limit) {
       r.stop = StopReason::kIterationLimit;
       return true;
     }
@@ -113,9 +125,9 @@ ChainResult RunChain(const ChainSetup& s, uint64_t seed) {
       ++r.iterations;
       ++since_best;
       const double progress =
-          o.max_iterations > 0
-              ? static_cast<double>(r.iterations) / static_cast<double>(o.max_iterations)
-              : Seconds(s.start, Clock::now()) / s.time_limit_s;
+          s.iteration_limit > 0
+              ? static_cast<double>(r.iterations) / static_cast<double>(s.iteration_limit)
+              : elapsed_s() / s.time_limit_s;
       const double threshold = o.initial_threshold * std::max(0.0, 1.0 - progress);
       if (walk.Step(rng, threshold, deadline)) offer(walk.best(), walk.best_cost());
     }
@@ -166,13 +178,23 @@ ChainResult RunChain(const ChainSetup& s, uint64_t seed) {
 
 }  // namespace
 
-SolveResult Solve(const Instance& instance, const SolverOptions& options, const Tour* warm_start) {
+namespace internal {
+double ThreadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+}  // namespace internal
+
+SolveResult Solve(const Instance& instance, const SolverOptions& options, const Tour* warm_start,
+                  const StopCondition& stop) {
   options.Validate();
   if (warm_start) {
     const std::string why = TourProblem(instance, *warm_start);
     if (!why.empty()) throw InputError("warm start: " + why);
   }
   const Clock::time_point start = Clock::now();
+  const double cpu_start_s = internal::ThreadCpuSeconds();
   const int m = instance.num_clusters();
   SolveResult result;
   if (m <= 2) {
@@ -192,8 +214,15 @@ SolveResult Solve(const Instance& instance, const SolverOptions& options, const 
   setup.options = &options;
   setup.warm = warm_start;
   setup.start = start;
+  setup.cpu_start_s = cpu_start_s;
   setup.time_limit_s =
       options.time_limit_s > 0.0 ? options.time_limit_s : options.time_per_cluster_s * m;
+  setup.iteration_limit =
+      options.max_iterations > 0
+          ? options.max_iterations
+          : (options.iterations_per_cluster > 0.0
+                 ? std::max<int64_t>(1000, std::llround(options.iterations_per_cluster * m))
+                 : 0);
   setup.stagnation_limit =
       options.stagnation_iterations > 0
           ? options.stagnation_iterations
@@ -205,21 +234,28 @@ SolveResult Solve(const Instance& instance, const SolverOptions& options, const 
                                                  : (m <= kAutoPopulationClusters ? 12 : 1);
   setup.child_iterations =
       options.child_iterations > 0 ? options.child_iterations : std::max<int64_t>(20, m / 2);
-  std::atomic<bool> stop_flag(false);
-  setup.stop_flag = &stop_flag;
+  internal::StopState state;
+  setup.stop_state = &state;
+  setup.user_stop = &stop;
 
+  // The candidate lists may take a quarter of the time cap; without them the moves scan the tour.
+  internal::StopState neighbors_state;
   const internal::ClusterNeighbors neighbors = internal::ComputeNeighbors(
       instance, options.neighbors,
-      Deadline(start + std::chrono::duration_cast<Clock::duration>(
-                           std::chrono::duration<double>(0.25 * setup.time_limit_s)),
-               nullptr));
+      options.cpu_time
+          ? Deadline::OnThreadCpu(cpu_start_s + 0.25 * setup.time_limit_s, &neighbors_state, &stop)
+          : Deadline(start + std::chrono::duration_cast<Clock::duration>(
+                                 std::chrono::duration<double>(0.25 * setup.time_limit_s)),
+                     &neighbors_state, &stop));
+  if (neighbors_state.timed_out.load()) state.timed_out.store(true);
+  if (neighbors_state.interrupted.load()) state.interrupted.store(true), state.stop.store(true);
   setup.neighbors = &neighbors;
   std::vector<ChainResult> chains(options.num_threads);
   std::vector<std::thread> workers;
   for (int i = 1; i < options.num_threads; ++i) {
-    workers.emplace_back([&, i] { chains[i] = RunChain(setup, DeriveSeed(options.seed, i)); });
+    workers.emplace_back([&, i] { chains[i] = RunChain(setup, DeriveSeed(options.seed, i), false); });
   }
-  chains[0] = RunChain(setup, DeriveSeed(options.seed, uint64_t{0}));
+  chains[0] = RunChain(setup, DeriveSeed(options.seed, uint64_t{0}), true);
   for (std::thread& w : workers) w.join();
 
   int best = 0;
@@ -231,6 +267,10 @@ SolveResult Solve(const Instance& instance, const SolverOptions& options, const 
   result.initial_cost = chains[best].initial_cost;
   result.best_time_s = chains[best].best_time_s;
   result.stop = chains[best].stop;
+  if (state.interrupted.load() && result.stop != StopReason::kTargetReached) {
+    result.stop = StopReason::kInterrupted;
+  }
+  result.hit_time_limit = state.timed_out.load();
   for (const ChainResult& c : chains) result.iterations += c.iterations;
   result.time_s = Seconds(start, Clock::now());
   return result;

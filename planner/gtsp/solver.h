@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <string>
 
+#include "planner/common/stop_condition.h"
 #include "planner/gtsp/instance.h"
 
 namespace manitour::gtsp {
@@ -23,9 +24,19 @@ struct SolverOptions {
   double time_limit_s = 0.0;
   /// Used when time_limit_s == 0: seconds per cluster, > 0. Default 0.02 (fast 0.004, slow 0.1).
   double time_per_cluster_s = 0.02;
-  /// Stop after this many LNS iterations (per thread); 0 = no limit. With a limit and no time limit
-  /// reached, the result depends only on (instance, options, warm start, num_threads). Default 0.
+  /// The time limit (and the clock-driven acceptance schedule) counts the CPU time of each search
+  /// thread instead of the wall clock (like LKH's TIME_LIMIT): for benchmarks on a shared
+  /// machine. Default false.
+  bool cpu_time = false;
+  /// Stop after this many LNS iterations (per thread); 0 means `iterations_per_cluster` decides.
+  /// With an iteration limit the acceptance threshold decreases with the iterations, not the
+  /// clock, and unless the time cap is hit (SolveResult::hit_time_limit) the result depends only
+  /// on (instance, options, warm start): the same on a fast or a slow machine. Default 0.
   int64_t max_iterations = 0;
+  /// Used when max_iterations == 0: iteration limit = this × clusters (at least 1000), ≥ 0;
+  /// 0 = no iteration limit (then the acceptance schedule follows the clock). Default 0
+  /// (Reproducible(): 60).
+  double iterations_per_cluster = 0.0;
   /// Stop after this many consecutive iterations without a new best, ≥ 0; 0 means
   /// `stagnation_per_cluster` decides. Default 0.
   int64_t stagnation_iterations = 0;
@@ -64,7 +75,12 @@ struct SolverOptions {
   static SolverOptions Fast();
   static SolverOptions Default();
   static SolverOptions Slow();
-  /// "fast" | "default" | "slow". @throws InputError naming `field` for another name.
+  /// Clock-independent budgets for plans: 60 iterations per cluster, a stagnation stop after
+  /// 6 × clusters iterations without a new best, and the time cap (0.1 s × clusters) only as a
+  /// safety net.
+  static SolverOptions Reproducible();
+  /// "fast" | "default" | "slow" | "reproducible". @throws InputError naming `field` for another
+  /// name.
   static SolverOptions Preset(const std::string& name, const std::string& field = "mode");
 
   /// @throws InputError naming the first field out of range.
@@ -72,7 +88,15 @@ struct SolverOptions {
 };
 
 /// Why Solve() stopped.
-enum class StopReason { kTimeLimit, kIterationLimit, kTargetReached, kStagnation, kTrivial };
+/// kInterrupted: the caller's StopCondition fired (the tour is the best found until then).
+enum class StopReason {
+  kTimeLimit,
+  kIterationLimit,
+  kTargetReached,
+  kStagnation,
+  kTrivial,
+  kInterrupted
+};
 const char* ToString(StopReason reason);
 
 /// Result of Solve(): always a valid tour.
@@ -84,13 +108,20 @@ struct SolveResult {
   double best_time_s = 0.0;   ///< when the best tour was first found (s after start)
   double initial_cost = 0.0;  ///< cost of the first complete tour (the warm start if given)
   StopReason stop = StopReason::kTimeLimit;
+  /// True when the time cap cut some step short (the search, the local search of a tour, the
+  /// candidate lists): the tour may then depend on the machine's speed. False when the solve
+  /// stopped only on its iteration, stagnation or target conditions (or on an interruption).
+  bool hit_time_limit = false;
 };
 
 /// Solves `instance`. `warm_start`, if not null, must be a valid tour of `instance`; the result is
-/// never worse than it. Never throws for a valid instance and valid options.
+/// never worse than it. `stop` is evaluated on the calling thread, often (every few moves of the
+/// local search); once it fires, every thread returns promptly and the result is the best valid
+/// tour found so far with stop == kInterrupted. Never throws for a valid instance and valid
+/// options.
 /// @throws InputError if the options are invalid or the warm start is not a valid tour.
 SolveResult Solve(const Instance& instance, const SolverOptions& options = SolverOptions::Default(),
-                  const Tour* warm_start = nullptr);
+                  const Tour* warm_start = nullptr, const StopCondition& stop = {});
 
 /// The exact cluster optimisation (GK's "CO"): for the cluster order of `tour`, chooses the vertex
 /// of every cluster that minimises the tour length, by a shortest path through the layered graph of

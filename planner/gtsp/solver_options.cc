@@ -21,11 +21,20 @@ SolverOptions SolverOptions::Slow() {
   return o;
 }
 
+SolverOptions SolverOptions::Reproducible() {
+  SolverOptions o;
+  o.time_per_cluster_s = 0.1;
+  o.iterations_per_cluster = 60.0;
+  o.stagnation_per_cluster = 6.0;
+  return o;
+}
+
 SolverOptions SolverOptions::Preset(const std::string& name, const std::string& field) {
   if (name == "fast") return Fast();
   if (name == "default") return Default();
   if (name == "slow") return Slow();
-  throw InputError(field + ": expected fast, default or slow, found '" + name + "'");
+  if (name == "reproducible") return Reproducible();
+  throw InputError(field + ": expected fast, default, slow or reproducible, found '" + name + "'");
 }
 
 void SolverOptions::Validate() const {
@@ -39,6 +48,9 @@ void SolverOptions::Validate() const {
     fail("time_per_cluster_s", "a finite value > 0", time_per_cluster_s);
   }
   if (max_iterations < 0) fail("max_iterations", ">= 0", static_cast<double>(max_iterations));
+  if (!(iterations_per_cluster >= 0.0) || !std::isfinite(iterations_per_cluster)) {
+    fail("iterations_per_cluster", "a finite value >= 0", iterations_per_cluster);
+  }
   if (stagnation_iterations < 0) {
     fail("stagnation_iterations", ">= 0", static_cast<double>(stagnation_iterations));
   }
@@ -75,6 +87,8 @@ const char* ToString(StopReason reason) {
       return "stagnation";
     case StopReason::kTrivial:
       return "trivial";
+    case StopReason::kInterrupted:
+      return "interrupted";
   }
   return "unknown";
 }
