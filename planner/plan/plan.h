@@ -70,6 +70,9 @@ struct PlanStats {
   int motion_feedback_rounds = 0;
   int motion_feedback_arcs = 0;
   std::map<std::string, double> time_s;  ///< per stage ("clustering", "bases", …) and "total"
+  /// A GTSP solve stopped on its time cap (PlannerOptions::gtsp.time_limit_s) instead of its
+  /// iteration budget: the tour then depends on the machine's speed.
+  bool gtsp_hit_time_limit = false;
   /// The caller's stop condition fired (PlanControl::stop) in stage `interrupted_in`.
   bool interrupted = false;
   std::string interrupted_in;

@@ -110,6 +110,7 @@ json PlanSummaryJson(const Plan& plan) {
           {"motion_feedback_rounds", plan.stats.motion_feedback_rounds},
           {"motion_feedback_arcs", plan.stats.motion_feedback_arcs},
           {"motion_failures", plan.motion_failures.size()},
+          {"gtsp_hit_time_limit", plan.stats.gtsp_hit_time_limit},
           {"time_s", plan.stats.time_s}};
   // Only a plan stopped early by its caller (PlanControl::stop) carries these.
   if (plan.stats.interrupted) {
@@ -299,6 +300,7 @@ Plan PlanFromJson(const json& j, const std::string& source) {
     p.stats.motion_time_s = s.value("motion_time_s", 0.0);
     p.stats.motion_feedback_rounds = s.value("motion_feedback_rounds", 0);
     p.stats.motion_feedback_arcs = s.value("motion_feedback_arcs", 0);
+    p.stats.gtsp_hit_time_limit = s.value("gtsp_hit_time_limit", false);
     p.stats.interrupted = s.value("interrupted", false);
     p.stats.interrupted_in = s.value("interrupted_in", std::string());
     if (s.contains("time_s")) p.stats.time_s = s.at("time_s").get<std::map<std::string, double>>();

@@ -227,7 +227,8 @@ Plan MakePlan(const PlanInputs& in, const PlannerOptions& options, const PlanCon
   std::vector<Eigen::VectorXd> vertex_q;
   for (const Configuration& c : plan.configurations) vertex_q.push_back(c.q);
   ArcCosts costs(metric, &vertex_q);
-  const TourSolverOptions tso = TourOptionsFor(options);
+  TourSolverOptions tso = TourOptionsFor(options);
+  tso.stop = control.stop;
   TourSolver solver(plan.configurations, [&costs](int u, int v) { return costs(u, v); }, in.tasks,
                     StartTask(model, in.start), tso);
   plan.stats.time_s["gtsp_model"] = Since(t0);
@@ -246,7 +247,8 @@ Plan MakePlan(const PlanInputs& in, const PlannerOptions& options, const PlanCon
   double solve_s = Since(t0);
   report("gtsp", 1, 1);
 
-  // Step 9: motions, first fed back into the GTSP (motion_feedback.h), then for the tour kept.
+  // Step 9: motions, first fed back into the GTSP (motion_feedback.h), then for the tour kept (also
+  // when the caller stopped the plan: the solvers returned their best tour so far).
   const auto [lo, hi] = Workspace(in, plan.configurations, nb);
   plan.limits = MotionLimits(model, lo, hi, options.arm_accel, options.prismatic_accel);
   const auto steps_of = [&](const gtsp::Tour& t) {
@@ -299,6 +301,7 @@ Plan MakePlan(const PlanInputs& in, const PlannerOptions& options, const PlanCon
   // The tour's cost under the C-space metric alone (comparable between methods).
   plan.stats.tour_cost_s = CycleCost(tour, [&costs](int u, int v) { return costs.Metric(u, v); });
   plan.stats.time_s["gtsp_solve"] = solve_s;
+  plan.stats.gtsp_hit_time_limit = solver.hit_time_limit();
   if (options.plan_motions) plan.stats.time_s["motions"] = motions_s;
   FillStats(gen, &plan);
   plan.stats.time_s["total"] = Since(t_total);

@@ -34,13 +34,15 @@ gtsp::Tour TourSolver::Solve(const gtsp::Tour* warm, const gtsp::SolverOptions& 
   if (!options_.joint) return TwoStageTour();
   gtsp::SolverOptions so = gtsp;
   so.seed = DeriveSeed(options_.seed, "gtsp");
-  return gtsp::Solve(*instance_, so, warm).tour;
+  const gtsp::SolveResult r = gtsp::Solve(*instance_, so, warm, options_.stop);
+  hit_time_limit_ = hit_time_limit_ || r.hit_time_limit;
+  return r.tour;
 }
 
 std::optional<gtsp::ExactResult> TourSolver::SolveExact() const {
   gtsp::ExactOptions eo;
   eo.max_clusters = options_.exact_max_clusters;
-  gtsp::ExactResult exact = gtsp::SolveExact(*instance_, eo);
+  gtsp::ExactResult exact = gtsp::SolveExact(*instance_, eo, options_.stop);
   if (!exact.optimal()) return std::nullopt;
   return exact;
 }
@@ -65,7 +67,8 @@ gtsp::Tour TourSolver::TwoStageTour() const {
   const gtsp::Instance tsp = gtsp::Instance::Dense(m, singleton, std::move(d));
   gtsp::SolverOptions o = options_.gtsp;
   o.seed = DeriveSeed(options_.seed, "two-stage");
-  const gtsp::SolveResult order = gtsp::Solve(tsp, o);
+  const gtsp::SolveResult order = gtsp::Solve(tsp, o, nullptr, options_.stop);
+  hit_time_limit_ = hit_time_limit_ || order.hit_time_limit;
   gtsp::Tour tour;
   for (int c : order.tour) tour.push_back(instance.cluster(c).front());
   gtsp::OptimizeVertices(instance, tour);

@@ -10,6 +10,7 @@
 #include <optional>
 #include <vector>
 
+#include "planner/common/stop_condition.h"
 #include "planner/gtsp/exact.h"
 #include "planner/gtsp/instance.h"
 #include "planner/gtsp/solver.h"
@@ -28,6 +29,8 @@ struct TourSolverOptions {
   int exact_max_clusters = 20;
   double exact_max_work = 2e9;
   tasks::TaskMetricOptions task_metric;  ///< the two-stage baseline's T-space metric
+  /// Passed to every solve: when it fires, the solvers return their best tour so far.
+  StopCondition stop;
 };
 
 class TourSolver {
@@ -49,6 +52,9 @@ class TourSolver {
   std::optional<gtsp::ExactResult> SolveExact() const;
   /// Rebuilds the instance after the arc costs changed.
   void Rebuild();
+  /// True once a heuristic solve stopped on its time cap (the tour then depends on the machine's
+  /// speed) rather than on its iteration or stagnation budget.
+  bool hit_time_limit() const { return hit_time_limit_; }
 
  private:
   gtsp::Tour TwoStageTour() const;
@@ -61,6 +67,7 @@ class TourSolver {
   std::unique_ptr<gtsp::Instance> instance_;
   std::vector<int> cluster_task_;
   bool exact_allowed_ = false;
+  mutable bool hit_time_limit_ = false;
 };
 
 }  // namespace manitour::plan
