@@ -4,6 +4,7 @@ project(manitour VERSION 0.1.0 LANGUAGES C CXX)
 # ---- Options -------------------------------------------------------------------------------------
 option(MANITOUR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MANITOUR_WERROR "Treat warnings as errors" ON)
+option(MANITOUR_FUZZ "Build only the libFuzzer targets of tests/fuzz (clang; `make fuzz`)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -56,6 +57,11 @@ target_link_libraries(manitour_ompl INTERFACE ${OMPL_LIBRARIES})
 add_library(manitour_kdl INTERFACE)
 target_include_directories(manitour_kdl SYSTEM INTERFACE ${orocos_kdl_INCLUDE_DIRS})
 target_link_libraries(manitour_kdl INTERFACE ${orocos_kdl_LIBRARIES})
+
+if(MANITOUR_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 
 # ---- Modules ---------------------------------------------------------------------------------------
 # Every folder is one static library built from its *.cc files, so that adding a file needs no edit

@@ -5,7 +5,7 @@ ASAN_DIR    ?= build/asan
 JOBS        ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build demo test test-asan bench clean format
+.PHONY: all deps configure build demo test test-asan bench clean format fuzz fuzz-smoke fuzz-build
 
 all: build
 
@@ -33,6 +33,26 @@ test-asan: deps $(ASAN_DIR)/build.ninja
 	cmake --build $(ASAN_DIR) -j $(JOBS)
 	cd $(ASAN_DIR) && ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
 	  ctest --output-on-failure -j $(JOBS) --timeout 1800
+
+# libFuzzer targets of tests/fuzz (clang, ASan + UBSan) in their own build folder; `make fuzz` runs
+# each for FUZZ_SECONDS on its corpus, `make fuzz-smoke` for a few seconds (CI).
+FUZZ_DIR           ?= build/fuzz
+FUZZ_SECONDS       ?= 60
+FUZZ_SMOKE_SECONDS ?= 5
+
+$(FUZZ_DIR)/build.ninja:
+	@tools/install_deps.sh fuzz
+	CC=clang CXX=clang++ cmake -S . -B $(FUZZ_DIR) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DMANITOUR_FUZZ=ON -DMANITOUR_WERROR=OFF $(CMAKE_FLAGS)
+
+fuzz-build: $(FUZZ_DIR)/build.ninja
+	cmake --build $(FUZZ_DIR) -j $(JOBS) --target fuzz_all
+
+fuzz: fuzz-build
+	tests/fuzz/run.sh $(FUZZ_DIR) $(FUZZ_SECONDS)
+
+fuzz-smoke: fuzz-build
+	tests/fuzz/run.sh $(FUZZ_DIR) $(FUZZ_SMOKE_SECONDS)
 
 bench: build
 	$(BUILD_DIR)/manitour bench gtsp --help >/dev/null

@@ -1,12 +1,11 @@
 #include "sim/disabled_pairs.h"
 
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <cctype>
 
 #include "planner/common/atomic_file.h"
 #include "planner/common/error.h"
+#include "planner/robot/model_info.h"
 
 namespace manitour::sim {
 
@@ -53,44 +52,11 @@ std::vector<LinkPair> ParseSrdf(const std::string& text, const std::string& sour
   return pairs;
 }
 
-LinkPair PairFromYaml(const YAML::Node& item, const std::string& source) {
-  const int line = item.Mark().line + 1;
-  if (item.IsSequence() && item.size() >= 2 && item[0].IsScalar() && item[1].IsScalar()) {
-    return {item[0].as<std::string>(), item[1].as<std::string>()};
-  }
-  if (item.IsMap() && item["link1"] && item["link2"]) {
-    return {item["link1"].as<std::string>(), item["link2"].as<std::string>()};
-  }
-  throw InputError(AtLine(source, line,
-                          "expected a disabled pair [link_a, link_b(, reason)] or {link1: a, link2: b}"));
-}
-
-YAML::Node FindList(const YAML::Node& root) {
-  if (!root.IsMap()) return root;
-  for (const char* key : {"disabled_collisions", "disabled_pairs"}) {
-    if (root[key]) return root[key];
-  }
-  for (const auto& kv : root) {
-    if (kv.second.IsSequence()) return kv.second;
-  }
-  return YAML::Node(YAML::NodeType::Undefined);
-}
-
+// The YAML form is read by the robot model's strict reader (unknown keys, malformed pairs and
+// unknown reasons are errors naming the file, line and field).
 std::vector<LinkPair> ParseYaml(const std::string& text, const std::string& source) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(AtLine(source, e.mark.line + 1, "not valid YAML: " + e.msg));
-  }
-  // yaml-cpp's Node::operator= writes through to the referenced node: pick the list without it.
-  const YAML::Node list = FindList(root);
-  if (!list.IsDefined() || !list.IsSequence()) {
-    throw InputError(source +
-                     ": expected a list of disabled pairs, or a key 'disabled_collisions' holding one");
-  }
   std::vector<LinkPair> pairs;
-  for (const auto& item : list) pairs.push_back(PairFromYaml(item, source));
+  for (const auto& p : robot::ParseDisabledCollisions(text, source)) pairs.emplace_back(p.link_a, p.link_b);
   return pairs;
 }
 

@@ -11,6 +11,7 @@
 
 #include "planner/common/demand.h"
 #include "planner/common/error.h"
+#include "planner/surface/mesh_header.h"
 
 namespace manitour::sim {
 
@@ -25,6 +26,7 @@ void AppendFloat(std::string* out, float v) {
 }  // namespace
 
 std::string MeshFileToBinaryStl(const std::string& path, const Eigen::Vector3d& scale) {
+  surface::CheckMeshFile(path);
   Assimp::Importer importer;
   const aiScene* scene = importer.ReadFile(
       path, aiProcess_Triangulate | aiProcess_PreTransformVertices | aiProcess_SortByPType);
@@ -42,6 +44,7 @@ std::string MeshFileToBinaryStl(const std::string& path, const Eigen::Vector3d& 
       for (int k = 0; k < 3; ++k) {
         const aiVector3D& p = mesh->mVertices[face.mIndices[k]];
         v[k] = Eigen::Vector3d(p.x, p.y, p.z).cwiseProduct(scale);
+        if (!v[k].allFinite()) throw InputError(path + ": mesh has a non-finite vertex");
       }
       Eigen::Vector3d n = (v[1] - v[0]).cross(v[2] - v[0]);
       const double len = n.norm();

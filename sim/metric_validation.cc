@@ -5,12 +5,14 @@
 #include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <random>
 
 #include "planner/common/atomic_file.h"
 #include "planner/common/error.h"
+#include "planner/common/yaml_fields.h"
 #include "planner/common/progress.h"
 #include "planner/common/random.h"
 #include "planner/motion/tour_motion.h"
@@ -291,35 +293,21 @@ nlohmann::json MetricValidationJson(const MetricValidation& v, const MetricValid
 }
 
 void ApplyCalibration(const std::string& path, plan::CspaceMetricOptions* options) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw InputError(path + ": cannot read calibration: " + e.what());
+  // metric: {k_config, k_base, arm, profile}, every key optional (the file validate-metric writes).
+  const YAML::Node root = yaml::Load(ReadFile(path), path);
+  yaml::MapFields top(root, yaml::Where{path, ""}, {"metric"});
+  yaml::MapFields m(top.Required("metric"), top.Child("metric"), {"k_config", "k_base", "arm", "profile"});
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  if (YAML::Node n = m.Optional("k_config")) options->k_config = yaml::ReadDouble(n, m.Child("k_config"), 0, kInf);
+  if (YAML::Node n = m.Optional("k_base")) options->k_base = yaml::ReadDouble(n, m.Child("k_base"), 0, kInf);
+  if (YAML::Node n = m.Optional("arm")) {
+    options->arm = yaml::ReadChoice(n, m.Child("arm"), {"max", "l2"}) == 0 ? plan::ArmMetric::kMax
+                                                                          : plan::ArmMetric::kL2;
   }
-  const YAML::Node m = root["metric"];
-  if (!m || !m.IsMap()) throw InputError(path + ": expected a map 'metric: {k_config, k_base, arm, profile}'");
-  for (const auto& kv : m) {
-    const std::string key = kv.first.as<std::string>();
-    try {
-      if (key == "k_config") {
-        options->k_config = kv.second.as<double>();
-      } else if (key == "k_base") {
-        options->k_base = kv.second.as<double>();
-      } else if (key == "arm") {
-        options->arm = plan::ArmMetricFromString(kv.second.as<std::string>(), path + ": metric.arm");
-      } else if (key == "profile") {
-        options->profile =
-            plan::TimeProfileFromString(kv.second.as<std::string>(), path + ": metric.profile");
-      } else {
-        throw InputError(path + ": unknown key 'metric." + key + "'");
-      }
-    } catch (const YAML::Exception& e) {
-      throw InputError(path + ": metric." + key + ": " + e.what());
-    }
-  }
-  if (!(options->k_config >= 0) || !(options->k_base >= 0)) {
-    throw InputError(path + ": k_config and k_base must be finite and >= 0");
+  if (YAML::Node n = m.Optional("profile")) {
+    options->profile = yaml::ReadChoice(n, m.Child("profile"), {"velocity", "trapezoid"}) == 0
+                           ? plan::TimeProfile::kVelocity
+                           : plan::TimeProfile::kTrapezoid;
   }
 }
 

@@ -15,6 +15,7 @@
 #include "planner/common/atomic_file.h"
 #include "planner/common/demand.h"
 #include "planner/common/error.h"
+#include "planner/common/xml_depth.h"
 #include "planner/common/random.h"
 #include "sim/mesh_stl.h"
 
@@ -382,6 +383,7 @@ MjcfFiles StandaloneRobotMjcf(const RobotMjcf& robot) {
 RobotMjcf ConvertUrdf(const std::string& urdf_xml, const std::string& source,
                       const UrdfConversionOptions& options) {
   ValidateOptions(options);
+  CheckXmlNesting(urdf_xml, source);  // urdfdom's TinyXML recurses per nested element
   std::string reason;
   const urdf::ModelInterfaceSharedPtr model = ParseUrdf(urdf_xml, &reason);
   if (!model) {

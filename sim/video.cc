@@ -2,7 +2,9 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <cmath>
 #include <condition_variable>
 #include <csignal>
@@ -25,6 +27,21 @@ std::string SafeName(const std::string& name) {
   std::string out;
   for (char c : name) out += (std::isalnum(static_cast<unsigned char>(c)) || c == '-') ? c : '_';
   return out.empty() ? "task" : out;
+}
+
+// True if `program` is an executable file in a folder of PATH.
+bool OnPath(const std::string& program) {
+  const char* path = std::getenv("PATH");
+  std::string dirs = path ? path : "";
+  size_t start = 0;
+  while (start <= dirs.size()) {
+    const size_t end = std::min(dirs.find(':', start), dirs.size());
+    const std::string dir = dirs.substr(start, end - start);
+    const std::string candidate = (dir.empty() ? "." : dir) + "/" + program;
+    if (::access(candidate.c_str(), X_OK) == 0) return true;
+    start = end + 1;
+  }
+  return false;
 }
 
 std::string Quote(const std::string& s) {
@@ -140,6 +157,10 @@ VideoRecorder::VideoRecorder(const Scene& scene, const VideoOptions& options)
       overview_(OverviewCamera(scene)) {
   if (!options.keyframe_dir.empty()) fs::create_directories(options.keyframe_dir);
   if (!options.mp4_path.empty()) {
+    if (!OnPath("ffmpeg")) {
+      throw InputError(options.mp4_path + ": cannot write the video: ffmpeg is not on PATH (Debian "
+                       "package ffmpeg)");
+    }
     const fs::path out(options.mp4_path);
     if (out.has_parent_path()) fs::create_directories(out.parent_path());
     tmp_path_ = options.mp4_path + ".tmp." + std::to_string(::getpid()) + ".mp4";

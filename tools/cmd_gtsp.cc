@@ -1,4 +1,5 @@
 // `manitour gtsp solve` and `manitour gtsp export-atsp`: the GTSP solver on GTSP-LIB files.
+#include <cmath>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -48,18 +49,29 @@ int RunGtspSolve(int argc, char** argv) {
   ParseArgs(app, argc, argv);
 
   gtsp::SolverOptions options = gtsp::SolverOptions::Preset(mode, "--mode");
-  if (removal >= 0.0) options.max_removal_fraction = removal;
+  // Given flags are taken as they are (NaN included) and checked by name; absent ones keep the preset.
+  if (app.count("--max-removal") > 0) {
+    if (!(removal > 0.0 && removal <= 1.0)) {
+      throw InputError("--max-removal: expected a fraction in (0, 1], found " + std::to_string(removal));
+    }
+    options.max_removal_fraction = removal;
+  }
   if (neighbors >= 0) options.neighbors = neighbors;
   if (population != -1) options.population_size = population;
   if (child_iterations != -1) options.child_iterations = child_iterations;
   if (restart >= 0) options.restart_iterations = restart;
-  if (threshold >= 0.0) options.initial_threshold = threshold;
+  if (app.count("--threshold") > 0) {
+    if (!(threshold >= 0.0 && threshold < 1.0)) {
+      throw InputError("--threshold: expected a fraction in [0, 1), found " + std::to_string(threshold));
+    }
+    options.initial_threshold = threshold;
+  }
   options.time_limit_s = time_limit_s;
   options.seed = seed;
   options.max_iterations = max_iterations;
   options.target_cost = target;
   options.num_threads = threads;
-  if (time_limit_s < 0.0)
+  if (!(time_limit_s >= 0.0) || !std::isfinite(time_limit_s))
     throw InputError("--time-limit: expected seconds >= 0, found " + std::to_string(time_limit_s));
   const gtsp::Instance instance = gtsp::ReadGtspLib(file);
   gtsp::Tour warm;

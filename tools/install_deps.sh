@@ -10,6 +10,10 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev libyaml-cpp-dev libcli11-dev
   libfmt-dev libtbb-dev liborocos-kdl-dev
 )
+# `install_deps.sh fuzz`: also clang and libFuzzer for the MANITOUR_FUZZ build (`make fuzz`).
+if [ "${1:-}" = "fuzz" ]; then
+  packages+=(clang libclang-rt-14-dev)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -4,6 +4,12 @@
 #include <sstream>
 #include <system_error>
 #include <unistd.h>
+#include <fcntl.h>
+#include <sys/stat.h>
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
 
 #include "planner/common/error.h"
 
@@ -20,9 +26,15 @@ void WriteFileAtomic(const fs::path& path, const std::function<void(std::ostream
   try {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) throw InputError(path.string() + ": cannot open for writing");
+    errno = 0;
     write(out);
     out.flush();
-    if (!out) throw InputError(path.string() + ": write failed");
+    if (!out) {
+      const int err = errno;  // ENOSPC on a full disk, EFBIG past a file-size limit
+      throw InputError(path.string() + ": write failed" + (err != 0 ? ": " + std::string(std::strerror(err)) : ""));
+    }
+    out.close();
+    if (out.fail()) throw InputError(path.string() + ": write failed: " + std::strerror(errno));
   } catch (...) {
     fs::remove(tmp, ec);
     throw;
@@ -39,12 +51,51 @@ void WriteFileAtomic(const fs::path& path, const std::string& contents) {
   WriteFileAtomic(path, [&](std::ostream& out) { out.write(contents.data(), contents.size()); });
 }
 
+size_t MaxInputBytes() {
+  const char* env = std::getenv("MANITOUR_MAX_INPUT_MB");
+  if (env != nullptr && *env != '\0') {
+    char* end = nullptr;
+    const unsigned long long mb = std::strtoull(env, &end, 10);
+    if (*end == '\0' && mb > 0 && mb < (1ull << 40)) return static_cast<size_t>(mb) << 20;
+  }
+  return kDefaultMaxInputBytes;
+}
+
 std::string ReadFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string() + ": cannot open file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  // Open without blocking (a FIFO without a writer would wait forever), then accept only a
+  // regular file: not a folder, a device (/dev/zero never ends) or a pipe.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) {
+    const int err = errno;
+    throw InputError(path.string() + ": cannot open file: " + std::strerror(err));
+  }
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) throw InputError(path.string() + ": cannot open file: " + std::strerror(errno));
+  if (S_ISDIR(st.st_mode)) throw InputError(path.string() + ": is a folder, expected a file");
+  if (!S_ISREG(st.st_mode)) {
+    throw InputError(path.string() + ": is not a regular file (a device, pipe or socket); expected a file");
+  }
+  const size_t limit = MaxInputBytes();
+  if (static_cast<unsigned long long>(st.st_size) > limit) {
+    throw InputError(path.string() + ": is " + std::to_string(st.st_size >> 20) +
+                     " MiB, larger than the " + std::to_string(limit >> 20) +
+                     " MiB an input file may have (set MANITOUR_MAX_INPUT_MB to raise it)");
+  }
+  std::string out(static_cast<size_t>(st.st_size), '\0');
+  size_t done = 0;
+  while (done < out.size()) {
+    const ssize_t got = ::read(fd, out.data() + done, out.size() - done);
+    if (got < 0 && errno == EINTR) continue;
+    if (got < 0) throw InputError(path.string() + ": cannot read file: " + std::strerror(errno));
+    if (got == 0) break;  // shrank while reading
+    done += static_cast<size_t>(got);
+  }
+  out.resize(done);
+  return out;
 }
 
 }  // namespace manitour

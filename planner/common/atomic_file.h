@@ -3,6 +3,7 @@
 /// Outputs are never half-written: they are written to a temporary name beside the target and renamed
 /// over it once complete.
 
+#include <cstddef>
 #include <filesystem>
 #include <functional>
 #include <ostream>
@@ -19,7 +20,14 @@ void WriteFileAtomic(const std::filesystem::path& path, const std::string& conte
 void WriteFileAtomic(const std::filesystem::path& path,
                      const std::function<void(std::ostream&)>& write);
 
-/// Reads a whole file. @throws InputError naming the path when it cannot be read.
+/// Default largest input file ReadFile accepts (bytes): 1 GiB.
+inline constexpr size_t kDefaultMaxInputBytes = size_t{1} << 30;
+/// The largest input file ReadFile accepts: the environment variable MANITOUR_MAX_INPUT_MB (MiB)
+/// when set to a positive integer, else kDefaultMaxInputBytes.
+size_t MaxInputBytes();
+
+/// Reads a whole regular file of at most MaxInputBytes(). @throws InputError naming the path when
+/// it cannot be opened or read, is a folder, a device, a pipe or a socket, or is too large.
 std::string ReadFile(const std::filesystem::path& path);
 
 }  // namespace manitour

@@ -119,7 +119,19 @@ long long ParseHeaderInt(const Lexer& lex, int at, const std::string& key, const
 }
 
 // Explicit weights: which (i, j) the k-th number of each format fills.
-void ReadExplicit(Lexer& lex, const std::string& format, int n, std::vector<double>& w) {
+void ReadExplicit(Lexer& lex, const std::string& format, int n, std::size_t text_size,
+                  std::vector<double>& w) {
+  // Each weight takes at least two bytes (a digit and a separator): a matrix the file cannot hold
+  // is refused before its n² doubles are allocated.
+  const auto nn = static_cast<unsigned long long>(n);
+  const unsigned long long needed = format == "FULL_MATRIX" ? nn * nn
+                                    : format.find("DIAG") != std::string::npos ? nn * (nn + 1) / 2
+                                                                               : nn * (nn - 1) / 2;
+  if (needed > text_size / 2 + 1) {
+    lex.Fail("EDGE_WEIGHT_SECTION of DIMENSION " + std::to_string(n) + " needs " +
+             std::to_string(needed) + " weights, more than the file's " + std::to_string(text_size) +
+             " bytes can hold");
+  }
   w.assign(static_cast<std::size_t>(n) * n, 0.0);
   auto put = [&](int i, int j, bool mirror) {
     const double v =
@@ -194,7 +206,7 @@ Instance ParseGtspLib(const std::string& text, const std::string& file,
       } else if (keyword == "EDGE_WEIGHT_SECTION") {
         if (weight_format.empty())
           lex.FailAt(at, "expected EDGE_WEIGHT_FORMAT before EDGE_WEIGHT_SECTION");
-        ReadExplicit(lex, weight_format, static_cast<int>(n), weights);
+        ReadExplicit(lex, weight_format, static_cast<int>(n), text.size(), weights);
         have_weights = true;
       } else {
         if (m == 0) lex.FailAt(at, "expected GTSP_SETS before GTSP_SET_SECTION");
@@ -270,8 +282,18 @@ Instance ParseGtspLib(const std::string& text, const std::string& file,
     } else if (key == "DIMENSION") {
       n = ParseHeaderInt(lex, at, key, value);
       if (n > 100000000) lex.FailAt(at, "DIMENSION " + value + " is too large");
+      // Every vertex appears at least once (a coordinate line, a weight, a set entry), in at least
+      // two bytes: refuse a count the file cannot hold before allocating for it.
+      if (static_cast<unsigned long long>(n) > text.size() / 2) {
+        lex.FailAt(at, "DIMENSION " + value + " is more vertices than the file's " +
+                           std::to_string(text.size()) + " bytes can hold");
+      }
     } else if (key == "GTSP_SETS") {
       m = ParseHeaderInt(lex, at, key, value);
+      if (static_cast<unsigned long long>(m) > text.size() / 2) {
+        lex.FailAt(at, "GTSP_SETS " + value + " is more sets than the file's " +
+                           std::to_string(text.size()) + " bytes can hold");
+      }
     } else if (key == "EDGE_WEIGHT_TYPE") {
       EdgeWeightType t;
       if (!ParseEdgeWeightType(Upper(value), t)) {

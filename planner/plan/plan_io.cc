@@ -5,6 +5,8 @@
 
 #include "planner/common/atomic_file.h"
 #include "planner/common/error.h"
+#include "planner/plan/json_fields.h"
+#include "planner/plan/plan_check.h"
 
 namespace manitour::plan {
 
@@ -44,50 +46,28 @@ json TaskJson(const tasks::Task& t) {
           {"quat", {t.q.w(), t.q.x(), t.q.y(), t.q.z()}}};
 }
 
-// Field access that turns a schema mismatch into an InputError naming the field.
-struct Reader {
-  const std::string& source;
-  const json& At(const json& j, const std::string& key, const std::string& where) const {
-    if (!j.is_object() || !j.contains(key)) {
-      throw InputError(source + ": missing field '" + where + key + "'");
-    }
-    return j.at(key);
+// Limits on what a plan file may hold, so that reading it stays bounded.
+constexpr size_t kMaxJoints = 64;
+constexpr size_t kMaxItems = 10000000;
+
+tasks::Task ReadTask(const internal::Field& f) {
+  tasks::Task t;
+  t.name = f.At("name").String();
+  t.p = f.At("xyz").FiniteVector(3);
+  const Eigen::VectorXd q = f.At("quat").FiniteVector(4);
+  t.q = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
+  const double norm = t.q.norm();
+  if (!(norm > 1e-12) || !std::isfinite(norm)) {
+    f.At("quat").Fail("expected a non-zero quaternion [w, x, y, z]");
   }
-  template <typename T>
-  T Get(const json& j, const std::string& key, const std::string& where) const {
-    try {
-      return At(j, key, where).get<T>();
-    } catch (const json::exception& e) {
-      throw InputError(source + ": field '" + where + key + "': " + e.what());
-    }
-  }
-  Eigen::VectorXd GetVec(const json& j, const std::string& key, const std::string& where) const {
-    const auto v = Get<std::vector<double>>(j, key, where);
-    Eigen::VectorXd out(static_cast<Eigen::Index>(v.size()));
-    for (size_t i = 0; i < v.size(); ++i) {
-      double x = v[i];
-      if (x >= kBig) x = std::numeric_limits<double>::infinity();
-      if (x <= -kBig) x = -std::numeric_limits<double>::infinity();
-      out[static_cast<Eigen::Index>(i)] = x;
-    }
-    return out;
-  }
-  tasks::Task GetTask(const json& j, const std::string& where) const {
-    tasks::Task t;
-    t.name = Get<std::string>(j, "name", where);
-    const auto p = Get<std::vector<double>>(j, "xyz", where);
-    const auto q = Get<std::vector<double>>(j, "quat", where);
-    if (p.size() != 3 || q.size() != 4) throw InputError(source + ": '" + where + "' needs xyz[3] and quat[4]");
-    t.p = Eigen::Vector3d(p[0], p[1], p[2]);
-    t.q = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
-    const double norm = t.q.norm();
-    if (!(norm > 0) || !std::isfinite(norm)) {
-      throw InputError(source + ": '" + where + "quat' of task '" + t.name + "' is not a rotation");
-    }
-    if (std::abs(norm - 1.0) > 1e-12) t.q.normalize();  // written unit: keep the exact bits
-    return t;
-  }
-};
+  if (std::abs(norm - 1.0) > 1e-12) t.q.normalize();  // written unit: keep the exact bits
+  return t;
+}
+
+// An index into a list of `size` entries, or -1 when `allow_none`.
+int ReadIndex(const internal::Field& f, size_t size, bool allow_none) {
+  return static_cast<int>(f.Int(allow_none ? -1 : 0, static_cast<int64_t>(size) - 1));
+}
 
 }  // namespace
 
@@ -185,115 +165,175 @@ json PlanToJson(const Plan& plan) {
 }
 
 Plan PlanFromJson(const json& j, const std::string& source) {
-  const Reader r{source};
-  if (!j.is_object() || j.value("format", "") != "manitour-plan") {
+  const internal::Field root(j, source, "");
+  if (!j.is_object() || !j.contains("format") || j.at("format") != "manitour-plan") {
     throw InputError(source + ": not a manitour plan (field 'format' is not \"manitour-plan\")");
   }
-  if (r.Get<int>(j, "version", "") != 1) {
+  if (root.At("version").Int(INT64_MIN, INT64_MAX) != 1) {
     throw InputError(source + ": unsupported plan version (expected 1)");
   }
   Plan p;
-  p.scene_file = r.Get<std::string>(j, "scene", "");
-  p.seed = r.Get<uint64_t>(j, "seed", "");
-  p.method = MethodFromString(r.Get<std::string>(j, "method", ""), source + ": method");
-  p.options_json = r.At(j, "options", "").dump();
-  p.joint_names = r.Get<std::vector<std::string>>(j, "joint_names", "");
-  p.standoff_m = r.Get<double>(j, "standoff_m", "");
-  for (const auto& t : r.At(j, "tasks", "")) p.tasks.push_back(r.GetTask(t, "tasks[]."));
-  for (const auto& t : r.At(j, "fictitious_tasks", "")) {
-    p.fictitious_tasks.push_back(r.GetTask(t, "fictitious_tasks[]."));
+  p.scene_file = root.At("scene").String();
+  p.seed = root.At("seed").Uint64();
+  p.method = MethodFromString(root.At("method").String(), source + ": method");
+  const internal::Field options = root.At("options");
+  if (!options.value().is_object()) options.Fail("expected an object, found " + internal::DescribeJson(options.value()));
+  p.options_json = options.value().dump();
+  const internal::Field names = root.At("joint_names");
+  const size_t n = names.ListSize(kMaxJoints);
+  if (n == 0) names.Fail("expected at least one joint name, found none");
+  for (size_t i = 0; i < n; ++i) p.joint_names.push_back(names.Item(i).String());
+  p.standoff_m = root.At("standoff_m").Number(0, 1e6);
+
+  const internal::Field tasks = root.At("tasks");
+  for (size_t i = 0, m = tasks.ListSize(kMaxItems); i < m; ++i) p.tasks.push_back(ReadTask(tasks.Item(i)));
+  const internal::Field fictitious = root.At("fictitious_tasks");
+  for (size_t i = 0, m = fictitious.ListSize(kMaxItems); i < m; ++i) {
+    p.fictitious_tasks.push_back(ReadTask(fictitious.Item(i)));
   }
-  for (const auto& b : r.At(j, "base_candidates", "")) {
+  const internal::Field bases = root.At("base_candidates");
+  for (size_t i = 0, m = bases.ListSize(kMaxItems); i < m; ++i) {
+    const internal::Field b = bases.Item(i);
     BaseCandidate c;
-    const Eigen::VectorXd pose = r.GetVec(b, "pose", "base_candidates[].");
-    if (pose.size() != 3) throw InputError(source + ": base_candidates[].pose needs 3 values");
-    c.pose = pose;
-    c.round = r.Get<int>(b, "round", "base_candidates[].");
-    c.fictitious = r.Get<int>(b, "fictitious", "base_candidates[].");
-    c.task = r.Get<int>(b, "task", "base_candidates[].");
-    c.q = r.GetVec(b, "q", "base_candidates[].");
+    c.pose = b.At("pose").FiniteVector(3);
+    c.round = static_cast<int>(b.At("round").Int(1, 3));
+    c.fictitious = ReadIndex(b.At("fictitious"), p.fictitious_tasks.size(), true);
+    c.task = ReadIndex(b.At("task"), p.tasks.size(), true);
+    const internal::Field q = b.At("q");
+    c.q = q.FiniteVector();
+    if (c.q.size() != 0 && static_cast<size_t>(c.q.size()) != n) {
+      q.Fail("expected " + std::to_string(n) + " values (one per joint name), found " +
+             std::to_string(c.q.size()));
+    }
     p.base_candidates.push_back(c);
   }
-  const size_t n = p.joint_names.size();
-  for (const auto& c : r.At(j, "configurations", "")) {
-    Configuration cfg{r.GetVec(c, "q", "configurations[]."), r.Get<int>(c, "task", "configurations[]."),
-                      r.Get<int>(c, "base", "configurations[].")};
-    if (static_cast<size_t>(cfg.q.size()) != n) {
-      throw InputError(source + ": configurations[].q has " + std::to_string(cfg.q.size()) +
-                       " values, expected " + std::to_string(n));
-    }
+  const internal::Field configurations = root.At("configurations");
+  const size_t num_configurations = configurations.ListSize(kMaxItems);
+  if (num_configurations == 0) configurations.Fail("expected at least the start configuration, found none");
+  for (size_t i = 0; i < num_configurations; ++i) {
+    const internal::Field c = configurations.Item(i);
+    Configuration cfg{c.At("q").FiniteVector(n), ReadIndex(c.At("task"), p.tasks.size(), true),
+                      ReadIndex(c.At("base"), p.base_candidates.size(), true)};
     p.configurations.push_back(cfg);
   }
-  for (const auto& s : r.At(j, "tour", "")) {
-    p.tour.push_back({r.Get<int>(s, "vertex", "tour[]."), r.Get<int>(s, "task", "tour[]."),
-                      r.Get<int>(s, "base_stop", "tour[]."),
-                      r.Get<double>(s, "predicted_cost_s", "tour[].")});
+  const internal::Field tour = root.At("tour");
+  const size_t tour_size = tour.ListSize(kMaxItems);
+  for (size_t i = 0; i < tour_size; ++i) {
+    const internal::Field s = tour.Item(i);
+    p.tour.push_back({ReadIndex(s.At("vertex"), num_configurations, false),
+                      ReadIndex(s.At("task"), p.tasks.size(), true),
+                      static_cast<int>(s.At("base_stop").Int(0, static_cast<int64_t>(tour_size))),
+                      s.At("predicted_cost_s").Number(0, 1e300)});
   }
-  for (const auto& u : r.At(j, "unreached_tasks", "")) {
-    const std::string name = r.Get<std::string>(u, "task", "unreached_tasks[].");
+  const internal::Field unreached = root.At("unreached_tasks");
+  for (size_t i = 0, m = unreached.ListSize(kMaxItems); i < m; ++i) {
+    const internal::Field u = unreached.Item(i);
+    const std::string name = u.At("task").String();
     int index = -1;
-    for (size_t i = 0; i < p.tasks.size(); ++i) {
-      if (p.tasks[i].name == name) index = static_cast<int>(i);
+    for (size_t t = 0; t < p.tasks.size(); ++t) {
+      if (p.tasks[t].name == name) index = static_cast<int>(t);
     }
-    if (index < 0) throw InputError(source + ": unreached_tasks names unknown task '" + name + "'");
-    p.unreached.push_back({index, r.Get<std::string>(u, "reason", "unreached_tasks[].")});
+    if (index < 0) u.At("task").Fail("names unknown task '" + name + "'");
+    p.unreached.push_back({index, u.At("reason").String()});
   }
-  const json& lim = r.At(j, "limits", "");
-  p.limits.num_base_dofs = r.Get<int>(lim, "num_base_dofs", "limits.");
-  p.limits.lower = r.GetVec(lim, "lower", "limits.");
-  p.limits.upper = r.GetVec(lim, "upper", "limits.");
-  p.limits.v_max = r.GetVec(lim, "v_max", "limits.");
-  p.limits.a_max = r.GetVec(lim, "a_max", "limits.");
-  for (const Eigen::VectorXd* v : {&p.limits.lower, &p.limits.upper, &p.limits.v_max, &p.limits.a_max}) {
-    if (static_cast<size_t>(v->size()) != n) throw InputError(source + ": limits have the wrong size");
+
+  const internal::Field lim = root.At("limits");
+  const internal::Field num_base = lim.At("num_base_dofs");
+  p.limits.num_base_dofs = static_cast<int>(num_base.Int(0, 3));
+  if (p.limits.num_base_dofs != 0 && p.limits.num_base_dofs != 3) {
+    num_base.Fail("expected 0 (fixed base) or 3 (x, y, yaw), found " + std::to_string(p.limits.num_base_dofs));
   }
-  const json& mo = r.At(j, "motion", "");
-  p.motion.timing.dt_s = r.Get<double>(mo, "dt_s", "motion.");
-  p.motion.path.margin_m = r.Get<double>(mo, "margin_m", "motion.");
-  const json& base = r.At(mo, "base", "motion.");
-  p.motion.base.v_lin_mps = r.Get<double>(base, "v_lin_mps", "motion.base.");
-  p.motion.base.a_lin_mps2 = r.Get<double>(base, "a_lin_mps2", "motion.base.");
-  p.motion.base.w_radps = r.Get<double>(base, "w_radps", "motion.base.");
-  p.motion.base.alpha_radps2 = r.Get<double>(base, "alpha_radps2", "motion.base.");
-  if (!(p.motion.timing.dt_s > 0 && p.motion.timing.dt_s <= 0.1)) {
-    throw InputError(source + ": motion.dt_s must be in (0, 0.1]");
+  if (static_cast<size_t>(p.limits.num_base_dofs) >= n) {
+    num_base.Fail("expected fewer base coordinates than the " + std::to_string(n) + " joint names");
   }
-  p.fold = r.GetVec(j, "fold", "");
-  for (const auto& l : r.At(j, "legs", "")) {
-    Leg leg;
-    leg.kind = LegKindFromString(r.Get<std::string>(l, "kind", "legs[]."));
-    leg.from_vertex = r.Get<int>(l, "from_vertex", "legs[].");
-    leg.to_vertex = r.Get<int>(l, "to_vertex", "legs[].");
-    leg.to_task = r.Get<std::string>(l, "task", "legs[].");
-    leg.predicted_s = r.Get<double>(l, "predicted_s", "legs[].");
-    for (const auto& w : r.At(l, "waypoints", "legs[].")) {
-      std::vector<double> v;
-      try {
-        v = w.get<std::vector<double>>();
-      } catch (const json::exception& e) {
-        throw InputError(source + ": legs[].waypoints: " + e.what());
+  p.limits.lower = lim.At("lower").Vector(n);
+  p.limits.upper = lim.At("upper").Vector(n);
+  p.limits.v_max = lim.At("v_max").Vector(n);
+  p.limits.a_max = lim.At("a_max").Vector(n);
+  for (size_t i = 0; i < n; ++i) {
+    const auto k = static_cast<Eigen::Index>(i);
+    const double lo = p.limits.lower[k], hi = p.limits.upper[k];
+    if (!(lo <= hi) || lo == HUGE_VAL || hi == -HUGE_VAL) {
+      lim.At("upper").Item(i).Fail("expected an upper limit at or above the lower limit " +
+                                   internal::DescribeJson(lim.At("lower").value()[i]));
+    }
+    if (k < p.limits.num_base_dofs) continue;  // base entries are not used
+    for (const char* key : {"v_max", "a_max"}) {
+      const double v = (key[0] == 'v' ? p.limits.v_max : p.limits.a_max)[k];
+      if (!(v > 0) || !std::isfinite(v)) {
+        lim.At(key).Item(i).Fail("expected a finite limit > 0 for joint '" + p.joint_names[i] + "', found " +
+                                 internal::DescribeJson(lim.At(key).value()[i]));
       }
-      if (v.size() != n) throw InputError(source + ": legs[].waypoints entry has the wrong size");
-      leg.waypoints.push_back(Eigen::Map<Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(n)));
     }
-    if (leg.waypoints.empty()) throw InputError(source + ": legs[].waypoints is empty");
-    leg.points = motion::LegReference(leg, p.limits, p.motion);
+  }
+  const internal::Field mo = root.At("motion");
+  p.motion.timing.dt_s = mo.At("dt_s").Number(0, 0.1);
+  if (!(p.motion.timing.dt_s > 0)) mo.At("dt_s").Fail("expected a sampling period in (0, 0.1] s, found 0");
+  p.motion.path.margin_m = mo.At("margin_m").Number(0, 1e3);
+  const internal::Field base = mo.At("base");
+  const std::pair<const char*, double*> base_limits[] = {{"v_lin_mps", &p.motion.base.v_lin_mps},
+                                                         {"a_lin_mps2", &p.motion.base.a_lin_mps2},
+                                                         {"w_radps", &p.motion.base.w_radps},
+                                                         {"alpha_radps2", &p.motion.base.alpha_radps2}};
+  for (const auto& [key, value] : base_limits) {
+    *value = base.At(key).Number(0, 1e300);
+    if (!(*value > 0)) base.At(key).Fail("expected a limit > 0, found 0");
+  }
+  p.fold = root.At("fold").FiniteVector(n);
+
+  const internal::Field legs = root.At("legs");
+  for (size_t i = 0, m = legs.ListSize(kMaxItems); i < m; ++i) {
+    const internal::Field l = legs.Item(i);
+    Leg leg;
+    const internal::Field kind = l.At("kind");
+    const std::string kind_name = kind.String();
+    if (kind_name != "arm" && kind_name != "fold" && kind_name != "base" && kind_name != "unfold") {
+      kind.Fail("expected arm, fold, base or unfold, found '" + kind_name + "'");
+    }
+    leg.kind = LegKindFromString(kind_name);
+    if (leg.kind == LegKind::kBase && p.limits.num_base_dofs == 0) {
+      kind.Fail("a base leg in a plan without base coordinates (limits.num_base_dofs 0)");
+    }
+    leg.from_vertex = ReadIndex(l.At("from_vertex"), num_configurations, true);
+    leg.to_vertex = ReadIndex(l.At("to_vertex"), num_configurations, true);
+    leg.to_task = l.At("task").String();
+    leg.predicted_s = l.At("predicted_s").Number(0, 1e300);
+    const internal::Field waypoints = l.At("waypoints");
+    const size_t num_waypoints = waypoints.ListSize(kMaxItems);
+    if (num_waypoints == 0) waypoints.Fail("expected at least one waypoint, found none");
+    for (size_t w = 0; w < num_waypoints; ++w) leg.waypoints.push_back(waypoints.Item(w).FiniteVector(n));
     p.legs.push_back(std::move(leg));
   }
-  if (j.contains("stats")) {
-    const json& s = j.at("stats");
-    p.stats.tasks = s.value("tasks", 0);
-    p.stats.fictitious_tasks = s.value("fictitious_tasks", 0);
-    p.stats.base_candidates = s.value("base_candidates", 0);
-    p.stats.configurations = s.value("configurations", 0);
-    p.stats.base_stops = s.value("base_stops", 0);
-    p.stats.ik_solves = s.value("ik_solves", 0);
-    p.stats.tour_cost_s = s.value("tour_cost_s", 0.0);
-    p.stats.tour_optimal = s.value("tour_optimal", false);
-    p.stats.motion_time_s = s.value("motion_time_s", 0.0);
-    p.stats.motion_feedback_rounds = s.value("motion_feedback_rounds", 0);
-    p.stats.motion_feedback_arcs = s.value("motion_feedback_arcs", 0);
-    if (s.contains("time_s")) p.stats.time_s = s.at("time_s").get<std::map<std::string, double>>();
+  // Bound the references before sampling them (a tiny speed limit or dt_s would not end).
+  CheckMotionBudget(p.legs, p.limits, p.motion, source);
+  for (Leg& leg : p.legs) leg.points = motion::LegReference(leg, p.limits, p.motion);
+
+  if (root.Has("stats")) {
+    const internal::Field s = root.At("stats");
+    auto count = [&](const char* key, int* out) {
+      if (s.Has(key)) *out = static_cast<int>(s.At(key).Int(0, INT32_MAX));
+    };
+    auto number = [&](const char* key, double* out) {
+      if (s.Has(key)) *out = s.At(key).Number();
+    };
+    count("tasks", &p.stats.tasks);
+    count("fictitious_tasks", &p.stats.fictitious_tasks);
+    count("base_candidates", &p.stats.base_candidates);
+    count("configurations", &p.stats.configurations);
+    count("base_stops", &p.stats.base_stops);
+    count("ik_solves", &p.stats.ik_solves);
+    number("tour_cost_s", &p.stats.tour_cost_s);
+    if (s.Has("tour_optimal")) p.stats.tour_optimal = s.At("tour_optimal").Bool();
+    number("motion_time_s", &p.stats.motion_time_s);
+    count("motion_feedback_rounds", &p.stats.motion_feedback_rounds);
+    count("motion_feedback_arcs", &p.stats.motion_feedback_arcs);
+    if (s.Has("time_s")) {
+      const internal::Field t = s.At("time_s");
+      if (!t.value().is_object()) t.Fail("expected an object of stage times, found " + internal::DescribeJson(t.value()));
+      for (auto it = t.value().begin(); it != t.value().end(); ++it) {
+        p.stats.time_s[it.key()] = t.At(it.key()).Number();
+      }
+    }
   }
   return p;
 }
@@ -308,7 +348,7 @@ Plan ReadPlan(const std::filesystem::path& path) {
   try {
     j = json::parse(text);
   } catch (const json::parse_error& e) {
-    throw InputError(path.string() + ": not valid JSON: " + e.what());
+    throw InputError(path.string() + ": not valid JSON: " + internal::JsonSyntaxError(e, text));
   }
   return PlanFromJson(j, path.string());
 }

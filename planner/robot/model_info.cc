@@ -6,6 +6,7 @@
 
 #include "planner/common/atomic_file.h"
 #include "planner/common/error.h"
+#include "planner/common/yaml_fields.h"
 
 namespace manitour::robot {
 namespace {
@@ -38,29 +39,63 @@ double Number(const std::filesystem::path& path, const YAML::Node& node, const s
 
 }  // namespace
 
-std::vector<DisabledCollision> LoadDisabledCollisions(const std::filesystem::path& path) {
-  const YAML::Node root = LoadYaml(path);
-  if (!root.IsMap()) Fail(path, root, "expected a mapping with 'disabled_collisions'");
+std::vector<DisabledCollision> ParseDisabledCollisions(const std::string& text,
+                                                       const std::string& source) {
+  // A map {robot, disabled_collisions: [...]} (disabled_pairs is accepted for the list too), or the
+  // list alone. Each entry: [link_a, link_b], [link_a, link_b, reason] or {link1, link2, reason}.
+  static const std::vector<std::string> kReasons = {"rigid", "adjacent", "never", "default",
+                                                    "menagerie"};
+  const YAML::Node doc = yaml::Load(text, source);
+  if (!doc.IsDefined() || doc.IsNull()) {
+    throw InputError(source + ": empty file: expected a key 'disabled_collisions' with a list of pairs");
+  }
+  yaml::Where where{source, "disabled_collisions"};
+  if (doc.IsMap()) {
+    yaml::MapFields top(doc, yaml::Where{source, ""}, {"robot", "disabled_collisions", "disabled_pairs"});
+    if (YAML::Node robot = top.Optional("robot")) yaml::ReadString(robot, top.Child("robot"));
+    YAML::Node list = top.Optional("disabled_collisions");
+    YAML::Node alias = top.Optional("disabled_pairs");
+    if (list && alias) {
+      yaml::Fail(top.Child("disabled_pairs"), alias, "expected either 'disabled_collisions' or 'disabled_pairs', found both");
+    }
+    if (alias) where = top.Child("disabled_pairs");
+    if (!list && !alias) top.Required("disabled_collisions");
+  }
+  const YAML::Node items = !doc.IsMap() ? doc
+                           : doc["disabled_collisions"] ? doc["disabled_collisions"]
+                                                        : doc["disabled_pairs"];
+  if (items.IsNull()) return {};
+  if (!items.IsSequence()) yaml::Fail(where, items, "expected a list of pairs, found " + yaml::Describe(items));
   std::vector<DisabledCollision> out;
-  for (const auto& kv : root) {
-    const std::string key = kv.first.as<std::string>();
-    if (key == "robot") continue;
-    if (key != "disabled_collisions") {
-      Fail(path, kv.first, "unknown key '" + key + "' (expected robot, disabled_collisions)");
+  for (size_t i = 0; i < items.size(); ++i) {
+    const YAML::Node entry = items[i];
+    const yaml::Where item{source, where.key + "[" + std::to_string(i) + "]"};
+    DisabledCollision pair;
+    YAML::Node reason;
+    if (entry.IsMap()) {
+      yaml::MapFields f(entry, item, {"link1", "link2", "reason"});
+      pair.link_a = yaml::ReadString(f.Required("link1"), f.Child("link1"));
+      pair.link_b = yaml::ReadString(f.Required("link2"), f.Child("link2"));
+      reason = f.Optional("reason");
+    } else if (entry.IsSequence() && (entry.size() == 2 || entry.size() == 3)) {
+      pair.link_a = yaml::ReadString(entry[0], {source, item.key + "[0]"});
+      pair.link_b = yaml::ReadString(entry[1], {source, item.key + "[1]"});
+      if (entry.size() == 3) reason = entry[2];
+    } else {
+      yaml::Fail(item, entry, "expected a disabled pair [link_a, link_b] or [link_a, link_b, reason], found " +
+                                  yaml::Describe(entry));
     }
-    if (!kv.second.IsSequence()) Fail(path, kv.second, "disabled_collisions: expected a list");
-    for (const YAML::Node& entry : kv.second) {
-      if (!entry.IsSequence() || entry.size() < 2 || entry.size() > 3) {
-        Fail(path, entry, "disabled_collisions: expected [link_a, link_b, reason]");
-      }
-      DisabledCollision pair;
-      pair.link_a = Scalar(path, entry[0], "link_a");
-      pair.link_b = Scalar(path, entry[1], "link_b");
-      if (entry.size() == 3) pair.reason = Scalar(path, entry[2], "reason");
-      out.push_back(pair);
+    if (reason) pair.reason = kReasons[static_cast<size_t>(yaml::ReadChoice(reason, {source, item.key + ".reason"}, kReasons))];
+    if (pair.link_a == pair.link_b) {
+      yaml::Fail(item, entry, "expected two different links, found '" + pair.link_a + "' twice");
     }
+    out.push_back(pair);
   }
   return out;
+}
+
+std::vector<DisabledCollision> LoadDisabledCollisions(const std::filesystem::path& path) {
+  return ParseDisabledCollisions(ReadFile(path), path.string());
 }
 
 bool IsDisabled(const std::vector<DisabledCollision>& pairs, const std::string& a,

@@ -25,6 +25,10 @@ struct DisabledCollision {
 /// Reads a `*.collision.yaml`. @throws InputError naming the file and line for a malformed entry or
 /// an unknown key.
 std::vector<DisabledCollision> LoadDisabledCollisions(const std::filesystem::path& path);
+/// The same from text (`source` names it in messages): a map {robot, disabled_collisions} or the
+/// list alone; entries [link_a, link_b(, reason)] or {link1, link2(, reason)}, reason one of rigid,
+/// adjacent, never, default, menagerie. @throws InputError "FILE:LINE: field '…': …".
+std::vector<DisabledCollision> ParseDisabledCollisions(const std::string& text, const std::string& source);
 
 /// True if (a, b) or (b, a) is in `pairs`.
 bool IsDisabled(const std::vector<DisabledCollision>& pairs, const std::string& a, const std::string& b);

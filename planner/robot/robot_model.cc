@@ -13,11 +13,13 @@
 #include "planner/common/atomic_file.h"
 #include "planner/common/demand.h"
 #include "planner/common/error.h"
+#include "planner/common/xml_depth.h"
 
 namespace manitour::robot {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kMaxJointRange = 1000.0;  // rad or m between a bounded joint's limits
 
 // Collects urdfdom's console_bridge errors while a URDF is parsed, so that the InputError can quote
 // urdfdom's reason instead of only printing it on the console.
@@ -99,6 +101,7 @@ RobotModel RobotModel::FromUrdfString(const std::string& urdf_xml, const RobotMo
   if (!(options.base_linear_velocity_mps > 0.0) || !(options.base_angular_velocity_radps > 0.0)) {
     fail("base velocity limits must be > 0");
   }
+  CheckXmlNesting(urdf_xml, source_name);  // urdfdom's TinyXML recurses per nested element
   std::string reason;
   const urdf::ModelInterfaceSharedPtr urdf = ParseCapturing(urdf_xml, &reason);
   if (!urdf) {
@@ -187,13 +190,20 @@ RobotModel RobotModel::FromUrdfString(const std::string& urdf_xml, const RobotMo
              "' has no position range: expected lower < upper, found lower = " +
              std::to_string(j.lower) + ", upper = " + std::to_string(j.upper));
       }
+      // Planners sample the range: it must be finite (a continuous joint is the unlimited kind).
+      if (!(j.upper - j.lower <= kMaxJointRange)) {
+        fail(std::string(TypeName(uj->type)) + " joint '" + uj->name + "': expected limits at most " +
+             std::to_string(static_cast<int>(kMaxJointRange)) + " apart, found lower = " +
+             std::to_string(j.lower) + ", upper = " + std::to_string(j.upper) +
+             " (a revolute joint without limits is type=\"continuous\")");
+      }
     }
     if (uj->limits) {
       j.velocity = uj->limits->velocity;
       j.effort = uj->limits->effort;
     }
-    if (!(j.velocity > 0.0)) {
-      fail("joint '" + uj->name + "' has no velocity limit: expected <limit velocity> > 0");
+    if (!(j.velocity > 0.0) || !std::isfinite(j.velocity)) {
+      fail("joint '" + uj->name + "' has no velocity limit: expected a finite <limit velocity> > 0");
     }
     j.R_prev = X_acc.linear();
     j.p_prev = X_acc.translation();

@@ -15,6 +15,7 @@ using internal::MapFields;
 using internal::Where;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr int64_t kMaxCount = 1000000;
+constexpr double kMaxWorkspaceM = 1000;  // |x|, |y|, |z| of a pose in the world (m)
 
 Eigen::Vector3d ToVector3(const std::vector<double>& v) { return {v[0], v[1], v[2]}; }
 
@@ -23,7 +24,16 @@ Eigen::Isometry3d ReadPose(const YAML::Node& node, const Where& where) {
   MapFields fields(node, where, {"xyz", "rpy", "quat"});
   Eigen::Vector3d xyz = Eigen::Vector3d::Zero();
   Eigen::Vector3d rpy = Eigen::Vector3d::Zero();
-  if (YAML::Node n = fields.Optional("xyz")) xyz = ToVector3(ReadNumberList(n, fields.Child("xyz"), 3));
+  if (YAML::Node n = fields.Optional("xyz")) {
+    xyz = ToVector3(ReadNumberList(n, fields.Child("xyz"), 3));
+    // The robot drives to the part: a pose beyond the workspace would plan a drive of days.
+    for (size_t i = 0; i < 3; ++i) {
+      if (std::abs(xyz[static_cast<Eigen::Index>(i)]) > kMaxWorkspaceM) {
+        const Where item{where.file, fields.Child("xyz").key + "[" + std::to_string(i) + "]"};
+        ReadDouble(n[i], item, -kMaxWorkspaceM, kMaxWorkspaceM);
+      }
+    }
+  }
   YAML::Node rpy_node = fields.Optional("rpy");
   YAML::Node quat_node = fields.Optional("quat");
   if (rpy_node && quat_node) {

@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "planner/common/error.h"
+#include "planner/surface/mesh_header.h"
 
 namespace manitour::surface {
 
@@ -148,8 +149,7 @@ TriangleMesh LoadMesh(const std::filesystem::path& path, const MeshLoadOptions& 
   if (!std::isfinite(options.scale) || options.scale <= 0.0) {
     throw InputError(name + ": mesh scale: expected a number > 0, found " + std::to_string(options.scale));
   }
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(name + ": cannot open mesh file");
+  CheckMeshFile(path);  // a regular file whose header counts its size can hold
   Assimp::Importer importer;
   const aiScene* scene = importer.ReadFile(
       name, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);

@@ -12,6 +12,7 @@
 
 #include "planner/common/atomic_file.h"
 #include "planner/common/error.h"
+#include "planner/common/yaml_fields.h"
 
 namespace manitour::tasks {
 namespace {
@@ -127,68 +128,28 @@ std::vector<Task> ParseTasksCsv(const std::string& text, const std::string& sour
   return tasks;
 }
 
-namespace {
-
-int LineOf(const YAML::Node& node) { return node.Mark().line + 1; }
-
-std::vector<double> ReadVector(const YAML::Node& node, size_t size, const std::string& key,
-                               const std::string& source) {
-  if (!node.IsSequence() || node.size() != size) {
-    throw InputError(AtLine(source, LineOf(node), "'" + key + "': expected a list of " +
-                                                      std::to_string(size) + " numbers"));
-  }
-  std::vector<double> out;
-  for (const YAML::Node& e : node) {
-    if (!e.IsScalar()) {
-      throw InputError(AtLine(source, LineOf(e), "'" + key + "': expected a number"));
-    }
-    out.push_back(ParseNumber(Trim(e.Scalar()), key, source, LineOf(e)));
-  }
-  return out;
-}
-
-}  // namespace
-
 std::vector<Task> ParseTasksYaml(const std::string& text, const std::string& source) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(AtLine(source, e.mark.line + 1, "invalid YAML: " + e.msg));
-  }
-  if (!root || root.IsNull()) throw InputError(AtLine(source, 0, "empty task file: expected a list of tasks"));
-  if (root.IsMap()) {
-    for (const auto& kv : root) {
-      if (kv.first.as<std::string>() != "tasks") {
-        throw InputError(AtLine(source, LineOf(kv.first), "unknown key '" + kv.first.as<std::string>() +
-                                                               "' (expected 'tasks')"));
-      }
-    }
-    root = root["tasks"];
-  }
+  const YAML::Node doc = yaml::Load(text, source);
+  if (!doc || doc.IsNull()) throw InputError(AtLine(source, 0, "empty task file: expected a list of tasks"));
+  // A list of tasks, or a map {tasks: list}; either way the entries are named tasks[i].
+  const std::string list_key = "tasks";
+  const YAML::Node root = doc.IsMap() ? yaml::MapFields(doc, yaml::Where{source, ""}, {"tasks"}).Required("tasks")
+                                      : doc;
   if (!root.IsSequence()) {
-    throw InputError(AtLine(source, LineOf(root), "expected a list of tasks {name, xyz, quat}"));
+    yaml::Fail(yaml::Where{source, list_key}, root,
+               "expected a list of tasks {name, xyz, quat}, found " + yaml::Describe(root));
   }
   std::vector<Task> tasks;
   std::unordered_map<std::string, int> seen;
-  for (const YAML::Node& item : root) {
-    const int line = LineOf(item);
-    if (!item.IsMap()) throw InputError(AtLine(source, line, "expected a map {name, xyz, quat}"));
-    for (const auto& kv : item) {
-      const std::string key = kv.first.as<std::string>();
-      if (key != "name" && key != "xyz" && key != "quat") {
-        throw InputError(AtLine(source, LineOf(kv.first),
-                                "unknown key '" + key + "' (expected name, xyz, quat)"));
-      }
-    }
-    for (const char* key : {"name", "xyz", "quat"}) {
-      if (!item[key]) throw InputError(AtLine(source, line, std::string("missing key '") + key + "'"));
-    }
+  for (size_t i = 0; i < root.size(); ++i) {
+    const YAML::Node item = root[i];
+    const int line = yaml::LineOf(item);
+    const yaml::Where where{source, list_key + "[" + std::to_string(i) + "]"};
+    yaml::MapFields f(item, where, {"name", "xyz", "quat"});
     Task t;
-    if (!item["name"].IsScalar()) throw InputError(AtLine(source, line, "'name': expected a string"));
-    t.name = item["name"].Scalar();
-    const std::vector<double> xyz = ReadVector(item["xyz"], 3, "xyz", source);
-    const std::vector<double> quat = ReadVector(item["quat"], 4, "quat", source);
+    t.name = yaml::ReadString(f.Required("name"), f.Child("name"));
+    const std::vector<double> xyz = yaml::ReadNumberList(f.Required("xyz"), f.Child("xyz"), 3);
+    const std::vector<double> quat = yaml::ReadNumberList(f.Required("quat"), f.Child("quat"), 4);
     t.p = Eigen::Vector3d(xyz[0], xyz[1], xyz[2]);
     t.q = Eigen::Quaterniond(quat[0], quat[1], quat[2], quat[3]);
     Finish(t, seen, source, line);

@@ -123,7 +123,7 @@ TEST(DisabledPairsTest, MalformedEntryNamesFileAndLine) {
     ParseDisabledPairs("disabled_collisions:\n  - [a, b]\n  - just_one\n", "pairs.yaml");
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
-    EXPECT_TRUE(std::regex_search(e.what(), std::regex("^pairs.yaml:3: expected a disabled pair")))
+    EXPECT_TRUE(std::regex_search(e.what(), std::regex("^pairs.yaml:3: field 'disabled_collisions\\[1\\]': expected a disabled pair")))
         << e.what();
   }
 }

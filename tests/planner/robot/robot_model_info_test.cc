@@ -77,5 +77,31 @@ TEST(ModelInfoTest, UnknownKeyIsAnErrorNamingFileAndLine) {
   fs::remove_all(dir);
 }
 
+TEST(ModelInfoTest, DisabledPairsRefuseUnknownKeysAndMalformedPairsWithFileAndLine) {
+  auto error_of = [](const std::string& text) {
+    try {
+      ParseDisabledCollisions(text, "c.yaml");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_TRUE(Matches(error_of("robot: r\ndisabled_colisions:\n  - [a, b]\n"), "^c\\.yaml:2: unknown key 'disabled_colisions'$"));
+  EXPECT_TRUE(Matches(error_of("disabled_collisions:\n  - [a, b]\n  - [a]\n"),
+                      "^c\\.yaml:3: field 'disabled_collisions\\[1\\]': expected a disabled pair"));
+  EXPECT_TRUE(Matches(error_of("disabled_collisions:\n  - [a, b, c, d]\n"), "^c\\.yaml:2: field 'disabled_collisions\\[0\\]'"));
+  EXPECT_TRUE(Matches(error_of("disabled_collisions:\n  - [a, [b]]\n"),
+                      "^c\\.yaml:2: field 'disabled_collisions\\[0\\]\\[1\\]': expected a non-empty string"));
+  EXPECT_TRUE(Matches(error_of("disabled_collisions:\n  - [a, b, sometimes]\n"),
+                      "^c\\.yaml:2: field 'disabled_collisions\\[0\\]\\.reason': expected 'rigid', 'adjacent'"));
+  EXPECT_TRUE(Matches(error_of("disabled_collisions:\n  - [a, a]\n"), "expected two different links, found 'a' twice"));
+  EXPECT_TRUE(Matches(error_of("disabled_collisions:\n  - {link1: a, link3: b}\n"), "^c\\.yaml:2: unknown key 'disabled_collisions\\[0\\]\\.link3'"));
+  EXPECT_TRUE(Matches(error_of("? [x]\n: 1\n"), "^c\\.yaml:1: unknown key '\\?'"));
+  EXPECT_TRUE(Matches(error_of("disabled_collisions: [a, b\n"), "^c\\.yaml:[0-9]+: invalid YAML"));
+  // The accepted forms: a map with the list, the list alone, pairs as lists or maps.
+  EXPECT_EQ(ParseDisabledCollisions("robot: r\ndisabled_collisions:\n  - [a, b, never]\n  - {link1: c, link2: d}\n", "c.yaml").size(), 2u);
+  EXPECT_EQ(ParseDisabledCollisions("- [a, b]\n", "c.yaml").size(), 1u);
+}
+
 }  // namespace
 }  // namespace manitour::robot

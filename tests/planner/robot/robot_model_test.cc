@@ -143,6 +143,32 @@ TEST(RobotModelTest, RevoluteWithEmptyRangeIsAnInputErrorNamingTheJoint) {
   }
 }
 
+TEST(RobotModelTest, HugeOrInfiniteLimitsAreAnInputErrorNamingTheJoint) {
+  // ±1e308 would reach OMPL as an infinite extent ("The fraction of the extent must be larger than 0").
+  for (const std::string limit : {"lower=\"-1e308\" upper=\"1e308\" velocity=\"1\"",
+                                  "lower=\"-1\" upper=\"1\" velocity=\"inf\"",
+                                  "lower=\"-1\" upper=\"1\" velocity=\"nan\""}) {
+    const std::string urdf = R"(<robot name="bad"><link name="a"/><link name="b"/>
+      <joint name="elbow" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/>
+      <limit effort="1" )" + limit + R"(/></joint></robot>)";
+    RobotModelOptions options;
+    options.tool_frame = "b";
+    try {
+      RobotModel::FromUrdfString(urdf, options, "huge.urdf");
+      FAIL() << "expected InputError for " << limit;
+    } catch (const InputError& e) {
+      EXPECT_TRUE(Matches(e.what(), "^huge\\.urdf: .*joint 'elbow'.*(at most 1000 apart|finite <limit velocity>)"))
+          << e.what();
+    }
+  }
+}
+
+TEST(RobotModelTest, DeeplyNestedXmlIsAnInputErrorNotAStackOverflow) {
+  std::string urdf = "<robot name=\"r\">";
+  for (int i = 0; i < 100000; ++i) urdf += "<link>";
+  EXPECT_THROW(RobotModel::FromUrdfString(urdf, {}, "deep.urdf"), InputError);
+}
+
 TEST(RobotModelTest, NotAUrdfIsAnInputErrorNamingTheFile) {
   EXPECT_THROW(
       {

@@ -93,13 +93,13 @@ TEST(TaskIoTest, YamlErrorsNameTheLine) {
       },
       "^t.yaml:2: duplicate task name 'a'");
   ExpectInputError([] { ParseTasksYaml("- {name: a, xyz: [1, .nan, 3], quat: [1, 0, 0, 0]}\n", "t.yaml"); },
-                   "^t.yaml:1: column 'xyz': expected a finite number");
+                   "^t.yaml:1: field 'tasks\\[0\\]\\.xyz\\[1\\]': expected a finite number");
   ExpectInputError([] { ParseTasksYaml("- {name: a, xyz: [1, 3], quat: [1, 0, 0, 0]}\n", "t.yaml"); },
-                   "^t.yaml:1: 'xyz': expected a list of 3 numbers");
+                   "^t.yaml:1: field 'tasks\\[0\\]\\.xyz': expected a list of 3 numbers");
   ExpectInputError([] { ParseTasksYaml("- {name: a, xyz: [1, 2, 3]}\n", "t.yaml"); },
-                   "^t.yaml:1: missing key 'quat'");
+                   "^t.yaml:1: missing required key 'tasks\\[0\\]\\.quat'");
   ExpectInputError([] { ParseTasksYaml("- {name: a, xyz: [1, 2, 3], quat: [1, 0, 0, 0], r: 1}\n", "t.yaml"); },
-                   "^t.yaml:1: unknown key 'r'");
+                   "^t.yaml:1: unknown key 'tasks\\[0\\]\\.r'");
   ExpectInputError([] { ParseTasksYaml("", "t.yaml"); }, "^t.yaml: empty task file");
   ExpectInputError([] { ParseTasksYaml("- [1, 2\n", "t.yaml"); }, "^t.yaml:[0-9]+: invalid YAML");
 }

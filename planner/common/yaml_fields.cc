@@ -1,4 +1,4 @@
-#include "planner/scene/yaml_fields.h"
+#include "planner/common/yaml_fields.h"
 
 #include <cerrno>
 #include <cmath>
@@ -8,15 +8,9 @@
 #include "planner/common/demand.h"
 #include "planner/common/error.h"
 
-namespace manitour::scene::internal {
+namespace manitour::yaml {
 
 namespace {
-
-int LineOf(const YAML::Node& node) {
-  if (!node.IsDefined()) return 0;
-  const YAML::Mark mark = node.Mark();
-  return mark.line >= 0 ? mark.line + 1 : 0;
-}
 
 std::string FormatNumber(double v) {
   std::ostringstream out;
@@ -48,6 +42,22 @@ bool ParseDouble(const std::string& text, double* value) {
 
 }  // namespace
 
+int LineOf(const YAML::Node& node) {
+  if (!node.IsDefined()) return 0;
+  const YAML::Mark mark = node.Mark();
+  return mark.line >= 0 ? mark.line + 1 : 0;
+}
+
+YAML::Node Load(const std::string& text, const std::string& file) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(AtLine(file, e.mark.line >= 0 ? e.mark.line + 1 : 0, "invalid YAML: " + e.msg));
+  }
+}
+
+std::string KeyText(const YAML::Node& key) { return key.IsScalar() ? key.Scalar() : "?"; }
+
 void Fail(const Where& where, const YAML::Node& node, const std::string& message) {
   throw InputError(AtLine(where.file, LineOf(node), "field '" + where.key + "': " + message));
 }
@@ -64,7 +74,7 @@ MapFields::MapFields(const YAML::Node& node, Where where, std::set<std::string> 
   if (!node_.IsMap()) Fail(where_, node_, "expected a map, found " + Describe(node_));
   std::set<std::string> seen;
   for (const auto& entry : node_) {
-    const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : "?";
+    const std::string key = KeyText(entry.first);
     if (!seen.insert(key).second) {
       throw InputError(AtLine(where_.file, LineOf(entry.first),
                               "duplicate key '" + Child(key).key + "'"));
@@ -174,4 +184,4 @@ std::filesystem::path ReadPath(const YAML::Node& node, const Where& where,
   return base / path;
 }
 
-}  // namespace manitour::scene::internal
+}  // namespace manitour::yaml

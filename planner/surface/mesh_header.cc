@@ -1,0 +1,139 @@
+#include "planner/surface/mesh_header.h"
+
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+#include "planner/common/atomic_file.h"
+#include "planner/common/error.h"
+
+namespace manitour::surface {
+
+namespace {
+
+constexpr size_t kHeadBytes = 1 << 16;
+
+bool StartsWithWord(const std::string& text, const std::string& word) {
+  return text.size() >= word.size() && text.compare(0, word.size(), word) == 0 &&
+         (text.size() == word.size() || std::isspace(static_cast<unsigned char>(text[word.size()])));
+}
+
+// A non-negative decimal count, or false.
+bool ParseCount(const std::string& token, unsigned long long* value) {
+  if (token.empty() || token.find_first_not_of("0123456789") != std::string::npos) return false;
+  errno = 0;
+  *value = std::strtoull(token.c_str(), nullptr, 10);
+  return errno != ERANGE;
+}
+
+[[noreturn]] void TooMany(const std::string& name, const std::string& what, unsigned long long count,
+                          size_t file_size) {
+  throw InputError(name + ": header declares " + std::to_string(count) + " " + what +
+                   ", more than the file's " + std::to_string(file_size) + " bytes can hold");
+}
+
+void CheckPly(const std::string& head, size_t file_size, const std::string& name) {
+  std::istringstream in(head);
+  std::string line;
+  std::getline(in, line);  // "ply"
+  unsigned long long total = 0;
+  bool ended = false;
+  while (std::getline(in, line)) {
+    std::istringstream words(line);
+    std::string keyword, element, count_text;
+    words >> keyword;
+    if (keyword == "end_header") {
+      ended = true;
+      break;
+    }
+    if (keyword != "element") continue;
+    words >> element >> count_text;
+    unsigned long long count = 0;
+    if (!ParseCount(count_text, &count)) {
+      throw InputError(name + ": PLY header: expected a count after 'element " + element +
+                       "', found '" + count_text + "'");
+    }
+    // Every entry takes at least one byte, in ASCII and in binary.
+    if (count > file_size || total + count > file_size) TooMany(name, "'" + element + "' entries", count, file_size);
+    total += count;
+  }
+  if (!ended && head.size() >= kHeadBytes) {
+    throw InputError(name + ": PLY header: no 'end_header' in the first " + std::to_string(kHeadBytes) +
+                     " bytes");
+  }
+}
+
+void CheckOff(const std::string& head, size_t file_size, const std::string& name) {
+  // "OFF" (or COFF, NOFF, …) then "vertices faces edges", comments starting with '#'.
+  std::istringstream in(head);
+  std::string line, first;
+  std::vector<std::string> tokens;
+  bool keyword = true;
+  while (tokens.size() < 2 && std::getline(in, line)) {
+    line = line.substr(0, line.find('#'));
+    std::istringstream words(line);
+    std::string w;
+    while (words >> w) {
+      if (keyword) {
+        keyword = false;
+        continue;
+      }
+      tokens.push_back(w);
+    }
+  }
+  unsigned long long total = 0;
+  for (size_t i = 0; i < tokens.size() && i < 2; ++i) {
+    unsigned long long count = 0;
+    if (!ParseCount(tokens[i], &count)) return;  // assimp reports a malformed header itself
+    if (count > file_size || total + count > file_size) {
+      TooMany(name, i == 0 ? "vertices" : "faces", count, file_size);
+    }
+    total += count;
+  }
+}
+
+}  // namespace
+
+void CheckMeshHeader(const std::string& head, size_t file_size, const std::string& name) {
+  if (StartsWithWord(head, "ply")) {
+    CheckPly(head, file_size, name);
+    return;
+  }
+  for (const char* off : {"OFF", "COFF", "NOFF", "CNOFF", "STOFF", "4OFF", "nOFF"}) {
+    if (StartsWithWord(head, off)) {
+      CheckOff(head, file_size, name);
+      return;
+    }
+  }
+}
+
+void CheckMeshFile(const std::filesystem::path& path) {
+  const std::string name = path.string();
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) {
+    throw InputError(name + ": cannot open mesh file: " + std::strerror(errno));
+  }
+  if (S_ISDIR(st.st_mode)) throw InputError(name + ": is a folder, expected a mesh file");
+  if (!S_ISREG(st.st_mode)) throw InputError(name + ": is not a regular file, expected a mesh file");
+  const size_t size = static_cast<size_t>(st.st_size);
+  if (size > MaxInputBytes()) {
+    throw InputError(name + ": is " + std::to_string(size >> 20) + " MiB, larger than the " +
+                     std::to_string(MaxInputBytes() >> 20) +
+                     " MiB an input file may have (set MANITOUR_MAX_INPUT_MB to raise it)");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(name + ": cannot open mesh file");
+  std::string head(std::min(size, kHeadBytes), '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<size_t>(in.gcount()));
+  CheckMeshHeader(head, size, name);
+}
+
+}  // namespace manitour::surface

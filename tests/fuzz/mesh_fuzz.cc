@@ -1,0 +1,26 @@
+// Part and obstacle meshes: the header check (planner/surface/mesh_header.h), binary STL
+// (planner/scene/trimesh.h) and assimp's importers through surface::LoadMesh. The first byte
+// picks the file extension.
+#include "planner/common/error.h"
+#include "planner/scene/trimesh.h"
+#include "planner/surface/mesh.h"
+#include "planner/surface/mesh_header.h"
+#include "tests/fuzz/fuzz_input.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  if (size == 0) return 0;
+  static const char* const kExtensions[] = {".stl", ".ply", ".obj", ".off"};
+  const std::string bytes = manitour::fuzz::Text(data + 1, size - 1);
+  const std::string ext = kExtensions[data[0] % 4];
+  try {
+    manitour::surface::CheckMeshHeader(bytes, bytes.size(), "fuzz" + ext);
+    const auto path = manitour::fuzz::ScratchFile("mesh" + ext, bytes);
+    if (data[0] & 4) {
+      manitour::scene::ReadBinaryStl(path);
+    } else {
+      manitour::surface::LoadMesh(path);
+    }
+  } catch (const manitour::InputError&) {
+  }
+  return 0;
+}

@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Runs every libFuzzer target of BUILD_DIR for SECONDS each on a working copy of its seed corpus
+# (tests/fuzz/corpus/<target>/, with tests/fuzz/dict/<target>.dict when present), 1 s per input and
+# 2 GB at most, and prints one line per target: executions, executions/s, coverage, crashes.
+# Exits 1 if any target found a crash, a leak, a timeout or an out-of-memory input (its reproducer
+# is left in BUILD_DIR/fuzz-findings/<target>/).
+set -uo pipefail
+build=${1:-build/fuzz}
+seconds=${2:-60}
+here=$(cd "$(dirname "$0")" && pwd)
+status=0
+printf '%-18s %12s %10s %8s %8s\n' target executions exec/s cov findings
+for exe in "$build"/*_fuzz; do
+  [ -x "$exe" ] || continue
+  name=$(basename "$exe" _fuzz)
+  work="$build/fuzz-corpus/$name"
+  findings="$build/fuzz-findings/$name"
+  mkdir -p "$work" "$findings"
+  [ -d "$here/corpus/$name" ] && cp -n "$here/corpus/$name"/* "$work"/ 2>/dev/null
+  dict=()
+  [ -f "$here/dict/$name.dict" ] && dict=("-dict=$here/dict/$name.dict")
+  log="$build/fuzz-$name.log"
+  ASAN_OPTIONS=detect_leaks=0:allocator_may_return_null=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+    "$exe" -max_total_time="$seconds" -timeout=1 -rss_limit_mb=2048 -malloc_limit_mb=2048 -max_len=65536 \
+    -print_final_stats=1 -artifact_prefix="$findings/" "${dict[@]}" "$work" >"$log" 2>&1
+  rc=$?
+  execs=$(grep -o 'stat::number_of_executed_units: [0-9]*' "$log" | tail -1 | awk '{print $2}')
+  rate=$(grep -o 'stat::average_exec_per_sec: [0-9]*' "$log" | tail -1 | awk '{print $2}')
+  cov=$(grep -o 'cov: [0-9]*' "$log" | tail -1 | awk '{print $2}')
+  found=$(find "$findings" -type f | wc -l)
+  printf '%-18s %12s %10s %8s %8s\n' "$name" "${execs:-?}" "${rate:-?}" "${cov:-?}" "$found"
+  if [ "$rc" -ne 0 ] || [ "$found" -ne 0 ]; then
+    status=1
+    echo "  $name: exit $rc, see $log and $findings/" >&2
+  fi
+done
+exit $status
