@@ -29,7 +29,7 @@ std::string MeshFileToBinaryStl(const std::string& path, const Eigen::Vector3d& 
   surface::CheckMeshFile(path);
   Assimp::Importer importer;
   const aiScene* scene = importer.ReadFile(
-      path, aiProcess_Triangulate | aiProcess_PreTransformVertices | aiProcess_SortByPType);
+      path, aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_PreTransformVertices | aiProcess_SortByPType);
   if (!scene || !scene->mRootNode) {
     throw InputError(path + ": cannot read mesh: " + importer.GetErrorString());
   }

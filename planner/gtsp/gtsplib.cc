@@ -120,7 +120,7 @@ long long ParseHeaderInt(const Lexer& lex, int at, const std::string& key, const
 
 // Explicit weights: which (i, j) the k-th number of each format fills.
 void ReadExplicit(Lexer& lex, const std::string& format, int n, std::size_t text_size,
-                  std::vector<double>& w) {
+                  int section_line, std::vector<double>& w) {
   // Each weight takes at least two bytes (a digit and a separator): a matrix the file cannot hold
   // is refused before its n² doubles are allocated.
   const auto nn = static_cast<unsigned long long>(n);
@@ -128,7 +128,7 @@ void ReadExplicit(Lexer& lex, const std::string& format, int n, std::size_t text
                                     : format.find("DIAG") != std::string::npos ? nn * (nn + 1) / 2
                                                                                : nn * (nn - 1) / 2;
   if (needed > text_size / 2 + 1) {
-    lex.Fail("EDGE_WEIGHT_SECTION of DIMENSION " + std::to_string(n) + " needs " +
+    lex.FailAt(section_line, "EDGE_WEIGHT_SECTION of DIMENSION " + std::to_string(n) + " needs " +
              std::to_string(needed) + " weights, more than the file's " + std::to_string(text_size) +
              " bytes can hold");
   }
@@ -206,7 +206,7 @@ Instance ParseGtspLib(const std::string& text, const std::string& file,
       } else if (keyword == "EDGE_WEIGHT_SECTION") {
         if (weight_format.empty())
           lex.FailAt(at, "expected EDGE_WEIGHT_FORMAT before EDGE_WEIGHT_SECTION");
-        ReadExplicit(lex, weight_format, static_cast<int>(n), text.size(), weights);
+        ReadExplicit(lex, weight_format, static_cast<int>(n), text.size(), at, weights);
         have_weights = true;
       } else {
         if (m == 0) lex.FailAt(at, "expected GTSP_SETS before GTSP_SET_SECTION");

@@ -63,6 +63,13 @@ std::string JsonSyntaxError(const json::parse_error& error, const std::string& t
   return "line " + std::to_string(line) + ", column " + std::to_string(column) + ": " + what;
 }
 
+std::string JsonParserError(const json::exception& error) {
+  std::string what = error.what();
+  const size_t bracket = what.find("] ");
+  if (what.rfind("[json.exception.", 0) == 0 && bracket != std::string::npos) what = what.substr(bracket + 2);
+  return what;
+}
+
 void Field::Fail(const std::string& message) const {
   if (path_.empty()) throw InputError(source_ + ": " + message);
   throw InputError(source_ + ": field '" + path_ + "': " + message);

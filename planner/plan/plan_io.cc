@@ -349,6 +349,8 @@ Plan ReadPlan(const std::filesystem::path& path) {
     j = json::parse(text);
   } catch (const json::parse_error& e) {
     throw InputError(path.string() + ": not valid JSON: " + internal::JsonSyntaxError(e, text));
+  } catch (const json::exception& e) {  // a number beyond a double (out_of_range 406)
+    throw InputError(path.string() + ": not valid JSON: " + internal::JsonParserError(e));
   }
   return PlanFromJson(j, path.string());
 }

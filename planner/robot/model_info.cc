@@ -71,21 +71,23 @@ std::vector<DisabledCollision> ParseDisabledCollisions(const std::string& text,
     const YAML::Node entry = items[i];
     const yaml::Where item{source, where.key + "[" + std::to_string(i) + "]"};
     DisabledCollision pair;
-    YAML::Node reason;
+    // (A YAML::Node is not assigned to: Node::operator= writes through to the node it refers to.)
+    auto reason = [&](const YAML::Node& node) {
+      return kReasons[static_cast<size_t>(yaml::ReadChoice(node, {source, item.key + ".reason"}, kReasons))];
+    };
     if (entry.IsMap()) {
       yaml::MapFields f(entry, item, {"link1", "link2", "reason"});
       pair.link_a = yaml::ReadString(f.Required("link1"), f.Child("link1"));
       pair.link_b = yaml::ReadString(f.Required("link2"), f.Child("link2"));
-      reason = f.Optional("reason");
+      if (const YAML::Node r = f.Optional("reason")) pair.reason = reason(r);
     } else if (entry.IsSequence() && (entry.size() == 2 || entry.size() == 3)) {
       pair.link_a = yaml::ReadString(entry[0], {source, item.key + "[0]"});
       pair.link_b = yaml::ReadString(entry[1], {source, item.key + "[1]"});
-      if (entry.size() == 3) reason = entry[2];
+      if (entry.size() == 3) pair.reason = reason(entry[2]);
     } else {
       yaml::Fail(item, entry, "expected a disabled pair [link_a, link_b] or [link_a, link_b, reason], found " +
                                   yaml::Describe(entry));
     }
-    if (reason) pair.reason = kReasons[static_cast<size_t>(yaml::ReadChoice(reason, {source, item.key + ".reason"}, kReasons))];
     if (pair.link_a == pair.link_b) {
       yaml::Fail(item, entry, "expected two different links, found '" + pair.link_a + "' twice");
     }

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <deque>
 #include <limits>
 #include <mutex>
@@ -192,9 +193,10 @@ RobotModel RobotModel::FromUrdfString(const std::string& urdf_xml, const RobotMo
       }
       // Planners sample the range: it must be finite (a continuous joint is the unlimited kind).
       if (!(j.upper - j.lower <= kMaxJointRange)) {
+        char found[96];
+        std::snprintf(found, sizeof found, "lower = %g, upper = %g", j.lower, j.upper);
         fail(std::string(TypeName(uj->type)) + " joint '" + uj->name + "': expected limits at most " +
-             std::to_string(static_cast<int>(kMaxJointRange)) + " apart, found lower = " +
-             std::to_string(j.lower) + ", upper = " + std::to_string(j.upper) +
+             std::to_string(static_cast<int>(kMaxJointRange)) + " apart, found " + found +
              " (a revolute joint without limits is type=\"continuous\")");
       }
     }

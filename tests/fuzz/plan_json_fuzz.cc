@@ -13,6 +13,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   } catch (const nlohmann::json::parse_error& e) {
     manitour::plan::internal::JsonSyntaxError(e, text);
     return 0;
+  } catch (const nlohmann::json::exception& e) {  // e.g. a number beyond a double
+    manitour::plan::internal::JsonParserError(e);
+    return 0;
   }
   try {
     const manitour::plan::Plan plan = manitour::plan::PlanFromJson(j, "fuzz/plan.json");

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Runs every libFuzzer target of BUILD_DIR for SECONDS each on a working copy of its seed corpus
 # (tests/fuzz/corpus/<target>/, with tests/fuzz/dict/<target>.dict when present), 1 s per input and
-# 2 GB at most, and prints one line per target: executions, executions/s, coverage, crashes.
+# 2 GB at most, and prints one line per target: executions, executions/s, coverage, slowest input
+# (s), peak memory (MB), findings.
 # Exits 1 if any target found a crash, a leak, a timeout or an out-of-memory input (its reproducer
 # is left in BUILD_DIR/fuzz-findings/<target>/).
 set -uo pipefail
@@ -9,12 +10,13 @@ build=${1:-build/fuzz}
 seconds=${2:-60}
 here=$(cd "$(dirname "$0")" && pwd)
 status=0
-printf '%-18s %12s %10s %8s %8s\n' target executions exec/s cov findings
+printf '%-12s %12s %8s %6s %9s %8s %8s\n' target executions exec/s cov slowest_s peak_mb findings
 for exe in "$build"/*_fuzz; do
   [ -x "$exe" ] || continue
   name=$(basename "$exe" _fuzz)
   work="$build/fuzz-corpus/$name"
   findings="$build/fuzz-findings/$name"
+  rm -rf "$findings"
   mkdir -p "$work" "$findings"
   [ -d "$here/corpus/$name" ] && cp -n "$here/corpus/$name"/* "$work"/ 2>/dev/null
   dict=()
@@ -24,11 +26,15 @@ for exe in "$build"/*_fuzz; do
     "$exe" -max_total_time="$seconds" -timeout=1 -rss_limit_mb=2048 -malloc_limit_mb=2048 -max_len=65536 \
     -print_final_stats=1 -artifact_prefix="$findings/" "${dict[@]}" "$work" >"$log" 2>&1
   rc=$?
-  execs=$(grep -o 'stat::number_of_executed_units: [0-9]*' "$log" | tail -1 | awk '{print $2}')
-  rate=$(grep -o 'stat::average_exec_per_sec: [0-9]*' "$log" | tail -1 | awk '{print $2}')
+  stat() { awk -v key="stat::$1:" '$1 == key {v = $2} END {print v}' "$log"; }
+  execs=$(stat number_of_executed_units)
+  rate=$(stat average_exec_per_sec)
+  slowest=$(stat slowest_unit_time_sec)
+  peak=$(stat peak_rss_mb)
   cov=$(grep -o 'cov: [0-9]*' "$log" | tail -1 | awk '{print $2}')
   found=$(find "$findings" -type f | wc -l)
-  printf '%-18s %12s %10s %8s %8s\n' "$name" "${execs:-?}" "${rate:-?}" "${cov:-?}" "$found"
+  printf '%-12s %12s %8s %6s %9s %8s %8s\n' "$name" "${execs:-?}" "${rate:-?}" "${cov:-?}" "${slowest:-?}" \
+    "${peak:-?}" "$found"
   if [ "$rc" -ne 0 ] || [ "$found" -ne 0 ]; then
     status=1
     echo "  $name: exit $rc, see $log and $findings/" >&2

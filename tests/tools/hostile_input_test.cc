@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -76,7 +78,7 @@ TEST_F(HostileInputTest, FifoTasksFileIsRefusedWithoutWaitingForAWriter) {
 TEST_F(HostileInputTest, FoldersAndSymlinkLoopsAreNamed) {
   fs::create_symlink(dir_ / "loop_b.yaml", dir_ / "loop_a.yaml");
   fs::create_symlink(dir_ / "loop_a.yaml", dir_ / "loop_b.yaml");
-  ExpectCleanError("plan " + (dir_ / "loop_a.yaml").string(), ".*loop_a\\.yaml: cannot open file: Too many levels of symbolic links");
+  ExpectCleanError("plan " + (dir_ / "loop_a.yaml").string(), ".*loop_a\\.yaml: (cannot open file: )?Too many levels of symbolic links");
   ExpectCleanError("plan " + dir_.string(), ".*: is a folder, expected a file");
   ExpectCleanError("plan " + Scene(PylonPart(), PylonTasks(), "metric: {calibration: .}\n").string(),
                    ".*: is a folder, expected a file");
@@ -92,10 +94,18 @@ TEST_F(HostileInputTest, PlyHeaderDeclaringAbsurdCountsIsRefused) {
 }
 
 TEST_F(HostileInputTest, ObstacleMeshWithNanVertexIsRefusedLikeThePart) {
-  const fs::path stl = Write("nan.stl",
-                             "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex nan 0 0\n"
-                             "vertex 0 1 0\nendloop\nendfacet\nendsolid x\n");
-  ExpectCleanError("plan " + Scene(PylonPart(), PylonTasks(), "obstacles:\n  - {mesh: " + stl.string() + "}\n").string(),
+  // A binary STL of one triangle whose second vertex has x = NaN.
+  std::string stl(80, ' ');
+  auto put = [&stl](const void* p, size_t n) { stl.append(static_cast<const char*>(p), n); };
+  const uint32_t count = 1;
+  put(&count, 4);
+  const float nan = std::nanf(""), v[12] = {0, 0, 1, 0, 0, 0, nan, 0, 0, 0, 1, 0};
+  put(v, sizeof v);
+  stl.append(2, '\0');
+  const fs::path mesh = Write("nan.stl", stl);
+  ExpectCleanError("plan " + Scene(PylonPart(), PylonTasks(), "obstacles:\n  - {mesh: " + mesh.string() + "}\n").string(),
+                   ".*nan\\.stl: mesh has a non-finite vertex");
+  ExpectCleanError("plan " + Scene("part: {mesh: " + mesh.string() + "}", PylonTasks()).string(),
                    ".*nan\\.stl: mesh has a non-finite vertex");
 }
 

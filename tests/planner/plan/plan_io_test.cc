@@ -233,14 +233,14 @@ TEST(PlanIoHostileTest, SyntaxErrorsSayWhereWithoutLibraryText) {
   std::filesystem::create_directories(dir);
   const auto path = dir / "plan.json";
   for (const std::string text : {"{\"format\": \"manitour-plan\",\n  \"version\": tru}", "{\"a\": [1, 2", "",
-                                 "\xff\xfe"}) {
+                                 "\xff\xfe", "{\"format\": \"manitour-plan\", \"version\": 1e3001}"}) {
     WriteFileAtomic(path, text);
     try {
       ReadPlan(path);
       FAIL() << text;
     } catch (const InputError& e) {
       const std::string what = e.what();
-      EXPECT_TRUE(manitour::testing::Matches(what, "plan\\.json: not valid JSON: (line [0-9]+, column [0-9]+|the file ends early)")) << what;
+      EXPECT_TRUE(manitour::testing::Matches(what, "plan\\.json: not valid JSON: (line [0-9]+, column [0-9]+|the file ends early|number overflow parsing '1e3001')")) << what;
       EXPECT_EQ(what.find("json.exception"), std::string::npos) << what;
     }
   }

@@ -86,18 +86,18 @@ TEST(ModelInfoTest, DisabledPairsRefuseUnknownKeysAndMalformedPairsWithFileAndLi
     }
     return std::string();
   };
-  EXPECT_TRUE(Matches(error_of("robot: r\ndisabled_colisions:\n  - [a, b]\n"), "^c\\.yaml:2: unknown key 'disabled_colisions'$"));
+  { const std::string m = error_of("robot: r\ndisabled_colisions:\n  - [a, b]\n"); EXPECT_TRUE(Matches(m, "^c\\.yaml:2: unknown key 'disabled_colisions'$")) << m; }
   EXPECT_TRUE(Matches(error_of("disabled_collisions:\n  - [a, b]\n  - [a]\n"),
                       "^c\\.yaml:3: field 'disabled_collisions\\[1\\]': expected a disabled pair"));
-  EXPECT_TRUE(Matches(error_of("disabled_collisions:\n  - [a, b, c, d]\n"), "^c\\.yaml:2: field 'disabled_collisions\\[0\\]'"));
+  { const std::string m = error_of("disabled_collisions:\n  - [a, b, c, d]\n"); EXPECT_TRUE(Matches(m, "^c\\.yaml:2: field 'disabled_collisions\\[0\\]'")) << m; }
   EXPECT_TRUE(Matches(error_of("disabled_collisions:\n  - [a, [b]]\n"),
                       "^c\\.yaml:2: field 'disabled_collisions\\[0\\]\\[1\\]': expected a non-empty string"));
   EXPECT_TRUE(Matches(error_of("disabled_collisions:\n  - [a, b, sometimes]\n"),
                       "^c\\.yaml:2: field 'disabled_collisions\\[0\\]\\.reason': expected 'rigid', 'adjacent'"));
-  EXPECT_TRUE(Matches(error_of("disabled_collisions:\n  - [a, a]\n"), "expected two different links, found 'a' twice"));
-  EXPECT_TRUE(Matches(error_of("disabled_collisions:\n  - {link1: a, link3: b}\n"), "^c\\.yaml:2: unknown key 'disabled_collisions\\[0\\]\\.link3'"));
-  EXPECT_TRUE(Matches(error_of("? [x]\n: 1\n"), "^c\\.yaml:1: unknown key '\\?'"));
-  EXPECT_TRUE(Matches(error_of("disabled_collisions: [a, b\n"), "^c\\.yaml:[0-9]+: invalid YAML"));
+  { const std::string m = error_of("disabled_collisions:\n  - [a, a]\n"); EXPECT_TRUE(Matches(m, "expected two different links, found 'a' twice")) << m; }
+  { const std::string m = error_of("disabled_collisions:\n  - {link1: a, link3: b}\n"); EXPECT_TRUE(Matches(m, "^c\\.yaml:2: unknown key 'disabled_collisions\\[0\\]\\.link3'")) << m; }
+  { const std::string m = error_of("? [x]\n: 1\n"); EXPECT_TRUE(Matches(m, "^c\\.yaml:1: unknown key '\\?'")) << m; }
+  { const std::string m = error_of("disabled_collisions: [a, b\n"); EXPECT_TRUE(Matches(m, "^c\\.yaml:[0-9]+: invalid YAML")) << m; }
   // The accepted forms: a map with the list, the list alone, pairs as lists or maps.
   EXPECT_EQ(ParseDisabledCollisions("robot: r\ndisabled_collisions:\n  - [a, b, never]\n  - {link1: c, link2: d}\n", "c.yaml").size(), 2u);
   EXPECT_EQ(ParseDisabledCollisions("- [a, b]\n", "c.yaml").size(), 1u);

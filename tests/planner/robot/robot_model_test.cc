@@ -157,7 +157,8 @@ TEST(RobotModelTest, HugeOrInfiniteLimitsAreAnInputErrorNamingTheJoint) {
       RobotModel::FromUrdfString(urdf, options, "huge.urdf");
       FAIL() << "expected InputError for " << limit;
     } catch (const InputError& e) {
-      EXPECT_TRUE(Matches(e.what(), "^huge\\.urdf: .*joint 'elbow'.*(at most 1000 apart|finite <limit velocity>)"))
+      EXPECT_TRUE(Matches(e.what(), "^huge\\.urdf: (.*joint 'elbow': expected limits at most 1000 apart, found lower = -1e\\+308"
+                          "|not a valid URDF.*velocity value \\((inf|nan)\\) is not a valid float)"))
           << e.what();
     }
   }

@@ -48,5 +48,18 @@ TEST(MeshHeaderTest, LoadMeshRefusesAbsurdHeaderBeforeAssimp) {
   ExpectInputError([] { LoadMesh("/dev/zero"); }, "^/dev/zero: is not a regular file");
 }
 
+TEST(MeshHeaderTest, OffWithInconsistentFacesIsAnInputErrorNotAnAssimpAbort) {
+  // Found by mesh_fuzz: assimp's OFF reader builds a face whose index count disagrees with the
+  // triangulation step, which then aborts on an internal assertion. Validating the imported data
+  // first (aiProcess_ValidateDataStructure) turns it into an import error.
+  const auto path = std::filesystem::temp_directory_path() / "manitour_mesh_header_bad_face.off";
+  std::string off = "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n3 0 1 3\n3 ";
+  off += std::string(9, '\0');
+  off += "1 2 3\n";
+  std::ofstream(path, std::ios::binary) << off;
+  EXPECT_THROW(LoadMesh(path), InputError);
+  std::filesystem::remove(path);
+}
+
 }  // namespace
 }  // namespace manitour::surface
