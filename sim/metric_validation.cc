@@ -5,12 +5,14 @@
 #include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <random>
 
 #include "planner/common/atomic_file.h"
 #include "planner/common/error.h"
+#include "planner/common/yaml_fields.h"
 #include "planner/common/progress.h"
 #include "planner/common/random.h"
 #include "planner/motion/tour_motion.h"
