@@ -21,10 +21,21 @@ PlanReplay ReplayPlan(const SceneSetup& setup, const plan::Plan& plan,
   double total_s = 0;
   for (const auto& leg : plan.legs) total_s += leg.predicted_s;
   Progress progress("replay (simulated s)", static_cast<size_t>(std::ceil(total_s)));
+  std::unique_ptr<PoseSampler> sampler;
+  if (options.pose_sample_hz > 0) {
+    out.geometry = ExportSceneGeometry(*setup.sim_scene);
+    sampler = std::make_unique<PoseSampler>(*setup.sim_scene, out.geometry, options.pose_sample_hz);
+  }
+  auto sample = [&sampler](const mjData& d, int leg, double t) {
+    if (sampler) sampler->OnStep(d, leg, t);
+  };
   if (options.video_path.empty() && options.frames_dir.empty()) {
     out.result = replayer.Run(q_start, plan.legs, poses,
-                              [&progress](const mjModel&, const mjData&, int, double t,
-                                          const std::string&) { progress.Update(static_cast<size_t>(t)); });
+                              [&progress, &sample](const mjModel&, const mjData& d, int leg, double t,
+                                                   const std::string&) {
+                                sample(d, leg, t);
+                                progress.Update(static_cast<size_t>(t));
+                              });
   } else {
     VideoOptions vo;
     vo.mp4_path = options.video_path;
@@ -34,8 +45,9 @@ PlanReplay ReplayPlan(const SceneSetup& setup, const plan::Plan& plan,
     vo.follow_robot = options.follow_robot;
     VideoRecorder recorder(*setup.sim_scene, vo);
     out.result = replayer.Run(q_start, plan.legs, poses,
-                              [&recorder, &progress](const mjModel& m, const mjData& d, int leg,
-                                                     double t, const std::string& task) {
+                              [&recorder, &progress, &sample](const mjModel& m, const mjData& d,
+                                                              int leg, double t, const std::string& task) {
+                                sample(d, leg, t);
                                 recorder.OnStep(m, d, leg, t, task);
                                 progress.Update(static_cast<size_t>(t));
                               });
@@ -44,6 +56,7 @@ PlanReplay ReplayPlan(const SceneSetup& setup, const plan::Plan& plan,
     out.video_frames = recorder.frames();
   }
   progress.Finish();
+  if (sampler) out.poses = sampler->samples();
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;
 }

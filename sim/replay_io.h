@@ -14,6 +14,7 @@
 
 #include "planner/plan/plan.h"
 #include "sim/replay.h"
+#include "sim/replay_export.h"
 #include "sim/scene_setup.h"
 #include "sim/video.h"
 
@@ -26,6 +27,9 @@ struct PlanReplayOptions {
   RenderOptions render;
   double fps = 30.0;
   bool follow_robot = false;
+  /// Robot body poses sampled for the report's 3D view at this rate of simulated time (Hz;
+  /// 0 = none); with it, PlanReplay::geometry holds the scene's drawn geoms.
+  double pose_sample_hz = 0.0;
 };
 
 struct PlanReplay {
@@ -33,6 +37,8 @@ struct PlanReplay {
   std::vector<std::string> keyframes;
   int video_frames = 0;
   double wall_s = 0.0;
+  report::SceneGeometry geometry;  ///< with PlanReplayOptions::pose_sample_hz > 0
+  report::PoseSamples poses;
 };
 
 /// Replays `plan` in the scene of `setup` (the plan's scene).

@@ -133,6 +133,23 @@ class VideoRecorder::FramePipe {
   std::thread writer_;
 };
 
+namespace {
+// The key frames' camera: looks at the tool from 1.4 m, from behind the robot and 35° to its side
+// (so the arm does not hide the tool), 25° from above. The tool is at the image centre.
+CameraView ToolView(const Scene& scene, const mjData& d, const CameraView& fallback) {
+  const int s = scene.tool_site(), root = scene.robot_root_body();
+  if (s < 0 || root < 0) return fallback;
+  const Eigen::Vector3d tool(d.site_xpos[3 * s], d.site_xpos[3 * s + 1], d.site_xpos[3 * s + 2]);
+  const Eigen::Vector2d dir(tool.x() - d.xpos[3 * root], tool.y() - d.xpos[3 * root + 1]);
+  CameraView v;
+  v.lookat = tool;
+  v.distance_m = 1.4;
+  v.azimuth_deg = std::atan2(dir.y(), dir.x()) * 180.0 / M_PI + 35.0;
+  v.elevation_deg = -25.0;
+  return v;
+}
+}  // namespace
+
 VideoRecorder::VideoRecorder(const Scene& scene, const VideoOptions& options)
     : scene_(scene),
       options_(Validated(options)),
@@ -199,7 +216,7 @@ void VideoRecorder::OnStep(const mjModel& m, const mjData& d, int leg, double t_
       std::snprintf(index, sizeof(index), "%03d", tasks_);
       const std::string name = "task_" + std::string(index) + "_" + SafeName(task_done) + ".png";
       const std::string path = (fs::path(options_.keyframe_dir) / name).string();
-      renderer_.RenderPng(data, ViewFor(d), path);
+      renderer_.RenderPng(data, ToolView(scene_, d, overview_), path);
       keyframes_.push_back(path);
     }
     ++tasks_;

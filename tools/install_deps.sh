@@ -9,6 +9,7 @@ packages=(
   libqhull-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev libyaml-cpp-dev libcli11-dev
   libfmt-dev libtbb-dev liborocos-kdl-dev
+  libjs-three chromium nodejs  # the report's 3D view (three.js inlined) and its browser tests
 )
 
 missing=()

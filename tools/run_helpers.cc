@@ -113,6 +113,7 @@ int RunCompare(const sim::SceneSetup& setup, const std::string& scene_file, cons
 }  // namespace manitour::tools
 
 #include "planner/report/html_report.h"
+#include "planner/report/viewer.h"
 #include "sim/replay_io.h"
 
 namespace manitour::tools {
@@ -120,12 +121,14 @@ namespace manitour::tools {
 nlohmann::json ReplayAndReport(const sim::SceneSetup& setup, const plan::Plan& plan,
                                const nlohmann::json& plan_json, const ReplayRun& run,
                                const nlohmann::json& other_methods, nlohmann::json* compare_rows) {
+  (void)plan_json;  // the report reads the typed plan
   sim::PlanReplayOptions o;
   o.video_path = run.video;
   o.frames_dir = run.frames_dir;
   o.render.fast = run.fast;
   o.fps = run.fps;
   o.follow_robot = run.follow;
+  if (!run.report_dir.empty()) o.pose_sample_hz = 10.0;  // the report's 3D view
   const sim::PlanReplay replay = sim::ReplayPlan(setup, plan, o);
   nlohmann::json j = sim::ReplayJson(replay, o);
   std::string json_path = run.replay_json;
@@ -140,14 +143,23 @@ nlohmann::json ReplayAndReport(const sim::SceneSetup& setup, const plan::Plan& p
   if (!run.report_dir.empty()) {
     report::ReportInputs in;
     in.title = "manitour: " + plan.scene_file;
-    in.plan = plan_json;
-    in.replay = j;
-    if (!rows.is_null()) in.compare = {{"compare", rows}};
-    const auto& vertices = setup.part->mesh().vertices;
-    const size_t step = std::max<size_t>(1, vertices.size() / 3000);
-    for (size_t i = 0; i < vertices.size(); i += step) in.part_points.push_back(vertices[i].head<2>());
-    for (const auto& f : replay.keyframes) {
-      in.key_frames.emplace_back(std::filesystem::path(f).filename().string(), f);
+    in.plan = plan;
+    in.replay = sim::ReplayFactsOf(replay.result);
+    if (!rows.is_null()) {
+      for (const auto& r : rows) in.compare.push_back(report::MethodRowFromJson(r));
+    }
+    in.geometry = replay.geometry;
+    in.animation = replay.poses;
+    in.three_js = report::ThreeJsText();
+    const std::vector<std::string> jpegs = sim::KeyFrameJpegs(replay.keyframes, 480, in.max_embedded_frames);
+    std::vector<std::string> worked;
+    for (const auto& leg : replay.result.legs) {
+      if (!leg.to_task.empty()) worked.push_back(leg.to_task);
+    }
+    for (size_t i = 0; i < replay.keyframes.size(); ++i) {
+      const std::string task = i < worked.size() ? worked[i] : "";
+      const std::string file = i < jpegs.size() && !jpegs[i].empty() ? jpegs[i] : replay.keyframes[i];
+      in.key_frames.push_back({"task " + std::to_string(i + 1) + ": " + task, task, file});
     }
     if (!run.video.empty()) {
       in.video = std::filesystem::relative(run.video, run.report_dir).string();

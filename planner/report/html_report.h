@@ -1,31 +1,21 @@
 #pragma once
 /// @file
-/// report.html (issue 7): one self-contained page (inline CSS and SVG, key frames embedded as PNG
-/// data) with the scene summary, counts and time per stage, the tour drawn over the part (top view),
-/// predicted against measured time per leg, collisions, the method comparison, key frames and the
-/// video (a file beside the report).
+/// report.html (issues 7, 14): one self-contained page that works offline. First the numbers that
+/// matter (tasks reached, base stops, execution time measured against predicted, collisions), then
+/// the interactive 3D view (planner/report/viewer.h), the top view of the tour over the part's
+/// footprint, the timeline of the execution, the unreached tasks with their reasons, the
+/// comparison of methods, the key frames (the worked task marked) and the details. The video is a
+/// file beside the report, linked.
 
-#include <Eigen/Core>
 #include <filesystem>
-#include <nlohmann/json.hpp>
 #include <string>
-#include <vector>
+
+#include "planner/report/report_inputs.h"
 
 namespace manitour::report {
 
-struct ReportInputs {
-  std::string title = "manitour report";
-  nlohmann::json plan;     ///< plan.json (required)
-  nlohmann::json replay;   ///< replay.json, or null when the plan was not replayed
-  nlohmann::json compare;  ///< {"compare": [...]} of `plan --compare`, or null
-  std::vector<Eigen::Vector2d> part_points;  ///< part mesh vertices (x, y) for the top view
-  /// Key frames: (caption, PNG file); embedded in the page.
-  std::vector<std::pair<std::string, std::filesystem::path>> key_frames;
-  std::string video;  ///< video file name relative to the report ("" if none)
-  int max_embedded_frames = 24;
-};
-
-/// The HTML text.
+/// The HTML text. @throws InputError when the inputs contradict each other (a tour naming a task
+/// the plan does not have, a replay with another number of legs than the plan).
 std::string RenderReportHtml(const ReportInputs& inputs);
 
 /// Writes RenderReportHtml to `path` atomically.

@@ -10,7 +10,7 @@ namespace manitour::report {
 
 namespace {
 
-const char* kPalette[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
+const char* kPalette[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#393b79", "#9467bd",
                           "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
 
 std::string Num(double v) {
@@ -36,6 +36,8 @@ std::string TickLabel(double v, double step) {
 }
 
 }  // namespace
+
+const char* StopColor(int stop) { return stop < 0 ? "#e00000" : kPalette[stop % 10]; }
 
 std::string XmlEscape(const std::string& text) {
   std::string out;
@@ -134,6 +136,12 @@ std::string TopViewSvg(const TopView& v, int width, int height) {
     lo_y = std::min(lo_y, y), hi_y = std::max(hi_y, y);
   };
   for (const auto& p : v.part_points) grow(p.x(), p.y());
+  for (const auto* outlines : {&v.part_outlines, &v.obstacle_outlines}) {
+    for (const auto& poly : *outlines) {
+      for (const auto& p : poly) grow(p.x(), p.y());
+    }
+  }
+  for (const auto& p : v.base_path) grow(p.x() - 0.3, p.y() - 0.3), grow(p.x() + 0.3, p.y() + 0.3);
   for (const auto& p : v.tasks) grow(p.x(), p.y());
   for (const auto& s : v.stops) grow(s.x() - 0.3, s.y() - 0.3), grow(s.x() + 0.3, s.y() + 0.3);
   if (!std::isfinite(lo_x)) lo_x = -1, hi_x = 1, lo_y = -1, hi_y = 1;
@@ -154,6 +162,27 @@ std::string TopViewSvg(const TopView& v, int width, int height) {
     svg << "<circle cx=\"" << Num(X(p.x())) << "\" cy=\"" << Num(Y(p.y())) << "\" r=\"1\"/>";
   }
   svg << "</g>\n";
+  auto polygon = [&](const std::vector<Eigen::Vector2d>& poly, const char* style) {
+    svg << "<polygon " << style << " points=\"";
+    for (const auto& p : poly) svg << Num(X(p.x())) << "," << Num(Y(p.y())) << " ";
+    svg << "\"/>";
+  };
+  for (const auto& poly : v.part_outlines) {
+    polygon(poly, "class=\"part\" fill=\"#c9d3dd\" stroke=\"#5a6b7b\" stroke-width=\"1.5\"");
+  }
+  for (size_t i = 0; i < v.obstacle_outlines.size(); ++i) {
+    svg << "<g class=\"obstacle\"><title>"
+        << XmlEscape(i < v.obstacle_names.size() ? v.obstacle_names[i] : "obstacle") << "</title>";
+    polygon(v.obstacle_outlines[i], "fill=\"#8a6d3b\" fill-opacity=\"0.6\" stroke=\"#5c4423\"");
+    svg << "</g>";
+  }
+  svg << "\n";
+  if (v.base_path.size() > 1) {
+    svg << "<polyline class=\"base-path\" fill=\"none\" stroke=\"#444\" stroke-width=\"2\" "
+           "stroke-dasharray=\"6 4\" points=\"";
+    for (const auto& p : v.base_path) svg << Num(X(p.x())) << "," << Num(Y(p.y())) << " ";
+    svg << "\"/>\n";
+  }
   // Visiting order as a polyline.
   if (v.order.size() > 1) {
     svg << "<polyline fill=\"none\" stroke=\"#333\" stroke-width=\"1\" points=\"";
@@ -162,10 +191,16 @@ std::string TopViewSvg(const TopView& v, int width, int height) {
   }
   for (size_t i = 0; i < v.tasks.size(); ++i) {
     const int stop = i < v.task_stop.size() ? v.task_stop[i] : 0;
-    const char* color = stop < 0 ? "#000" : kPalette[stop % 10];
-    svg << "<circle cx=\"" << Num(X(v.tasks[i].x())) << "\" cy=\"" << Num(Y(v.tasks[i].y()))
-        << "\" r=\"3\" fill=\"" << (stop < 0 ? "none" : color) << "\" stroke=\"" << color
-        << "\"/>";
+    const char* color = stop < 0 ? "#e00000" : kPalette[stop % 10];
+    if (stop < 0) {  // unreached: a red cross
+      const double x = X(v.tasks[i].x()), y = Y(v.tasks[i].y());
+      svg << "<path class=\"unreached\" d=\"M" << Num(x - 4) << " " << Num(y - 4) << "L" << Num(x + 4)
+          << " " << Num(y + 4) << "M" << Num(x - 4) << " " << Num(y + 4) << "L" << Num(x + 4) << " "
+          << Num(y - 4) << "\" stroke=\"" << color << "\" stroke-width=\"2\"/>";
+      continue;
+    }
+    svg << "<circle class=\"task\" cx=\"" << Num(X(v.tasks[i].x())) << "\" cy=\"" << Num(Y(v.tasks[i].y()))
+        << "\" r=\"3\" fill=\"" << color << "\" stroke=\"" << color << "\"/>";
   }
   svg << "\n";
   for (size_t s = 0; s < v.stops.size(); ++s) {

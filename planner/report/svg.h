@@ -34,6 +34,11 @@ std::string ScatterSvg(const std::vector<ScatterSeries>& series, const ScatterOp
 /// base stops (position and heading) and the visiting order.
 struct TopView {
   std::vector<Eigen::Vector2d> part_points;  ///< e.g. mesh vertices (x, y), drawn as a light cloud
+  /// Footprints (closed polygons, x, y) of the part and of the obstacles, with a name each.
+  std::vector<std::vector<Eigen::Vector2d>> part_outlines, obstacle_outlines;
+  std::vector<std::string> obstacle_names;
+  /// The base's path: the start pose, the stops in visiting order, the start again (x, y).
+  std::vector<Eigen::Vector2d> base_path;
   std::vector<Eigen::Vector2d> tasks;        ///< task origins (x, y)
   std::vector<int> task_stop;                ///< base stop of each task (colour), -1 if unreached
   std::vector<Eigen::Vector3d> stops;        ///< base stops (x, y, yaw)
@@ -43,6 +48,10 @@ struct TopView {
 
 /// A top-view SVG (world x to the right, y up) with equal axis scales.
 std::string TopViewSvg(const TopView& view, int width = 640, int height = 480);
+
+/// The colour of a base stop (by its index in visiting order) in every drawing; red (-1) marks
+/// unreached tasks, a colour no stop has.
+const char* StopColor(int stop);
 
 /// Escapes &, <, >, " for XML text and attributes.
 std::string XmlEscape(const std::string& text);

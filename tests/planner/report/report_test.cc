@@ -2,7 +2,11 @@
 
 #include <regex>
 
+#include "planner/common/error.h"
+#include "planner/report/footprint.h"
 #include "planner/report/html_report.h"
+#include "planner/report/timeline.h"
+#include "planner/report/viewer.h"
 #include "planner/report/svg.h"
 
 namespace manitour::report {
@@ -33,50 +37,239 @@ TEST(ReportTest, ScatterHasOnePointPerSampleAndEscapesText) {
   EXPECT_EQ(n, 3);
 }
 
-json TinyPlan() {
-  json p;
-  p["scene"] = "s.yaml";
-  p["method"] = "clustered";
-  p["seed"] = 1;
-  p["joint_names"] = {"base_x", "base_y", "base_yaw", "j"};
-  p["tasks"] = {{{"name", "h1"}, {"xyz", {1.0, 0.0, 1.0}}, {"quat", {1, 0, 0, 0}}},
-                {{"name", "h2"}, {"xyz", {1.0, 0.2, 1.0}}, {"quat", {1, 0, 0, 0}}}};
-  p["configurations"] = {{{"q", {0, 0, 0, 0}}, {"task", -1}, {"base", -1}},
-                         {{"q", {0.5, 0, 0, 1}}, {"task", 0}, {"base", 0}},
-                         {{"q", {0.5, 0, 0, 2}}, {"task", 1}, {"base", 0}}};
-  p["tour"] = {{{"vertex", 0}, {"task", -1}, {"base_stop", 0}},
-               {{"vertex", 1}, {"task", 0}, {"base_stop", 1}},
-               {{"vertex", 2}, {"task", 1}, {"base_stop", 1}},
-               {{"vertex", 0}, {"task", -1}, {"base_stop", 2}}};
-  p["unreached_tasks"] = json::array();
-  p["stats"] = {{"tasks", 2}, {"configurations", 2}, {"time_s", {{"total", 0.5}}}};
+// Two tasks worked from one base stop; one more task unreached.
+plan::Plan TinyPlan() {
+  plan::Plan p;
+  p.scene_file = "s.yaml";
+  p.joint_names = {"base_x", "base_y", "base_yaw", "j"};
+  for (const char* name : {"h1", "h2", "h3"}) {
+    tasks::Task t;
+    t.name = name;
+    t.p = Eigen::Vector3d(1.0, 0.2 * static_cast<double>(p.tasks.size()), 1.0);
+    p.tasks.push_back(t);
+  }
+  auto config = [](double x, double j, int task) {
+    plan::Configuration c;
+    c.q = Eigen::Vector4d(x, 0, 0, j);
+    c.task = task;
+    c.base = task < 0 ? -1 : 0;
+    return c;
+  };
+  p.configurations = {config(0, 0, -1), config(0.5, 1, 0), config(0.5, 2, 1)};
+  p.tour = {{0, -1, 0, 0}, {1, 0, 1, 1.0}, {2, 1, 1, 0.5}, {0, -1, 2, 1.0}};
+  p.unreached = {{2, "out of reach from every base candidate"}};
+  for (int i = 0; i < 3; ++i) {
+    Leg leg;
+    leg.kind = i == 0 ? LegKind::kBase : LegKind::kArm;
+    leg.to_task = i < 2 ? p.tasks[static_cast<size_t>(i)].name : "";
+    leg.to_vertex = i < 2 ? i + 1 : 0;
+    leg.predicted_s = 1.0 + i;
+    p.legs.push_back(leg);
+  }
+  p.stats.tasks = 3;
+  p.stats.base_stops = 1;
+  p.stats.time_s = {{"total", 0.5}};
   return p;
 }
 
-TEST(ReportTest, PageHasEverySectionAndTheReplayVerdict) {
+ReplayFacts TinyReplay() {
+  ReplayFacts r;
+  r.collisions = 1;
+  r.tasks = 2;
+  r.tasks_reached = 1;
+  r.predicted_time_s = 6.0;
+  r.measured_time_s = 7.5;
+  for (int i = 0; i < 3; ++i) {
+    LegFacts l;
+    l.kind = i == 0 ? "base" : "arm";
+    l.task = i < 2 ? std::string("h") + std::to_string(i + 1) : "";
+    l.predicted_s = 1.0 + i;
+    l.measured_s = i == 1 ? 3.5 : 1.0 + i;  // leg 2 differs most
+    l.settled = true;
+    l.has_target = !l.task.empty();
+    l.reached = i == 0;
+    l.pose_error_m = i == 1 ? 0.004 : 0.0005;
+    r.legs.push_back(l);
+  }
+  r.contacts.push_back({1, 0.4, "arm_7_link", "part", 0.001});
+  return r;
+}
+
+MethodRow Row(const std::string& method, double measured) {
+  MethodRow r;
+  r.method = method;
+  r.measured_time_s = measured;
+  r.planning_s = 1.0;
+  return r;
+}
+
+size_t Count(const std::string& text, const std::string& what) {
+  size_t n = 0;
+  for (size_t pos = 0; (pos = text.find(what, pos)) != std::string::npos; pos += what.size()) ++n;
+  return n;
+}
+
+TEST(ReportTest, SummaryComesFirstWithHumanLabels) {
   ReportInputs in;
   in.plan = TinyPlan();
-  in.replay = {{"collisions", 1},
-               {"tasks_reached", 2},
-               {"tasks", 2},
-               {"legs", {{{"kind", "arm"}, {"predicted_s", 1.0}, {"measured_s", 1.2}}}},
-               {"contacts", {{{"leg", 0}, {"time_s", 0.4}, {"body_a", "arm_7_link"}, {"body_b", "part"}}}}};
-  in.compare = {{"compare", {{{"method", "clustered"}, {"configurations", 36}},
-                             {{"method", "naive"}, {"configurations", 324}}}}};
-  in.video = "video.mp4";
+  in.replay = TinyReplay();
   const std::string html = RenderReportHtml(in);
-  for (const char* s : {"<h2>Scene</h2>", "<h2>Counts per stage</h2>", "<h2>Time per stage (s)</h2>",
-                        "<h2>Tour</h2>", "<h2>Replay in MuJoCo</h2>", "1 collision(s)",
-                        "arm_7_link", "<h2>Comparison of methods</h2>", "324", "video.mp4",
-                        "Every task is reached."}) {
-    EXPECT_NE(html.find(s), std::string::npos) << s;
+  const size_t summary = html.find("id=\"summary\"");
+  ASSERT_NE(summary, std::string::npos);
+  EXPECT_LT(summary, html.find("<h2>"));
+  for (const char* s : {"1 / 3", "tasks reached in the simulation", "base stops", "7.5 s",
+                        "predicted 6.0 s, +25.0 %", "collisions in the simulation"}) {
+    EXPECT_NE(html.substr(summary, html.find("<h2>") - summary).find(s), std::string::npos) << s;
   }
-  // One base stop is drawn (both tasks from the same base).
-  const auto top = html.find("Tour over the part");
-  ASSERT_NE(top, std::string::npos);
-  const std::string tour = html.substr(top, html.find("<h2>Replay in MuJoCo</h2>") - top);
-  EXPECT_NE(tour.find(">1</text>"), std::string::npos);
-  EXPECT_EQ(tour.find(">2</text>"), std::string::npos);
+  EXPECT_EQ(html.find("motion_feedback_arcs"), std::string::npos);
+  EXPECT_EQ(html.find("base_candidates"), std::string::npos);
+}
+
+TEST(ReportTest, UnreachedTasksAreListedWithTheirReasons) {
+  ReportInputs in;
+  in.plan = TinyPlan();
+  in.replay = TinyReplay();
+  const std::string html = RenderReportHtml(in);
+  EXPECT_NE(html.find("planning: out of reach from every base candidate"), std::string::npos);
+  EXPECT_NE(html.find("simulation: tool 4.00 mm"), std::string::npos);  // h2 was not reached
+  EXPECT_EQ(html.find("tasks are reached"), std::string::npos);
+  // In the top view: a red cross for h3.
+  EXPECT_EQ(Count(html, "class=\"unreached\""), 1u);
+  EXPECT_EQ(Count(html, "class=\"task\""), 2u);
+}
+
+TEST(ReportTest, TimelineHasOneBarPerLegAndMarksTheMostDifferent) {
+  ReportInputs in;
+  in.plan = TinyPlan();
+  in.replay = TinyReplay();
+  const std::string html = RenderReportHtml(in);
+  EXPECT_EQ(Count(html, "class=\"leg\""), 3u);
+  EXPECT_EQ(MostDifferentLegs(in.replay->legs, 1), std::vector<int>{1});
+  EXPECT_NE(html.find("leg 2: +1.50 s"), std::string::npos);
+}
+
+TEST(ReportTest, ComparisonIsSortedByMeasuredTimeWithPercentages) {
+  ReportInputs in;
+  in.plan = TinyPlan();
+  in.compare = {Row("naive", 150), Row("clustered", 100), Row("two-stage", 120)};
+  const std::string html = RenderReportHtml(in);
+  const size_t c = html.find("<td>clustered</td>"), t = html.find("<td>two-stage</td>"),
+               n = html.find("<td>naive</td>");
+  ASSERT_NE(c, std::string::npos);
+  EXPECT_LT(c, t);
+  EXPECT_LT(t, n);
+  EXPECT_NE(html.find("+50.0 %"), std::string::npos);
+  EXPECT_NE(html.find("+20.0 %"), std::string::npos);
+}
+
+TEST(ReportTest, TopViewDrawsThePartFootprintAndObstacles) {
+  ReportInputs in;
+  in.plan = TinyPlan();
+  Shape part;
+  part.is_part = true;
+  part.size = Eigen::Vector3d(0.5, 0.1, 0.2);
+  part.pose.translation() = Eigen::Vector3d(1.2, 0, 0.5);
+  Shape obstacle = part;
+  obstacle.is_part = false;
+  obstacle.name = "stand_left";
+  in.geometry.statics = {part, obstacle};
+  const std::string html = RenderReportHtml(in);
+  EXPECT_EQ(Count(html, "<polygon class=\"part\""), 1u);
+  EXPECT_EQ(Count(html, "<g class=\"obstacle\"><title>stand_left"), 1u);
+  EXPECT_NE(html.find("class=\"base-path\""), std::string::npos);
+}
+
+TEST(ReportTest, AReplayOfAnotherPlanIsAnError) {
+  ReportInputs in;
+  in.plan = TinyPlan();
+  in.replay = TinyReplay();
+  in.replay->legs.pop_back();
+  EXPECT_THROW(RenderReportHtml(in), InputError);
+}
+
+TEST(ReportTest, ReplayJsonWithAMissingFieldIsAnErrorNamingIt) {
+  json j = {{"collisions", 0}, {"tasks", 1}, {"tasks_reached", 1}, {"max_pose_error_m", 0.0},
+            {"max_pose_error_rad", 0.0}, {"predicted_time_s", 1.0}, {"measured_time_s", 1.1},
+            {"simulated_s", 1.1}, {"contacts", json::array()},
+            {"legs", {{{"kind", "arm"}, {"task", "h1"}, {"predicted_s", 1.0}, {"measured_s", 1.1},
+                       {"settled", true}, {"pose_error_m", 0.0}, {"pose_error_rad", 0.0},
+                       {"reached", true}, {"contacts", json::array()}}}}};
+  EXPECT_EQ(ReplayFactsFromJson(j).legs.size(), 1u);
+  json renamed = j;
+  renamed.erase("collisions");
+  renamed["collision_count"] = 0;
+  try {
+    ReplayFactsFromJson(renamed, "r.json");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("r.json.collisions: missing"), std::string::npos) << e.what();
+  }
+  json bad_leg = j;
+  bad_leg["legs"][0].erase("measured_s");
+  EXPECT_THROW(ReplayFactsFromJson(bad_leg), InputError);
+  json wrong_type = j;
+  wrong_type["tasks_reached"] = "all";
+  EXPECT_THROW(ReplayFactsFromJson(wrong_type), InputError);
+}
+
+TEST(ReportTest, CompareRowWithAMissingFieldIsAnError) {
+  json row = {{"method", "naive"}, {"configurations", 3}, {"base_candidates", 2}, {"base_stops", 1},
+              {"unreached_tasks", 0}, {"time_s", 1.0}, {"tour_cost_s", 2.0}, {"motion_time_s", 3.0},
+              {"measured_time_s", 3.5}, {"collisions", 0}};
+  EXPECT_DOUBLE_EQ(MethodRowFromJson(row).measured_time_s, 3.5);
+  row.erase("collisions");
+  EXPECT_THROW(MethodRowFromJson(row), InputError);
+}
+
+TEST(ReportTest, ViewerHoldsEveryTaskAndTheSampledPoses) {
+  ReportInputs in;
+  in.plan = TinyPlan();
+  in.replay = TinyReplay();
+  in.geometry.robot_bodies = {"base_link"};
+  Shape link;
+  link.body = 0;
+  link.size = Eigen::Vector3d(0.2, 0.2, 0.1);
+  in.geometry.robot = {link};
+  in.animation.bodies = 1;
+  in.animation.t_s = {0.0, 0.1};
+  in.animation.leg = {0, 0};
+  in.animation.poses = {0, 0, 0, 1, 0, 0, 0, 0.5f, 0, 0, 1, 0, 0, 0};
+  const json data = json::parse(ViewerDataJson(in, in.replay->legs));
+  EXPECT_EQ(data.at("tasks").size(), 3u);
+  EXPECT_EQ(data.at("tasks")[2].at("stop"), -1);
+  EXPECT_EQ(data.at("tasks")[2].at("color"), "#e00000");
+  EXPECT_EQ(data.at("tasks")[1].at("leg"), 1);
+  EXPECT_EQ(data.at("anim").at("t").size(), 2u);
+  // 14 int16 values → 28 bytes → 40 base64 characters.
+  EXPECT_EQ(data.at("anim").at("poses").get<std::string>().size(), 40u);
+  // Without three.js the page still has the viewer's script, which shows a message.
+  in.three_js = "";
+  const std::string html = RenderReportHtml(in);
+  EXPECT_NE(html.find("id=\"viewer-message\""), std::string::npos);
+}
+
+TEST(ReportTest, ConvexHullKeepsTheCornersOnly) {
+  const auto hull = ConvexHull({{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0.5, 0.5}, {0.2, 0.7}, {1, 0}});
+  EXPECT_EQ(hull.size(), 4u);
+}
+
+TEST(ReportTest, SimplifiedMeshFitsTheBudget) {
+  Mesh grid;
+  const int n = 60;
+  for (int i = 0; i <= n; ++i) {
+    for (int j = 0; j <= n; ++j) grid.vertices.emplace_back(i / 60.0f, j / 60.0f, 0.1f * std::sin(i * 0.2f));
+  }
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      const int a = i * (n + 1) + j;
+      grid.triangles.emplace_back(a, a + 1, a + n + 1);
+      grid.triangles.emplace_back(a + 1, a + n + 2, a + n + 1);
+    }
+  }
+  const Mesh small = SimplifyMesh(grid, 2000);
+  EXPECT_LE(small.triangles.size(), 2000u);
+  EXPECT_GT(small.triangles.size(), 200u);
+  EXPECT_EQ(SimplifyMesh(grid, 1000000).triangles.size(), grid.triangles.size());
 }
 
 }  // namespace

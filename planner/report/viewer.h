@@ -1,0 +1,38 @@
+#pragma once
+/// @file
+/// The report's interactive 3D view (issue 14): WebGL through three.js, inlined into the page so
+/// that it works offline from the one file. It draws the part, the obstacles, every task as a small
+/// arrow along its approach axis coloured by its base stop (unreached tasks red), the base stops
+/// numbered in visiting order, the base's path and the tool's path, and the robot animated from
+/// the link poses sampled in the simulation, with play / pause, speed, a scrubber and the current
+/// leg and task named. A click on a task shows its leg. Without WebGL (or without three.js) the
+/// view is a message and the rest of the page is unchanged.
+///
+/// The page exposes `window.manitourViewer` for tests: `ready`, `webgl`, `taskMarkers` (count),
+/// `duration`, `setTime(t)`, `taskScreenPosition(i)` and `frameTimes` (requestAnimationFrame
+/// stamps, ms).
+///
+/// three.js comes from Debian's `libjs-three` (r111, /usr/share/javascript/three/three.min.js):
+/// a system package like every other dependency, no lockfile or network at build time.
+
+#include <string>
+#include <vector>
+
+#include "planner/report/report_inputs.h"
+
+namespace manitour::report {
+
+/// The three.js text to inline: the file named by $MANITOUR_THREE_JS, else Debian's
+/// /usr/share/javascript/three/three.min.js; "" when neither can be read.
+std::string ThreeJsText();
+
+/// The data the viewer draws, as JSON text (tasks, stops, paths, geometry, legs, sampled poses).
+std::string ViewerDataJson(const ReportInputs& inputs, const std::vector<LegFacts>& legs);
+
+/// The view's section: a canvas holder, the controls, the data and the scripts.
+std::string ViewerHtml(const ReportInputs& inputs, const std::vector<LegFacts>& legs);
+
+/// The view's CSS rules.
+const char* ViewerCss();
+
+}  // namespace manitour::report

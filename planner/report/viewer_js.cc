@@ -1,0 +1,351 @@
+// The report's 3D viewer script (see viewer.h), inlined into report.html after three.js.
+namespace manitour::report {
+
+extern const char* const kViewerJs;
+const char* const kViewerJs = R"JS(
+(function () {
+  'use strict';
+  const V = window.manitourViewer = {ready: false, webgl: false, taskMarkers: 0, duration: 0,
+                                     frameTimes: [], time: 0};
+  const data = JSON.parse(document.getElementById('viewer-data').textContent);
+  const holder = document.getElementById('viewer');
+  const ui = document.getElementById('viewer-ui');
+  const info = document.getElementById('viewer-info');
+  function fail(text) {
+    const m = document.getElementById('viewer-message');
+    m.textContent = text;
+    m.style.display = 'block';
+    holder.style.display = 'none';
+    ui.style.display = 'none';
+    V.ready = true;
+  }
+  if (typeof THREE === 'undefined') {
+    fail('The 3D view needs three.js (Debian package libjs-three), which was not installed when ' +
+         'this report was written. The rest of the report is complete.');
+    return;
+  }
+  const canvas = document.createElement('canvas');
+  let gl = null;
+  try { gl = canvas.getContext('webgl', {antialias: true}) || canvas.getContext('experimental-webgl'); }
+  catch (e) { gl = null; }
+  if (!gl) {
+    fail('This browser cannot show the 3D view: WebGL is not available. The rest of the report ' +
+         'is complete.');
+    return;
+  }
+  V.webgl = true;
+  THREE.Object3D.DefaultUp.set(0, 0, 1);
+  const renderer = new THREE.WebGLRenderer({canvas: canvas, context: gl, antialias: true});
+  renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
+  holder.appendChild(canvas);
+  const scene = new THREE.Scene();
+  scene.background = new THREE.Color(0xeef2f6);
+  scene.add(new THREE.HemisphereLight(0xffffff, 0x667788, 0.75));
+  const sun = new THREE.DirectionalLight(0xffffff, 0.6);
+  sun.position.set(3, -4, 6);
+  scene.add(sun);
+  const camera = new THREE.PerspectiveCamera(45, 1, 0.02, 200);
+
+  function quat(q) { return new THREE.Quaternion(q[1], q[2], q[3], q[0]); }
+  function color(rgba) { return new THREE.Color(rgba[0], rgba[1], rgba[2]); }
+  const meshGeometries = data.meshes.map(function (m) {
+    const g = new THREE.BufferGeometry();
+    g.setAttribute('position', new THREE.BufferAttribute(new Float32Array(m.v), 3));
+    g.setIndex(m.t);
+    g.computeVertexNormals();
+    return g;
+  });
+  function shapeObject(s, material) {
+    const r = s.size[0], h = s.size[1];
+    let obj;
+    if (s.type === 'box') {
+      obj = new THREE.Mesh(new THREE.BoxBufferGeometry(2 * s.size[0], 2 * s.size[1], 2 * s.size[2]), material);
+    } else if (s.type === 'sphere') {
+      obj = new THREE.Mesh(new THREE.SphereBufferGeometry(r, 16, 12), material);
+    } else if (s.type === 'cylinder' || s.type === 'capsule') {
+      const c = new THREE.CylinderBufferGeometry(r, r, 2 * h, 20);
+      c.rotateX(Math.PI / 2);
+      obj = new THREE.Mesh(c, material);
+      if (s.type === 'capsule') {
+        const group = new THREE.Group();
+        group.add(obj);
+        for (const z of [-h, h]) {
+          const ball = new THREE.Mesh(new THREE.SphereBufferGeometry(r, 16, 12), material);
+          ball.position.z = z;
+          group.add(ball);
+        }
+        obj = group;
+      }
+    } else {
+      obj = new THREE.Mesh(meshGeometries[s.mesh], material);
+    }
+    obj.position.set(s.pos[0], s.pos[1], s.pos[2]);
+    obj.quaternion.copy(quat(s.quat));
+    return obj;
+  }
+  // Static scene: part and obstacles.
+  const bounds = new THREE.Box3();
+  for (const s of data.statics) {
+    const material = new THREE.MeshLambertMaterial({
+      color: s.part ? new THREE.Color(0.72, 0.77, 0.84) : color(s.rgba), flatShading: true,
+      transparent: s.part, opacity: s.part ? 0.85 : 1, side: THREE.DoubleSide});
+    const obj = shapeObject(s, material);
+    obj.name = s.name;
+    scene.add(obj);
+    bounds.expandByObject(obj);
+  }
+  // Tasks: arrows along the approach axis, ending at the task.
+  const taskGroup = new THREE.Group();
+  scene.add(taskGroup);
+  const shaftGeometry = new THREE.CylinderBufferGeometry(0.006, 0.006, 0.07, 8);
+  shaftGeometry.translate(0, -0.065, 0);
+  const headGeometry = new THREE.ConeBufferGeometry(0.016, 0.03, 12);
+  headGeometry.translate(0, -0.015, 0);
+  const targets = [];
+  data.tasks.forEach(function (t, i) {
+    const material = new THREE.MeshLambertMaterial({color: new THREE.Color(t.color)});
+    const arrow = new THREE.Group();
+    const shaft = new THREE.Mesh(shaftGeometry, material), head = new THREE.Mesh(headGeometry, material);
+    // +y of the arrow's geometry points along the axis; the tip is at the origin.
+    arrow.add(shaft);
+    arrow.add(head);
+    arrow.position.set(t.p[0], t.p[1], t.p[2]);
+    arrow.quaternion.setFromUnitVectors(new THREE.Vector3(0, 1, 0), new THREE.Vector3(t.axis[0], t.axis[1], t.axis[2]).normalize());
+    arrow.userData.task = i;
+    shaft.userData.task = i;
+    head.userData.task = i;
+    taskGroup.add(arrow);
+    targets.push(shaft, head);
+    bounds.expandByPoint(new THREE.Vector3(t.p[0], t.p[1], t.p[2]));
+  });
+  V.taskMarkers = taskGroup.children.length;
+  // Base stops: discs with their number; the base's path; the tool's path.
+  function label(text, fill) {
+    const c = document.createElement('canvas');
+    c.width = c.height = 64;
+    const g = c.getContext('2d');
+    g.fillStyle = fill; g.beginPath(); g.arc(32, 32, 28, 0, 2 * Math.PI); g.fill();
+    g.fillStyle = '#fff'; g.font = 'bold 34px sans-serif'; g.textAlign = 'center'; g.textBaseline = 'middle';
+    g.fillText(text, 32, 34);
+    const sprite = new THREE.Sprite(new THREE.SpriteMaterial({map: new THREE.CanvasTexture(c), depthTest: false}));
+    sprite.scale.set(0.18, 0.18, 1);
+    return sprite;
+  }
+  const basePath = [];
+  if (data.start) basePath.push(new THREE.Vector3(data.start[0], data.start[1], 0.01));
+  data.stops.forEach(function (s, i) {
+    const disc = new THREE.Mesh(new THREE.CylinderBufferGeometry(0.27, 0.27, 0.008, 32),
+                                new THREE.MeshLambertMaterial({color: new THREE.Color(s.color), transparent: true, opacity: 0.45}));
+    disc.rotation.x = Math.PI / 2;
+    disc.position.set(s.pose[0], s.pose[1], 0.004);
+    scene.add(disc);
+    const l = label(String(i + 1), s.color);
+    l.position.set(s.pose[0], s.pose[1], 0.12);
+    scene.add(l);
+    basePath.push(new THREE.Vector3(s.pose[0], s.pose[1], 0.01));
+    bounds.expandByPoint(new THREE.Vector3(s.pose[0] - 0.3, s.pose[1] - 0.3, 0));
+    bounds.expandByPoint(new THREE.Vector3(s.pose[0] + 0.3, s.pose[1] + 0.3, 0));
+  });
+  if (data.start) basePath.push(basePath[0].clone());
+  if (basePath.length > 1) {
+    scene.add(new THREE.Line(new THREE.BufferGeometry().setFromPoints(basePath),
+                             new THREE.LineBasicMaterial({color: 0x333333})));
+  }
+  if (data.tool_path.length > 1) {
+    scene.add(new THREE.Line(new THREE.BufferGeometry().setFromPoints(
+        data.tool_path.map(function (p) { return new THREE.Vector3(p[0], p[1], p[2]); })),
+        new THREE.LineBasicMaterial({color: 0x888888})));
+  }
+  // The robot: one group per body, its geoms inside.
+  const bodies = data.robot.bodies.map(function () { const g = new THREE.Group(); scene.add(g); return g; });
+  for (const s of data.robot.geoms) {
+    const material = new THREE.MeshLambertMaterial({color: color(s.rgba)});
+    bodies[s.body].add(shapeObject(s, material));
+  }
+  // Sampled poses: int16 little-endian, mm and quaternion × 32767.
+  const anim = data.anim, nb = anim.bodies, nt = anim.t.length;
+  let poses = new Float32Array(0);
+  if (nt > 0 && nb > 0) {
+    const bin = atob(anim.poses), n = bin.length / 2;
+    poses = new Float32Array(n);
+    for (let i = 0; i < n; ++i) {
+      let v = bin.charCodeAt(2 * i) | (bin.charCodeAt(2 * i + 1) << 8);
+      if (v >= 32768) v -= 65536;
+      poses[i] = i % 7 < 3 ? v / 1000 : v / 32767;
+    }
+  }
+  V.duration = nt > 0 ? anim.t[nt - 1] : 0;
+  const qa = new THREE.Quaternion(), qb = new THREE.Quaternion();
+  function sampleIndex(t) {
+    let lo = 0, hi = nt - 1;
+    while (hi - lo > 1) { const mid = (lo + hi) >> 1; if (anim.t[mid] <= t) lo = mid; else hi = mid; }
+    return lo;
+  }
+  const now = document.getElementById('viewer-now');
+  const slider = document.getElementById('viewer-time');
+  slider.max = String(V.duration || 1);
+  function legAt(t) {
+    if (nt > 0) return anim.leg[sampleIndex(t)];
+    for (let i = data.legs.length - 1; i >= 0; --i) if (data.legs[i].start_s <= t) return i;
+    return -1;
+  }
+  V.setTime = function (t) {
+    t = Math.max(0, Math.min(t, V.duration));
+    V.time = t;
+    if (nt > 0 && nb > 0) {
+      const k = sampleIndex(t), k1 = Math.min(k + 1, nt - 1);
+      const span = anim.t[k1] - anim.t[k], w = span > 0 ? Math.min(Math.max((t - anim.t[k]) / span, 0), 1) : 0;
+      for (let b = 0; b < nb; ++b) {
+        const a = 7 * (k * nb + b), c = 7 * (k1 * nb + b);
+        bodies[b].position.set(poses[a] + w * (poses[c] - poses[a]), poses[a + 1] + w * (poses[c + 1] - poses[a + 1]),
+                               poses[a + 2] + w * (poses[c + 2] - poses[a + 2]));
+        qa.set(poses[a + 4], poses[a + 5], poses[a + 6], poses[a + 3]);
+        qb.set(poses[c + 4], poses[c + 5], poses[c + 6], poses[c + 3]);
+        THREE.Quaternion.slerp(qa, qb, bodies[b].quaternion, w);
+      }
+    }
+    const leg = legAt(t);
+    const l = data.legs[leg];
+    now.textContent = 't = ' + t.toFixed(1) + ' s of ' + V.duration.toFixed(1) + ' s' +
+        (l ? ' · leg ' + (leg + 1) + ' of ' + data.legs.length + ': ' + l.kind + ' move' +
+             (l.task ? ' → task ' + l.task : '') : '');
+    slider.value = String(t);
+    V.leg = leg;
+  };
+  // Camera: orbit about the scene's centre.
+  const centre = bounds.isEmpty() ? new THREE.Vector3(0, 0, 0.5) : bounds.getCenter(new THREE.Vector3());
+  const radius = bounds.isEmpty() ? 2 : bounds.getSize(new THREE.Vector3()).length() / 2;
+  const orbit = {az: -2.2, el: 0.55, dist: Math.max(2.2 * radius, 2)};
+  function placeCamera() {
+    camera.position.set(centre.x + orbit.dist * Math.cos(orbit.el) * Math.cos(orbit.az),
+                        centre.y + orbit.dist * Math.cos(orbit.el) * Math.sin(orbit.az),
+                        centre.z + orbit.dist * Math.sin(orbit.el));
+    camera.lookAt(centre);
+  }
+  placeCamera();
+  const grid = new THREE.GridHelper(Math.ceil(2 * radius + 2), Math.ceil(2 * radius + 2), 0x99a4b0, 0xc8d0d8);
+  grid.rotation.x = Math.PI / 2;
+  grid.position.set(Math.round(centre.x), Math.round(centre.y), 0);
+  scene.add(grid);
+  let drag = null;
+  canvas.addEventListener('contextmenu', function (e) { e.preventDefault(); });
+  canvas.addEventListener('pointerdown', function (e) { drag = {x: e.clientX, y: e.clientY, x0: e.clientX, y0: e.clientY, pan: e.button === 2 || e.shiftKey}; });
+  window.addEventListener('pointerup', function (e) {
+    if (drag && Math.abs(e.clientX - drag.x0) + Math.abs(e.clientY - drag.y0) < 4) pick(e);
+    drag = null;
+  });
+  window.addEventListener('pointermove', function (e) {
+    if (!drag) return;
+    const dx = e.clientX - drag.x, dy = e.clientY - drag.y;
+    drag.x = e.clientX; drag.y = e.clientY;
+    if (drag.pan) {
+      const right = new THREE.Vector3().setFromMatrixColumn(camera.matrix, 0), up = new THREE.Vector3(0, 0, 1);
+      centre.addScaledVector(right, -dx * orbit.dist / 800).addScaledVector(up, dy * orbit.dist / 800);
+    } else {
+      orbit.az -= dx * 0.008;
+      orbit.el = Math.max(-0.1, Math.min(1.5, orbit.el + dy * 0.008));
+    }
+    placeCamera();
+  });
+  canvas.addEventListener('wheel', function (e) {
+    e.preventDefault();
+    orbit.dist = Math.max(0.3, Math.min(60, orbit.dist * Math.exp(e.deltaY * 0.001)));
+    placeCamera();
+  }, {passive: false});
+  // Picking a task.
+  const raycaster = new THREE.Raycaster(), pointer = new THREE.Vector2();
+  function esc(s) { return String(s).replace(/[&<>"]/g, function (c) { return {'&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;'}[c]; }); }
+  function showTask(i) {
+    const t = data.tasks[i];
+    let h = '<b>task ' + esc(t.name) + '</b> ';
+    if (t.stop < 0) {
+      h += '<span style="color:#b00">unreached</span><br>' + esc(t.reason || '');
+    } else {
+      h += '(base stop ' + (t.stop + 1) + ')';
+      const l = data.legs[t.leg];
+      if (l) {
+        h += '<table><tr><th>leg</th><td>' + (t.leg + 1) + ': ' + esc(l.kind) + ' move</td></tr>' +
+             '<tr><th>predicted</th><td>' + l.predicted_s.toFixed(2) + ' s</td></tr>';
+        if (data.measured) {
+          h += '<tr><th>measured</th><td>' + l.measured_s.toFixed(2) + ' s</td></tr>' +
+               '<tr><th>tool position error</th><td>' + l.pose_error_mm.toFixed(3) + ' mm</td></tr>' +
+               '<tr><th>tool angle error</th><td>' + l.pose_error_deg.toFixed(3) + '°</td></tr>' +
+               '<tr><th>reached</th><td>' + (l.reached ? 'yes' : '<b style="color:#b00">no</b>') + '</td></tr>';
+        }
+        h += '</table>';
+      }
+      if (t.q) {
+        h += '<details><summary>configuration</summary><table>';
+        t.q.forEach(function (v, k) { h += '<tr><th>' + esc(data.joint_names[k] || k) + '</th><td>' + v.toFixed(4) + '</td></tr>'; });
+        h += '</table></details>';
+      }
+      if (l) h += '<button id="viewer-goto">show this leg</button>';
+    }
+    info.innerHTML = h;
+    info.style.display = 'block';
+    info.dataset.task = t.name;
+    const go = document.getElementById('viewer-goto');
+    if (go) go.onclick = function () { V.setTime(data.legs[t.leg].start_s); };
+  }
+  function pick(e) {
+    const r = canvas.getBoundingClientRect();
+    pointer.set((e.clientX - r.left) / r.width * 2 - 1, -(e.clientY - r.top) / r.height * 2 + 1);
+    raycaster.setFromCamera(pointer, camera);
+    const hit = raycaster.intersectObjects(targets, false)[0];
+    if (hit) showTask(hit.object.userData.task); else info.style.display = 'none';
+  }
+  V.taskScreenPosition = function (i) {
+    const t = data.tasks[i], r = canvas.getBoundingClientRect();
+    const p = new THREE.Vector3(t.p[0] - 0.05 * t.axis[0], t.p[1] - 0.05 * t.axis[1], t.p[2] - 0.05 * t.axis[2]).project(camera);
+    return {x: r.left + (p.x + 1) / 2 * r.width, y: r.top + (1 - p.y) / 2 * r.height};
+  };
+  // The robot's bounding box on the canvas (CSS pixels from its top left), or null.
+  V.robotScreenBox = function () {
+    const box = new THREE.Box3();
+    for (const b of bodies) box.expandByObject(b);
+    if (box.isEmpty()) return null;
+    const w = canvas.clientWidth, h = canvas.clientHeight;
+    let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
+    for (let i = 0; i < 8; ++i) {
+      const p = new THREE.Vector3(i & 1 ? box.max.x : box.min.x, i & 2 ? box.max.y : box.min.y,
+                                  i & 4 ? box.max.z : box.min.z).project(camera);
+      const x = (p.x + 1) / 2 * w, y = (1 - p.y) / 2 * h;
+      x0 = Math.min(x0, x); x1 = Math.max(x1, x); y0 = Math.min(y0, y); y1 = Math.max(y1, y);
+    }
+    return {x0: x0, y0: y0, x1: x1, y1: y1};
+  };
+  // Controls and the loop.
+  let playing = false, last = null;
+  const play = document.getElementById('viewer-play'), speed = document.getElementById('viewer-speed');
+  play.onclick = function () {
+    playing = !playing;
+    if (playing && V.time >= V.duration) V.setTime(0);
+    play.textContent = playing ? 'Pause' : 'Play';
+  };
+  slider.oninput = function () { V.setTime(parseFloat(slider.value)); };
+  function resize() {
+    const w = holder.clientWidth || 800, h = holder.clientHeight || 560;
+    renderer.setSize(w, h, true);
+    camera.aspect = w / h;
+    camera.updateProjectionMatrix();
+  }
+  window.addEventListener('resize', resize);
+  resize();
+  V.setTime(0);
+  function frame(ms) {
+    V.frameTimes.push(ms);
+    if (V.frameTimes.length > 600) V.frameTimes.shift();
+    if (playing && last !== null) {
+      V.setTime(V.time + (ms - last) / 1000 * parseFloat(speed.value));
+      if (V.time >= V.duration) { playing = false; play.textContent = 'Play'; }
+    }
+    last = ms;
+    renderer.render(scene, camera);
+    requestAnimationFrame(frame);
+  }
+  requestAnimationFrame(frame);
+  V.ready = true;
+})();
+)JS";
+
+}  // namespace manitour::report
