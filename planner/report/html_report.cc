@@ -161,15 +161,20 @@ std::string TimelineSection(const ReportInputs& in, const std::vector<LegFacts>&
   TimelineOptions o;
   o.measured = in.replay.has_value();
   h << "<h2>Timeline of the execution</h2>\n" << TimelineSvg(legs, o);
-  if (o.measured && !legs.empty()) {
+  const std::vector<int> marked = MostDifferentLegs(legs, o.most_different, o.min_difference_s);
+  if (o.measured && !legs.empty() && marked.empty()) {
+    h << "<p>Measured and predicted times agree within " << Fixed(1000 * o.min_difference_s, 0)
+      << " ms on every leg.</p>\n";
+  } else if (o.measured && !legs.empty()) {
     h << "<table><tr><th>leg</th><th>kind</th><th>to task</th><th>predicted (s)</th><th>measured "
          "(s)</th><th>difference</th></tr>";
-    for (int i : MostDifferentLegs(legs, o.most_different)) {
+    for (int i : marked) {
       const LegFacts& l = legs[static_cast<size_t>(i)];
       h << "<tr><td>" << i + 1 << "</td><td>" << XmlEscape(l.kind) << " move</td><td>"
         << XmlEscape(l.task.empty() ? "–" : l.task) << "</td><td class=\"num\">" << Fixed(l.predicted_s)
         << "</td><td class=\"num\">" << Fixed(l.measured_s) << "</td><td class=\"num\">"
-        << Percent(l.measured_s, l.predicted_s) << "</td></tr>";
+        << Fixed(l.measured_s - l.predicted_s, 3) << " s (" << Percent(l.measured_s, l.predicted_s)
+        << ")</td></tr>";
     }
     h << "</table><p>The legs whose measured and predicted times differ most.</p>\n";
   }

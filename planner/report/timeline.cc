@@ -25,7 +25,7 @@ const char* LegColor(const std::string& kind) {
   return "#1f77b4";
 }
 
-std::vector<int> MostDifferentLegs(const std::vector<LegFacts>& legs, int n) {
+std::vector<int> MostDifferentLegs(const std::vector<LegFacts>& legs, int n, double min_difference_s) {
   std::vector<int> idx(legs.size());
   std::iota(idx.begin(), idx.end(), 0);
   auto diff = [&](int i) {
@@ -33,6 +33,7 @@ std::vector<int> MostDifferentLegs(const std::vector<LegFacts>& legs, int n) {
   };
   std::stable_sort(idx.begin(), idx.end(), [&](int a, int b) { return diff(a) > diff(b); });
   idx.resize(std::min(idx.size(), static_cast<size_t>(std::max(n, 0))));
+  while (!idx.empty() && diff(idx.back()) < min_difference_s) idx.pop_back();
   return idx;
 }
 
@@ -42,7 +43,7 @@ std::string TimelineSvg(const std::vector<LegFacts>& legs, const TimelineOptions
   total = std::max(total, 1e-6);
   const double left = 10, right = 10, bar_top = 40, bar_h = 40;
   const double scale = (o.width - left - right) / total;
-  const std::vector<int> marked = o.measured ? MostDifferentLegs(legs, o.most_different) : std::vector<int>{};
+  const std::vector<int> marked = o.measured ? MostDifferentLegs(legs, o.most_different, o.min_difference_s) : std::vector<int>{};
   std::ostringstream s;
   s << "<svg class=\"timeline\" xmlns=\"http://www.w3.org/2000/svg\" width=\"" << o.width
     << "\" height=\"" << o.height << "\" viewBox=\"0 0 " << o.width << " " << o.height
@@ -73,7 +74,7 @@ std::string TimelineSvg(const std::vector<LegFacts>& legs, const TimelineOptions
       const double diff = l.measured_s - l.predicted_s;
       s << "<g class=\"most-different\"><path d=\"M" << Num(x + w / 2) << " " << bar_top + bar_h + 2
         << "l-5 9h10z\" fill=\"#000\"/><text x=\"" << Num(x + w / 2) << "\" y=\"" << bar_top + bar_h + 24
-        << "\" text-anchor=\"middle\">leg " << i + 1 << ": " << (diff >= 0 ? "+" : "") << Num(diff)
+        << "\" text-anchor=\"middle\">leg " << i + 1 << ": " << (diff >= 0 ? "+" : "") << Num(diff, 3)
         << " s</text></g>";
     }
     s << "\n";

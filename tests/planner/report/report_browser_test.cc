@@ -5,12 +5,12 @@
 // stands where the view was while the rest of the page is there. Screenshots: renders/browser_test/.
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "planner/report/html_report.h"
 #include "planner/report/viewer.h"
+#include "tests/support/browser.h"
 
 namespace manitour::report {
 namespace {
@@ -19,11 +19,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 const fs::path kOut = fs::path(MANITOUR_SOURCE_DIR) / "renders" / "browser_test";
-
-std::string Chromium() {
-  const char* env = std::getenv("MANITOUR_CHROMIUM");
-  return env ? env : "/usr/bin/chromium";
-}
 
 // A plan of five tasks on a wall at x = 1.5 worked from two stops; the robot (a box and a
 // cylinder on one body) drives from x = 0 to x = 0.8 over the replay.
@@ -101,26 +96,13 @@ ReportInputs Inputs() {
 }
 
 json Check(const fs::path& html, const std::string& flag = "") {
-  const std::string cmd = "node '" + std::string(MANITOUR_SOURCE_DIR) +
-                          "/tests/planner/report/browser_check.js' '" + Chromium() + "' '" + html.string() +
-                          "' '" + kOut.string() + "' " + flag + " 2>&1";
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (pipe && std::fgets(buf, sizeof buf, pipe)) out += buf;
-  if (pipe) ::pclose(pipe);
-  const auto line = out.rfind("\n{");
-  try {
-    return json::parse(line == std::string::npos ? out : out.substr(line + 1));
-  } catch (const std::exception&) {
-    return {{"error", "driver printed no JSON: " + out}};
-  }
+  return testing::CheckInBrowser(html, kOut, flag);
 }
 
 class ReportBrowserTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    ASSERT_TRUE(fs::exists(Chromium())) << Chromium() << " missing: run tools/install_deps.sh (Debian chromium)";
+    ASSERT_TRUE(fs::exists(testing::ChromiumPath())) << testing::ChromiumPath() << " missing: run tools/install_deps.sh (Debian chromium)";
     ASSERT_FALSE(ThreeJsText().empty()) << "three.js missing: run tools/install_deps.sh (Debian libjs-three)";
     fs::create_directories(kOut);
     html_ = kOut / "report.html";

@@ -145,7 +145,9 @@ TEST(ReportTest, TimelineHasOneBarPerLegAndMarksTheMostDifferent) {
   const std::string html = RenderReportHtml(in);
   EXPECT_EQ(Count(html, "class=\"leg\""), 3u);
   EXPECT_EQ(MostDifferentLegs(in.replay->legs, 1), std::vector<int>{1});
-  EXPECT_NE(html.find("leg 2: +1.50 s"), std::string::npos);
+  EXPECT_NE(html.find("leg 2: +1.500 s"), std::string::npos);
+  // Legs that agree within the threshold are not marked.
+  EXPECT_EQ(MostDifferentLegs(in.replay->legs, 3, 0.01), std::vector<int>{1});
 }
 
 TEST(ReportTest, ComparisonIsSortedByMeasuredTimeWithPercentages) {
