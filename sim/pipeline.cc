@@ -6,6 +6,8 @@
 #include "planner/common/atomic_file.h"
 #include "planner/plan/plan_io.h"
 #include "planner/report/html_report.h"
+#include "planner/report/viewer.h"
+#include "sim/replay_export.h"
 #include "sim/replay_io.h"
 
 namespace manitour::sim {
@@ -31,6 +33,7 @@ nlohmann::json ReplayAndReport(const SceneSetup& setup, const plan::Plan& plan, 
   o.render.fast = out.fast;
   o.fps = out.fps;
   o.follow_robot = out.follow;
+  if (!out.report_dir.empty()) o.pose_sample_hz = 10.0;  // the report's 3D view
   const PlanReplay replay = ReplayPlan(setup, plan, o);
   const nlohmann::json j = ReplayJson(replay, o);
   std::string json_path = out.replay_json;
@@ -45,14 +48,21 @@ nlohmann::json ReplayAndReport(const SceneSetup& setup, const plan::Plan& plan, 
   if (!out.report_dir.empty()) {
     report::ReportInputs in;
     in.title = "manitour: " + plan.scene_file;
-    in.plan = plan::PlanToJson(plan);
-    in.replay = j;
-    if (!compare.is_null()) in.compare = {{"compare", compare}};
-    const auto& vertices = setup.part->mesh().vertices;
-    const size_t step = std::max<size_t>(1, vertices.size() / 3000);
-    for (size_t i = 0; i < vertices.size(); i += step) in.part_points.push_back(vertices[i].head<2>());
-    for (const auto& f : replay.keyframes) {
-      in.key_frames.emplace_back(std::filesystem::path(f).filename().string(), f);
+    in.plan = plan;
+    in.replay = ReplayFactsOf(replay.result);
+    for (const auto& r : compare) in.compare.push_back(report::MethodRowFromJson(r));
+    in.geometry = replay.geometry;
+    in.animation = replay.poses;
+    in.three_js = report::ThreeJsText();
+    const std::vector<std::string> jpegs = KeyFrameJpegs(replay.keyframes, 480, in.max_embedded_frames);
+    std::vector<std::string> worked;
+    for (const auto& leg : replay.result.legs) {
+      if (!leg.to_task.empty()) worked.push_back(leg.to_task);
+    }
+    for (size_t i = 0; i < replay.keyframes.size(); ++i) {
+      const std::string task = i < worked.size() ? worked[i] : "";
+      const std::string file = i < jpegs.size() && !jpegs[i].empty() ? jpegs[i] : replay.keyframes[i];
+      in.key_frames.push_back({"task " + std::to_string(i + 1) + ": " + task, task, file});
     }
     if (!out.video.empty()) in.video = std::filesystem::relative(out.video, out.report_dir).string();
     report::WriteReport(out.report_dir + "/report.html", in);
