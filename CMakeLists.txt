@@ -130,3 +130,10 @@ foreach(src ${test_srcs})
   gtest_discover_tests(${test_name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                        DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
 endforeach()
+
+# ---- Python module and its tests (python/, tests/python/, examples/) ---------------------------------
+# Not with the sanitizers: an instrumented extension cannot load into the uninstrumented python3.
+option(MANITOUR_PYTHON "Build the manitour Python module (pybind11) and its pytest suite" ON)
+if(MANITOUR_PYTHON AND NOT MANITOUR_SANITIZE)
+  add_subdirectory(python)
+endif()

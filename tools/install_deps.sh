@@ -9,6 +9,9 @@ packages=(
   libqhull-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev libyaml-cpp-dev libcli11-dev
   libfmt-dev libtbb-dev liborocos-kdl-dev
+  # The Python module (python/), its tests and the Dask sweep, for Debian's /usr/bin/python3.
+  python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest python3-distributed
+  python3-matplotlib
 )
 
 missing=()
