@@ -8,8 +8,13 @@ import manitour
 from conftest import PYLON, run_cli, without_timings
 
 
-def test_plan_from_python_equals_cli_plan_json(pylon, tmp_path):
-    plan = manitour.plan(pylon, seed=2, threads=1)
+@pytest.fixture(scope="module")
+def plan(pylon):
+    """The pylon's clustered plan with motions and motion feedback, seed 2, one thread."""
+    return manitour.plan(pylon, seed=2, threads=1)
+
+
+def test_plan_from_python_equals_cli_plan_json(plan, tmp_path):
     run_cli("plan", PYLON, "--seed", 2, "--threads", 1, "--out", tmp_path, "--json")
     cli = json.loads((tmp_path / "plan.json").read_text())
     assert without_timings(plan.to_dict()) == without_timings(cli)
@@ -25,8 +30,7 @@ def test_two_stage_plan_without_motions_equals_cli(pylon, tmp_path):
     assert len(plan.leg_kinds) == 0
 
 
-def test_save_and_load_round_trip_plan_json(pylon, tmp_path):
-    plan = manitour.plan(pylon, seed=1, threads=1, motion_feedback=0)
+def test_save_and_load_round_trip_plan_json(plan, tmp_path):
     plan.save(str(tmp_path / "a.json"))
     loaded = manitour.Plan.load(str(tmp_path / "a.json"))
     assert loaded.to_dict() == plan.to_dict()
@@ -34,8 +38,7 @@ def test_save_and_load_round_trip_plan_json(pylon, tmp_path):
     assert (tmp_path / "a.json").read_text() == (tmp_path / "b.json").read_text()
 
 
-def test_plan_arrays_describe_the_tour(pylon):
-    plan = manitour.plan(pylon, seed=1, threads=1)
+def test_plan_arrays_describe_the_tour(pylon, plan):
     tour, tasks = plan.tour, plan.tour_tasks
     n_tasks = len(pylon.tasks)
     assert tour[0] == 0 and tour[-1] == 0
