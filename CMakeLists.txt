@@ -171,3 +171,9 @@ add_test(NAME InstallTest.ConsumerPlansThePylon
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -DCXX_COMPILER=${CMAKE_CXX_COMPILER} -P ${PROJECT_SOURCE_DIR}/tests/install/run.cmake)
 set_tests_properties(InstallTest.ConsumerPlansThePylon PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+# ---- Python module and its tests (python/, tests/python/, examples/) ---------------------------------
+# Not with the sanitizers: an instrumented extension cannot load into the uninstrumented python3.
+option(MANITOUR_PYTHON "Build the manitour Python module (pybind11) and its pytest suite" ON)
+if(MANITOUR_PYTHON AND NOT MANITOUR_SANITIZE)
+  add_subdirectory(python)
+endif()
