@@ -11,11 +11,9 @@ namespace manitour::python {
 
 namespace {
 
-// One plan of a loaded scene: tools/run_helpers.cc's PlanScene.
-// TODO(issue 12): manitour::MakePlan(scene, options, stop, progress) once include/manitour lands;
-// then `stop` (Ctrl-C, time_limit) and `progress` take effect inside the plan.
-plan::Plan RunPlan(const PyScene& scene, const plan::PlannerOptions& options,
-                   const StopCondition& /*stop*/) {
+// One plan of a loaded scene with the scene's (possibly overridden) options, stopped by `stop` and
+// reporting progress through `progress` (manitour::MakePlan's control).
+plan::Plan RunPlan(const PyScene& scene, const plan::PlannerOptions& options, const plan::PlanControl& control) {
   const sim::SceneSetup& setup = *scene.setup;
   plan::PlanInputs in;
   in.model = setup.model.get();
@@ -26,7 +24,7 @@ plan::Plan RunPlan(const PyScene& scene, const plan::PlannerOptions& options,
   in.fold = setup.fold;
   in.scene_file = scene.file;
   in.options_json = scene.OptionsJson(options);
-  return plan::MakePlan(in, options);
+  return plan::MakePlan(in, options, control);
 }
 
 std::shared_ptr<PyPlan> Plan(const std::shared_ptr<PyScene>& scene, const std::string& method,
@@ -53,8 +51,6 @@ std::shared_ptr<PyPlan> Plan(const std::shared_ptr<PyScene>& scene, const std::s
   if (time_limit) {
     if (!(*time_limit > 0)) throw InputError("time_limit: expected a positive number of seconds");
     stop = StopCondition::After(*time_limit);
-    // Until MakePlan takes the stop condition (issue 12), the limit caps the GTSP solve.
-    options.gtsp.time_limit_s = std::min(options.gtsp.time_limit_s, *time_limit);
   }
   PythonInterrupt interrupt;
   stop = stop | interrupt.Condition();
@@ -73,9 +69,10 @@ std::shared_ptr<PyPlan> Plan(const std::shared_ptr<PyScene>& scene, const std::s
   result->scene = scene;
   {
     py::gil_scoped_release release;
-    call_progress("plan", 0, 1);
-    result->plan = std::make_shared<const plan::Plan>(RunPlan(*scene, options, stop));
-    call_progress("plan", 1, 1);
+    plan::PlanControl control;
+    control.stop = stop;
+    control.progress = call_progress;
+    result->plan = std::make_shared<const plan::Plan>(RunPlan(*scene, options, control));
   }
   interrupt.RethrowIfRaised();
   return result;

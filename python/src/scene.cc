@@ -8,6 +8,7 @@
 
 #include "bindings.h"
 #include "planner/common/error.h"
+#include "planner/plan/scene_options.h"
 #include "planner/robot/kinematics.h"
 #include "scene_object.h"
 
@@ -69,13 +70,13 @@ YAML::Node ToYaml(const py::handle& value, const std::string& key) {
 plan::PlannerOptions PyScene::PlannerOptions() const {
   std::lock_guard<std::mutex> lock(SwapMutex());
   SwapScene swap(setup.get(), spec);
-  return sim::PlannerOptionsFor(*setup);
+  return plan::PlannerOptionsFromScene(setup->scene);
 }
 
 std::string PyScene::OptionsJson(const plan::PlannerOptions& options) const {
   std::lock_guard<std::mutex> lock(SwapMutex());
   SwapScene swap(setup.get(), spec);
-  return sim::OptionsJson(*setup, options);
+  return plan::OptionsJson(options, setup->scene.robot.urdf.string());
 }
 
 std::shared_ptr<PyScene> LoadPyScene(const std::string& path) {
