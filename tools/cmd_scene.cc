@@ -1,5 +1,5 @@
-// `manitour scene generate pylon|airfoil|airfoil-small --out DIR`: writes a ready scene (binary STL
-// part, CSV tasks, scene.yaml) with planner/scene's generators.
+// `manitour scene generate pylon|airfoil|airfoil-small|<zoo family> [--seed N] --out DIR`: writes a
+// ready scene (binary STL part, CSV tasks, scene.yaml) with planner/scene's generators.
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -7,6 +7,7 @@
 
 #include "planner/common/error.h"
 #include "planner/scene/generate.h"
+#include "planner/scene/generate_zoo.h"
 #include "tools/command.h"
 
 namespace manitour::tools {
@@ -34,10 +35,20 @@ int RunSceneGenerate(int argc, char** argv) {
   std::string kind;
   std::string out;
   std::string urdf;
+  uint64_t seed = 1;
   bool json = false;
-  app.add_option("kind", kind, "pylon (18 tasks), airfoil (336 tasks) or airfoil-small (40 tasks)")
+  std::vector<std::string> kinds = {"pylon", "airfoil", "airfoil-small"};
+  std::string zoo_list;
+  for (const std::string& f : scene::ZooFamilies()) {
+    kinds.push_back(f);
+    zoo_list += (zoo_list.empty() ? "" : ", ") + f;
+  }
+  app.add_option("kind", kind,
+                 "pylon (18 tasks), airfoil (336 tasks), airfoil-small (40 tasks), or a zoo family "
+                 "drawn with --seed (20-150 tasks, no tool key): " + zoo_list)
       ->required()
-      ->check(CLI::IsMember({"pylon", "airfoil", "airfoil-small"}));
+      ->check(CLI::IsMember(kinds));
+  app.add_option("--seed", seed, "zoo families: the seed that draws the scene")->capture_default_str();
   app.add_option("--out", out, "output folder (created)")->required();
   app.add_option("--urdf", urdf,
                  "robot URDF to reference (default: models/tiago/tiago.urdf found above --out, "
@@ -47,13 +58,19 @@ int RunSceneGenerate(int argc, char** argv) {
 
   const fs::path out_dir(out);
   const fs::path urdf_path = urdf.empty() ? LocateUrdf(out_dir) : fs::path(urdf);
-  const scene::GeneratedScene generated = scene::GenerateScene(kind);
-  scene::WriteGeneratedScene(generated, out_dir, urdf_path);
+  const bool zoo = scene::IsZooFamily(kind);
+  const scene::GeneratedScene generated =
+      zoo ? scene::GenerateZooScene(kind, seed) : scene::GenerateScene(kind);
+  if (zoo) {
+    scene::WriteZooScene(generated, out_dir, urdf_path);
+  } else {
+    scene::WriteGeneratedScene(generated, out_dir, urdf_path);
+  }
 
   int upper = 0;
-  for (const auto& t : generated.tasks_P) upper += t.name[0] == 'u';
+  for (const auto& t : generated.tasks_P) upper += !zoo && t.name[0] == 'u';
   if (json) {
-    nlohmann::json j = {{"kind", kind},
+    nlohmann::json j = {{"kind", generated.kind},
                         {"out", out_dir.string()},
                         {"scene", (out_dir / "scene.yaml").string()},
                         {"tasks", generated.tasks_P.size()},
@@ -62,7 +79,7 @@ int RunSceneGenerate(int argc, char** argv) {
                         {"urdf", scene::RelativePath(urdf_path, out_dir)}};
     std::cout << j.dump() << "\n";
   } else {
-    std::cout << "scene " << kind << ": " << generated.tasks_P.size() << " tasks";
+    std::cout << "scene " << generated.kind << ": " << generated.tasks_P.size() << " tasks";
     if (upper > 0) {
       std::cout << " (" << upper << " upper face, " << generated.tasks_P.size() - upper
                 << " vertical face)";
@@ -75,13 +92,14 @@ int RunSceneGenerate(int argc, char** argv) {
       lo = lo.cwiseMin(generated.X_WP() * t.p);
       hi = hi.cwiseMax(generated.X_WP() * t.p);
     }
+    if (zoo) std::cout << generated.description << "\n";
     std::printf("tasks in the world: x %.3f..%.3f m, y %.3f..%.3f m, z %.3f..%.3f m\n", lo.x(),
                 hi.x(), lo.y(), hi.y(), lo.z(), hi.z());
   }
   return 0;
 }
 
-MANITOUR_COMMAND("scene generate", "write a ready scene (pylon, airfoil, airfoil-small)",
+MANITOUR_COMMAND("scene generate", "write a ready scene (pylon, airfoil, airfoil-small, zoo families)",
                  RunSceneGenerate);
 
 }  // namespace
