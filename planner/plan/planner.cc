@@ -292,6 +292,7 @@ Plan MakePlan(const PlanInputs& in, const PlannerOptions& options) {
         }
       }
       motions_s += Since(t0);
+      plan.stats.motion_feedback_last_new_arcs = raised;
       // Every arc of `tour` is planned now: its cost with the planned durations is its time.
       const double cost = CycleCost(tour, arc_cost);
       if (cost < best_cost - 1e-9) {
