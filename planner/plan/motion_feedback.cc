@@ -69,6 +69,7 @@ MotionFeedbackResult MotionFeedback::Run(gtsp::Tour tour, bool tour_optimal, Arc
     }
     auto t0 = Clock::now();
     const int raised = PlanNewArcs(tour, costs);
+    r.last_new_arcs = raised;
     r.motions_s += Since(t0);
     // Every arc of `tour` is planned now: its cost with the planned durations is its time.
     const double tour_cost = CycleCost(tour, cost);

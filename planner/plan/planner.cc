@@ -279,6 +279,7 @@ Plan MakePlan(const PlanInputs& in, const PlannerOptions& options, const PlanCon
     plan.stats.tour_optimal = fr.proven;
     plan.stats.motion_feedback_rounds = fr.resolves;
     plan.stats.motion_feedback_arcs = costs.planned_arcs();
+    plan.stats.motion_feedback_last_new_arcs = fr.last_new_arcs;
     motions_s += fr.motions_s;
     solve_s += fr.solve_s;
     if (fr.stopped) {
