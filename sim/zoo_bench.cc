@@ -19,22 +19,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// MakePlan on a loaded scene (what tools/run_helpers' PlanScene does; the tools cannot be linked
-// from here).
-plan::Plan PlanLoaded(const SceneSetup& setup, const std::string& scene_file,
-                      const plan::PlannerOptions& options) {
-  plan::PlanInputs in;
-  in.model = setup.model.get();
-  in.checker = setup.checker.get();
-  in.part = setup.part.get();
-  in.tasks = setup.tasks;
-  in.start = setup.start;
-  in.fold = setup.fold;
-  in.scene_file = scene_file;
-  in.options_json = OptionsJson(setup, options);
-  return plan::MakePlan(in, options);
-}
-
 std::string ContactText(int leg, const ReplayContact& c) {
   char text[160];
   std::snprintf(text, sizeof(text), "leg %d t=%.1fs %s/%s %.1f mm", leg, c.t_s, c.body_a.c_str(),
@@ -58,11 +42,11 @@ ZooRow RunZooScene(const std::string& family, uint64_t seed, const ZooBenchOptio
   row.scene_file = scene_file;
 
   SceneSetup setup = LoadSceneSetup(scene_file);
-  if (options.standoff_override_m > 0) setup.scene.tool.standoff_m = options.standoff_override_m;
-  plan::PlannerOptions po = PlannerOptionsFor(setup);
+  plan::PlannerOptions po = setup.options;
+  if (options.standoff_override_m > 0) po.configs.standoff_m = options.standoff_override_m;
   po.configs.threads = options.threads;
   const std::clock_t cpu0 = std::clock();
-  const plan::Plan p = PlanLoaded(setup, scene_file, po);
+  const plan::Plan p = PlanScene(setup, po);
   row.plan_cpu_s = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
   plan::WritePlan(dir / "plan.json", p);
 
