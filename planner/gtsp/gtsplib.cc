@@ -15,6 +15,8 @@
 namespace manitour::gtsp {
 namespace {
 
+constexpr double kMaxCoordinate = 1e15;
+
 std::string Trim(const std::string& s) {
   std::size_t b = 0, e = s.size();
   while (b < e && std::isspace(static_cast<unsigned char>(s[b]))) ++b;
@@ -201,6 +203,11 @@ Instance ParseGtspLib(const std::string& text, const std::string& file,
           seen[id - 1] = true;
           dst[id - 1].x = lex.NextNumber("the x coordinate of node " + std::to_string(id));
           dst[id - 1].y = lex.NextNumber("the y coordinate of node " + std::to_string(id));
+          // TSPLIB rounds distances to integers: beyond ±1e15 they would not fit one.
+          if (!(std::abs(dst[id - 1].x) <= kMaxCoordinate && std::abs(dst[id - 1].y) <= kMaxCoordinate)) {
+            lex.FailAt(id_line, "expected coordinates of node " + std::to_string(id) +
+                                    " within ±1e15, found a larger one");
+          }
         }
         if (keyword == "NODE_COORD_SECTION") have_coords = true;
       } else if (keyword == "EDGE_WEIGHT_SECTION") {

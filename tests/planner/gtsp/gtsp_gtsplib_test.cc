@@ -121,6 +121,14 @@ TEST(GtspLibTest, ReadsEveryGtspLibFileUpTo2000Vertices) {
   EXPECT_GT(files, 100);
 }
 
+TEST(GtspLibTest, CoordinatesBeyondIntegerDistancesAreRefused) {
+  // Distances are rounded through a 64-bit integer: 1e300 would overflow the conversion.
+  const std::string coords = "NODE_COORD_SECTION\n1 0 0\n2 1e300 4\n3 0 1.5\n4 6 8\n";
+  EXPECT_TRUE(StartsWith(ErrorOf(std::string(kHeader) + coords + kSets),
+                         "bad.gtsp:8: expected coordinates of node 2 within ±1e15"))
+      << ErrorOf(std::string(kHeader) + coords + kSets);
+}
+
 TEST(GtspLibTest, CountsBeyondTheFileSizeAreRefusedBeforeAllocating) {
   // A 28 KB file declaring 20,000 vertices would allocate a 3.2 GB matrix before failing.
   std::string big = "NAME : big\nTYPE : GTSP\nDIMENSION : 20000\nGTSP_SETS : 2\nEDGE_WEIGHT_TYPE : EXPLICIT\n"
