@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "planner/common/error.h"
+#include "planner/robot/tool.h"
 #include "planner/surface/mesh.h"
 #include "planner/tasks/task_io.h"
 #include "sim/metric_validation.h"
@@ -108,7 +109,7 @@ plan::PlannerOptions PlannerOptionsFor(const SceneSetup& setup) {
   c.threads = s.planner.threads;
   c.n_config = s.n_config;
   c.ik_branches = s.planner.ik_branches;
-  c.standoff_m = s.tool.standoff_m;
+  c.standoff_m = robot::ToolFrameStandoff(s.tool.standoff_m, *setup.model, setup.model_info ? &*setup.model_info : nullptr);  // issue 11: scene standoff is the working point's
   const bool axis = s.tasks.kind == scene::TaskKind::kAxis;
   c.target_kind = axis ? ik::TargetKind::kAxis : ik::TargetKind::kPose;
   o.task_metric.kind = s.metric.rotation == scene::RotationDistance::kAxis ? tasks::TaskKind::kAxis

@@ -2,6 +2,11 @@
 #
 #   urdf: the URDF, relative to this file
 #   tool_frame: the URDF link whose frame is the tool (X axis = approach direction)
+#   tool: the tool the robot carries (issue 11; planner/robot/tool.h). A scene's tool.standoff is the
+#     clearance of the working point from the task point (default 0.02 m), not of tool_frame.
+#     working_point: where the tool works: {offset: m} along tool_frame's X axis, or {link: NAME} a
+#       URDF link (rigidly attached to tool_frame, on its X axis) whose origin is the working point.
+#     length: m, from the flange the tool is mounted on to the working point.
 #   collision: the disabled-pairs file, relative to this file
 #   base_joints: names of the three virtual planar joints of the mobile base (slide x, slide y, yaw)
 #   named_poses: name -> {joint name: value (m or rad)}; joints not named stay at 0.
@@ -9,6 +14,15 @@
 #     Sources: /work/shared/tiago_facts.md sections 3 and 8.
 urdf: tiago.urdf
 tool_frame: tool_tip
+# ---- tool (issue 11) ----
+# The closed PAL gripper's fingertips: the finger boxes end 0.22 m from gripper_link, tool_tip (the
+# grasping frame) is 0.12 m from it, so the fingertips are 0.10 m past tool_tip along the approach.
+# Length: arm_tool_link (the flange, MoveIt's end-effector parent) -> grasping frame 0.150575 m
+# (tiago_facts.md section 3, wrist-2017 + F/T sensor) + 0.10 m of fingers.
+tool:
+  working_point: {offset: 0.10}
+  length: 0.250575
+# ---- end of tool ----
 collision: tiago.collision.yaml
 base_joints: [base_x, base_y, base_yaw]
 named_poses:

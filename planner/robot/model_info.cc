@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <set>
 
 #include "planner/common/atomic_file.h"
@@ -35,6 +36,45 @@ double Number(const std::filesystem::path& path, const YAML::Node& node, const s
   }
   Fail(path, node, what + ": expected a number, found '" + (node.IsScalar() ? node.Scalar() : "?") + "'");
 }
+
+// ---- Tool (issue 11) --------------------------------------------------------------------------------
+// `tool: {working_point: {offset: m} | {link: NAME}, length: m}`.
+ToolInfo ReadTool(const std::filesystem::path& path, const YAML::Node& node) {
+  if (!node.IsMap()) Fail(path, node, "tool: expected a mapping {working_point, length}");
+  ToolInfo tool;
+  tool.given = true;
+  for (const auto& kv : node) {
+    const std::string key = kv.first.as<std::string>();
+    const YAML::Node& value = kv.second;
+    if (key == "working_point") {
+      if (!value.IsMap() || value.size() != 1) {
+        Fail(path, value, "tool.working_point: expected {offset: m} or {link: NAME}");
+      }
+      const std::string kind = value.begin()->first.as<std::string>();
+      const YAML::Node& v = value.begin()->second;
+      if (kind == "offset") {
+        tool.working_offset_m = Number(path, v, "tool.working_point.offset");
+        if (!(tool.working_offset_m >= 0) || !std::isfinite(tool.working_offset_m)) {
+          Fail(path, v, "tool.working_point.offset: expected a number >= 0 (m)");
+        }
+      } else if (kind == "link") {
+        tool.working_link = Scalar(path, v, "tool.working_point.link");
+      } else {
+        Fail(path, value.begin()->first,
+             "tool.working_point: unknown key '" + kind + "' (expected offset or link)");
+      }
+    } else if (key == "length") {
+      tool.length_m = Number(path, value, "tool.length");
+      if (!(tool.length_m >= 0) || !std::isfinite(tool.length_m)) {
+        Fail(path, value, "tool.length: expected a number >= 0 (m)");
+      }
+    } else {
+      Fail(path, kv.first, "unknown key 'tool." + key + "' (expected working_point, length)");
+    }
+  }
+  return tool;
+}
+// ---- end of the tool block ----------------------------------------------------------------------
 
 }  // namespace
 
@@ -101,9 +141,11 @@ ModelInfo LoadModelInfo(const std::filesystem::path& path) {
           joints[joint] = Number(path, jv.second, "named_poses." + name + "." + joint);
         }
       }
+    } else if (key == "tool") {
+      info.tool = ReadTool(path, value);
     } else {
-      Fail(path, kv.first,
-           "unknown key '" + key + "' (expected urdf, tool_frame, collision, base_joints, named_poses)");
+      Fail(path, kv.first, "unknown key '" + key +
+                               "' (expected urdf, tool_frame, tool, collision, base_joints, named_poses)");
     }
   }
   if (!has_urdf) Fail(path, root, "missing key 'urdf'");

@@ -29,6 +29,24 @@ std::vector<DisabledCollision> LoadDisabledCollisions(const std::filesystem::pat
 /// True if (a, b) or (b, a) is in `pairs`.
 bool IsDisabled(const std::vector<DisabledCollision>& pairs, const std::string& a, const std::string& b);
 
+// ---- Tool (issue 11: the tool belongs to the robot) -------------------------------------------------
+/// The tool's working point and length, the `tool:` block of the metadata YAML. A scene's
+/// `tool.standoff` is measured from the working point (planner/robot/tool.h), so that a scene needs
+/// to know nothing about the gripper or drill the robot carries.
+struct ToolInfo {
+  /// Working point (fingertip, drill tip) as an offset along the X axis (approach) of the metadata's
+  /// `tool_frame`, m, ≥ 0. Used when `working_link` is empty. Default 0: the tool frame itself.
+  double working_offset_m = 0.0;
+  /// Alternatively a URDF link whose origin is the working point (rigidly attached to the tool
+  /// frame; its offset along the tool frame's X is used). Empty: use `working_offset_m`.
+  std::string working_link;
+  /// Length of the tool, m, ≥ 0: from the flange it is mounted on to the working point (reported by
+  /// the reach diagnostics). 0 = not given.
+  double length_m = 0.0;
+  bool given = false;  ///< the metadata has a `tool:` block
+};
+// ---- end of the tool block ----------------------------------------------------------------------
+
 /// Contents of a robot's metadata YAML (e.g. models/tiago/tiago.yaml).
 struct ModelInfo {
   std::filesystem::path urdf;            ///< absolute (resolved against the YAML's folder)
@@ -37,6 +55,7 @@ struct ModelInfo {
   std::vector<std::string> base_joints;  ///< e.g. base_x, base_y, base_yaw
   /// name → (joint name → value, m or rad); joints not named are 0.
   std::map<std::string, std::map<std::string, double>> named_poses;
+  ToolInfo tool;  ///< issue 11: working point and length of the tool (the `tool:` block)
 };
 
 /// Reads a metadata YAML. @throws InputError naming the file, line and key when malformed.

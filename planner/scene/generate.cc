@@ -79,9 +79,9 @@ std::string FormatSceneYaml(const GeneratedScene& scene, const std::string& urdf
     }
   }
   const IsodataSpec& iso = scene.isodata;
-  // The closed PAL gripper's fingers reach 0.10 m past tool_tip (the grasping frame): the tool point
-  // stays 0.12 m in front of each hole so that the fingertips keep 2 cm from the surface.
-  out << "tool: {standoff: 0.12}   # m; the fingertips reach 0.10 m past tool_tip\n"
+  // The standoff is the tool's working point's (the TIAGo's closed fingertips, 0.10 m past tool_tip:
+  // models/tiago/tiago.yaml): 2 cm from each hole, the tool frame 0.12 m.
+  out << "tool: {standoff: 0.02}   # m, of the working point (the fingertips, models/tiago/tiago.yaml)\n"
       << "metric: {k_tasks: 0.3, k_config: 1.0, k_base: 0.5, arm: max}\n"
       << "isodata: {k_init: " << iso.k_init << ", n_min: " << iso.n_min << ", i_max: " << iso.i_max
       << ", sigma_max: " << Num(iso.sigma_max_m) << ", l_min: " << Num(iso.l_min_m)

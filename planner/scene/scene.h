@@ -70,7 +70,10 @@ struct Obstacle {
 };
 
 struct ToolSpec {
-  double standoff_m = 0.05;  ///< tool point sits this far in front of the task origin, ≥ 0
+  /// Clearance (m, ≥ 0) of the tool's working point (the fingertips, a drill tip: the robot's
+  /// metadata, planner/robot/tool.h) in front of the task origin, along −X of the task. Without
+  /// metadata the working point is the tool frame. Default 0.02 (robot::kDefaultWorkingStandoff).
+  double standoff_m = 0.02;
 };
 
 /// C-space and T-space metric constants (thesis §5.2, §6.1).

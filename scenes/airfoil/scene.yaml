@@ -8,7 +8,7 @@ tasks: {file: tasks.csv, kind: axis}
 obstacles:   # world frame, boxes by full side lengths (m)
   - {name: stand_left, box: [0.1, 0.08, 0.559], pose: {xyz: [1.199, -0.6, 0.2795]}}
   - {name: stand_right, box: [0.1, 0.08, 0.559], pose: {xyz: [1.199, 0.6, 0.2795]}}
-tool: {standoff: 0.12}   # m; the fingertips reach 0.10 m past tool_tip
+tool: {standoff: 0.02}   # m, of the working point (the fingertips, models/tiago/tiago.yaml)
 metric: {k_tasks: 0.3, k_config: 1.0, k_base: 0.5, arm: max}
 isodata: {k_init: 4, n_min: 1, i_max: 20, sigma_max: 0.25, l_min: 0.3, p_max: 2, alpha: 0.2}
 n_config: 2

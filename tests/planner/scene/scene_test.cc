@@ -135,7 +135,7 @@ TEST_F(SceneTest, MinimalSceneGetsTheDocumentedDefaults) {
   EXPECT_EQ(dut.tasks.kind, TaskKind::kAxis);
   EXPECT_EQ(dut.metric.rotation, RotationDistance::kAxis);
   EXPECT_TRUE(dut.obstacles.empty());
-  EXPECT_EQ(dut.tool.standoff_m, 0.05);
+  EXPECT_EQ(dut.tool.standoff_m, 0.02);  // of the working point (planner/robot/tool.h)
   EXPECT_EQ(dut.metric.k_config, defaults.metric.k_config);
   EXPECT_EQ(dut.metric.arm, ArmMetric::kMax);
   EXPECT_TRUE(dut.metric.calibration.empty());
