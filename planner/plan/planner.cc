@@ -14,6 +14,7 @@
 #include "planner/plan/motion_feedback.h"
 #include "planner/plan/tour_solver.h"
 #include "planner/robot/kinematics.h"
+#include "planner/robot/tool.h"
 
 namespace manitour::plan {
 
@@ -102,6 +103,8 @@ void FillStats(const ConfigGenResult& gen, Plan* plan) {
 
 ConfigGenOptions DefaultConfigGenOptions() {
   ConfigGenOptions c;
+  // The scene's default clearance; LoadProblem adds the robot's working-point offset.
+  c.standoff_m = robot::kDefaultWorkingStandoff;
   c.isodata.k_init = 4;
   c.isodata.l_min = 0.2;
   c.isodata.alpha = 0.2;

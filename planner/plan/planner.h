@@ -23,7 +23,7 @@ namespace manitour::plan {
 
 /// The defaults of `manitour plan` for a scene file that sets nothing (planner/scene/README.md):
 /// PlannerOptions{} is what the command runs.
-ConfigGenOptions DefaultConfigGenOptions();       ///< ISODATA k_init 4, alpha 0.2, l_min 0.2 m, k_tasks 0.3; 8 fixed-base IK attempts
+ConfigGenOptions DefaultConfigGenOptions();       ///< standoff 0.02 m; ISODATA k_init 4, alpha 0.2, l_min 0.2 m, k_tasks 0.3; 8 fixed-base IK attempts
 tasks::TaskMetricOptions DefaultTaskMetric();      ///< k_tasks 0.3, axis distance
 CspaceMetricOptions DefaultPlanMetric();           ///< trapezoid, rotate-drive-rotate at the motions' base limits, k_base 0.5
 gtsp::SolverOptions DefaultPlanGtsp();             ///< Default() preset, stagnation 3 × clusters, 20,000 iterations, 10 s cap

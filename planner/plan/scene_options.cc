@@ -3,17 +3,19 @@
 #include <nlohmann/json.hpp>
 
 #include "planner/plan/calibration.h"
+#include "planner/robot/tool.h"
 
 namespace manitour::plan {
 
-PlannerOptions PlannerOptionsFromScene(const scene::Scene& s) {
+PlannerOptions PlannerOptionsFromScene(const scene::Scene& s, const robot::RobotModel* model,
+                                       const robot::ModelInfo* info) {
   PlannerOptions o;
   ConfigGenOptions& c = o.configs;
   c.seed = s.seed;
   c.threads = s.planner.threads;
   c.n_config = s.n_config;
   c.ik_branches = s.planner.ik_branches;
-  c.standoff_m = s.tool.standoff_m;
+  c.standoff_m = model ? robot::ToolFrameStandoff(s.tool.standoff_m, *model, info) : s.tool.standoff_m;
   c.target_kind = s.tasks.kind == scene::TaskKind::kAxis ? ik::TargetKind::kAxis : ik::TargetKind::kPose;
   o.task_metric.kind = s.metric.rotation == scene::RotationDistance::kAxis ? tasks::TaskKind::kAxis
                                                                            : tasks::TaskKind::kPose;

@@ -70,7 +70,8 @@ YAML::Node ToYaml(const py::handle& value, const std::string& key) {
 plan::PlannerOptions PyScene::PlannerOptions() const {
   std::lock_guard<std::mutex> lock(SwapMutex());
   SwapScene swap(setup.get(), spec);
-  return plan::PlannerOptionsFromScene(setup->scene);
+  return plan::PlannerOptionsFromScene(setup->scene, setup->model.get(),
+                                       setup->model_info ? &*setup->model_info : nullptr);
 }
 
 std::string PyScene::OptionsJson(const plan::PlannerOptions& options) const {
