@@ -14,6 +14,7 @@
 #include "planner/common/progress.h"
 #include "planner/common/random.h"
 #include "planner/motion/tour_motion.h"
+#include "planner/plan/part_aware_cost.h"
 #include "planner/plan/planner.h"
 #include "planner/report/svg.h"
 #include "sim/replay.h"
@@ -116,6 +117,16 @@ double Spearman(const std::vector<double>& x, const std::vector<double>& y) {
   return Pearson(Ranks(x), Ranks(y));
 }
 
+double SpearmanOfKind(const std::vector<MetricPair>& pairs, bool base_change) {
+  std::vector<double> predicted, measured;
+  for (const auto& p : pairs) {
+    if (p.base_change != base_change) continue;
+    predicted.push_back(p.predicted_s);
+    measured.push_back(p.measured_s);
+  }
+  return predicted.size() >= 3 ? Spearman(predicted, measured) : 0.0;
+}
+
 MetricValidation ValidateMetric(const SceneSetup& setup, const plan::Plan& plan,
                                 const plan::PlannerOptions& options,
                                 const MetricValidationOptions& vo) {
@@ -138,8 +149,18 @@ MetricValidation ValidateMetric(const SceneSetup& setup, const plan::Plan& plan,
   if (vertices.size() < 2) throw InputError(plan.scene_file + ": too few configurations to validate the metric");
   std::uniform_int_distribution<size_t> pick(0, vertices.size() - 1);
   Replayer replayer(setup.sim_scene, plan.joint_names);
-  motion::MotionOptions motion_options = options.motion;  // each pair's motion seeded by itself
-  if (motion_options.path.seed == 0) motion_options.path.seed = DeriveSeed(vo.seed, "motion");
+  // Motions as the planner plans them (each problem seeded by itself from the plan's seed), and
+  // the cost the planner gives the GTSP: the part-aware metric.
+  motion::MotionOptions motion_options = options.motion;
+  if (motion_options.path.seed == 0) motion_options.path.seed = DeriveSeed(options.configs.seed, "motion");
+  if (motion_options.path.lever_arm_m.size() == 0) {
+    motion_options.path.lever_arm_m = motion::LeverArms(*setup.model);
+  }
+  std::vector<Eigen::VectorXd> vertex_q;
+  for (const plan::Configuration& c : cfg) vertex_q.push_back(c.q);
+  const plan::IndexedCspaceMetric indexed(metric, &vertex_q);
+  const plan::PartAwareCost part_aware(indexed, cfg, *setup.checker, setup.fold, motion_options, plan.limits);
+  motion_options.floor = part_aware.floor();
   Progress progress("validate-metric", static_cast<size_t>(vo.pairs));
   for (int k = 0, tries = 0; k < vo.pairs && tries < 20 * vo.pairs; ++tries) {
     const bool want_change = k % 2 == 1;
@@ -199,9 +220,15 @@ MetricValidation ValidateMetric(const SceneSetup& setup, const plan::Plan& plan,
     p.base_change = want_change;
     p.measured_s = r.measured_time_s;
     p.planned_s = tm.predicted_s;
-    for (const auto& leg : tm.legs) p.segments += static_cast<int>(leg.waypoints.size()) - 1;
+    for (const auto& leg : tm.legs) {
+      p.segments += static_cast<int>(leg.waypoints.size()) - 1;
+      p.leg_planned_s.push_back(leg.predicted_s);
+    }
+    for (const auto& leg : r.legs) p.leg_measured_s.push_back(leg.measured_s);
+    p.parts = metric.Evaluate(stops[0].q, stops[1].q);
     for (const plan::CspaceMetric& m : variants) p.costs.push_back(m.Evaluate(stops[0].q, stops[1].q));
-    p.predicted_s = metric(stops[0].q, stops[1].q);
+    p.predicted_s = part_aware(a, b);
+    p.metric_s = metric(stops[0].q, stops[1].q);
     v.pairs.push_back(p);
     progress.Update(static_cast<size_t>(++k));
   }
@@ -216,6 +243,8 @@ MetricValidation ValidateMetric(const SceneSetup& setup, const plan::Plan& plan,
   v.spearman = Spearman(pred, meas);
   v.pearson = Pearson(pred, meas);
   v.mean_abs_rel_error = v.pairs.empty() ? 0 : rel / static_cast<double>(v.pairs.size());
+  v.spearman_same_base = SpearmanOfKind(v.pairs, false);
+  v.spearman_base_change = SpearmanOfKind(v.pairs, true);
   // v_lin ≤ 0 tells Features that the base term is rotate–drive–rotate (k_base unused).
   const double v_lin = options.metric.base == plan::BaseMetric::kRotateDriveRotate
                            ? 0.0
@@ -271,9 +300,16 @@ nlohmann::json MetricValidationJson(const MetricValidation& v, const MetricValid
   for (const auto& p : v.pairs) changes += p.base_change;
   nlohmann::json fits = nlohmann::json::array(), detail = nlohmann::json::array();
   for (const MetricPair& p : v.pairs) {
-    detail.push_back({{"a", p.a}, {"b", p.b}, {"base_change", p.base_change},
-                      {"measured_s", p.measured_s}, {"planned_s", p.planned_s},
-                      {"segments", p.segments}, {"predicted_s", p.predicted_s}});
+    nlohmann::json d = {{"a", p.a}, {"b", p.b}, {"base_change", p.base_change},
+                        {"measured_s", p.measured_s}, {"planned_s", p.planned_s},
+                        {"segments", p.segments}, {"predicted_s", p.predicted_s}, {"metric_s", p.metric_s},
+                        {"leg_measured_s", p.leg_measured_s}, {"leg_planned_s", p.leg_planned_s}};
+    if (p.parts.base_moves) {
+      d["fold_s"] = p.parts.fold_s;
+      d["base_s"] = p.parts.base_s;
+      d["unfold_s"] = p.parts.unfold_s;
+    }
+    detail.push_back(d);
   }
   for (const MetricFit& f : v.fits) fits.push_back(fit(f));
   return {{"pairs", v.pairs.size()},
@@ -281,6 +317,8 @@ nlohmann::json MetricValidationJson(const MetricValidation& v, const MetricValid
           {"base_change_pairs", changes},
           {"skipped", v.skipped},
           {"spearman", v.spearman},
+          {"spearman_same_base", v.spearman_same_base},
+          {"spearman_base_change", v.spearman_base_change},
           {"pearson", v.pearson},
           {"mean_abs_rel_error", v.mean_abs_rel_error},
           {"fitted", fit(v.best)},

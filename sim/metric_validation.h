@@ -56,8 +56,13 @@ struct MetricPair {
   bool base_change = false;
   double measured_s = 0;    ///< replayed (settled) duration of all legs
   double planned_s = 0;     ///< the motion planner's predicted duration of the same legs
-  double predicted_s = 0;   ///< the scene's metric (its variant and constants)
+  double predicted_s = 0;   ///< the planner's arc cost (part-aware metric, plan/part_aware_cost.h)
+  double metric_s = 0;      ///< the scene's C-space metric alone (its variant and constants)
   int segments = 0;         ///< straight segments of the planned legs (1 per leg when straight)
+  /// Per leg (one for an arm move; fold, base, unfold for a base change): replayed (settled) and
+  /// planned durations (s).
+  std::vector<double> leg_measured_s, leg_planned_s;
+  plan::CspaceCost parts;   ///< the scene metric's parts of predicted_s
   /// Metric parts with the scene's constants, one per MetricVariants() entry.
   std::vector<plan::CspaceCost> costs;
 };
@@ -72,6 +77,10 @@ struct MetricValidation {
   std::vector<MetricPair> pairs;
   int skipped = 0;  ///< pairs without a collision-free motion or that collided in replay
   double spearman = 0, pearson = 0, mean_abs_rel_error = 0;  ///< the scene's metric and constants
+  /// Spearman of the scene's metric within the same-base pairs and within the base-change pairs
+  /// (the overall figure mostly says that base changes take longer than arm moves; the GTSP also
+  /// chooses within each kind). 0 with fewer than 3 pairs of the kind.
+  double spearman_same_base = 0, spearman_base_change = 0;
   std::vector<MetricFit> fits;  ///< one per MetricVariants() entry
   MetricFit best;               ///< the fit with the highest Spearman (ties: the first)
 };
@@ -83,6 +92,10 @@ MetricValidation ValidateMetric(const SceneSetup& setup, const plan::Plan& plan,
 
 /// The `--json` object: pairs, spearman, pearson, mean_abs_rel_error, fitted {…}, fits […], plot.
 nlohmann::json MetricValidationJson(const MetricValidation& v, const MetricValidationOptions& vo);
+
+/// Spearman of predicted_s against measured_s over the pairs of one kind (base_change or same
+/// base); 0 with fewer than 3 such pairs.
+double SpearmanOfKind(const std::vector<MetricPair>& pairs, bool base_change);
 
 /// Spearman rank correlation (average ranks for ties) and Pearson correlation.
 double Spearman(const std::vector<double>& x, const std::vector<double>& y);

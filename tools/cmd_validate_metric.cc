@@ -50,6 +50,8 @@ int RunValidateMetric(int argc, char** argv) {
                 j["base_change_pairs"].get<int>(), v.skipped);
     std::printf("  scene constants:  Spearman %.3f  Pearson %.3f  mean |rel. error| %.1f %%\n",
                 v.spearman, v.pearson, 100 * v.mean_abs_rel_error);
+    std::printf("  Spearman within same-base pairs %.3f, within base-change pairs %.3f\n",
+                v.spearman_same_base, v.spearman_base_change);
     for (const sim::MetricFit& f : v.fits) {
       std::printf("  fitted (arm %-3s, %-9s): Spearman %.3f  Pearson %.3f  mean |rel. error| %.1f %%  "
                   "k_config %.3f  k_base %.3f  arm scale %.3f\n",

@@ -28,6 +28,7 @@ const char* ToString(PathStatus status) {
     case PathStatus::kStartInCollision: return "start_in_collision";
     case PathStatus::kGoalInCollision: return "goal_in_collision";
     case PathStatus::kNoPath: return "no_path";
+    case PathStatus::kNotClean: return "not_clean";
   }
   return "no_path";
 }
@@ -83,6 +84,20 @@ bool SegmentIsFree(const CollisionChecker& checker, const Eigen::VectorXd& a,
   return true;
 }
 
+SweepResolution PathPlannerOptions::resolution() const {
+  SweepResolution r;
+  r.check_step = check_step;
+  r.lever_arm_m = lever_arm_m;
+  r.sweep_step_m = sweep_step_m > 0 ? sweep_step_m : std::max(margin_m, 1e-3) / 2;
+  return r;
+}
+
+bool SegmentIsFree(const CollisionChecker& checker, const Eigen::VectorXd& a,
+                   const Eigen::VectorXd& b, const PathPlannerOptions& options,
+                   CollisionPair* pair) {
+  return SweptSegmentIsFree(checker, a, b, options.resolution(), options.margin_m, pair);
+}
+
 PathResult PlanPath(const CollisionChecker& checker, const Eigen::VectorXd& q_start,
                     const Eigen::VectorXd& q_goal, const std::vector<int>& moving,
                     const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
@@ -98,7 +113,7 @@ PathResult PlanPath(const CollisionChecker& checker, const Eigen::VectorXd& q_st
     result.status = PathStatus::kGoalInCollision;
     return result;
   }
-  if (SegmentIsFree(checker, q_start, q_goal, options.check_step, options.margin_m)) {
+  if (SegmentIsFree(checker, q_start, q_goal, options)) {
     result.status = PathStatus::kStraight;
     result.waypoints = {q_start, q_goal};
     return result;
@@ -117,12 +132,10 @@ PathResult PlanPath(const CollisionChecker& checker, const Eigen::VectorXd& q_st
   const unsigned dim = static_cast<unsigned>(moving.size());
   auto space = std::make_shared<ob::RealVectorStateSpace>(dim);
   ob::RealVectorBounds bounds(dim);
-  double extent = 0;
   for (unsigned i = 0; i < dim; ++i) {
     const int j = moving[i];
     bounds.setLow(i, lower[j]);
     bounds.setHigh(i, upper[j]);
-    extent = std::max(extent, upper[j] - lower[j]);
   }
   space->setBounds(bounds);
   og::SimpleSetup setup(space);
@@ -137,9 +150,19 @@ PathResult PlanPath(const CollisionChecker& checker, const Eigen::VectorXd& q_st
   setup.setStateValidityChecker([&checker, &to_full, margin, &space](const ob::State* s) {
     return space->satisfiesBounds(s) && checker.IsFreeWithMargin(to_full(s), margin);
   });
-  // OMPL's resolution is a fraction of the space's maximum extent.
+  // OMPL's resolution is a fraction of the space's maximum extent (its diagonal). The longest
+  // unchecked step in the state distance (L2 over the moving coordinates): check_step and, with
+  // lever arms, sweep / ‖lever‖ (a point moves at most Σ lever_i |Δ_i| ≤ ‖lever‖ · ‖Δ‖).
+  double step = options.check_step;
+  if (options.lever_arm_m.size() == q_start.size()) {
+    double lever2 = 0;
+    for (int j : moving) lever2 += options.lever_arm_m[j] * options.lever_arm_m[j];
+    // The tree's edges at twice the segment sweep step (the margin): the path found keeps at least
+    // margin / 2, and every leg is checked densely afterwards (tour_motion.h: verify_margin_m).
+    if (lever2 > 0) step = std::min(step, 2 * options.resolution().sweep_step_m / std::sqrt(lever2));
+  }
   setup.getSpaceInformation()->setStateValidityCheckingResolution(
-      std::min(0.5, options.check_step / std::max(extent, 1e-9)));
+      std::min(0.5, step / std::max(space->getMaximumExtent(), 1e-9)));
   ob::ScopedState<> start(space), goal(space);
   for (unsigned i = 0; i < dim; ++i) {
     start[i] = q_start[moving[i]];

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "planner/common/collision_checker.h"
+#include "planner/motion/swept_check.h"
 
 namespace manitour::motion {
 
@@ -19,6 +20,13 @@ struct PathPlannerOptions {
   double margin_m = 0.01;
   /// Largest joint step (rad or m) between two checked configurations on a segment, > 0; default 0.02.
   double check_step = 0.02;
+  /// Per coordinate of q, how far (m) a robot point moves per unit of that coordinate at most
+  /// (LeverArms of the model). When set, segments are also checked so that no point of the robot
+  /// moves more than sweep_step_m between two checked configurations. Empty: check_step alone.
+  Eigen::VectorXd lever_arm_m;
+  /// Largest motion (m) of any robot point between two checks, ≥ 0; 0 means margin_m / 2, so that
+  /// a checked path keeps at least margin_m / 2 + margin_m / 4 everywhere. Default 0.
+  double sweep_step_m = 0.0;
   /// RRTConnect iterations before giving up, > 0; default 20000. Reproducible runs stop on counts.
   int max_iterations = 20000;
   /// Safety cap on planning wall time (s), > 0; default 5. Only hit in pathological cases.
@@ -30,6 +38,9 @@ struct PathPlannerOptions {
   /// process (OMPL's global seed generator is reset for the call; such calls are serialised).
   /// 0: OMPL's process-wide sequence (SeedMotionPlanning). Default 0.
   uint64_t seed = 0;
+
+  /// The resolution of segment checks these options ask for.
+  SweepResolution resolution() const;
 };
 
 enum class PathStatus {
@@ -38,6 +49,7 @@ enum class PathStatus {
   kStartInCollision,  ///< the start configuration is not free
   kGoalInCollision,   ///< the goal configuration is not free
   kNoPath,            ///< no path within the iteration budget
+  kNotClean,          ///< a path, but its time-parametrised reference fails the dense check
 };
 const char* ToString(PathStatus status);
 
@@ -53,6 +65,11 @@ struct PathResult {
 /// `margin_m`. On failure `pair` (if not null) receives the first colliding pair.
 bool SegmentIsFree(const CollisionChecker& checker, const Eigen::VectorXd& a,
                    const Eigen::VectorXd& b, double check_step, double margin_m,
+                   CollisionPair* pair = nullptr);
+
+/// The same at the options' resolution (joint step and, with lever arms, sweep step) and margin.
+bool SegmentIsFree(const CollisionChecker& checker, const Eigen::VectorXd& a,
+                   const Eigen::VectorXd& b, const PathPlannerOptions& options,
                    CollisionPair* pair = nullptr);
 
 /// Plans from `q_start` to `q_goal` moving only the coordinates in `moving` (indices into q) within

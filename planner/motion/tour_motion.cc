@@ -119,6 +119,67 @@ std::vector<TrajectoryPoint> LegReference(const Leg& leg, const RobotLimits& lim
   return TimeParametrize(leg.waypoints, v, a, options.timing);
 }
 
+TrajectoryCheck VerifyLeg(const CollisionChecker& checker, const Leg& leg, const MotionOptions& options) {
+  SweepResolution r = options.path.resolution();
+  r.sweep_step_m = std::max(options.verify_margin_m, 1e-3) / 2;
+  return CheckTrajectory(checker, leg.points, r, options.verify_margin_m);
+}
+
+namespace {
+
+// The base leg from `from` to `to` (arm folded): rotate–drive–rotate when its segments are free,
+// else a planned detour in (x, y, yaw) driven segment by segment as rotate–drive–rotate.
+std::vector<Eigen::VectorXd> BaseWaypoints(const CollisionChecker& checker, const RobotLimits& limits,
+                                           const Eigen::VectorXd& from, const Eigen::VectorXd& to,
+                                           const MotionOptions& options, PathResult* status) {
+  std::vector<Eigen::VectorXd> waypoints = RotateDriveRotate(from, to, options.base);
+  bool free = true;
+  for (size_t i = 1; i < waypoints.size() && free; ++i) {
+    free = SegmentIsFree(checker, waypoints[i - 1], waypoints[i], options.path, &status->blocking);
+  }
+  status->status = PathStatus::kStraight;
+  if (free) return waypoints;
+  const CollisionPair blocking = status->blocking;
+  if (options.floor) {
+    // The floor path around the blocking geometry, if every segment passes the planning checks.
+    const FloorPath fp = options.floor->Path(from.head<3>(), to.head<3>());
+    if (fp.found && !fp.straight) {
+      std::vector<Eigen::VectorXd> w;
+      bool ok = true;
+      for (const Eigen::Vector3d& b : fp.waypoints) {
+        Eigen::VectorXd q = from;
+        q.head<3>() = b;
+        if (!w.empty() && !SegmentIsFree(checker, w.back(), q, options.path)) {
+          ok = false;
+          break;
+        }
+        w.push_back(q);
+      }
+      if (ok) {
+        status->status = PathStatus::kPlanned;
+        return w;
+      }
+    }
+  }
+  PathResult path = PlanPath(checker, from, to, {0, 1, 2}, limits.lower, limits.upper, options.path);
+  status->status = path.status;
+  status->blocking = path.ok() ? blocking : path.blocking;
+  if (!path.ok()) return waypoints;
+  std::vector<Eigen::VectorXd> rdr{path.waypoints.front()};
+  for (size_t i = 1; i < path.waypoints.size(); ++i) {
+    auto seg = RotateDriveRotate(rdr.back(), path.waypoints[i], options.base);
+    rdr.insert(rdr.end(), seg.begin() + 1, seg.end());
+  }
+  // The rotate–drive–rotate segments leave the planned straight lines (which were checked): where
+  // they are not free, the planned segments themselves are driven (turning while driving).
+  for (size_t i = 1; i < rdr.size(); ++i) {
+    if (!SegmentIsFree(checker, rdr[i - 1], rdr[i], options.path)) return path.waypoints;
+  }
+  return rdr;
+}
+
+}  // namespace
+
 TourMotion PlanTourMotion(const CollisionChecker& checker, const RobotLimits& limits,
                           const Eigen::VectorXd& fold, const std::vector<TourStop>& stops,
                           const MotionOptions& options) {
@@ -131,18 +192,49 @@ TourMotion PlanTourMotion(const CollisionChecker& checker, const RobotLimits& li
   const std::vector<int> joints = JointIndices(n, nb);
   Eigen::VectorXd v_joint, a_joint;
   JointMoveLimits(limits, &v_joint, &a_joint);
+  const bool verify = options.verify_margin_m >= 0;
 
-  auto add_joint_leg = [&](LegKind kind, const Eigen::VectorXd& from, const Eigen::VectorXd& to,
-                           const TourStop* target, int from_vertex) {
-    PathResult path = PlanPath(checker, from, to, joints, limits.lower, limits.upper, options.path);
-    if (!path.ok()) {
-      tour.failures.push_back({static_cast<int>(tour.legs.size()), kind, from, to, path.status,
-                               path.blocking});
-      path.waypoints = {from, to};
+  // Plans one leg with `o`, re-planning with a doubled margin while its reference fails the
+  // dense check; a leg still not clean (or without a path) is kept and reported.
+  auto add_leg = [&](LegKind kind, const Eigen::VectorXd& from, const Eigen::VectorXd& to,
+                     const TourStop* target, int from_vertex) {
+    MotionOptions o = options;
+    Leg kept;               // the last leg with a path that failed the check
+    CollisionPair kept_pair;
+    for (int attempt = 0;; ++attempt) {
+      PathResult path;
+      if (kind == LegKind::kBase) {
+        path.waypoints = BaseWaypoints(checker, limits, from, to, o, &path);
+      } else {
+        path = PlanPath(checker, from, to, joints, limits.lower, limits.upper, o.path);
+        if (!path.ok()) path.waypoints = {from, to};
+      }
+      auto points = kind == LegKind::kBase
+                        ? BaseReference(path.waypoints, o.base, o.timing.dt_s)
+                        : TimeParametrize(path.waypoints, v_joint, a_joint, o.timing);
+      Leg leg = MakeLeg(kind, std::move(path.waypoints), std::move(points), target, from_vertex);
+      const int index = static_cast<int>(tour.legs.size());
+      if (!path.ok()) {
+        if (attempt == 0) {
+          tour.failures.push_back({index, kind, from, to, path.status, path.blocking});
+          tour.legs.push_back(std::move(leg));
+        } else {  // no path with the larger margin: the previous one, reported
+          tour.failures.push_back({index, kind, from, to, PathStatus::kNotClean, kept_pair});
+          tour.legs.push_back(std::move(kept));
+        }
+        return;
+      }
+      const TrajectoryCheck check = verify ? VerifyLeg(checker, leg, options) : TrajectoryCheck{};
+      if (check.clean || attempt >= options.replan_attempts) {
+        if (!check.clean) tour.failures.push_back({index, kind, from, to, PathStatus::kNotClean, check.pair});
+        tour.replanned_legs += attempt > 0;
+        tour.legs.push_back(std::move(leg));
+        return;
+      }
+      kept = std::move(leg);
+      kept_pair = check.pair;
+      o.path.margin_m = 2 * std::max(o.path.margin_m, 0.005);
     }
-    auto points = TimeParametrize(path.waypoints, v_joint, a_joint, options.timing);
-    tour.legs.push_back(MakeLeg(kind, std::move(path.waypoints), std::move(points), target,
-                                from_vertex));
   };
 
   Eigen::VectorXd current = stops.front().q;
@@ -154,44 +246,18 @@ TourMotion PlanTourMotion(const CollisionChecker& checker, const RobotLimits& li
     if (nb > 0) goal[2] = current[2] + WrapAngle(goal[2] - current[2]);  // unwrap the yaw
     if (SameBase(current, goal, nb, options)) {
       goal.head(nb) = current.head(nb);
-      add_joint_leg(LegKind::kArm, current, goal, &next, from_vertex);
+      add_leg(LegKind::kArm, current, goal, &next, from_vertex);
     } else {
       // Fold at the current base, drive with the arm folded, unfold at the next base.
       Eigen::VectorXd folded_here = current;
       folded_here.tail(n - nb) = fold.tail(n - nb);
       Eigen::VectorXd folded_there = folded_here;
       folded_there.head(nb) = goal.head(nb);
-      add_joint_leg(LegKind::kFold, current, folded_here, nullptr, from_vertex);
-
-      std::vector<Eigen::VectorXd> waypoints = RotateDriveRotate(folded_here, folded_there, options.base);
-      bool free = true;
-      CollisionPair blocking;
-      for (size_t i = 1; i < waypoints.size() && free; ++i) {
-        free = SegmentIsFree(checker, waypoints[i - 1], waypoints[i], options.path.check_step,
-                             options.path.margin_m, &blocking);
-      }
-      if (!free) {
-        // Detour: plan in (x, y, yaw), then drive each segment as rotate–drive–rotate.
-        PathResult path = PlanPath(checker, folded_here, folded_there, {0, 1, 2}, limits.lower,
-                                   limits.upper, options.path);
-        if (path.ok()) {
-          std::vector<Eigen::VectorXd> rdr{path.waypoints.front()};
-          for (size_t i = 1; i < path.waypoints.size(); ++i) {
-            auto seg = RotateDriveRotate(rdr.back(), path.waypoints[i], options.base);
-            rdr.insert(rdr.end(), seg.begin() + 1, seg.end());
-          }
-          waypoints = std::move(rdr);
-        } else {
-          tour.failures.push_back({static_cast<int>(tour.legs.size()), LegKind::kBase, folded_here,
-                                   folded_there, path.status, blocking});
-        }
-      }
-      auto points = BaseReference(waypoints, options.base, options.timing.dt_s);
-      tour.legs.push_back(
-          MakeLeg(LegKind::kBase, std::move(waypoints), std::move(points), nullptr, from_vertex));
+      add_leg(LegKind::kFold, current, folded_here, nullptr, from_vertex);
+      add_leg(LegKind::kBase, folded_here, folded_there, nullptr, from_vertex);
       const Eigen::VectorXd arrived = tour.legs.back().points.back().q;
       goal.head(nb) = arrived.head(nb);
-      add_joint_leg(LegKind::kUnfold, arrived, goal, &next, from_vertex);
+      add_leg(LegKind::kUnfold, arrived, goal, &next, from_vertex);
     }
     current = tour.legs.back().points.back().q;
   }

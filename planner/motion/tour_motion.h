@@ -11,6 +11,7 @@
 
 #include "planner/common/motion_time.h"
 #include "planner/common/trajectory.h"
+#include "planner/motion/floor_paths.h"
 #include "planner/motion/path_planner.h"
 #include "planner/motion/time_parametrization.h"
 
@@ -52,6 +53,18 @@ struct MotionOptions {
   /// and their yaws by less than base_tol_rad.
   double base_tol_m = 1e-4;
   double base_tol_rad = 1e-4;
+  /// Every leg's time-parametrised reference is checked densely (at path.resolution() with the
+  /// sweep step verify_margin_m / 2) with this clearance (m), ≥ 0, before the tour is returned:
+  /// what the replay executes is the reference plus the servo's tracking error, which this
+  /// clearance covers (the replay's tracking error stays below 2 mm at the tool on the bundled
+  /// scenes). Default 0.005. A negative value skips the check.
+  double verify_margin_m = 0.005;
+  /// A leg that fails the check is planned again with the planning margin doubled, at most this
+  /// many times (≥ 0), then reported in TourMotion::failures with status kNotClean. Default 2.
+  int replan_attempts = 2;
+  /// When set (not owned), a base move whose straight drive is blocked first tries the floor
+  /// path around the blocking geometry (the one the GTSP's costs assumed), then OMPL.
+  const FloorPaths* floor = nullptr;
 };
 
 /// One configuration of the tour: the first is the start, the last normally the start again.
@@ -71,8 +84,11 @@ struct LegFailure {
 
 struct TourMotion {
   std::vector<Leg> legs;
-  std::vector<LegFailure> failures;  ///< legs with no collision-free path (kept as straight moves)
+  /// Legs with no collision-free path (kept as straight moves) or whose reference failed the
+  /// dense check after every re-plan (kNotClean).
+  std::vector<LegFailure> failures;
   double predicted_s = 0.0;          ///< sum of the legs' durations
+  int replanned_legs = 0;            ///< legs planned again with a larger margin after the check
 };
 
 /// True if a and b share a base stop (see MotionOptions).
@@ -95,6 +111,9 @@ std::vector<TrajectoryPoint> BaseReference(const std::vector<Eigen::VectorXd>& w
 /// turn, drive (forwards, or backwards when `limits.reverse` and faster), turn.
 std::vector<Eigen::VectorXd> RotateDriveRotate(const Eigen::VectorXd& a, const Eigen::VectorXd& b,
                                                const BaseLimits& limits);
+
+/// The dense check of one leg's reference (see MotionOptions::verify_margin_m).
+TrajectoryCheck VerifyLeg(const CollisionChecker& checker, const Leg& leg, const MotionOptions& options);
 
 /// The time-parametrised reference of a leg from its waypoints (what PlanTourMotion computed; used
 /// when a plan is read back from plan.json).

@@ -144,6 +144,7 @@ class IndexedCspaceMetric {
  public:
   IndexedCspaceMetric(const CspaceMetric& metric, const std::vector<Eigen::VectorXd>* configurations);
   double operator()(int u, int v) const;
+  const CspaceMetric& metric() const { return *metric_; }
   /// The fold term of vertex v (s): the arm's move from it to the fold pose.
   double fold_s(int v) const { return fold_s_[static_cast<size_t>(v)]; }
   /// True if vertices u and v share a base stop (an arm move, no fold).

@@ -15,6 +15,7 @@
 #include "planner/gtsp/exact.h"
 #include "planner/gtsp/gtsplib.h"
 #include "planner/plan/gtsp_model.h"
+#include "planner/plan/part_aware_cost.h"
 #include "planner/robot/kinematics.h"
 #include "planner/tasks/tspace_metric.h"
 
@@ -124,6 +125,7 @@ Plan MakePlan(const PlanInputs& in, const PlannerOptions& options) {
   // gets the same path, and a plan does not depend on what the process planned before.
   motion::MotionOptions motion_options = options.motion;
   if (motion_options.path.seed == 0) motion_options.path.seed = DeriveSeed(options.configs.seed, "motion");
+  if (motion_options.path.lever_arm_m.size() == 0) motion_options.path.lever_arm_m = motion::LeverArms(model);
   // Steps 2–6: configurations.
   ConfigGenResult gen =
       GenerateConfigurations(model, *in.checker, in.tasks, in.part, options.configs);
@@ -144,6 +146,10 @@ Plan MakePlan(const PlanInputs& in, const PlannerOptions& options) {
   std::vector<Eigen::VectorXd> vertex_q;
   for (const Configuration& c : plan.configurations) vertex_q.push_back(c.q);
   const IndexedCspaceMetric indexed(metric, &vertex_q);
+  const PartAwareCost part_aware(indexed, plan.configurations, *in.checker, in.fold, motion_options,
+                                 MotionLimits(model, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(),
+                                              options.arm_accel, options.prismatic_accel));
+  motion_options.floor = part_aware.floor();
   const int64_t num_vertices = static_cast<int64_t>(plan.configurations.size());
   std::unordered_map<int64_t, double> planned;  // key min(u,v)·n + max(u,v): the metric is symmetric
   auto arc_key = [num_vertices](int u, int v) {
@@ -158,9 +164,9 @@ Plan MakePlan(const PlanInputs& in, const PlannerOptions& options) {
       if (it != planned.end()) return it->second;
     }
     if (!fold_excess.empty() && !indexed.SameBase(u, v)) {
-      return indexed(u, v) + fold_excess[static_cast<size_t>(u)] + fold_excess[static_cast<size_t>(v)];
+      return part_aware(u, v) + fold_excess[static_cast<size_t>(u)] + fold_excess[static_cast<size_t>(v)];
     }
-    return indexed(u, v);
+    return part_aware(u, v);
   };
   std::vector<int> cluster_task;
   auto instance = std::make_unique<gtsp::Instance>(
@@ -272,7 +278,7 @@ Plan MakePlan(const PlanInputs& in, const PlannerOptions& options) {
         if (u == v || !evaluated.insert(arc_key(u, v)).second) continue;
         const motion::TourMotion arc = motion::PlanTourMotion(
             *in.checker, plan.limits, in.fold, {stops[k - 1], stops[k]}, motion_options);
-        if (arc.predicted_s > options.motion_feedback_tolerance * indexed(u, v) + 0.01) {
+        if (arc.predicted_s > options.motion_feedback_tolerance * part_aware(u, v) + 0.01) {
           planned[arc_key(u, v)] = arc.predicted_s;
           ++raised;
         }
@@ -282,8 +288,8 @@ Plan MakePlan(const PlanInputs& in, const PlannerOptions& options) {
           const std::pair<int, double> ends[2] = {{u, arc.legs.front().predicted_s},
                                                   {v, arc.legs.back().predicted_s}};
           for (const auto& [w, fold_s] : ends) {
-            const double excess = fold_s - indexed.fold_s(w);
-            if (excess > (options.motion_feedback_tolerance - 1.0) * indexed.fold_s(w) + 0.01 &&
+            const double excess = fold_s - part_aware.fold_s(w);
+            if (excess > (options.motion_feedback_tolerance - 1.0) * part_aware.fold_s(w) + 0.01 &&
                 excess > fold_excess[static_cast<size_t>(w)] + 1e-9) {
               fold_excess[static_cast<size_t>(w)] = excess;
               ++raised;
@@ -339,8 +345,8 @@ Plan MakePlan(const PlanInputs& in, const PlannerOptions& options) {
     plan.stats.motion_time_s = tm.predicted_s;
     motions_s += Since(t0);
   }
-  // The tour's cost under the C-space metric alone (comparable between methods).
-  plan.stats.tour_cost_s = CycleCost(tour, [&indexed](int u, int v) { return indexed(u, v); });
+  // The tour's cost under the part-aware metric (the costs given to the GTSP; comparable between methods).
+  plan.stats.tour_cost_s = CycleCost(tour, [&part_aware](int u, int v) { return part_aware(u, v); });
   plan.stats.time_s["gtsp_solve"] = solve_s;
   if (options.plan_motions) plan.stats.time_s["motions"] = motions_s;
 

@@ -29,6 +29,32 @@ TEST(MetricValidationTest, SpearmanAveragesTiedRanks) {
   EXPECT_LT(s, 1.0);
 }
 
+// Base changes all slower than arm moves: the overall Spearman is high even when the base-change
+// pairs are ranked backwards, which only the within-kind figure shows.
+TEST(MetricValidationTest, WithinKindSpearmanSeesABackwardRankingThatTheOverallHides) {
+  std::vector<MetricPair> pairs;
+  for (int i = 0; i < 6; ++i) {
+    MetricPair same;
+    same.predicted_s = 1.0 + 0.1 * i;
+    same.measured_s = 1.2 + 0.1 * i;
+    pairs.push_back(same);
+    MetricPair change;
+    change.base_change = true;
+    change.predicted_s = 10.0 + i;
+    change.measured_s = 20.0 - i;  // backwards
+    pairs.push_back(change);
+  }
+  std::vector<double> p, m;
+  for (const auto& x : pairs) {
+    p.push_back(x.predicted_s);
+    m.push_back(x.measured_s);
+  }
+  EXPECT_GT(Spearman(p, m), 0.7);
+  EXPECT_NEAR(SpearmanOfKind(pairs, false), 1.0, 1e-12);
+  EXPECT_NEAR(SpearmanOfKind(pairs, true), -1.0, 1e-12);
+  EXPECT_EQ(SpearmanOfKind({pairs[0], pairs[2]}, false), 0.0);  // too few
+}
+
 TEST(MetricValidationTest, CalibrationFileSetsTheConstantsAndRejectsUnknownKeys) {
   const auto dir = std::filesystem::temp_directory_path() / "manitour_calibration_test";
   std::filesystem::create_directories(dir);

@@ -1,0 +1,84 @@
+#include "planner/motion/swept_check.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "planner/common/demand.h"
+
+namespace manitour::motion {
+
+Eigen::VectorXd LeverArms(const robot::RobotModel& model, double link_extent_m) {
+  MANITOUR_DEMAND(link_extent_m >= 0);
+  const auto& joints = model.joints();
+  const int n = model.num_q();
+  Eigen::VectorXd lever(n);
+  // Chain length after joint i: Σ_{j > i} |p_prev_j| + |p_last_tool|, accumulated from the end.
+  double after = model.p_last_tool().norm();
+  for (int i = n - 1; i >= 0; --i) {
+    const robot::Joint& j = joints[static_cast<size_t>(i)];
+    lever[i] = j.type == robot::JointType::kPrismatic ? 1.0 : after + link_extent_m;
+    after += j.p_prev.norm();
+  }
+  return lever;
+}
+
+double SweepLength(const Eigen::Ref<const Eigen::VectorXd>& a, const Eigen::Ref<const Eigen::VectorXd>& b,
+                   const Eigen::Ref<const Eigen::VectorXd>& lever_arm_m) {
+  MANITOUR_DEMAND(a.size() == b.size() && lever_arm_m.size() == a.size());
+  return (b - a).cwiseAbs().dot(lever_arm_m);
+}
+
+int SweepResolution::Steps(const Eigen::Ref<const Eigen::VectorXd>& a,
+                           const Eigen::Ref<const Eigen::VectorXd>& b) const {
+  MANITOUR_DEMAND(check_step > 0 && a.size() == b.size());
+  double steps = std::ceil((b - a).cwiseAbs().maxCoeff() / check_step);
+  if (lever_arm_m.size() > 0) {
+    MANITOUR_DEMAND(sweep_step_m > 0);
+    steps = std::max(steps, std::ceil(SweepLength(a, b, lever_arm_m) / sweep_step_m));
+  }
+  return std::max(1, static_cast<int>(std::min(steps, 1e7)));
+}
+
+bool SweptSegmentIsFree(const CollisionChecker& checker, const Eigen::VectorXd& a,
+                        const Eigen::VectorXd& b, const SweepResolution& resolution, double margin_m,
+                        CollisionPair* pair, double* where) {
+  const int steps = resolution.Steps(a, b);
+  Eigen::VectorXd q(a.size());
+  for (int i = 0; i <= steps; ++i) {
+    const double s = static_cast<double>(i) / steps;
+    q = a + (b - a) * s;
+    if (!checker.IsFreeWithMargin(q, margin_m, pair)) {
+      if (where) *where = s;
+      return false;
+    }
+  }
+  return true;
+}
+
+TrajectoryCheck CheckTrajectory(const CollisionChecker& checker, const std::vector<TrajectoryPoint>& points,
+                                const SweepResolution& resolution, double margin_m) {
+  TrajectoryCheck out;
+  if (points.empty()) return out;
+  Eigen::VectorXd q(points.front().q.size());
+  auto check = [&](const Eigen::VectorXd& c, double t) {
+    ++out.checks;
+    if (checker.IsFreeWithMargin(c, margin_m, &out.pair)) return true;
+    out.clean = false;
+    out.t_s = t;
+    return false;
+  };
+  if (!check(points.front().q, points.front().t_s)) return out;
+  for (size_t k = 1; k < points.size(); ++k) {
+    const TrajectoryPoint& p0 = points[k - 1];
+    const TrajectoryPoint& p1 = points[k];
+    const int steps = resolution.Steps(p0.q, p1.q);
+    for (int i = 1; i <= steps; ++i) {
+      const double s = static_cast<double>(i) / steps;
+      q = p0.q + (p1.q - p0.q) * s;
+      if (!check(q, p0.t_s + s * (p1.t_s - p0.t_s))) return out;
+    }
+  }
+  return out;
+}
+
+}  // namespace manitour::motion

@@ -1,0 +1,237 @@
+#include "planner/plan/part_aware_cost.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <queue>
+#include <utility>
+
+#include "planner/common/demand.h"
+#include "planner/motion/time_parametrization.h"
+
+namespace manitour::plan {
+
+// The configurations of one base stop and its fold pose (the last node), joined by the straight
+// arm moves found free and by every configuration's fold move.
+struct PartAwareCost::Roadmap {
+  std::vector<int> vertices;                             // node → vertex
+  std::map<int, int> node_of;                            // vertex → node
+  std::vector<std::vector<std::pair<int, double>>> adj;  // node → (node, s)
+  mutable std::map<int, std::vector<double>> dist;       // source node → shortest times
+
+  const std::vector<double>& From(int source) const {
+    auto it = dist.find(source);
+    if (it != dist.end()) return it->second;
+    std::vector<double> d(adj.size(), std::numeric_limits<double>::infinity());
+    using Item = std::pair<double, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+    d[static_cast<size_t>(source)] = 0;
+    open.push({0, source});
+    while (!open.empty()) {
+      const auto [t, x] = open.top();
+      open.pop();
+      if (t > d[static_cast<size_t>(x)]) continue;
+      for (const auto& [y, w] : adj[static_cast<size_t>(x)]) {
+        if (t + w < d[static_cast<size_t>(y)]) {
+          d[static_cast<size_t>(y)] = t + w;
+          open.push({t + w, y});
+        }
+      }
+    }
+    return dist.emplace(source, std::move(d)).first->second;
+  }
+};
+
+PartAwareCost::~PartAwareCost() = default;
+
+PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
+                             const std::vector<Configuration>& configurations,
+                             const CollisionChecker& checker, const Eigen::VectorXd& fold,
+                             const motion::MotionOptions& motion, const motion::RobotLimits& limits,
+                             PartAwareCostOptions options)
+    : indexed_(&indexed) {
+  MANITOUR_DEMAND(options.sweep_step_m > 0 && options.arm_neighbours >= 0);
+  const CspaceMetric& metric = indexed.metric();
+  k_config_ = metric.options().k_config;
+  const int nb = metric.options().base_dofs;
+  const size_t n = configurations.size();
+  for (size_t v = 0; v < n; ++v) fold_s_.push_back(indexed.fold_s(static_cast<int>(v)));
+  const Eigen::Index dofs = metric.size();
+  MANITOUR_DEMAND(fold.size() == dofs && limits.lower.size() == dofs);
+  std::vector<int> joints;
+  for (int j = nb; j < dofs; ++j) joints.push_back(j);
+  // Joint moves' limits: the base entries never move in them.
+  Eigen::VectorXd v_joint = limits.v_max, a_joint = limits.a_max;
+  v_joint.head(nb).setOnes();
+  a_joint.head(nb).setOnes();
+  auto path_time = [&](const std::vector<Eigen::VectorXd>& w) {
+    double t = 0;
+    for (size_t i = 1; i < w.size(); ++i) t += motion::SegmentDuration(w[i - 1], w[i], v_joint, a_joint);
+    return t;
+  };
+  motion::SweepResolution coarse = motion.path.resolution();
+  coarse.sweep_step_m = std::max(coarse.sweep_step_m, options.sweep_step_m);
+  coarse.check_step = std::max(coarse.check_step, 0.05);
+  const double margin = motion.path.margin_m;
+  auto free_move = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+    return motion::SweptSegmentIsFree(checker, a, b, coarse, margin);
+  };
+  auto q = [&](int v) -> const Eigen::VectorXd& { return configurations[static_cast<size_t>(v)].q; };
+
+  // Fold moves: a blocked straight one costs its planned path (the tour motion's problem, planned
+  // here at the coarser resolution and with a smaller budget: an estimate).
+  motion::PathPlannerOptions fold_planning = motion.path;
+  fold_planning.sweep_step_m = coarse.sweep_step_m;
+  fold_planning.check_step = coarse.check_step;
+  fold_planning.max_iterations = std::min(fold_planning.max_iterations, options.fold_iterations);
+  fold_planning.simplify_steps = std::min(fold_planning.simplify_steps, 20);
+  fold_planning.max_time_s = std::min(fold_planning.max_time_s, 0.5);
+  if (options.fold_paths && nb == 3) {
+    for (size_t v = 0; v < n; ++v) {
+      Eigen::VectorXd folded = q(static_cast<int>(v));
+      folded.tail(dofs - nb) = fold.tail(dofs - nb);
+      if (free_move(q(static_cast<int>(v)), folded)) continue;
+      ++stats_.blocked_folds;
+      const motion::PathResult path =
+          motion::PlanPath(checker, q(static_cast<int>(v)), folded, joints, limits.lower, limits.upper, fold_planning);
+      if (!path.ok()) continue;
+      ++stats_.planned_folds;
+      fold_s_[v] = std::max(fold_s_[v], path_time(path.waypoints));
+    }
+  }
+
+  // Base stops: vertices whose bases agree within the metric's tolerances share one.
+  if (nb == 3) {
+    Eigen::Vector2d lo = Eigen::Vector2d::Constant(1e300), hi = -lo;
+    for (size_t v = 0; v < n; ++v) {
+      const Eigen::VectorXd& qv = q(static_cast<int>(v));
+      int id = -1;
+      for (size_t b = 0; b < bases_.size() && id < 0; ++b) {
+        Eigen::VectorXd qb = qv;
+        qb.head<3>() = bases_[b];
+        if (metric.SameBase(qv, qb)) id = static_cast<int>(b);
+      }
+      if (id < 0) {
+        id = static_cast<int>(bases_.size());
+        bases_.push_back(qv.head<3>());
+      }
+      base_of_.push_back(id);
+      lo = lo.cwiseMin(qv.head<2>());
+      hi = hi.cwiseMax(qv.head<2>());
+    }
+    base_time_.assign(bases_.size() * bases_.size(), -1.0);
+    if (options.floor_paths && bases_.size() > 1) {
+      lo.array() -= options.workspace_pad_m;
+      hi.array() += options.workspace_pad_m;
+      floor_ = std::make_unique<motion::FloorPaths>(checker, fold, lo, hi, motion.base.diff_drive(),
+                                                    options.floor);
+    }
+  } else {
+    base_of_.assign(n, 0);
+  }
+
+  // Arm moves on one stop: each vertex's nearest vertices of other tasks, checked straight.
+  if (options.arm_neighbours > 0) {
+    const int stops = nb == 3 ? static_cast<int>(bases_.size()) : 1;
+    roadmaps_.resize(static_cast<size_t>(stops));
+    for (int b = 0; b < stops; ++b) {
+      auto rm = std::make_unique<Roadmap>();
+      for (size_t v = 0; v < n; ++v) {
+        if (base_of_[v] != b) continue;
+        rm->node_of[static_cast<int>(v)] = static_cast<int>(rm->vertices.size());
+        rm->vertices.push_back(static_cast<int>(v));
+      }
+      const int m = static_cast<int>(rm->vertices.size());
+      rm->adj.resize(static_cast<size_t>(m) + (nb == 3 ? 1 : 0));
+      bool any_blocked = false;
+      for (int i = 0; i < m; ++i) {
+        const int u = rm->vertices[static_cast<size_t>(i)];
+        std::vector<std::pair<double, int>> near;
+        for (int j = 0; j < m; ++j) {
+          const int w = rm->vertices[static_cast<size_t>(j)];
+          if (configurations[static_cast<size_t>(w)].task == configurations[static_cast<size_t>(u)].task) continue;
+          near.emplace_back(indexed(u, w), j);
+        }
+        const size_t k = std::min(near.size(), static_cast<size_t>(options.arm_neighbours));
+        std::partial_sort(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(k), near.end());
+        for (size_t t = 0; t < k; ++t) {
+          const int j = near[t].second;
+          const int w = rm->vertices[static_cast<size_t>(j)];
+          const int64_t key = static_cast<int64_t>(std::min(u, w)) * static_cast<int64_t>(n) + std::max(u, w);
+          if (arm_blocked_.count(key)) continue;
+          const bool blocked = !free_move(q(u), q(w));
+          arm_blocked_[key] = blocked;
+          ++stats_.checked_arm_moves;
+          if (blocked) {
+            ++stats_.blocked_arm_moves;
+            any_blocked = true;
+            continue;
+          }
+          rm->adj[static_cast<size_t>(i)].push_back({j, near[t].first});
+          rm->adj[static_cast<size_t>(j)].push_back({i, near[t].first});
+        }
+        if (nb == 3) {  // the fold pose joins every configuration of the stop
+          rm->adj[static_cast<size_t>(i)].push_back({m, fold_s_[static_cast<size_t>(u)]});
+          rm->adj[static_cast<size_t>(m)].push_back({i, fold_s_[static_cast<size_t>(u)]});
+        }
+      }
+      if (!any_blocked) rm.reset();  // nothing to go around on this stop
+      roadmaps_[static_cast<size_t>(b)] = std::move(rm);
+    }
+  }
+}
+
+double PartAwareCost::BaseTime(int u, int v) const {
+  if (bases_.empty()) return 0.0;
+  const int a = base_of_[static_cast<size_t>(u)], b = base_of_[static_cast<size_t>(v)];
+  if (a == b) return 0.0;
+  const size_t nb = bases_.size();
+  double& t = base_time_[static_cast<size_t>(std::min(a, b)) * nb + std::max(a, b)];
+  if (t < 0) {
+    const Eigen::Vector3d& pa = bases_[static_cast<size_t>(std::min(a, b))];
+    const Eigen::Vector3d& pb = bases_[static_cast<size_t>(std::max(a, b))];
+    t = indexed_->metric().Base(pa, pb);
+    if (floor_) {
+      const motion::FloorPath path = floor_->Path(pa, pb);
+      if (!path.straight) {
+        ++detoured_;
+        if (path.found) t = std::max(t, path.time_s);
+      }
+    }
+  }
+  return t;
+}
+
+double PartAwareCost::ArmDetour(int u, int v) const {
+  const Roadmap* rm = roadmaps_.empty() ? nullptr : roadmaps_[static_cast<size_t>(base_of_[static_cast<size_t>(u)])].get();
+  if (!rm) return 0.0;
+  const auto iu = rm->node_of.find(u), iv = rm->node_of.find(v);
+  if (iu == rm->node_of.end() || iv == rm->node_of.end()) return 0.0;
+  const double d = rm->From(std::min(iu->second, iv->second))[static_cast<size_t>(std::max(iu->second, iv->second))];
+  return std::isfinite(d) ? d : 0.0;
+}
+
+double PartAwareCost::operator()(int u, int v) const {
+  const double metric = (*indexed_)(u, v);
+  if (u == v) return metric;
+  if (indexed_->SameBase(u, v)) {
+    if (arm_blocked_.empty()) return metric;
+    const int64_t n = static_cast<int64_t>(fold_s_.size());
+    const auto it = arm_blocked_.find(static_cast<int64_t>(std::min(u, v)) * n + std::max(u, v));
+    if (it == arm_blocked_.end() || !it->second) return metric;
+    return std::max(metric, ArmDetour(u, v));
+  }
+  // The metric's own value where nothing is blocked (exact as before), else the detour.
+  const double detour = fold_s_[static_cast<size_t>(u)] + k_config_ * BaseTime(u, v) +
+                        fold_s_[static_cast<size_t>(v)];
+  return detour > metric + 1e-9 ? detour : metric;
+}
+
+PartAwareCostStats PartAwareCost::stats() const {
+  PartAwareCostStats s = stats_;
+  s.detoured_base_pairs = detoured_;
+  return s;
+}
+
+}  // namespace manitour::plan

@@ -1,0 +1,98 @@
+#pragma once
+/// @file
+/// The GTSP's arc cost with the way around the part and the obstacles (issue 11, part 4), computed
+/// before the solve. It is the C-space metric (cspace_metric.h) except where a straight move is
+/// blocked — checked in the CollisionChecker, the geometry the motions are planned in:
+///  - fold and unfold moves: every vertex's move to the fold pose is checked; a blocked one costs
+///    the duration of its planned path (the same seeded problem the tour motion solves), so a base
+///    change costs fold(u) + k_config · base(u, v) + fold(v) with the folds the robot will make;
+///  - base moves: a blocked straight drive costs the floor path around the blocking geometry
+///    (planner/motion/floor_paths.h), which the tour motion then drives;
+///  - arm moves on one base stop: the straight moves from every vertex to its nearest vertices on
+///    the same stop are checked; a blocked one costs the shortest path through the stop's roadmap
+///    (the stop's configurations and its fold pose, joined by the checked free moves).
+/// Where nothing is blocked the cost is the metric's, exactly (the pylon's optimality proof holds
+/// for the same costs). Motion feedback then corrects what is left.
+
+#include <Eigen/Core>
+#include <memory>
+#include <unordered_map>
+#include <vector>
+
+#include "planner/common/collision_checker.h"
+#include "planner/motion/floor_paths.h"
+#include "planner/motion/tour_motion.h"
+#include "planner/plan/cspace_metric.h"
+#include "planner/plan/plan.h"
+
+namespace manitour::plan {
+
+struct PartAwareCostOptions {
+  /// Floor paths around blocked straight drives (false: the metric's straight base term).
+  bool floor_paths = true;
+  /// Plan the fold moves whose straight line is blocked (false: the metric's fold term).
+  bool fold_paths = true;
+  /// RRTConnect iterations per planned fold move, > 0. Default 2000.
+  int fold_iterations = 2000;
+  /// Straight arm moves checked per vertex, to its nearest vertices of other tasks on the same
+  /// base stop (by the metric), ≥ 0; 0: the metric's arm term everywhere. Default 8.
+  int arm_neighbours = 8;
+  /// Largest motion (m) of a robot point between two checks of the cost's straight-move checks,
+  /// > 0 (coarser than the tour motion's: these only estimate). Default 0.02.
+  double sweep_step_m = 0.02;
+  /// The floor grid covers the base stops' bounding box grown by this (m), ≥ 0. Default 2.
+  double workspace_pad_m = 2.0;
+  motion::FloorPathOptions floor;
+};
+
+/// What the part-aware cost found blocked.
+struct PartAwareCostStats {
+  int blocked_folds = 0;        ///< vertices whose straight fold move is blocked
+  int planned_folds = 0;        ///< ... of which a planned path was found
+  int checked_arm_moves = 0;    ///< straight arm moves checked
+  int blocked_arm_moves = 0;    ///< ... blocked
+  int detoured_base_pairs = 0;  ///< pairs of base stops whose straight drive is blocked (so far)
+};
+
+class PartAwareCost {
+ public:
+  /// `indexed` must index the q of `configurations` (whose tasks tell the clusters); it and `checker`
+  /// must outlive this object. `fold`
+  /// is a full configuration whose joint part is the tuck pose; `motion` the tour motion's options
+  /// (planning margin, seed, base limits) and `limits` its joint limits, speeds and accelerations.
+  PartAwareCost(const IndexedCspaceMetric& indexed, const std::vector<Configuration>& configurations,
+                const CollisionChecker& checker, const Eigen::VectorXd& fold,
+                const motion::MotionOptions& motion, const motion::RobotLimits& limits,
+                PartAwareCostOptions options = {});
+  ~PartAwareCost();
+
+  /// The arc cost (s) from vertex u to vertex v (symmetric).
+  double operator()(int u, int v) const;
+
+  /// The fold term of vertex v (s): its planned fold move's duration when the straight one is
+  /// blocked, else the metric's.
+  double fold_s(int v) const { return fold_s_[static_cast<size_t>(v)]; }
+  /// The base term (s, before k_config) between the stops of u and v (0 on one base).
+  double BaseTime(int u, int v) const;
+  PartAwareCostStats stats() const;
+  /// The floor paths (null when disabled or for a fixed base): the tour motion drives the same.
+  const motion::FloorPaths* floor() const { return floor_.get(); }
+
+ private:
+  struct Roadmap;
+  double ArmDetour(int u, int v) const;
+
+  const IndexedCspaceMetric* indexed_;
+  std::unique_ptr<motion::FloorPaths> floor_;
+  double k_config_ = 1.0;
+  std::vector<double> fold_s_;
+  std::vector<int> base_of_;                 ///< vertex → base stop index
+  std::vector<Eigen::Vector3d> bases_;       ///< base stop poses
+  mutable std::vector<double> base_time_;    ///< B × B, < 0: not computed
+  std::unordered_map<int64_t, bool> arm_blocked_;  ///< checked straight arm moves, key min·n + max
+  std::vector<std::unique_ptr<Roadmap>> roadmaps_;  ///< per base stop
+  PartAwareCostStats stats_;
+  mutable int detoured_ = 0;
+};
+
+}  // namespace manitour::plan
