@@ -17,9 +17,9 @@ double ArcCosts::operator()(int u, int v) const {
     if (it != planned_.end()) return it->second;
   }
   if (!fold_excess_.empty() && !indexed_.SameBase(u, v)) {
-    return indexed_(u, v) + fold_excess_[static_cast<size_t>(u)] + fold_excess_[static_cast<size_t>(v)];
+    return Metric(u, v) + fold_excess_[static_cast<size_t>(u)] + fold_excess_[static_cast<size_t>(v)];
   }
-  return indexed_(u, v);
+  return Metric(u, v);
 }
 
 void ArcCosts::SetPlanned(int u, int v, double duration_s) { planned_[Key(u, v)] = duration_s; }

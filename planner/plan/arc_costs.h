@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 
 #include "planner/plan/cspace_metric.h"
+#include "planner/plan/part_aware_cost.h"
 
 namespace manitour::plan {
 
@@ -24,10 +25,16 @@ class ArcCosts {
   /// The arc's cost (s): its planned duration when one was recorded, else the metric (plus the
   /// fold excesses of both ends for a base change). Symmetric.
   double operator()(int u, int v) const;
-  /// The C-space metric alone (s).
-  double Metric(int u, int v) const { return indexed_(u, v); }
-  /// The metric's fold term of vertex v (s).
-  double FoldTerm(int v) const { return indexed_.fold_s(v); }
+  /// The cost before motion feedback (s): the part-aware cost when one is set (SetPartAware), else
+  /// the C-space metric.
+  double Metric(int u, int v) const { return part_aware_ ? (*part_aware_)(u, v) : indexed_(u, v); }
+  /// The fold term of vertex v (s) in that cost.
+  double FoldTerm(int v) const { return part_aware_ ? part_aware_->fold_s(v) : indexed_.fold_s(v); }
+  /// The C-space metric by index (what a part-aware cost starts from).
+  const IndexedCspaceMetric& indexed() const { return indexed_; }
+  /// From now on the costs start from `part_aware` (part_aware_cost.h: the ways around the part and
+  /// the obstacles) instead of the metric; it must outlive this object.
+  void SetPartAware(const PartAwareCost* part_aware) { part_aware_ = part_aware; }
   bool SameBase(int u, int v) const { return indexed_.SameBase(u, v); }
 
   /// Records the planned duration of arc (u, v) (s); it replaces the metric from then on.
@@ -43,6 +50,7 @@ class ArcCosts {
 
  private:
   IndexedCspaceMetric indexed_;
+  const PartAwareCost* part_aware_ = nullptr;
   int64_t num_vertices_;
   std::unordered_map<int64_t, double> planned_;
   std::vector<double> fold_excess_;  ///< empty until a fold is raised

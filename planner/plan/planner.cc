@@ -12,6 +12,7 @@
 #include "planner/plan/gtsp_export.h"
 #include "planner/plan/gtsp_model.h"
 #include "planner/plan/motion_feedback.h"
+#include "planner/plan/part_aware_cost.h"
 #include "planner/plan/tour_solver.h"
 #include "planner/robot/kinematics.h"
 #include "planner/robot/tool.h"
@@ -207,6 +208,7 @@ Plan MakePlan(const PlanInputs& in, const PlannerOptions& options, const PlanCon
   // gets the same path, and a plan does not depend on what the process planned before.
   motion::MotionOptions motion_options = options.motion;
   if (motion_options.path.seed == 0) motion_options.path.seed = DeriveSeed(options.configs.seed, "motion");
+  if (motion_options.path.lever_arm_m.size() == 0) motion_options.path.lever_arm_m = motion::LeverArms(model);
 
   // Steps 2–6: clustering, fictitious tasks, base candidates, reachability (configurations.h).
   report("configurations", 0, 0);
@@ -230,6 +232,12 @@ Plan MakePlan(const PlanInputs& in, const PlannerOptions& options, const PlanCon
   std::vector<Eigen::VectorXd> vertex_q;
   for (const Configuration& c : plan.configurations) vertex_q.push_back(c.q);
   ArcCosts costs(metric, &vertex_q);
+  // The ways around the part and the obstacles, before the solve (part_aware_cost.h).
+  const PartAwareCost part_aware(costs.indexed(), plan.configurations, *in.checker, in.fold, motion_options,
+                                 MotionLimits(model, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(),
+                                              options.arm_accel, options.prismatic_accel));
+  motion_options.floor = part_aware.floor();
+  costs.SetPartAware(&part_aware);
   TourSolverOptions tso = TourOptionsFor(options);
   tso.stop = control.stop;
   TourSolver solver(plan.configurations, [&costs](int u, int v) { return costs(u, v); }, in.tasks,
@@ -302,7 +310,8 @@ Plan MakePlan(const PlanInputs& in, const PlannerOptions& options, const PlanCon
     motions_s += Since(t0);
     report("motions", 1, 1);
   }
-  // The tour's cost under the C-space metric alone (comparable between methods).
+  // The tour's cost under the part-aware metric (the costs given to the GTSP before feedback;
+  // comparable between methods).
   plan.stats.tour_cost_s = CycleCost(tour, [&costs](int u, int v) { return costs.Metric(u, v); });
   plan.stats.time_s["gtsp_solve"] = solve_s;
   plan.stats.gtsp_hit_time_limit = solver.hit_time_limit();
