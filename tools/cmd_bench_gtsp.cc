@@ -84,6 +84,10 @@ int RunBenchGtsp(int argc, char** argv) {
                  "runs per instance, seeds 1..K (default 3); the table shows the mean gap, the "
                  "worst gap over the seeds and the mean time");
   app.add_option("--threads", threads, "search threads per run");
+  gtsp::GtspLibOptions read_options;
+  app.add_option("--max-dense-vertices", read_options.max_dense_vertices,
+                 "largest instance whose costs are stored as an n x n matrix (above: computed on "
+                 "demand from the coordinates)");
   app.add_option("--mode", mode, "solver preset: fast | default | slow");
   app.add_option("--optimum-table", table,
                  "CSV with columns instance,value (default: "
@@ -103,7 +107,7 @@ int RunBenchGtsp(int argc, char** argv) {
                 "mean_cost", "best_cost", "gap_%", "worst_%", "time_s");
   }
   for (const std::string& file : files) {
-    const gtsp::Instance instance = gtsp::ReadGtspLib(file);
+    const gtsp::Instance instance = gtsp::ReadGtspLib(file, read_options);
     std::string name =
         instance.name.empty() ? std::filesystem::path(file).stem().string() : instance.name;
     double opt = -1.0;

@@ -20,10 +20,15 @@ int RunGtspSolve(int argc, char** argv) {
   uint64_t seed = 1;
   int64_t max_iterations = 0;
   int threads = 1;
-  bool json = false;
+  bool json = false, cpu_time = false;
   app.add_option("FILE", file, "GTSP-LIB instance (.gtsp)")->required();
   app.add_option("--time-limit", time_limit_s, "seconds (default: the mode's seconds per cluster)");
   app.add_option("--seed", seed, "random seed");
+  app.add_flag("--cpu-time", cpu_time, "the time limit counts CPU time, not the wall clock");
+  gtsp::GtspLibOptions read_options;
+  app.add_option("--max-dense-vertices", read_options.max_dense_vertices,
+                 "largest instance whose costs are stored as an n x n matrix (above: computed on "
+                 "demand from the coordinates)");
   app.add_option("--mode", mode, "fast | default | slow");
   app.add_option("--max-iterations", max_iterations, "LNS iterations per thread (0: no limit)");
   app.add_option("--target", target, "stop at this cost or lower");
@@ -60,9 +65,10 @@ int RunGtspSolve(int argc, char** argv) {
   options.max_iterations = max_iterations;
   options.target_cost = target;
   options.num_threads = threads;
+  options.cpu_time = cpu_time;
   if (time_limit_s < 0.0)
     throw InputError("--time-limit: expected seconds >= 0, found " + std::to_string(time_limit_s));
-  const gtsp::Instance instance = gtsp::ReadGtspLib(file);
+  const gtsp::Instance instance = gtsp::ReadGtspLib(file, read_options);
   gtsp::Tour warm;
   if (!warm_path.empty()) {
     warm = gtsp::ReadTourFile(warm_path);

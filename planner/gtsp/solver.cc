@@ -53,8 +53,10 @@ struct ChainSetup {
 // From this many clusters on, the first tour follows a space-filling curve (near-linear) instead
 // of the randomised cheapest insertion.
 constexpr int kLargeClusters = 1500;
-// Up to this many clusters the automatic population size is 12; above, a single LNS walk.
-constexpr int kAutoPopulationClusters = 1500;
+// Up to this many clusters the automatic population size is 12; above, a single LNS walk (the
+// population's first members alone take 6 × clusters iterations, most of a 0.02 s × clusters
+// budget on the 235–1183-cluster GTSP-LIB instances).
+constexpr int kAutoPopulationClusters = 220;
 
 ChainResult RunChain(const ChainSetup& s, uint64_t seed, bool caller_thread) {
   const Instance& inst = *s.instance;

@@ -51,7 +51,7 @@ struct SolverOptions {
   /// Independent search threads, ≥ 1; the best result is returned (ties: lowest thread). Default 1.
   int num_threads = 1;
   /// Largest fraction of the clusters removed by one LNS step, in (0, 1]; at most 100 clusters
-  /// are removed (at least min(6, clusters - 1)). Default 0.3.
+  /// are removed, 30 above 220 clusters (at least min(6, clusters - 1)). Default 0.3.
   double max_removal_fraction = 0.3;
   /// Initial acceptance threshold: a candidate is accepted if cost ≤ best × (1 + threshold), the
   /// threshold decreasing linearly to 0 over the run. ≥ 0. Default 0.002.
@@ -61,7 +61,7 @@ struct SolverOptions {
   int64_t restart_iterations = 0;
 
   /// Memetic layer (GK): number of tours kept in the population, ≥ 0. 1 = a single LNS walk (no
-  /// crossover); 0 means 12 up to 1500 clusters, else 1. Children come from an ordered crossover
+  /// crossover); 0 means 12 up to 220 clusters, else 1. Children come from an ordered crossover
   /// of two tournament-chosen members and replace the worst member. Default 0.
   int population_size = 0;
   /// LNS iterations spent on every new population member (initial or child), ≥ 0; 0 means
