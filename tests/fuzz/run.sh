@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Runs every libFuzzer target of BUILD_DIR for SECONDS each on a working copy of its seed corpus
+# Usage: run.sh [BUILD_DIR] [SECONDS] [TARGET…]. Runs every libFuzzer target of BUILD_DIR (or the
+# TARGETs named) for SECONDS each on a working copy of its seed corpus
 # (tests/fuzz/corpus/<target>/, with tests/fuzz/dict/<target>.dict when present), 1 s per input and
 # 2 GB at most, and prints one line per target: executions, executions/s, coverage, slowest input
 # (s), peak memory (MB), findings.
@@ -8,12 +9,14 @@
 set -uo pipefail
 build=${1:-build/fuzz}
 seconds=${2:-60}
+only=" ${*:3} "  # optional target names (e.g. plan_json mesh); all when none
 here=$(cd "$(dirname "$0")" && pwd)
 status=0
 printf '%-12s %12s %8s %6s %9s %8s %8s\n' target executions exec/s cov slowest_s peak_mb findings
 for exe in "$build"/*_fuzz; do
   [ -x "$exe" ] || continue
   name=$(basename "$exe" _fuzz)
+  [ "$only" = "  " ] || [[ "$only" == *" $name "* ]] || continue
   work="$build/fuzz-corpus/$name"
   findings="$build/fuzz-findings/$name"
   rm -rf "$findings"

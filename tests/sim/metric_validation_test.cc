@@ -48,5 +48,26 @@ TEST(MetricValidationTest, CalibrationFileSetsTheConstantsAndRejectsUnknownKeys)
   std::filesystem::remove_all(dir);
 }
 
+TEST(MetricValidationTest, CalibrationThatIsAFolderOrHasABadValueIsNamed) {
+  // `metric.calibration: .` used to end in "basic_filebuf::underflow … Is a directory".
+  plan::CspaceMetricOptions o;
+  auto error_of = [&o](const std::string& path) {
+    try {
+      ApplyCalibration(path, &o);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error_of("."), ".: is a folder, expected a file");
+  const auto dir = std::filesystem::temp_directory_path() / "manitour_calibration_bad_value";
+  std::filesystem::create_directories(dir);
+  WriteFileAtomic(dir / "c.yaml", std::string("metric: {k_base: fast}\n"));
+  EXPECT_NE(error_of((dir / "c.yaml").string()).find("c.yaml:1: field 'metric.k_base': expected a number, found 'fast'"),
+            std::string::npos)
+      << error_of((dir / "c.yaml").string());
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace manitour::sim
