@@ -1,5 +1,6 @@
 #include "sim/mesh_stl.h"
 
+#include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
@@ -26,6 +27,9 @@ void AppendFloat(std::string* out, float v) {
 
 std::string MeshFileToBinaryStl(const std::string& path, const Eigen::Vector3d& scale) {
   Assimp::Importer importer;
+  // COLLADA's <up_axis>: coordinates as authored. Assimp would turn Z_UP files onto Y up; robot
+  // descriptions (ROS frames are Z up) mean the file's own axes.
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   const aiScene* scene = importer.ReadFile(
       path, aiProcess_Triangulate | aiProcess_PreTransformVertices | aiProcess_SortByPType);
   if (!scene || !scene->mRootNode) {

@@ -74,9 +74,11 @@ StillResult RenderStill(const StillRequest& request) {
     const std::string info_path = Beside(request.urdf_path, ".yaml");
     robot::RobotModelOptions model_options;
     robot::ModelInfo info;
+    spec.robot.package_path = request.package_path;
     if (!info_path.empty()) {
       info = robot::LoadModelInfo(info_path);
       model_options.tool_frame = info.tool_frame;
+      ApplyModelInfo(info, &spec.robot);
     }
     spec.tool_frame = model_options.tool_frame;
     const robot::RobotModel model = robot::RobotModel::FromUrdfFile(request.urdf_path, model_options);

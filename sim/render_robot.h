@@ -22,6 +22,9 @@ struct StillRequest {
   /// mode: values for `joints` (default: every hinge/slide joint of the model, in model order).
   std::vector<double> q;
   std::vector<std::string> joints;  ///< scene mode only
+  /// URDF mode: folders searched first for `package://` packages (then the metadata's, the
+  /// environment's and the folders above the URDF).
+  std::vector<std::string> package_path;
   std::string out_png;
   RenderOptions render;
 };

@@ -94,8 +94,11 @@ OffscreenRenderer::OffscreenRenderer(const mjModel& model, const RenderOptions& 
   mjv_defaultCamera(&gl_->camera);
   mjv_defaultScene(&gl_->scene);
   mjr_defaultContext(&gl_->con);
-  // Group 3 holds collision duplicates of visual geoms: never drawn (see the header).
-  for (int g = 0; g < mjNGROUP; ++g) gl_->option.geomgroup[g] = g <= 2;
+  // Group 3 holds collision duplicates of visual geoms: never drawn. Heavy visual meshes are in
+  // group 4 (full detail, quality) and group 5 (clustered copy, fast); see the header.
+  for (int g = 0; g < mjNGROUP; ++g) {
+    gl_->option.geomgroup[g] = g <= 2 || g == (options.fast ? kFastVisualGroup : kQualityVisualGroup);
+  }
   mjv_makeScene(m, &gl_->scene, 4000);
   mjr_makeContext(m, &gl_->con, mjFONTSCALE_100);
   mjr_setBuffer(mjFB_OFFSCREEN, &gl_->con);

@@ -10,8 +10,10 @@
 /// in the calling thread). The environment variable is read when the first context is made.
 ///
 /// Geom groups drawn (urdf_to_mjcf and scene.cc put the geoms in them): 0 world (floor, part,
-/// obstacles), 1 robot visuals, 2 robot collision geoms of links without a visual. Hidden: 3
-/// (collision duplicates of visual geoms), 4 and 5.
+/// obstacles), 1 robot visuals, 2 robot collision geoms of links without a visual; 4 heavy robot
+/// visual meshes at full detail in quality frames only, 5 their vertex-clustered copies in fast
+/// frames only (UrdfConversionOptions::fast_visual_min_triangles). Hidden: 3 (collision duplicates
+/// of visual geoms).
 
 #include <Eigen/Core>
 #include <cstdint>

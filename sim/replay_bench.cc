@@ -97,9 +97,14 @@ ReplayBenchResult BenchReplay(const ReplayBenchOptions& options) {
   }
   robot::RobotModelOptions model_options;
   const std::string info_path = Beside(options.urdf_path, ".yaml");
-  if (!info_path.empty()) model_options.tool_frame = robot::LoadModelInfo(info_path).tool_frame;
-  const robot::RobotModel model = robot::RobotModel::FromUrdfFile(options.urdf_path, model_options);
   SceneSpec spec;
+  spec.robot.fast_visual_min_triangles = options.fast_visual_min_triangles;
+  if (!info_path.empty()) {
+    const robot::ModelInfo info = robot::LoadModelInfo(info_path);
+    model_options.tool_frame = info.tool_frame;
+    ApplyModelInfo(info, &spec.robot);
+  }
+  const robot::RobotModel model = robot::RobotModel::FromUrdfFile(options.urdf_path, model_options);
   spec.urdf_path = options.urdf_path;
   spec.tool_frame = model_options.tool_frame;
   spec.disabled_pairs_path = options.pairs_path.empty()

@@ -21,6 +21,9 @@ struct ReplayBenchOptions {
   int height = 480;
   int frames = 60;   ///< frames timed per quality mode (after 3 warm-up frames) and of video, >= 1
   int repeats = 2;   ///< replays of the sequence timed, >= 1
+  /// Visual meshes above this many triangles get a clustered copy for fast frames (0 = never;
+  /// UrdfConversionOptions::fast_visual_min_triangles): lets the bench measure both.
+  int fast_visual_min_triangles = 20000;
 };
 
 struct ReplayBenchResult {

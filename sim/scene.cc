@@ -6,6 +6,7 @@
 
 #include "planner/common/demand.h"
 #include "planner/common/error.h"
+#include "planner/robot/srdf.h"
 #include "sim/mesh_stl.h"
 
 namespace manitour::sim {
@@ -96,7 +97,7 @@ MjcfFiles ComposeScene(const SceneSpec& spec, RobotMjcf* robot_out, Eigen::Vecto
   }
   UrdfConversionOptions options = spec.robot;
   if (!spec.disabled_pairs_path.empty()) {
-    const auto pairs = ReadDisabledPairs(spec.disabled_pairs_path);
+    const auto pairs = robot::ReadDisabledCollisions(spec.disabled_pairs_path);
     options.disabled_pairs.insert(options.disabled_pairs.end(), pairs.begin(), pairs.end());
   }
   if (!spec.tool_frame.empty()) options.sites.push_back(spec.tool_frame);

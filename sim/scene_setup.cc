@@ -41,6 +41,9 @@ SceneSpec SceneSpecFor(const scene::Scene& s, const std::optional<robot::ModelIn
   spec.urdf_path = s.robot.urdf.string();
   if (info && !info->collision.empty()) spec.disabled_pairs_path = info->collision.string();
   spec.tool_frame = s.robot.tool_frame;
+  // package:// search: the scene's folders, then the robot metadata's (issue 11, vendor robots).
+  for (const auto& p : s.robot.package_path) spec.robot.package_path.push_back(p.string());
+  if (info) ApplyModelInfo(*info, &spec.robot);
   spec.part.mesh_path = s.part.mesh.string();
   spec.part.X_WP = s.part.X_WP;
   spec.part.scale = s.part.scale;

@@ -1,7 +1,6 @@
 #include "sim/urdf_to_mjcf.h"
 
-#include <console_bridge/console.h>
-#include <urdf_parser/urdf_parser.h>
+#include <urdf_model/model.h>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
@@ -16,6 +15,9 @@
 #include "planner/common/demand.h"
 #include "planner/common/error.h"
 #include "planner/common/random.h"
+#include "planner/robot/package_path.h"
+#include "planner/robot/urdf_parse.h"
+#include "sim/mesh_simplify.h"
 #include "sim/mesh_stl.h"
 
 namespace manitour::sim {
@@ -40,6 +42,44 @@ std::string PoseAttributes(const urdf::Pose& pose) {
     s += " quat=\"" + Num(w) + " " + Vec(x, y, z) + "\"";
   }
   return s;
+}
+
+Eigen::Matrix3d InertiaTensor(const urdf::Inertial& in) {
+  Eigen::Matrix3d I;
+  I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+  return I;
+}
+
+// A link without <inertial>, or with mass and tensor all zero (a URDF idiom for a pure frame):
+// it gets the smallest mass and moments, without a warning.
+bool IsMassless(const urdf::Link& link) {
+  if (!link.inertial) return true;
+  const urdf::Inertial& in = *link.inertial;
+  return in.mass == 0.0 && InertiaTensor(in).isZero(0.0);
+}
+
+// Every link whose inertia no rigid body has, in URDF order (parents first).
+std::vector<robot::InvalidInertia> InvalidInertias(const urdf::ModelInterface& model) {
+  std::vector<robot::InvalidInertia> out;
+  std::vector<urdf::LinkConstSharedPtr> stack{model.getRoot()};
+  while (!stack.empty()) {
+    const urdf::LinkConstSharedPtr link = stack.back();
+    stack.pop_back();
+    if (!IsMassless(*link)) {
+      const std::string problem = robot::InertiaProblem(link->inertial->mass, InertiaTensor(*link->inertial));
+      if (!problem.empty()) out.push_back({link->name, problem});
+    }
+    for (auto it = link->child_links.rbegin(); it != link->child_links.rend(); ++it) stack.push_back(*it);
+  }
+  return out;
+}
+
+// A scene is converted several times in one run (planning, baselines, replay): say it once.
+void PrintWarningOnce(const std::string& warning) {
+  static std::mutex mutex;
+  static std::set<std::string> printed;
+  std::lock_guard<std::mutex> lock(mutex);
+  if (printed.insert(warning).second) std::fprintf(stderr, "manitour: warning: %s\n", warning.c_str());
 }
 
 // Joint servo: kp and damping per joint (zero in the first pass).
@@ -174,29 +214,24 @@ class Emitter {
   }
 
   void EmitInertial(const urdf::Link& link, const std::string& pad, std::string* xml) {
-    constexpr double kMinMass = 1e-4, kMinInertia = 1e-8;
-    if (!link.inertial) {
-      *xml += pad + "<inertial pos=\"0 0 0\" mass=\"" + Num(kMinMass) + "\" diaginertia=\"" +
-              Vec(kMinInertia, kMinInertia, kMinInertia) + "\"/>\n";
+    if (IsMassless(link)) {
+      *xml += pad + "<inertial pos=\"0 0 0\" mass=\"" + Num(robot::kMinMass) + "\" diaginertia=\"" +
+              Vec(robot::kMinMoment, robot::kMinMoment, robot::kMinMoment) + "\"/>\n";
       return;
     }
     const urdf::Inertial& in = *link.inertial;
     double qx, qy, qz, qw;
     in.origin.rotation.getQuaternion(qx, qy, qz, qw);
     const Eigen::Matrix3d R = Eigen::Quaterniond(qw, qx, qy, qz).normalized().toRotationMatrix();
-    Eigen::Matrix3d I;
-    I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
-    // Principal axes in the body frame; MuJoCo wants a proper rotation and positive moments.
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(R * I * R.transpose());
-    Eigen::Matrix3d axes = eig.eigenvectors();
-    if (axes.determinant() < 0) axes.col(2) *= -1.0;
-    const Eigen::Quaterniond q(axes);
-    const Eigen::Vector3d d = eig.eigenvalues().cwiseMax(kMinInertia);
+    // Principal axes in the body frame; MuJoCo wants a proper rotation and valid moments (invalid
+    // tensors were checked in ConvertUrdf: here they are repaired).
+    const robot::PrincipalInertia p = robot::PrincipalInertiaOf(in.mass, R * InertiaTensor(in) * R.transpose());
+    const Eigen::Quaterniond q(p.axes);
+    const Eigen::Vector3d& d = p.moments;
     *xml += pad + "<inertial pos=\"" + Vec(in.origin.position.x, in.origin.position.y,
                                            in.origin.position.z) +
             "\" quat=\"" + Num(q.w()) + " " + Vec(q.x(), q.y(), q.z()) + "\" mass=\"" +
-            Num(std::max(in.mass, kMinMass)) + "\" diaginertia=\"" + Vec(d[0], d[1], d[2]) +
-            "\"/>\n";
+            Num(p.mass_kg) + "\" diaginertia=\"" + Vec(d[0], d[1], d[2]) + "\"/>\n";
   }
 
   void EmitGeom(const std::string& link, const std::string& suffix, const urdf::Geometry& g,
@@ -221,7 +256,19 @@ class Emitter {
       }
       case urdf::Geometry::MESH: {
         const auto& m = static_cast<const urdf::Mesh&>(g);
-        shape = "type=\"mesh\" mesh=\"" + MeshAsset(m) + "\"";
+        const std::string mesh = MeshAsset(m);
+        shape = "type=\"mesh\" mesh=\"" + mesh + "\"";
+        const int heavy = options_.fast_visual_min_triangles;
+        if (!collision && heavy > 0 &&
+            BinaryStlTriangleCount(out_->assets.at(mesh + ".stl")) > static_cast<uint32_t>(heavy)) {
+          // A heavy visual: full detail for quality frames (group 4), a clustered copy for fast
+          // frames (group 5); see renderer.h.
+          EmitGeomXml(link + "_" + suffix, shape, origin, 0, 0, kQualityVisualGroup, rgba, pad, xml);
+          EmitGeomXml(link + "_" + suffix + "_fast",
+                      "type=\"mesh\" mesh=\"" + FastMeshAsset(mesh) + "\"", origin, 0, 0,
+                      kFastVisualGroup, rgba, pad, xml);
+          return;
+        }
         break;
       }
     }
@@ -231,27 +278,38 @@ class Emitter {
       conaffinity = floor_resting_.count(link) ? kContactBit : (kContactBit | kFloorBit);
       group = has_visual ? 3 : 2;
     }
-    *xml += pad + "<geom name=\"" + link + "_" + suffix + "\" " + shape + " " +
-            PoseAttributes(origin) + " contype=\"" + std::to_string(contype) +
-            "\" conaffinity=\"" + std::to_string(conaffinity) + "\" group=\"" +
-            std::to_string(group) + "\" rgba=\"" + rgba + "\"/>\n";
+    EmitGeomXml(link + "_" + suffix, shape, origin, contype, conaffinity, group, rgba, pad, xml);
+  }
+
+  static void EmitGeomXml(const std::string& name, const std::string& shape, const urdf::Pose& origin,
+                          int contype, int conaffinity, int group, const std::string& rgba,
+                          const std::string& pad, std::string* xml) {
+    *xml += pad + "<geom name=\"" + name + "\" " + shape + " " + PoseAttributes(origin) +
+            " contype=\"" + std::to_string(contype) + "\" conaffinity=\"" +
+            std::to_string(conaffinity) + "\" group=\"" + std::to_string(group) + "\" rgba=\"" +
+            rgba + "\"/>\n";
+  }
+
+  // The clustered copy of mesh asset `mesh` (made once per asset).
+  std::string FastMeshAsset(const std::string& mesh) {
+    const std::string name = mesh + "_fast";
+    if (!out_->assets.count(name + ".stl")) {
+      out_->assets[name + ".stl"] = SimplifyBinaryStl(
+          out_->assets.at(mesh + ".stl"), static_cast<uint32_t>(options_.fast_visual_max_triangles));
+      out_->asset_xml += "    <mesh name=\"" + name + "\" file=\"" + name + ".stl\"/>\n";
+    }
+    return name;
   }
 
   std::string ResolveMesh(const std::string& filename) const {
     std::string f = filename;
     if (f.rfind("file://", 0) == 0) f = f.substr(7);
-    if (f.rfind("package://", 0) == 0) {
-      const std::string rest = f.substr(10);
-      const auto slash = rest.find('/');
-      const std::string package = rest.substr(0, slash);
-      const std::string inner = slash == std::string::npos ? "" : rest.substr(slash + 1);
-      for (fs::path dir = fs::absolute(options_.urdf_dir.empty() ? "." : options_.urdf_dir);
-           !dir.empty(); dir = dir.parent_path()) {
-        if (dir.filename() == package) return (dir / inner).string();
-        if (fs::exists(dir / package / inner)) return (dir / package / inner).string();
-        if (dir == dir.parent_path()) break;
-      }
-      return (fs::path(options_.urdf_dir) / inner).string();
+    if (robot::IsPackageUri(f)) {
+      robot::PackageSearchOptions search;
+      search.package_path.assign(options_.package_path.begin(), options_.package_path.end());
+      search.use_environment = options_.package_path_from_environment;
+      search.urdf_dir = options_.urdf_dir.empty() ? fs::path(".") : fs::path(options_.urdf_dir);
+      return robot::ResolvePackageUri(f, search, source_).string();
     }
     const fs::path p(f);
     return p.is_absolute() ? f : (fs::path(options_.urdf_dir) / p).string();
@@ -275,8 +333,10 @@ class Emitter {
   }
 
   void EmitExcludes() {
-    std::set<LinkPair> seen;
-    for (const auto& [a, b] : options_.disabled_pairs) {
+    std::set<std::pair<std::string, std::string>> seen;
+    for (const robot::DisabledCollision& pair : options_.disabled_pairs) {
+      const std::string& a = pair.link_a;
+      const std::string& b = pair.link_b;
       for (const auto& name : {a, b}) {
         if (!model_.getLink(name)) {
           throw InputError(source_ + ": disabled pair (" + a + ", " + b + ") names '" + name +
@@ -322,36 +382,13 @@ std::vector<double> JointInertiaBound(const mjModel& m, mjData* d) {
   return bound;
 }
 
-// urdfdom reports why it rejects a file through console_bridge only: keep the first error.
-class ErrorRecorder : public console_bridge::OutputHandler {
- public:
-  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
-    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && first.empty()) first = text;
-  }
-  std::string first;
-};
-
-urdf::ModelInterfaceSharedPtr ParseUrdf(const std::string& xml, std::string* reason) {
-  static std::mutex mutex;  // the output handler is process-wide
-  std::lock_guard<std::mutex> lock(mutex);
-  ErrorRecorder recorder;
-  console_bridge::useOutputHandler(&recorder);
-  urdf::ModelInterfaceSharedPtr model;
-  try {
-    model = urdf::parseURDF(xml);
-  } catch (const std::exception& e) {
-    recorder.first = e.what();
-  }
-  console_bridge::restorePreviousOutputHandler();
-  *reason = recorder.first;
-  return model;
-}
-
 void ValidateOptions(const UrdfConversionOptions& o) {
   if (!(o.servo_frequency_hz > 0)) throw InputError("servo_frequency_hz must be > 0");
   if (!(o.base_servo_frequency_hz > 0)) throw InputError("base_servo_frequency_hz must be > 0");
   if (!(o.damping_ratio > 0)) throw InputError("damping_ratio must be > 0");
   if (!(o.floor_rest_tolerance_m >= 0)) throw InputError("floor_rest_tolerance_m must be >= 0");
+  if (o.fast_visual_min_triangles < 0) throw InputError("fast_visual_min_triangles must be >= 0");
+  if (o.fast_visual_max_triangles < 4) throw InputError("fast_visual_max_triangles must be >= 4");
 }
 
 }  // namespace
@@ -382,14 +419,19 @@ MjcfFiles StandaloneRobotMjcf(const RobotMjcf& robot) {
 RobotMjcf ConvertUrdf(const std::string& urdf_xml, const std::string& source,
                       const UrdfConversionOptions& options) {
   ValidateOptions(options);
-  std::string reason;
-  const urdf::ModelInterfaceSharedPtr model = ParseUrdf(urdf_xml, &reason);
-  if (!model) {
-    for (char& c : reason) {
-      if (c == '\n') c = ' ';
+  const urdf::ModelInterfaceSharedPtr model = robot::ParseUrdf(urdf_xml, source);
+
+  // Inertias: all invalid links at once, before MuJoCo sees one (it would reject them one per run).
+  const std::vector<robot::InvalidInertia> invalid = InvalidInertias(*model);
+  std::string inertia_warning;
+  if (!invalid.empty()) {
+    if (options.inertia == robot::InertiaPolicy::kError) {
+      throw InputError(source + ": " + robot::DescribeInvalidInertias(invalid) +
+                       "; fix them in the URDF, or set 'inertia: repair' in the robot metadata");
     }
-    throw InputError(source + ": not a valid URDF: " +
-                     (reason.empty() ? std::string("urdfdom could not parse it") : reason));
+    inertia_warning = source + ": " + robot::DescribeInvalidInertias(invalid) +
+                      "; repaired to the nearest valid inertia (set 'inertia: error' in the robot "
+                      "metadata to refuse such a URDF)";
   }
 
   // First pass: no servos, every geom may touch the floor. Compile it to read the joints' inertia
@@ -426,7 +468,17 @@ RobotMjcf ConvertUrdf(const std::string& urdf_xml, const std::string& source,
   second.set_floor_resting(resting);
   RobotMjcf out = second.Run();
   out.floor_resting_bodies.assign(resting.begin(), resting.end());
+  for (const auto& i : invalid) out.repaired_inertia_links.push_back(i.link);
+  if (!inertia_warning.empty()) {
+    out.warnings.push_back(inertia_warning);
+    if (options.print_warnings) PrintWarningOnce(inertia_warning);
+  }
   return out;
+}
+
+void ApplyModelInfo(const robot::ModelInfo& info, UrdfConversionOptions* options) {
+  for (const auto& p : info.package_path) options->package_path.push_back(p.string());
+  options->inertia = info.inertia;
 }
 
 RobotMjcf ConvertUrdfFile(const std::string& path, UrdfConversionOptions options) {

@@ -19,7 +19,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/disabled_pairs.h"
+#include "planner/robot/inertia.h"
+#include "planner/robot/model_info.h"
 #include "sim/mj_model.h"
 
 namespace manitour::sim {
@@ -32,8 +33,22 @@ inline constexpr const char* kBaseYaw = "base_yaw";
 struct UrdfConversionOptions {
   /// Folder that relative mesh paths resolve against (usually the URDF's folder). "" = cwd.
   std::string urdf_dir;
+  /// Folders searched first for the packages of `package://` mesh URIs (planner/robot/package_path.h),
+  /// then ROS_PACKAGE_PATH and AMENT_PREFIX_PATH (when package_path_from_environment), then the
+  /// folders above urdf_dir.
+  std::vector<std::string> package_path;
+  bool package_path_from_environment = true;
+  /// Links whose mass or inertia no rigid body has (planner/robot/inertia.h): repaired with one
+  /// warning naming them all (RobotMjcf::warnings), or one InputError naming them all.
+  robot::InertiaPolicy inertia = robot::InertiaPolicy::kRepair;
+  bool print_warnings = true;  ///< also print each warning on stderr ("manitour: warning: …")
+  /// Visual meshes with more triangles than this (0 = none) are drawn at full detail only in
+  /// quality frames (geom group kQualityVisualGroup); fast frames draw a vertex-clustered copy of
+  /// at most fast_visual_max_triangles (>= 4) triangles (group kFastVisualGroup; mesh_simplify.h).
+  int fast_visual_min_triangles = 20000;
+  int fast_visual_max_triangles = 4000;
   /// Pairs of links that never collide with each other (contact excludes). Unknown links are errors.
-  std::vector<LinkPair> disabled_pairs;
+  std::vector<robot::DisabledCollision> disabled_pairs;
   /// Links that get a site of the same name at their origin, in addition to every link without
   /// geometry (a pure frame such as `tool_tip`). Unknown links are errors.
   std::vector<std::string> sites;
@@ -58,11 +73,14 @@ struct RobotMjcf {
   std::vector<std::string> joint_names;       ///< every joint, in MJCF order (base joints first)
   std::vector<std::string> link_names;        ///< every body of the robot
   std::vector<std::string> floor_resting_bodies;  ///< bodies exempt from floor contact
+  std::vector<std::string> warnings;  ///< e.g. the links whose inertia was repaired
+  std::vector<std::string> repaired_inertia_links;  ///< links whose inertia was repaired
 };
 
 /// Converts URDF text. `source` names it in errors (usually the file path).
 /// @throws InputError when the text is not URDF, a joint type is unsupported (floating, planar),
-///   a mesh cannot be read, a disabled pair or site names an unknown link, or an option is invalid.
+///   a mesh cannot be read (a `package://` URI: the message names the package and every place
+///   looked), links have invalid inertias under InertiaPolicy::kError (all named at once), a disabled pair or site names an unknown link, or an option is invalid.
 RobotMjcf ConvertUrdf(const std::string& urdf_xml, const std::string& source,
                       const UrdfConversionOptions& options = {});
 
@@ -70,10 +88,19 @@ RobotMjcf ConvertUrdf(const std::string& urdf_xml, const std::string& source,
 /// options.urdf_dir is empty.
 RobotMjcf ConvertUrdfFile(const std::string& path, UrdfConversionOptions options = {});
 
+/// Applies what the robot metadata says about conversion: its package_path (appended) and its
+/// inertia policy.
+void ApplyModelInfo(const robot::ModelInfo& info, UrdfConversionOptions* options);
+
 /// Contact bits shared by the converter and the scene: the floor collides only with geoms whose
 /// conaffinity has kFloorBit; floor-resting bodies lack it.
 inline constexpr int kContactBit = 1;
 inline constexpr int kFloorBit = 2;
+
+/// Geom groups of heavy visual meshes (UrdfConversionOptions::fast_visual_min_triangles): the full
+/// mesh is drawn in quality frames only, its clustered copy in fast frames only (renderer.h).
+inline constexpr int kQualityVisualGroup = 4;
+inline constexpr int kFastVisualGroup = 5;
 
 /// A model of the robot alone on a floor, with a light (for tests and the viewer).
 MjcfFiles StandaloneRobotMjcf(const RobotMjcf& robot);

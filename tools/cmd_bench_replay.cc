@@ -23,6 +23,9 @@ int RunBenchReplay(int argc, char** argv) {
   app.add_option("--height", options.height, "frame height (pixels)")->capture_default_str();
   app.add_option("--frames", options.frames, "frames timed per quality mode and in the video")->capture_default_str();
   app.add_option("--repeats", options.repeats, "replays timed (median)")->capture_default_str();
+  app.add_option("--fast-visual-triangles", options.fast_visual_min_triangles,
+                 "visual meshes above this many triangles are drawn simplified in fast frames "
+                 "(0 = never)")->capture_default_str();
   app.add_flag("--json", json, "print one JSON object");
   ParseArgs(app, argc, argv);
   if (options.urdf_path.empty()) options.urdf_path = sim::FindProjectFile("models/tiago/tiago.urdf");

@@ -18,6 +18,9 @@ int RunRender(int argc, char** argv) {
   bool json = false;
   app.add_option("--scene", request.scene_xml_path, "a scene.xml (MJCF) to render instead of a URDF");
   app.add_option("--urdf", request.urdf_path, "robot URDF (default models/tiago/tiago.urdf)");
+  app.add_option("--package-path", request.package_path,
+                 "folders holding the packages of package:// URIs (searched before ROS_PACKAGE_PATH "
+                 "and AMENT_PREFIX_PATH)")->expected(1, 64);
   app.add_option("--pairs", request.pairs_path, "disabled collision pairs (default <urdf>.collision.yaml)");
   app.add_option("--q", request.q, "configuration: URDF mode in the planner's joint order; scene "
                                    "mode for --joints")->expected(1, 64);

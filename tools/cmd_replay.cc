@@ -1,7 +1,9 @@
 // `manitour replay PLAN.json`: DESIGN.md steps 10–13 in MuJoCo.
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
+#include "planner/common/error.h"
 #include "planner/common/progress.h"
 #include "planner/plan/plan_io.h"
 #include "tools/command.h"
@@ -9,6 +11,24 @@
 
 namespace manitour::tools {
 namespace {
+
+namespace fs = std::filesystem;
+
+// Where replay.json goes for `--out OUT`: beside the plan without OUT; OUT itself when it names a
+// .json file; else OUT is a folder, created when it does not exist yet (with its parents).
+std::string ReplayJsonPath(const std::string& plan_file, const std::string& out) {
+  if (out.empty()) return (fs::path(plan_file).parent_path() / "replay.json").string();
+  const fs::path path(out);
+  const bool is_file = !fs::is_directory(path) && out.back() != '/' && path.extension() == ".json";
+  const fs::path dir = is_file ? path.parent_path() : path;
+  std::error_code ec;
+  if (!dir.empty()) fs::create_directories(dir, ec);
+  if (!dir.empty() && !fs::is_directory(dir)) {
+    throw InputError("--out: cannot create the folder '" + dir.string() + "'" +
+                     (ec ? ": " + ec.message() : std::string(" (a file of that name exists)")));
+  }
+  return is_file ? out : (path / "replay.json").string();
+}
 
 int RunReplay(int argc, char** argv) {
   CLI::App app("Replays a plan in MuJoCo physics: collisions, tool pose at every task, measured "
@@ -22,7 +42,8 @@ int RunReplay(int argc, char** argv) {
   app.add_option("--frames", run.frames_dir, "write a PNG key frame per task into this folder");
   app.add_option("--report", run.report_dir, "write report.html and replay.json into this folder");
   app.add_option("--out", run.replay_json,
-                 "write replay.json to this file, or into this folder (default: beside the plan)");
+                 "write replay.json into this folder (created when missing), or to this file when "
+                 "the name ends in .json (default: beside the plan)");
   app.add_option("--fps", run.fps, "video frames per simulated second")->check(CLI::Range(1.0, 240.0));
   app.add_flag("--fast", run.fast, "render without MSAA, shadows and reflections");
   app.add_flag("--follow", run.follow, "camera follows the robot");
@@ -33,11 +54,7 @@ int RunReplay(int argc, char** argv) {
   const plan::Plan plan = plan::ReadPlan(plan_file);
   const nlohmann::json plan_json = plan::PlanToJson(plan);
   const sim::SceneSetup setup = sim::LoadSceneSetup(plan.scene_file);
-  if (run.replay_json.empty()) {
-    run.replay_json = (std::filesystem::path(plan_file).parent_path() / "replay.json").string();
-  } else if (std::filesystem::is_directory(run.replay_json)) {
-    run.replay_json = (std::filesystem::path(run.replay_json) / "replay.json").string();
-  }
+  run.replay_json = ReplayJsonPath(plan_file, run.replay_json);
   const nlohmann::json r = ReplayAndReport(setup, plan, plan_json, run);
   const bool ok = r["collisions"].get<int>() == 0 && r["tasks_reached"] == r["tasks"];
   if (json) {

@@ -7,6 +7,13 @@
 #   named_poses: name -> {joint name: value (m or rad)}; joints not named stay at 0.
 #     home: Menagerie's home keyframe and PAL's play_motion "home"; manitour's start and fold (tuck) pose.
 #     Sources: /work/shared/tiago_facts.md sections 3 and 8.
+#   Vendor robot descriptions (optional; models/README.md "Another robot"):
+#   package_path: a folder or a list of folders (relative to this file) holding the packages of the
+#     URDF's package:// URIs; searched before ROS_PACKAGE_PATH, AMENT_PREFIX_PATH and the folders
+#     above the URDF. Default none.
+#   inertia: repair | error - links whose mass or inertia no rigid body has (A + B < C, moments or
+#     mass <= 0): repair them to the nearest valid inertia with one warning naming every such link,
+#     or stop with one error naming all of them. Default repair.
 urdf: tiago.urdf
 tool_frame: tool_tip
 collision: tiago.collision.yaml

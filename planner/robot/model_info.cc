@@ -101,9 +101,26 @@ ModelInfo LoadModelInfo(const std::filesystem::path& path) {
           joints[joint] = Number(path, jv.second, "named_poses." + name + "." + joint);
         }
       }
+    } else if (key == "package_path") {
+      // One folder or a list of folders, relative to this file.
+      if (value.IsScalar()) {
+        info.package_path.push_back(dir / Scalar(path, value, "package_path"));
+      } else if (value.IsSequence()) {
+        for (const YAML::Node& n : value) info.package_path.push_back(dir / Scalar(path, n, "package_path"));
+      } else {
+        Fail(path, value, "package_path: expected a folder or a list of folders");
+      }
+    } else if (key == "inertia") {
+      const std::string policy = Scalar(path, value, "inertia");
+      if (policy != "repair" && policy != "error") {
+        Fail(path, value, "inertia: expected repair or error, found '" + policy + "'");
+      }
+      info.inertia = policy == "error" ? InertiaPolicy::kError : InertiaPolicy::kRepair;
     } else {
       Fail(path, kv.first,
-           "unknown key '" + key + "' (expected urdf, tool_frame, collision, base_joints, named_poses)");
+           "unknown key '" + key +
+               "' (expected urdf, tool_frame, collision, base_joints, named_poses, package_path, "
+               "inertia)");
     }
   }
   if (!has_urdf) Fail(path, root, "missing key 'urdf'");

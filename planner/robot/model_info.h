@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/robot/inertia.h"
 #include "planner/robot/robot_model.h"
 
 namespace manitour::robot {
@@ -37,6 +38,15 @@ struct ModelInfo {
   std::vector<std::string> base_joints;  ///< e.g. base_x, base_y, base_yaw
   /// name → (joint name → value, m or rad); joints not named are 0.
   std::map<std::string, std::map<std::string, double>> named_poses;
+
+  // ---- Vendor robot descriptions (issue 11, part 6): where meshes are, what to do with bad inertias.
+  /// `package_path`: folders searched first for the packages of `package://` URIs
+  /// (planner/robot/package_path.h); absolute (resolved against the YAML's folder). Default none.
+  std::vector<std::filesystem::path> package_path;
+  /// `inertia: repair | error`: what the URDF → MJCF conversion does with links whose mass or
+  /// inertia no rigid body has (inertia.h): repair them with one warning naming every such link, or
+  /// stop with one error naming all of them. Default repair.
+  InertiaPolicy inertia = InertiaPolicy::kRepair;
 };
 
 /// Reads a metadata YAML. @throws InputError naming the file, line and key when malformed.

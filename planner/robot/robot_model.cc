@@ -1,48 +1,22 @@
 #include "planner/robot/robot_model.h"
 
-#include <console_bridge/console.h>
-#include <urdf_parser/urdf_parser.h>
+#include <urdf_model/model.h>
 
 #include <algorithm>
 #include <cmath>
 #include <deque>
 #include <limits>
-#include <mutex>
 #include <string>
 
 #include "planner/common/atomic_file.h"
 #include "planner/common/demand.h"
 #include "planner/common/error.h"
+#include "planner/robot/urdf_parse.h"
 
 namespace manitour::robot {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// Collects urdfdom's console_bridge errors while a URDF is parsed, so that the InputError can quote
-// urdfdom's reason instead of only printing it on the console.
-class CapturingHandler : public console_bridge::OutputHandler {
- public:
-  void log(const std::string& text, console_bridge::LogLevel level, const char* /*filename*/,
-           int /*line*/) override {
-    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN && first_error_.empty()) first_error_ = text;
-  }
-  const std::string& first_error() const { return first_error_; }
-
- private:
-  std::string first_error_;
-};
-
-urdf::ModelInterfaceSharedPtr ParseCapturing(const std::string& xml, std::string* reason) {
-  static std::mutex mutex;  // console_bridge's handler is global
-  std::lock_guard<std::mutex> lock(mutex);
-  CapturingHandler handler;
-  console_bridge::useOutputHandler(&handler);
-  urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
-  console_bridge::restorePreviousOutputHandler();
-  *reason = handler.first_error();
-  return model;
-}
 
 Eigen::Isometry3d ToIsometry(const urdf::Pose& pose) {
   double x, y, z, w;
@@ -99,13 +73,7 @@ RobotModel RobotModel::FromUrdfString(const std::string& urdf_xml, const RobotMo
   if (!(options.base_linear_velocity_mps > 0.0) || !(options.base_angular_velocity_radps > 0.0)) {
     fail("base velocity limits must be > 0");
   }
-  std::string reason;
-  const urdf::ModelInterfaceSharedPtr urdf = ParseCapturing(urdf_xml, &reason);
-  if (!urdf) {
-    fail("not a valid URDF (expected a <robot> with links and joints): " +
-         (reason.empty() ? std::string("urdfdom could not parse it") : reason));
-  }
-  if (!urdf->getRoot()) fail("not a valid URDF: no root link");
+  const urdf::ModelInterfaceSharedPtr urdf = ParseUrdf(urdf_xml, source_name);
 
   RobotModel model;
   model.name_ = urdf->getName();

@@ -46,11 +46,19 @@ Eigen::Isometry3d ReadPose(const YAML::Node& node, const Where& where) {
 
 void ReadRobot(const YAML::Node& node, const Where& where, const std::filesystem::path& base,
                RobotSpec* robot) {
-  MapFields f(node, where, {"urdf", "tool_frame", "start", "fold"});
+  MapFields f(node, where, {"urdf", "tool_frame", "start", "fold", "package_path"});
   robot->urdf = internal::ReadPath(f.Required("urdf"), f.Child("urdf"), base);
   if (YAML::Node n = f.Optional("tool_frame")) robot->tool_frame = ReadString(n, f.Child("tool_frame"));
   if (YAML::Node n = f.Optional("start")) robot->start = ReadNumberList(n, f.Child("start"));
   if (YAML::Node n = f.Optional("fold")) robot->fold = ReadNumberList(n, f.Child("fold"));
+  if (YAML::Node n = f.Optional("package_path")) {
+    const Where w = f.Child("package_path");
+    if (n.IsSequence()) {
+      for (const YAML::Node& item : n) robot->package_path.push_back(internal::ReadPath(item, w, base));
+    } else {
+      robot->package_path.push_back(internal::ReadPath(n, w, base));
+    }
+  }
 }
 
 void ReadPart(const YAML::Node& node, const Where& where, const std::filesystem::path& base,

@@ -45,6 +45,10 @@ struct RobotSpec {
   /// Arm/torso pose for base moves, the chain joints only (TIAGo: [torso, arm_1 … arm_7]) or a full
   /// q (its base part is ignored). Empty: the model's home/tuck pose.
   std::vector<double> fold;
+  /// Folders searched first for the packages of the URDF's `package://` mesh URIs (then the robot
+  /// metadata's package_path, ROS_PACKAGE_PATH, AMENT_PREFIX_PATH and the folders above the URDF;
+  /// planner/robot/package_path.h). Resolved against the scene folder. Default none.
+  std::vector<std::filesystem::path> package_path;
 };
 
 struct PartSpec {

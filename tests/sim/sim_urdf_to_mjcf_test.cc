@@ -9,7 +9,6 @@
 #include "planner/common/atomic_file.h"
 #include "planner/common/error.h"
 #include "sim/collision_checker.h"
-#include "sim/disabled_pairs.h"
 #include "tests/sim/inline_robot.h"
 
 namespace manitour::sim {
@@ -69,7 +68,7 @@ TEST(UrdfToMjcfTest, RevoluteJointWithoutLimitsIsAnErrorNamingTheJoint) {
 
 TEST(UrdfToMjcfTest, DisabledPairWithUnknownLinkIsAnError) {
   UrdfConversionOptions options;
-  options.disabled_pairs = {{"body", "no_such_link"}};
+  options.disabled_pairs = {{"body", "no_such_link", ""}};
   EXPECT_TRUE(std::regex_search(ErrorOf(kInlineUrdf, options),
                                 std::regex("disabled pair .*no_such_link.*no link")))
       << ErrorOf(kInlineUrdf, options);
@@ -106,28 +105,6 @@ TEST(UrdfToMjcfTest, MeshGeometryIsConvertedToBinaryStl) {
   std::filesystem::remove_all(dir);
 }
 
-TEST(DisabledPairsTest, ReadsYamlTriplesAndSrdfElements) {
-  const auto yaml = ParseDisabledPairs(
-      "robot: r\ndisabled_collisions:\n  - [a, b, adjacent]\n  - {link1: c, link2: d}\n", "x.yaml");
-  ASSERT_EQ(yaml.size(), 2u);
-  EXPECT_EQ(yaml[0], LinkPair("a", "b"));
-  EXPECT_EQ(yaml[1], LinkPair("c", "d"));
-  const auto srdf = ParseDisabledPairs(
-      "<robot><disable_collisions link1=\"a\" link2=\"b\" reason=\"Never\"/></robot>", "x.srdf");
-  ASSERT_EQ(srdf.size(), 1u);
-  EXPECT_EQ(srdf[0], LinkPair("a", "b"));
-}
-
-TEST(DisabledPairsTest, MalformedEntryNamesFileAndLine) {
-  try {
-    ParseDisabledPairs("disabled_collisions:\n  - [a, b]\n  - just_one\n", "pairs.yaml");
-    FAIL() << "expected InputError";
-  } catch (const InputError& e) {
-    EXPECT_TRUE(std::regex_search(e.what(), std::regex("^pairs.yaml:3: expected a disabled pair")))
-        << e.what();
-  }
-}
-
 // The checker on the inline robot: the tip's box overlaps the body's sphere at q = 0.
 SceneSpec InlineSpec(const std::string& name, const std::string& pairs_yaml = "") {
   SceneSpec spec;
@@ -152,7 +129,7 @@ TEST(InlineCollisionTest, SelfCollisionIsReportedUnlessThePairIsDisabled) {
   EXPECT_FALSE(checked.IsFree(q0, &pair));
   EXPECT_EQ(std::minmax(pair.body_a, pair.body_b), std::minmax(std::string("body"), std::string("tip")));
   EXPECT_TRUE(checked.IsFree(q_free));
-  MujocoCollisionChecker disabled(Scene::Build(InlineSpec("self_disabled", "- [tip, body]\n")),
+  MujocoCollisionChecker disabled(Scene::Build(InlineSpec("self_disabled", "disabled_collisions:\n  - [tip, body]\n")),
                                   kInlineJoints);
   EXPECT_TRUE(disabled.IsFree(q0));
 }

@@ -1,0 +1,57 @@
+#include "planner/robot/urdf_parse.h"
+
+#include <console_bridge/console.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <mutex>
+
+#include "planner/common/error.h"
+
+namespace manitour::robot {
+namespace {
+
+// Keeps the first error and the first warning urdfdom logs while a URDF is parsed.
+class CapturingHandler : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char* /*filename*/,
+           int /*line*/) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) {
+      if (first_error.empty()) first_error = text;
+    } else if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN && first_warning.empty()) {
+      first_warning = text;
+    }
+  }
+  std::string first_error;
+  std::string first_warning;
+};
+
+}  // namespace
+
+urdf::ModelInterfaceSharedPtr ParseUrdf(const std::string& urdf_xml, const std::string& source) {
+  urdf::ModelInterfaceSharedPtr model;
+  std::string reason;
+  {
+    static std::mutex mutex;  // console_bridge's output handler is process-wide
+    std::lock_guard<std::mutex> lock(mutex);
+    CapturingHandler handler;
+    console_bridge::useOutputHandler(&handler);
+    try {
+      model = urdf::parseURDF(urdf_xml);
+    } catch (const std::exception& e) {
+      handler.first_error = e.what();
+    }
+    console_bridge::restorePreviousOutputHandler();
+    reason = !handler.first_error.empty() ? handler.first_error : handler.first_warning;
+  }
+  if (!model || !model->getRoot()) {
+    for (char& c : reason) {
+      if (c == '\n') c = ' ';
+    }
+    throw InputError(source + ": not a valid URDF (expected a <robot> with links and joints): " +
+                     (!model ? (reason.empty() ? std::string("urdfdom could not parse it") : reason)
+                             : std::string("no root link")));
+  }
+  return model;
+}
+
+}  // namespace manitour::robot

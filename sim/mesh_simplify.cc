@@ -1,0 +1,135 @@
+#include "sim/mesh_simplify.h"
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <set>
+#include <unordered_map>
+#include <vector>
+
+#include "planner/common/demand.h"
+
+namespace manitour::sim {
+namespace {
+
+using Triangle = std::array<Eigen::Vector3f, 3>;
+
+std::vector<Triangle> ReadTriangles(const std::string& stl) {
+  const uint32_t n = BinaryStlTriangleCount(stl);
+  std::vector<Triangle> out(n);
+  for (uint32_t t = 0; t < n; ++t) {
+    const char* tri = stl.data() + 84 + 50 * static_cast<size_t>(t) + 12;
+    for (int k = 0; k < 3; ++k) {
+      float p[3];
+      std::memcpy(p, tri + 12 * k, 12);
+      out[t][k] = Eigen::Vector3f(p[0], p[1], p[2]);
+    }
+  }
+  return out;
+}
+
+void AppendFloat(std::string* out, float v) {
+  char bytes[4];
+  std::memcpy(bytes, &v, 4);
+  out->append(bytes, 4);
+}
+
+std::string WriteTriangles(const std::vector<Triangle>& triangles) {
+  std::string out(80, '\0');
+  std::memcpy(out.data(), "manitour simplified STL", 23);
+  const uint32_t n = static_cast<uint32_t>(triangles.size());
+  char count[4];
+  std::memcpy(count, &n, 4);
+  out.append(count, 4);
+  out.reserve(84 + 50 * triangles.size());
+  for (const Triangle& t : triangles) {
+    const Eigen::Vector3f normal = (t[1] - t[0]).cross(t[2] - t[0]).normalized();
+    for (int k = 0; k < 3; ++k) AppendFloat(&out, normal[k]);
+    for (const auto& p : t) {
+      for (int k = 0; k < 3; ++k) AppendFloat(&out, p[k]);
+    }
+    out.append(2, '\0');
+  }
+  return out;
+}
+
+// One clustering pass with `cells` cells along the longest side of the box [lo, hi].
+std::vector<Triangle> Cluster(const std::vector<Triangle>& in, const Eigen::Vector3f& lo,
+                              const Eigen::Vector3f& hi, int cells) {
+  const float size = std::max((hi - lo).maxCoeff(), 1e-9f) / static_cast<float>(cells);
+  const auto key = [&](const Eigen::Vector3f& p) {
+    const Eigen::Vector3f c = ((p - lo) / size).array().floor();
+    const auto ix = static_cast<int64_t>(c.x()), iy = static_cast<int64_t>(c.y()),
+               iz = static_cast<int64_t>(c.z());
+    return (ix * (cells + 2) + iy) * (cells + 2) + iz;
+  };
+  std::unordered_map<int64_t, int> cell_index;
+  std::vector<Eigen::Vector3d> sum;
+  std::vector<int> count;
+  std::vector<std::array<int, 3>> corners(in.size());
+  for (size_t t = 0; t < in.size(); ++t) {
+    for (int k = 0; k < 3; ++k) {
+      const auto [it, inserted] = cell_index.emplace(key(in[t][k]), static_cast<int>(sum.size()));
+      if (inserted) {
+        sum.emplace_back(Eigen::Vector3d::Zero());
+        count.push_back(0);
+      }
+      sum[it->second] += in[t][k].cast<double>();
+      ++count[it->second];
+      corners[t][k] = it->second;
+    }
+  }
+  std::set<std::array<int, 3>> seen;
+  std::vector<Triangle> out;
+  for (const auto& c : corners) {
+    if (c[0] == c[1] || c[1] == c[2] || c[0] == c[2]) continue;
+    // The same triangle (either winding) once; rotate to the smallest index to keep the winding.
+    const int first = static_cast<int>(std::min_element(c.begin(), c.end()) - c.begin());
+    const std::array<int, 3> rotated = {c[first], c[(first + 1) % 3], c[(first + 2) % 3]};
+    std::array<int, 3> sorted = c;
+    std::sort(sorted.begin(), sorted.end());
+    if (!seen.insert(sorted).second) continue;
+    Triangle t;
+    for (int k = 0; k < 3; ++k) t[k] = (sum[rotated[k]] / count[rotated[k]]).cast<float>();
+    if (!((t[1] - t[0]).cross(t[2] - t[0]).norm() > 0)) continue;
+    out.push_back(t);
+  }
+  return out;
+}
+
+}  // namespace
+
+uint32_t BinaryStlTriangleCount(const std::string& stl) {
+  MANITOUR_DEMAND(stl.size() >= 84);
+  uint32_t n = 0;
+  std::memcpy(&n, stl.data() + 80, 4);
+  MANITOUR_DEMAND(stl.size() >= 84 + 50ull * n);
+  return n;
+}
+
+std::string SimplifyBinaryStl(const std::string& stl, uint32_t max_triangles) {
+  MANITOUR_DEMAND(max_triangles >= 4);
+  if (BinaryStlTriangleCount(stl) <= max_triangles) return stl;
+  const std::vector<Triangle> in = ReadTriangles(stl);
+  Eigen::Vector3f lo = in[0][0], hi = in[0][0];
+  for (const Triangle& t : in) {
+    for (const auto& p : t) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+  }
+  // A closed surface in n cells per side keeps about 4 n² triangles: start above that, then coarsen.
+  int cells = std::max(2, static_cast<int>(std::ceil(std::sqrt(max_triangles / 2.0))));
+  std::vector<Triangle> out = Cluster(in, lo, hi, cells);
+  while (out.size() > max_triangles && cells > 2) {
+    cells = std::max(2, static_cast<int>(cells * 0.85));
+    out = Cluster(in, lo, hi, cells);
+  }
+  if (out.size() < 4) return stl;  // nothing left worth drawing: keep the original
+  return WriteTriangles(out);
+}
+
+}  // namespace manitour::sim
