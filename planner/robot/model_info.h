@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/robot/inertia.h"
 #include "planner/robot/robot_model.h"
 
 namespace manitour::robot {
@@ -60,6 +61,15 @@ struct ModelInfo {
   /// name → (joint name → value, m or rad); joints not named are 0.
   std::map<std::string, std::map<std::string, double>> named_poses;
   ToolInfo tool;  ///< issue 11: working point and length of the tool (the `tool:` block)
+
+  // ---- Vendor robot descriptions (issue 11, part 6): where meshes are, what to do with bad inertias.
+  /// `package_path`: folders searched first for the packages of `package://` URIs
+  /// (planner/robot/package_path.h); absolute (resolved against the YAML's folder). Default none.
+  std::vector<std::filesystem::path> package_path;
+  /// `inertia: repair | error`: what the URDF → MJCF conversion does with links whose mass or
+  /// inertia no rigid body has (inertia.h): repair them with one warning naming every such link, or
+  /// stop with one error naming all of them. Default repair.
+  InertiaPolicy inertia = InertiaPolicy::kRepair;
 };
 
 /// Reads a metadata YAML. @throws InputError naming the file, line and key when malformed.

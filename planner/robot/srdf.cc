@@ -1,14 +1,12 @@
-#include "sim/disabled_pairs.h"
+#include "planner/robot/srdf.h"
 
 #include <algorithm>
 #include <cctype>
 
 #include "planner/common/atomic_file.h"
 #include "planner/common/error.h"
-#include "planner/robot/model_info.h"
 
-namespace manitour::sim {
-
+namespace manitour::robot {
 namespace {
 
 // Value of attribute `name="…"` in an element's attribute text, or false when absent.
@@ -30,9 +28,12 @@ bool Attribute(const std::string& attributes, const std::string& name, std::stri
   return false;
 }
 
-std::vector<LinkPair> ParseSrdf(const std::string& text, const std::string& source) {
+}  // namespace
+
+std::vector<DisabledCollision> ParseSrdfDisabledCollisions(const std::string& text,
+                                                           const std::string& source) {
   // No std::regex here: GCC 12 warns inside <regex> under the sanitizer build.
-  std::vector<LinkPair> pairs;
+  std::vector<DisabledCollision> pairs;
   const std::string tag = "<disable_collisions";
   for (size_t at = text.find(tag); at != std::string::npos; at = text.find(tag, at + 1)) {
     const size_t close = text.find('>', at);
@@ -41,35 +42,27 @@ std::vector<LinkPair> ParseSrdf(const std::string& text, const std::string& sour
       throw InputError(AtLine(source, line, "unterminated disable_collisions element"));
     }
     const std::string attributes = text.substr(at + tag.size(), close - at - tag.size());
-    std::string a, b;
-    if (!Attribute(attributes, "link1", &a) || !Attribute(attributes, "link2", &b)) {
+    DisabledCollision pair;
+    if (!Attribute(attributes, "link1", &pair.link_a) || !Attribute(attributes, "link2", &pair.link_b)) {
       throw InputError(AtLine(source, line,
                               "disable_collisions needs attributes link1 and link2, found '" +
                                   attributes + "'"));
     }
-    pairs.emplace_back(a, b);
+    Attribute(attributes, "reason", &pair.reason);
+    std::transform(pair.reason.begin(), pair.reason.end(), pair.reason.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    pairs.push_back(pair);
   }
   return pairs;
 }
 
-// The YAML form is read by the robot model's strict reader (unknown keys, malformed pairs and
-// unknown reasons are errors naming the file, line and field).
-std::vector<LinkPair> ParseYaml(const std::string& text, const std::string& source) {
-  std::vector<LinkPair> pairs;
-  for (const auto& p : robot::ParseDisabledCollisions(text, source)) pairs.emplace_back(p.link_a, p.link_b);
-  return pairs;
-}
-
-}  // namespace
-
-std::vector<LinkPair> ParseDisabledPairs(const std::string& text, const std::string& source) {
+std::vector<DisabledCollision> ReadDisabledCollisions(const std::filesystem::path& path) {
+  const std::string text = ReadFile(path);
   const auto first = text.find_first_not_of(" \t\r\n");
-  if (first != std::string::npos && text[first] == '<') return ParseSrdf(text, source);
-  return ParseYaml(text, source);
+  if (first != std::string::npos && text[first] == '<') {
+    return ParseSrdfDisabledCollisions(text, path.string());
+  }
+  return LoadDisabledCollisions(path);
 }
 
-std::vector<LinkPair> ReadDisabledPairs(const std::string& path) {
-  return ParseDisabledPairs(ReadFile(path), path);
-}
-
-}  // namespace manitour::sim
+}  // namespace manitour::robot
