@@ -26,6 +26,7 @@ import itertools
 import json
 import logging
 import os
+import socket
 import sys
 import time
 import traceback
@@ -38,7 +39,7 @@ COLUMNS = [
     "base_stops", "tour_cost_s", "tour_optimal", "motion_time_s", "motion_failures",
     "plan_time_s", "plan_wall_s",
     "collisions", "tasks_reached", "predicted_time_s", "measured_time_s", "max_pose_error_m",
-    "replay_wall_s", "execution_time_s", "plan_digest", "dir",
+    "replay_wall_s", "execution_time_s", "plan_digest", "worker", "task_wall_s", "dir",
 ]
 
 
@@ -167,6 +168,8 @@ def run_task(task: dict) -> dict:
         row["skipped"] = True
         return row
     row = _row(task)
+    row["worker"] = f"{socket.gethostname()}:{os.getpid()}"
+    t_start = time.perf_counter()
     try:
         import manitour
         d.mkdir(parents=True, exist_ok=True)
@@ -195,6 +198,7 @@ def run_task(task: dict) -> dict:
                        max_pose_error_m=r.max_pose_error_m, replay_wall_s=r.wall_s,
                        execution_time_s=r.measured_time_s)
         row["status"] = "ok"
+        row["task_wall_s"] = time.perf_counter() - t_start
         _write_atomic(done, json.dumps(row, indent=1) + "\n")
         if (d / "error.json").exists():
             (d / "error.json").unlink()
