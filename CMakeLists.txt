@@ -4,6 +4,7 @@ project(manitour VERSION 0.1.0 LANGUAGES C CXX)
 # ---- Options -------------------------------------------------------------------------------------
 option(MANITOUR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MANITOUR_WERROR "Treat warnings as errors" ON)
+option(MANITOUR_FUZZ "Build only the libFuzzer targets of tests/fuzz (clang; `make fuzz`)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -57,6 +58,11 @@ add_library(manitour_kdl INTERFACE)
 target_include_directories(manitour_kdl SYSTEM INTERFACE ${orocos_kdl_INCLUDE_DIRS})
 target_link_libraries(manitour_kdl INTERFACE ${orocos_kdl_LIBRARIES})
 
+if(MANITOUR_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
+
 # ---- Modules ---------------------------------------------------------------------------------------
 # Every folder is one static library built from its *.cc files, so that adding a file needs no edit
 # here. A folder without sources yet is an INTERFACE library.
@@ -64,13 +70,17 @@ set(MANITOUR_MODULES "")
 function(manitour_module name dir)
   cmake_parse_arguments(M "" "" "DEPS" ${ARGN})
   file(GLOB srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/${dir}/*.cc)
+  # Headers: "planner/plan/planner.h" from the source root (installed under include/manitour/) and
+  # <manitour/manitour.h> from include/ (installed under include/).
+  set(include_dirs $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                   $<INSTALL_INTERFACE:include/manitour> $<INSTALL_INTERFACE:include>)
   if(srcs)
     add_library(manitour_${name} STATIC ${srcs})
-    target_include_directories(manitour_${name} PUBLIC ${PROJECT_SOURCE_DIR})
+    target_include_directories(manitour_${name} PUBLIC ${include_dirs})
     target_link_libraries(manitour_${name} PUBLIC ${M_DEPS})
   else()
     add_library(manitour_${name} INTERFACE)
-    target_include_directories(manitour_${name} INTERFACE ${PROJECT_SOURCE_DIR})
+    target_include_directories(manitour_${name} INTERFACE ${include_dirs})
     target_link_libraries(manitour_${name} INTERFACE ${M_DEPS})
   endif()
   set(MANITOUR_MODULES ${MANITOUR_MODULES} manitour_${name} PARENT_SCOPE)
@@ -95,11 +105,35 @@ target_link_libraries(manitour_planner INTERFACE manitour_plan manitour_report)
 manitour_module(sim     sim             DEPS manitour_planner mujoco::mujoco PkgConfig::OSMESA assimp::assimp
                                              urdfdom::urdfdom_model)
 
+# The whole library (planner + simulator), as installed: manitour::manitour.
+add_library(manitour_library INTERFACE)
+set_target_properties(manitour_library PROPERTIES EXPORT_NAME manitour)
+target_link_libraries(manitour_library INTERFACE manitour_sim manitour_planner)
+add_library(manitour::manitour ALIAS manitour_library)
+
+# ---- Install: headers, static libraries and a CMake package (find_package(manitour)) -----------
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS ${MANITOUR_MODULES} manitour_planner manitour_library manitour_ompl
+        EXPORT manitourTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY planner sim DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/manitour
+        FILES_MATCHING PATTERN "*.h")
+install(DIRECTORY include/manitour DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
+install(EXPORT manitourTargets NAMESPACE manitour:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/manitour)
+configure_package_config_file(cmake/manitourConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/manitourConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/manitour)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/manitourConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/manitourConfig.cmake ${PROJECT_BINARY_DIR}/manitourConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/manitour)
+
 # ---- The manitour command ----------------------------------------------------------------------------
 file(GLOB tool_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tools/*.cc)
 add_executable(manitour ${tool_srcs})
 target_link_libraries(manitour PRIVATE manitour_sim manitour_planner manitour_kdl CLI11::CLI11)
 target_compile_definitions(manitour PRIVATE MANITOUR_VERSION="${PROJECT_VERSION}")
+install(TARGETS manitour RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # ---- Tests ---------------------------------------------------------------------------------------------
 # tests/planner/<module>/*_test.cc link that module; tests/sim/*_test.cc link the sim library; any
@@ -131,6 +165,12 @@ foreach(src ${test_srcs})
                        DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
 endforeach()
 
+# The installed package, used by a consumer project of its own (tests/install/): installs into the
+# build tree, configures and builds the consumer against it, plans the pylon with it.
+add_test(NAME InstallTest.ConsumerPlansThePylon
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DCXX_COMPILER=${CMAKE_CXX_COMPILER} -P ${PROJECT_SOURCE_DIR}/tests/install/run.cmake)
+set_tests_properties(InstallTest.ConsumerPlansThePylon PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
 # ---- Python module and its tests (python/, tests/python/, examples/) ---------------------------------
 # Not with the sanitizers: an instrumented extension cannot load into the uninstrumented python3.
 option(MANITOUR_PYTHON "Build the manitour Python module (pybind11) and its pytest suite" ON)

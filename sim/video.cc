@@ -2,7 +2,9 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <cmath>
 #include <condition_variable>
 #include <csignal>
@@ -25,6 +27,21 @@ std::string SafeName(const std::string& name) {
   std::string out;
   for (char c : name) out += (std::isalnum(static_cast<unsigned char>(c)) || c == '-') ? c : '_';
   return out.empty() ? "task" : out;
+}
+
+// True if `program` is an executable file in a folder of PATH.
+bool OnPath(const std::string& program) {
+  const char* path = std::getenv("PATH");
+  std::string dirs = path ? path : "";
+  size_t start = 0;
+  while (start <= dirs.size()) {
+    const size_t end = std::min(dirs.find(':', start), dirs.size());
+    const std::string dir = dirs.substr(start, end - start);
+    const std::string candidate = (dir.empty() ? "." : dir) + "/" + program;
+    if (::access(candidate.c_str(), X_OK) == 0) return true;
+    start = end + 1;
+  }
+  return false;
 }
 
 std::string Quote(const std::string& s) {
@@ -133,6 +150,23 @@ class VideoRecorder::FramePipe {
   std::thread writer_;
 };
 
+namespace {
+// The key frames' camera: looks at the tool from 1.4 m, from behind the robot and 35° to its side
+// (so the arm does not hide the tool), 25° from above. The tool is at the image centre.
+CameraView ToolView(const Scene& scene, const mjData& d, const CameraView& fallback) {
+  const int s = scene.tool_site(), root = scene.robot_root_body();
+  if (s < 0 || root < 0) return fallback;
+  const Eigen::Vector3d tool(d.site_xpos[3 * s], d.site_xpos[3 * s + 1], d.site_xpos[3 * s + 2]);
+  const Eigen::Vector2d dir(tool.x() - d.xpos[3 * root], tool.y() - d.xpos[3 * root + 1]);
+  CameraView v;
+  v.lookat = tool;
+  v.distance_m = 1.4;
+  v.azimuth_deg = std::atan2(dir.y(), dir.x()) * 180.0 / M_PI + 35.0;
+  v.elevation_deg = -25.0;
+  return v;
+}
+}  // namespace
+
 VideoRecorder::VideoRecorder(const Scene& scene, const VideoOptions& options)
     : scene_(scene),
       options_(Validated(options)),
@@ -140,6 +174,10 @@ VideoRecorder::VideoRecorder(const Scene& scene, const VideoOptions& options)
       overview_(OverviewCamera(scene)) {
   if (!options.keyframe_dir.empty()) fs::create_directories(options.keyframe_dir);
   if (!options.mp4_path.empty()) {
+    if (!OnPath("ffmpeg")) {
+      throw InputError(options.mp4_path + ": cannot write the video: ffmpeg is not on PATH (Debian "
+                       "package ffmpeg)");
+    }
     const fs::path out(options.mp4_path);
     if (out.has_parent_path()) fs::create_directories(out.parent_path());
     tmp_path_ = options.mp4_path + ".tmp." + std::to_string(::getpid()) + ".mp4";
@@ -199,7 +237,7 @@ void VideoRecorder::OnStep(const mjModel& m, const mjData& d, int leg, double t_
       std::snprintf(index, sizeof(index), "%03d", tasks_);
       const std::string name = "task_" + std::string(index) + "_" + SafeName(task_done) + ".png";
       const std::string path = (fs::path(options_.keyframe_dir) / name).string();
-      renderer_.RenderPng(data, ViewFor(d), path);
+      renderer_.RenderPng(data, ToolView(scene_, d, overview_), path);
       keyframes_.push_back(path);
     }
     ++tasks_;

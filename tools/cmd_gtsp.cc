@@ -1,9 +1,11 @@
 // `manitour gtsp solve` and `manitour gtsp export-atsp`: the GTSP solver on GTSP-LIB files.
+#include <cmath>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "planner/common/atomic_file.h"
 #include "planner/common/error.h"
+#include "planner/common/stop_condition.h"
 #include "planner/gtsp/gtsplib.h"
 #include "planner/gtsp/solver.h"
 #include "planner/gtsp/transform.h"
@@ -48,18 +50,29 @@ int RunGtspSolve(int argc, char** argv) {
   ParseArgs(app, argc, argv);
 
   gtsp::SolverOptions options = gtsp::SolverOptions::Preset(mode, "--mode");
-  if (removal >= 0.0) options.max_removal_fraction = removal;
+  // Given flags are taken as they are (NaN included) and checked by name; absent ones keep the preset.
+  if (app.count("--max-removal") > 0) {
+    if (!(removal > 0.0 && removal <= 1.0)) {
+      throw InputError("--max-removal: expected a fraction in (0, 1], found " + std::to_string(removal));
+    }
+    options.max_removal_fraction = removal;
+  }
   if (neighbors >= 0) options.neighbors = neighbors;
   if (population != -1) options.population_size = population;
   if (child_iterations != -1) options.child_iterations = child_iterations;
   if (restart >= 0) options.restart_iterations = restart;
-  if (threshold >= 0.0) options.initial_threshold = threshold;
+  if (app.count("--threshold") > 0) {
+    if (!(threshold >= 0.0 && threshold < 1.0)) {
+      throw InputError("--threshold: expected a fraction in [0, 1), found " + std::to_string(threshold));
+    }
+    options.initial_threshold = threshold;
+  }
   options.time_limit_s = time_limit_s;
   options.seed = seed;
   options.max_iterations = max_iterations;
   options.target_cost = target;
   options.num_threads = threads;
-  if (time_limit_s < 0.0)
+  if (!(time_limit_s >= 0.0) || !std::isfinite(time_limit_s))
     throw InputError("--time-limit: expected seconds >= 0, found " + std::to_string(time_limit_s));
   const gtsp::Instance instance = gtsp::ReadGtspLib(file);
   gtsp::Tour warm;
@@ -68,7 +81,10 @@ int RunGtspSolve(int argc, char** argv) {
     const std::string why = gtsp::TourProblem(instance, warm);
     if (!why.empty()) throw InputError(warm_path + ": not a tour of " + file + ": " + why);
   }
-  const gtsp::SolveResult r = gtsp::Solve(instance, options, warm_path.empty() ? nullptr : &warm);
+  // Ctrl-C (SIGINT) or SIGTERM ends the search with the best tour so far; a second one kills.
+  InstallInterruptHandler();
+  const gtsp::SolveResult r = gtsp::Solve(instance, options, warm_path.empty() ? nullptr : &warm,
+                                          StopCondition::OnInterrupt());
   if (!tour_out.empty()) {
     std::string text = "NAME : " + instance.name +
                        ".tour\nTYPE : TOUR\nDIMENSION : " + std::to_string(r.tour.size()) +
@@ -90,6 +106,8 @@ int RunGtspSolve(int argc, char** argv) {
     j["iterations"] = r.iterations;
     j["initial_cost"] = r.initial_cost;
     j["stop"] = gtsp::ToString(r.stop);
+    j["interrupted"] = r.stop == gtsp::StopReason::kInterrupted;
+    j["hit_time_limit"] = r.hit_time_limit;
     j["symmetric"] = instance.symmetric();
     std::cout << j.dump() << "\n";
   } else {
@@ -97,9 +115,12 @@ int RunGtspSolve(int argc, char** argv) {
               << instance.num_vertices() << " vertices\ncost " << r.cost << " (first tour "
               << r.initial_cost << ") after " << r.iterations << " iterations in " << r.time_s
               << " s (best at " << r.best_time_s << " s), stop: " << gtsp::ToString(r.stop)
-              << "\ntour:";
+              << (r.hit_time_limit ? " (the time cap was hit)" : "") << "\ntour:";
     for (int v : one_based) std::cout << " " << v;
     std::cout << "\n";
+    if (r.stop == gtsp::StopReason::kInterrupted) {
+      std::cout << "interrupted: the best tour found before the signal\n";
+    }
   }
   return 0;
 }

@@ -8,11 +8,16 @@ packages=(
   libmujoco-dev libeigen3-dev liburdfdom-dev libassimp-dev libompl-dev libosmesa6-dev ffmpeg
   libqhull-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev libyaml-cpp-dev libcli11-dev
-  libfmt-dev libtbb-dev liborocos-kdl-dev
+  libfmt-dev libtbb-dev liborocos-kdl-dev clang-format
+  libjs-three chromium nodejs  # the report's 3D view (three.js inlined) and its browser tests
   # The Python module (python/), its tests and the Dask sweep, for Debian's /usr/bin/python3.
   python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest python3-distributed
   python3-matplotlib
 )
+# `install_deps.sh fuzz`: also clang and libFuzzer for the MANITOUR_FUZZ build (`make fuzz`).
+if [ "${1:-}" = "fuzz" ]; then
+  packages+=(clang libclang-rt-14-dev)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

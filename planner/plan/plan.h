@@ -70,6 +70,12 @@ struct PlanStats {
   int motion_feedback_rounds = 0;
   int motion_feedback_arcs = 0;
   std::map<std::string, double> time_s;  ///< per stage ("clustering", "bases", …) and "total"
+  /// A GTSP solve stopped on its time cap (PlannerOptions::gtsp.time_limit_s) instead of its
+  /// iteration budget: the tour then depends on the machine's speed.
+  bool gtsp_hit_time_limit = false;
+  /// The caller's stop condition fired (PlanControl::stop) in stage `interrupted_in`.
+  bool interrupted = false;
+  std::string interrupted_in;
 };
 
 struct Plan {
@@ -91,6 +97,9 @@ struct Plan {
   std::vector<motion::LegFailure> motion_failures;
   double standoff_m = 0.05;
   PlanStats stats;
+
+  /// False when planning stopped before it had a tour (PlanControl::stop): nothing to replay.
+  bool complete() const { return !tour.empty(); }
 };
 
 }  // namespace manitour::plan
