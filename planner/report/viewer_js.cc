@@ -17,6 +17,7 @@ const char* const kViewerJs = R"JS(
     m.style.display = 'block';
     holder.style.display = 'none';
     ui.style.display = 'none';
+    document.getElementById('viewer-help').style.display = 'none';
     V.ready = true;
   }
   if (typeof THREE === 'undefined') {

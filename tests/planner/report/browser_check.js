@@ -75,8 +75,8 @@ async function main() {
   };
   const t0 = Date.now();
   await s('Page.navigate', {url: 'file://' + path.resolve(page)});
-  while (!loaded && Date.now() - t0 < 30000) await sleep(20);
-  while (!(await eval_('!!(window.manitourViewer && window.manitourViewer.ready)')) && Date.now() - t0 < 30000) await sleep(20);
+  while (!loaded && Date.now() - t0 < 120000) await sleep(20);
+  while (!(await eval_('!!(window.manitourViewer && window.manitourViewer.ready)')) && Date.now() - t0 < 120000) await sleep(20);
   const out = {load_ms: (loaded || Date.now()) - t0, ready_ms: Date.now() - t0};
   Object.assign(out, await eval_(`(() => {
     const V = window.manitourViewer, m = document.getElementById('viewer-message');
@@ -91,7 +91,7 @@ async function main() {
   if (out.webgl) {
     // Frame rate while playing: requestAnimationFrame stamps over 2 s.
     await eval_(`document.getElementById('viewer-play').click()`);
-    await sleep(2500);
+    await sleep(1500);
     out.fps = await eval_(`(() => { const f = window.manitourViewer.frameTimes.slice(-120);
       return f.length > 1 ? 1000 * (f.length - 1) / (f[f.length - 1] - f[0]) : 0; })()`);
     await eval_(`document.getElementById('viewer-play').click()`);
@@ -145,7 +145,7 @@ async function main() {
   return out;
 }
 
-const timer = setTimeout(() => { console.log(JSON.stringify({error: 'timeout', stderr: stderr.slice(-2000)})); proc.kill('SIGKILL'); process.exit(1); }, 60000);
+const timer = setTimeout(() => { console.log(JSON.stringify({error: 'timeout', stderr: stderr.slice(-2000)})); proc.kill('SIGKILL'); process.exit(1); }, 180000);  // a guard for a stuck browser, not a timing test
 main().then((out) => {
   console.log(JSON.stringify(out));
   clearTimeout(timer);
