@@ -35,7 +35,7 @@ struct SolverOptions {
   int64_t max_iterations = 0;
   /// Used when max_iterations == 0: iteration limit = this × clusters (at least 1000), ≥ 0;
   /// 0 = no iteration limit (then the acceptance schedule follows the clock). Default 0
-  /// (Reproducible(): 60).
+  /// (Reproducible(): 25).
   double iterations_per_cluster = 0.0;
   /// Stop after this many consecutive iterations without a new best, ≥ 0; 0 means
   /// `stagnation_per_cluster` decides. Default 0.
@@ -75,9 +75,9 @@ struct SolverOptions {
   static SolverOptions Fast();
   static SolverOptions Default();
   static SolverOptions Slow();
-  /// Clock-independent budgets for plans: 60 iterations per cluster, a stagnation stop after
-  /// 6 × clusters iterations without a new best, and the time cap (0.1 s × clusters) only as a
-  /// safety net.
+  /// Clock-independent budgets for plans: 25 iterations per cluster (about what 0.02 s × clusters
+  /// buys on 2 busy cores at 235–1183 clusters), a stagnation stop after 5 × clusters iterations
+  /// without a new best, and the time cap (0.1 s × clusters) only as a safety net.
   static SolverOptions Reproducible();
   /// "fast" | "default" | "slow" | "reproducible". @throws InputError naming `field` for another
   /// name.

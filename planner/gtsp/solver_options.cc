@@ -24,8 +24,8 @@ SolverOptions SolverOptions::Slow() {
 SolverOptions SolverOptions::Reproducible() {
   SolverOptions o;
   o.time_per_cluster_s = 0.1;
-  o.iterations_per_cluster = 60.0;
-  o.stagnation_per_cluster = 6.0;
+  o.iterations_per_cluster = 25.0;
+  o.stagnation_per_cluster = 5.0;
   return o;
 }
 
