@@ -107,7 +107,7 @@ TEST(PipelineTest, ValidateMetricReplaysPairsAndWritesPlotAndCalibration) {
   EXPECT_EQ(v["pairs"].get<int>() + v["skipped"].get<int>(), 8);
   EXPECT_GE(v["pairs"].get<int>(), 6);
   EXPECT_GE(v["base_change_pairs"].get<int>(), 1);
-  for (const char* k : {"spearman", "pearson"}) {
+  for (const char* k : {"spearman", "spearman_same_base", "spearman_base_change", "pearson"}) {
     EXPECT_GE(v[k].get<double>(), -1.0);
     EXPECT_LE(v[k].get<double>(), 1.0);
   }
