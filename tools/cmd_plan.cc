@@ -5,6 +5,7 @@
 
 #include "planner/common/error.h"
 #include "planner/common/progress.h"
+#include "planner/plan/diagnosis.h"
 #include "planner/plan/plan_io.h"
 #include "planner/plan/planner.h"
 #include "sim/scene_setup.h"
@@ -82,6 +83,7 @@ int RunPlan(int argc, char** argv) {
   const plan::Plan p = PlanScene(setup, scene_file, options);
   const std::string out = out_dir + "/plan.json";
   plan::WritePlan(out, p);
+  plan::PrintUnreachedSummary(p, setup.scene.tool.standoff_m);  // issue 11: shared causes, on stderr
   if (json) {
     nlohmann::json j = plan::PlanSummaryJson(p);
     j["plan"] = out;

@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "planner/common/collision_checker.h"
 
@@ -100,6 +102,13 @@ struct IkResult {
   int iterations = 0;               ///< total over attempts
   int attempts = 0;
   CollisionPair collision;          ///< last rejected pair (kInCollision)
+  /// Diagnostics (issue 11): every converged attempt the collision checker rejected, counted by
+  /// pair in the order first seen, and the last configuration so rejected (empty if none).
+  std::vector<std::pair<CollisionPair, int>> rejected;
+  Eigen::VectorXd q_rejected;
+  /// kAtLimits and kNotConverged: q index of a chain joint (not the base) at a limit in the best
+  /// attempt, -1 if none.
+  int pinned_joint = -1;
 
   bool ok() const { return status == IkStatus::kConverged; }
 };

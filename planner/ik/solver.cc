@@ -85,6 +85,18 @@ double RandomIn(double lo, double hi, std::mt19937_64& rng) {
   return std::uniform_real_distribution<double>(lo, hi)(rng);
 }
 
+// Adds one rejection of `pair` to the counts (either order of the two bodies is the same pair).
+void CountRejected(const CollisionPair& pair, std::vector<std::pair<CollisionPair, int>>* counts) {
+  for (auto& [p, n] : *counts) {
+    if ((p.body_a == pair.body_a && p.body_b == pair.body_b) ||
+        (p.body_a == pair.body_b && p.body_b == pair.body_a)) {
+      ++n;
+      return;
+    }
+  }
+  counts->emplace_back(pair, 1);
+}
+
 }  // namespace
 
 struct Solver::Attempt {
@@ -93,6 +105,7 @@ struct Solver::Attempt {
   double rot_err = kInf;
   bool converged = false;
   bool pinned = false;
+  int pinned_joint = -1;  // first chain joint (not the base) at a limit
 };
 
 Solver::Solver(const robot::RobotModel& model, const IkOptions& options)
@@ -212,7 +225,10 @@ bool Solver::Iterate(const Target& target, const BaseRegion* region, Eigen::Ref<
   }
   attempt->pinned = false;
   for (int j = first; j < n; ++j) {
-    if (u[j] <= lo_u_[j] + 1e-9 || u[j] >= hi_u_[j] - 1e-9) attempt->pinned = true;
+    if (u[j] <= lo_u_[j] + 1e-9 || u[j] >= hi_u_[j] - 1e-9) {
+      attempt->pinned = true;
+      if (j >= nb && attempt->pinned_joint < 0) attempt->pinned_joint = j;
+    }
   }
   return false;
 }
@@ -277,6 +293,8 @@ IkResult Solver::Run(const Target& target, const Eigen::Vector3d& base, const Ba
       if (options_.collision_checker != nullptr && !options_.collision_checker->IsFree(q, &pair)) {
         any_collision = true;
         result.collision = pair;
+        CountRejected(pair, &result.rejected);
+        result.q_rejected = q;
         continue;
       }
       IkResult found = result;
@@ -301,6 +319,7 @@ IkResult Solver::Run(const Target& target, const Eigen::Vector3d& base, const Ba
     if (score < best_score) {
       best_score = score;
       best_pinned = attempt.pinned;
+      result.pinned_joint = attempt.pinned_joint;
       result.q = q;
       result.position_error_m = attempt.pos_err;
       result.rotation_error_rad = attempt.rot_err;
@@ -335,10 +354,12 @@ IkResult Solver::SolveWholeBody(const Target& target, const BaseRegion& region, 
 }
 
 std::vector<IkResult> Solver::SolveMany(const Target& target, const Eigen::Vector3d& base,
-                                        const BaseRegion* region, int count, std::mt19937_64& rng) {
+                                        const BaseRegion* region, int count, std::mt19937_64& rng,
+                                        IkResult* failure) {
   std::vector<IkResult> many;
   if (count <= 0) return many;
-  Run(target, base, region, nullptr, count, &many, rng);
+  IkResult last = Run(target, base, region, nullptr, count, &many, rng);
+  if (many.empty() && failure != nullptr) *failure = std::move(last);
   return many;
 }
 
@@ -372,8 +393,10 @@ std::vector<std::vector<IkResult>> SolveBatch(const robot::RobotModel& model, co
                           std::mt19937_64 rng(DeriveSeed(seed, static_cast<uint64_t>(i)));
                           const BaseRegion* region = query.whole_body ? &query.region : nullptr;
                           if (query.num_solutions > 1) {
+                            IkResult failure;
                             results[i] = solver.SolveMany(query.target, query.base, region,
-                                                          query.num_solutions, rng);
+                                                          query.num_solutions, rng, &failure);
+                            if (results[i].empty()) results[i].push_back(std::move(failure));
                           } else if (region != nullptr) {
                             results[i] = {solver.SolveWholeBody(query.target, *region, rng)};
                           } else {

@@ -42,9 +42,11 @@ class Solver {
 
   /// Up to `count` converged (and collision-free when checking) solutions that are distinct
   /// (options.distinct_threshold), spending at most options.max_attempts attempts in total. Empty
-  /// when none. `region` null = fixed base at `base`.
+  /// when none; then `failure`, when not null, receives the failed result (status, best attempt,
+  /// rejected collisions). `region` null = fixed base at `base`.
   std::vector<IkResult> SolveMany(const Target& target, const Eigen::Vector3d& base,
-                                  const BaseRegion* region, int count, std::mt19937_64& rng);
+                                  const BaseRegion* region, int count, std::mt19937_64& rng,
+                                  IkResult* failure = nullptr);
 
  private:
   struct Attempt;
@@ -75,7 +77,8 @@ struct IkQuery {
 /// Solves every query in parallel (TBB, `num_threads` workers, 0 = all cores). Query i uses an
 /// std::mt19937_64 seeded with DeriveSeed(seed, i), so the results do not depend on the thread
 /// count. Returns, per query, the solutions found: for num_solutions == 1 exactly one IkResult (check
-/// its status); for more, the distinct converged solutions (possibly none).
+/// its status); for more, the distinct converged solutions, or, when there is none, one IkResult
+/// with the failure (check ok()).
 std::vector<std::vector<IkResult>> SolveBatch(const robot::RobotModel& model, const IkOptions& options,
                                               const std::vector<IkQuery>& queries, uint64_t seed,
                                               int num_threads = 0);

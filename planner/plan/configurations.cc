@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include "planner/common/demand.h"
 #include "planner/common/progress.h"
 #include "planner/common/random.h"
+#include "planner/plan/diagnosis.h"
 #include "planner/ik/solver.h"
 #include "planner/robot/kinematics.h"
 
@@ -43,10 +45,15 @@ struct Generator {
   const ConfigGenOptions& opt;
   ConfigGenResult result;
   std::vector<bool> reached;
-  std::vector<bool> collided;  // some IK solution existed but collided
-  std::vector<CollisionPair> collided_pair;
+  std::vector<TaskEvidence> evidence;  // what each task's IK ran into (diagnosis.h)
   double reach_bound = 0;
   Eigen::Vector3d p_B_first = Eigen::Vector3d::Zero();  // first arm joint origin in the base frame
+
+  // Distance from the first arm joint of a robot whose base is at `base` (x, y, yaw) to the goal.
+  double FirstJointDistance(const Eigen::Vector3d& base, const ik::Target& target) const {
+    const Eigen::Vector3d p_first = robot::BasePose(base.x(), base.y(), base.z()) * p_B_first;
+    return (target.Goal().translation() - p_first).norm();
+  }
 
   ik::Target TargetOf(const tasks::Task& t) const {
     return opt.target_kind == ik::TargetKind::kAxis ? ik::Target::Axis(t.Pose(), opt.standoff_m)
@@ -78,7 +85,14 @@ struct Generator {
     std::vector<std::vector<int>> made(solutions.size());
     for (size_t i = 0; i < solutions.size(); ++i) {
       for (const auto& s : solutions[i]) {
-        if (!s.ok()) continue;
+        if (!s.ok()) {
+          // Whole-body IK around a real task (naive rounds) failed: evidence for that task.
+          if (!real.empty() && s.q.size() == model.num_q()) {
+            evidence[static_cast<size_t>(real[i])].AddFailure(
+                s, FirstJointDistance(s.q.head<3>(), queries[i].target));
+          }
+          continue;
+        }
         BaseCandidate b;
         b.pose = s.q.head<3>();
         b.round = round;
@@ -98,6 +112,7 @@ struct Generator {
     const auto t0 = Clock::now();
     std::vector<ik::IkQuery> queries;
     std::vector<std::pair<int, int>> pairs;  // (base, task)
+    std::vector<double> distances;           // first arm joint → goal, per query
     for (int b : bases) {
       const Eigen::Vector3d& pose = result.bases[static_cast<size_t>(b)].pose;
       const Eigen::Isometry3d X_WB = robot::BasePose(pose.x(), pose.y(), pose.z());
@@ -105,9 +120,12 @@ struct Generator {
       for (size_t t = 0; t < tasks.size(); ++t) {
         ik::IkQuery q;
         q.target = TargetOf(tasks[t]);
-        if ((q.target.Goal().translation() - p_first).norm() > reach_bound + opt.reach_slack_m) {
+        const double distance = (q.target.Goal().translation() - p_first).norm();
+        if (distance > reach_bound + opt.reach_slack_m) {
+          evidence[t].AddSkipped(distance);
           continue;  // out of reach whatever the joints do
         }
+        distances.push_back(distance);
         q.base = pose;
         q.num_solutions = opt.ik_branches;
         queries.push_back(q);
@@ -127,9 +145,8 @@ struct Generator {
         if (s.ok()) {
           result.configurations.push_back({s.q, t, b});
           reached[static_cast<size_t>(t)] = true;
-        } else if (s.status == ik::IkStatus::kInCollision) {
-          collided[static_cast<size_t>(t)] = true;
-          collided_pair[static_cast<size_t>(t)] = s.collision;
+        } else {
+          evidence[static_cast<size_t>(t)].AddFailure(s, distances[i]);
         }
       }
     }
@@ -214,6 +231,32 @@ struct Generator {
     Prune(groups);
   }
 
+  // The dominant cause of every task still unreached (diagnosis.h); for a collision with the world,
+  // the standoff at which the last rejected solution, backed off along the approach, is free.
+  void Diagnose() {
+    const auto t0 = Clock::now();
+    ClearanceChecker clearance(checker, opt.clearance_m);
+    for (int t : Remaining()) {
+      const TaskEvidence& e = evidence[static_cast<size_t>(t)];
+      UnreachedTask u = plan::Diagnose(t, e, model, reach_bound, opt.clearance_m);
+      if (u.cause == UnreachedCause::kPartCollision || u.cause == UnreachedCause::kObstacleCollision) {
+        const auto it = e.collisions.find(std::minmax(u.link, u.other));
+        if (it != e.collisions.end()) {
+          u.standoff_needed_m = ProbeStandoff(model, clearance, opt.fixed_base_ik,
+                                              TargetOf(tasks[static_cast<size_t>(t)]), it->second.q_last);
+        }
+        if (std::isfinite(u.standoff_needed_m)) {
+          char buf[96];
+          std::snprintf(buf, sizeof buf, "; backed off, free with the tool frame %.2f m from the task",
+                        u.standoff_needed_m);
+          u.reason += buf;
+        }
+      }
+      result.unreached.push_back(std::move(u));
+    }
+    if (!result.unreached.empty()) result.time_s["diagnosis"] += Since(t0);
+  }
+
   void NaiveRound(int round, const std::vector<int>& subset) {
     std::vector<tasks::Task> targets;
     for (int t : subset) targets.push_back(tasks[static_cast<size_t>(t)]);
@@ -240,10 +283,9 @@ ConfigGenResult GenerateConfigurations(const robot::RobotModel& model,
                                        const std::vector<tasks::Task>& tasks,
                                        const surface::Bvh* part, const ConfigGenOptions& options) {
   MANITOUR_DEMAND(options.n_config >= 1 && options.ik_branches >= 1);
-  Generator g{model, checker, tasks, part, options, {}, {}, {}, {}, 0, Eigen::Vector3d::Zero()};
+  Generator g{model, checker, tasks, part, options, {}, {}, {}, 0, Eigen::Vector3d::Zero()};
   g.reached.assign(tasks.size(), false);
-  g.collided.assign(tasks.size(), false);
-  g.collided_pair.assign(tasks.size(), {});
+  g.evidence.assign(tasks.size(), {});
   g.reach_bound = ReachBound(model);
   // Origin of the first arm joint in the base frame (at q = 0 of the base joints).
   const auto& joints = model.joints();
@@ -269,13 +311,7 @@ ConfigGenResult GenerateConfigurations(const robot::RobotModel& model,
     g.result.rounds = 3;
   }
   progress.Update(3);
-  for (int t : g.Remaining()) {
-    const auto& pair = g.collided_pair[static_cast<size_t>(t)];
-    g.result.unreached.push_back(
-        {t, g.collided[static_cast<size_t>(t)]
-                ? "reachable only in collision (" + pair.body_a + " with " + pair.body_b + ")"
-                : "out of reach from every base candidate"});
-  }
+  g.Diagnose();
   return std::move(g.result);
 }
 

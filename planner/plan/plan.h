@@ -4,6 +4,7 @@
 /// what `manitour replay` reads. Plain data; see plan_io.h for the JSON schema.
 
 #include <Eigen/Core>
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -40,10 +41,36 @@ struct Configuration {
   int base = -1;      ///< index into Plan::base_candidates; -1 for the start configuration
 };
 
-/// A task the plan does not cover, and why.
+/// The dominant reason why no configuration reaches a task, over every base candidate and IK attempt
+/// (issue 11; planner/plan/diagnosis.h). Collisions dominate (an IK solution existed), then joint
+/// limits (the best attempts came within 1 cm with a joint at its limit), then the reach.
+enum class UnreachedCause {
+  kOutOfReach,         ///< no IK solution: the goal is beyond the arm's reach (or its approach is)
+  kJointLimits,        ///< the best attempts were stopped by a joint limit (`link` names the joint)
+  kSelfCollision,      ///< every solution collides the robot with itself (`link` with `other`)
+  kPartCollision,      ///< solutions put the robot link `link` into the part (`other` = "part")
+  kObstacleCollision,  ///< solutions put `link` into an obstacle or the floor (`other`)
+};
+const char* ToString(UnreachedCause cause);
+/// @throws InputError naming `field` for an unknown name.
+UnreachedCause UnreachedCauseFromString(const std::string& name, const std::string& field);
+
+/// A task the plan does not cover, why, and the evidence.
 struct UnreachedTask {
   int task = -1;
-  std::string reason;  ///< "out of reach from every base candidate" or "reachable only in collision"
+  std::string reason;  ///< one line for people, with the evidence (e.g. the distances, the links)
+  UnreachedCause cause = UnreachedCause::kOutOfReach;
+  std::string link;    ///< collisions: the robot link; joint limits: the joint; else empty
+  std::string other;   ///< collisions: the other body (a robot link, "part", an obstacle, "floor")
+  int count = 0;       ///< collisions: rejected IK solutions with this pair; limits: solves pinned
+  int total = 0;       ///< collisions: rejected IK solutions of the task, any pair; else IK solves
+  /// Out of reach: distance (m) from the nearest base tried (its first arm joint) to the tool-frame
+  /// goal, and the arm's reach bound (m, ReachBound). NaN when not applicable.
+  double distance_m = std::numeric_limits<double>::quiet_NaN();
+  double reach_m = std::numeric_limits<double>::quiet_NaN();
+  /// A tool link in the part or an obstacle: the tool-frame standoff (m, as Plan::standoff_m) at
+  /// which the rejected solution, backed off along the approach, was free; NaN if none up to +0.3 m.
+  double standoff_needed_m = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// One step of the tour: the configuration performing a task (or the start, first and last).

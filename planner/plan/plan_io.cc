@@ -89,13 +89,26 @@ struct Reader {
   }
 };
 
+// An unreached task with its diagnosis (issue 11): NaN and empty evidence fields are left out.
+json UnreachedJson(const Plan& plan, const UnreachedTask& u) {
+  json j = {{"task", plan.tasks.at(static_cast<size_t>(u.task)).name},
+            {"reason", u.reason},
+            {"cause", ToString(u.cause)},
+            {"count", u.count},
+            {"total", u.total}};
+  if (!u.link.empty()) j["link"] = u.link;
+  if (!u.other.empty()) j["other"] = u.other;
+  if (std::isfinite(u.distance_m)) j["distance_m"] = u.distance_m;
+  if (std::isfinite(u.reach_m)) j["reach_m"] = u.reach_m;
+  if (std::isfinite(u.standoff_needed_m)) j["standoff_needed_m"] = u.standoff_needed_m;
+  return j;
+}
+
 }  // namespace
 
 json PlanSummaryJson(const Plan& plan) {
   json unreached = json::array();
-  for (const auto& u : plan.unreached) {
-    unreached.push_back({{"task", plan.tasks.at(static_cast<size_t>(u.task)).name}, {"reason", u.reason}});
-  }
+  for (const auto& u : plan.unreached) unreached.push_back(UnreachedJson(plan, u));
   return {{"method", ToString(plan.method)},
           {"tasks", plan.stats.tasks},
           {"fictitious_tasks", plan.stats.fictitious_tasks},
@@ -145,10 +158,7 @@ json PlanToJson(const Plan& plan) {
                          {"base_stop", s.base_stop},
                          {"predicted_cost_s", s.predicted_cost_s}});
   }
-  for (const auto& u : plan.unreached) {
-    j["unreached_tasks"].push_back(
-        {{"task", plan.tasks.at(static_cast<size_t>(u.task)).name}, {"reason", u.reason}});
-  }
+  for (const auto& u : plan.unreached) j["unreached_tasks"].push_back(UnreachedJson(plan, u));
   j["limits"] = {{"num_base_dofs", plan.limits.num_base_dofs},
                  {"lower", Vec(plan.limits.lower)},
                  {"upper", Vec(plan.limits.upper)},
@@ -236,7 +246,23 @@ Plan PlanFromJson(const json& j, const std::string& source) {
       if (p.tasks[i].name == name) index = static_cast<int>(i);
     }
     if (index < 0) throw InputError(source + ": unreached_tasks names unknown task '" + name + "'");
-    p.unreached.push_back({index, r.Get<std::string>(u, "reason", "unreached_tasks[].")});
+    UnreachedTask ut;
+    ut.task = index;
+    ut.reason = r.Get<std::string>(u, "reason", "unreached_tasks[].");
+    // The diagnosis (issue 11); plans written before it have only the reason.
+    if (u.contains("cause")) {
+      ut.cause = UnreachedCauseFromString(r.Get<std::string>(u, "cause", "unreached_tasks[]."),
+                                          source + ": unreached_tasks[].cause");
+    }
+    if (u.contains("link")) ut.link = r.Get<std::string>(u, "link", "unreached_tasks[].");
+    if (u.contains("other")) ut.other = r.Get<std::string>(u, "other", "unreached_tasks[].");
+    if (u.contains("count")) ut.count = r.Get<int>(u, "count", "unreached_tasks[].");
+    if (u.contains("total")) ut.total = r.Get<int>(u, "total", "unreached_tasks[].");
+    for (auto [key, field] : {std::pair<const char*, double*>{"distance_m", &ut.distance_m},
+                              {"reach_m", &ut.reach_m}, {"standoff_needed_m", &ut.standoff_needed_m}}) {
+      if (u.contains(key)) *field = r.Get<double>(u, key, "unreached_tasks[].");
+    }
+    p.unreached.push_back(ut);
   }
   const json& lim = r.At(j, "limits", "");
   p.limits.num_base_dofs = r.Get<int>(lim, "num_base_dofs", "limits.");

@@ -13,7 +13,9 @@
 ///   "base_candidates": [ {"pose": [x,y,yaw], "round", "fictitious", "task", "q": [n]} ],
 ///   "configurations": [ {"q": [n], "task", "base"} ],               // vertex 0 = start
 ///   "tour": [ {"vertex", "task", "base_stop", "predicted_cost_s"} ], // start … start
-///   "unreached_tasks": [ {"task": "<name>", "reason"} ],
+///   "unreached_tasks": [ {"task": "<name>", "reason", "cause": "part_collision", "count", "total",
+///                         "link"?, "other"?, "distance_m"?, "reach_m"?, "standoff_needed_m"?} ],
+///     (plan.h UnreachedTask; fields marked ? only when they apply)
 ///   "limits": {"num_base_dofs", "lower", "upper", "v_max", "a_max"},
 ///   "motion": {"dt_s", "margin_m", "base": {"v_lin_mps", "a_lin_mps2", "w_radps", "alpha_radps2"}},
 ///   "fold": [n],

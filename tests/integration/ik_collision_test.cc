@@ -127,7 +127,10 @@ TEST_F(IkCollisionTest, WholeBodyAndBatchSolutionsAreFree) {
   int found = 0;
   for (std::size_t i = 0; i < results.size(); ++i) {
     for (const IkResult& r : results[i]) {
-      ASSERT_TRUE(r.ok());
+      if (!r.ok()) {  // no solution: the one result is the failure, with its diagnostics
+        EXPECT_EQ(results[i].size(), 1u);
+        continue;
+      }
       ++found;
       EXPECT_TRUE(checker_->IsFree(r.q));
       EXPECT_TRUE(queries[i].region.Contains(r.q[0], r.q[1], r.q[2]));

@@ -148,6 +148,61 @@ TEST_F(TiagoIkTest, SolveManyReturnsDistinctSolutions) {
   }
 }
 
+// A real, if simple, world: a table top at height `top_m` that the tool frame must stay above.
+class TableTopChecker : public CollisionChecker {
+ public:
+  TableTopChecker(const RobotModel& model, double top_m) : model_(model), top_m_(top_m) {}
+  bool IsFree(const Eigen::Ref<const Eigen::VectorXd>& q, CollisionPair* pair) const override {
+    robot::KinematicsData data(model_);
+    const bool free = robot::ToolPose(model_, q, &data).translation().z() >= top_m_;
+    if (!free && pair != nullptr) *pair = {"table", model_.tool_frame()};
+    return free;
+  }
+
+ private:
+  const RobotModel& model_;
+  double top_m_;
+};
+
+TEST_F(TiagoIkTest, RejectedSolutionsAreCountedByPairWithTheLastConfiguration) {
+  // A target under the table top: every converged attempt is rejected.
+  std::mt19937_64 gen(21);
+  Eigen::VectorXd q = RandomArm(model_, Eigen::Vector3d::Zero(), gen);
+  robot::KinematicsData data(model_);
+  const double tool_z = robot::ToolPose(model_, q, &data).translation().z();
+  const TableTopChecker table(model_, tool_z + 0.3);
+  IkOptions options;
+  options.collision_checker = &table;
+  Solver dut(model_, options);
+  std::mt19937_64 rng(22);
+  const Target target = Target::Pose(robot::ToolPose(model_, q, &data));
+  const IkResult r = dut.SolveFixedBase(Eigen::Vector3d::Zero(), target, rng);
+  ASSERT_EQ(r.status, IkStatus::kInCollision);
+  ASSERT_EQ(r.rejected.size(), 1u);  // (tool_tip, table) and (table, tool_tip) are one pair
+  EXPECT_EQ(r.rejected[0].first.body_a, "table");
+  EXPECT_GE(r.rejected[0].second, 1);
+  EXPECT_LE(r.rejected[0].second, r.attempts);
+  ASSERT_EQ(r.q_rejected.size(), model_.num_q());
+  EXPECT_FALSE(table.IsFree(r.q_rejected, nullptr));
+  double pos = 0, rot = 0;
+  Residual(model_, r.q_rejected, target, &data, &pos, &rot);
+  EXPECT_LT(pos, 1e-6);
+
+  // SolveMany finds none and hands back the failure; a batch returns it as the query's one result.
+  std::mt19937_64 rng2(23);
+  IkResult failure;
+  EXPECT_TRUE(dut.SolveMany(target, Eigen::Vector3d::Zero(), nullptr, 3, rng2, &failure).empty());
+  EXPECT_EQ(failure.status, IkStatus::kInCollision);
+  EXPECT_FALSE(failure.rejected.empty());
+  IkQuery query;
+  query.target = target;
+  query.num_solutions = 3;
+  const auto batch = SolveBatch(model_, options, {query}, 5, 1);
+  ASSERT_EQ(batch.size(), 1u);
+  ASSERT_EQ(batch[0].size(), 1u);
+  EXPECT_EQ(batch[0][0].status, IkStatus::kInCollision);
+}
+
 TEST_F(TiagoIkTest, BatchResultsDoNotDependOnTheThreadCount) {
   std::mt19937_64 gen(11);
   std::vector<IkQuery> queries;
