@@ -6,6 +6,7 @@
 #include "planner/common/error.h"
 #include "planner/common/progress.h"
 #include "planner/common/stop_condition.h"
+#include "planner/plan/diagnosis.h"
 #include "planner/plan/plan_io.h"
 #include "planner/plan/planner.h"
 #include "sim/pipeline.h"
@@ -113,6 +114,7 @@ int RunPlan(int argc, char** argv) {
   }
   const std::string out = out_dir + "/plan.json";
   plan::WritePlan(out, p);
+  plan::PrintUnreachedSummary(p, setup.scene.tool.standoff_m);  // issue 11: shared causes, on stderr
   if (p.stats.interrupted) {
     std::fprintf(stderr, "manitour: interrupted during %s: wrote the best plan so far to %s\n",
                  p.stats.interrupted_in.c_str(), out.c_str());

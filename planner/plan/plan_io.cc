@@ -69,13 +69,26 @@ int ReadIndex(const internal::Field& f, size_t size, bool allow_none) {
   return static_cast<int>(f.Int(allow_none ? -1 : 0, static_cast<int64_t>(size) - 1));
 }
 
+// An unreached task with its diagnosis (issue 11): NaN and empty evidence fields are left out.
+json UnreachedJson(const Plan& plan, const UnreachedTask& u) {
+  json j = {{"task", plan.tasks.at(static_cast<size_t>(u.task)).name},
+            {"reason", u.reason},
+            {"cause", ToString(u.cause)},
+            {"count", u.count},
+            {"total", u.total}};
+  if (!u.link.empty()) j["link"] = u.link;
+  if (!u.other.empty()) j["other"] = u.other;
+  if (std::isfinite(u.distance_m)) j["distance_m"] = u.distance_m;
+  if (std::isfinite(u.reach_m)) j["reach_m"] = u.reach_m;
+  if (std::isfinite(u.standoff_needed_m)) j["standoff_needed_m"] = u.standoff_needed_m;
+  return j;
+}
+
 }  // namespace
 
 json PlanSummaryJson(const Plan& plan) {
   json unreached = json::array();
-  for (const auto& u : plan.unreached) {
-    unreached.push_back({{"task", plan.tasks.at(static_cast<size_t>(u.task)).name}, {"reason", u.reason}});
-  }
+  for (const auto& u : plan.unreached) unreached.push_back(UnreachedJson(plan, u));
   json j = {{"method", ToString(plan.method)},
           {"tasks", plan.stats.tasks},
           {"fictitious_tasks", plan.stats.fictitious_tasks},
@@ -132,10 +145,7 @@ json PlanToJson(const Plan& plan) {
                          {"base_stop", s.base_stop},
                          {"predicted_cost_s", s.predicted_cost_s}});
   }
-  for (const auto& u : plan.unreached) {
-    j["unreached_tasks"].push_back(
-        {{"task", plan.tasks.at(static_cast<size_t>(u.task)).name}, {"reason", u.reason}});
-  }
+  for (const auto& u : plan.unreached) j["unreached_tasks"].push_back(UnreachedJson(plan, u));
   j["limits"] = {{"num_base_dofs", plan.limits.num_base_dofs},
                  {"lower", Vec(plan.limits.lower)},
                  {"upper", Vec(plan.limits.upper)},
@@ -241,7 +251,22 @@ Plan PlanFromJson(const json& j, const std::string& source) {
       if (p.tasks[t].name == name) index = static_cast<int>(t);
     }
     if (index < 0) u.At("task").Fail("names unknown task '" + name + "'");
-    p.unreached.push_back({index, u.At("reason").String()});
+    UnreachedTask ut;
+    ut.task = index;
+    ut.reason = u.At("reason").String();
+    // The diagnosis (issue 11); plans written before it have only the reason.
+    if (u.Has("cause")) {
+      ut.cause = UnreachedCauseFromString(u.At("cause").String(), u.At("cause").path());
+    }
+    if (u.Has("link")) ut.link = u.At("link").String();
+    if (u.Has("other")) ut.other = u.At("other").String();
+    if (u.Has("count")) ut.count = static_cast<int>(u.At("count").Int(0, INT32_MAX));
+    if (u.Has("total")) ut.total = static_cast<int>(u.At("total").Int(0, INT32_MAX));
+    for (auto [key, field] : {std::pair<const char*, double*>{"distance_m", &ut.distance_m},
+                              {"reach_m", &ut.reach_m}, {"standoff_needed_m", &ut.standoff_needed_m}}) {
+      if (u.Has(key)) *field = u.At(key).Number();
+    }
+    p.unreached.push_back(ut);
   }
 
   const internal::Field lim = root.At("limits");
