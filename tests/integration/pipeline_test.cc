@@ -54,7 +54,9 @@ TEST(PipelineTest, PylonPlanReachesEveryTaskFromOneBaseStopWithAnOptimalTour) {
 
 // Motion feedback re-solves the GTSP with the planned durations of the tour's detours: on the
 // pylon (whose metric-optimal tour has RRT detours around the part) it gives faster motions.
-TEST(PipelineTest, MotionFeedbackShortensThePylonMotions) {
+// The part-aware costs (planner/plan/part_aware_cost.h) see the pylon's detours before the solve, so
+// feedback has little or nothing left to correct there; it must never make the motions slower.
+TEST(PipelineTest, MotionFeedbackNeverSlowsThePylonMotions) {
   const fs::path a = TempDir("feedback_off"), b = TempDir("feedback_on");
   const auto off = RunManitour("plan scenes/pylon/scene.yaml --json --motion-feedback 0 --out " + a.string(), false);
   const auto on = RunManitour("plan scenes/pylon/scene.yaml --json --out " + b.string(), false);
@@ -63,8 +65,8 @@ TEST(PipelineTest, MotionFeedbackShortensThePylonMotions) {
   const json s0 = json::parse(off.output), s1 = json::parse(on.output);
   EXPECT_EQ(s0["motion_feedback_rounds"], 0);
   EXPECT_GT(s1["motion_feedback_rounds"].get<int>(), 0);
-  EXPECT_GT(s1["motion_feedback_arcs"].get<int>(), 0);
-  EXPECT_LT(s1["motion_time_s"].get<double>(), s0["motion_time_s"].get<double>());
+  EXPECT_GE(s1["motion_feedback_arcs"].get<int>(), 0);
+  EXPECT_LE(s1["motion_time_s"].get<double>(), s0["motion_time_s"].get<double>() + 1e-9);
   EXPECT_EQ(s1["base_stops"], 1);
   EXPECT_EQ(s1["motion_failures"], 0);
   fs::remove_all(a);
