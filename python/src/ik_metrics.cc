@@ -130,10 +130,11 @@ void BindIk(py::module_& m) {
         if (i < 0) i += static_cast<int>(ts.size());
         if (i < 0 || i >= static_cast<int>(ts.size())) throw py::index_error("task index out of range");
         const Eigen::Isometry3d X = ts[static_cast<size_t>(i)].Pose();
-        const double standoff = s.scene->spec.tool.standoff_m;
+        // The planner's tool-frame standoff: the scene's, measured from the tool's working point.
+        const double standoff = s.scene->PlannerOptions().configs.standoff_m;
         return s.scene->spec.tasks.kind == tasks::TaskKind::kAxis ? ik::Target::Axis(X, standoff)
                                                                   : ik::Target::Pose(X, standoff);
-      }, py::arg("index"), "The Target of the scene's task `index` (its kind and the scene's standoff).")
+      }, py::arg("index"), "The Target of the scene's task `index` (its kind and the planner's tool-frame standoff: the scene's standoff from the tool's working point plus the working point's offset).")
       .def("solve_fixed_base", [](PyIkSolver& s, const ik::Target& target, const py::object& base,
                                   uint64_t seed) {
         const Eigen::Vector3d b = ToVector3(base, "base");
