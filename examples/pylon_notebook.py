@@ -87,8 +87,9 @@ assert r.collisions == 0 and r.tasks_reached == r.tasks
 # %% [markdown]
 # ## A pipeline of one's own: the metric's matrix over the plan's configurations, solved as a GTSP
 #
-# The clusters are the tasks (plus the start configuration alone); the planner's tour, without
-# motion feedback, is the optimum of this very instance.
+# The clusters are the tasks (plus the start configuration alone). The planner's own costs also see
+# the ways around the part (a blocked fold or drive costs its detour), so its tour is the optimum of
+# those costs; under the plain metric no tour beats this instance's optimum.
 
 # %%
 plain = manitour.plan(scene, seed=1, threads=1, motions=False, motion_feedback=0)
@@ -99,5 +100,9 @@ tour, cost, stats = gtsp.solve(costs, clusters, seed=1, max_iterations=2000)
 exact = gtsp.solve_exact(costs, clusters)
 print(f"own GTSP: {cost:.3f} s ({stats['iterations']} iterations); planner: "
       f"{plain.stats['tour_cost_s']:.3f} s; exact: {exact[1] if exact else 'too large'}")
-assert abs(cost - plain.stats["tour_cost_s"]) < 1e-6 * max(1.0, cost)
+q = plain.tour_configurations
+planner_metric_cost = sum(d(q[i - 1], q[i]) for i in range(1, len(q)))
+assert cost <= planner_metric_cost + 1e-6 * max(1.0, cost)
+if exact:
+    assert abs(cost - exact[1]) < 1e-6 * max(1.0, cost)
 print("done:", sorted(os.listdir(args.out)))
