@@ -11,7 +11,7 @@
 #   base_joints: names of the three virtual planar joints of the mobile base (slide x, slide y, yaw)
 #   named_poses: name -> {joint name: value (m or rad)}; joints not named stay at 0.
 #     home: Menagerie's home keyframe and PAL's play_motion "home"; manitour's start and fold (tuck) pose.
-#     Sources: /work/shared/tiago_facts.md sections 3 and 8.
+#     Sources: the TIAGo reference notes (tiago_facts.md) sections 3 and 8.
 #   Vendor robot descriptions (optional; models/README.md "Another robot"):
 #   package_path: a folder or a list of folders (relative to this file) holding the packages of the
 #     URDF's package:// URIs; searched before ROS_PACKAGE_PATH, AMENT_PREFIX_PATH and the folders
