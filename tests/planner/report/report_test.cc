@@ -57,7 +57,10 @@ plan::Plan TinyPlan() {
   };
   p.configurations = {config(0, 0, -1), config(0.5, 1, 0), config(0.5, 2, 1)};
   p.tour = {{0, -1, 0, 0}, {1, 0, 1, 1.0}, {2, 1, 1, 0.5}, {0, -1, 2, 1.0}};
-  p.unreached = {{2, "out of reach from every base candidate"}};
+  plan::UnreachedTask u;
+  u.task = 2;
+  u.reason = "out of reach from every base candidate";
+  p.unreached = {u};
   for (int i = 0; i < 3; ++i) {
     Leg leg;
     leg.kind = i == 0 ? LegKind::kBase : LegKind::kArm;
