@@ -168,8 +168,14 @@ std::vector<std::string> UnreachedSummary(const Plan& plan, double scene_standof
   std::vector<std::string> keys;
   std::map<std::string, std::vector<const UnreachedTask*>> groups;
   for (const UnreachedTask& u : plan.unreached) {
+    // Collisions with the world group by the body hit (the two fingers are one fix); self
+    // collisions by the pair; limits by the joint.
     std::string key = ToString(u.cause);
-    if (u.cause != UnreachedCause::kOutOfReach) key += "|" + u.link + "|" + u.other;
+    if (u.cause == UnreachedCause::kPartCollision || u.cause == UnreachedCause::kObstacleCollision) {
+      key += "|" + u.other;
+    } else if (u.cause != UnreachedCause::kOutOfReach) {
+      key += "|" + u.link + "|" + u.other;
+    }
     if (!groups.count(key)) keys.push_back(key);
     groups[key].push_back(&u);
   }
@@ -179,6 +185,21 @@ std::vector<std::string> UnreachedSummary(const Plan& plan, double scene_standof
     const auto& g = groups[key];
     if (static_cast<int>(g.size()) < std::max(1, min_tasks)) continue;
     const UnreachedTask& u = *g.front();
+    // The link most tasks of the group name (ties: the first seen), and how many others there are.
+    std::vector<std::pair<std::string, int>> links;
+    for (const UnreachedTask* t : g) {
+      auto it = std::find_if(links.begin(), links.end(), [&](const auto& l) { return l.first == t->link; });
+      if (it == links.end()) {
+        links.emplace_back(t->link, 1);
+      } else {
+        ++it->second;
+      }
+    }
+    const auto top = std::max_element(links.begin(), links.end(),
+                                      [](const auto& a, const auto& b) { return a.second < b.second; });
+    std::string link = top->first;
+    if (links.size() > 1) link += " (or " + std::to_string(links.size() - 1) + " other link" +
+                                  (links.size() > 2 ? "s" : "") + ")";
     bool every = true;
     double needed = -1, nearest = std::numeric_limits<double>::infinity();
     bool within_reach = true;
@@ -195,7 +216,7 @@ std::vector<std::string> UnreachedSummary(const Plan& plan, double scene_standof
     switch (u.cause) {
       case UnreachedCause::kPartCollision:
       case UnreachedCause::kObstacleCollision: {
-        line += solutions + (every ? "puts " : "put ") + u.link + " into " + World(u.other);
+        line += solutions + (every ? "puts " : "put ") + link + " into " + World(u.other);
         if (needed > 0) {
           line += ": raise tool.standoff to >= " +
                   Fmt("%.2f m", UpToCm(scene_standoff_m + needed - plan.standoff_m));

@@ -4,6 +4,8 @@
 // with the distance against the arm's reach; both round-trip through plan.json.
 #include <gtest/gtest.h>
 
+#include <sstream>
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -72,12 +74,16 @@ TEST(UnreachedReasonsTest, TooSmallStandoffNamesTheFingerAndFarTaskGivesTheDista
       << "tool: {standoff: 0}\n"
       << "planner: {motion_feedback: 0}\n";
   const fs::path out = dir / "out";
+  // stdout and stderr together: the JSON object is the one line that starts with '{', the rest is
+  // what the command says on stderr.
   const auto r = RunManitour("plan " + (dir / "scene.yaml").string() + " --json --no-motions --out " +
-                             out.string() + " 2> " + (dir / "stderr.txt").string(), false);
+                             out.string(), true);
   EXPECT_EQ(r.status, 1) << r.output;  // unreached tasks: planned, but not everything
-  const json s = json::parse(r.output);
+  std::string json_line, err;
+  std::istringstream lines(r.output);
+  for (std::string line; std::getline(lines, line);) (line.rfind('{', 0) == 0 ? json_line : err) += line + "\n";
+  const json s = json::parse(json_line);
   ASSERT_EQ(s["unreached_tasks"].size(), 4u) << r.output;
-  const std::string err = ReadFile(dir / "stderr.txt");
 
   const plan::Plan p = plan::ReadPlan(out / "plan.json");
   ASSERT_EQ(p.unreached.size(), 4u);

@@ -151,6 +151,7 @@ Plan PlanWithTasks(int n) {
   p.limits.v_max = p.limits.a_max = Eigen::VectorXd::Ones(4);
   p.fold = z;
   p.standoff_m = 0.12;
+  p.configurations.push_back({z, -1, -1});  // the start: plan.json always has it
   return p;
 }
 
@@ -186,6 +187,14 @@ TEST(DiagnosisTest, SharedCauseGivesOneLineWithTheStandoffInTheScenesTerms) {
       << with_far[1];
   p.unreached[1].count = 7;  // not every solution
   EXPECT_NE(UnreachedSummary(p, 0.02)[0].find("most IK solutions put"), std::string::npos);
+  // Either finger in the part is one cause with one fix.
+  p.unreached[2].link = "gripper_right_finger_link";
+  const auto fingers = UnreachedSummary(p, 0.02);
+  ASSERT_EQ(fingers.size(), 1u);
+  EXPECT_NE(fingers[0].find("3 of 5 tasks unreached: most IK solutions put gripper_left_finger_link "
+                            "(or 1 other link) into the part: raise tool.standoff to >= 0.10 m"),
+            std::string::npos)
+      << fingers[0];
 }
 
 TEST(DiagnosisTest, ReasonRoundTripsThroughPlanJson) {
