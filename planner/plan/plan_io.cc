@@ -256,7 +256,8 @@ Plan PlanFromJson(const json& j, const std::string& source) {
     ut.reason = u.At("reason").String();
     // The diagnosis (issue 11); plans written before it have only the reason.
     if (u.Has("cause")) {
-      ut.cause = UnreachedCauseFromString(u.At("cause").String(), u.At("cause").path());
+      ut.cause = UnreachedCauseFromString(u.At("cause").String(),
+                                          source + ": field '" + u.At("cause").path() + "'");
     }
     if (u.Has("link")) ut.link = u.At("link").String();
     if (u.Has("other")) ut.other = u.At("other").String();

@@ -240,7 +240,7 @@ TEST(DiagnosisTest, ReasonRoundTripsThroughPlanJson) {
     PlanFromJson(bad, "bad.json");
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
-    EXPECT_TRUE(std::regex_search(e.what(), std::regex("unreached_tasks\\[\\]\\.cause.*'gremlins'")))
+    EXPECT_TRUE(std::regex_search(e.what(), std::regex("bad.json: field 'unreached_tasks\\[0\\]\\.cause'.*'gremlins'")))
         << e.what();
   }
 }
