@@ -6,7 +6,7 @@
 #   base_joints: names of the three virtual planar joints of the mobile base (slide x, slide y, yaw)
 #   named_poses: name -> {joint name: value (m or rad)}; joints not named stay at 0.
 #     home: Menagerie's home keyframe and PAL's play_motion "home"; manitour's start and fold (tuck) pose.
-#     Sources: /work/shared/tiago_facts.md sections 3 and 8.
+#     Sources: the TIAGo reference notes (tiago_facts.md) sections 3 and 8.
 urdf: tiago.urdf
 tool_frame: tool_tip
 collision: tiago.collision.yaml

@@ -1,7 +1,7 @@
 <?xml version="1.0"?>
 <!--
   PAL Robotics TIAGo (single arm, wrist-2017, Schunk F/T sensor, PAL gripper), the variant of
-  MuJoCo Menagerie's pal_tiago model. Authored for manitour from /work/shared/tiago_facts.md:
+  MuJoCo Menagerie's pal_tiago model. Authored for manitour from the TIAGo reference notes (tiago_facts.md):
   joint origins, axes, limits and velocities from section 2, masses and inertias from section 7
   (wrist-2017 values for arm_5..arm_7), collision and visual geometry as primitives sized from
   section 6. Wheels, casters, antennas and the laser are fixed links: the planner and the
