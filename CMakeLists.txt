@@ -171,6 +171,13 @@ add_test(NAME InstallTest.ConsumerPlansThePylon
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -DCXX_COMPILER=${CMAKE_CXX_COMPILER} -P ${PROJECT_SOURCE_DIR}/tests/install/run.cmake)
 set_tests_properties(InstallTest.ConsumerPlansThePylon PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+
+# Formatting is part of the suite: every tracked C++ file as .clang-format says (`make format`).
+find_program(CLANG_FORMAT clang-format)
+if(CLANG_FORMAT)
+  add_test(NAME FormatCheck.EveryFileIsFormatted COMMAND ${PROJECT_SOURCE_DIR}/tools/check_format.sh
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endif()
 # ---- Python module and its tests (python/, tests/python/, examples/) ---------------------------------
 # Not with the sanitizers: an instrumented extension cannot load into the uninstrumented python3.
 option(MANITOUR_PYTHON "Build the manitour Python module (pybind11) and its pytest suite" ON)

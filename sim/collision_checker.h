@@ -22,7 +22,7 @@ namespace manitour::sim {
 struct SceneContact {
   std::string body_a, body_b;
   BodyKind kind_a = BodyKind::kWorld, kind_b = BodyKind::kWorld;
-  double distance_m = 0.0;  ///< signed distance (< 0: penetration)
+  double distance_m = 0.0;                        ///< signed distance (< 0: penetration)
   Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  ///< contact point in the world
 };
 

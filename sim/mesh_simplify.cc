@@ -121,7 +121,8 @@ std::string SimplifyBinaryStl(const std::string& stl, uint32_t max_triangles) {
       hi = hi.cwiseMax(p);
     }
   }
-  // A closed surface in n cells per side keeps about 4 n² triangles: start above that, then coarsen.
+  // A closed surface in n cells per side keeps about 4 n² triangles: start above that, then
+  // coarsen.
   int cells = std::max(2, static_cast<int>(std::ceil(std::sqrt(max_triangles / 2.0))));
   std::vector<Triangle> out = Cluster(in, lo, hi, cells);
   while (out.size() > max_triangles && cells > 2) {

@@ -32,8 +32,9 @@ std::string MeshFileToBinaryStl(const std::string& path, const Eigen::Vector3d& 
   // COLLADA's <up_axis>: coordinates as authored. Assimp would turn Z_UP files onto Y up; robot
   // descriptions (ROS frames are Z up) mean the file's own axes.
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
-  const aiScene* scene = importer.ReadFile(
-      path, aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_PreTransformVertices | aiProcess_SortByPType);
+  const aiScene* scene =
+      importer.ReadFile(path, aiProcess_ValidateDataStructure | aiProcess_Triangulate |
+                                  aiProcess_PreTransformVertices | aiProcess_SortByPType);
   if (!scene || !scene->mRootNode) {
     throw InputError(path + ": cannot read mesh: " + importer.GetErrorString());
   }

@@ -2,8 +2,8 @@
 /// @file
 /// Meshes for MuJoCo 2.2.2, which reads only binary STL and OBJ: any format assimp reads is
 /// converted to binary STL bytes (all meshes of the file, node transforms applied, triangulated).
-/// A COLLADA file's `<up_axis>` is ignored: its coordinates are used as authored (robot descriptions
-/// are Z up, as ROS frames are), where assimp would turn a Z_UP file onto Y up.
+/// A COLLADA file's `<up_axis>` is ignored: its coordinates are used as authored (robot
+/// descriptions are Z up, as ROS frames are), where assimp would turn a Z_UP file onto Y up.
 
 #include <Eigen/Core>
 #include <string>

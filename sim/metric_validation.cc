@@ -12,9 +12,9 @@
 
 #include "planner/common/atomic_file.h"
 #include "planner/common/error.h"
-#include "planner/common/yaml_fields.h"
 #include "planner/common/progress.h"
 #include "planner/common/random.h"
+#include "planner/common/yaml_fields.h"
 #include "planner/motion/tour_motion.h"
 #include "planner/plan/part_aware_cost.h"
 #include "planner/plan/planner.h"
@@ -84,7 +84,9 @@ MetricFit Fit(const MetricValidation& v, const plan::Plan& plan, size_t variant,
 
 }  // namespace
 
-const char* ToString(PairSampling s) { return s == PairSampling::kNeighbours ? "neighbours" : "uniform"; }
+const char* ToString(PairSampling s) {
+  return s == PairSampling::kNeighbours ? "neighbours" : "uniform";
+}
 
 PairSampling PairSamplingFromString(const std::string& name, const std::string& field) {
   if (name == "neighbours") return PairSampling::kNeighbours;
@@ -134,7 +136,8 @@ MetricValidation ValidateMetric(const SceneSetup& setup, const plan::Plan& plan,
                                 const MetricValidationOptions& vo) {
   MetricValidation v;
   const auto& cfg = plan.configurations;
-  const plan::CspaceMetricOptions mo = plan::ResolveMetricOptions(*setup.model, options, setup.fold);
+  const plan::CspaceMetricOptions mo =
+      plan::ResolveMetricOptions(*setup.model, options, setup.fold);
   const plan::CspaceMetric metric(mo);  // the scene's
   std::vector<plan::CspaceMetric> variants;
   for (const MetricVariant& var : MetricVariants()) {
@@ -148,20 +151,23 @@ MetricValidation ValidateMetric(const SceneSetup& setup, const plan::Plan& plan,
   std::mt19937_64 rng(DeriveSeed(vo.seed, "validate-metric"));
   std::vector<int> vertices;
   for (size_t i = 1; i < cfg.size(); ++i) vertices.push_back(static_cast<int>(i));
-  if (vertices.size() < 2) throw InputError(plan.scene_file + ": too few configurations to validate the metric");
+  if (vertices.size() < 2)
+    throw InputError(plan.scene_file + ": too few configurations to validate the metric");
   std::uniform_int_distribution<size_t> pick(0, vertices.size() - 1);
   Replayer replayer(setup.sim_scene, plan.joint_names);
   // Motions as the planner plans them (each problem seeded by itself from the plan's seed), and
   // the cost the planner gives the GTSP: the part-aware metric.
   motion::MotionOptions motion_options = options.motion;
-  if (motion_options.path.seed == 0) motion_options.path.seed = DeriveSeed(options.configs.seed, "motion");
+  if (motion_options.path.seed == 0)
+    motion_options.path.seed = DeriveSeed(options.configs.seed, "motion");
   if (motion_options.path.lever_arm_m.size() == 0) {
     motion_options.path.lever_arm_m = motion::LeverArms(*setup.model);
   }
   std::vector<Eigen::VectorXd> vertex_q;
   for (const plan::Configuration& c : cfg) vertex_q.push_back(c.q);
   const plan::IndexedCspaceMetric indexed(metric, &vertex_q);
-  const plan::PartAwareCost part_aware(indexed, cfg, *setup.checker, setup.fold, motion_options, plan.limits);
+  const plan::PartAwareCost part_aware(indexed, cfg, *setup.checker, setup.fold, motion_options,
+                                       plan.limits);
   motion_options.floor = part_aware.floor();
   Progress progress("validate-metric", static_cast<size_t>(vo.pairs));
   for (int k = 0, tries = 0; k < vo.pairs && tries < 20 * vo.pairs; ++tries) {
@@ -183,7 +189,8 @@ MetricValidation ValidateMetric(const SceneSetup& setup, const plan::Plan& plan,
       for (int c : vertices) {
         const Eigen::VectorXd& qc = cfg[static_cast<size_t>(c)].q;
         const int task = cfg[static_cast<size_t>(c)].task;
-        if (task == cfg[static_cast<size_t>(a)].task || metric.SameBase(qa, qc) == want_change) continue;
+        if (task == cfg[static_cast<size_t>(a)].task || metric.SameBase(qa, qc) == want_change)
+          continue;
         eligible.push_back(c);
         const double d = metric(qa, qc);
         auto [it, fresh] = nearest.emplace(task, d);
@@ -192,9 +199,11 @@ MetricValidation ValidateMetric(const SceneSetup& setup, const plan::Plan& plan,
       std::vector<std::pair<double, int>> by_cost;
       for (const auto& [task, d] : nearest) by_cost.emplace_back(d, task);
       std::sort(by_cost.begin(), by_cost.end());
-      if (by_cost.size() > static_cast<size_t>(vo.neighbours)) by_cost.resize(static_cast<size_t>(vo.neighbours));
+      if (by_cost.size() > static_cast<size_t>(vo.neighbours))
+        by_cost.resize(static_cast<size_t>(vo.neighbours));
       if (!by_cost.empty()) {
-        const int task = by_cost[std::uniform_int_distribution<size_t>(0, by_cost.size() - 1)(rng)].second;
+        const int task =
+            by_cost[std::uniform_int_distribution<size_t>(0, by_cost.size() - 1)(rng)].second;
         std::vector<int> in_task;
         for (int c : eligible) {
           if (cfg[static_cast<size_t>(c)].task == task) in_task.push_back(c);
@@ -228,7 +237,8 @@ MetricValidation ValidateMetric(const SceneSetup& setup, const plan::Plan& plan,
     }
     for (const auto& leg : r.legs) p.leg_measured_s.push_back(leg.measured_s);
     p.parts = metric.Evaluate(stops[0].q, stops[1].q);
-    for (const plan::CspaceMetric& m : variants) p.costs.push_back(m.Evaluate(stops[0].q, stops[1].q));
+    for (const plan::CspaceMetric& m : variants)
+      p.costs.push_back(m.Evaluate(stops[0].q, stops[1].q));
     p.predicted_s = part_aware(a, b);
     p.metric_s = metric(stops[0].q, stops[1].q);
     v.pairs.push_back(p);
@@ -259,17 +269,20 @@ MetricValidation ValidateMetric(const SceneSetup& setup, const plan::Plan& plan,
   v.best = v.fits[best];
 
   if (!vo.plot_path.empty()) {
-    report::ScatterSeries same{"same base", "#1f77b4", {}, {}}, change{"base change", "#d62728", {}, {}};
+    report::ScatterSeries same{"same base", "#1f77b4", {}, {}},
+        change{"base change", "#d62728", {}, {}};
     for (const auto& p : v.pairs) {
       const plan::CspaceCost& c = p.costs[best];
       const Eigen::Vector3d x = Features(c, p, plan, v_lin);
-      const double predicted = v.best.arm_scale * (x[0] + v.best.k_config * (x[1] + v.best.k_base * x[2]));
+      const double predicted =
+          v.best.arm_scale * (x[0] + v.best.k_config * (x[1] + v.best.k_base * x[2]));
       (p.base_change ? change : same).x.push_back(predicted);
       (p.base_change ? change : same).y.push_back(p.measured_s);
     }
     report::ScatterOptions so;
-    so.title = "C-space metric (calibrated, arm " + std::string(plan::ToString(v.best.variant.arm)) +
-               ", " + plan::ToString(v.best.variant.profile) + " profile) against measured replay time";
+    so.title = "C-space metric (calibrated, arm " +
+               std::string(plan::ToString(v.best.variant.arm)) + ", " +
+               plan::ToString(v.best.variant.profile) + " profile) against measured replay time";
     so.x_label = "predicted (s)";
     so.y_label = "measured in MuJoCo (s)";
     WriteFileAtomic(vo.plot_path, report::ScatterSvg({same, change}, so));
@@ -281,8 +294,8 @@ MetricValidation ValidateMetric(const SceneSetup& setup, const plan::Plan& plan,
                   "# (Spearman %.3f, Pearson %.3f after calibration). A scene names this file as\n"
                   "# metric: {calibration: FILE}.\n"
                   "metric: {k_config: %.6g, k_base: %.6g, arm: %s, profile: %s}\n",
-                  static_cast<int>(v.pairs.size()), v.best.spearman, v.best.pearson, v.best.k_config,
-                  v.best.k_base, plan::ToString(v.best.variant.arm),
+                  static_cast<int>(v.pairs.size()), v.best.spearman, v.best.pearson,
+                  v.best.k_config, v.best.k_base, plan::ToString(v.best.variant.arm),
                   plan::ToString(v.best.variant.profile));
     WriteFileAtomic(vo.calibration_path, std::string(text));
   }
@@ -294,18 +307,26 @@ nlohmann::json MetricValidationJson(const MetricValidation& v, const MetricValid
     return nlohmann::json{{"arm", plan::ToString(f.variant.arm)},
                           {"profile", plan::ToString(f.variant.profile)},
                           {"arm_scale", f.arm_scale},
-                          {"k_config", f.k_config},       {"k_base", f.k_base},
-                          {"spearman", f.spearman},       {"pearson", f.pearson},
+                          {"k_config", f.k_config},
+                          {"k_base", f.k_base},
+                          {"spearman", f.spearman},
+                          {"pearson", f.pearson},
                           {"mean_abs_rel_error", f.mean_abs_rel_error}};
   };
   int changes = 0;
   for (const auto& p : v.pairs) changes += p.base_change;
   nlohmann::json fits = nlohmann::json::array(), detail = nlohmann::json::array();
   for (const MetricPair& p : v.pairs) {
-    nlohmann::json d = {{"a", p.a}, {"b", p.b}, {"base_change", p.base_change},
-                        {"measured_s", p.measured_s}, {"planned_s", p.planned_s},
-                        {"segments", p.segments}, {"predicted_s", p.predicted_s}, {"metric_s", p.metric_s},
-                        {"leg_measured_s", p.leg_measured_s}, {"leg_planned_s", p.leg_planned_s}};
+    nlohmann::json d = {{"a", p.a},
+                        {"b", p.b},
+                        {"base_change", p.base_change},
+                        {"measured_s", p.measured_s},
+                        {"planned_s", p.planned_s},
+                        {"segments", p.segments},
+                        {"predicted_s", p.predicted_s},
+                        {"metric_s", p.metric_s},
+                        {"leg_measured_s", p.leg_measured_s},
+                        {"leg_planned_s", p.leg_planned_s}};
     if (p.parts.base_moves) {
       d["fold_s"] = p.parts.fold_s;
       d["base_s"] = p.parts.base_s;

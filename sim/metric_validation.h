@@ -1,13 +1,14 @@
 #pragma once
 /// @file
-/// Validation and calibration of the C-space metric (issue 7, thesis §6.1; DESIGN.md: "its constants
-/// are calibrated against measured replay times, not guessed"). Pairs of GTSP vertices of a scene
-/// (same base and base change) are planned with the real motion planner and replayed in MuJoCo; the
-/// metric's prediction is compared with the measured time, and k_config, k_base are fitted by least
-/// squares: measured ≈ a·arm + b·L1/v + c·L1·|Δyaw|/v, so k_config = b/a and k_base = c/b (the metric
-/// is in arm-seconds; `a` is the arm time scale, reported as `arm_scale`; with the rotate–drive–rotate
-/// base term, measured ≈ a·arm + b·base). Every variant of the metric — arm term max or l2, time
-/// profile velocity or trapezoid — is fitted; the best (highest Spearman) is the calibration.
+/// Validation and calibration of the C-space metric (issue 7, thesis §6.1; DESIGN.md: "its
+/// constants are calibrated against measured replay times, not guessed"). Pairs of GTSP vertices of
+/// a scene (same base and base change) are planned with the real motion planner and replayed in
+/// MuJoCo; the metric's prediction is compared with the measured time, and k_config, k_base are
+/// fitted by least squares: measured ≈ a·arm + b·L1/v + c·L1·|Δyaw|/v, so k_config = b/a and k_base
+/// = c/b (the metric is in arm-seconds; `a` is the arm time scale, reported as `arm_scale`; with
+/// the rotate–drive–rotate base term, measured ≈ a·arm + b·base). Every variant of the metric — arm
+/// term max or l2, time profile velocity or trapezoid — is fitted; the best (highest Spearman) is
+/// the calibration.
 
 #include <cstdint>
 #include <nlohmann/json.hpp>
@@ -33,14 +34,15 @@ enum class PairSampling {
 };
 const char* ToString(PairSampling s);
 /// "neighbours" / "uniform". @throws InputError naming `field`.
-PairSampling PairSamplingFromString(const std::string& name, const std::string& field = "--sampling");
+PairSampling PairSamplingFromString(const std::string& name,
+                                    const std::string& field = "--sampling");
 
 struct MetricValidationOptions {
-  int pairs = 200;          ///< pairs to sample (half same base, half base change), ≥ 4
+  int pairs = 200;  ///< pairs to sample (half same base, half base change), ≥ 4
   uint64_t seed = 1;
   PairSampling sampling = PairSampling::kNeighbours;
-  int neighbours = 12;      ///< kNeighbours: nearest clusters to draw from, ≥ 1
-  std::string plot_path;    ///< SVG scatter ("" = none)
+  int neighbours = 12;           ///< kNeighbours: nearest clusters to draw from, ≥ 1
+  std::string plot_path;         ///< SVG scatter ("" = none)
   std::string calibration_path;  ///< calibration YAML to write ("" = none)
 };
 
@@ -53,17 +55,17 @@ struct MetricVariant {
 std::vector<MetricVariant> MetricVariants();
 
 struct MetricPair {
-  int a = -1, b = -1;       ///< vertices
+  int a = -1, b = -1;  ///< vertices
   bool base_change = false;
-  double measured_s = 0;    ///< replayed (settled) duration of all legs
-  double planned_s = 0;     ///< the motion planner's predicted duration of the same legs
-  double predicted_s = 0;   ///< the planner's arc cost (part-aware metric, plan/part_aware_cost.h)
-  double metric_s = 0;      ///< the scene's C-space metric alone (its variant and constants)
-  int segments = 0;         ///< straight segments of the planned legs (1 per leg when straight)
+  double measured_s = 0;   ///< replayed (settled) duration of all legs
+  double planned_s = 0;    ///< the motion planner's predicted duration of the same legs
+  double predicted_s = 0;  ///< the planner's arc cost (part-aware metric, plan/part_aware_cost.h)
+  double metric_s = 0;     ///< the scene's C-space metric alone (its variant and constants)
+  int segments = 0;        ///< straight segments of the planned legs (1 per leg when straight)
   /// Per leg (one for an arm move; fold, base, unfold for a base change): replayed (settled) and
   /// planned durations (s).
   std::vector<double> leg_measured_s, leg_planned_s;
-  plan::CspaceCost parts;   ///< the scene metric's parts of predicted_s
+  plan::CspaceCost parts;  ///< the scene metric's parts of predicted_s
   /// Metric parts with the scene's constants, one per MetricVariants() entry.
   std::vector<plan::CspaceCost> costs;
 };

@@ -58,9 +58,9 @@ void RemoveMujocoWarningListener(int id) {
 }
 
 std::map<std::string, int> WarningCounts(const mjData& d) {
-  static const char* const kNames[mjNWARNING] = {"inertia",  "contact_full", "constraint_full",
-                                                 "vgeom_full", "bad_qpos",   "bad_qvel",
-                                                 "bad_qacc", "bad_ctrl"};
+  static const char* const kNames[mjNWARNING] = {"inertia",    "contact_full", "constraint_full",
+                                                 "vgeom_full", "bad_qpos",     "bad_qvel",
+                                                 "bad_qacc",   "bad_ctrl"};
   std::map<std::string, int> counts;
   for (int i = 0; i < mjNWARNING; ++i) {
     if (d.warning[i].number > 0) counts[kNames[i]] = d.warning[i].number;

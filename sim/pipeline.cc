@@ -13,20 +13,17 @@
 namespace manitour::sim {
 
 nlohmann::json CompareRow(const plan::Plan& p, const nlohmann::json& replay) {
-  return {{"method", plan::ToString(p.method)},
-          {"configurations", p.stats.configurations},
-          {"base_candidates", p.stats.base_candidates},
-          {"base_stops", p.stats.base_stops},
-          {"unreached_tasks", p.unreached.size()},
-          {"time_s", p.stats.time_s.at("total")},
-          {"tour_cost_s", p.stats.tour_cost_s},
-          {"motion_time_s", p.stats.motion_time_s},
-          {"measured_time_s", replay["measured_time_s"]},
-          {"collisions", replay["collisions"]}};
+  return {
+      {"method", plan::ToString(p.method)},           {"configurations", p.stats.configurations},
+      {"base_candidates", p.stats.base_candidates},   {"base_stops", p.stats.base_stops},
+      {"unreached_tasks", p.unreached.size()},        {"time_s", p.stats.time_s.at("total")},
+      {"tour_cost_s", p.stats.tour_cost_s},           {"motion_time_s", p.stats.motion_time_s},
+      {"measured_time_s", replay["measured_time_s"]}, {"collisions", replay["collisions"]}};
 }
 
-nlohmann::json ReplayAndReport(const SceneSetup& setup, const plan::Plan& plan, const ReplayOutputs& out,
-                               const nlohmann::json& other_rows, nlohmann::json* rows) {
+nlohmann::json ReplayAndReport(const SceneSetup& setup, const plan::Plan& plan,
+                               const ReplayOutputs& out, const nlohmann::json& other_rows,
+                               nlohmann::json* rows) {
   PlanReplayOptions o;
   o.video_path = out.video;
   o.frames_dir = out.frames_dir;
@@ -54,17 +51,20 @@ nlohmann::json ReplayAndReport(const SceneSetup& setup, const plan::Plan& plan, 
     in.geometry = replay.geometry;
     in.animation = replay.poses;
     in.three_js = report::ThreeJsText();
-    const std::vector<std::string> jpegs = KeyFrameJpegs(replay.keyframes, 480, in.max_embedded_frames);
+    const std::vector<std::string> jpegs =
+        KeyFrameJpegs(replay.keyframes, 480, in.max_embedded_frames);
     std::vector<std::string> worked;
     for (const auto& leg : replay.result.legs) {
       if (!leg.to_task.empty()) worked.push_back(leg.to_task);
     }
     for (size_t i = 0; i < replay.keyframes.size(); ++i) {
       const std::string task = i < worked.size() ? worked[i] : "";
-      const std::string file = i < jpegs.size() && !jpegs[i].empty() ? jpegs[i] : replay.keyframes[i];
+      const std::string file =
+          i < jpegs.size() && !jpegs[i].empty() ? jpegs[i] : replay.keyframes[i];
       in.key_frames.push_back({"task " + std::to_string(i + 1) + ": " + task, task, file});
     }
-    if (!out.video.empty()) in.video = std::filesystem::relative(out.video, out.report_dir).string();
+    if (!out.video.empty())
+      in.video = std::filesystem::relative(out.video, out.report_dir).string();
     report::WriteReport(out.report_dir + "/report.html", in);
   }
   return j;

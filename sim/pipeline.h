@@ -5,9 +5,8 @@
 /// plan against the naive and two-stage baselines, each planned and replayed). `manitour replay`,
 /// `plan --compare` and `demo` are these calls plus flags.
 
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "planner/plan/plan.h"
 #include "planner/plan/planner.h"
@@ -29,8 +28,10 @@ struct ReplayOutputs {
 /// Replays `plan` on `setup`, writes the outputs asked for and returns replay.json's object.
 /// `other_rows` (CompareRow rows of other methods, or null): the report shows the comparison table,
 /// this plan's row first; the whole table is also stored in `*rows` when not null.
-nlohmann::json ReplayAndReport(const SceneSetup& setup, const plan::Plan& plan, const ReplayOutputs& outputs,
-                               const nlohmann::json& other_rows = nullptr, nlohmann::json* rows = nullptr);
+nlohmann::json ReplayAndReport(const SceneSetup& setup, const plan::Plan& plan,
+                               const ReplayOutputs& outputs,
+                               const nlohmann::json& other_rows = nullptr,
+                               nlohmann::json* rows = nullptr);
 
 /// One row of the comparison table: method, configurations, base_candidates, base_stops,
 /// unreached_tasks, time_s (planning), tour_cost_s (metric), motion_time_s (predicted),

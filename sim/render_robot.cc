@@ -57,7 +57,8 @@ StillResult RenderStill(const StillRequest& request) {
     }
     for (const auto& name : result.joint_names) {
       const int j = IdOf(*owned, mjOBJ_JOINT, name);
-      if (j < 0) throw InputError("--joints: '" + name + "' is no joint of " + request.scene_xml_path);
+      if (j < 0)
+        throw InputError("--joints: '" + name + "' is no joint of " + request.scene_xml_path);
       qpos_address.push_back(owned->jnt_qposadr[j]);
     }
     result.q = Eigen::VectorXd::Zero(result.joint_names.size());
@@ -69,8 +70,9 @@ StillResult RenderStill(const StillRequest& request) {
     }
     SceneSpec spec;
     spec.urdf_path = request.urdf_path;
-    spec.disabled_pairs_path =
-        request.pairs_path.empty() ? Beside(request.urdf_path, ".collision.yaml") : request.pairs_path;
+    spec.disabled_pairs_path = request.pairs_path.empty()
+                                   ? Beside(request.urdf_path, ".collision.yaml")
+                                   : request.pairs_path;
     const std::string info_path = Beside(request.urdf_path, ".yaml");
     robot::RobotModelOptions model_options;
     robot::ModelInfo info;
@@ -81,7 +83,8 @@ StillResult RenderStill(const StillRequest& request) {
       ApplyModelInfo(info, &spec.robot);
     }
     spec.tool_frame = model_options.tool_frame;
-    const robot::RobotModel model = robot::RobotModel::FromUrdfFile(request.urdf_path, model_options);
+    const robot::RobotModel model =
+        robot::RobotModel::FromUrdfFile(request.urdf_path, model_options);
     scene = Scene::Build(spec);
     result.joint_names = model.joint_names();
     result.q = info_path.empty() || !info.named_poses.count("home")
@@ -91,9 +94,9 @@ StillResult RenderStill(const StillRequest& request) {
   }
   if (!request.q.empty()) {
     if (request.q.size() != result.joint_names.size()) {
-      throw InputError("--q: expected " + std::to_string(result.joint_names.size()) +
-                       " values (" + std::to_string(result.joint_names.size()) +
-                       " joints), found " + std::to_string(request.q.size()));
+      throw InputError("--q: expected " + std::to_string(result.joint_names.size()) + " values (" +
+                       std::to_string(result.joint_names.size()) + " joints), found " +
+                       std::to_string(request.q.size()));
     }
     result.q = Eigen::Map<const Eigen::VectorXd>(request.q.data(), request.q.size());
   }
@@ -111,7 +114,8 @@ StillResult RenderStill(const StillRequest& request) {
   OffscreenRenderer renderer(m, request.render);
   const auto t0 = std::chrono::steady_clock::now();
   renderer.Render(d.get(), view);
-  result.render_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  result.render_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   renderer.RenderPng(d.get(), view, request.out_png);
   return result;
 }

@@ -14,7 +14,7 @@ struct StillRequest {
   /// A scene written by Scene::Write (MJCF on disk). When empty, the robot `urdf_path` is rendered
   /// alone on the floor.
   std::string scene_xml_path;
-  std::string urdf_path;   ///< robot URDF (used when scene_xml_path is empty)
+  std::string urdf_path;  ///< robot URDF (used when scene_xml_path is empty)
   /// Disabled pairs; "" = `<urdf stem>.collision.yaml` beside the URDF when it exists.
   std::string pairs_path;
   /// Configuration. URDF mode: the planner's order (RobotModel::joint_names()); empty = the

@@ -56,7 +56,8 @@ CameraView OverviewCamera(const Scene& scene, double fovy_deg) {
 
 OffscreenRenderer::OffscreenRenderer(const mjModel& model, const RenderOptions& options)
     : options_(options), model_(CopyModel(model)), gl_(new Gl) {
-  for (const auto& [value, name] : {std::pair{options.width, "width"}, {options.height, "height"}}) {
+  for (const auto& [value, name] :
+       {std::pair{options.width, "width"}, {options.height, "height"}}) {
     if (value < 16 || value > 4096) {
       throw InputError(std::string("render ") + name + " must be in [16, 4096] pixels, found " +
                        std::to_string(value));
@@ -97,7 +98,8 @@ OffscreenRenderer::OffscreenRenderer(const mjModel& model, const RenderOptions& 
   // Group 3 holds collision duplicates of visual geoms: never drawn. Heavy visual meshes are in
   // group 4 (full detail, quality) and group 5 (clustered copy, fast); see the header.
   for (int g = 0; g < mjNGROUP; ++g) {
-    gl_->option.geomgroup[g] = g <= 2 || g == (options.fast ? kFastVisualGroup : kQualityVisualGroup);
+    gl_->option.geomgroup[g] =
+        g <= 2 || g == (options.fast ? kFastVisualGroup : kQualityVisualGroup);
   }
   mjv_makeScene(m, &gl_->scene, 4000);
   mjr_makeContext(m, &gl_->con, mjFONTSCALE_100);

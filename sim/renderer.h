@@ -27,12 +27,13 @@
 namespace manitour::sim {
 
 struct RenderOptions {
-  int width = 640;    ///< pixels, in [16, 4096]
-  int height = 480;   ///< pixels, in [16, 4096]
+  int width = 640;   ///< pixels, in [16, 4096]
+  int height = 480;  ///< pixels, in [16, 4096]
   /// Fast mode (previews, benchmarks): no MSAA, shadows, reflections or haze; the skybox becomes a
   /// vertical gradient sampled from its own side face; coarser tessellation of planes, boxes and
   /// round primitives; nearest-mipmap texture filtering. About 8× cheaper than quality on llvmpipe
-  /// at 640×480 (`manitour bench replay`: 5.2 against 43 ms). Quality (the default, used for videos): 4× MSAA, shadows, reflections, skybox.
+  /// at 640×480 (`manitour bench replay`: 5.2 against 43 ms). Quality (the default, used for
+  /// videos): 4× MSAA, shadows, reflections, skybox.
   bool fast = false;
 };
 

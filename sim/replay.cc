@@ -1,12 +1,11 @@
 #include "sim/replay.h"
 
-#include "sim/mujoco_warnings.h"
-
 #include <cmath>
 #include <set>
 
 #include "planner/common/demand.h"
 #include "planner/common/error.h"
+#include "sim/mujoco_warnings.h"
 
 namespace manitour::sim {
 
@@ -180,8 +179,10 @@ ReplayResult Replayer::Run(const Eigen::VectorXd& q_start, const std::vector<Leg
       const auto target = task_poses.find(leg.to_task);
       const int s = scene_->tool_site();
       if (target != task_poses.end() && s >= 0) {
-        const Eigen::Vector3d p(d->site_xpos[3 * s], d->site_xpos[3 * s + 1], d->site_xpos[3 * s + 2]);
-        const Eigen::Vector3d x(d->site_xmat[9 * s], d->site_xmat[9 * s + 3], d->site_xmat[9 * s + 6]);
+        const Eigen::Vector3d p(d->site_xpos[3 * s], d->site_xpos[3 * s + 1],
+                                d->site_xpos[3 * s + 2]);
+        const Eigen::Vector3d x(d->site_xmat[9 * s], d->site_xmat[9 * s + 3],
+                                d->site_xmat[9 * s + 6]);
         out.has_target = true;
         out.pose_error_m = (p - target->second.translation()).norm();
         out.pose_error_rad = AxisAngle(x, target->second.linear().col(0));
@@ -209,7 +210,8 @@ Leg SmoothLeg(LegKind kind, const Eigen::VectorXd& q0, const Eigen::VectorXd& q1
   MANITOUR_DEMAND(q0.size() == q1.size() && velocity.size() == q0.size() && dt_s > 0);
   double duration = min_duration_s;
   for (Eigen::Index i = 0; i < q0.size(); ++i) {
-    if (velocity[i] > 0) duration = std::max(duration, 1.875 * std::abs(q1[i] - q0[i]) / velocity[i]);
+    if (velocity[i] > 0)
+      duration = std::max(duration, 1.875 * std::abs(q1[i] - q0[i]) / velocity[i]);
   }
   Leg leg;
   leg.kind = kind;

@@ -24,39 +24,39 @@ struct ReplayOptions {
   /// Settled when every planner joint is within this of the goal (m or rad). Default 2e-4
   /// (0.2 mm at 1 m of lever per joint, well inside 2 mm at the tool).
   double settle_position_tol = 2e-4;
-  double settle_velocity_tol = 5e-3;  ///< and moves slower than this (m/s or rad/s)
-  double settle_timeout_s = 3.0;      ///< give up settling after this long past the reference end
-  bool feed_forward = true;           ///< gravity, Coriolis, inertia and damping feed-forward
-  double task_position_tol_m = 0.002;              ///< a task is reached within 2 mm …
-  double task_angle_tol_rad = M_PI / 180.0;        ///< … and 1° between approach axes
+  double settle_velocity_tol = 5e-3;   ///< and moves slower than this (m/s or rad/s)
+  double settle_timeout_s = 3.0;       ///< give up settling after this long past the reference end
+  bool feed_forward = true;            ///< gravity, Coriolis, inertia and damping feed-forward
+  double task_position_tol_m = 0.002;  ///< a task is reached within 2 mm …
+  double task_angle_tol_rad = M_PI / 180.0;  ///< … and 1° between approach axes
 };
 
 struct ReplayContact {
   std::string body_a, body_b;
   BodyKind kind_a = BodyKind::kRobot, kind_b = BodyKind::kRobot;
-  double t_s = 0.0;         ///< simulated time from the start of the replay
-  double depth_m = 0.0;     ///< deepest penetration seen for this pair in this leg (> 0)
+  double t_s = 0.0;      ///< simulated time from the start of the replay
+  double depth_m = 0.0;  ///< deepest penetration seen for this pair in this leg (> 0)
 };
 
 struct LegReplay {
   LegKind kind = LegKind::kArm;
   std::string to_task;
   double predicted_s = 0.0;
-  double measured_s = 0.0;       ///< until settled (or timeout), from the leg start
+  double measured_s = 0.0;  ///< until settled (or timeout), from the leg start
   bool settled = false;
-  double max_tracking_error = 0.0;  ///< max over time and joints of |q − q_ref| (m or rad)
+  double max_tracking_error = 0.0;      ///< max over time and joints of |q − q_ref| (m or rad)
   std::vector<ReplayContact> contacts;  ///< one entry per colliding body pair
   // At a task (to_task not empty), after settling:
   bool has_target = false;
-  double pose_error_m = 0.0;     ///< tool position error
-  double pose_error_rad = 0.0;   ///< angle between tool and target X (approach) axes
+  double pose_error_m = 0.0;    ///< tool position error
+  double pose_error_rad = 0.0;  ///< angle between tool and target X (approach) axes
   bool reached = false;
 };
 
 struct ReplayResult {
   std::vector<LegReplay> legs;
-  int collisions = 0;       ///< total colliding pairs over all legs
-  int tasks = 0;            ///< legs that end at a task
+  int collisions = 0;  ///< total colliding pairs over all legs
+  int tasks = 0;       ///< legs that end at a task
   int tasks_reached = 0;
   double max_pose_error_m = 0.0;
   double max_pose_error_rad = 0.0;

@@ -1,13 +1,13 @@
 #include "sim/replay_bench.h"
 
+#include <sys/resource.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <filesystem>
 #include <random>
-
-#include <sys/resource.h>
-#include <unistd.h>
 
 #include "planner/common/error.h"
 #include "planner/common/random.h"
@@ -117,7 +117,8 @@ ReplayBenchResult BenchReplay(const ReplayBenchOptions& options) {
   std::map<std::string, Eigen::Isometry3d> targets;
   robot::KinematicsData kin(model);
   for (const Leg& leg : legs) {
-    if (!leg.to_task.empty()) targets[leg.to_task] = robot::ToolPose(model, leg.points.back().q, &kin);
+    if (!leg.to_task.empty())
+      targets[leg.to_task] = robot::ToolPose(model, leg.points.back().q, &kin);
   }
 
   ReplayBenchResult out;
@@ -153,7 +154,8 @@ ReplayBenchResult BenchReplay(const ReplayBenchOptions& options) {
     std::vector<Eigen::VectorXd> qs(2000, q_start);
     for (auto& q : qs) {
       for (int i = model.num_base_joints(); i < model.num_q(); ++i) {
-        q[i] = model.lower_limits()[i] + unit(rng) * (model.upper_limits()[i] - model.lower_limits()[i]);
+        q[i] = model.lower_limits()[i] +
+               unit(rng) * (model.upper_limits()[i] - model.lower_limits()[i]);
       }
     }
     int free = 0;
@@ -180,7 +182,8 @@ ReplayBenchResult BenchReplay(const ReplayBenchOptions& options) {
     const auto t0 = std::chrono::steady_clock::now();
     const double c0 = CpuSeconds();
     for (int k = 0; k < options.frames; ++k) renderer.Render(d.get(), view);
-    (fast ? out.ms_per_frame_fast : out.ms_per_frame_quality) = 1000.0 * Seconds(t0) / options.frames;
+    (fast ? out.ms_per_frame_fast : out.ms_per_frame_quality) =
+        1000.0 * Seconds(t0) / options.frames;
     (fast ? out.cpu_ms_per_frame_fast : out.cpu_ms_per_frame_quality) =
         1000.0 * (CpuSeconds() - c0) / options.frames;
     RenderTimings split = renderer.timings();
@@ -198,8 +201,8 @@ ReplayBenchResult BenchReplay(const ReplayBenchOptions& options) {
     for (int l = 0; l < 2; ++l) {
       for (const auto& p : legs[l].points) poses.push_back(p.q);
     }
-    const auto dir = fs::temp_directory_path() /
-                     ("manitour_bench_video_" + std::to_string(::getpid()));
+    const auto dir =
+        fs::temp_directory_path() / ("manitour_bench_video_" + std::to_string(::getpid()));
     VideoOptions vo;
     vo.mp4_path = (dir / "bench.mp4").string();
     vo.fps = 30.0;

@@ -19,8 +19,8 @@ struct ReplayBenchOptions {
   std::string pairs_path;  ///< "" = `<stem>.collision.yaml` beside the URDF when it exists
   int width = 640;
   int height = 480;
-  int frames = 60;   ///< frames timed per quality mode (after 3 warm-up frames) and of video, >= 1
-  int repeats = 2;   ///< replays of the sequence timed, >= 1
+  int frames = 60;  ///< frames timed per quality mode (after 3 warm-up frames) and of video, >= 1
+  int repeats = 2;  ///< replays of the sequence timed, >= 1
   /// Visual meshes above this many triangles get a clustered copy for fast frames (0 = never;
   /// UrdfConversionOptions::fast_visual_min_triangles): lets the bench measure both.
   int fast_visual_min_triangles = 20000;
@@ -34,9 +34,9 @@ struct ReplayBenchResult {
   double max_pose_error_m = 0.0;
   double max_pose_error_rad = 0.0;
   double predicted_s = 0.0;
-  double simulated_s = 0.0;     ///< per replay
-  double wall_s = 0.0;          ///< per replay (median)
-  double realtime_factor = 0.0; ///< simulated_s / wall_s
+  double simulated_s = 0.0;           ///< per replay
+  double wall_s = 0.0;                ///< per replay (median)
+  double realtime_factor = 0.0;       ///< simulated_s / wall_s
   double ms_per_frame_fast = 0.0;     ///< wall time
   double ms_per_frame_quality = 0.0;  ///< wall time
   /// Process CPU time (all threads, llvmpipe's included): on a loaded machine the wall figures

@@ -13,11 +13,16 @@ namespace {
 
 report::Shape::Type ShapeType(int mj_type) {
   switch (mj_type) {
-    case mjGEOM_SPHERE: return report::Shape::Type::kSphere;
-    case mjGEOM_CAPSULE: return report::Shape::Type::kCapsule;
-    case mjGEOM_CYLINDER: return report::Shape::Type::kCylinder;
-    case mjGEOM_MESH: return report::Shape::Type::kMesh;
-    default: return report::Shape::Type::kBox;  // boxes (ellipsoids drawn as their boxes)
+    case mjGEOM_SPHERE:
+      return report::Shape::Type::kSphere;
+    case mjGEOM_CAPSULE:
+      return report::Shape::Type::kCapsule;
+    case mjGEOM_CYLINDER:
+      return report::Shape::Type::kCylinder;
+    case mjGEOM_MESH:
+      return report::Shape::Type::kMesh;
+    default:
+      return report::Shape::Type::kBox;  // boxes (ellipsoids drawn as their boxes)
   }
 }
 
@@ -62,7 +67,8 @@ report::SceneGeometry ExportSceneGeometry(const Scene& scene, size_t max_mesh_tr
     report::Shape s;
     s.type = ShapeType(m.geom_type[i]);
     s.size = Eigen::Vector3d(m.geom_size[3 * i], m.geom_size[3 * i + 1], m.geom_size[3 * i + 2]);
-    const float* rgba = m.geom_matid[i] >= 0 ? m.mat_rgba + 4 * m.geom_matid[i] : m.geom_rgba + 4 * i;
+    const float* rgba =
+        m.geom_matid[i] >= 0 ? m.mat_rgba + 4 * m.geom_matid[i] : m.geom_rgba + 4 * i;
     s.rgba = {rgba[0], rgba[1], rgba[2], rgba[3]};
     s.name = scene.BodyName(body);
     s.is_part = body == scene.part_body();
@@ -97,12 +103,14 @@ report::SceneGeometry ExportSceneGeometry(const Scene& scene, size_t max_mesh_tr
   return g;
 }
 
-PoseSampler::PoseSampler(const Scene& scene, const report::SceneGeometry& geometry, double rate_hz) {
+PoseSampler::PoseSampler(const Scene& scene, const report::SceneGeometry& geometry,
+                         double rate_hz) {
   if (!(rate_hz > 0 && rate_hz <= 1000)) {
     throw InputError("pose sampling rate: " + std::to_string(rate_hz) + " Hz is not in (0, 1000]");
   }
   period_s_ = 1.0 / rate_hz;
-  for (const auto& name : geometry.robot_bodies) bodies_.push_back(IdOf(scene.model(), mjOBJ_BODY, name));
+  for (const auto& name : geometry.robot_bodies)
+    bodies_.push_back(IdOf(scene.model(), mjOBJ_BODY, name));
   samples_.bodies = bodies_.size();
 }
 
@@ -117,12 +125,14 @@ void PoseSampler::OnStep(const mjData& d, int leg, double t_s) {
   }
 }
 
-std::vector<std::string> KeyFrameJpegs(const std::vector<std::string>& pngs, int width, size_t max) {
+std::vector<std::string> KeyFrameJpegs(const std::vector<std::string>& pngs, int width,
+                                       size_t max) {
   std::vector<std::string> out;
   for (size_t i = 0; i < pngs.size() && i < max; ++i) {
     const std::string jpg = std::filesystem::path(pngs[i]).replace_extension(".jpg").string();
-    const std::string cmd = "ffmpeg -y -loglevel error -i '" + pngs[i] + "' -vf scale=" +
-                            std::to_string(width) + ":-2 -q:v 5 '" + jpg + "' < /dev/null";
+    const std::string cmd = "ffmpeg -y -loglevel error -i '" + pngs[i] +
+                            "' -vf scale=" + std::to_string(width) + ":-2 -q:v 5 '" + jpg +
+                            "' < /dev/null";
     const bool quoted_ok = pngs[i].find('\'') == std::string::npos;
     out.push_back(quoted_ok && std::system(cmd.c_str()) == 0 ? jpg : "");
   }

@@ -13,7 +13,8 @@ PlanReplay ReplayPlan(const SceneSetup& setup, const plan::Plan& plan,
                       const PlanReplayOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   std::map<std::string, Eigen::Isometry3d> poses;
-  for (const auto& t : plan.tasks) poses[t.name] = ik::Target::Axis(t.Pose(), plan.standoff_m).Goal();
+  for (const auto& t : plan.tasks)
+    poses[t.name] = ik::Target::Axis(t.Pose(), plan.standoff_m).Goal();
   Replayer replayer(setup.sim_scene, plan.joint_names, options.replay);
   PlanReplay out;
   const Eigen::VectorXd q_start = plan.configurations.at(0).q;
@@ -31,8 +32,8 @@ PlanReplay ReplayPlan(const SceneSetup& setup, const plan::Plan& plan,
   };
   if (options.video_path.empty() && options.frames_dir.empty()) {
     out.result = replayer.Run(q_start, plan.legs, poses,
-                              [&progress, &sample](const mjModel&, const mjData& d, int leg, double t,
-                                                   const std::string&) {
+                              [&progress, &sample](const mjModel&, const mjData& d, int leg,
+                                                   double t, const std::string&) {
                                 sample(d, leg, t);
                                 progress.Update(static_cast<size_t>(t));
                               });
@@ -44,13 +45,14 @@ PlanReplay ReplayPlan(const SceneSetup& setup, const plan::Plan& plan,
     vo.render = options.render;
     vo.follow_robot = options.follow_robot;
     VideoRecorder recorder(*setup.sim_scene, vo);
-    out.result = replayer.Run(q_start, plan.legs, poses,
-                              [&recorder, &progress, &sample](const mjModel& m, const mjData& d,
-                                                              int leg, double t, const std::string& task) {
-                                sample(d, leg, t);
-                                recorder.OnStep(m, d, leg, t, task);
-                                progress.Update(static_cast<size_t>(t));
-                              });
+    out.result =
+        replayer.Run(q_start, plan.legs, poses,
+                     [&recorder, &progress, &sample](const mjModel& m, const mjData& d, int leg,
+                                                     double t, const std::string& task) {
+                       sample(d, leg, t);
+                       recorder.OnStep(m, d, leg, t, task);
+                       progress.Update(static_cast<size_t>(t));
+                     });
     recorder.Finish();
     out.keyframes = recorder.keyframes();
     out.video_frames = recorder.frames();
@@ -69,8 +71,8 @@ nlohmann::json ReplayJson(const PlanReplay& replay, const PlanReplayOptions& opt
     const LegReplay& l = r.legs[i];
     json lc = json::array();
     for (const auto& c : l.contacts) {
-      json cj = {{"leg", i}, {"kind", ToString(l.kind)}, {"time_s", c.t_s}, {"body_a", c.body_a},
-                 {"body_b", c.body_b}, {"depth_m", c.depth_m}};
+      json cj = {{"leg", i},           {"kind", ToString(l.kind)}, {"time_s", c.t_s},
+                 {"body_a", c.body_a}, {"body_b", c.body_b},       {"depth_m", c.depth_m}};
       lc.push_back(cj);
       contacts.push_back(cj);
     }

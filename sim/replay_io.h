@@ -4,8 +4,9 @@
 /// legs are fed to the MuJoCo actuators, the tool is scored at every task, optionally filmed, and
 /// the result written as replay.json:
 /// `{collisions, tasks_reached, tasks, max_pose_error_m, max_pose_error_rad, predicted_time_s,
-///   measured_time_s, simulated_s, wall_s, contacts: [{leg, kind, time_s, body_a, body_b, depth_m}],
-///   legs: [{kind, task, predicted_s, measured_s, settled, max_tracking_error, pose_error_m,
+///   measured_time_s, simulated_s, wall_s, contacts: [{leg, kind, time_s, body_a, body_b,
+///   depth_m}], legs: [{kind, task, predicted_s, measured_s, settled, max_tracking_error,
+///   pose_error_m,
 ///           pose_error_rad, reached, contacts}], video, frames: [..]}`.
 
 #include <nlohmann/json.hpp>

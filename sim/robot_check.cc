@@ -134,7 +134,8 @@ RobotCheckResult CheckRobot(const RobotCheckOptions& options) {
   }
   robot::RobotModelOptions mo;
   mo.tool_frame = r.tool_frame;
-  const robot::RobotModel model = robot::RobotModel::FromUrdfString(urdf_text, mo, options.urdf_path);
+  const robot::RobotModel model =
+      robot::RobotModel::FromUrdfString(urdf_text, mo, options.urdf_path);
   std::set<std::string> on_chain;
   for (const robot::Joint& j : model.joints()) {
     if (j.is_virtual_base) {
@@ -157,7 +158,8 @@ RobotCheckResult CheckRobot(const RobotCheckOptions& options) {
         !on_chain.count(link->parent_joint->name)) {
       r.off_chain.push_back(FromUrdf(*link->parent_joint));
     }
-    for (auto it = link->child_links.rbegin(); it != link->child_links.rend(); ++it) stack.push_back(*it);
+    for (auto it = link->child_links.rbegin(); it != link->child_links.rend(); ++it)
+      stack.push_back(*it);
   }
 
   // The MuJoCo model the planner and the replay would use.
@@ -168,7 +170,8 @@ RobotCheckResult CheckRobot(const RobotCheckOptions& options) {
   spec.robot.print_warnings = false;
   if (has_info) ApplyModelInfo(info, &spec.robot);
   r.pairs_path = options.pairs_path;
-  if (r.pairs_path.empty() && has_info && !info.collision.empty()) r.pairs_path = info.collision.string();
+  if (r.pairs_path.empty() && has_info && !info.collision.empty())
+    r.pairs_path = info.collision.string();
   if (r.pairs_path.empty()) r.pairs_path = Beside(options.urdf_path, ".collision.yaml");
   spec.disabled_pairs_path = r.pairs_path;
   if (!r.pairs_path.empty()) {
@@ -200,20 +203,23 @@ RobotCheckResult CheckRobot(const RobotCheckOptions& options) {
     depth = std::max(depth, std::max(0.0, -c.distance_m));
   }
   for (const auto& [pair, depth] : deepest) r.contacts.push_back({pair.first, pair.second, depth});
-  std::stable_sort(r.contacts.begin(), r.contacts.end(),
-                   [](const LinkContact& a, const LinkContact& b) { return a.depth_m > b.depth_m; });
+  std::stable_sort(
+      r.contacts.begin(), r.contacts.end(),
+      [](const LinkContact& a, const LinkContact& b) { return a.depth_m > b.depth_m; });
 
   if (!options.render_png.empty()) {
     const mjModel& m = scene->model();
     DataPtr d = MakeData(m);
     const std::vector<int> address = scene->QposAddresses(r.joint_names);
-    for (size_t i = 0; i < address.size(); ++i) d->qpos[address[i]] = r.q[static_cast<Eigen::Index>(i)];
+    for (size_t i = 0; i < address.size(); ++i)
+      d->qpos[address[i]] = r.q[static_cast<Eigen::Index>(i)];
     mj_forward(&m, d.get());
     OffscreenRenderer renderer(m, options.render);
     const CameraView view = RobotView(*scene, *d);
     const auto t0 = std::chrono::steady_clock::now();
     renderer.Render(d.get(), view);
-    r.render_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    r.render_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     renderer.RenderPng(d.get(), view, options.render_png);
   }
   return r;

@@ -2,8 +2,8 @@
 /// @file
 /// `manitour robot check URDF`: what a user needs to know before planning with a robot description
 /// nobody tuned for manitour (issue 11, vendor robots). The chain from the root to the tool frame
-/// with its limits, the tool frame (and where it came from), the base joints, the movable joints off
-/// the chain, the links whose inertia the conversion repairs, and the self-collision pairs in
+/// with its limits, the tool frame (and where it came from), the base joints, the movable joints
+/// off the chain, the links whose inertia the conversion repairs, and the self-collision pairs in
 /// contact at the home pose that are not disabled — candidates for the disabled-pairs file, printed
 /// in its format (models/tiago/tiago.collision.yaml) — and optionally a rendered still.
 
@@ -38,11 +38,11 @@ struct RobotCheckOptions {
 /// One movable joint of the URDF.
 struct CheckedJoint {
   std::string name;
-  std::string type;        ///< revolute | continuous | prismatic
-  double lower = 0.0;      ///< m or rad (-inf when unbounded)
-  double upper = 0.0;      ///< m or rad (+inf when unbounded)
-  double velocity = 0.0;   ///< m/s or rad/s (0 when the URDF gives none)
-  double effort = 0.0;     ///< N or N·m (0 when the URDF gives none)
+  std::string type;       ///< revolute | continuous | prismatic
+  double lower = 0.0;     ///< m or rad (-inf when unbounded)
+  double upper = 0.0;     ///< m or rad (+inf when unbounded)
+  double velocity = 0.0;  ///< m/s or rad/s (0 when the URDF gives none)
+  double effort = 0.0;    ///< N or N·m (0 when the URDF gives none)
 };
 
 /// Two links in contact (self-collision) at the checked pose.
@@ -59,19 +59,19 @@ struct RobotCheckResult {
   std::string root_link;
   std::vector<std::string> base_joints;  ///< virtual planar base joints manitour adds at the root
   std::string tool_frame;
-  std::string tool_frame_source;  ///< option | metadata | default | guessed
-  std::vector<CheckedJoint> chain;        ///< root → tool, in order (base joints excluded)
-  std::vector<CheckedJoint> off_chain;    ///< other movable joints (held at 0 by the planner)
+  std::string tool_frame_source;        ///< option | metadata | default | guessed
+  std::vector<CheckedJoint> chain;      ///< root → tool, in order (base joints excluded)
+  std::vector<CheckedJoint> off_chain;  ///< other movable joints (held at 0 by the planner)
   int links = 0;
   int links_with_collision = 0;
   int disabled_pairs = 0;
   std::vector<std::string> repaired_inertia_links;
-  std::vector<std::string> warnings;   ///< from the URDF → MJCF conversion
-  std::string pose;                    ///< "home", another named pose, or "neutral"
+  std::vector<std::string> warnings;     ///< from the URDF → MJCF conversion
+  std::string pose;                      ///< "home", another named pose, or "neutral"
   std::vector<std::string> joint_names;  ///< meaning of q (the planner's order)
   Eigen::VectorXd q;
-  std::vector<LinkContact> contacts;   ///< in contact at q and not disabled, deepest first
-  double render_ms = 0.0;              ///< 0 without a render
+  std::vector<LinkContact> contacts;  ///< in contact at q and not disabled, deepest first
+  double render_ms = 0.0;             ///< 0 without a render
 };
 
 /// Loads, converts and checks the robot; renders when options.render_png is set.

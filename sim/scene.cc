@@ -1,7 +1,5 @@
 #include "sim/scene.h"
 
-#include "sim/mujoco_warnings.h"
-
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -10,6 +8,7 @@
 #include "planner/common/error.h"
 #include "planner/robot/srdf.h"
 #include "sim/mesh_stl.h"
+#include "sim/mujoco_warnings.h"
 
 namespace manitour::sim {
 
@@ -21,7 +20,9 @@ std::string Num(double v) {
   return buf;
 }
 
-std::string Vec(const Eigen::Vector3d& v) { return Num(v.x()) + " " + Num(v.y()) + " " + Num(v.z()); }
+std::string Vec(const Eigen::Vector3d& v) {
+  return Num(v.x()) + " " + Num(v.y()) + " " + Num(v.z());
+}
 
 std::string PoseAttributes(const Eigen::Isometry3d& X) {
   const Eigen::Quaterniond q(X.linear());
@@ -74,19 +75,24 @@ std::string CameraXml(const Eigen::Vector3d& center, double radius) {
   const Eigen::Vector3d forward = (center - pos).normalized();
   const Eigen::Vector3d x = forward.cross(Eigen::Vector3d::UnitZ()).normalized();
   const Eigen::Vector3d y = x.cross(forward);
-  return "    <camera name=\"overview\" pos=\"" + Vec(pos) + "\" xyaxes=\"" + Vec(x) + " " + Vec(y) +
-         "\" fovy=\"45\"/>\n";
+  return "    <camera name=\"overview\" pos=\"" + Vec(pos) + "\" xyaxes=\"" + Vec(x) + " " +
+         Vec(y) + "\" fovy=\"45\"/>\n";
 }
 
 }  // namespace
 
 const char* ToString(BodyKind kind) {
   switch (kind) {
-    case BodyKind::kRobot: return "robot";
-    case BodyKind::kPart: return "part";
-    case BodyKind::kObstacle: return "obstacle";
-    case BodyKind::kFloor: return "floor";
-    case BodyKind::kWorld: return "world";
+    case BodyKind::kRobot:
+      return "robot";
+    case BodyKind::kPart:
+      return "part";
+    case BodyKind::kObstacle:
+      return "obstacle";
+    case BodyKind::kFloor:
+      return "floor";
+    case BodyKind::kWorld:
+      return "world";
   }
   return "world";
 }
@@ -140,8 +146,8 @@ MjcfFiles ComposeScene(const SceneSpec& spec, RobotMjcf* robot_out, Eigen::Vecto
       shape = "type=\"box\" size=\"" + Vec(o.box_size_m / 2) + "\"";
       bounds.Add(o.X_WO.translation());
     }
-    bodies += "    <body name=\"" + name + "\" " + PoseAttributes(o.X_WO) + ">\n      <geom name=\"" +
-              name + "\" " + shape +
+    bodies += "    <body name=\"" + name + "\" " + PoseAttributes(o.X_WO) +
+              ">\n      <geom name=\"" + name + "\" " + shape +
               " material=\"obstacle\" contype=\"1\" conaffinity=\"1\" group=\"0\"/>\n    </body>\n";
   }
 
@@ -152,10 +158,14 @@ MjcfFiles ComposeScene(const SceneSpec& spec, RobotMjcf* robot_out, Eigen::Vecto
   files.xml =
       "<mujoco model=\"manitour_scene\">\n"
       "  <compiler angle=\"radian\" autolimits=\"true\" inertiafromgeom=\"false\"/>\n"
-      "  <option timestep=\"" + Num(spec.timestep_s) + "\" integrator=\"Euler\"/>\n"
+      "  <option timestep=\"" +
+      Num(spec.timestep_s) +
+      "\" integrator=\"Euler\"/>\n"
       "  <visual>\n"
-      "    <global offwidth=\"" + std::to_string(spec.offscreen_width) + "\" offheight=\"" +
-      std::to_string(spec.offscreen_height) + "\" azimuth=\"-125\" elevation=\"-25\"/>\n"
+      "    <global offwidth=\"" +
+      std::to_string(spec.offscreen_width) + "\" offheight=\"" +
+      std::to_string(spec.offscreen_height) +
+      "\" azimuth=\"-125\" elevation=\"-25\"/>\n"
       "    <quality shadowsize=\"2048\"/>\n"
       "    <headlight ambient=\"0.25 0.25 0.25\" diffuse=\"0.45 0.45 0.45\" "
       "specular=\"0.1 0.1 0.1\"/>\n"
@@ -167,22 +177,24 @@ MjcfFiles ComposeScene(const SceneSpec& spec, RobotMjcf* robot_out, Eigen::Vecto
       "    <texture name=\"grid\" type=\"2d\" builtin=\"checker\" rgb1=\"0.30 0.32 0.34\" "
       "rgb2=\"0.40 0.42 0.44\" width=\"512\" height=\"512\" mark=\"edge\" "
       "markrgb=\"0.55 0.55 0.55\"/>\n"
-      "    <material name=\"floor\" texture=\"grid\" texrepeat=\"" + Num(2 * floor_half) + " " +
-      Num(2 * floor_half) + "\" reflectance=\"0.12\"/>\n"
+      "    <material name=\"floor\" texture=\"grid\" texrepeat=\"" +
+      Num(2 * floor_half) + " " + Num(2 * floor_half) +
+      "\" reflectance=\"0.12\"/>\n"
       "    <material name=\"part\" rgba=\"0.86 0.56 0.22 1\" specular=\"0.3\"/>\n"
       "    <material name=\"obstacle\" rgba=\"0.35 0.45 0.6 1\"/>\n" +
       asset_xml +
       "  </asset>\n"
       "  <worldbody>\n"
-      "    <light name=\"key\" pos=\"" + Vec(key_light) + "\" dir=\"" +
-      Vec((center - key_light).normalized()) +
+      "    <light name=\"key\" pos=\"" +
+      Vec(key_light) + "\" dir=\"" + Vec((center - key_light).normalized()) +
       "\" directional=\"true\" castshadow=\"true\" diffuse=\"0.55 0.55 0.55\"/>\n"
       "    <light name=\"fill\" pos=\"0 0 5\" dir=\"0.3 0.6 -1\" directional=\"true\" "
       "castshadow=\"false\" diffuse=\"0.25 0.25 0.25\"/>\n" +
       CameraXml(center, radius) +
       "    <body name=\"floor\">\n"
-      "      <geom name=\"floor\" type=\"plane\" size=\"" + Num(floor_half) + " " + Num(floor_half) +
-      " 0.05\" material=\"floor\" contype=\"" + std::to_string(kFloorBit) +
+      "      <geom name=\"floor\" type=\"plane\" size=\"" +
+      Num(floor_half) + " " + Num(floor_half) + " 0.05\" material=\"floor\" contype=\"" +
+      std::to_string(kFloorBit) +
       "\" conaffinity=\"0\" group=\"0\"/>\n"
       "    </body>\n" +
       robot.body_xml + bodies +

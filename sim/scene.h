@@ -1,8 +1,9 @@
 #pragma once
 /// @file
 /// Scene composition (DESIGN.md step 10): robot (URDF → MJCF) + part mesh + obstacles + floor +
-/// lights + an overview camera, as one MJCF model (`scene.xml` + mesh files, also valid for MuJoCo's
-/// own viewer), and the compiled model that the collision checker, the replay and the renderer share.
+/// lights + an overview camera, as one MJCF model (`scene.xml` + mesh files, also valid for
+/// MuJoCo's own viewer), and the compiled model that the collision checker, the replay and the
+/// renderer share.
 ///
 /// Body names: the robot's links keep their URDF names; the part is body `part`, obstacles are
 /// `obstacle_0`, `obstacle_1`, … (or their given names), the floor is body `floor`.
@@ -20,7 +21,7 @@ namespace manitour::sim {
 struct PartSpec {
   std::string mesh_path;  ///< any format assimp reads; "" = no part
   Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();  ///< pose of the part frame in the world
-  double scale = 1.0;     ///< uniform scale of the mesh coordinates (> 0), e.g. 0.001 for mm
+  double scale = 1.0;  ///< uniform scale of the mesh coordinates (> 0), e.g. 0.001 for mm
 };
 
 struct ObstacleSpec {
@@ -33,8 +34,8 @@ struct ObstacleSpec {
 };
 
 struct SceneSpec {
-  std::string urdf_path;            ///< robot URDF (required)
-  std::string disabled_pairs_path;  ///< disabled collision pairs file; "" = none
+  std::string urdf_path;                ///< robot URDF (required)
+  std::string disabled_pairs_path;      ///< disabled collision pairs file; "" = none
   std::string tool_frame = "tool_tip";  ///< URDF link that becomes a site of the same name
   PartSpec part;
   std::vector<ObstacleSpec> obstacles;
@@ -42,7 +43,7 @@ struct SceneSpec {
   double timestep_s = 0.002;    ///< physics step (s), in (0, 0.01]
   /// Robot base position used to aim the overview camera (the part is aimed at as well).
   Eigen::Vector3d camera_focus_robot = Eigen::Vector3d(0, 0, 0.6);
-  int offscreen_width = 1920;   ///< largest off-screen render size (pixels)
+  int offscreen_width = 1920;  ///< largest off-screen render size (pixels)
   int offscreen_height = 1080;
 };
 
@@ -65,9 +66,9 @@ class Scene {
 
   BodyKind Kind(int body) const { return kinds_[body]; }
   std::string BodyName(int body) const { return NameOf(*model_, mjOBJ_BODY, body); }
-  int tool_site() const { return tool_site_; }    ///< site id of the tool frame, -1 if none
+  int tool_site() const { return tool_site_; }  ///< site id of the tool frame, -1 if none
   int floor_geom() const { return floor_geom_; }
-  int part_body() const { return part_body_; }    ///< -1 without a part
+  int part_body() const { return part_body_; }  ///< -1 without a part
   int robot_root_body() const { return root_body_; }
 
   /// qpos addresses of the named joints (the planner's q order).

@@ -34,12 +34,13 @@ SceneSetup LoadSceneSetup(const std::filesystem::path& scene_file) {
   SceneSetup setup;
   static_cast<plan::Problem&>(setup) = plan::LoadProblem(scene_file);
   setup.sim_scene = Scene::Build(SceneSpecFor(setup.scene, setup.model_info));
-  setup.checker = std::make_unique<MujocoCollisionChecker>(setup.sim_scene, setup.model->joint_names());
+  setup.checker =
+      std::make_unique<MujocoCollisionChecker>(setup.sim_scene, setup.model->joint_names());
   if (!setup.checker->IsFree(setup.start)) {
     CollisionPair pair;
     setup.checker->IsFree(setup.start, &pair);
-    throw InputError(scene_file.string() + ": robot.start is in collision (" + pair.body_a + " with " +
-                     pair.body_b + ")");
+    throw InputError(scene_file.string() + ": robot.start is in collision (" + pair.body_a +
+                     " with " + pair.body_b + ")");
   }
   return setup;
 }

@@ -36,7 +36,9 @@ SceneSetup LoadSceneSetup(const std::filesystem::path& scene_file);
 SceneSpec SceneSpecFor(const scene::Scene& scene, const std::optional<robot::ModelInfo>& info);
 
 /// The planner options the scene sets (method and seed may be overridden by the caller).
-inline const plan::PlannerOptions& PlannerOptionsFor(const SceneSetup& setup) { return setup.options; }
+inline const plan::PlannerOptions& PlannerOptionsFor(const SceneSetup& setup) {
+  return setup.options;
+}
 
 /// MakePlan on a loaded scene, against its MuJoCo collision checker.
 plan::Plan PlanScene(const SceneSetup& setup, const plan::PlannerOptions& options,

@@ -14,8 +14,8 @@
 #include "planner/common/atomic_file.h"
 #include "planner/common/demand.h"
 #include "planner/common/error.h"
-#include "planner/common/xml_depth.h"
 #include "planner/common/random.h"
+#include "planner/common/xml_depth.h"
 #include "planner/robot/package_path.h"
 #include "planner/robot/urdf_parse.h"
 #include "sim/mesh_simplify.h"
@@ -67,10 +67,12 @@ std::vector<robot::InvalidInertia> InvalidInertias(const urdf::ModelInterface& m
     const urdf::LinkConstSharedPtr link = stack.back();
     stack.pop_back();
     if (!IsMassless(*link)) {
-      const std::string problem = robot::InertiaProblem(link->inertial->mass, InertiaTensor(*link->inertial));
+      const std::string problem =
+          robot::InertiaProblem(link->inertial->mass, InertiaTensor(*link->inertial));
       if (!problem.empty()) out.push_back({link->name, problem});
     }
-    for (auto it = link->child_links.rbegin(); it != link->child_links.rend(); ++it) stack.push_back(*it);
+    for (auto it = link->child_links.rbegin(); it != link->child_links.rend(); ++it)
+      stack.push_back(*it);
   }
   return out;
 }
@@ -80,7 +82,8 @@ void PrintWarningOnce(const std::string& warning) {
   static std::mutex mutex;
   static std::set<std::string> printed;
   std::lock_guard<std::mutex> lock(mutex);
-  if (printed.insert(warning).second) std::fprintf(stderr, "manitour: warning: %s\n", warning.c_str());
+  if (printed.insert(warning).second)
+    std::fprintf(stderr, "manitour: warning: %s\n", warning.c_str());
 }
 
 // Joint servo: kp and damping per joint (zero in the first pass).
@@ -172,8 +175,11 @@ class Emitter {
     const std::string axis = Vec(joint.axis.x, joint.axis.y, joint.axis.z);
     std::string range;
     switch (joint.type) {
-      case urdf::Joint::FIXED: return;
-      case urdf::Joint::CONTINUOUS: EmitJoint(pad, joint.name, "hinge", axis, "", xml); return;
+      case urdf::Joint::FIXED:
+        return;
+      case urdf::Joint::CONTINUOUS:
+        EmitJoint(pad, joint.name, "hinge", axis, "", xml);
+        return;
       case urdf::Joint::REVOLUTE:
       case urdf::Joint::PRISMATIC:
         if (!joint.limits) {
@@ -188,8 +194,8 @@ class Emitter {
         if (options_.limit_force && joint.limits->effort > 0) {
           effort_[joint.name] = joint.limits->effort;
         }
-        EmitJoint(pad, joint.name, joint.type == urdf::Joint::PRISMATIC ? "slide" : "hinge",
-                  axis, range, xml);
+        EmitJoint(pad, joint.name, joint.type == urdf::Joint::PRISMATIC ? "slide" : "hinge", axis,
+                  range, xml);
         return;
       default:
         throw InputError(source_ + ": joint '" + joint.name +
@@ -226,13 +232,14 @@ class Emitter {
     const Eigen::Matrix3d R = Eigen::Quaterniond(qw, qx, qy, qz).normalized().toRotationMatrix();
     // Principal axes in the body frame; MuJoCo wants a proper rotation and valid moments (invalid
     // tensors were checked in ConvertUrdf: here they are repaired).
-    const robot::PrincipalInertia p = robot::PrincipalInertiaOf(in.mass, R * InertiaTensor(in) * R.transpose());
+    const robot::PrincipalInertia p =
+        robot::PrincipalInertiaOf(in.mass, R * InertiaTensor(in) * R.transpose());
     const Eigen::Quaterniond q(p.axes);
     const Eigen::Vector3d& d = p.moments;
-    *xml += pad + "<inertial pos=\"" + Vec(in.origin.position.x, in.origin.position.y,
-                                           in.origin.position.z) +
-            "\" quat=\"" + Num(q.w()) + " " + Vec(q.x(), q.y(), q.z()) + "\" mass=\"" +
-            Num(p.mass_kg) + "\" diaginertia=\"" + Vec(d[0], d[1], d[2]) + "\"/>\n";
+    *xml += pad + "<inertial pos=\"" +
+            Vec(in.origin.position.x, in.origin.position.y, in.origin.position.z) + "\" quat=\"" +
+            Num(q.w()) + " " + Vec(q.x(), q.y(), q.z()) + "\" mass=\"" + Num(p.mass_kg) +
+            "\" diaginertia=\"" + Vec(d[0], d[1], d[2]) + "\"/>\n";
   }
 
   void EmitGeom(const std::string& link, const std::string& suffix, const urdf::Geometry& g,
@@ -264,7 +271,8 @@ class Emitter {
             BinaryStlTriangleCount(out_->assets.at(mesh + ".stl")) > static_cast<uint32_t>(heavy)) {
           // A heavy visual: full detail for quality frames (group 4), a clustered copy for fast
           // frames (group 5); see renderer.h.
-          EmitGeomXml(link + "_" + suffix, shape, origin, 0, 0, kQualityVisualGroup, rgba, pad, xml);
+          EmitGeomXml(link + "_" + suffix, shape, origin, 0, 0, kQualityVisualGroup, rgba, pad,
+                      xml);
           EmitGeomXml(link + "_" + suffix + "_fast",
                       "type=\"mesh\" mesh=\"" + FastMeshAsset(mesh) + "\"", origin, 0, 0,
                       kFastVisualGroup, rgba, pad, xml);
@@ -282,9 +290,9 @@ class Emitter {
     EmitGeomXml(link + "_" + suffix, shape, origin, contype, conaffinity, group, rgba, pad, xml);
   }
 
-  static void EmitGeomXml(const std::string& name, const std::string& shape, const urdf::Pose& origin,
-                          int contype, int conaffinity, int group, const std::string& rgba,
-                          const std::string& pad, std::string* xml) {
+  static void EmitGeomXml(const std::string& name, const std::string& shape,
+                          const urdf::Pose& origin, int contype, int conaffinity, int group,
+                          const std::string& rgba, const std::string& pad, std::string* xml) {
     *xml += pad + "<geom name=\"" + name + "\" " + shape + " " + PoseAttributes(origin) +
             " contype=\"" + std::to_string(contype) + "\" conaffinity=\"" +
             std::to_string(conaffinity) + "\" group=\"" + std::to_string(group) + "\" rgba=\"" +
@@ -295,8 +303,9 @@ class Emitter {
   std::string FastMeshAsset(const std::string& mesh) {
     const std::string name = mesh + "_fast";
     if (!out_->assets.count(name + ".stl")) {
-      out_->assets[name + ".stl"] = SimplifyBinaryStl(
-          out_->assets.at(mesh + ".stl"), static_cast<uint32_t>(options_.fast_visual_max_triangles));
+      out_->assets[name + ".stl"] =
+          SimplifyBinaryStl(out_->assets.at(mesh + ".stl"),
+                            static_cast<uint32_t>(options_.fast_visual_max_triangles));
       out_->asset_xml += "    <mesh name=\"" + name + "\" file=\"" + name + ".stl\"/>\n";
     }
     return name;
@@ -360,8 +369,8 @@ class Emitter {
 };
 
 // Upper bound of each dof's diagonal inertia: the largest over qpos0 and 64 configurations drawn
-// uniformly within the joint limits (fixed seed), since the inertia seen by a shoulder joint changes
-// by orders of magnitude between a folded and a stretched arm.
+// uniformly within the joint limits (fixed seed), since the inertia seen by a shoulder joint
+// changes by orders of magnitude between a folded and a stretched arm.
 std::vector<double> JointInertiaBound(const mjModel& m, mjData* d) {
   std::vector<double> bound(m.dof_M0, m.dof_M0 + m.nv);
   std::mt19937_64 rng(DeriveSeed(0, "servo-inertia"));
@@ -397,23 +406,22 @@ void ValidateOptions(const UrdfConversionOptions& o) {
 MjcfFiles StandaloneRobotMjcf(const RobotMjcf& robot) {
   MjcfFiles files;
   files.assets = robot.assets;
-  files.xml =
-      "<mujoco model=\"" + robot.root_body +
-      "\">\n"
-      "  <compiler angle=\"radian\" autolimits=\"true\" inertiafromgeom=\"false\"/>\n"
-      "  <option timestep=\"0.002\" integrator=\"Euler\"/>\n"
-      "  <asset>\n" +
-      robot.asset_xml +
-      "  </asset>\n"
-      "  <worldbody>\n"
-      "    <light pos=\"0 0 4\" dir=\"0 0 -1\" directional=\"true\"/>\n"
-      "    <body name=\"floor\">\n"
-      "      <geom name=\"floor\" type=\"plane\" size=\"0 0 0.05\" contype=\"" +
-      std::to_string(kFloorBit) + "\" conaffinity=\"0\"/>\n    </body>\n" + robot.body_xml +
-      "  </worldbody>\n"
-      "  <contact>\n" +
-      robot.contact_xml + "  </contact>\n  <actuator>\n" + robot.actuator_xml +
-      "  </actuator>\n</mujoco>\n";
+  files.xml = "<mujoco model=\"" + robot.root_body +
+              "\">\n"
+              "  <compiler angle=\"radian\" autolimits=\"true\" inertiafromgeom=\"false\"/>\n"
+              "  <option timestep=\"0.002\" integrator=\"Euler\"/>\n"
+              "  <asset>\n" +
+              robot.asset_xml +
+              "  </asset>\n"
+              "  <worldbody>\n"
+              "    <light pos=\"0 0 4\" dir=\"0 0 -1\" directional=\"true\"/>\n"
+              "    <body name=\"floor\">\n"
+              "      <geom name=\"floor\" type=\"plane\" size=\"0 0 0.05\" contype=\"" +
+              std::to_string(kFloorBit) + "\" conaffinity=\"0\"/>\n    </body>\n" + robot.body_xml +
+              "  </worldbody>\n"
+              "  <contact>\n" +
+              robot.contact_xml + "  </contact>\n  <actuator>\n" + robot.actuator_xml +
+              "  </actuator>\n</mujoco>\n";
   return files;
 }
 

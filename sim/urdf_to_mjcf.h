@@ -1,11 +1,11 @@
 #pragma once
 /// @file
-/// URDF → MJCF conversion of a robot (DESIGN.md data flow step 10). Every URDF link becomes a body of
-/// the same name (fixed joints keep their bodies), every moving joint a MuJoCo joint of the same name
-/// with its limits, the root link gets the planar base joints `base_x` (slide x), `base_y` (slide y)
-/// and `base_yaw` (hinge z), and every joint (base included) gets a position actuator named like the
-/// joint. Collision geometry collides; visual geometry is drawn only. Meshes are converted to binary
-/// STL assets.
+/// URDF → MJCF conversion of a robot (DESIGN.md data flow step 10). Every URDF link becomes a body
+/// of the same name (fixed joints keep their bodies), every moving joint a MuJoCo joint of the same
+/// name with its limits, the root link gets the planar base joints `base_x` (slide x), `base_y`
+/// (slide y) and `base_yaw` (hinge z), and every joint (base included) gets a position actuator
+/// named like the joint. Collision geometry collides; visual geometry is drawn only. Meshes are
+/// converted to binary STL assets.
 ///
 /// Servo model: for each joint, kp = M·ω² and damping = 2·ζ·ω·M, where M bounds the joint's
 /// diagonal inertia (the largest over qpos0 and 64 seeded configurations within the limits, from a
@@ -33,9 +33,9 @@ inline constexpr const char* kBaseYaw = "base_yaw";
 struct UrdfConversionOptions {
   /// Folder that relative mesh paths resolve against (usually the URDF's folder). "" = cwd.
   std::string urdf_dir;
-  /// Folders searched first for the packages of `package://` mesh URIs (planner/robot/package_path.h),
-  /// then ROS_PACKAGE_PATH and AMENT_PREFIX_PATH (when package_path_from_environment), then the
-  /// folders above urdf_dir.
+  /// Folders searched first for the packages of `package://` mesh URIs
+  /// (planner/robot/package_path.h), then ROS_PACKAGE_PATH and AMENT_PREFIX_PATH (when
+  /// package_path_from_environment), then the folders above urdf_dir.
   std::vector<std::string> package_path;
   bool package_path_from_environment = true;
   /// Links whose mass or inertia no rigid body has (planner/robot/inertia.h): repaired with one
@@ -47,12 +47,13 @@ struct UrdfConversionOptions {
   /// at most fast_visual_max_triangles (>= 4) triangles (group kFastVisualGroup; mesh_simplify.h).
   int fast_visual_min_triangles = 20000;
   int fast_visual_max_triangles = 4000;
-  /// Pairs of links that never collide with each other (contact excludes). Unknown links are errors.
+  /// Pairs of links that never collide with each other (contact excludes). Unknown links are
+  /// errors.
   std::vector<robot::DisabledCollision> disabled_pairs;
   /// Links that get a site of the same name at their origin, in addition to every link without
   /// geometry (a pure frame such as `tool_tip`). Unknown links are errors.
   std::vector<std::string> sites;
-  bool planar_base = true;  ///< add base_x, base_y, base_yaw on the root body
+  bool planar_base = true;               ///< add base_x, base_y, base_yaw on the root body
   double servo_frequency_hz = 6.0;       ///< ω/2π of torso, arm, head, finger servos, > 0
   double base_servo_frequency_hz = 4.0;  ///< ω/2π of the base joints' servos, > 0
   double damping_ratio = 1.0;            ///< ζ, > 0 (1 = critically damped at qpos0)
@@ -64,23 +65,24 @@ struct UrdfConversionOptions {
 
 /// The pieces of MJCF for one robot, to be composed into a scene (sim/scene.h).
 struct RobotMjcf {
-  std::string root_body;      ///< name of the URDF root link
-  std::string body_xml;       ///< `<body name=root …>…</body>` for <worldbody>
-  std::string asset_xml;      ///< `<mesh …/>` elements for <asset>
-  std::string actuator_xml;   ///< `<position …/>` elements for <actuator>
-  std::string contact_xml;    ///< `<exclude …/>` elements for <contact>
+  std::string root_body;                      ///< name of the URDF root link
+  std::string body_xml;                       ///< `<body name=root …>…</body>` for <worldbody>
+  std::string asset_xml;                      ///< `<mesh …/>` elements for <asset>
+  std::string actuator_xml;                   ///< `<position …/>` elements for <actuator>
+  std::string contact_xml;                    ///< `<exclude …/>` elements for <contact>
   std::map<std::string, std::string> assets;  ///< mesh file name → binary STL bytes
   std::vector<std::string> joint_names;       ///< every joint, in MJCF order (base joints first)
   std::vector<std::string> link_names;        ///< every body of the robot
-  std::vector<std::string> floor_resting_bodies;  ///< bodies exempt from floor contact
-  std::vector<std::string> warnings;  ///< e.g. the links whose inertia was repaired
+  std::vector<std::string> floor_resting_bodies;    ///< bodies exempt from floor contact
+  std::vector<std::string> warnings;                ///< e.g. the links whose inertia was repaired
   std::vector<std::string> repaired_inertia_links;  ///< links whose inertia was repaired
 };
 
 /// Converts URDF text. `source` names it in errors (usually the file path).
 /// @throws InputError when the text is not URDF, a joint type is unsupported (floating, planar),
 ///   a mesh cannot be read (a `package://` URI: the message names the package and every place
-///   looked), links have invalid inertias under InertiaPolicy::kError (all named at once), a disabled pair or site names an unknown link, or an option is invalid.
+///   looked), links have invalid inertias under InertiaPolicy::kError (all named at once), a
+///   disabled pair or site names an unknown link, or an option is invalid.
 RobotMjcf ConvertUrdf(const std::string& urdf_xml, const std::string& source,
                       const UrdfConversionOptions& options = {});
 

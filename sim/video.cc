@@ -4,10 +4,10 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdlib>
 #include <cmath>
 #include <condition_variable>
 #include <csignal>
+#include <cstdlib>
 #include <deque>
 #include <filesystem>
 #include <mutex>
@@ -85,8 +85,8 @@ class VideoRecorder::FramePipe {
     const auto t0 = std::chrono::steady_clock::now();
     std::unique_lock<std::mutex> lock(mutex_);
     changed_.wait(lock, [this] { return failed_ || !free_.empty(); });
-    wait_ms_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
-                    .count();
+    wait_ms_ +=
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     if (failed_) return nullptr;
     std::vector<uint8_t>* b = free_.front();
     free_.pop_front();
@@ -175,7 +175,8 @@ VideoRecorder::VideoRecorder(const Scene& scene, const VideoOptions& options)
   if (!options.keyframe_dir.empty()) fs::create_directories(options.keyframe_dir);
   if (!options.mp4_path.empty()) {
     if (!OnPath("ffmpeg")) {
-      throw InputError(options.mp4_path + ": cannot write the video: ffmpeg is not on PATH (Debian "
+      throw InputError(options.mp4_path +
+                       ": cannot write the video: ffmpeg is not on PATH (Debian "
                        "package ffmpeg)");
     }
     const fs::path out(options.mp4_path);
@@ -185,8 +186,7 @@ VideoRecorder::VideoRecorder(const Scene& scene, const VideoOptions& options)
         "ffmpeg -y -loglevel error -f rawvideo -pix_fmt rgb24 -s " +
         std::to_string(options.render.width) + "x" + std::to_string(options.render.height) +
         " -r " + std::to_string(options.fps) +
-        " -i - -vf vflip -c:v libx264 -preset veryfast -pix_fmt yuv420p -f mp4 " +
-        Quote(tmp_path_);
+        " -i - -vf vflip -c:v libx264 -preset veryfast -pix_fmt yuv420p -f mp4 " + Quote(tmp_path_);
     std::signal(SIGPIPE, SIG_IGN);  // a dying ffmpeg must not kill the replay
     ffmpeg_ = ::popen(cmd.c_str(), "w");
     if (!ffmpeg_) throw InputError("cannot start ffmpeg for " + options.mp4_path);
@@ -223,7 +223,8 @@ void VideoRecorder::OnStep(const mjModel& m, const mjData& d, int leg, double t_
   mjData* data = const_cast<mjData*>(&d);
   while (ffmpeg_ && frames_ <= std::floor(t_s * options_.fps + 1e-9)) {
     std::vector<uint8_t>* frame = pipe_->Acquire();
-    if (!frame) throw std::runtime_error("ffmpeg stopped accepting frames for " + options_.mp4_path);
+    if (!frame)
+      throw std::runtime_error("ffmpeg stopped accepting frames for " + options_.mp4_path);
     const auto t0 = std::chrono::steady_clock::now();
     renderer_.Render(data, ViewFor(d), frame);
     render_ms_ +=

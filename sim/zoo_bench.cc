@@ -72,7 +72,8 @@ ZooRow RunZooScene(const std::string& family, uint64_t seed, const ZooBenchOptio
     row.contacts = replay.result.collisions;
     for (size_t leg = 0; leg < replay.result.legs.size(); ++leg) {
       for (const ReplayContact& c : replay.result.legs[leg].contacts) {
-        if (row.contact_pairs.size() < 10) row.contact_pairs.push_back(ContactText(static_cast<int>(leg), c));
+        if (row.contact_pairs.size() < 10)
+          row.contact_pairs.push_back(ContactText(static_cast<int>(leg), c));
       }
     }
     row.replay_tasks_reached = replay.result.tasks_reached;
@@ -86,7 +87,8 @@ std::vector<ZooRow> RunZooBench(const ZooBenchOptions& options,
                                 const std::function<void(const ZooRow&)>& on_row) {
   const std::vector<std::string> families =
       options.families.empty() ? scene::ZooFamilies() : options.families;
-  if (options.seeds < 1) throw InputError("--seeds: expected at least 1, found " + std::to_string(options.seeds));
+  if (options.seeds < 1)
+    throw InputError("--seeds: expected at least 1, found " + std::to_string(options.seeds));
   for (const std::string& f : families) {
     if (!scene::IsZooFamily(f)) scene::GenerateZooScene(f, 1);  // throws, naming the families
   }
@@ -180,8 +182,9 @@ std::string FormatZooTable(const std::vector<ZooRow>& rows) {
     }
     char reached[32], converged[32];
     std::snprintf(reached, sizeof(reached), "%d/%d", r.reached, r.tasks);
-    std::snprintf(converged, sizeof(converged), "%s(%d,%d)", r.feedback_last_new_arcs == 0 ? "yes" : "no",
-                  r.feedback_rounds, r.feedback_last_new_arcs);
+    std::snprintf(converged, sizeof(converged), "%s(%d,%d)",
+                  r.feedback_last_new_arcs == 0 ? "yes" : "no", r.feedback_rounds,
+                  r.feedback_last_new_arcs);
     std::snprintf(line, sizeof(line), "%-18s %9s %5d %8s %9.3f %10s %7.1f %7.1f %8.1f %5d  %s\n",
                   r.scene.c_str(), reached, r.base_stops,
                   r.replayed ? std::to_string(r.contacts).c_str() : "-", r.motion_over_tour,
@@ -194,13 +197,13 @@ std::string FormatZooTable(const std::vector<ZooRow>& rows) {
 
 std::string FormatZooSummary(const ZooSummary& s) {
   char line[512];
-  std::snprintf(line, sizeof(line),
-                "zoo: %d scenes, %d/%d tasks reached; contacts %d (in %d scenes; goal 0); motion/tour "
-                "median %.3f (goal <= 1.10), worst %.3f (goal <= 1.25); feedback converged in %d/%d; "
-                "max plan %.1f s wall, %.1f s CPU (goal <= 30 s on 2 cores)\n",
-                s.scenes, s.reached, s.tasks, s.contacts, s.scenes_with_contacts,
-                s.median_motion_over_tour, s.worst_motion_over_tour, s.converged, s.scenes,
-                s.max_plan_s, s.max_plan_cpu_s);
+  std::snprintf(
+      line, sizeof(line),
+      "zoo: %d scenes, %d/%d tasks reached; contacts %d (in %d scenes; goal 0); motion/tour "
+      "median %.3f (goal <= 1.10), worst %.3f (goal <= 1.25); feedback converged in %d/%d; "
+      "max plan %.1f s wall, %.1f s CPU (goal <= 30 s on 2 cores)\n",
+      s.scenes, s.reached, s.tasks, s.contacts, s.scenes_with_contacts, s.median_motion_over_tour,
+      s.worst_motion_over_tour, s.converged, s.scenes, s.max_plan_s, s.max_plan_cpu_s);
   return line;
 }
 

@@ -2,10 +2,7 @@
 // solve of manitour's IK against KDL's ChainIkSolverPos_LMA on the same targets (issue 4). Targets
 // are FK of random collision-free configurations (MuJoCo checker on the robot alone), so they are
 // reachable; for whole_5dof the generating base also lies in the target's BaseRegion.
-#include <kdl/chain.hpp>
-#include <kdl/chainfksolverpos_recursive.hpp>
 #include <link.h>
-#include <kdl/chainiksolverpos_lma.hpp>
 #include <unistd.h>
 
 #include <algorithm>
@@ -13,12 +10,15 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <string>
-#include <vector>
 #include <filesystem>
 #include <iostream>
+#include <kdl/chain.hpp>
+#include <kdl/chainfksolverpos_recursive.hpp>
+#include <kdl/chainiksolverpos_lma.hpp>
 #include <nlohmann/json.hpp>
 #include <random>
+#include <string>
+#include <vector>
 
 #include "planner/common/error.h"
 #include "planner/common/random.h"
@@ -48,17 +48,20 @@ KDL::Chain KdlChain(const robot::RobotModel& model, int first) {
     chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::None), frame(j.R_prev, j.p_prev)));
     const KDL::Joint::JointType type =
         j.type == robot::JointType::kRevolute ? KDL::Joint::RotAxis : KDL::Joint::TransAxis;
-    chain.addSegment(KDL::Segment(
-        j.name, KDL::Joint(j.name, KDL::Vector::Zero(), KDL::Vector(j.axis.x(), j.axis.y(), j.axis.z()), type),
-        KDL::Frame::Identity()));
+    chain.addSegment(KDL::Segment(j.name,
+                                  KDL::Joint(j.name, KDL::Vector::Zero(),
+                                             KDL::Vector(j.axis.x(), j.axis.y(), j.axis.z()), type),
+                                  KDL::Frame::Identity()));
   }
-  chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::None), frame(model.R_last_tool(), model.p_last_tool())));
+  chain.addSegment(
+      KDL::Segment(KDL::Joint(KDL::Joint::None), frame(model.R_last_tool(), model.p_last_tool())));
   return chain;
 }
 
 KDL::Frame ToKdl(const Eigen::Isometry3d& X) {
   const Eigen::Matrix3d& R = X.linear();
-  return KDL::Frame(KDL::Rotation(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1), R(2, 2)),
+  return KDL::Frame(KDL::Rotation(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0),
+                                  R(2, 1), R(2, 2)),
                     KDL::Vector(X.translation().x(), X.translation().y(), X.translation().z()));
 }
 
@@ -99,13 +102,15 @@ void PreloadKdlOnce(int argc, char** argv) {
       &kdl_path);
   if (kdl_path.empty()) return;
   std::string preload = kdl_path;
-  if (const char* old = std::getenv("LD_PRELOAD"); old != nullptr && *old != '\0') preload += std::string(":") + old;
+  if (const char* old = std::getenv("LD_PRELOAD"); old != nullptr && *old != '\0')
+    preload += std::string(":") + old;
   setenv("LD_PRELOAD", preload.c_str(), 1);
   setenv("MANITOUR_BENCH_IK_PRELOADED", "1", 1);
   // In a sanitizer build the preloaded library comes before the ASan runtime, which ASan refuses by
   // default; the order is harmless here (KDL is not instrumented).
   std::string asan = "verify_asan_link_order=0";
-  if (const char* old = std::getenv("ASAN_OPTIONS"); old != nullptr && *old != '\0') asan = std::string(old) + ":" + asan;
+  if (const char* old = std::getenv("ASAN_OPTIONS"); old != nullptr && *old != '\0')
+    asan = std::string(old) + ":" + asan;
   setenv("ASAN_OPTIONS", asan.c_str(), 1);
   std::vector<std::string> args = {"manitour", "bench", "ik"};
   for (int i = 1; i < argc; ++i) args.push_back(argv[i]);
@@ -123,9 +128,12 @@ int RunBenchIk(int argc, char** argv) {
   uint64_t seed = 1;
   std::string urdf;
   bool json = false;
-  app.add_option("--samples", samples, "targets per mode (default 1000)")->check(CLI::Range(1, 1000000));
+  app.add_option("--samples", samples, "targets per mode (default 1000)")
+      ->check(CLI::Range(1, 1000000));
   app.add_option("--seed", seed, "seed of the targets and of the solvers (default 1)");
-  app.add_option("--urdf", urdf, "robot URDF (default: models/tiago/tiago.urdf above the working directory or the binary)");
+  app.add_option(
+      "--urdf", urdf,
+      "robot URDF (default: models/tiago/tiago.urdf above the working directory or the binary)");
   app.add_flag("--json", json, "print one JSON object on stdout");
   ParseArgs(app, argc, argv);
 
@@ -133,8 +141,10 @@ int RunBenchIk(int argc, char** argv) {
   if (urdf.empty()) {
     urdf_path = scene::FindRobotUrdf(fs::current_path());
     std::error_code ec;
-    if (urdf_path.empty()) urdf_path = scene::FindRobotUrdf(fs::read_symlink("/proc/self/exe", ec).parent_path());
-    if (urdf_path.empty()) throw InputError("--urdf: models/tiago/tiago.urdf not found; give its path with --urdf");
+    if (urdf_path.empty())
+      urdf_path = scene::FindRobotUrdf(fs::read_symlink("/proc/self/exe", ec).parent_path());
+    if (urdf_path.empty())
+      throw InputError("--urdf: models/tiago/tiago.urdf not found; give its path with --urdf");
   }
   const robot::RobotModel model = robot::RobotModel::FromUrdfFile(urdf_path);
   if (model.num_base_joints() != 3) throw InputError("--urdf: the bench needs a mobile-base model");
@@ -160,13 +170,17 @@ int RunBenchIk(int argc, char** argv) {
         q[2] = std::uniform_real_distribution<double>(-M_PI, M_PI)(gen);
       }
       for (int i = nb; i < n; ++i) {
-        q[i] = std::uniform_real_distribution<double>(model.joints()[i].lower, model.joints()[i].upper)(gen);
+        q[i] = std::uniform_real_distribution<double>(model.joints()[i].lower,
+                                                      model.joints()[i].upper)(gen);
       }
       if (!checker.IsFree(q)) continue;
       Eigen::Isometry3d X = robot::ToolPose(model, q, &data);
       const double standoff = 0.05;
       X.translation() += standoff * X.linear().col(0);
-      Sample s{q, kind == ik::TargetKind::kAxis ? ik::Target::Axis(X, standoff) : ik::Target::Pose(X, standoff), {}};
+      Sample s{q,
+               kind == ik::TargetKind::kAxis ? ik::Target::Axis(X, standoff)
+                                             : ik::Target::Pose(X, standoff),
+               {}};
       s.region = ik::BaseRegion::InFrontOf(s.target);
       if (whole && !s.region.Contains(q[0], q[1], q[2])) continue;
       return s;
@@ -176,10 +190,13 @@ int RunBenchIk(int argc, char** argv) {
   nlohmann::json modes = nlohmann::json::object();
   const ik::IkOptions options;
   const int kdl_attempts = options.max_attempts;
-  const struct { const char* name; ik::TargetKind kind; bool whole; } kModes[] = {
-      {"fixed_5dof", ik::TargetKind::kAxis, false},
-      {"fixed_6dof", ik::TargetKind::kPose, false},
-      {"whole_5dof", ik::TargetKind::kAxis, true}};
+  const struct {
+    const char* name;
+    ik::TargetKind kind;
+    bool whole;
+  } kModes[] = {{"fixed_5dof", ik::TargetKind::kAxis, false},
+                {"fixed_6dof", ik::TargetKind::kPose, false},
+                {"whole_5dof", ik::TargetKind::kAxis, true}};
   double kdl_fk_error = 0;
   for (const auto& mode : kModes) {
     std::vector<Sample> targets;
@@ -193,8 +210,9 @@ int RunBenchIk(int argc, char** argv) {
       std::mt19937_64 rng(DeriveSeed(seed, static_cast<uint64_t>(k)));
       const Sample& s = targets[k];
       const auto t0 = Clock::now();
-      const ik::IkResult r = mode.whole ? solver.SolveWholeBody(s.target, s.region, rng)
-                                        : solver.SolveFixedBase(Eigen::Vector3d(s.q.head<3>()), s.target, rng);
+      const ik::IkResult r =
+          mode.whole ? solver.SolveWholeBody(s.target, s.region, rng)
+                     : solver.SolveFixedBase(Eigen::Vector3d(s.q.head<3>()), s.target, rng);
       times.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
       double pos = 0, rot = 0;
       ik::Residual(model, r.q, s.target, &data, &pos, &rot);
@@ -204,8 +222,9 @@ int RunBenchIk(int argc, char** argv) {
     }
     const Stats ours = Summarise(times, ok);
 
-    // KDL LMA on the same targets: the full pose of the generating configuration, from the middle of
-    // the ranges first, then random restarts (same attempt budget); success = converged within limits.
+    // KDL LMA on the same targets: the full pose of the generating configuration, from the middle
+    // of the ranges first, then random restarts (same attempt budget); success = converged within
+    // limits.
     const int first = mode.whole ? 0 : nb;
     const KDL::Chain chain = KdlChain(model, first);
     const int dof = static_cast<int>(chain.getNrOfJoints());
@@ -222,7 +241,8 @@ int RunBenchIk(int argc, char** argv) {
       const Eigen::Isometry3d X_goal = s.target.Goal();
       Eigen::Isometry3d X_WT_full = robot::ToolPose(model, s.q, &data);
       (void)X_goal;
-      const Eigen::Isometry3d X_ref = mode.whole ? X_WT_full : robot::BasePose(s.q[0], s.q[1], s.q[2]).inverse() * X_WT_full;
+      const Eigen::Isometry3d X_ref =
+          mode.whole ? X_WT_full : robot::BasePose(s.q[0], s.q[1], s.q[2]).inverse() * X_WT_full;
       const KDL::Frame goal = ToKdl(X_ref);
       KDL::JntArray q_init(dof), q_out(dof);
       const auto t0 = Clock::now();
@@ -231,8 +251,9 @@ int RunBenchIk(int argc, char** argv) {
         for (int i = 0; i < dof; ++i) {
           const robot::Joint& j = model.joints()[first + i];
           q_init(i) = a == 0 ? (j.is_virtual_base ? s.region.center_xy.x() * 0 : mid[first + i])
-                             : std::uniform_real_distribution<double>(std::isfinite(j.lower) ? j.lower : -2.0,
-                                                                       std::isfinite(j.upper) ? j.upper : 2.0)(kdl_rng);
+                             : std::uniform_real_distribution<double>(
+                                   std::isfinite(j.lower) ? j.lower : -2.0,
+                                   std::isfinite(j.upper) ? j.upper : 2.0)(kdl_rng);
         }
         if (kdl.CartToJnt(q_init, goal, q_out) < 0) continue;
         good = true;
@@ -252,18 +273,22 @@ int RunBenchIk(int argc, char** argv) {
       }
     }
     const Stats theirs = Summarise(kdl_times, kdl_ok);
-    modes[mode.name] = {{"success_rate", ours.success_rate},
-                        {"median_us", ours.median_us},
-                        {"p95_us", ours.p95_us},
-                        {"kdl_success_rate", theirs.success_rate},
-                        {"kdl_median_us", theirs.median_us},
-                        {"kdl_p95_us", theirs.p95_us},
-                        {"speedup_vs_kdl", ours.median_us > 0 ? theirs.median_us / ours.median_us : 0.0}};
+    modes[mode.name] = {
+        {"success_rate", ours.success_rate},
+        {"median_us", ours.median_us},
+        {"p95_us", ours.p95_us},
+        {"kdl_success_rate", theirs.success_rate},
+        {"kdl_median_us", theirs.median_us},
+        {"kdl_p95_us", theirs.p95_us},
+        {"speedup_vs_kdl", ours.median_us > 0 ? theirs.median_us / ours.median_us : 0.0}};
   }
 
-  nlohmann::json out = {{"modes", modes},          {"samples", samples},
-                        {"seed", seed},            {"urdf", urdf_path.string()},
-                        {"kdl_attempts", kdl_attempts}, {"kdl_chain_fk_error_m", kdl_fk_error}};
+  nlohmann::json out = {{"modes", modes},
+                        {"samples", samples},
+                        {"seed", seed},
+                        {"urdf", urdf_path.string()},
+                        {"kdl_attempts", kdl_attempts},
+                        {"kdl_chain_fk_error_m", kdl_fk_error}};
   if (json) {
     std::cout << out.dump() << "\n";
     return 0;
@@ -274,14 +299,16 @@ int RunBenchIk(int argc, char** argv) {
               "kdl_succ", "kdl_med_us", "kdl_p95", "speedup");
   for (const auto& [name, m] : modes.items()) {
     std::printf("%-11s %7.2f%% %10.1f %9.1f | %7.2f%% %10.1f %9.1f | %6.1fx\n", name.c_str(),
-                100 * m["success_rate"].get<double>(), m["median_us"].get<double>(), m["p95_us"].get<double>(),
-                100 * m["kdl_success_rate"].get<double>(), m["kdl_median_us"].get<double>(),
-                m["kdl_p95_us"].get<double>(), m["speedup_vs_kdl"].get<double>());
+                100 * m["success_rate"].get<double>(), m["median_us"].get<double>(),
+                m["p95_us"].get<double>(), 100 * m["kdl_success_rate"].get<double>(),
+                m["kdl_median_us"].get<double>(), m["kdl_p95_us"].get<double>(),
+                m["speedup_vs_kdl"].get<double>());
   }
   return 0;
 }
 
-MANITOUR_COMMAND("bench ik", "IK success and speed against KDL's LMA (fixed 5/6-DOF, whole-body 5-DOF)",
+MANITOUR_COMMAND("bench ik",
+                 "IK success and speed against KDL's LMA (fixed 5/6-DOF, whole-body 5-DOF)",
                  RunBenchIk);
 
 }  // namespace

@@ -1,5 +1,7 @@
 // `manitour bench surface`: closest-point and ray-cast throughput of planner/surface's BVH on a
 // free-form closed mesh of ~100k triangles (a bumpy sphere), checked against brute force.
+#include <time.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -7,7 +9,6 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <random>
-#include <time.h>
 
 #include "planner/surface/bvh.h"
 #include "planner/surface/primitives.h"
@@ -48,15 +49,18 @@ surface::TriangleMesh BumpySphere(int triangles) {
 }
 
 int RunBenchSurface(int argc, char** argv) {
-  CLI::App app{"Benchmarks BVH closest-point queries and ray casts on a ~100k-triangle mesh.", argv[0]};
+  CLI::App app{"Benchmarks BVH closest-point queries and ray casts on a ~100k-triangle mesh.",
+               argv[0]};
   int triangles = 100000;
   int queries = 100000;
   int checked = 300;
   uint64_t seed = 1;
   bool json = false;
-  app.add_option("--triangles", triangles, "approximate triangle count of the mesh")->check(CLI::Range(100, 10000000));
+  app.add_option("--triangles", triangles, "approximate triangle count of the mesh")
+      ->check(CLI::Range(100, 10000000));
   app.add_option("--queries", queries, "queries per measurement")->check(CLI::Range(1, 100000000));
-  app.add_option("--check", checked, "queries compared against brute force")->check(CLI::Range(0, 100000));
+  app.add_option("--check", checked, "queries compared against brute force")
+      ->check(CLI::Range(0, 100000));
   app.add_option("--seed", seed, "seed of the query points");
   app.add_flag("--json", json, "print one JSON object on stdout");
   ParseArgs(app, argc, argv);
@@ -76,7 +80,8 @@ int RunBenchSurface(int argc, char** argv) {
     points[i] = lo + (hi - lo).cwiseProduct(Eigen::Vector3d(u(rng), u(rng), u(rng)));
     dirs[i] = Eigen::Vector3d(n(rng), n(rng), n(rng)).normalized();
     // Near the surface (±5 cm), the fictitious-task case.
-    const Eigen::Vector3d& v = mesh.vertices[static_cast<size_t>(u(rng) * (mesh.vertices.size() - 1))];
+    const Eigen::Vector3d& v =
+        mesh.vertices[static_cast<size_t>(u(rng) * (mesh.vertices.size() - 1))];
     near[i] = v + 0.05 * Eigen::Vector3d(n(rng), n(rng), n(rng));
   }
 
@@ -100,13 +105,16 @@ int RunBenchSurface(int argc, char** argv) {
     const Eigen::Vector3d& p = i % 2 ? points[i] : near[i];
     double best = std::numeric_limits<double>::infinity();
     for (const auto& f : mesh.triangles) {
-      best = std::min(best, (surface::ClosestPointOnTriangle(p, mesh.vertices[f[0]], mesh.vertices[f[1]],
-                                                            mesh.vertices[f[2]]) - p).norm());
+      best = std::min(best, (surface::ClosestPointOnTriangle(
+                                 p, mesh.vertices[f[0]], mesh.vertices[f[1]], mesh.vertices[f[2]]) -
+                             p)
+                                .norm());
     }
     max_error = std::max(max_error, std::abs(best - bvh.Closest(p).distance));
   }
 
-  const double closest_rate = queries / closest_s, near_rate = queries / near_s, ray_rate = queries / ray_s;
+  const double closest_rate = queries / closest_s, near_rate = queries / near_s,
+               ray_rate = queries / ray_s;
   if (json) {
     nlohmann::json j = {{"triangles", mesh.size()},
                         {"vertices", mesh.vertices.size()},
@@ -125,8 +133,8 @@ int RunBenchSurface(int argc, char** argv) {
                         {"checksum", sink}};
     std::cout << j.dump() << "\n";
   } else {
-    std::cout << "mesh: " << mesh.size() << " triangles, BVH " << bvh.node_count() << " nodes built in "
-              << build_s * 1e3 << " ms (CPU)\n"
+    std::cout << "mesh: " << mesh.size() << " triangles, BVH " << bvh.node_count()
+              << " nodes built in " << build_s * 1e3 << " ms (CPU)\n"
               << "closest point (box around the part): " << closest_rate << " queries/CPU-s ("
               << queries / closest_wall_s << " per wall-clock s)\n"
               << "closest point (within 5 cm of the surface): " << near_rate << " queries/s\n"
@@ -138,7 +146,8 @@ int RunBenchSurface(int argc, char** argv) {
   return 0;
 }
 
-MANITOUR_COMMAND("bench surface", "BVH closest-point and ray-cast throughput on a 100k-triangle mesh",
+MANITOUR_COMMAND("bench surface",
+                 "BVH closest-point and ray-cast throughput on a 100k-triangle mesh",
                  RunBenchSurface);
 
 }  // namespace

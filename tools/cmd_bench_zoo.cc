@@ -17,25 +17,28 @@ namespace manitour::tools {
 namespace {
 
 int RunBenchZoo(int argc, char** argv) {
-  CLI::App app("Generates every zoo family x seed (scene files as a new user writes them: no tool "
-               "key), plans and replays each, and prints: tasks reached, unreached reasons, "
-               "contacts, motion time / tour cost, motion feedback converged, plan and replay "
-               "times; then the goals' summary (0 contacts, motion/tour median <= 1.10 and worst "
-               "<= 1.25, plan <= 30 s). Writes DIR/<scene>/{scene.yaml, part.stl, tasks.csv, "
-               "plan.json, replay.json} and DIR/zoo.json.",
-               argv[0]);
+  CLI::App app(
+      "Generates every zoo family x seed (scene files as a new user writes them: no tool "
+      "key), plans and replays each, and prints: tasks reached, unreached reasons, "
+      "contacts, motion time / tour cost, motion feedback converged, plan and replay "
+      "times; then the goals' summary (0 contacts, motion/tour median <= 1.10 and worst "
+      "<= 1.25, plan <= 30 s). Writes DIR/<scene>/{scene.yaml, part.stl, tasks.csv, "
+      "plan.json, replay.json} and DIR/zoo.json.",
+      argv[0]);
   sim::ZooBenchOptions options;
   std::string families, out = "renders/zoo", urdf;
   bool json = false, no_replay = false;
   std::string names;
   for (const std::string& f : scene::ZooFamilies()) names += (names.empty() ? "" : ",") + f;
-  app.add_option("--seeds", options.seeds, "seeds per family (1..K)")->capture_default_str()
+  app.add_option("--seeds", options.seeds, "seeds per family (1..K)")
+      ->capture_default_str()
       ->check(CLI::Range(1, 1000));
   app.add_option("--first-seed", options.first_seed, "first seed")->capture_default_str();
   app.add_option("--families", families, "comma-separated families (default all: " + names + ")");
   app.add_option("--out", out, "output folder")->capture_default_str();
   app.add_option("--urdf", urdf, "robot URDF (default models/tiago/tiago.urdf of the project)");
-  app.add_option("--threads", options.threads, "planner threads (0 = all cores)")->capture_default_str();
+  app.add_option("--threads", options.threads, "planner threads (0 = all cores)")
+      ->capture_default_str();
   app.add_option("--standoff", options.standoff_override_m,
                  "TEMPORARY (until the robot owns its tool's working point, issue 11 part 1): "
                  "replace every scene's tool.standoff by this (m); default 0 = the scene's, i.e. "
@@ -59,15 +62,19 @@ int RunBenchZoo(int argc, char** argv) {
                 options.families.empty() ? scene::ZooFamilies().size() : options.families.size(),
                 out.c_str(),
                 options.standoff_override_m > 0
-                    ? (" (TEMPORARY standoff override " + std::to_string(options.standoff_override_m) + " m)").c_str()
+                    ? (" (TEMPORARY standoff override " +
+                       std::to_string(options.standoff_override_m) + " m)")
+                          .c_str()
                     : "");
     std::fflush(stdout);
   }
   const std::vector<sim::ZooRow> rows = sim::RunZooBench(options, [&](const sim::ZooRow& r) {
     if (!json) {
-      std::fprintf(stderr, "  %s: %d/%d reached, %d contacts, motion/tour %.3f, plan %.1f s, replay %.1f s\n",
-                   r.scene.c_str(), r.reached, r.tasks, r.contacts, r.motion_over_tour, r.plan_s,
-                   r.replay_s);
+      std::fprintf(
+          stderr,
+          "  %s: %d/%d reached, %d contacts, motion/tour %.3f, plan %.1f s, replay %.1f s\n",
+          r.scene.c_str(), r.reached, r.tasks, r.contacts, r.motion_over_tour, r.plan_s,
+          r.replay_s);
     }
   });
   const sim::ZooSummary summary = sim::Summarize(rows);
@@ -81,7 +88,8 @@ int RunBenchZoo(int argc, char** argv) {
   } else {
     std::cout << sim::FormatZooTable(rows) << sim::FormatZooSummary(summary);
     for (const sim::ZooRow& r : rows) {
-      for (const std::string& c : r.contact_pairs) std::printf("  contact %s: %s\n", r.scene.c_str(), c.c_str());
+      for (const std::string& c : r.contact_pairs)
+        std::printf("  contact %s: %s\n", r.scene.c_str(), c.c_str());
     }
   }
   return 0;

@@ -8,8 +8,8 @@
 #include "planner/common/atomic_file.h"
 #include "planner/common/error.h"
 #include "planner/plan/plan_io.h"
-#include "tools/command.h"
 #include "sim/pipeline.h"
+#include "tools/command.h"
 #include "tools/run_helpers.h"
 
 namespace manitour::tools {
@@ -24,15 +24,17 @@ std::string FindDemoScene() {
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   for (fs::path dir = exe.parent_path(); !ec && !dir.empty() && dir != dir.root_path();
        dir = dir.parent_path()) {
-    if (fs::exists(dir / "scenes/pylon/scene.yaml")) return (dir / "scenes/pylon/scene.yaml").string();
+    if (fs::exists(dir / "scenes/pylon/scene.yaml"))
+      return (dir / "scenes/pylon/scene.yaml").string();
   }
   throw InputError("scenes/pylon/scene.yaml: not found (run from the repository, or pass --scene)");
 }
 
 int RunDemo(int argc, char** argv) {
-  CLI::App app("Plans, replays and renders the pylon scene into renders/pylon/: plan.json, "
-               "replay.json, video.mp4, frames/, report.html.",
-               argv[0]);
+  CLI::App app(
+      "Plans, replays and renders the pylon scene into renders/pylon/: plan.json, "
+      "replay.json, video.mp4, frames/, report.html.",
+      argv[0]);
   std::string scene_file, out = "renders/pylon";
   bool fast = false, no_compare = false;
   app.add_option("--scene", scene_file, "another scene file (default: scenes/pylon/scene.yaml)");
@@ -58,8 +60,8 @@ int RunDemo(int argc, char** argv) {
                p.stats.tour_optimal ? " proved optimal" : "", p.stats.motion_time_s,
                p.stats.time_s.at("total"));
   for (const auto& u : p.unreached) {
-    std::fprintf(stderr, "      unreached: %s: %s\n", p.tasks[static_cast<size_t>(u.task)].name.c_str(),
-                 u.reason.c_str());
+    std::fprintf(stderr, "      unreached: %s: %s\n",
+                 p.tasks[static_cast<size_t>(u.task)].name.c_str(), u.reason.c_str());
   }
   sim::ReplayOutputs run;
   run.video = out + "/video.mp4";
@@ -69,12 +71,15 @@ int RunDemo(int argc, char** argv) {
   nlohmann::json r;
   bool baselines_clean = true;
   if (no_compare) {
-    std::fprintf(stderr, "[2/4] (baselines skipped)\n[3/4] replaying in MuJoCo and filming (%.0f s of motion) …\n",
-                 p.stats.motion_time_s);
+    std::fprintf(
+        stderr,
+        "[2/4] (baselines skipped)\n[3/4] replaying in MuJoCo and filming (%.0f s of motion) …\n",
+        p.stats.motion_time_s);
     r = sim::ReplayAndReport(setup, p, run);
   } else {
-    std::fprintf(stderr, "[2/4] baselines for the comparison: naive and two-stage, planned and replayed;\n"
-                         "[3/4] then replaying in MuJoCo and filming (%.0f s of motion) …\n",
+    std::fprintf(stderr,
+                 "[2/4] baselines for the comparison: naive and two-stage, planned and replayed;\n"
+                 "[3/4] then replaying in MuJoCo and filming (%.0f s of motion) …\n",
                  p.stats.motion_time_s);
     const sim::Comparison c =
         sim::CompareMethods(setup, setup.options, p, run, out + "/compare", out + "/compare.json");
@@ -83,26 +88,31 @@ int RunDemo(int argc, char** argv) {
     PrintCompareTable(c.rows);
   }
   std::fprintf(stderr, "[4/4] report written\n");
-  std::printf("pylon demo: %d/%d tasks reached, %d collision(s), measured %.2f s against %.2f s "
-              "predicted, max tool error %.3f mm; %.0f s in all\n",
-              r["tasks_reached"].get<int>(), r["tasks"].get<int>(), r["collisions"].get<int>(),
-              r["measured_time_s"].get<double>(), r["predicted_time_s"].get<double>(),
-              1000 * r["max_pose_error_m"].get<double>(), elapsed());
+  std::printf(
+      "pylon demo: %d/%d tasks reached, %d collision(s), measured %.2f s against %.2f s "
+      "predicted, max tool error %.3f mm; %.0f s in all\n",
+      r["tasks_reached"].get<int>(), r["tasks"].get<int>(), r["collisions"].get<int>(),
+      r["measured_time_s"].get<double>(), r["predicted_time_s"].get<double>(),
+      1000 * r["max_pose_error_m"].get<double>(), elapsed());
   std::printf("  %s/report.html\n  %s/video.mp4\n  %s/plan.json, %s/replay.json, %s/frames/\n",
               out.c_str(), out.c_str(), out.c_str(), out.c_str(), out.c_str());
-  if (!no_compare) std::printf("  %s/compare.json, %s/compare/<method>/\n", out.c_str(), out.c_str());
+  if (!no_compare)
+    std::printf("  %s/compare.json, %s/compare/<method>/\n", out.c_str(), out.c_str());
   if (!baselines_clean) {
-    std::fprintf(stderr, "warning: a baseline plan has unreached tasks, failed motions or collisions "
-                         "(see %s/compare/)\n", out.c_str());
+    std::fprintf(stderr,
+                 "warning: a baseline plan has unreached tasks, failed motions or collisions "
+                 "(see %s/compare/)\n",
+                 out.c_str());
   }
-  const bool ok = r["collisions"].get<int>() == 0 && r["tasks_reached"] == r["tasks"] &&
-                  p.unreached.empty();
+  const bool ok =
+      r["collisions"].get<int>() == 0 && r["tasks_reached"] == r["tasks"] && p.unreached.empty();
   return ok ? 0 : 1;
 }
 
 }  // namespace
 
-MANITOUR_COMMAND("demo", "the pylon scene end to end: plan, replay, video and report in renders/pylon/",
+MANITOUR_COMMAND("demo",
+                 "the pylon scene end to end: plan, replay, video and report in renders/pylon/",
                  RunDemo);
 
 }  // namespace manitour::tools

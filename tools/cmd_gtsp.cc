@@ -55,10 +55,12 @@ int RunGtspSolve(int argc, char** argv) {
   ParseArgs(app, argc, argv);
 
   gtsp::SolverOptions options = gtsp::SolverOptions::Preset(mode, "--mode");
-  // Given flags are taken as they are (NaN included) and checked by name; absent ones keep the preset.
+  // Given flags are taken as they are (NaN included) and checked by name; absent ones keep the
+  // preset.
   if (app.count("--max-removal") > 0) {
     if (!(removal > 0.0 && removal <= 1.0)) {
-      throw InputError("--max-removal: expected a fraction in (0, 1], found " + std::to_string(removal));
+      throw InputError("--max-removal: expected a fraction in (0, 1], found " +
+                       std::to_string(removal));
     }
     options.max_removal_fraction = removal;
   }
@@ -68,7 +70,8 @@ int RunGtspSolve(int argc, char** argv) {
   if (restart >= 0) options.restart_iterations = restart;
   if (app.count("--threshold") > 0) {
     if (!(threshold >= 0.0 && threshold < 1.0)) {
-      throw InputError("--threshold: expected a fraction in [0, 1), found " + std::to_string(threshold));
+      throw InputError("--threshold: expected a fraction in [0, 1), found " +
+                       std::to_string(threshold));
     }
     options.initial_threshold = threshold;
   }

@@ -24,15 +24,17 @@ void PrintSummary(const plan::Plan& p, const std::string& out) {
   std::printf("  tasks            %d (%zu unreached)\n", s.tasks, p.unreached.size());
   std::printf("  fictitious tasks %d\n", s.fictitious_tasks);
   std::printf("  base candidates  %d\n", s.base_candidates);
-  std::printf("  configurations   %d (GTSP vertices; %d IK solves)\n", s.configurations, s.ik_solves);
+  std::printf("  configurations   %d (GTSP vertices; %d IK solves)\n", s.configurations,
+              s.ik_solves);
   std::printf("  base stops       %d\n", s.base_stops);
   std::printf("  tour cost        %.2f s (metric)%s\n", s.tour_cost_s,
               s.tour_optimal ? ", proved optimal" : "");
   std::printf("  motion time      %.2f s (time-parametrised, %zu legs, %zu without a path)\n",
               s.motion_time_s, p.legs.size(), p.motion_failures.size());
   if (s.motion_feedback_rounds > 0) {
-    std::printf("  motion feedback  %d GTSP re-solve(s), %d arc(s) costed by their planned detour\n",
-                s.motion_feedback_rounds, s.motion_feedback_arcs);
+    std::printf(
+        "  motion feedback  %d GTSP re-solve(s), %d arc(s) costed by their planned detour\n",
+        s.motion_feedback_rounds, s.motion_feedback_arcs);
   }
   std::printf("  time            ");
   for (const auto& [stage, t] : s.time_s) std::printf(" %s %.2f s;", stage.c_str(), t);
@@ -50,8 +52,8 @@ void PrintSummary(const plan::Plan& p, const std::string& out) {
 
 // `plan --compare`: the clustered plan and the naive and two-stage baselines, each planned and
 // replayed, into DIR/<method>/, DIR/compare.json and DIR/report.html.
-int RunCompare(const sim::SceneSetup& setup, const plan::PlannerOptions& options, const std::string& out_dir,
-               bool json) {
+int RunCompare(const sim::SceneSetup& setup, const plan::PlannerOptions& options,
+               const std::string& out_dir, bool json) {
   const plan::Plan p = sim::PlanScene(setup, options);
   plan::WritePlan(out_dir + "/clustered/plan.json", p);
   sim::ReplayOutputs main;
@@ -60,7 +62,8 @@ int RunCompare(const sim::SceneSetup& setup, const plan::PlannerOptions& options
   const sim::Comparison c =
       sim::CompareMethods(setup, options, p, main, out_dir, out_dir + "/compare.json");
   if (json) {
-    std::cout << nlohmann::json({{"compare", c.rows}, {"report", out_dir + "/report.html"}}).dump() << "\n";
+    std::cout << nlohmann::json({{"compare", c.rows}, {"report", out_dir + "/report.html"}}).dump()
+              << "\n";
   } else {
     PrintCompareTable(c.rows);
     std::printf("  wrote %s/compare.json and %s/report.html\n", out_dir.c_str(), out_dir.c_str());
@@ -69,9 +72,10 @@ int RunCompare(const sim::SceneSetup& setup, const plan::PlannerOptions& options
 }
 
 int RunPlan(int argc, char** argv) {
-  CLI::App app("Plans a scene: clusters the tasks, generates configurations, solves the GTSP for the "
-               "order, base stops and arm configurations, and plans the motions.",
-               argv[0]);
+  CLI::App app(
+      "Plans a scene: clusters the tasks, generates configurations, solves the GTSP for the "
+      "order, base stops and arm configurations, and plans the motions.",
+      argv[0]);
   std::string scene_file, out_dir, method = "clustered", export_gtsp;
   uint64_t seed = 0;
   int threads = -1, feedback = -1;
@@ -82,7 +86,8 @@ int RunPlan(int argc, char** argv) {
   app.add_option("--seed", seed, "top-level seed (default: the scene's)");
   app.add_option("--threads", threads, "worker threads (default: the scene's; 0 = all cores)");
   app.add_option("--motion-feedback", feedback,
-                 "GTSP re-solves with planned arc durations (default: the scene's planner.motion_feedback; 0 = none)")
+                 "GTSP re-solves with planned arc durations (default: the scene's "
+                 "planner.motion_feedback; 0 = none)")
       ->check(CLI::Range(0, 100));
   app.add_option("--export-gtsp", export_gtsp, "also write the GTSP instance (GTSP-LIB, ms)");
   app.add_flag("--no-motions", no_motions, "skip motion planning (step 9)");
@@ -97,7 +102,8 @@ int RunPlan(int argc, char** argv) {
   if (out_dir.empty()) out_dir = DefaultOutDir(scene_file);
 
   plan::PlannerOptions options = setup.options;
-  options.configs.method = compare ? plan::Method::kClustered : plan::MethodFromString(method, "--method");
+  options.configs.method =
+      compare ? plan::Method::kClustered : plan::MethodFromString(method, "--method");
   if (seed != 0) options.configs.seed = seed;
   if (threads >= 0) options.configs.threads = threads;
   if (feedback >= 0) options.motion_feedback_rounds = feedback;
@@ -114,7 +120,8 @@ int RunPlan(int argc, char** argv) {
   }
   const std::string out = out_dir + "/plan.json";
   plan::WritePlan(out, p);
-  plan::PrintUnreachedSummary(p, setup.scene.tool.standoff_m);  // issue 11: shared causes, on stderr
+  plan::PrintUnreachedSummary(p,
+                              setup.scene.tool.standoff_m);  // issue 11: shared causes, on stderr
   if (p.stats.interrupted) {
     std::fprintf(stderr, "manitour: interrupted during %s: wrote the best plan so far to %s\n",
                  p.stats.interrupted_in.c_str(), out.c_str());
@@ -132,7 +139,8 @@ int RunPlan(int argc, char** argv) {
 
 }  // namespace
 
-MANITOUR_COMMAND("plan", "plan a scene (tasks → configurations → GTSP tour → motions) into plan.json",
+MANITOUR_COMMAND("plan",
+                 "plan a scene (tasks → configurations → GTSP tour → motions) into plan.json",
                  RunPlan);
 
 }  // namespace manitour::tools

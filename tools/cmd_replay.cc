@@ -6,8 +6,8 @@
 #include "planner/common/error.h"
 #include "planner/common/progress.h"
 #include "planner/plan/plan_io.h"
-#include "tools/command.h"
 #include "sim/pipeline.h"
+#include "tools/command.h"
 #include "tools/run_helpers.h"
 
 namespace manitour::tools {
@@ -32,9 +32,10 @@ std::string ReplayJsonPath(const std::string& plan_file, const std::string& out)
 }
 
 int RunReplay(int argc, char** argv) {
-  CLI::App app("Replays a plan in MuJoCo physics: collisions, tool pose at every task, measured "
-               "time of every leg; optionally a video, key frames and an HTML report.",
-               argv[0]);
+  CLI::App app(
+      "Replays a plan in MuJoCo physics: collisions, tool pose at every task, measured "
+      "time of every leg; optionally a video, key frames and an HTML report.",
+      argv[0]);
   std::string plan_file;
   sim::ReplayOutputs run;
   bool json = false;
@@ -45,7 +46,8 @@ int RunReplay(int argc, char** argv) {
   app.add_option("--out", run.replay_json,
                  "write replay.json into this folder (created when missing), or to this file when "
                  "the name ends in .json (default: beside the plan)");
-  app.add_option("--fps", run.fps, "video frames per simulated second")->check(CLI::Range(1.0, 240.0));
+  app.add_option("--fps", run.fps, "video frames per simulated second")
+      ->check(CLI::Range(1.0, 240.0));
   app.add_flag("--fast", run.fast, "render without MSAA, shadows and reflections");
   app.add_flag("--follow", run.follow, "camera follows the robot");
   app.add_flag("--json", json, "print one JSON object");
@@ -63,14 +65,15 @@ int RunReplay(int argc, char** argv) {
     s["legs"] = r["legs"].size();
     std::cout << s.dump() << "\n";
   } else {
-    std::printf("replay of %s\n  collisions       %d\n  tasks reached    %d of %d (max error %.3f mm, "
-                "%.3f deg)\n  predicted time   %.2f s\n  measured time    %.2f s\n  simulated %.1f s in "
-                "%.1f s wall\n  wrote %s\n",
-                plan_file.c_str(), r["collisions"].get<int>(), r["tasks_reached"].get<int>(),
-                r["tasks"].get<int>(), 1000 * r["max_pose_error_m"].get<double>(),
-                r["max_pose_error_rad"].get<double>() * 180 / M_PI, r["predicted_time_s"].get<double>(),
-                r["measured_time_s"].get<double>(), r["simulated_s"].get<double>(),
-                r["wall_s"].get<double>(), run.replay_json.c_str());
+    std::printf(
+        "replay of %s\n  collisions       %d\n  tasks reached    %d of %d (max error %.3f mm, "
+        "%.3f deg)\n  predicted time   %.2f s\n  measured time    %.2f s\n  simulated %.1f s in "
+        "%.1f s wall\n  wrote %s\n",
+        plan_file.c_str(), r["collisions"].get<int>(), r["tasks_reached"].get<int>(),
+        r["tasks"].get<int>(), 1000 * r["max_pose_error_m"].get<double>(),
+        r["max_pose_error_rad"].get<double>() * 180 / M_PI, r["predicted_time_s"].get<double>(),
+        r["measured_time_s"].get<double>(), r["simulated_s"].get<double>(),
+        r["wall_s"].get<double>(), run.replay_json.c_str());
     for (const auto& c : r["contacts"]) {
       std::printf("  contact: leg %d at %.2f s: %s with %s (%.1f mm deep)\n", c["leg"].get<int>(),
                   c["time_s"].get<double>(), c["body_a"].get<std::string>().c_str(),
@@ -82,7 +85,8 @@ int RunReplay(int argc, char** argv) {
 
 }  // namespace
 
-MANITOUR_COMMAND("replay", "replay a plan in MuJoCo: collisions, task errors, measured times, video",
+MANITOUR_COMMAND("replay",
+                 "replay a plan in MuJoCo: collisions, task errors, measured times, video",
                  RunReplay);
 
 }  // namespace manitour::tools

@@ -45,10 +45,12 @@ int RunSceneGenerate(int argc, char** argv) {
   }
   app.add_option("kind", kind,
                  "pylon (18 tasks), airfoil (336 tasks), airfoil-small (40 tasks), or a zoo family "
-                 "drawn with --seed (20-150 tasks, no tool key): " + zoo_list)
+                 "drawn with --seed (20-150 tasks, no tool key): " +
+                     zoo_list)
       ->required()
       ->check(CLI::IsMember(kinds));
-  app.add_option("--seed", seed, "zoo families: the seed that draws the scene")->capture_default_str();
+  app.add_option("--seed", seed, "zoo families: the seed that draws the scene")
+      ->capture_default_str();
   app.add_option("--out", out, "output folder (created)")->required();
   app.add_option("--urdf", urdf,
                  "robot URDF to reference (default: models/tiago/tiago.urdf found above --out, "
@@ -99,7 +101,8 @@ int RunSceneGenerate(int argc, char** argv) {
   return 0;
 }
 
-MANITOUR_COMMAND("scene generate", "write a ready scene (pylon, airfoil, airfoil-small, zoo families)",
+MANITOUR_COMMAND("scene generate",
+                 "write a ready scene (pylon, airfoil, airfoil-small, zoo families)",
                  RunSceneGenerate);
 
 }  // namespace

@@ -1,4 +1,5 @@
-// `manitour validate-metric SCENE.yaml [--pairs N]`: the C-space metric against measured replay times.
+// `manitour validate-metric SCENE.yaml [--pairs N]`: the C-space metric against measured replay
+// times.
 #include <cstdio>
 #include <iostream>
 
@@ -11,21 +12,24 @@ namespace manitour::tools {
 namespace {
 
 int RunValidateMetric(int argc, char** argv) {
-  CLI::App app("Samples pairs of the scene's configurations (same base and base change), plans and "
-               "replays each motion in MuJoCo, compares the C-space metric with the measured time and "
-               "fits k_config and k_base; writes a scatter plot (SVG) and a calibration file.",
-               argv[0]);
+  CLI::App app(
+      "Samples pairs of the scene's configurations (same base and base change), plans and "
+      "replays each motion in MuJoCo, compares the C-space metric with the measured time and "
+      "fits k_config and k_base; writes a scatter plot (SVG) and a calibration file.",
+      argv[0]);
   std::string scene_file, out_dir;
   sim::MetricValidationOptions vo;
   bool json = false;
   app.add_option("SCENE", scene_file, "scene file")->required();
-  app.add_option("--pairs", vo.pairs, "configuration pairs to replay")->check(CLI::Range(4, 100000));
+  app.add_option("--pairs", vo.pairs, "configuration pairs to replay")
+      ->check(CLI::Range(4, 100000));
   app.add_option("--seed", vo.seed, "seed of the pair sampling");
   std::string sampling = "neighbours";
   app.add_option("--sampling", sampling,
                  "neighbours: pairs among each vertex's nearest clusters (the edges a tour is made "
                  "of); uniform: any two vertices (default neighbours)");
-  app.add_option("--neighbours", vo.neighbours, "nearest clusters per vertex with --sampling neighbours")
+  app.add_option("--neighbours", vo.neighbours,
+                 "nearest clusters per vertex with --sampling neighbours")
       ->check(CLI::Range(1, 100000));
   app.add_option("--out", out_dir, "output folder (default: renders/<scene folder>)");
   app.add_flag("--json", json, "print one JSON object");
@@ -53,10 +57,11 @@ int RunValidateMetric(int argc, char** argv) {
     std::printf("  Spearman within same-base pairs %.3f, within base-change pairs %.3f\n",
                 v.spearman_same_base, v.spearman_base_change);
     for (const sim::MetricFit& f : v.fits) {
-      std::printf("  fitted (arm %-3s, %-9s): Spearman %.3f  Pearson %.3f  mean |rel. error| %.1f %%  "
-                  "k_config %.3f  k_base %.3f  arm scale %.3f\n",
-                  plan::ToString(f.variant.arm), plan::ToString(f.variant.profile), f.spearman,
-                  f.pearson, 100 * f.mean_abs_rel_error, f.k_config, f.k_base, f.arm_scale);
+      std::printf(
+          "  fitted (arm %-3s, %-9s): Spearman %.3f  Pearson %.3f  mean |rel. error| %.1f %%  "
+          "k_config %.3f  k_base %.3f  arm scale %.3f\n",
+          plan::ToString(f.variant.arm), plan::ToString(f.variant.profile), f.spearman, f.pearson,
+          100 * f.mean_abs_rel_error, f.k_config, f.k_base, f.arm_scale);
     }
     std::printf("  calibration: arm %s, %s profile\n", plan::ToString(v.best.variant.arm),
                 plan::ToString(v.best.variant.profile));
@@ -67,8 +72,9 @@ int RunValidateMetric(int argc, char** argv) {
 
 }  // namespace
 
-MANITOUR_COMMAND("validate-metric",
-                 "compare the C-space metric with measured MuJoCo motion times and fit its constants",
-                 RunValidateMetric);
+MANITOUR_COMMAND(
+    "validate-metric",
+    "compare the C-space metric with measured MuJoCo motion times and fit its constants",
+    RunValidateMetric);
 
 }  // namespace manitour::tools

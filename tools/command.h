@@ -1,9 +1,10 @@
 #pragma once
 /// @file
 /// The `manitour` command is one binary with subcommands. Each subcommand lives in its own file in
-/// tools/ and registers itself with MANITOUR_COMMAND; main() dispatches on the first one or two words
-/// ("gtsp solve", "bench ik", "plan"). A subcommand parses its flags with CLI11 and calls one library
-/// function.
+/// tools/ and registers itself with MANITOUR_COMMAND; main() dispatches on the first one or two
+/// words
+/// ("gtsp solve", "bench ik", "plan"). A subcommand parses its flags with CLI11 and calls one
+/// library function.
 
 #include <CLI/CLI.hpp>
 #include <string>
@@ -39,6 +40,6 @@ void ParseArgs(CLI::App& app, int argc, char** argv);
 #define MANITOUR_CONCAT_INNER(a, b) a##b
 #define MANITOUR_CONCAT(a, b) MANITOUR_CONCAT_INNER(a, b)
 /// Registers `fn` as subcommand `name` with one-line `summary`.
-#define MANITOUR_COMMAND(name, summary, fn)                                      \
+#define MANITOUR_COMMAND(name, summary, fn)                                   \
   static const bool MANITOUR_CONCAT(manitour_command_registered_, __LINE__) = \
       ::manitour::tools::RegisterCommand({name, summary, fn})

@@ -79,7 +79,8 @@ int main(int argc, char** argv) {
     std::cerr << "manitour: error: " << e.what() << "\n";
     return 2;
   } catch (const std::filesystem::filesystem_error& e) {
-    // A path the user gave that the system refuses (a symlink loop, no permission): name it plainly.
+    // A path the user gave that the system refuses (a symlink loop, no permission): name it
+    // plainly.
     std::cerr << "manitour: error: " << e.path1().string() << ": " << e.code().message() << "\n";
     return 2;
   } catch (const std::exception& e) {

@@ -1,9 +1,8 @@
 #pragma once
-// Glue shared by the subcommands that run the pipeline (plan, replay, demo, validate-metric): output
-// locations and tables on stdout. The pipeline itself is library code (sim/pipeline.h).
-#include <string>
-
+// Glue shared by the subcommands that run the pipeline (plan, replay, demo, validate-metric):
+// output locations and tables on stdout. The pipeline itself is library code (sim/pipeline.h).
 #include <nlohmann/json.hpp>
+#include <string>
 
 namespace manitour::tools {
 

@@ -17,7 +17,8 @@
 ///   nlohmann::json replay = manitour::ReplayAndReport(scene, plan, outputs);
 ///
 ///   manitour::gtsp::Instance instance = manitour::gtsp::ReadGtspLib("11berlin52.gtsp");
-///   manitour::gtsp::SolveResult result = manitour::gtsp::Solve(instance, manitour::gtsp::SolverOptions::Fast());
+///   manitour::gtsp::SolveResult result = manitour::gtsp::Solve(instance,
+///   manitour::gtsp::SolverOptions::Fast());
 ///
 /// Bad input throws manitour::InputError whose message names the file, line or field.
 
@@ -43,10 +44,13 @@ using sim::Comparison;
 using sim::ReplayOutputs;
 
 /// Loads a scene file. @throws InputError naming the file, line and key at fault.
-inline Scene LoadScene(const std::filesystem::path& scene_file) { return sim::LoadSceneSetup(scene_file); }
+inline Scene LoadScene(const std::filesystem::path& scene_file) {
+  return sim::LoadSceneSetup(scene_file);
+}
 
 /// Plans `scene` with `options` (start from `scene.options`). See plan::MakePlan.
-inline Plan MakePlan(const Scene& scene, const PlannerOptions& options, const PlanControl& control = {}) {
+inline Plan MakePlan(const Scene& scene, const PlannerOptions& options,
+                     const PlanControl& control = {}) {
   return sim::PlanScene(scene, options, control);
 }
 

@@ -1,15 +1,15 @@
 #include "planner/common/atomic_file.h"
 
-#include <fstream>
-#include <sstream>
-#include <system_error>
-#include <unistd.h>
 #include <fcntl.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
+#include <sstream>
+#include <system_error>
 
 #include "planner/common/error.h"
 
@@ -21,7 +21,8 @@ void WriteFileAtomic(const fs::path& path, const std::function<void(std::ostream
   std::error_code ec;
   if (path.has_parent_path()) fs::create_directories(path.parent_path(), ec);
   if (ec) throw InputError(path.string() + ": cannot create folder: " + ec.message());
-  if (fs::is_directory(path, ec)) throw InputError(path.string() + ": is a folder, expected a file name");
+  if (fs::is_directory(path, ec))
+    throw InputError(path.string() + ": is a folder, expected a file name");
   const fs::path tmp = path.string() + ".tmp." + std::to_string(::getpid());
   try {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
@@ -31,7 +32,8 @@ void WriteFileAtomic(const fs::path& path, const std::function<void(std::ostream
     out.flush();
     if (!out) {
       const int err = errno;  // ENOSPC on a full disk, EFBIG past a file-size limit
-      throw InputError(path.string() + ": write failed" + (err != 0 ? ": " + std::string(std::strerror(err)) : ""));
+      throw InputError(path.string() + ": write failed" +
+                       (err != 0 ? ": " + std::string(std::strerror(err)) : ""));
     }
     out.close();
     if (out.fail()) throw InputError(path.string() + ": write failed: " + std::strerror(errno));
@@ -74,10 +76,12 @@ std::string ReadFile(const fs::path& path) {
     ~Closer() { ::close(fd); }
   } closer{fd};
   struct stat st {};
-  if (::fstat(fd, &st) != 0) throw InputError(path.string() + ": cannot open file: " + std::strerror(errno));
+  if (::fstat(fd, &st) != 0)
+    throw InputError(path.string() + ": cannot open file: " + std::strerror(errno));
   if (S_ISDIR(st.st_mode)) throw InputError(path.string() + ": is a folder, expected a file");
   if (!S_ISREG(st.st_mode)) {
-    throw InputError(path.string() + ": is not a regular file (a device, pipe or socket); expected a file");
+    throw InputError(path.string() +
+                     ": is not a regular file (a device, pipe or socket); expected a file");
   }
   const size_t limit = MaxInputBytes();
   if (static_cast<unsigned long long>(st.st_size) > limit) {

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
-/// Outputs are never half-written: they are written to a temporary name beside the target and renamed
-/// over it once complete.
+/// Outputs are never half-written: they are written to a temporary name beside the target and
+/// renamed over it once complete.
 
 #include <cstddef>
 #include <filesystem>

@@ -4,14 +4,15 @@
 /// manitour, never a user error: it prints the condition and its place, then aborts.
 
 namespace manitour::internal {
-[[noreturn]] void DemandFailed(const char* condition, const char* file, int line, const char* message);
+[[noreturn]] void DemandFailed(const char* condition, const char* file, int line,
+                               const char* message);
 }  // namespace manitour::internal
 
-#define MANITOUR_DEMAND(condition)                                              \
-  do {                                                                          \
-    if (!(condition)) {                                                         \
-      ::manitour::internal::DemandFailed(#condition, __FILE__, __LINE__, "");   \
-    }                                                                           \
+#define MANITOUR_DEMAND(condition)                                            \
+  do {                                                                        \
+    if (!(condition)) {                                                       \
+      ::manitour::internal::DemandFailed(#condition, __FILE__, __LINE__, ""); \
+    }                                                                         \
   } while (0)
 
 #define MANITOUR_DEMAND_MSG(condition, message)                                      \

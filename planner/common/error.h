@@ -1,8 +1,9 @@
 #pragma once
 /// @file
-/// Bad input from a user (a file, a field, an option) is reported by throwing InputError. Its message
-/// is one line that names the file, line or field at fault and says what was expected and what was
-/// found. Only tools/ and tests catch it; the command prints `manitour: error: <what()>` and exits 2.
+/// Bad input from a user (a file, a field, an option) is reported by throwing InputError. Its
+/// message is one line that names the file, line or field at fault and says what was expected and
+/// what was found. Only tools/ and tests catch it; the command prints `manitour: error: <what()>`
+/// and exits 2.
 
 #include <stdexcept>
 #include <string>

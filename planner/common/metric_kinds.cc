@@ -8,7 +8,9 @@ const char* ToString(ArmMetric m) { return m == ArmMetric::kMax ? "max" : "l2"; 
 const char* ToString(BaseMetric m) {
   return m == BaseMetric::kManhattan ? "manhattan" : "rotate-drive-rotate";
 }
-const char* ToString(TimeProfile p) { return p == TimeProfile::kVelocity ? "velocity" : "trapezoid"; }
+const char* ToString(TimeProfile p) {
+  return p == TimeProfile::kVelocity ? "velocity" : "trapezoid";
+}
 
 TimeProfile TimeProfileFromString(const std::string& name, const std::string& field) {
   if (name == "velocity") return TimeProfile::kVelocity;

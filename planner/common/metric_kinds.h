@@ -24,6 +24,7 @@ const char* ToString(TimeProfile p);
 /// From-string versions throw InputError naming `field` and the value found.
 ArmMetric ArmMetricFromString(const std::string& name, const std::string& field = "metric.arm");
 BaseMetric BaseMetricFromString(const std::string& name, const std::string& field = "metric.base");
-TimeProfile TimeProfileFromString(const std::string& name, const std::string& field = "metric.profile");
+TimeProfile TimeProfileFromString(const std::string& name,
+                                  const std::string& field = "metric.profile");
 
 }  // namespace manitour

@@ -17,7 +17,9 @@ double RestToRestTime(double distance, double v_max, double a_max) {
 RotateDriveRotateMove PlanRotateDriveRotate(double yaw1, double dx, double dy, double yaw2,
                                             const DiffDriveLimits& limits, double min_drive_m) {
   auto wrap = [](double a) { return std::remainder(a, 2.0 * M_PI); };
-  auto turn_time = [&](double angle) { return RestToRestTime(std::abs(angle), limits.w, limits.alpha); };
+  auto turn_time = [&](double angle) {
+    return RestToRestTime(std::abs(angle), limits.w, limits.alpha);
+  };
   RotateDriveRotateMove best;
   const double distance = std::hypot(dx, dy);
   if (distance <= min_drive_m) {

@@ -27,11 +27,11 @@ struct DiffDriveLimits {
 /// goal (atan2(dy, dx)) or, with `reverse`, away from it, whichever is faster (forward on a tie).
 /// A move shorter than `min_drive_m` is a pure rotation (heading = yaw1).
 struct RotateDriveRotateMove {
-  double heading = 0.0;  ///< heading while driving (rad, yaw1 + a wrapped turn)
-  double turn1 = 0.0;    ///< signed first turn (rad, in [−π, π])
-  double turn2 = 0.0;    ///< signed final turn (rad, in [−π, π])
-  double distance = 0.0; ///< driven distance (m)
-  double time_s = 0.0;   ///< total duration
+  double heading = 0.0;   ///< heading while driving (rad, yaw1 + a wrapped turn)
+  double turn1 = 0.0;     ///< signed first turn (rad, in [−π, π])
+  double turn2 = 0.0;     ///< signed final turn (rad, in [−π, π])
+  double distance = 0.0;  ///< driven distance (m)
+  double time_s = 0.0;    ///< total duration
 };
 RotateDriveRotateMove PlanRotateDriveRotate(double yaw1, double dx, double dy, double yaw2,
                                             const DiffDriveLimits& limits, double min_drive_m);

@@ -1,8 +1,9 @@
 #include "planner/common/progress.h"
 
+#include <unistd.h>
+
 #include <atomic>
 #include <cstdio>
-#include <unistd.h>
 
 namespace manitour {
 

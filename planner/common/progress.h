@@ -1,6 +1,7 @@
 #pragma once
 /// @file
-/// Progress of long stages on stderr, only when stderr is a terminal (so logs and --json stay clean).
+/// Progress of long stages on stderr, only when stderr is a terminal (so logs and --json stay
+/// clean).
 
 #include <chrono>
 #include <cstddef>

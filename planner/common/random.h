@@ -1,7 +1,7 @@
 #pragma once
 /// @file
-/// Seeds: one top-level seed derives the seed of every randomised stage, so that the same seed gives
-/// the same plan. Each randomised part owns a std::mt19937_64 seeded from its options.
+/// Seeds: one top-level seed derives the seed of every randomised stage, so that the same seed
+/// gives the same plan. Each randomised part owns a std::mt19937_64 seeded from its options.
 
 #include <cstdint>
 #include <string_view>

@@ -48,8 +48,8 @@ class StopCondition {
 /// The process-wide interrupt flag that InstallInterruptHandler()'s handler sets.
 std::atomic<bool>& InterruptFlag();
 
-/// Installs a SIGINT/SIGTERM handler that sets InterruptFlag() (a second signal restores the default
-/// action and re-raises it, so a second Ctrl-C kills the process at once).
+/// Installs a SIGINT/SIGTERM handler that sets InterruptFlag() (a second signal restores the
+/// default action and re-raises it, so a second Ctrl-C kills the process at once).
 void InstallInterruptHandler();
 
 }  // namespace manitour

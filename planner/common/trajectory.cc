@@ -6,10 +6,14 @@ namespace manitour {
 
 const char* ToString(LegKind kind) {
   switch (kind) {
-    case LegKind::kArm: return "arm";
-    case LegKind::kFold: return "fold";
-    case LegKind::kBase: return "base";
-    case LegKind::kUnfold: return "unfold";
+    case LegKind::kArm:
+      return "arm";
+    case LegKind::kFold:
+      return "fold";
+    case LegKind::kBase:
+      return "base";
+    case LegKind::kUnfold:
+      return "unfold";
   }
   return "arm";
 }

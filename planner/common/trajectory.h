@@ -1,9 +1,9 @@
 #pragma once
 /// @file
-/// The hand-over from the planner (planner/motion) to the replay (sim/replay): a plan is a sequence of
-/// legs; each leg is a time-parametrised reference in the robot's full configuration space
-/// (e.g. the TIAGo's [x, y, yaw, torso, arm_1 … arm_7]). Base and arm never move together (§2.5): a
-/// base change is three legs, fold (arm), drive (base), unfold (arm).
+/// The hand-over from the planner (planner/motion) to the replay (sim/replay): a plan is a sequence
+/// of legs; each leg is a time-parametrised reference in the robot's full configuration space (e.g.
+/// the TIAGo's [x, y, yaw, torso, arm_1 … arm_7]). Base and arm never move together (§2.5): a base
+/// change is three legs, fold (arm), drive (base), unfold (arm).
 
 #include <Eigen/Core>
 #include <string>

@@ -45,8 +45,10 @@ int XmlNestingDepth(const std::string& xml) {
           break;
         }
       }
-      if (!self_closing) deepest = std::max(deepest, ++depth);
-      else deepest = std::max(deepest, depth + 1);
+      if (!self_closing)
+        deepest = std::max(deepest, ++depth);
+      else
+        deepest = std::max(deepest, depth + 1);
     }
   }
   return deepest;
@@ -55,8 +57,9 @@ int XmlNestingDepth(const std::string& xml) {
 void CheckXmlNesting(const std::string& xml, const std::string& source, int max_depth) {
   const int depth = XmlNestingDepth(xml);
   if (depth > max_depth) {
-    throw InputError(source + ": XML elements nested " + std::to_string(depth) + " deep, more than the " +
-                     std::to_string(max_depth) + " a robot description may have");
+    throw InputError(source + ": XML elements nested " + std::to_string(depth) +
+                     " deep, more than the " + std::to_string(max_depth) +
+                     " a robot description may have");
   }
 }
 

@@ -17,6 +17,7 @@ int XmlNestingDepth(const std::string& xml);
 inline constexpr int kMaxXmlDepth = 256;
 
 /// @throws InputError "SOURCE: XML elements nested N deep, more than the LIMIT allowed".
-void CheckXmlNesting(const std::string& xml, const std::string& source, int max_depth = kMaxXmlDepth);
+void CheckXmlNesting(const std::string& xml, const std::string& source,
+                     int max_depth = kMaxXmlDepth);
 
 }  // namespace manitour

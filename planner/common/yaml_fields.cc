@@ -52,7 +52,8 @@ YAML::Node Load(const std::string& text, const std::string& file) {
   try {
     return YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw InputError(AtLine(file, e.mark.line >= 0 ? e.mark.line + 1 : 0, "invalid YAML: " + e.msg));
+    throw InputError(
+        AtLine(file, e.mark.line >= 0 ? e.mark.line + 1 : 0, "invalid YAML: " + e.msg));
   }
 }
 
@@ -76,12 +77,12 @@ MapFields::MapFields(const YAML::Node& node, Where where, std::set<std::string> 
   for (const auto& entry : node_) {
     const std::string key = KeyText(entry.first);
     if (!seen.insert(key).second) {
-      throw InputError(AtLine(where_.file, LineOf(entry.first),
-                              "duplicate key '" + Child(key).key + "'"));
+      throw InputError(
+          AtLine(where_.file, LineOf(entry.first), "duplicate key '" + Child(key).key + "'"));
     }
     if (known_.count(key) == 0) {
-      throw InputError(AtLine(where_.file, LineOf(entry.first),
-                              "unknown key '" + Child(key).key + "'"));
+      throw InputError(
+          AtLine(where_.file, LineOf(entry.first), "unknown key '" + Child(key).key + "'"));
     }
   }
 }
@@ -95,8 +96,8 @@ YAML::Node MapFields::Optional(const std::string& key) {
 YAML::Node MapFields::Required(const std::string& key) {
   YAML::Node value = Optional(key);
   if (!value.IsDefined()) {
-    throw InputError(AtLine(where_.file, LineOf(node_),
-                            "missing required key '" + Child(key).key + "'"));
+    throw InputError(
+        AtLine(where_.file, LineOf(node_), "missing required key '" + Child(key).key + "'"));
   }
   return value;
 }
@@ -129,8 +130,9 @@ int64_t ReadInt(const YAML::Node& node, const Where& where, int64_t lo, int64_t 
     Fail(where, node, "expected an integer, found " + Describe(node));
   }
   if (value < lo || value > hi) {
-    Fail(where, node, "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
-                          "], found " + Describe(node));
+    Fail(where, node,
+         "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], found " +
+             Describe(node));
   }
   return value;
 }
@@ -154,7 +156,8 @@ std::string ReadString(const YAML::Node& node, const Where& where) {
   return node.Scalar();
 }
 
-int ReadChoice(const YAML::Node& node, const Where& where, const std::vector<std::string>& choices) {
+int ReadChoice(const YAML::Node& node, const Where& where,
+               const std::vector<std::string>& choices) {
   std::string expected;
   for (size_t i = 0; i < choices.size(); ++i) {
     if (node.IsScalar() && node.Scalar() == choices[i]) return static_cast<int>(i);

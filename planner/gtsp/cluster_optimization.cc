@@ -11,8 +11,9 @@ namespace manitour::gtsp {
 namespace {
 
 // Shortest path `source` → one vertex of each of layer(0), …, layer(count − 1), in that order →
-// `sink`, by dynamic programming over the layers. `offset[k]` is where layer k starts in the scratch
-// arrays `dist` and `parent` (sized Σ |layer|). Returns the cost, and the chosen vertices in `pick`.
+// `sink`, by dynamic programming over the layers. `offset[k]` is where layer k starts in the
+// scratch arrays `dist` and `parent` (sized Σ |layer|). Returns the cost, and the chosen vertices
+// in `pick`.
 template <class Layer>
 double LayeredPath(const Instance& instance, int source, int count, const Layer& layer, int sink,
                    const std::vector<int>& offset, std::vector<double>& dist,

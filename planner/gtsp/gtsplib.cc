@@ -126,13 +126,13 @@ void ReadExplicit(Lexer& lex, const std::string& format, int n, std::size_t text
   // Each weight takes at least two bytes (a digit and a separator): a matrix the file cannot hold
   // is refused before its n² doubles are allocated.
   const auto nn = static_cast<unsigned long long>(n);
-  const unsigned long long needed = format == "FULL_MATRIX" ? nn * nn
+  const unsigned long long needed = format == "FULL_MATRIX"                    ? nn * nn
                                     : format.find("DIAG") != std::string::npos ? nn * (nn + 1) / 2
                                                                                : nn * (nn - 1) / 2;
   if (needed > text_size / 2 + 1) {
     lex.FailAt(section_line, "EDGE_WEIGHT_SECTION of DIMENSION " + std::to_string(n) + " needs " +
-             std::to_string(needed) + " weights, more than the file's " + std::to_string(text_size) +
-             " bytes can hold");
+                                 std::to_string(needed) + " weights, more than the file's " +
+                                 std::to_string(text_size) + " bytes can hold");
   }
   w.assign(static_cast<std::size_t>(n) * n, 0.0);
   auto put = [&](int i, int j, bool mirror) {
@@ -204,7 +204,8 @@ Instance ParseGtspLib(const std::string& text, const std::string& file,
           dst[id - 1].x = lex.NextNumber("the x coordinate of node " + std::to_string(id));
           dst[id - 1].y = lex.NextNumber("the y coordinate of node " + std::to_string(id));
           // TSPLIB rounds distances to integers: beyond ±1e15 they would not fit one.
-          if (!(std::abs(dst[id - 1].x) <= kMaxCoordinate && std::abs(dst[id - 1].y) <= kMaxCoordinate)) {
+          if (!(std::abs(dst[id - 1].x) <= kMaxCoordinate &&
+                std::abs(dst[id - 1].y) <= kMaxCoordinate)) {
             lex.FailAt(id_line, "expected coordinates of node " + std::to_string(id) +
                                     " within ±1e15, found a larger one");
           }

@@ -48,10 +48,9 @@ LnsWalk::LnsWalk(const Instance& instance, const ClusterNeighbors& neighbors, Lo
       size_(3),
       pos_(instance.num_clusters()) {
   // Small instances need relatively larger removals to leave a local optimum.
-  const int kmax =
-      std::max(std::min(m_ - 1, 6),
-               std::min(m_ > kLargeWalkClusters ? kMaxRemovedLarge : kMaxRemoved,
-                        static_cast<int>(std::lround(max_removal_fraction * m_))));
+  const int kmax = std::max(std::min(m_ - 1, 6),
+                            std::min(m_ > kLargeWalkClusters ? kMaxRemovedLarge : kMaxRemoved,
+                                     static_cast<int>(std::lround(max_removal_fraction * m_))));
   size_limits_[0] = std::max(1, std::min(kmax, m_ / 20));
   size_limits_[1] = std::max(1, std::min(kmax, m_ / 7));
   size_limits_[2] = kmax;

@@ -126,10 +126,9 @@ ChainResult RunChain(const ChainSetup& s, uint64_t seed, bool caller_thread) {
     for (int64_t i = 0; i < budget && !stopped(); ++i) {
       ++r.iterations;
       ++since_best;
-      const double progress =
-          s.iteration_limit > 0
-              ? static_cast<double>(r.iterations) / static_cast<double>(s.iteration_limit)
-              : elapsed_s() / s.time_limit_s;
+      const double progress = s.iteration_limit > 0 ? static_cast<double>(r.iterations) /
+                                                          static_cast<double>(s.iteration_limit)
+                                                    : elapsed_s() / s.time_limit_s;
       const double threshold = o.initial_threshold * std::max(0.0, 1.0 - progress);
       if (walk.Step(rng, threshold, deadline)) offer(walk.best(), walk.best_cost());
     }
@@ -255,7 +254,8 @@ SolveResult Solve(const Instance& instance, const SolverOptions& options, const 
   std::vector<ChainResult> chains(options.num_threads);
   std::vector<std::thread> workers;
   for (int i = 1; i < options.num_threads; ++i) {
-    workers.emplace_back([&, i] { chains[i] = RunChain(setup, DeriveSeed(options.seed, i), false); });
+    workers.emplace_back(
+        [&, i] { chains[i] = RunChain(setup, DeriveSeed(options.seed, i), false); });
   }
   chains[0] = RunChain(setup, DeriveSeed(options.seed, uint64_t{0}), true);
   for (std::thread& w : workers) w.join();

@@ -12,7 +12,8 @@ double WrapAngle(double a) { return std::remainder(a, 2.0 * M_PI); }
 
 void Require(bool ok, const std::string& field, const std::string& expected, double found) {
   if (!ok) {
-    throw InputError("IK option '" + field + "': expected " + expected + ", found " + std::to_string(found));
+    throw InputError("IK option '" + field + "': expected " + expected + ", found " +
+                     std::to_string(found));
   }
 }
 
@@ -70,7 +71,8 @@ bool BaseRegion::Contains(double x, double y, double yaw, double tol) const {
     const double phi = std::atan2(d.y(), d.x());
     if (std::abs(WrapAngle(phi - sector_center_rad)) > sector_half_angle_rad + tol) return false;
   }
-  if (yaw_tolerance_rad < M_PI && std::abs(WrapAngle(yaw - yaw_nominal_rad)) > yaw_tolerance_rad + tol) {
+  if (yaw_tolerance_rad < M_PI &&
+      std::abs(WrapAngle(yaw - yaw_nominal_rad)) > yaw_tolerance_rad + tol) {
     return false;
   }
   return true;
@@ -95,10 +97,14 @@ void IkOptions::Validate() const {
 
 const char* ToString(IkStatus status) {
   switch (status) {
-    case IkStatus::kConverged: return "converged";
-    case IkStatus::kNotConverged: return "not_converged";
-    case IkStatus::kAtLimits: return "at_limits";
-    case IkStatus::kInCollision: return "in_collision";
+    case IkStatus::kConverged:
+      return "converged";
+    case IkStatus::kNotConverged:
+      return "not_converged";
+    case IkStatus::kAtLimits:
+      return "at_limits";
+    case IkStatus::kInCollision:
+      return "in_collision";
   }
   return "unknown";
 }

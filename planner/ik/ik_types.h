@@ -22,8 +22,8 @@ enum class TargetKind {
 
 /// What the tool must reach. The task frame's X axis is the approach direction, pointing INTO the
 /// surface. The tool point must sit `standoff_m` in front of the task point, outside the surface:
-/// p_goal = p_task − standoff_m · x_task; the tool X axis must equal x_task (and, for kPose, the tool
-/// frame must equal the task frame's rotation).
+/// p_goal = p_task − standoff_m · x_task; the tool X axis must equal x_task (and, for kPose, the
+/// tool frame must equal the task frame's rotation).
 struct Target {
   Eigen::Isometry3d X_WTask = Eigen::Isometry3d::Identity();  ///< task frame in the world
   TargetKind kind = TargetKind::kAxis;
@@ -36,10 +36,10 @@ struct Target {
   static Target Pose(const Eigen::Isometry3d& X_WTask, double standoff_m = 0.0);
 };
 
-/// The floor region where whole-body IK may put the base (thesis §7.2.3: a base far from the task is
-/// useless). The base origin (base_footprint) lies in an annulus around `center_xy`, within a sector
-/// of polar angles around `sector_center_rad` (the angle of base − center), and the base yaw lies
-/// within `yaw_tolerance_rad` of `yaw_nominal_rad`.
+/// The floor region where whole-body IK may put the base (thesis §7.2.3: a base far from the task
+/// is useless). The base origin (base_footprint) lies in an annulus around `center_xy`, within a
+/// sector of polar angles around `sector_center_rad` (the angle of base − center), and the base yaw
+/// lies within `yaw_tolerance_rad` of `yaw_nominal_rad`.
 struct BaseRegion {
   Eigen::Vector2d center_xy = Eigen::Vector2d::Zero();  ///< m, world floor
   double r_min_m = 0.35;                                ///< m, >= 0
@@ -50,9 +50,9 @@ struct BaseRegion {
   double yaw_tolerance_rad = M_PI / 2;                  ///< (0, π]; π = any heading
 
   /// The region "in front of" a target: centred on the floor projection of the goal tool point, the
-  /// base behind the goal along the horizontal approach direction a_xy (sector around −a_xy), facing
-  /// a_xy. When the approach is (nearly) vertical, |a_xy| < 0.2, the sector is the whole annulus and
-  /// the heading is free (tolerance π). Radii default to the TIAGo's reach (m).
+  /// base behind the goal along the horizontal approach direction a_xy (sector around −a_xy),
+  /// facing a_xy. When the approach is (nearly) vertical, |a_xy| < 0.2, the sector is the whole
+  /// annulus and the heading is free (tolerance π). Radii default to the TIAGo's reach (m).
   static BaseRegion InFrontOf(const Target& target, double r_min_m = 0.35, double r_max_m = 1.05,
                               double sector_half_angle_rad = M_PI / 3,
                               double yaw_tolerance_rad = M_PI / 2);
@@ -63,9 +63,9 @@ struct BaseRegion {
 
 /// Options of the IK solver. Defaults reach 1e-6 m / 1e-5 rad round trips.
 struct IkOptions {
-  int max_iterations = 60;    ///< per attempt, >= 1
-  int max_attempts = 30;      ///< initial guess + random restarts, >= 1
-  double time_budget_s = 0;   ///< wall-clock budget per solve; 0 = none (reproducible runs use 0)
+  int max_iterations = 60;   ///< per attempt, >= 1
+  int max_attempts = 30;     ///< initial guess + random restarts, >= 1
+  double time_budget_s = 0;  ///< wall-clock budget per solve; 0 = none (reproducible runs use 0)
   double position_tolerance_m = 1e-7;    ///< > 0
   double rotation_tolerance_rad = 1e-6;  ///< > 0
   /// Damping of the Levenberg–Marquardt step: λ = damping_error · ‖e‖² + damping_min.
@@ -96,12 +96,12 @@ const char* ToString(IkStatus status);
 
 struct IkResult {
   IkStatus status = IkStatus::kNotConverged;
-  Eigen::VectorXd q;                ///< num_q values; the best attempt when not converged
+  Eigen::VectorXd q;  ///< num_q values; the best attempt when not converged
   double position_error_m = std::numeric_limits<double>::infinity();
   double rotation_error_rad = std::numeric_limits<double>::infinity();  ///< axis angle for kAxis
-  int iterations = 0;               ///< total over attempts
+  int iterations = 0;                                                   ///< total over attempts
   int attempts = 0;
-  CollisionPair collision;          ///< last rejected pair (kInCollision)
+  CollisionPair collision;  ///< last rejected pair (kInCollision)
   /// Diagnostics (issue 11): every converged attempt the collision checker rejected, counted by
   /// pair in the order first seen, and the last configuration so rejected (empty if none).
   std::vector<std::pair<CollisionPair, int>> rejected;

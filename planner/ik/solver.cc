@@ -117,10 +117,12 @@ Solver::Solver(const robot::RobotModel& model, const IkOptions& options)
   if (options_.preferred.size() == n) {
     preferred_ = options_.preferred;
   } else {
-    MANITOUR_DEMAND_MSG(options_.preferred.size() == 0, "IkOptions::preferred must have num_q values");
+    MANITOUR_DEMAND_MSG(options_.preferred.size() == 0,
+                        "IkOptions::preferred must have num_q values");
     preferred_ = Eigen::VectorXd::Zero(n);
     for (int i = 0; i < n; ++i) {
-      if (std::isfinite(lower_[i]) && std::isfinite(upper_[i])) preferred_[i] = 0.5 * (lower_[i] + upper_[i]);
+      if (std::isfinite(lower_[i]) && std::isfinite(upper_[i]))
+        preferred_[i] = 0.5 * (lower_[i] + upper_[i]);
     }
   }
   for (int i = model.num_base_joints(); i < n; ++i) {
@@ -239,7 +241,8 @@ IkResult Solver::Run(const Target& target, const Eigen::Vector3d& base, const Ba
   const robot::RobotModel& model = *model_;
   const int n = model.num_q();
   const int nb = model.num_base_joints();
-  MANITOUR_DEMAND_MSG(region == nullptr || nb == 3, "whole-body IK needs a model with a mobile base");
+  MANITOUR_DEMAND_MSG(region == nullptr || nb == 3,
+                      "whole-body IK needs a model with a mobile base");
   lo_u_ = lower_;
   hi_u_ = upper_;
   Eigen::VectorXd u_start = preferred_;
@@ -341,7 +344,8 @@ IkResult Solver::SolveFixedBase(const Eigen::Vector3d& base, const Target& targe
   return Run(target, base, nullptr, nullptr, 1, nullptr, rng);
 }
 
-IkResult Solver::SolveFixedBase(const Target& target, const Eigen::Ref<const Eigen::VectorXd>& q_start,
+IkResult Solver::SolveFixedBase(const Target& target,
+                                const Eigen::Ref<const Eigen::VectorXd>& q_start,
                                 std::mt19937_64& rng) {
   const Eigen::VectorXd q0 = q_start;
   Eigen::Vector3d base = Eigen::Vector3d::Zero();
@@ -349,7 +353,8 @@ IkResult Solver::SolveFixedBase(const Target& target, const Eigen::Ref<const Eig
   return Run(target, base, nullptr, &q0, 1, nullptr, rng);
 }
 
-IkResult Solver::SolveWholeBody(const Target& target, const BaseRegion& region, std::mt19937_64& rng) {
+IkResult Solver::SolveWholeBody(const Target& target, const BaseRegion& region,
+                                std::mt19937_64& rng) {
   return Run(target, Eigen::Vector3d::Zero(), &region, nullptr, 1, nullptr, rng);
 }
 
@@ -370,14 +375,16 @@ void Residual(const robot::RobotModel& model, const Eigen::Ref<const Eigen::Vect
   const Eigen::Isometry3d goal = target.Goal();
   *position_error_m = (goal.translation() - X.translation()).norm();
   if (target.kind == TargetKind::kPose) {
-    *rotation_error_rad = std::abs(Eigen::AngleAxisd(goal.linear() * X.linear().transpose()).angle());
+    *rotation_error_rad =
+        std::abs(Eigen::AngleAxisd(goal.linear() * X.linear().transpose()).angle());
   } else {
     const Eigen::Vector3d x_t = X.linear().col(0), x_g = goal.linear().col(0);
     *rotation_error_rad = std::atan2(x_t.cross(x_g).norm(), x_t.dot(x_g));
   }
 }
 
-std::vector<std::vector<IkResult>> SolveBatch(const robot::RobotModel& model, const IkOptions& options,
+std::vector<std::vector<IkResult>> SolveBatch(const robot::RobotModel& model,
+                                              const IkOptions& options,
                                               const std::vector<IkQuery>& queries, uint64_t seed,
                                               int num_threads) {
   options.Validate();

@@ -1,10 +1,11 @@
 #pragma once
 /// @file
-/// Inverse kinematics of a RobotModel (issue 4; thesis §5.4): fixed-base (the chain joints after the
-/// virtual base, e.g. the TIAGo's torso + arm, 8 DOF) and whole-body (base x, y, yaw + the rest, 11
-/// DOF, with the base kept inside a BaseRegion). Damped least squares / Levenberg–Marquardt on the
-/// analytic Jacobian with the preferred posture in the task's null space, exact joint limits (the
-/// step is clamped), seeded random restarts, collision-aware acceptance.
+/// Inverse kinematics of a RobotModel (issue 4; thesis §5.4): fixed-base (the chain joints after
+/// the virtual base, e.g. the TIAGo's torso + arm, 8 DOF) and whole-body (base x, y, yaw + the
+/// rest, 11 DOF, with the base kept inside a BaseRegion). Damped least squares /
+/// Levenberg–Marquardt on the analytic Jacobian with the preferred posture in the task's null
+/// space, exact joint limits (the step is clamped), seeded random restarts, collision-aware
+/// acceptance.
 ///
 /// A Solver holds scratch memory: use one per thread (SolveBatch does). Results depend only on the
 /// inputs and the rng state, never on timing (unless time_budget_s is set).
@@ -76,10 +77,11 @@ struct IkQuery {
 
 /// Solves every query in parallel (TBB, `num_threads` workers, 0 = all cores). Query i uses an
 /// std::mt19937_64 seeded with DeriveSeed(seed, i), so the results do not depend on the thread
-/// count. Returns, per query, the solutions found: for num_solutions == 1 exactly one IkResult (check
-/// its status); for more, the distinct converged solutions, or, when there is none, one IkResult
-/// with the failure (check ok()).
-std::vector<std::vector<IkResult>> SolveBatch(const robot::RobotModel& model, const IkOptions& options,
+/// count. Returns, per query, the solutions found: for num_solutions == 1 exactly one IkResult
+/// (check its status); for more, the distinct converged solutions, or, when there is none, one
+/// IkResult with the failure (check ok()).
+std::vector<std::vector<IkResult>> SolveBatch(const robot::RobotModel& model,
+                                              const IkOptions& options,
                                               const std::vector<IkQuery>& queries, uint64_t seed,
                                               int num_threads = 0);
 

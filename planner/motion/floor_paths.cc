@@ -16,14 +16,17 @@ constexpr int kDx[8] = {1, 1, 0, -1, -1, -1, 0, 1};
 constexpr int kDy[8] = {0, 1, 1, 1, 0, -1, -1, -1};
 }  // namespace
 
-FloorPaths::FloorPaths(const CollisionChecker& checker, Eigen::VectorXd fold, const Eigen::Vector2d& lo,
-                       const Eigen::Vector2d& hi, const DiffDriveLimits& limits, FloorPathOptions options)
+FloorPaths::FloorPaths(const CollisionChecker& checker, Eigen::VectorXd fold,
+                       const Eigen::Vector2d& lo, const Eigen::Vector2d& hi,
+                       const DiffDriveLimits& limits, FloorPathOptions options)
     : checker_(&checker), fold_(std::move(fold)), lo_(lo), limits_(limits), options_(options) {
   MANITOUR_DEMAND(fold_.size() >= 3 && options_.cell_m > 0 && options_.check_step_m > 0 &&
-                  options_.check_step_rad > 0 && options_.max_cells >= 1 && (hi - lo).minCoeff() >= 0);
+                  options_.check_step_rad > 0 && options_.max_cells >= 1 &&
+                  (hi - lo).minCoeff() >= 0);
   cell_ = options_.cell_m;
   const Eigen::Vector2d extent = hi - lo;
-  while ((std::floor(extent.x() / cell_) + 1) * (std::floor(extent.y() / cell_) + 1) > options_.max_cells) {
+  while ((std::floor(extent.x() / cell_) + 1) * (std::floor(extent.y() / cell_) + 1) >
+         options_.max_cells) {
     cell_ *= 1.5;
   }
   nx_ = static_cast<int>(std::floor(extent.x() / cell_)) + 1;
@@ -54,7 +57,8 @@ bool FloorPaths::SegmentFree(const Eigen::Vector2d& p, const Eigen::Vector2d& q)
 
 bool FloorPaths::TurnFree(const Eigen::Vector2d& p, double yaw1, double yaw2) const {
   const double turn = Wrap(yaw2 - yaw1);
-  const int steps = std::max(1, static_cast<int>(std::ceil(std::abs(turn) / options_.check_step_rad)));
+  const int steps =
+      std::max(1, static_cast<int>(std::ceil(std::abs(turn) / options_.check_step_rad)));
   for (int i = 0; i <= steps; ++i) {
     if (!PoseFree(p.x(), p.y(), yaw1 + turn * i / steps)) return false;
   }
@@ -62,13 +66,16 @@ bool FloorPaths::TurnFree(const Eigen::Vector2d& p, double yaw1, double yaw2) co
 }
 
 int FloorPaths::CellOf(const Eigen::Vector2d& p) const {
-  const int ix = std::clamp(static_cast<int>(std::floor((p.x() - lo_.x()) / cell_ + 0.5)), 0, nx_ - 1);
-  const int iy = std::clamp(static_cast<int>(std::floor((p.y() - lo_.y()) / cell_ + 0.5)), 0, ny_ - 1);
+  const int ix =
+      std::clamp(static_cast<int>(std::floor((p.x() - lo_.x()) / cell_ + 0.5)), 0, nx_ - 1);
+  const int iy =
+      std::clamp(static_cast<int>(std::floor((p.y() - lo_.y()) / cell_ + 0.5)), 0, ny_ - 1);
   return iy * nx_ + ix;
 }
 
 Eigen::Vector2d FloorPaths::Center(int cell) const {
-  return lo_ + cell_ * Eigen::Vector2d(static_cast<double>(cell % nx_), static_cast<double>(cell / nx_));
+  return lo_ +
+         cell_ * Eigen::Vector2d(static_cast<double>(cell % nx_), static_cast<double>(cell / nx_));
 }
 
 bool FloorPaths::CellFree(int cell) const {
@@ -84,7 +91,8 @@ bool FloorPaths::CellFree(int cell) const {
 }
 
 bool FloorPaths::MoveIsFree(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
-  const RotateDriveRotateMove m = PlanRotateDriveRotate(a.z(), b.x() - a.x(), b.y() - a.y(), b.z(), limits_, 1e-4);
+  const RotateDriveRotateMove m =
+      PlanRotateDriveRotate(a.z(), b.x() - a.x(), b.y() - a.y(), b.z(), limits_, 1e-4);
   if (m.distance <= 0) return TurnFree(a.head<2>(), a.z(), b.z());
   const Eigen::Vector2d d = b.head<2>() - a.head<2>();
   const int steps = std::max(1, static_cast<int>(std::ceil(d.norm() / options_.check_step_m)));
@@ -108,7 +116,8 @@ double FloorPaths::Duration(const std::vector<Eigen::Vector3d>& w) const {
 
 FloorPath FloorPaths::Path(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
   FloorPath out;
-  const RotateDriveRotateMove m = PlanRotateDriveRotate(a.z(), b.x() - a.x(), b.y() - a.y(), b.z(), limits_, 1e-4);
+  const RotateDriveRotateMove m =
+      PlanRotateDriveRotate(a.z(), b.x() - a.x(), b.y() - a.y(), b.z(), limits_, 1e-4);
   {
     out.waypoints = {a};
     Eigen::Vector3d q = a;
@@ -155,7 +164,8 @@ FloorPath FloorPaths::Path(const Eigen::Vector3d& a, const Eigen::Vector3d& b) c
       if (x < 0 || y < 0 || x >= nx_ || y >= ny_) continue;
       const int nc = y * nx_ + x;
       if (!passable(nc)) continue;
-      if (k % 2 == 1 && (!passable(cy * nx_ + x) || !passable(y * nx_ + cx))) continue;  // no corner cutting
+      if (k % 2 == 1 && (!passable(cy * nx_ + x) || !passable(y * nx_ + cx)))
+        continue;  // no corner cutting
       const double ng = g[static_cast<size_t>(c)] + cell_ * (k % 2 ? M_SQRT2 : 1.0);
       if (ng < g[static_cast<size_t>(nc)] - 1e-12) {
         g[static_cast<size_t>(nc)] = ng;

@@ -39,7 +39,8 @@ class FloorPaths {
   /// `fold`: a full configuration whose joint part is the tuck pose (the base part is replaced).
   /// The grid covers [lo, hi] (x, y in m). Cells are checked lazily, on first use.
   FloorPaths(const CollisionChecker& checker, Eigen::VectorXd fold, const Eigen::Vector2d& lo,
-             const Eigen::Vector2d& hi, const DiffDriveLimits& limits, FloorPathOptions options = {});
+             const Eigen::Vector2d& hi, const DiffDriveLimits& limits,
+             FloorPathOptions options = {});
 
   /// The fastest path found from base pose a to base pose b ([x, y, yaw]): the straight
   /// rotate–drive–rotate move when it is free, else the pulled-tight grid path; found = false

@@ -23,12 +23,18 @@ namespace og = ompl::geometric;
 
 const char* ToString(PathStatus status) {
   switch (status) {
-    case PathStatus::kStraight: return "straight";
-    case PathStatus::kPlanned: return "planned";
-    case PathStatus::kStartInCollision: return "start_in_collision";
-    case PathStatus::kGoalInCollision: return "goal_in_collision";
-    case PathStatus::kNoPath: return "no_path";
-    case PathStatus::kNotClean: return "not_clean";
+    case PathStatus::kStraight:
+      return "straight";
+    case PathStatus::kPlanned:
+      return "planned";
+    case PathStatus::kStartInCollision:
+      return "start_in_collision";
+    case PathStatus::kGoalInCollision:
+      return "goal_in_collision";
+    case PathStatus::kNoPath:
+      return "no_path";
+    case PathStatus::kNotClean:
+      return "not_clean";
   }
   return "no_path";
 }
@@ -159,7 +165,8 @@ PathResult PlanPath(const CollisionChecker& checker, const Eigen::VectorXd& q_st
     for (int j : moving) lever2 += options.lever_arm_m[j] * options.lever_arm_m[j];
     // The tree's edges at twice the segment sweep step (the margin): the path found keeps at least
     // margin / 2, and every leg is checked densely afterwards (tour_motion.h: verify_margin_m).
-    if (lever2 > 0) step = std::min(step, 2 * options.resolution().sweep_step_m / std::sqrt(lever2));
+    if (lever2 > 0)
+      step = std::min(step, 2 * options.resolution().sweep_step_m / std::sqrt(lever2));
   }
   setup.getSpaceInformation()->setStateValidityCheckingResolution(
       std::min(0.5, step / std::max(space->getMaximumExtent(), 1e-9)));
@@ -184,7 +191,8 @@ PathResult PlanPath(const CollisionChecker& checker, const Eigen::VectorXd& q_st
     result.status = PathStatus::kNoPath;
     return result;
   }
-  og::PathGeometric path = *setup.getProblemDefinition()->getSolutionPath()->as<og::PathGeometric>();
+  og::PathGeometric path =
+      *setup.getProblemDefinition()->getSolutionPath()->as<og::PathGeometric>();
   og::PathSimplifier simplifier(setup.getSpaceInformation());
   simplifier.reduceVertices(path, static_cast<unsigned>(options.simplify_steps));
   simplifier.shortcutPath(path, static_cast<unsigned>(options.simplify_steps));

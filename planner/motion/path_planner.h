@@ -1,7 +1,7 @@
 #pragma once
 /// @file
-/// Collision-free joint-space paths for a subset of the configuration (the torso + arm at a fixed base
-/// stop, or the base with the arm folded), with OMPL 1.5's RRTConnect and path simplification.
+/// Collision-free joint-space paths for a subset of the configuration (the torso + arm at a fixed
+/// base stop, or the base with the arm folded), with OMPL 1.5's RRTConnect and path simplification.
 /// The straight segment is used when it is free (the common case for neighbouring tasks).
 
 #include <Eigen/Core>
@@ -15,10 +15,11 @@
 namespace manitour::motion {
 
 struct PathPlannerOptions {
-  /// Clearance (m) every configuration on the path must keep, ≥ 0; default 0.01. Paths tracked by a PD
-  /// servo cut corners, so plan with a margin (DESIGN.md).
+  /// Clearance (m) every configuration on the path must keep, ≥ 0; default 0.01. Paths tracked by a
+  /// PD servo cut corners, so plan with a margin (DESIGN.md).
   double margin_m = 0.01;
-  /// Largest joint step (rad or m) between two checked configurations on a segment, > 0; default 0.02.
+  /// Largest joint step (rad or m) between two checked configurations on a segment, > 0; default
+  /// 0.02.
   double check_step = 0.02;
   /// Per coordinate of q, how far (m) a robot point moves per unit of that coordinate at most
   /// (LeverArms of the model). When set, segments are also checked so that no point of the robot

@@ -22,7 +22,8 @@ Eigen::VectorXd LeverArms(const robot::RobotModel& model, double link_extent_m) 
   return lever;
 }
 
-double SweepLength(const Eigen::Ref<const Eigen::VectorXd>& a, const Eigen::Ref<const Eigen::VectorXd>& b,
+double SweepLength(const Eigen::Ref<const Eigen::VectorXd>& a,
+                   const Eigen::Ref<const Eigen::VectorXd>& b,
                    const Eigen::Ref<const Eigen::VectorXd>& lever_arm_m) {
   MANITOUR_DEMAND(a.size() == b.size() && lever_arm_m.size() == a.size());
   return (b - a).cwiseAbs().dot(lever_arm_m);
@@ -40,8 +41,8 @@ int SweepResolution::Steps(const Eigen::Ref<const Eigen::VectorXd>& a,
 }
 
 bool SweptSegmentIsFree(const CollisionChecker& checker, const Eigen::VectorXd& a,
-                        const Eigen::VectorXd& b, const SweepResolution& resolution, double margin_m,
-                        CollisionPair* pair, double* where) {
+                        const Eigen::VectorXd& b, const SweepResolution& resolution,
+                        double margin_m, CollisionPair* pair, double* where) {
   const int steps = resolution.Steps(a, b);
   Eigen::VectorXd q(a.size());
   for (int i = 0; i <= steps; ++i) {
@@ -55,7 +56,8 @@ bool SweptSegmentIsFree(const CollisionChecker& checker, const Eigen::VectorXd& 
   return true;
 }
 
-TrajectoryCheck CheckTrajectory(const CollisionChecker& checker, const std::vector<TrajectoryPoint>& points,
+TrajectoryCheck CheckTrajectory(const CollisionChecker& checker,
+                                const std::vector<TrajectoryPoint>& points,
                                 const SweepResolution& resolution, double margin_m) {
   TrajectoryCheck out;
   if (points.empty()) return out;

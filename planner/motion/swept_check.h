@@ -3,9 +3,9 @@
 /// Swept-motion collision checks whose resolution is tied to how fast the robot's points move
 /// (issue 11, part 3): a joint step of 0.02 rad moves a point 1 m from the axis by 20 mm, twice a
 /// 10 mm planning margin, so a segment checked every 0.02 rad can pass through a thin part between
-/// two checks. With the robot's lever arms, a segment is checked so that no point of the robot moves
-/// more than a given sweep step (m) between two checked configurations: a segment whose checked
-/// configurations all keep `margin` clearance keeps margin − sweep_step / 2 everywhere.
+/// two checks. With the robot's lever arms, a segment is checked so that no point of the robot
+/// moves more than a given sweep step (m) between two checked configurations: a segment whose
+/// checked configurations all keep `margin` clearance keeps margin − sweep_step / 2 everywhere.
 
 #include <Eigen/Core>
 #include <vector>
@@ -25,39 +25,42 @@ Eigen::VectorXd LeverArms(const robot::RobotModel& model, double link_extent_m =
 
 /// Upper bound (m) on the distance any point of the robot moves on the straight segment a→b:
 /// Σ_i lever_i · |b_i − a_i|.
-double SweepLength(const Eigen::Ref<const Eigen::VectorXd>& a, const Eigen::Ref<const Eigen::VectorXd>& b,
+double SweepLength(const Eigen::Ref<const Eigen::VectorXd>& a,
+                   const Eigen::Ref<const Eigen::VectorXd>& b,
                    const Eigen::Ref<const Eigen::VectorXd>& lever_arm_m);
 
 /// How to check a straight segment: at most `check_step` (rad or m) per coordinate between two
 /// checked configurations and, when lever arms are given, at most `sweep_step_m` of motion of any
 /// point of the robot.
 struct SweepResolution {
-  double check_step = 0.02;       ///< > 0
-  Eigen::VectorXd lever_arm_m;    ///< empty: the joint step alone
-  double sweep_step_m = 0.005;    ///< > 0 when lever_arm_m is set
+  double check_step = 0.02;     ///< > 0
+  Eigen::VectorXd lever_arm_m;  ///< empty: the joint step alone
+  double sweep_step_m = 0.005;  ///< > 0 when lever_arm_m is set
   /// Number of sub-segments of a→b (≥ 1).
-  int Steps(const Eigen::Ref<const Eigen::VectorXd>& a, const Eigen::Ref<const Eigen::VectorXd>& b) const;
+  int Steps(const Eigen::Ref<const Eigen::VectorXd>& a,
+            const Eigen::Ref<const Eigen::VectorXd>& b) const;
 };
 
-/// True if every checked configuration of the straight segment a→b (both ends included) is free with
-/// `margin_m`. On failure `pair` (if not null) receives the colliding pair and `where` (if not null)
-/// the fraction of the segment at the first failure.
+/// True if every checked configuration of the straight segment a→b (both ends included) is free
+/// with `margin_m`. On failure `pair` (if not null) receives the colliding pair and `where` (if not
+/// null) the fraction of the segment at the first failure.
 bool SweptSegmentIsFree(const CollisionChecker& checker, const Eigen::VectorXd& a,
-                        const Eigen::VectorXd& b, const SweepResolution& resolution, double margin_m,
-                        CollisionPair* pair = nullptr, double* where = nullptr);
+                        const Eigen::VectorXd& b, const SweepResolution& resolution,
+                        double margin_m, CollisionPair* pair = nullptr, double* where = nullptr);
 
 /// The verdict on one time-parametrised leg.
 struct TrajectoryCheck {
   bool clean = true;
-  double t_s = 0.0;     ///< time of the first configuration that is not free (when !clean)
-  CollisionPair pair;   ///< its colliding pair
-  int checks = 0;       ///< configurations checked
+  double t_s = 0.0;    ///< time of the first configuration that is not free (when !clean)
+  CollisionPair pair;  ///< its colliding pair
+  int checks = 0;      ///< configurations checked
 };
 
 /// Checks the time-parametrised reference `points` densely: every sample and, between consecutive
 /// samples, the straight segment at `resolution` (the reference is piecewise straight between
 /// samples up to the profile's curvature, which the sweep step bounds), with `margin_m`.
-TrajectoryCheck CheckTrajectory(const CollisionChecker& checker, const std::vector<TrajectoryPoint>& points,
+TrajectoryCheck CheckTrajectory(const CollisionChecker& checker,
+                                const std::vector<TrajectoryPoint>& points,
                                 const SweepResolution& resolution, double margin_m);
 
 }  // namespace manitour::motion

@@ -94,7 +94,8 @@ std::vector<TrajectoryPoint> TimeParametrize(const std::vector<Eigen::VectorXd>&
     MANITOUR_DEMAND(b.size() == n);
     // One shared normalised profile for all coordinates. Its acceleration phase is the longest any
     // coordinate needs to stay within its acceleration limit in this duration; if that makes a
-    // coordinate exceed its speed limit (limits of different shapes), lengthen the segment a little.
+    // coordinate exceed its speed limit (limits of different shapes), lengthen the segment a
+    // little.
     double duration = SegmentDuration(a, b, v_max, a_max);
     if (duration <= 0) continue;
     double t_acc = 0;

@@ -113,13 +113,15 @@ void JointMoveLimits(const RobotLimits& limits, Eigen::VectorXd* v, Eigen::Vecto
 
 std::vector<TrajectoryPoint> LegReference(const Leg& leg, const RobotLimits& limits,
                                           const MotionOptions& options) {
-  if (leg.kind == LegKind::kBase) return BaseReference(leg.waypoints, options.base, options.timing.dt_s);
+  if (leg.kind == LegKind::kBase)
+    return BaseReference(leg.waypoints, options.base, options.timing.dt_s);
   Eigen::VectorXd v, a;
   JointMoveLimits(limits, &v, &a);
   return TimeParametrize(leg.waypoints, v, a, options.timing);
 }
 
-TrajectoryCheck VerifyLeg(const CollisionChecker& checker, const Leg& leg, const MotionOptions& options) {
+TrajectoryCheck VerifyLeg(const CollisionChecker& checker, const Leg& leg,
+                          const MotionOptions& options) {
   SweepResolution r = options.path.resolution();
   r.sweep_step_m = std::max(options.verify_margin_m, 1e-3) / 2;
   return CheckTrajectory(checker, leg.points, r, options.verify_margin_m);
@@ -129,9 +131,10 @@ namespace {
 
 // The base leg from `from` to `to` (arm folded): rotate–drive–rotate when its segments are free,
 // else a planned detour in (x, y, yaw) driven segment by segment as rotate–drive–rotate.
-std::vector<Eigen::VectorXd> BaseWaypoints(const CollisionChecker& checker, const RobotLimits& limits,
-                                           const Eigen::VectorXd& from, const Eigen::VectorXd& to,
-                                           const MotionOptions& options, PathResult* status) {
+std::vector<Eigen::VectorXd> BaseWaypoints(const CollisionChecker& checker,
+                                           const RobotLimits& limits, const Eigen::VectorXd& from,
+                                           const Eigen::VectorXd& to, const MotionOptions& options,
+                                           PathResult* status) {
   std::vector<Eigen::VectorXd> waypoints = RotateDriveRotate(from, to, options.base);
   bool free = true;
   for (size_t i = 1; i < waypoints.size() && free; ++i) {
@@ -161,7 +164,8 @@ std::vector<Eigen::VectorXd> BaseWaypoints(const CollisionChecker& checker, cons
       }
     }
   }
-  PathResult path = PlanPath(checker, from, to, {0, 1, 2}, limits.lower, limits.upper, options.path);
+  PathResult path =
+      PlanPath(checker, from, to, {0, 1, 2}, limits.lower, limits.upper, options.path);
   status->status = path.status;
   status->blocking = path.ok() ? blocking : path.blocking;
   if (!path.ok()) return waypoints;
@@ -199,7 +203,7 @@ TourMotion PlanTourMotion(const CollisionChecker& checker, const RobotLimits& li
   auto add_leg = [&](LegKind kind, const Eigen::VectorXd& from, const Eigen::VectorXd& to,
                      const TourStop* target, int from_vertex) {
     MotionOptions o = options;
-    Leg kept;               // the last leg with a path that failed the check
+    Leg kept;  // the last leg with a path that failed the check
     CollisionPair kept_pair;
     for (int attempt = 0;; ++attempt) {
       PathResult path;
@@ -226,7 +230,8 @@ TourMotion PlanTourMotion(const CollisionChecker& checker, const RobotLimits& li
       }
       const TrajectoryCheck check = verify ? VerifyLeg(checker, leg, options) : TrajectoryCheck{};
       if (check.clean || attempt >= options.replan_attempts) {
-        if (!check.clean) tour.failures.push_back({index, kind, from, to, PathStatus::kNotClean, check.pair});
+        if (!check.clean)
+          tour.failures.push_back({index, kind, from, to, PathStatus::kNotClean, check.pair});
         tour.replanned_legs += attempt > 0;
         tour.legs.push_back(std::move(leg));
         return;

@@ -1,9 +1,10 @@
 #pragma once
 /// @file
 /// Motions for a whole tour (DESIGN.md step 9): between consecutive configurations either one arm
-/// move at a fixed base stop, or a base change as three legs: fold the arm to the tuck pose, move the
-/// base (rotate–drive–rotate, as a differential drive does; a planned detour when the straight drive
-/// is blocked), unfold to the next configuration. Arm and base never move at the same time (§2.5).
+/// move at a fixed base stop, or a base change as three legs: fold the arm to the tuck pose, move
+/// the base (rotate–drive–rotate, as a differential drive does; a planned detour when the straight
+/// drive is blocked), unfold to the next configuration. Arm and base never move at the same time
+/// (§2.5).
 
 #include <Eigen/Core>
 #include <string>
@@ -26,8 +27,8 @@ struct RobotLimits {
   Eigen::VectorXd a_max;  ///< joint acceleration limits (rad/s² or m/s²); base entries ignored
 };
 
-/// Differential-drive limits. Defaults: PMB2's controller configuration (tiago_facts.md §5): 1.0 m/s
-/// and 0.5 m/s², 1.05 rad/s and 1.05 rad/s².
+/// Differential-drive limits. Defaults: PMB2's controller configuration (tiago_facts.md §5): 1.0
+/// m/s and 0.5 m/s², 1.05 rad/s and 1.05 rad/s².
 struct BaseLimits {
   double v_lin_mps = 1.0;
   double a_lin_mps2 = 0.5;
@@ -40,8 +41,8 @@ struct BaseLimits {
   DiffDriveLimits diff_drive() const;
 };
 
-/// Default arm acceleration limit (rad/s², m/s² for prismatic joints): no TIAGo source publishes one
-/// (tiago_facts.md §4); 2 rad/s² is what the MuJoCo position servos track within a few mm.
+/// Default arm acceleration limit (rad/s², m/s² for prismatic joints): no TIAGo source publishes
+/// one (tiago_facts.md §4); 2 rad/s² is what the MuJoCo position servos track within a few mm.
 inline constexpr double kDefaultArmAccel = 2.0;
 inline constexpr double kDefaultPrismaticAccel = 0.2;
 
@@ -87,16 +88,16 @@ struct TourMotion {
   /// Legs with no collision-free path (kept as straight moves) or whose reference failed the
   /// dense check after every re-plan (kNotClean).
   std::vector<LegFailure> failures;
-  double predicted_s = 0.0;          ///< sum of the legs' durations
-  int replanned_legs = 0;            ///< legs planned again with a larger margin after the check
+  double predicted_s = 0.0;  ///< sum of the legs' durations
+  int replanned_legs = 0;    ///< legs planned again with a larger margin after the check
 };
 
 /// True if a and b share a base stop (see MotionOptions).
 bool SameBase(const Eigen::VectorXd& a, const Eigen::VectorXd& b, int num_base_dofs,
               const MotionOptions& options);
 
-/// Plans and time-parametrises every leg of the tour. `fold` is a full configuration whose joint part
-/// is the tuck pose (its base part is ignored). Base yaws are unwrapped along the tour, so a
+/// Plans and time-parametrises every leg of the tour. `fold` is a full configuration whose joint
+/// part is the tuck pose (its base part is ignored). Base yaws are unwrapped along the tour, so a
 /// configuration's yaw may come out shifted by a multiple of 2π.
 TourMotion PlanTourMotion(const CollisionChecker& checker, const RobotLimits& limits,
                           const Eigen::VectorXd& fold, const std::vector<TourStop>& stops,
@@ -113,7 +114,8 @@ std::vector<Eigen::VectorXd> RotateDriveRotate(const Eigen::VectorXd& a, const E
                                                const BaseLimits& limits);
 
 /// The dense check of one leg's reference (see MotionOptions::verify_margin_m).
-TrajectoryCheck VerifyLeg(const CollisionChecker& checker, const Leg& leg, const MotionOptions& options);
+TrajectoryCheck VerifyLeg(const CollisionChecker& checker, const Leg& leg,
+                          const MotionOptions& options);
 
 /// The time-parametrised reference of a leg from its waypoints (what PlanTourMotion computed; used
 /// when a plan is read back from plan.json).

@@ -5,7 +5,8 @@
 namespace manitour::plan {
 
 ArcCosts::ArcCosts(const CspaceMetric& metric, const std::vector<Eigen::VectorXd>* configurations)
-    : indexed_(metric, configurations), num_vertices_(static_cast<int64_t>(configurations->size())) {}
+    : indexed_(metric, configurations),
+      num_vertices_(static_cast<int64_t>(configurations->size())) {}
 
 int64_t ArcCosts::Key(int u, int v) const {
   return static_cast<int64_t>(std::min(u, v)) * num_vertices_ + std::max(u, v);
@@ -17,7 +18,8 @@ double ArcCosts::operator()(int u, int v) const {
     if (it != planned_.end()) return it->second;
   }
   if (!fold_excess_.empty() && !indexed_.SameBase(u, v)) {
-    return Metric(u, v) + fold_excess_[static_cast<size_t>(u)] + fold_excess_[static_cast<size_t>(v)];
+    return Metric(u, v) + fold_excess_[static_cast<size_t>(u)] +
+           fold_excess_[static_cast<size_t>(v)];
   }
   return Metric(u, v);
 }

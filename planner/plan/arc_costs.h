@@ -6,11 +6,10 @@
 /// a vertex whose planned fold (or, reversed, unfold) move is longer than the metric's fold term
 /// raises every base-change arc at that vertex by the excess, since they all make that move.
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <unordered_map>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "planner/plan/cspace_metric.h"
 #include "planner/plan/part_aware_cost.h"

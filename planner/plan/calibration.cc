@@ -13,13 +13,16 @@ void ApplyCalibration(const std::string& path, CspaceMetricOptions* options) {
   // metric: {k_config, k_base, arm, profile}, every key optional (the file validate-metric writes).
   const YAML::Node root = yaml::Load(ReadFile(path), path);
   yaml::MapFields top(root, yaml::Where{path, ""}, {"metric"});
-  yaml::MapFields m(top.Required("metric"), top.Child("metric"), {"k_config", "k_base", "arm", "profile"});
+  yaml::MapFields m(top.Required("metric"), top.Child("metric"),
+                    {"k_config", "k_base", "arm", "profile"});
   constexpr double kInf = std::numeric_limits<double>::infinity();
-  if (YAML::Node n = m.Optional("k_config")) options->k_config = yaml::ReadDouble(n, m.Child("k_config"), 0, kInf);
-  if (YAML::Node n = m.Optional("k_base")) options->k_base = yaml::ReadDouble(n, m.Child("k_base"), 0, kInf);
+  if (YAML::Node n = m.Optional("k_config"))
+    options->k_config = yaml::ReadDouble(n, m.Child("k_config"), 0, kInf);
+  if (YAML::Node n = m.Optional("k_base"))
+    options->k_base = yaml::ReadDouble(n, m.Child("k_base"), 0, kInf);
   if (YAML::Node n = m.Optional("arm")) {
-    options->arm = yaml::ReadChoice(n, m.Child("arm"), {"max", "l2"}) == 0 ? ArmMetric::kMax
-                                                                          : ArmMetric::kL2;
+    options->arm =
+        yaml::ReadChoice(n, m.Child("arm"), {"max", "l2"}) == 0 ? ArmMetric::kMax : ArmMetric::kL2;
   }
   if (YAML::Node n = m.Optional("profile")) {
     options->profile = yaml::ReadChoice(n, m.Child("profile"), {"velocity", "trapezoid"}) == 0

@@ -8,8 +8,8 @@
 #include "planner/common/demand.h"
 #include "planner/common/progress.h"
 #include "planner/common/random.h"
-#include "planner/plan/diagnosis.h"
 #include "planner/ik/solver.h"
+#include "planner/plan/diagnosis.h"
 #include "planner/robot/kinematics.h"
 
 namespace manitour::plan {
@@ -17,7 +17,9 @@ namespace manitour::plan {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double Since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double Since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 
 // Acceptance of IK solutions with the motion planner's clearance: a configuration is only useful if
 // a motion can start and end there.
@@ -78,9 +80,8 @@ struct Generator {
     ClearanceChecker clearance(checker, opt.clearance_m);
     ik::IkOptions ik_opt = opt.whole_body_ik;
     ik_opt.collision_checker = &clearance;
-    const auto solutions = ik::SolveBatch(model, ik_opt, queries,
-                                          DeriveSeed(opt.seed, "bases" + std::to_string(round)),
-                                          opt.threads);
+    const auto solutions = ik::SolveBatch(
+        model, ik_opt, queries, DeriveSeed(opt.seed, "bases" + std::to_string(round)), opt.threads);
     result.ik_solves += static_cast<int>(queries.size());
     std::vector<std::vector<int>> made(solutions.size());
     for (size_t i = 0; i < solutions.size(); ++i) {
@@ -135,9 +136,8 @@ struct Generator {
     ClearanceChecker clearance(checker, opt.clearance_m);
     ik::IkOptions ik_opt = opt.fixed_base_ik;
     ik_opt.collision_checker = &clearance;
-    const auto solutions = ik::SolveBatch(model, ik_opt, queries,
-                                          DeriveSeed(opt.seed, "reach" + std::to_string(round)),
-                                          opt.threads);
+    const auto solutions = ik::SolveBatch(
+        model, ik_opt, queries, DeriveSeed(opt.seed, "reach" + std::to_string(round)), opt.threads);
     result.ik_solves += static_cast<int>(queries.size());
     for (size_t i = 0; i < solutions.size(); ++i) {
       const auto [b, t] = pairs[i];
@@ -171,7 +171,8 @@ struct Generator {
       std::vector<int> order = g;
       std::stable_sort(order.begin(), order.end(),
                        [&](int a, int b) { return reach_count[a] > reach_count[b]; });
-      for (size_t k = static_cast<size_t>(opt.n_config); k < order.size(); ++k) keep[order[k]] = false;
+      for (size_t k = static_cast<size_t>(opt.n_config); k < order.size(); ++k)
+        keep[order[k]] = false;
     }
     std::vector<int> new_index(result.bases.size(), -1);
     std::vector<BaseCandidate> bases;
@@ -226,7 +227,8 @@ struct Generator {
       fict.push_back(f);
     }
     result.time_s["fictitious"] += Since(t0);
-    const auto groups = MakeBases(fict, round, fict_index, {}, opt.n_config * std::max(1, opt.oversample));
+    const auto groups =
+        MakeBases(fict, round, fict_index, {}, opt.n_config * std::max(1, opt.oversample));
     Reach(Flatten(groups), round);
     Prune(groups);
   }
@@ -239,15 +241,18 @@ struct Generator {
     for (int t : Remaining()) {
       const TaskEvidence& e = evidence[static_cast<size_t>(t)];
       UnreachedTask u = plan::Diagnose(t, e, model, reach_bound, opt.clearance_m);
-      if (u.cause == UnreachedCause::kPartCollision || u.cause == UnreachedCause::kObstacleCollision) {
+      if (u.cause == UnreachedCause::kPartCollision ||
+          u.cause == UnreachedCause::kObstacleCollision) {
         const auto it = e.collisions.find(std::minmax(u.link, u.other));
         if (it != e.collisions.end()) {
-          u.standoff_needed_m = ProbeStandoff(model, clearance, opt.fixed_base_ik,
-                                              TargetOf(tasks[static_cast<size_t>(t)]), it->second.q_last);
+          u.standoff_needed_m =
+              ProbeStandoff(model, clearance, opt.fixed_base_ik,
+                            TargetOf(tasks[static_cast<size_t>(t)]), it->second.q_last);
         }
         if (std::isfinite(u.standoff_needed_m)) {
           char buf[96];
-          std::snprintf(buf, sizeof buf, "; backed off, free with the tool frame %.2f m from the task",
+          std::snprintf(buf, sizeof buf,
+                        "; backed off, free with the tool frame %.2f m from the task",
                         u.standoff_needed_m);
           u.reason += buf;
         }

@@ -29,16 +29,19 @@ void CspaceMetricOptions::Validate() const {
   if (base_dofs != 0 && base_dofs != 3) {
     fail("metric.base_dofs", "0 (fixed base) or 3 (x, y, yaw)", std::to_string(base_dofs));
   }
-  if (joint_velocity_limits.size() == 0) fail("metric.joint_velocity_limits", "one limit per joint", "none");
+  if (joint_velocity_limits.size() == 0)
+    fail("metric.joint_velocity_limits", "one limit per joint", "none");
   for (int i = 0; i < joint_velocity_limits.size(); ++i) {
     const double v = joint_velocity_limits[i];
     if (!std::isfinite(v) || v <= 0.0) {
-      fail("metric.joint_velocity_limits[" + std::to_string(i) + "]", "a number > 0", std::to_string(v));
+      fail("metric.joint_velocity_limits[" + std::to_string(i) + "]", "a number > 0",
+           std::to_string(v));
     }
   }
   if (profile == TimeProfile::kTrapezoid) {
     if (joint_acceleration_limits.size() != joint_velocity_limits.size()) {
-      fail("metric.joint_acceleration_limits", std::to_string(joint_velocity_limits.size()) + " limits",
+      fail("metric.joint_acceleration_limits",
+           std::to_string(joint_velocity_limits.size()) + " limits",
            std::to_string(joint_acceleration_limits.size()));
     }
     for (int i = 0; i < joint_acceleration_limits.size(); ++i) {
@@ -55,7 +58,8 @@ void CspaceMetricOptions::Validate() const {
     fail("metric.fold", std::to_string(joint_velocity_limits.size()) + " joint values",
          std::to_string(fold.size()));
   }
-  if (fold.size() > 0 && !fold.allFinite()) fail("metric.fold", "finite joint values", "a non-finite value");
+  if (fold.size() > 0 && !fold.allFinite())
+    fail("metric.fold", "finite joint values", "a non-finite value");
   non_negative("metric.k_config", k_config);
   non_negative("metric.k_base", k_base);
   positive("metric.base_linear_speed_mps", base_linear_speed_mps);
@@ -68,10 +72,10 @@ CspaceMetric::CspaceMetric(CspaceMetricOptions options)
     : options_(std::move(options)), base_dofs_(options_.base_dofs) {
   options_.Validate();
   inv_limits_ = options_.joint_velocity_limits.cwiseInverse();
-  accel_limits_ = options_.profile == TimeProfile::kTrapezoid
-                      ? options_.joint_acceleration_limits
-                      : Eigen::VectorXd::Constant(inv_limits_.size(),
-                                                  std::numeric_limits<double>::infinity());
+  accel_limits_ =
+      options_.profile == TimeProfile::kTrapezoid
+          ? options_.joint_acceleration_limits
+          : Eigen::VectorXd::Constant(inv_limits_.size(), std::numeric_limits<double>::infinity());
 }
 
 double CspaceMetric::Arm(const Eigen::Ref<const Eigen::VectorXd>& j1,
@@ -159,8 +163,8 @@ double IndexedCspaceMetric::operator()(int u, int v) const {
     const int n = metric_->size() - o.base_dofs;
     return metric_->Arm(a.tail(n), b.tail(n));
   }
-  return fold_s_[static_cast<size_t>(u)] +
-         o.k_config * metric_->Base(a.head<3>(), b.head<3>()) + fold_s_[static_cast<size_t>(v)];
+  return fold_s_[static_cast<size_t>(u)] + o.k_config * metric_->Base(a.head<3>(), b.head<3>()) +
+         fold_s_[static_cast<size_t>(v)];
 }
 
 }  // namespace manitour::plan

@@ -11,7 +11,8 @@
 ///   kVelocity (eq. 10–11 as published): t_i = |Δ_i| / v_i, v_i the joint velocity limit
 ///   kTrapezoid: t_i = the rest-to-rest time of |Δ_i| under v_i and the acceleration limit a_i
 ///       (trapezoidal, or triangular for short moves): the time the synchronised straight-line
-///       motion of planner/motion takes, which the velocity-only term underestimates for short moves
+///       motion of planner/motion takes, which the velocity-only term underestimates for short
+///       moves
 ///   kMax (eq. 10): max_i t_i                 — the slowest joint sets the time
 ///   kL2  (eq. 11): sqrt(Σ_i t_i²)            — so kMax ≤ kL2 ≤ √n · kMax
 /// Same base (|Δx|, |Δy| ≤ base_tolerance_m and |wrap(Δyaw)| ≤ base_tolerance_rad):
@@ -69,7 +70,8 @@ struct CspaceMetricOptions {
   double k_base = 1.0;
   ArmMetric arm = ArmMetric::kMax;
   BaseMetric base = BaseMetric::kManhattan;
-  /// Base speed limits: linear (m/s) and angular (rad/s), > 0. TIAGo (PMB2): 1.0 m/s and 1.05 rad/s.
+  /// Base speed limits: linear (m/s) and angular (rad/s), > 0. TIAGo (PMB2): 1.0 m/s and 1.05
+  /// rad/s.
   double base_linear_speed_mps = 1.0;
   double base_angular_speed_radps = 1.05;
   /// Base acceleration limits (m/s², rad/s²), > 0; used by kRotateDriveRotate with kTrapezoid.
@@ -120,11 +122,13 @@ class CspaceMetric {
                       const Eigen::Ref<const Eigen::VectorXd>& c2) const;
 
   /// Arm term between two joint vectors (no base coordinates), seconds.
-  double Arm(const Eigen::Ref<const Eigen::VectorXd>& j1, const Eigen::Ref<const Eigen::VectorXd>& j2) const;
+  double Arm(const Eigen::Ref<const Eigen::VectorXd>& j1,
+             const Eigen::Ref<const Eigen::VectorXd>& j2) const;
   /// Base term between two base poses [x, y, yaw], seconds, before k_config.
   double Base(const Eigen::Vector3d& b1, const Eigen::Vector3d& b2) const;
   /// True when the base parts agree within the tolerances (always true for a fixed base).
-  bool SameBase(const Eigen::Ref<const Eigen::VectorXd>& c1, const Eigen::Ref<const Eigen::VectorXd>& c2) const;
+  bool SameBase(const Eigen::Ref<const Eigen::VectorXd>& c1,
+                const Eigen::Ref<const Eigen::VectorXd>& c2) const;
 
  private:
   CspaceMetricOptions options_;
@@ -139,7 +143,8 @@ class CspaceMetric {
 /// `configurations`, which must outlive it and not change.
 class IndexedCspaceMetric {
  public:
-  IndexedCspaceMetric(const CspaceMetric& metric, const std::vector<Eigen::VectorXd>* configurations);
+  IndexedCspaceMetric(const CspaceMetric& metric,
+                      const std::vector<Eigen::VectorXd>* configurations);
   double operator()(int u, int v) const;
   const CspaceMetric& metric() const { return *metric_; }
   /// The fold term of vertex v (s): the arm's move from it to the fold pose.

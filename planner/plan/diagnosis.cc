@@ -33,23 +33,30 @@ double UpToCm(double m) { return std::ceil(m * 100 - 1e-6) / 100; }
 
 const char* ToString(UnreachedCause cause) {
   switch (cause) {
-    case UnreachedCause::kOutOfReach: return "out_of_reach";
-    case UnreachedCause::kJointLimits: return "joint_limits";
-    case UnreachedCause::kSelfCollision: return "self_collision";
-    case UnreachedCause::kPartCollision: return "part_collision";
-    case UnreachedCause::kObstacleCollision: return "obstacle_collision";
+    case UnreachedCause::kOutOfReach:
+      return "out_of_reach";
+    case UnreachedCause::kJointLimits:
+      return "joint_limits";
+    case UnreachedCause::kSelfCollision:
+      return "self_collision";
+    case UnreachedCause::kPartCollision:
+      return "part_collision";
+    case UnreachedCause::kObstacleCollision:
+      return "obstacle_collision";
   }
   return "out_of_reach";
 }
 
 UnreachedCause UnreachedCauseFromString(const std::string& name, const std::string& field) {
-  for (UnreachedCause c : {UnreachedCause::kOutOfReach, UnreachedCause::kJointLimits,
-                           UnreachedCause::kSelfCollision, UnreachedCause::kPartCollision,
-                           UnreachedCause::kObstacleCollision}) {
+  for (UnreachedCause c :
+       {UnreachedCause::kOutOfReach, UnreachedCause::kJointLimits, UnreachedCause::kSelfCollision,
+        UnreachedCause::kPartCollision, UnreachedCause::kObstacleCollision}) {
     if (name == ToString(c)) return c;
   }
-  throw InputError(field + ": expected out_of_reach, joint_limits, self_collision, part_collision or "
-                   "obstacle_collision, found '" + name + "'");
+  throw InputError(field +
+                   ": expected out_of_reach, joint_limits, self_collision, part_collision or "
+                   "obstacle_collision, found '" +
+                   name + "'");
 }
 
 void TaskEvidence::AddFailure(const ik::IkResult& r, double distance_m) {
@@ -99,7 +106,8 @@ UnreachedTask Diagnose(int task, const TaskEvidence& e, const robot::RobotModel&
       u.cause = UnreachedCause::kSelfCollision;
       u.reason = share + " collide " + u.link + " with " + u.other;
     } else {
-      u.cause = u.other == "part" ? UnreachedCause::kPartCollision : UnreachedCause::kObstacleCollision;
+      u.cause =
+          u.other == "part" ? UnreachedCause::kPartCollision : UnreachedCause::kObstacleCollision;
       u.reason = share + " put " + u.link + " into " + World(u.other) +
                  (clearance_m > 0 ? " (closer than the " + M(clearance_m) + " clearance)" : "");
     }
@@ -134,8 +142,9 @@ UnreachedTask Diagnose(int task, const TaskEvidence& e, const robot::RobotModel&
     u.reason = "out of reach: the nearest base tried puts the arm's first joint " + M(e.nearest_m) +
                " from the tool goal; the arm reaches " + M(reach_m);
   } else {
-    u.reason = "no IK solution, although the nearest base tried is within reach (" + M(e.nearest_m) +
-               " of the arm's " + M(reach_m) + "): the approach direction cannot be reached";
+    u.reason = "no IK solution, although the nearest base tried is within reach (" +
+               M(e.nearest_m) + " of the arm's " + M(reach_m) +
+               "): the approach direction cannot be reached";
   }
   return u;
 }
@@ -163,7 +172,8 @@ double ProbeStandoff(const robot::RobotModel& model, const CollisionChecker& che
   return kNaN;
 }
 
-std::vector<std::string> UnreachedSummary(const Plan& plan, double scene_standoff_m, int min_tasks) {
+std::vector<std::string> UnreachedSummary(const Plan& plan, double scene_standoff_m,
+                                          int min_tasks) {
   // Groups of tasks sharing a cause (and its links), in order of first appearance.
   std::vector<std::string> keys;
   std::map<std::string, std::vector<const UnreachedTask*>> groups;
@@ -171,7 +181,8 @@ std::vector<std::string> UnreachedSummary(const Plan& plan, double scene_standof
     // Collisions with the world group by the body hit (the two fingers are one fix); self
     // collisions by the pair; limits by the joint.
     std::string key = ToString(u.cause);
-    if (u.cause == UnreachedCause::kPartCollision || u.cause == UnreachedCause::kObstacleCollision) {
+    if (u.cause == UnreachedCause::kPartCollision ||
+        u.cause == UnreachedCause::kObstacleCollision) {
       key += "|" + u.other;
     } else if (u.cause != UnreachedCause::kOutOfReach) {
       key += "|" + u.link + "|" + u.other;
@@ -188,18 +199,21 @@ std::vector<std::string> UnreachedSummary(const Plan& plan, double scene_standof
     // The link most tasks of the group name (ties: the first seen), and how many others there are.
     std::vector<std::pair<std::string, int>> links;
     for (const UnreachedTask* t : g) {
-      auto it = std::find_if(links.begin(), links.end(), [&](const auto& l) { return l.first == t->link; });
+      auto it = std::find_if(links.begin(), links.end(),
+                             [&](const auto& l) { return l.first == t->link; });
       if (it == links.end()) {
         links.emplace_back(t->link, 1);
       } else {
         ++it->second;
       }
     }
-    const auto top = std::max_element(links.begin(), links.end(),
-                                      [](const auto& a, const auto& b) { return a.second < b.second; });
+    const auto top = std::max_element(links.begin(), links.end(), [](const auto& a, const auto& b) {
+      return a.second < b.second;
+    });
     std::string link = top->first;
-    if (links.size() > 1) link += " (or " + std::to_string(links.size() - 1) + " other link" +
-                                  (links.size() > 2 ? "s" : "") + ")";
+    if (links.size() > 1)
+      link += " (or " + std::to_string(links.size() - 1) + " other link" +
+              (links.size() > 2 ? "s" : "") + ")";
     bool every = true;
     double needed = -1, nearest = std::numeric_limits<double>::infinity();
     bool within_reach = true;
@@ -211,7 +225,8 @@ std::vector<std::string> UnreachedSummary(const Plan& plan, double scene_standof
         within_reach = within_reach && t->distance_m <= t->reach_m;
       }
     }
-    std::string line = std::to_string(g.size()) + " of " + std::to_string(n_tasks) + " tasks unreached: ";
+    std::string line =
+        std::to_string(g.size()) + " of " + std::to_string(n_tasks) + " tasks unreached: ";
     const std::string solutions = every ? "every IK solution " : "most IK solutions ";
     switch (u.cause) {
       case UnreachedCause::kPartCollision:
@@ -221,8 +236,9 @@ std::vector<std::string> UnreachedSummary(const Plan& plan, double scene_standof
           line += ": raise tool.standoff to >= " +
                   Fmt("%.2f m", UpToCm(scene_standoff_m + needed - plan.standoff_m));
         } else if (u.other == "part") {
-          line += ": backing the tool off does not free it; check that the tasks' X axes point into "
-                  "the surface, or that the part leaves the arm room";
+          line +=
+              ": backing the tool off does not free it; check that the tasks' X axes point into "
+              "the surface, or that the part leaves the arm room";
         } else if (u.other == "floor") {
           line += ": the tasks are too low for the arm";
         } else {
@@ -236,9 +252,10 @@ std::vector<std::string> UnreachedSummary(const Plan& plan, double scene_standof
                 "*.collision.yaml";
         break;
       case UnreachedCause::kJointLimits:
-        line += "the best IK attempts stop with " + u.link +
-                " at its limit: the tasks' orientation is beyond the arm's range (tilt the tasks, or "
-                "use tasks.kind: axis to free the roll)";
+        line +=
+            "the best IK attempts stop with " + u.link +
+            " at its limit: the tasks' orientation is beyond the arm's range (tilt the tasks, or "
+            "use tasks.kind: axis to free the roll)";
         break;
       case UnreachedCause::kOutOfReach:
         if (!std::isfinite(nearest)) {
@@ -248,8 +265,9 @@ std::vector<std::string> UnreachedSummary(const Plan& plan, double scene_standof
                   " from them and the arm reaches " + M(u.reach_m) +
                   "; move the part (or the tasks) within reach of the floor around it";
         } else {
-          line += "no IK solution from bases within reach: the approach directions cannot be reached "
-                  "(check the tasks' X axes, which point into the surface)";
+          line +=
+              "no IK solution from bases within reach: the approach directions cannot be reached "
+              "(check the tasks' X axes, which point into the surface)";
         }
         break;
     }

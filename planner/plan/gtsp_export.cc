@@ -15,7 +15,8 @@ void WriteGtspMilliseconds(const gtsp::Instance& instance, const std::string& pa
       if (u != v) ms[static_cast<size_t>(u) * n + v] = std::round(1000.0 * instance.Cost(u, v));
     }
   }
-  const gtsp::Instance rounded = gtsp::Instance::Dense(n, instance.cluster_of_vertex(), std::move(ms));
+  const gtsp::Instance rounded =
+      gtsp::Instance::Dense(n, instance.cluster_of_vertex(), std::move(ms));
   gtsp::WriteGtspLib(rounded, "manitour_plan_ms", path);
 }
 

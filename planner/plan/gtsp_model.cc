@@ -14,7 +14,9 @@ gtsp::Instance BuildGtspInstance(const std::vector<Configuration>& configuration
                                  std::vector<int>* cluster_task) {
   return BuildGtspInstance(
       configurations,
-      [&configurations, metric](int u, int v) { return metric(configurations[u].q, configurations[v].q); },
+      [&configurations, metric](int u, int v) {
+        return metric(configurations[u].q, configurations[v].q);
+      },
       options, cluster_task);
 }
 
@@ -53,8 +55,8 @@ gtsp::Instance BuildGtspInstance(const std::vector<Configuration>& configuration
 }
 
 std::vector<TourStep> TourSteps(const gtsp::Instance& instance, const gtsp::Tour& tour,
-                                const std::vector<Configuration>& configurations,
-                                double base_tol_m, double base_tol_rad, int num_base_dofs) {
+                                const std::vector<Configuration>& configurations, double base_tol_m,
+                                double base_tol_rad, int num_base_dofs) {
   MANITOUR_DEMAND(!tour.empty());
   const auto start = std::find(tour.begin(), tour.end(), 0);
   MANITOUR_DEMAND_MSG(start != tour.end(), "the tour must visit the start configuration");
@@ -73,9 +75,9 @@ std::vector<TourStep> TourSteps(const gtsp::Instance& instance, const gtsp::Tour
       s.predicted_cost_s = instance.Cost(u, v);
       const Eigen::VectorXd& a = configurations[static_cast<size_t>(u)].q;
       const Eigen::VectorXd& b = configurations[static_cast<size_t>(v)].q;
-      const bool same = num_base_dofs == 0 ||
-                        (std::hypot(a[0] - b[0], a[1] - b[1]) < base_tol_m &&
-                         std::abs(std::remainder(a[2] - b[2], 2 * M_PI)) < base_tol_rad);
+      const bool same =
+          num_base_dofs == 0 || (std::hypot(a[0] - b[0], a[1] - b[1]) < base_tol_m &&
+                                 std::abs(std::remainder(a[2] - b[2], 2 * M_PI)) < base_tol_rad);
       if (!same) ++stop;
     }
     s.base_stop = stop;

@@ -1,8 +1,8 @@
 #pragma once
 /// @file
-/// The GTSP model of a plan (thesis §4.2, DESIGN.md step 7): one vertex per configuration, one cluster
-/// per reached task plus one for the start configuration, arc costs from the C-space metric (seconds).
-/// Dense up to a size limit, computed on demand (with a cache) beyond.
+/// The GTSP model of a plan (thesis §4.2, DESIGN.md step 7): one vertex per configuration, one
+/// cluster per reached task plus one for the start configuration, arc costs from the C-space metric
+/// (seconds). Dense up to a size limit, computed on demand (with a cache) beyond.
 
 #include <Eigen/Core>
 #include <functional>
@@ -29,9 +29,10 @@ struct GtspModelOptions {
   bool symmetric = true;
 };
 
-/// Builds the instance over `configurations` (vertex i = configurations[i]; configurations[0] is the
-/// start, task −1). Cluster 0 is the start; the other clusters are the reached tasks in increasing
-/// task index. `cluster_task`, if not null, receives the task of every cluster (−1 for the start).
+/// Builds the instance over `configurations` (vertex i = configurations[i]; configurations[0] is
+/// the start, task −1). Cluster 0 is the start; the other clusters are the reached tasks in
+/// increasing task index. `cluster_task`, if not null, receives the task of every cluster (−1 for
+/// the start).
 gtsp::Instance BuildGtspInstance(const std::vector<Configuration>& configurations,
                                  const VertexMetric& metric, const GtspModelOptions& options = {},
                                  std::vector<int>* cluster_task = nullptr);

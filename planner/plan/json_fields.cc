@@ -26,19 +26,27 @@ std::string FormatNumber(double v) {
 
 std::string DescribeJson(const json& value) {
   switch (value.type()) {
-    case json::value_t::null: return "null";
-    case json::value_t::object: return "an object";
-    case json::value_t::array: return "a list of " + std::to_string(value.size());
+    case json::value_t::null:
+      return "null";
+    case json::value_t::object:
+      return "an object";
+    case json::value_t::array:
+      return "a list of " + std::to_string(value.size());
     case json::value_t::string: {
       std::string s = value.get_ref<const std::string&>();
       if (s.size() > 40) s = s.substr(0, 40) + "…";
       return "the string \"" + s + "\"";
     }
-    case json::value_t::boolean: return value.get<bool>() ? "true" : "false";
-    case json::value_t::number_integer: return std::to_string(value.get<int64_t>());
-    case json::value_t::number_unsigned: return std::to_string(value.get<uint64_t>());
-    case json::value_t::number_float: return FormatNumber(value.get<double>());
-    default: return "binary data";
+    case json::value_t::boolean:
+      return value.get<bool>() ? "true" : "false";
+    case json::value_t::number_integer:
+      return std::to_string(value.get<int64_t>());
+    case json::value_t::number_unsigned:
+      return std::to_string(value.get<uint64_t>());
+    case json::value_t::number_float:
+      return FormatNumber(value.get<double>());
+    default:
+      return "binary data";
   }
 }
 
@@ -66,7 +74,8 @@ std::string JsonSyntaxError(const json::parse_error& error, const std::string& t
 std::string JsonParserError(const json::exception& error) {
   std::string what = error.what();
   const size_t bracket = what.find("] ");
-  if (what.rfind("[json.exception.", 0) == 0 && bracket != std::string::npos) what = what.substr(bracket + 2);
+  if (what.rfind("[json.exception.", 0) == 0 && bracket != std::string::npos)
+    what = what.substr(bracket + 2);
   return what;
 }
 
@@ -112,9 +121,9 @@ double Field::Number(double lo, double hi) const {
 }
 
 int64_t Field::Int(int64_t lo, int64_t hi) const {
-  const bool fits = value_->is_number_integer() &&
-                    !(value_->is_number_unsigned() &&
-                      value_->get<uint64_t>() > static_cast<uint64_t>(INT64_MAX));
+  const bool fits =
+      value_->is_number_integer() &&
+      !(value_->is_number_unsigned() && value_->get<uint64_t>() > static_cast<uint64_t>(INT64_MAX));
   if (!fits) Fail("expected an integer, found " + DescribeJson(*value_));
   const int64_t v = value_->get<int64_t>();
   if (v < lo || v > hi) {
@@ -142,8 +151,9 @@ bool Field::Bool() const {
 
 Eigen::VectorXd Field::Vector(size_t size) const {
   if (!value_->is_array() || (size != 0 && value_->size() != size)) {
-    Fail("expected a list of " + (size == 0 ? std::string("numbers") : std::to_string(size) + " numbers") +
-         ", found " + DescribeJson(*value_));
+    Fail("expected a list of " +
+         (size == 0 ? std::string("numbers") : std::to_string(size) + " numbers") + ", found " +
+         DescribeJson(*value_));
   }
   Eigen::VectorXd out(static_cast<Eigen::Index>(value_->size()));
   for (size_t i = 0; i < value_->size(); ++i) {
@@ -162,8 +172,9 @@ Eigen::VectorXd Field::FiniteVector(size_t size) const {
   Eigen::VectorXd v = Vector(size);
   for (Eigen::Index i = 0; i < v.size(); ++i) {
     if (!std::isfinite(v[i])) {
-      Item(static_cast<size_t>(i)).Fail("expected a finite number (|x| < 1e300), found " +
-                                        DescribeJson((*value_)[static_cast<size_t>(i)]));
+      Item(static_cast<size_t>(i))
+          .Fail("expected a finite number (|x| < 1e300), found " +
+                DescribeJson((*value_)[static_cast<size_t>(i)]));
     }
   }
   return v;

@@ -19,8 +19,8 @@ std::string DescribeJson(const nlohmann::json& value);
 /// without nlohmann's `[json.exception…]` prefix. `text` is the parsed document.
 std::string JsonSyntaxError(const nlohmann::json::parse_error& error, const std::string& text);
 
-/// Any other exception of the JSON parser (a number beyond a double: out_of_range 406) in plain words:
-/// its message without the `[json.exception…]` prefix.
+/// Any other exception of the JSON parser (a number beyond a double: out_of_range 406) in plain
+/// words: its message without the `[json.exception…]` prefix.
 std::string JsonParserError(const nlohmann::json::exception& error);
 
 /// A JSON value with the file it came from and its path in it.

@@ -8,19 +8,23 @@ namespace manitour::plan {
 
 namespace {
 using Clock = std::chrono::steady_clock;
-double Since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double Since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 }  // namespace
 
 double CycleCost(const gtsp::Tour& tour, const std::function<double(int, int)>& cost) {
   double total = 0.0;
-  for (size_t i = 0; tour.size() > 1 && i < tour.size(); ++i) total += cost(tour[i], tour[(i + 1) % tour.size()]);
+  for (size_t i = 0; tour.size() > 1 && i < tour.size(); ++i)
+    total += cost(tour[i], tour[(i + 1) % tour.size()]);
   return total;
 }
 
-MotionFeedback::MotionFeedback(const CollisionChecker& checker, const motion::RobotLimits& limits,
-                               const Eigen::VectorXd& fold, const motion::MotionOptions& motion,
-                               std::function<std::vector<motion::TourStop>(const gtsp::Tour&)> stops_of,
-                               MotionFeedbackOptions options)
+MotionFeedback::MotionFeedback(
+    const CollisionChecker& checker, const motion::RobotLimits& limits, const Eigen::VectorXd& fold,
+    const motion::MotionOptions& motion,
+    std::function<std::vector<motion::TourStop>(const gtsp::Tour&)> stops_of,
+    MotionFeedbackOptions options)
     : checker_(checker),
       limits_(limits),
       fold_(fold),
@@ -41,13 +45,15 @@ int MotionFeedback::PlanNewArcs(const gtsp::Tour& tour, ArcCosts* costs) {
       costs->SetPlanned(u, v, arc.predicted_s);
       ++raised;
     }
-    if (limits_.num_base_dofs > 0 && arc.legs.size() == 3 && arc.legs.front().kind == LegKind::kFold) {
+    if (limits_.num_base_dofs > 0 && arc.legs.size() == 3 &&
+        arc.legs.front().kind == LegKind::kFold) {
       // A base change: its fold leg is u's fold move, its unfold leg v's (reversed).
       const std::pair<int, double> ends[2] = {{u, arc.legs.front().predicted_s},
                                               {v, arc.legs.back().predicted_s}};
       for (const auto& [w, fold_s] : ends) {
         const double excess = fold_s - costs->FoldTerm(w);
-        if (excess > (tol - 1.0) * costs->FoldTerm(w) + 0.01 && costs->RaiseFold(w, excess)) ++raised;
+        if (excess > (tol - 1.0) * costs->FoldTerm(w) + 0.01 && costs->RaiseFold(w, excess))
+          ++raised;
       }
     }
   }

@@ -7,11 +7,10 @@
 /// the best tour. The tour kept is the one whose arcs, all planned, take the least time; on small
 /// instances the exact solver proves it optimal for the updated costs.
 
+#include <Eigen/Core>
 #include <functional>
 #include <unordered_set>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "planner/common/collision_checker.h"
 #include "planner/common/stop_condition.h"
@@ -32,14 +31,14 @@ struct MotionFeedbackOptions {
 };
 
 struct MotionFeedbackResult {
-  gtsp::Tour tour;          ///< the best tour, every arc planned
-  bool proven = false;      ///< optimal for the metric with the planned durations
-  int resolves = 0;         ///< GTSP re-solves made
+  gtsp::Tour tour;      ///< the best tour, every arc planned
+  bool proven = false;  ///< optimal for the metric with the planned durations
+  int resolves = 0;     ///< GTSP re-solves made
   /// Costs raised in the last round (0: converged, the last tour evaluated showed nothing new).
   int last_new_arcs = 0;
-  double motions_s = 0.0;   ///< time spent planning arcs (s)
-  double solve_s = 0.0;     ///< time spent in GTSP re-solves and exact proofs (s)
-  bool stopped = false;     ///< the stop condition fired before the rounds ended
+  double motions_s = 0.0;  ///< time spent planning arcs (s)
+  double solve_s = 0.0;    ///< time spent in GTSP re-solves and exact proofs (s)
+  bool stopped = false;    ///< the stop condition fired before the rounds ended
 };
 
 /// The state of one feedback run: which arcs were planned. Holds references to its inputs, which

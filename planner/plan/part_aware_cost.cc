@@ -67,7 +67,8 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
   a_joint.head(nb).setOnes();
   auto path_time = [&](const std::vector<Eigen::VectorXd>& w) {
     double t = 0;
-    for (size_t i = 1; i < w.size(); ++i) t += motion::SegmentDuration(w[i - 1], w[i], v_joint, a_joint);
+    for (size_t i = 1; i < w.size(); ++i)
+      t += motion::SegmentDuration(w[i - 1], w[i], v_joint, a_joint);
     return t;
   };
   motion::SweepResolution coarse = motion.path.resolution();
@@ -77,7 +78,9 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
   auto free_move = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
     return motion::SweptSegmentIsFree(checker, a, b, coarse, margin);
   };
-  auto q = [&](int v) -> const Eigen::VectorXd& { return configurations[static_cast<size_t>(v)].q; };
+  auto q = [&](int v) -> const Eigen::VectorXd& {
+    return configurations[static_cast<size_t>(v)].q;
+  };
 
   // Fold moves: a blocked straight one costs its planned path (the tour motion's problem, planned
   // here at the coarser resolution and with a smaller budget: an estimate).
@@ -94,7 +97,8 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
       if (free_move(q(static_cast<int>(v)), folded)) continue;
       ++stats_.blocked_folds;
       const motion::PathResult path =
-          motion::PlanPath(checker, q(static_cast<int>(v)), folded, joints, limits.lower, limits.upper, fold_planning);
+          motion::PlanPath(checker, q(static_cast<int>(v)), folded, joints, limits.lower,
+                           limits.upper, fold_planning);
       if (!path.ok()) continue;
       ++stats_.planned_folds;
       fold_s_[v] = std::max(fold_s_[v], path_time(path.waypoints));
@@ -150,7 +154,9 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
         std::vector<std::pair<double, int>> near;
         for (int j = 0; j < m; ++j) {
           const int w = rm->vertices[static_cast<size_t>(j)];
-          if (configurations[static_cast<size_t>(w)].task == configurations[static_cast<size_t>(u)].task) continue;
+          if (configurations[static_cast<size_t>(w)].task ==
+              configurations[static_cast<size_t>(u)].task)
+            continue;
           near.emplace_back(indexed(u, w), j);
         }
         const size_t k = std::min(near.size(), static_cast<size_t>(options.arm_neighbours));
@@ -158,7 +164,8 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
         for (size_t t = 0; t < k; ++t) {
           const int j = near[t].second;
           const int w = rm->vertices[static_cast<size_t>(j)];
-          const int64_t key = static_cast<int64_t>(std::min(u, w)) * static_cast<int64_t>(n) + std::max(u, w);
+          const int64_t key =
+              static_cast<int64_t>(std::min(u, w)) * static_cast<int64_t>(n) + std::max(u, w);
           if (arm_blocked_.count(key)) continue;
           const bool blocked = !free_move(q(u), q(w));
           arm_blocked_[key] = blocked;
@@ -204,11 +211,14 @@ double PartAwareCost::BaseTime(int u, int v) const {
 }
 
 double PartAwareCost::ArmDetour(int u, int v) const {
-  const Roadmap* rm = roadmaps_.empty() ? nullptr : roadmaps_[static_cast<size_t>(base_of_[static_cast<size_t>(u)])].get();
+  const Roadmap* rm = roadmaps_.empty()
+                          ? nullptr
+                          : roadmaps_[static_cast<size_t>(base_of_[static_cast<size_t>(u)])].get();
   if (!rm) return 0.0;
   const auto iu = rm->node_of.find(u), iv = rm->node_of.find(v);
   if (iu == rm->node_of.end() || iv == rm->node_of.end()) return 0.0;
-  const double d = rm->From(std::min(iu->second, iv->second))[static_cast<size_t>(std::max(iu->second, iv->second))];
+  const double d = rm->From(
+      std::min(iu->second, iv->second))[static_cast<size_t>(std::max(iu->second, iv->second))];
   return std::isfinite(d) ? d : 0.0;
 }
 

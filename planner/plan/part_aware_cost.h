@@ -56,14 +56,14 @@ struct PartAwareCostStats {
 
 class PartAwareCost {
  public:
-  /// `indexed` must index the q of `configurations` (whose tasks tell the clusters); it and `checker`
-  /// must outlive this object. `fold`
-  /// is a full configuration whose joint part is the tuck pose; `motion` the tour motion's options
-  /// (planning margin, seed, base limits) and `limits` its joint limits, speeds and accelerations.
-  PartAwareCost(const IndexedCspaceMetric& indexed, const std::vector<Configuration>& configurations,
-                const CollisionChecker& checker, const Eigen::VectorXd& fold,
-                const motion::MotionOptions& motion, const motion::RobotLimits& limits,
-                PartAwareCostOptions options = {});
+  /// `indexed` must index the q of `configurations` (whose tasks tell the clusters); it and
+  /// `checker` must outlive this object. `fold` is a full configuration whose joint part is the
+  /// tuck pose; `motion` the tour motion's options (planning margin, seed, base limits) and
+  /// `limits` its joint limits, speeds and accelerations.
+  PartAwareCost(const IndexedCspaceMetric& indexed,
+                const std::vector<Configuration>& configurations, const CollisionChecker& checker,
+                const Eigen::VectorXd& fold, const motion::MotionOptions& motion,
+                const motion::RobotLimits& limits, PartAwareCostOptions options = {});
   ~PartAwareCost();
 
   /// The arc cost (s) from vertex u to vertex v (symmetric).
@@ -86,9 +86,9 @@ class PartAwareCost {
   std::unique_ptr<motion::FloorPaths> floor_;
   double k_config_ = 1.0;
   std::vector<double> fold_s_;
-  std::vector<int> base_of_;                 ///< vertex → base stop index
-  std::vector<Eigen::Vector3d> bases_;       ///< base stop poses
-  mutable std::vector<double> base_time_;    ///< B × B, < 0: not computed
+  std::vector<int> base_of_;                       ///< vertex → base stop index
+  std::vector<Eigen::Vector3d> bases_;             ///< base stop poses
+  mutable std::vector<double> base_time_;          ///< B × B, < 0: not computed
   std::unordered_map<int64_t, bool> arm_blocked_;  ///< checked straight arm moves, key min·n + max
   std::vector<std::unique_ptr<Roadmap>> roadmaps_;  ///< per base stop
   PartAwareCostStats stats_;

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
-/// A complete plan (DESIGN.md steps 1–9): what `manitour plan` computes and writes as plan.json, and
-/// what `manitour replay` reads. Plain data; see plan_io.h for the JSON schema.
+/// A complete plan (DESIGN.md steps 1–9): what `manitour plan` computes and writes as plan.json,
+/// and what `manitour replay` reads. Plain data; see plan_io.h for the JSON schema.
 
 #include <Eigen/Core>
 #include <limits>
@@ -28,7 +28,7 @@ Method MethodFromString(const std::string& name, const std::string& field = "--m
 /// A base pose from which the arm tries every task (§5.4).
 struct BaseCandidate {
   Eigen::Vector3d pose = Eigen::Vector3d::Zero();  ///< x (m), y (m), yaw (rad)
-  int round = 1;       ///< 1, 2: clustering rounds; 3: naive fallback (or the naive method)
+  int round = 1;        ///< 1, 2: clustering rounds; 3: naive fallback (or the naive method)
   int fictitious = -1;  ///< index into Plan::fictitious_tasks, -1 if from a real task
   int task = -1;        ///< index into Plan::tasks when generated on a real task (naive)
   Eigen::VectorXd q;    ///< the whole-body IK solution that produced it
@@ -41,9 +41,9 @@ struct Configuration {
   int base = -1;      ///< index into Plan::base_candidates; -1 for the start configuration
 };
 
-/// The dominant reason why no configuration reaches a task, over every base candidate and IK attempt
-/// (issue 11; planner/plan/diagnosis.h). Collisions dominate (an IK solution existed), then joint
-/// limits (the best attempts came within 1 cm with a joint at its limit), then the reach.
+/// The dominant reason why no configuration reaches a task, over every base candidate and IK
+/// attempt (issue 11; planner/plan/diagnosis.h). Collisions dominate (an IK solution existed), then
+/// joint limits (the best attempts came within 1 cm with a joint at its limit), then the reach.
 enum class UnreachedCause {
   kOutOfReach,         ///< no IK solution: the goal is beyond the arm's reach (or its approach is)
   kJointLimits,        ///< the best attempts were stopped by a joint limit (`link` names the joint)
@@ -60,24 +60,25 @@ struct UnreachedTask {
   int task = -1;
   std::string reason;  ///< one line for people, with the evidence (e.g. the distances, the links)
   UnreachedCause cause = UnreachedCause::kOutOfReach;
-  std::string link;    ///< collisions: the robot link; joint limits: the joint; else empty
-  std::string other;   ///< collisions: the other body (a robot link, "part", an obstacle, "floor")
-  int count = 0;       ///< collisions: rejected IK solutions with this pair; limits: solves pinned
-  int total = 0;       ///< collisions: rejected IK solutions of the task, any pair; else IK solves
+  std::string link;   ///< collisions: the robot link; joint limits: the joint; else empty
+  std::string other;  ///< collisions: the other body (a robot link, "part", an obstacle, "floor")
+  int count = 0;      ///< collisions: rejected IK solutions with this pair; limits: solves pinned
+  int total = 0;      ///< collisions: rejected IK solutions of the task, any pair; else IK solves
   /// Out of reach: distance (m) from the nearest base tried (its first arm joint) to the tool-frame
   /// goal, and the arm's reach bound (m, ReachBound). NaN when not applicable.
   double distance_m = std::numeric_limits<double>::quiet_NaN();
   double reach_m = std::numeric_limits<double>::quiet_NaN();
   /// A tool link in the part or an obstacle: the tool-frame standoff (m, as Plan::standoff_m) at
-  /// which the rejected solution, backed off along the approach, was free; NaN if none up to +0.3 m.
+  /// which the rejected solution, backed off along the approach, was free; NaN if none up to +0.3
+  /// m.
   double standoff_needed_m = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// One step of the tour: the configuration performing a task (or the start, first and last).
 struct TourStep {
-  int vertex = -1;  ///< index into Plan::configurations
-  int task = -1;    ///< index into Plan::tasks, -1 for the start
-  int base_stop = 0;  ///< index of the base stop along the tour (0 = the start's base)
+  int vertex = -1;              ///< index into Plan::configurations
+  int task = -1;                ///< index into Plan::tasks, -1 for the start
+  int base_stop = 0;            ///< index of the base stop along the tour (0 = the start's base)
   double predicted_cost_s = 0;  ///< C-space metric from the previous step (0 for the first)
 };
 
@@ -89,9 +90,9 @@ struct PlanStats {
   int configurations = 0;  ///< GTSP vertices, without the start
   int base_stops = 0;      ///< distinct bases along the tour, without the start's
   int ik_solves = 0;
-  double tour_cost_s = 0;  ///< GTSP tour cost (C-space metric)
+  double tour_cost_s = 0;     ///< GTSP tour cost (C-space metric)
   bool tour_optimal = false;  ///< proved optimal by the exact GTSP solver
-  double motion_time_s = 0;  ///< predicted duration of the time-parametrised motions
+  double motion_time_s = 0;   ///< predicted duration of the time-parametrised motions
   /// GTSP re-solves with planned motion durations (PlannerOptions::motion_feedback_rounds), and
   /// the arcs whose cost became their planned duration.
   int motion_feedback_rounds = 0;
@@ -112,13 +113,13 @@ struct Plan {
   std::string scene_file;
   uint64_t seed = 1;
   Method method = Method::kClustered;
-  std::string options_json;  ///< resolved options, as a JSON object text
-  std::vector<std::string> joint_names;  ///< q order
-  std::vector<tasks::Task> tasks;        ///< in the world frame
+  std::string options_json;                   ///< resolved options, as a JSON object text
+  std::vector<std::string> joint_names;       ///< q order
+  std::vector<tasks::Task> tasks;             ///< in the world frame
   std::vector<tasks::Task> fictitious_tasks;  ///< in the world frame
   std::vector<BaseCandidate> base_candidates;
   std::vector<Configuration> configurations;  ///< vertex 0 is the start configuration
-  std::vector<TourStep> tour;  ///< start, every reached task once, start
+  std::vector<TourStep> tour;                 ///< start, every reached task once, start
   std::vector<UnreachedTask> unreached;
   motion::RobotLimits limits;
   motion::MotionOptions motion;

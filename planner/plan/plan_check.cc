@@ -38,8 +38,9 @@ double EstimateLegDuration(const Leg& leg, const motion::RobotLimits& limits,
     double segment = 0;
     if (leg.kind == LegKind::kBase) {
       const motion::BaseLimits& base = options.base;
-      segment = std::max(Time(std::hypot(b[0] - a[0], b[1] - a[1]), base.v_lin_mps, base.a_lin_mps2),
-                         Time(std::abs(b[2] - a[2]), base.w_radps, base.alpha_radps2));
+      segment =
+          std::max(Time(std::hypot(b[0] - a[0], b[1] - a[1]), base.v_lin_mps, base.a_lin_mps2),
+                   Time(std::abs(b[2] - a[2]), base.w_radps, base.alpha_radps2));
     } else {
       for (Eigen::Index i = nb; i < a.size(); ++i) {
         segment = std::max(segment, Time(std::abs(b[i] - a[i]), limits.v_max[i], limits.a_max[i]));
@@ -69,10 +70,10 @@ void CheckMotionBudget(const std::vector<Leg>& legs, const motion::RobotLimits& 
                      Format(budget.max_duration_s) + " s a replay allows");
   }
   if (samples > budget.max_samples) {
-    throw InputError(source + ": the legs' motions (" + Format(duration) + " s) at motion.dt_s = " +
-                     Format(options.timing.dt_s) + " s need " + Format(samples) +
-                     " reference samples, more than the " + Format(budget.max_samples) +
-                     " a replay allows (raise motion.dt_s)");
+    throw InputError(source + ": the legs' motions (" + Format(duration) +
+                     " s) at motion.dt_s = " + Format(options.timing.dt_s) + " s need " +
+                     Format(samples) + " reference samples, more than the " +
+                     Format(budget.max_samples) + " a replay allows (raise motion.dt_s)");
   }
 }
 

@@ -14,9 +14,12 @@ using nlohmann::json;
 
 const char* ToString(Method method) {
   switch (method) {
-    case Method::kClustered: return "clustered";
-    case Method::kNaive: return "naive";
-    case Method::kTwoStage: return "two-stage";
+    case Method::kClustered:
+      return "clustered";
+    case Method::kNaive:
+      return "naive";
+    case Method::kTwoStage:
+      return "two-stage";
   }
   return "clustered";
 }
@@ -25,7 +28,8 @@ Method MethodFromString(const std::string& name, const std::string& field) {
   if (name == "clustered") return Method::kClustered;
   if (name == "naive") return Method::kNaive;
   if (name == "two-stage") return Method::kTwoStage;
-  throw InputError(field + ": unknown method '" + name + "' (expected clustered, naive or two-stage)");
+  throw InputError(field + ": unknown method '" + name +
+                   "' (expected clustered, naive or two-stage)");
 }
 
 namespace {
@@ -90,21 +94,21 @@ json PlanSummaryJson(const Plan& plan) {
   json unreached = json::array();
   for (const auto& u : plan.unreached) unreached.push_back(UnreachedJson(plan, u));
   json j = {{"method", ToString(plan.method)},
-          {"tasks", plan.stats.tasks},
-          {"fictitious_tasks", plan.stats.fictitious_tasks},
-          {"base_candidates", plan.stats.base_candidates},
-          {"configurations", plan.stats.configurations},
-          {"base_stops", plan.stats.base_stops},
-          {"ik_solves", plan.stats.ik_solves},
-          {"unreached_tasks", unreached},
-          {"tour_cost_s", plan.stats.tour_cost_s},
-          {"tour_optimal", plan.stats.tour_optimal},
-          {"motion_time_s", plan.stats.motion_time_s},
-          {"motion_feedback_rounds", plan.stats.motion_feedback_rounds},
-          {"motion_feedback_arcs", plan.stats.motion_feedback_arcs},
-          {"motion_failures", plan.motion_failures.size()},
-          {"gtsp_hit_time_limit", plan.stats.gtsp_hit_time_limit},
-          {"time_s", plan.stats.time_s}};
+            {"tasks", plan.stats.tasks},
+            {"fictitious_tasks", plan.stats.fictitious_tasks},
+            {"base_candidates", plan.stats.base_candidates},
+            {"configurations", plan.stats.configurations},
+            {"base_stops", plan.stats.base_stops},
+            {"ik_solves", plan.stats.ik_solves},
+            {"unreached_tasks", unreached},
+            {"tour_cost_s", plan.stats.tour_cost_s},
+            {"tour_optimal", plan.stats.tour_optimal},
+            {"motion_time_s", plan.stats.motion_time_s},
+            {"motion_feedback_rounds", plan.stats.motion_feedback_rounds},
+            {"motion_feedback_arcs", plan.stats.motion_feedback_arcs},
+            {"motion_failures", plan.motion_failures.size()},
+            {"gtsp_hit_time_limit", plan.stats.gtsp_hit_time_limit},
+            {"time_s", plan.stats.time_s}};
   // Only a plan stopped early by its caller (PlanControl::stop) carries these.
   if (plan.stats.interrupted) {
     j["interrupted"] = true;
@@ -194,7 +198,8 @@ Plan PlanFromJson(const json& j, const std::string& source) {
   p.seed = root.At("seed").Uint64();
   p.method = MethodFromString(root.At("method").String(), source + ": method");
   const internal::Field options = root.At("options");
-  if (!options.value().is_object()) options.Fail("expected an object, found " + internal::DescribeJson(options.value()));
+  if (!options.value().is_object())
+    options.Fail("expected an object, found " + internal::DescribeJson(options.value()));
   p.options_json = options.value().dump();
   const internal::Field names = root.At("joint_names");
   const size_t n = names.ListSize(kMaxJoints);
@@ -203,7 +208,8 @@ Plan PlanFromJson(const json& j, const std::string& source) {
   p.standoff_m = root.At("standoff_m").Number(0, 1e6);
 
   const internal::Field tasks = root.At("tasks");
-  for (size_t i = 0, m = tasks.ListSize(kMaxItems); i < m; ++i) p.tasks.push_back(ReadTask(tasks.Item(i)));
+  for (size_t i = 0, m = tasks.ListSize(kMaxItems); i < m; ++i)
+    p.tasks.push_back(ReadTask(tasks.Item(i)));
   const internal::Field fictitious = root.At("fictitious_tasks");
   for (size_t i = 0, m = fictitious.ListSize(kMaxItems); i < m; ++i) {
     p.fictitious_tasks.push_back(ReadTask(fictitious.Item(i)));
@@ -226,7 +232,8 @@ Plan PlanFromJson(const json& j, const std::string& source) {
   }
   const internal::Field configurations = root.At("configurations");
   const size_t num_configurations = configurations.ListSize(kMaxItems);
-  if (num_configurations == 0) configurations.Fail("expected at least the start configuration, found none");
+  if (num_configurations == 0)
+    configurations.Fail("expected at least the start configuration, found none");
   for (size_t i = 0; i < num_configurations; ++i) {
     const internal::Field c = configurations.Item(i);
     Configuration cfg{c.At("q").FiniteVector(n), ReadIndex(c.At("task"), p.tasks.size(), true),
@@ -264,7 +271,8 @@ Plan PlanFromJson(const json& j, const std::string& source) {
     if (u.Has("count")) ut.count = static_cast<int>(u.At("count").Int(0, INT32_MAX));
     if (u.Has("total")) ut.total = static_cast<int>(u.At("total").Int(0, INT32_MAX));
     for (auto [key, field] : {std::pair<const char*, double*>{"distance_m", &ut.distance_m},
-                              {"reach_m", &ut.reach_m}, {"standoff_needed_m", &ut.standoff_needed_m}}) {
+                              {"reach_m", &ut.reach_m},
+                              {"standoff_needed_m", &ut.standoff_needed_m}}) {
       if (u.Has(key)) *field = u.At(key).Number();
     }
     p.unreached.push_back(ut);
@@ -274,7 +282,8 @@ Plan PlanFromJson(const json& j, const std::string& source) {
   const internal::Field num_base = lim.At("num_base_dofs");
   p.limits.num_base_dofs = static_cast<int>(num_base.Int(0, 3));
   if (p.limits.num_base_dofs != 0 && p.limits.num_base_dofs != 3) {
-    num_base.Fail("expected 0 (fixed base) or 3 (x, y, yaw), found " + std::to_string(p.limits.num_base_dofs));
+    num_base.Fail("expected 0 (fixed base) or 3 (x, y, yaw), found " +
+                  std::to_string(p.limits.num_base_dofs));
   }
   if (static_cast<size_t>(p.limits.num_base_dofs) >= n) {
     num_base.Fail("expected fewer base coordinates than the " + std::to_string(n) + " joint names");
@@ -294,20 +303,22 @@ Plan PlanFromJson(const json& j, const std::string& source) {
     for (const char* key : {"v_max", "a_max"}) {
       const double v = (key[0] == 'v' ? p.limits.v_max : p.limits.a_max)[k];
       if (!(v > 0) || !std::isfinite(v)) {
-        lim.At(key).Item(i).Fail("expected a finite limit > 0 for joint '" + p.joint_names[i] + "', found " +
-                                 internal::DescribeJson(lim.At(key).value()[i]));
+        lim.At(key).Item(i).Fail("expected a finite limit > 0 for joint '" + p.joint_names[i] +
+                                 "', found " + internal::DescribeJson(lim.At(key).value()[i]));
       }
     }
   }
   const internal::Field mo = root.At("motion");
   p.motion.timing.dt_s = mo.At("dt_s").Number(0, 0.1);
-  if (!(p.motion.timing.dt_s > 0)) mo.At("dt_s").Fail("expected a sampling period in (0, 0.1] s, found 0");
+  if (!(p.motion.timing.dt_s > 0))
+    mo.At("dt_s").Fail("expected a sampling period in (0, 0.1] s, found 0");
   p.motion.path.margin_m = mo.At("margin_m").Number(0, 1e3);
   const internal::Field base = mo.At("base");
-  const std::pair<const char*, double*> base_limits[] = {{"v_lin_mps", &p.motion.base.v_lin_mps},
-                                                         {"a_lin_mps2", &p.motion.base.a_lin_mps2},
-                                                         {"w_radps", &p.motion.base.w_radps},
-                                                         {"alpha_radps2", &p.motion.base.alpha_radps2}};
+  const std::pair<const char*, double*> base_limits[] = {
+      {"v_lin_mps", &p.motion.base.v_lin_mps},
+      {"a_lin_mps2", &p.motion.base.a_lin_mps2},
+      {"w_radps", &p.motion.base.w_radps},
+      {"alpha_radps2", &p.motion.base.alpha_radps2}};
   for (const auto& [key, value] : base_limits) {
     *value = base.At(key).Number(0, 1e300);
     if (!(*value > 0)) base.At(key).Fail("expected a limit > 0, found 0");
@@ -334,7 +345,8 @@ Plan PlanFromJson(const json& j, const std::string& source) {
     const internal::Field waypoints = l.At("waypoints");
     const size_t num_waypoints = waypoints.ListSize(kMaxItems);
     if (num_waypoints == 0) waypoints.Fail("expected at least one waypoint, found none");
-    for (size_t w = 0; w < num_waypoints; ++w) leg.waypoints.push_back(waypoints.Item(w).FiniteVector(n));
+    for (size_t w = 0; w < num_waypoints; ++w)
+      leg.waypoints.push_back(waypoints.Item(w).FiniteVector(n));
     p.legs.push_back(std::move(leg));
   }
   // Bound the references before sampling them (a tiny speed limit or dt_s would not end).
@@ -360,12 +372,14 @@ Plan PlanFromJson(const json& j, const std::string& source) {
     number("motion_time_s", &p.stats.motion_time_s);
     count("motion_feedback_rounds", &p.stats.motion_feedback_rounds);
     count("motion_feedback_arcs", &p.stats.motion_feedback_arcs);
-    if (s.Has("gtsp_hit_time_limit")) p.stats.gtsp_hit_time_limit = s.At("gtsp_hit_time_limit").Bool();
+    if (s.Has("gtsp_hit_time_limit"))
+      p.stats.gtsp_hit_time_limit = s.At("gtsp_hit_time_limit").Bool();
     if (s.Has("interrupted")) p.stats.interrupted = s.At("interrupted").Bool();
     if (s.Has("interrupted_in")) p.stats.interrupted_in = s.At("interrupted_in").String();
     if (s.Has("time_s")) {
       const internal::Field t = s.At("time_s");
-      if (!t.value().is_object()) t.Fail("expected an object of stage times, found " + internal::DescribeJson(t.value()));
+      if (!t.value().is_object())
+        t.Fail("expected an object of stage times, found " + internal::DescribeJson(t.value()));
       for (auto it = t.value().begin(); it != t.value().end(); ++it) {
         p.stats.time_s[it.key()] = t.At(it.key()).Number();
       }

@@ -17,9 +17,9 @@
 ///                         "link"?, "other"?, "distance_m"?, "reach_m"?, "standoff_needed_m"?} ],
 ///     (plan.h UnreachedTask; fields marked ? only when they apply)
 ///   "limits": {"num_base_dofs", "lower", "upper", "v_max", "a_max"},
-///   "motion": {"dt_s", "margin_m", "base": {"v_lin_mps", "a_lin_mps2", "w_radps", "alpha_radps2"}},
-///   "fold": [n],
-///   "legs": [ {"kind": "arm|fold|base|unfold", "from_vertex", "to_vertex", "task",
+///   "motion": {"dt_s", "margin_m", "base": {"v_lin_mps", "a_lin_mps2", "w_radps",
+///   "alpha_radps2"}}, "fold": [n], "legs": [ {"kind": "arm|fold|base|unfold", "from_vertex",
+///   "to_vertex", "task",
 ///              "predicted_s", "waypoints": [[n], …]} ],
 ///   "motion_failures": [ {"leg", "kind", "status", "bodies": [a, b]} ],
 ///   "stats": {"tasks", "fictitious_tasks", "base_candidates", "configurations", "base_stops",
@@ -28,8 +28,8 @@
 ///             "time_s": {"<stage>": s, "total": s}} }
 /// ```
 /// Legs store their geometric path; the time-parametrised reference is recomputed on reading
-/// (motion::LegReference), so plan.json stays small and the replay sees exactly the planned profile.
-/// Infinite limits are written as ±1e300.
+/// (motion::LegReference), so plan.json stays small and the replay sees exactly the planned
+/// profile. Infinite limits are written as ±1e300.
 
 #include <filesystem>
 #include <nlohmann/json.hpp>

@@ -22,7 +22,9 @@ namespace manitour::plan {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double Since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double Since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 
 // The tool pose of the start configuration (the two-stage baseline's start node).
 tasks::Task StartTask(const robot::RobotModel& model, const Eigen::VectorXd& start) {
@@ -36,9 +38,8 @@ tasks::Task StartTask(const robot::RobotModel& model, const Eigen::VectorXd& sta
 }
 
 // The floor region the base planner samples: every configuration's and task's (x, y), 2 m around.
-std::pair<Eigen::Vector2d, Eigen::Vector2d> Workspace(const PlanInputs& in,
-                                                      const std::vector<Configuration>& configurations,
-                                                      int num_base_dofs) {
+std::pair<Eigen::Vector2d, Eigen::Vector2d> Workspace(
+    const PlanInputs& in, const std::vector<Configuration>& configurations, int num_base_dofs) {
   Eigen::Vector2d lo = in.start.head<2>(), hi = lo;
   if (num_base_dofs != 3) return {lo, hi};
   for (const auto& c : configurations) {
@@ -148,13 +149,15 @@ gtsp::SolverOptions DefaultPlanGtsp() {
   return g;
 }
 
-CspaceMetricOptions ResolveMetricOptions(const robot::RobotModel& model, const PlannerOptions& options,
+CspaceMetricOptions ResolveMetricOptions(const robot::RobotModel& model,
+                                         const PlannerOptions& options,
                                          const Eigen::VectorXd& fold) {
   CspaceMetricOptions mo = options.metric;
   const int nb = model.num_base_joints();
   const int joints = model.num_q() - nb;
   mo.base_dofs = nb;
-  if (mo.joint_velocity_limits.size() == 0) mo.joint_velocity_limits = model.velocity_limits().tail(joints);
+  if (mo.joint_velocity_limits.size() == 0)
+    mo.joint_velocity_limits = model.velocity_limits().tail(joints);
   if (mo.joint_acceleration_limits.size() == 0) {
     // The accelerations the motions are timed with (only the joint types matter here).
     mo.joint_acceleration_limits =
@@ -207,18 +210,22 @@ Plan MakePlan(const PlanInputs& in, const PlannerOptions& options, const PlanCon
   // Every motion problem seeded by itself: an arc planned twice (motion feedback, then the tour)
   // gets the same path, and a plan does not depend on what the process planned before.
   motion::MotionOptions motion_options = options.motion;
-  if (motion_options.path.seed == 0) motion_options.path.seed = DeriveSeed(options.configs.seed, "motion");
-  if (motion_options.path.lever_arm_m.size() == 0) motion_options.path.lever_arm_m = motion::LeverArms(model);
+  if (motion_options.path.seed == 0)
+    motion_options.path.seed = DeriveSeed(options.configs.seed, "motion");
+  if (motion_options.path.lever_arm_m.size() == 0)
+    motion_options.path.lever_arm_m = motion::LeverArms(model);
 
   // Steps 2–6: clustering, fictitious tasks, base candidates, reachability (configurations.h).
   report("configurations", 0, 0);
-  const ConfigGenResult gen = GenerateConfigurations(model, *in.checker, in.tasks, in.part, options.configs);
+  const ConfigGenResult gen =
+      GenerateConfigurations(model, *in.checker, in.tasks, in.part, options.configs);
   plan.fictitious_tasks = gen.fictitious;
   plan.base_candidates = gen.bases;
   plan.unreached = gen.unreached;
   plan.stats.time_s = gen.time_s;
   plan.configurations.push_back({in.start, -1, -1});
-  plan.configurations.insert(plan.configurations.end(), gen.configurations.begin(), gen.configurations.end());
+  plan.configurations.insert(plan.configurations.end(), gen.configurations.begin(),
+                             gen.configurations.end());
   if (stopped("configurations", &plan)) {
     FillStats(gen, &plan);
     return plan;
@@ -233,17 +240,20 @@ Plan MakePlan(const PlanInputs& in, const PlannerOptions& options, const PlanCon
   for (const Configuration& c : plan.configurations) vertex_q.push_back(c.q);
   ArcCosts costs(metric, &vertex_q);
   // The ways around the part and the obstacles, before the solve (part_aware_cost.h).
-  const PartAwareCost part_aware(costs.indexed(), plan.configurations, *in.checker, in.fold, motion_options,
-                                 MotionLimits(model, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(),
-                                              options.arm_accel, options.prismatic_accel));
+  const PartAwareCost part_aware(
+      costs.indexed(), plan.configurations, *in.checker, in.fold, motion_options,
+      MotionLimits(model, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(), options.arm_accel,
+                   options.prismatic_accel));
   motion_options.floor = part_aware.floor();
   costs.SetPartAware(&part_aware);
   TourSolverOptions tso = TourOptionsFor(options);
   tso.stop = control.stop;
-  TourSolver solver(plan.configurations, [&costs](int u, int v) { return costs(u, v); }, in.tasks,
-                    StartTask(model, in.start), tso);
+  TourSolver solver(
+      plan.configurations, [&costs](int u, int v) { return costs(u, v); }, in.tasks,
+      StartTask(model, in.start), tso);
   plan.stats.time_s["gtsp_model"] = Since(t0);
-  if (!options.export_gtsp_path.empty()) WriteGtspMilliseconds(solver.instance(), options.export_gtsp_path);
+  if (!options.export_gtsp_path.empty())
+    WriteGtspMilliseconds(solver.instance(), options.export_gtsp_path);
 
   // Step 8: the tour, proved optimal by the exact solver on small instances.
   report("gtsp", 0, 1);
@@ -279,7 +289,8 @@ Plan MakePlan(const PlanInputs& in, const PlannerOptions& options, const PlanCon
       solver.instance().num_clusters() > 1 && !stopped("gtsp", &plan)) {
     MotionFeedback feedback(*in.checker, plan.limits, in.fold, motion_options, stops_of,
                             FeedbackOptionsFor(options));
-    Progress progress("motion feedback", static_cast<std::size_t>(options.motion_feedback_rounds) + 1);
+    Progress progress("motion feedback",
+                      static_cast<std::size_t>(options.motion_feedback_rounds) + 1);
     const MotionFeedbackResult fr =
         feedback.Run(tour, plan.stats.tour_optimal, &costs, &solver, control.stop, [&](int round) {
           progress.Update(static_cast<std::size_t>(round));

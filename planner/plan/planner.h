@@ -1,8 +1,8 @@
 #pragma once
 /// @file
 /// `manitour plan` (DESIGN.md steps 1–9): tasks → configurations (configurations.h) → GTSP over the
-/// C-space metric → tour → motions. The caller supplies the robot model, the collision checker (sim/
-/// implements it on the MuJoCo scene) and the part's surface; the planner never links MuJoCo.
+/// C-space metric → tour → motions. The caller supplies the robot model, the collision checker
+/// (sim/ implements it on the MuJoCo scene) and the part's surface; the planner never links MuJoCo.
 
 #include <Eigen/Core>
 #include <functional>
@@ -23,13 +23,17 @@ namespace manitour::plan {
 
 /// The defaults of `manitour plan` for a scene file that sets nothing (planner/scene/README.md):
 /// PlannerOptions{} is what the command runs.
-ConfigGenOptions DefaultConfigGenOptions();       ///< standoff 0.02 m; ISODATA k_init 4, alpha 0.2, l_min 0.2 m, k_tasks 0.3; 8 fixed-base IK attempts
-tasks::TaskMetricOptions DefaultTaskMetric();      ///< k_tasks 0.3, axis distance
-CspaceMetricOptions DefaultPlanMetric();           ///< trapezoid, rotate-drive-rotate at the motions' base limits, k_base 0.5
-gtsp::SolverOptions DefaultPlanGtsp();             ///< Default() preset, stagnation 3 × clusters, 20,000 iterations, 10 s cap
+ConfigGenOptions DefaultConfigGenOptions();  ///< standoff 0.02 m; ISODATA k_init 4, alpha 0.2,
+                                             ///< l_min 0.2 m, k_tasks 0.3; 8 fixed-base IK attempts
+tasks::TaskMetricOptions DefaultTaskMetric();  ///< k_tasks 0.3, axis distance
+CspaceMetricOptions
+DefaultPlanMetric();  ///< trapezoid, rotate-drive-rotate at the motions' base limits, k_base 0.5
+gtsp::SolverOptions
+DefaultPlanGtsp();  ///< Default() preset, stagnation 3 × clusters, 20,000 iterations, 10 s cap
 
 struct PlannerOptions {
-  ConfigGenOptions configs = DefaultConfigGenOptions();  ///< method, seed, threads, n_config, IK, ISODATA, projection
+  ConfigGenOptions configs =
+      DefaultConfigGenOptions();  ///< method, seed, threads, n_config, IK, ISODATA, projection
   /// The C-space metric; joint_velocity_limits, joint_acceleration_limits and fold are filled from
   /// the model and `fold` when empty (ResolveMetricOptions).
   CspaceMetricOptions metric = DefaultPlanMetric();
@@ -88,17 +92,20 @@ struct PlanInputs {
 /// plan is returned early with stats.interrupted set: with its best tour and its motions if it had
 /// a tour by then (stats.interrupted_in names the stage), else without a tour (Plan::complete()
 /// false). @throws InputError for invalid options.
-Plan MakePlan(const PlanInputs& inputs, const PlannerOptions& options, const PlanControl& control = {});
+Plan MakePlan(const PlanInputs& inputs, const PlannerOptions& options,
+              const PlanControl& control = {});
 
 /// The C-space metric options of a plan: `options.metric` with what it leaves empty filled from
 /// the model (velocity limits, the acceleration limits of the motions) and from `fold` (a full
 /// configuration whose joint part is the tuck pose).
-CspaceMetricOptions ResolveMetricOptions(const robot::RobotModel& model, const PlannerOptions& options,
+CspaceMetricOptions ResolveMetricOptions(const robot::RobotModel& model,
+                                         const PlannerOptions& options,
                                          const Eigen::VectorXd& fold);
 
 /// Limits for motion planning from the model: joint limits, speeds, accelerations; the base's
 /// position bounds from `workspace_lo/hi` (x, y), yaw within ±4π.
-motion::RobotLimits MotionLimits(const robot::RobotModel& model, const Eigen::Vector2d& workspace_lo,
+motion::RobotLimits MotionLimits(const robot::RobotModel& model,
+                                 const Eigen::Vector2d& workspace_lo,
                                  const Eigen::Vector2d& workspace_hi, double arm_accel,
                                  double prismatic_accel);
 

@@ -11,7 +11,8 @@ namespace {
 
 // A configuration given in the scene (robot.start or robot.fold): a full q, or the joints after the
 // base (then the base part comes from `fallback`). Empty: `fallback`.
-Eigen::VectorXd ConfigurationFromScene(const std::vector<double>& values, const robot::RobotModel& model,
+Eigen::VectorXd ConfigurationFromScene(const std::vector<double>& values,
+                                       const robot::RobotModel& model,
                                        const Eigen::VectorXd& fallback, const std::string& field,
                                        const std::string& file) {
   const int n = model.num_q(), nb = model.num_base_joints();
@@ -81,8 +82,8 @@ PlanInputs PlanInputsFor(const Problem& problem, const CollisionChecker& checker
   return in;
 }
 
-Plan PlanProblem(const Problem& problem, const CollisionChecker& checker, const PlannerOptions& options,
-                 const PlanControl& control) {
+Plan PlanProblem(const Problem& problem, const CollisionChecker& checker,
+                 const PlannerOptions& options, const PlanControl& control) {
   return MakePlan(PlanInputsFor(problem, checker, options), options, control);
 }
 

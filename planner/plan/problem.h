@@ -1,9 +1,9 @@
 #pragma once
 /// @file
 /// A scene file loaded for planning (everything but the simulator): the scene, the robot model and
-/// its metadata (named poses, disabled pairs), the part's surface, the tasks in the world frame, the
-/// start and fold configurations and the planner options the scene sets. sim::LoadSceneSetup adds
-/// the MuJoCo scene and its collision checker.
+/// its metadata (named poses, disabled pairs), the part's surface, the tasks in the world frame,
+/// the start and fold configurations and the planner options the scene sets. sim::LoadSceneSetup
+/// adds the MuJoCo scene and its collision checker.
 
 #include <Eigen/Core>
 #include <filesystem>
@@ -33,7 +33,8 @@ struct Problem {
   PlannerOptions options;          ///< what the scene sets (PlannerOptionsFromScene)
 };
 
-/// Loads `scene_file` and everything it names. @throws InputError naming the file and field at fault.
+/// Loads `scene_file` and everything it names. @throws InputError naming the file and field at
+/// fault.
 Problem LoadProblem(const std::filesystem::path& scene_file);
 
 /// MakePlan's inputs for `problem` planned with `options` against `checker` (which must outlive
@@ -42,7 +43,7 @@ PlanInputs PlanInputsFor(const Problem& problem, const CollisionChecker& checker
                          const PlannerOptions& options);
 
 /// MakePlan on a loaded problem.
-Plan PlanProblem(const Problem& problem, const CollisionChecker& checker, const PlannerOptions& options,
-                 const PlanControl& control = {});
+Plan PlanProblem(const Problem& problem, const CollisionChecker& checker,
+                 const PlannerOptions& options, const PlanControl& control = {});
 
 }  // namespace manitour::plan

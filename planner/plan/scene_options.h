@@ -18,7 +18,8 @@ namespace manitour::plan {
 /// becomes the planner's tool-frame standoff (robot::ToolFrameStandoff); without, the two coincide.
 /// @throws InputError naming the calibration file and key when it is malformed, or the metadata's
 ///         working point when it is invalid.
-PlannerOptions PlannerOptionsFromScene(const scene::Scene& scene, const robot::RobotModel* model = nullptr,
+PlannerOptions PlannerOptionsFromScene(const scene::Scene& scene,
+                                       const robot::RobotModel* model = nullptr,
                                        const robot::ModelInfo* info = nullptr);
 
 /// The resolved options as a JSON object text (recorded in plan.json); `robot` names the URDF.

@@ -54,12 +54,15 @@ gtsp::Tour TourSolver::TwoStageTour() const {
   const int m = instance.num_clusters();
   std::vector<tasks::Task> nodes;
   for (int c = 0; c < m; ++c) {
-    nodes.push_back(cluster_task_[c] < 0 ? start_task_ : tasks_[static_cast<size_t>(cluster_task_[c])]);
+    nodes.push_back(cluster_task_[c] < 0 ? start_task_
+                                         : tasks_[static_cast<size_t>(cluster_task_[c])]);
   }
   std::vector<double> d(static_cast<size_t>(m) * m, 0.0);
   for (int i = 0; i < m; ++i) {
     for (int j = 0; j < m; ++j) {
-      if (i != j) d[static_cast<size_t>(i) * m + j] = tasks::TaskDistance(nodes[i], nodes[j], options_.task_metric);
+      if (i != j)
+        d[static_cast<size_t>(i) * m + j] =
+            tasks::TaskDistance(nodes[i], nodes[j], options_.task_metric);
     }
   }
   std::vector<int> singleton(static_cast<size_t>(m));

@@ -21,7 +21,7 @@
 namespace manitour::plan {
 
 struct TourSolverOptions {
-  bool joint = true;  ///< false: the two-stage baseline's order, then the configurations
+  bool joint = true;         ///< false: the two-stage baseline's order, then the configurations
   gtsp::SolverOptions gtsp;  ///< the heuristic; its seed is replaced by one derived from `seed`
   uint64_t seed = 1;
   /// Exact proof when the instance has at most this many clusters (0: never) and at most this much

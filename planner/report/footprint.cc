@@ -38,7 +38,8 @@ std::vector<Eigen::Vector3d> WorldPoints(const Shape& s, const std::vector<Mesh>
   switch (s.type) {
     case Shape::Type::kMesh:
       if (s.mesh >= 0 && s.mesh < static_cast<int>(meshes.size())) {
-        for (const auto& v : meshes[static_cast<size_t>(s.mesh)].vertices) local.push_back(v.cast<double>());
+        for (const auto& v : meshes[static_cast<size_t>(s.mesh)].vertices)
+          local.push_back(v.cast<double>());
       }
       break;
     case Shape::Type::kBox:
@@ -96,7 +97,8 @@ Mesh SimplifyMesh(const Mesh& mesh, size_t max_triangles) {
       remap[i] = it->second;
     }
     Mesh m;
-    for (size_t i = 0; i < sum.size(); ++i) m.vertices.push_back(sum[i] / static_cast<float>(count[i]));
+    for (size_t i = 0; i < sum.size(); ++i)
+      m.vertices.push_back(sum[i] / static_cast<float>(count[i]));
     std::set<std::array<int, 3>> seen;
     for (const auto& t : mesh.triangles) {
       const Eigen::Vector3i r(remap[static_cast<size_t>(t[0])], remap[static_cast<size_t>(t[1])],

@@ -54,7 +54,8 @@ std::string Percent(double value, double reference) {
 }
 
 const char* kStyle =
-    "body{font-family:system-ui,sans-serif;max-width:1100px;margin:1.5em auto;color:#222;padding:0 1em}"
+    "body{font-family:system-ui,sans-serif;max-width:1100px;margin:1.5em auto;color:#222;padding:0 "
+    "1em}"
     "table{border-collapse:collapse;margin:0.5em 0}th,td{border:1px solid #ccc;padding:3px 8px;"
     "text-align:left}th{background:#f4f4f4;font-weight:600}td.num{text-align:right}"
     ".bad{color:#b00;font-weight:bold}.ok{color:#070;font-weight:bold}"
@@ -83,7 +84,8 @@ std::string Summary(const ReportInputs& in) {
          "tasks reached in the simulation (tool within tolerance)", all ? "ok" : "bad");
   } else {
     card(std::to_string(planned) + " / " + std::to_string(p.tasks.size()),
-         "tasks in the plan (not simulated)", planned == static_cast<int>(p.tasks.size()) ? "ok" : "bad");
+         "tasks in the plan (not simulated)",
+         planned == static_cast<int>(p.tasks.size()) ? "ok" : "bad");
   }
   card(std::to_string(p.stats.base_stops), "base stops");
   if (in.replay) {
@@ -91,16 +93,19 @@ std::string Summary(const ReportInputs& in) {
     card(Fixed(r.measured_time_s, 1) + " s",
          "execution time measured (predicted " + Fixed(r.predicted_time_s, 1) + " s, " +
              Percent(r.measured_time_s, r.predicted_time_s) + ")");
-    card(std::to_string(r.collisions), "collisions in the simulation", r.collisions == 0 ? "ok" : "bad");
+    card(std::to_string(r.collisions), "collisions in the simulation",
+         r.collisions == 0 ? "ok" : "bad");
     card(Fixed(1000 * r.max_pose_error_m, 2) + " mm",
-         "largest tool position error (" + Fixed(r.max_pose_error_rad * 180 / M_PI, 2) + "° of angle)");
+         "largest tool position error (" + Fixed(r.max_pose_error_rad * 180 / M_PI, 2) +
+             "° of angle)");
   } else {
     card(Fixed(p.stats.motion_time_s, 1) + " s", "execution time predicted");
   }
   const auto total = p.stats.time_s.find("total");
   if (total != p.stats.time_s.end()) card(Fixed(total->second, 1) + " s", "planning time");
   h << "</div>\n<p>Scene <code>" << XmlEscape(p.scene_file) << "</code>, method <b>"
-    << plan::ToString(p.method) << "</b>, seed " << p.seed << ", " << p.tasks.size() << " tasks.</p>\n";
+    << plan::ToString(p.method) << "</b>, seed " << p.seed << ", " << p.tasks.size()
+    << " tasks.</p>\n";
   return h.str();
 }
 
@@ -132,7 +137,8 @@ std::string TopViewSection(const ReportInputs& in) {
   }
   return "<h2>Top view</h2>\n" + TopViewSvg(v, 900, 560) +
          "<p>Grey: the part's footprint; brown: obstacles; dashed: the base's path from the start "
-         "through the stops (numbered) and back; dots: tasks, coloured by the stop that works them; "
+         "through the stops (numbered) and back; dots: tasks, coloured by the stop that works "
+         "them; "
          "red crosses: unreached tasks.</p>\n";
 }
 
@@ -171,10 +177,10 @@ std::string TimelineSection(const ReportInputs& in, const std::vector<LegFacts>&
     for (int i : marked) {
       const LegFacts& l = legs[static_cast<size_t>(i)];
       h << "<tr><td>" << i + 1 << "</td><td>" << XmlEscape(l.kind) << " move</td><td>"
-        << XmlEscape(l.task.empty() ? "–" : l.task) << "</td><td class=\"num\">" << Fixed(l.predicted_s)
-        << "</td><td class=\"num\">" << Fixed(l.measured_s) << "</td><td class=\"num\">"
-        << Fixed(l.measured_s - l.predicted_s, 3) << " s (" << Percent(l.measured_s, l.predicted_s)
-        << ")</td></tr>";
+        << XmlEscape(l.task.empty() ? "–" : l.task) << "</td><td class=\"num\">"
+        << Fixed(l.predicted_s) << "</td><td class=\"num\">" << Fixed(l.measured_s)
+        << "</td><td class=\"num\">" << Fixed(l.measured_s - l.predicted_s, 3) << " s ("
+        << Percent(l.measured_s, l.predicted_s) << ")</td></tr>";
     }
     h << "</table><p>The legs whose measured and predicted times differ most.</p>\n";
   }
@@ -195,20 +201,23 @@ std::string UnreachedSection(const ReportInputs& in, const std::vector<LegFacts>
   if (in.replay) {
     for (const auto& l : legs) {
       if (l.task.empty() || l.reached) continue;
-      std::string why = !l.settled ? "simulation: the arm did not settle in time"
-                                   : "simulation: tool " + Fixed(1000 * l.pose_error_m, 2) + " mm, " +
-                                         Fixed(l.pose_error_rad * 180 / M_PI, 2) + "° off the target";
+      std::string why = !l.settled
+                            ? "simulation: the arm did not settle in time"
+                            : "simulation: tool " + Fixed(1000 * l.pose_error_m, 2) + " mm, " +
+                                  Fixed(l.pose_error_rad * 180 / M_PI, 2) + "° off the target";
       rows.emplace_back(l.task, why);
     }
   }
   if (rows.empty()) {
     h << "<p class=\"ok\">All " << p.tasks.size() << " tasks are reached"
-      << (in.replay ? " in the plan and in the simulation." : " in the plan (not simulated).") << "</p>\n";
+      << (in.replay ? " in the plan and in the simulation." : " in the plan (not simulated).")
+      << "</p>\n";
     return h.str();
   }
   h << "<table><tr><th>task</th><th>reason</th></tr>";
   for (const auto& [task, why] : rows) {
-    h << "<tr><td class=\"bad\">" << XmlEscape(task) << "</td><td>" << XmlEscape(why) << "</td></tr>";
+    h << "<tr><td class=\"bad\">" << XmlEscape(task) << "</td><td>" << XmlEscape(why)
+      << "</td></tr>";
   }
   h << "</table>\n";
   return h.str();
@@ -223,7 +232,8 @@ std::string CompareSection(const ReportInputs& in) {
   const MethodRow& best = rows.front();
   std::ostringstream h;
   h << "<h2>Comparison of methods</h2><p>Sorted by measured execution time; differences against "
-       "the fastest (<b>" << XmlEscape(best.method) << "</b>).</p>"
+       "the fastest (<b>"
+    << XmlEscape(best.method) << "</b>).</p>"
     << "<table id=\"compare\"><tr><th>method</th><th>execution measured (s)</th><th>vs fastest</th>"
        "<th>execution predicted (s)</th><th>tour cost, metric (s)</th><th>base stops</th>"
        "<th>configurations</th><th>base candidates</th><th>unreached tasks</th><th>collisions</th>"
@@ -232,12 +242,12 @@ std::string CompareSection(const ReportInputs& in) {
     h << "<tr><td>" << XmlEscape(r.method) << "</td><td class=\"num\">" << Fixed(r.measured_time_s)
       << "</td><td class=\"num\">" << Percent(r.measured_time_s, best.measured_time_s)
       << "</td><td class=\"num\">" << Fixed(r.motion_time_s) << "</td><td class=\"num\">"
-      << Fixed(r.tour_cost_s) << "</td><td class=\"num\">" << r.base_stops << "</td><td class=\"num\">"
-      << r.configurations << "</td><td class=\"num\">" << r.base_candidates
-      << "</td><td class=\"num" << (r.unreached_tasks ? " bad" : "") << "\">" << r.unreached_tasks
-      << "</td><td class=\"num" << (r.collisions ? " bad" : "") << "\">" << r.collisions
-      << "</td><td class=\"num\">" << Fixed(r.planning_s) << "</td><td class=\"num\">"
-      << Percent(r.planning_s, best.planning_s) << "</td></tr>";
+      << Fixed(r.tour_cost_s) << "</td><td class=\"num\">" << r.base_stops
+      << "</td><td class=\"num\">" << r.configurations << "</td><td class=\"num\">"
+      << r.base_candidates << "</td><td class=\"num" << (r.unreached_tasks ? " bad" : "") << "\">"
+      << r.unreached_tasks << "</td><td class=\"num" << (r.collisions ? " bad" : "") << "\">"
+      << r.collisions << "</td><td class=\"num\">" << Fixed(r.planning_s)
+      << "</td><td class=\"num\">" << Percent(r.planning_s, best.planning_s) << "</td></tr>";
   }
   h << "</table>\n";
   return h.str();
@@ -263,9 +273,10 @@ std::string KeyFramesSection(const ReportInputs& in) {
     const std::string ext = k.file.extension().string();
     const char* mime = ext == ".png" ? "image/png" : "image/jpeg";
     h << "<figure data-task=\"" << XmlEscape(k.task) << "\"><img alt=\"" << XmlEscape(k.caption)
-      << "\" src=\"data:" << mime << ";base64," << Base64(bytes) << "\"><div class=\"mark\" style=\"left:"
-      << Fixed(100 * k.tool_u, 1) << "%;top:" << Fixed(100 * k.tool_v, 1) << "%\"></div><figcaption>"
-      << XmlEscape(k.caption) << "</figcaption></figure>\n";
+      << "\" src=\"data:" << mime << ";base64," << Base64(bytes)
+      << "\"><div class=\"mark\" style=\"left:" << Fixed(100 * k.tool_u, 1)
+      << "%;top:" << Fixed(100 * k.tool_v, 1) << "%\"></div><figcaption>" << XmlEscape(k.caption)
+      << "</figcaption></figure>\n";
     ++shown;
   }
   if (shown > 0) h << "<p>The orange ring marks the tool at the task being worked.</p>\n";
@@ -292,11 +303,13 @@ std::string DetailsSection(const ReportInputs& in, const std::vector<LegFacts>& 
   row("tour arcs set to planned motion times", std::to_string(s.motion_feedback_arcs));
   row("motions that failed to plan", std::to_string(p.motion_failures.size()));
   h << "</table></details>\n<details><summary>Planning time per stage</summary><table>";
-  for (const auto& [stage, t] : s.time_s) row(stage == "total" ? "<b>total</b>" : XmlEscape(stage), Fixed(t, 3) + " s");
+  for (const auto& [stage, t] : s.time_s)
+    row(stage == "total" ? "<b>total</b>" : XmlEscape(stage), Fixed(t, 3) + " s");
   h << "</table></details>\n";
   if (in.replay) {
     const ReplayFacts& r = *in.replay;
-    ScatterSeries arm{"arm moves", LegColor("arm"), {}, {}}, base{"base moves", LegColor("base"), {}, {}},
+    ScatterSeries arm{"arm moves", LegColor("arm"), {}, {}},
+        base{"base moves", LegColor("base"), {}, {}},
         fold{"fold / unfold", LegColor("fold"), {}, {}};
     for (const auto& l : legs) {
       ScatterSeries& ser = l.kind == "base" ? base : (l.kind == "arm" ? arm : fold);
@@ -307,10 +320,12 @@ std::string DetailsSection(const ReportInputs& in, const std::vector<LegFacts>& 
     o.title = "Predicted against measured time per leg";
     o.x_label = "predicted (s)";
     o.y_label = "measured in MuJoCo (s)";
-    h << "<details open><summary>Legs: predicted against measured</summary>" << ScatterSvg({arm, fold, base}, o)
-      << "<p>Simulated " << Fixed(r.simulated_s, 1) << " s in all.</p></details>\n";
+    h << "<details open><summary>Legs: predicted against measured</summary>"
+      << ScatterSvg({arm, fold, base}, o) << "<p>Simulated " << Fixed(r.simulated_s, 1)
+      << " s in all.</p></details>\n";
     if (!r.contacts.empty()) {
-      h << "<details open><summary class=\"bad\">Contacts</summary><table><tr><th>leg</th><th>time (s)"
+      h << "<details open><summary class=\"bad\">Contacts</summary><table><tr><th>leg</th><th>time "
+           "(s)"
            "</th><th>bodies</th><th>depth (mm)</th></tr>";
       for (const auto& c : r.contacts) {
         h << "<tr><td>" << c.leg + 1 << "</td><td class=\"num\">" << Fixed(c.time_s) << "</td><td>"
@@ -328,9 +343,9 @@ std::string DetailsSection(const ReportInputs& in, const std::vector<LegFacts>& 
 std::string RenderReportHtml(const ReportInputs& in) {
   const std::vector<LegFacts> legs = LegsOf(in);
   std::ostringstream h;
-  h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" << XmlEscape(in.title)
-    << "</title>\n<style>" << kStyle << ViewerCss() << "</style></head><body>\n<h1>"
-    << XmlEscape(in.title) << "</h1>\n"
+  h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>"
+    << XmlEscape(in.title) << "</title>\n<style>" << kStyle << ViewerCss()
+    << "</style></head><body>\n<h1>" << XmlEscape(in.title) << "</h1>\n"
     << Summary(in) << ViewerHtml(in, legs) << TopViewSection(in) << TimelineSection(in, legs)
     << UnreachedSection(in, legs) << CompareSection(in) << KeyFramesSection(in)
     << DetailsSection(in, legs) << "</body></html>\n";

@@ -25,9 +25,9 @@ T Field(const json& obj, const char* key, const std::string& where) {
     return it->get<T>();
   } catch (const std::exception&) {
     throw InputError(where + "." + key + ": expected " +
-                     (std::is_same_v<T, bool>         ? "true or false"
-                      : std::is_arithmetic_v<T>       ? "a number"
-                                                      : "a string") +
+                     (std::is_same_v<T, bool>   ? "true or false"
+                      : std::is_arithmetic_v<T> ? "a number"
+                                                : "a string") +
                      ", found " + it->dump());
   }
 }

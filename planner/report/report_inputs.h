@@ -46,7 +46,8 @@ struct ReplayFacts {
 };
 
 /// @throws InputError naming `source` and the field when a field is missing or of the wrong type.
-ReplayFacts ReplayFactsFromJson(const nlohmann::json& replay, const std::string& source = "replay.json");
+ReplayFacts ReplayFactsFromJson(const nlohmann::json& replay,
+                                const std::string& source = "replay.json");
 
 /// One row of the comparison of methods (a row of compare.json).
 struct MethodRow {
@@ -78,7 +79,7 @@ struct Shape {
   std::array<float, 4> rgba{0.7f, 0.7f, 0.7f, 1.0f};
   int body = -1;  ///< index into SceneGeometry::robot_bodies; -1 = static (pose in the world)
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  ///< in the body's frame, or the world's
-  std::string name;  ///< e.g. "part", "stand_left"
+  std::string name;                                        ///< e.g. "part", "stand_left"
   bool is_part = false;
 };
 
@@ -102,7 +103,7 @@ struct PoseSamples {
 
 struct KeyFrame {
   std::string caption;
-  std::string task;  ///< the task worked in the frame
+  std::string task;            ///< the task worked in the frame
   std::filesystem::path file;  ///< JPEG or PNG (by extension)
   /// Where the tool is in the image, as fractions of width and height from the top left
   /// (the key-frame camera looks at the tool: the centre).

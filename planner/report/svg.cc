@@ -43,11 +43,20 @@ std::string XmlEscape(const std::string& text) {
   std::string out;
   for (char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -194,13 +203,15 @@ std::string TopViewSvg(const TopView& v, int width, int height) {
     const char* color = stop < 0 ? "#e00000" : kPalette[stop % 10];
     if (stop < 0) {  // unreached: a red cross
       const double x = X(v.tasks[i].x()), y = Y(v.tasks[i].y());
-      svg << "<path class=\"unreached\" d=\"M" << Num(x - 4) << " " << Num(y - 4) << "L" << Num(x + 4)
-          << " " << Num(y + 4) << "M" << Num(x - 4) << " " << Num(y + 4) << "L" << Num(x + 4) << " "
-          << Num(y - 4) << "\" stroke=\"" << color << "\" stroke-width=\"2\"/>";
+      svg << "<path class=\"unreached\" d=\"M" << Num(x - 4) << " " << Num(y - 4) << "L"
+          << Num(x + 4) << " " << Num(y + 4) << "M" << Num(x - 4) << " " << Num(y + 4) << "L"
+          << Num(x + 4) << " " << Num(y - 4) << "\" stroke=\"" << color
+          << "\" stroke-width=\"2\"/>";
       continue;
     }
-    svg << "<circle class=\"task\" cx=\"" << Num(X(v.tasks[i].x())) << "\" cy=\"" << Num(Y(v.tasks[i].y()))
-        << "\" r=\"3\" fill=\"" << color << "\" stroke=\"" << color << "\"/>";
+    svg << "<circle class=\"task\" cx=\"" << Num(X(v.tasks[i].x())) << "\" cy=\""
+        << Num(Y(v.tasks[i].y())) << "\" r=\"3\" fill=\"" << color << "\" stroke=\"" << color
+        << "\"/>";
   }
   svg << "\n";
   for (size_t s = 0; s < v.stops.size(); ++s) {

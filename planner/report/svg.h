@@ -39,10 +39,10 @@ struct TopView {
   std::vector<std::string> obstacle_names;
   /// The base's path: the start pose, the stops in visiting order, the start again (x, y).
   std::vector<Eigen::Vector2d> base_path;
-  std::vector<Eigen::Vector2d> tasks;        ///< task origins (x, y)
-  std::vector<int> task_stop;                ///< base stop of each task (colour), -1 if unreached
-  std::vector<Eigen::Vector3d> stops;        ///< base stops (x, y, yaw)
-  std::vector<int> order;                    ///< task indices in visiting order
+  std::vector<Eigen::Vector2d> tasks;  ///< task origins (x, y)
+  std::vector<int> task_stop;          ///< base stop of each task (colour), -1 if unreached
+  std::vector<Eigen::Vector3d> stops;  ///< base stops (x, y, yaw)
+  std::vector<int> order;              ///< task indices in visiting order
   std::string title;
 };
 

@@ -25,11 +25,13 @@ const char* LegColor(const std::string& kind) {
   return "#1f77b4";
 }
 
-std::vector<int> MostDifferentLegs(const std::vector<LegFacts>& legs, int n, double min_difference_s) {
+std::vector<int> MostDifferentLegs(const std::vector<LegFacts>& legs, int n,
+                                   double min_difference_s) {
   std::vector<int> idx(legs.size());
   std::iota(idx.begin(), idx.end(), 0);
   auto diff = [&](int i) {
-    return std::abs(legs[static_cast<size_t>(i)].measured_s - legs[static_cast<size_t>(i)].predicted_s);
+    return std::abs(legs[static_cast<size_t>(i)].measured_s -
+                    legs[static_cast<size_t>(i)].predicted_s);
   };
   std::stable_sort(idx.begin(), idx.end(), [&](int a, int b) { return diff(a) > diff(b); });
   idx.resize(std::min(idx.size(), static_cast<size_t>(std::max(n, 0))));
@@ -43,7 +45,9 @@ std::string TimelineSvg(const std::vector<LegFacts>& legs, const TimelineOptions
   total = std::max(total, 1e-6);
   const double left = 10, right = 10, bar_top = 40, bar_h = 40;
   const double scale = (o.width - left - right) / total;
-  const std::vector<int> marked = o.measured ? MostDifferentLegs(legs, o.most_different, o.min_difference_s) : std::vector<int>{};
+  const std::vector<int> marked =
+      o.measured ? MostDifferentLegs(legs, o.most_different, o.min_difference_s)
+                 : std::vector<int>{};
   std::ostringstream s;
   s << "<svg class=\"timeline\" xmlns=\"http://www.w3.org/2000/svg\" width=\"" << o.width
     << "\" height=\"" << o.height << "\" viewBox=\"0 0 " << o.width << " " << o.height
@@ -56,10 +60,10 @@ std::string TimelineSvg(const std::vector<LegFacts>& legs, const TimelineOptions
     const bool mark = std::find(marked.begin(), marked.end(), static_cast<int>(i)) != marked.end();
     s << "<rect class=\"leg\" data-leg=\"" << i << "\" x=\"" << Num(x) << "\" y=\"" << bar_top
       << "\" width=\"" << Num(w) << "\" height=\"" << bar_h << "\" fill=\"" << LegColor(l.kind)
-      << "\" stroke=\"white\" stroke-width=\"0.5\"><title>leg " << i + 1 << ": " << XmlEscape(l.kind)
-      << " move" << (l.task.empty() ? "" : " to task " + XmlEscape(l.task)) << ", predicted "
-      << Num(l.predicted_s) << " s" << (o.measured ? ", measured " + Num(l.measured_s) + " s" : "")
-      << "</title></rect>";
+      << "\" stroke=\"white\" stroke-width=\"0.5\"><title>leg " << i + 1 << ": "
+      << XmlEscape(l.kind) << " move" << (l.task.empty() ? "" : " to task " + XmlEscape(l.task))
+      << ", predicted " << Num(l.predicted_s) << " s"
+      << (o.measured ? ", measured " + Num(l.measured_s) + " s" : "") << "</title></rect>";
     if (o.measured) {  // the predicted duration as an outline from the same start
       s << "<rect x=\"" << Num(x) << "\" y=\"" << bar_top + 4 << "\" width=\""
         << Num(std::max(l.predicted_s, 0.0) * scale) << "\" height=\"" << bar_h - 8
@@ -67,15 +71,15 @@ std::string TimelineSvg(const std::vector<LegFacts>& legs, const TimelineOptions
     }
     if (!l.task.empty()) {
       s << "<rect class=\"task-mark\" x=\"" << Num(x + w - 3) << "\" y=\"" << bar_top - 8
-        << "\" width=\"3\" height=\"8\" fill=\"" << (l.reached || !o.measured ? LegColor("task") : "#e00000")
-        << "\"/>";
+        << "\" width=\"3\" height=\"8\" fill=\""
+        << (l.reached || !o.measured ? LegColor("task") : "#e00000") << "\"/>";
     }
     if (mark) {
       const double diff = l.measured_s - l.predicted_s;
       s << "<g class=\"most-different\"><path d=\"M" << Num(x + w / 2) << " " << bar_top + bar_h + 2
-        << "l-5 9h10z\" fill=\"#000\"/><text x=\"" << Num(x + w / 2) << "\" y=\"" << bar_top + bar_h + 24
-        << "\" text-anchor=\"middle\">leg " << i + 1 << ": " << (diff >= 0 ? "+" : "") << Num(diff, 3)
-        << " s</text></g>";
+        << "l-5 9h10z\" fill=\"#000\"/><text x=\"" << Num(x + w / 2) << "\" y=\""
+        << bar_top + bar_h + 24 << "\" text-anchor=\"middle\">leg " << i + 1 << ": "
+        << (diff >= 0 ? "+" : "") << Num(diff, 3) << " s</text></g>";
     }
     s << "\n";
     t += d;
@@ -95,11 +99,13 @@ std::string TimelineSvg(const std::vector<LegFacts>& legs, const TimelineOptions
                               : std::string(k) == "arm"  ? "arm move"
                                                          : "task reached";
     s << "<rect x=\"" << lx << "\" y=\"" << ly - 10 << "\" width=\"12\" height=\"12\" fill=\""
-      << LegColor(k) << "\"/><text x=\"" << lx + 16 << "\" y=\"" << ly << "\">" << label << "</text>";
+      << LegColor(k) << "\"/><text x=\"" << lx + 16 << "\" y=\"" << ly << "\">" << label
+      << "</text>";
     lx += 130;
   }
   if (o.measured) {
-    s << "<text x=\"" << lx << "\" y=\"" << ly << "\">dashed: predicted duration; ▲ most different legs</text>";
+    s << "<text x=\"" << lx << "\" y=\"" << ly
+      << "\">dashed: predicted duration; ▲ most different legs</text>";
   }
   s << "\n</svg>\n";
   return s.str();

@@ -15,9 +15,9 @@ namespace manitour::report {
 struct TimelineOptions {
   int width = 1000;
   int height = 150;
-  int most_different = 3;  ///< how many legs to mark at most …
+  int most_different = 3;          ///< how many legs to mark at most …
   double min_difference_s = 0.01;  ///< … among those differing by at least this (5 physics steps)
-  bool measured = true;    ///< false: the legs were not replayed; bars show predicted times
+  bool measured = true;            ///< false: the legs were not replayed; bars show predicted times
 };
 
 /// Colour of a leg kind ("base", "fold", "unfold", "arm") and of "task" marks.
@@ -25,7 +25,8 @@ const char* LegColor(const std::string& kind);
 
 /// Indices of the `n` legs with the largest |measured − predicted|, largest first, among those
 /// differing by at least `min_difference_s`.
-std::vector<int> MostDifferentLegs(const std::vector<LegFacts>& legs, int n, double min_difference_s = 0.0);
+std::vector<int> MostDifferentLegs(const std::vector<LegFacts>& legs, int n,
+                                   double min_difference_s = 0.0);
 
 /// The SVG (each bar a `<rect class="leg" data-leg="i">` with a tooltip).
 std::string TimelineSvg(const std::vector<LegFacts>& legs, const TimelineOptions& options = {});

@@ -26,26 +26,34 @@ json Vec(const Eigen::Vector3d& v, double unit = 1e-4) {
 
 const char* TypeName(Shape::Type t) {
   switch (t) {
-    case Shape::Type::kBox: return "box";
-    case Shape::Type::kSphere: return "sphere";
-    case Shape::Type::kCylinder: return "cylinder";
-    case Shape::Type::kCapsule: return "capsule";
-    case Shape::Type::kMesh: return "mesh";
+    case Shape::Type::kBox:
+      return "box";
+    case Shape::Type::kSphere:
+      return "sphere";
+    case Shape::Type::kCylinder:
+      return "cylinder";
+    case Shape::Type::kCapsule:
+      return "capsule";
+    case Shape::Type::kMesh:
+      return "mesh";
   }
   return "box";
 }
 
 json ShapeJson(const Shape& s) {
   const Eigen::Quaterniond q(s.pose.linear());
-  return {{"type", TypeName(s.type)},
-          {"size", Vec(s.size)},
-          {"mesh", s.mesh},
-          {"rgba", {Round(s.rgba[0], 1e-3), Round(s.rgba[1], 1e-3), Round(s.rgba[2], 1e-3), Round(s.rgba[3], 1e-3)}},
-          {"body", s.body},
-          {"pos", Vec(s.pose.translation())},
-          {"quat", {Round(q.w(), 1e-5), Round(q.x(), 1e-5), Round(q.y(), 1e-5), Round(q.z(), 1e-5)}},
-          {"name", s.name},
-          {"part", s.is_part}};
+  return {
+      {"type", TypeName(s.type)},
+      {"size", Vec(s.size)},
+      {"mesh", s.mesh},
+      {"rgba",
+       {Round(s.rgba[0], 1e-3), Round(s.rgba[1], 1e-3), Round(s.rgba[2], 1e-3),
+        Round(s.rgba[3], 1e-3)}},
+      {"body", s.body},
+      {"pos", Vec(s.pose.translation())},
+      {"quat", {Round(q.w(), 1e-5), Round(q.x(), 1e-5), Round(q.y(), 1e-5), Round(q.z(), 1e-5)}},
+      {"name", s.name},
+      {"part", s.is_part}};
 }
 
 // Little-endian int16 samples as base64: positions in mm, quaternions × 32767.
@@ -67,7 +75,8 @@ std::string PosesBase64(const PoseSamples& p) {
 
 std::string ThreeJsText() {
   const char* env = std::getenv("MANITOUR_THREE_JS");
-  for (const std::string& path : {std::string(env ? env : ""), std::string("/usr/share/javascript/three/three.min.js")}) {
+  for (const std::string& path :
+       {std::string(env ? env : ""), std::string("/usr/share/javascript/three/three.min.js")}) {
     if (path.empty()) continue;
     try {
       return ReadFile(path);
@@ -83,8 +92,12 @@ std::string ViewerDataJson(const ReportInputs& in, const std::vector<LegFacts>& 
   json tasks = json::array();
   for (size_t i = 0; i < p.tasks.size(); ++i) {
     const auto& t = p.tasks[i];
-    json tj = {{"name", t.name}, {"p", Vec(t.p)}, {"axis", Vec(t.Axis())}, {"stop", stops[i]},
-               {"color", StopColor(stops[i])}, {"leg", -1}};
+    json tj = {{"name", t.name},
+               {"p", Vec(t.p)},
+               {"axis", Vec(t.Axis())},
+               {"stop", stops[i]},
+               {"color", StopColor(stops[i])},
+               {"leg", -1}};
     for (size_t l = 0; l < p.legs.size(); ++l) {
       if (p.legs[l].to_task != t.name) continue;
       tj["leg"] = l;
@@ -106,16 +119,22 @@ std::string ViewerDataJson(const ReportInputs& in, const std::vector<LegFacts>& 
   double start = 0;
   for (const auto& l : legs) {
     const double d = in.replay ? l.measured_s : l.predicted_s;
-    legs_json.push_back({{"kind", l.kind}, {"task", l.task}, {"start_s", Round(start, 1e-4)},
-                         {"predicted_s", Round(l.predicted_s, 1e-4)}, {"measured_s", Round(l.measured_s, 1e-4)},
+    legs_json.push_back({{"kind", l.kind},
+                         {"task", l.task},
+                         {"start_s", Round(start, 1e-4)},
+                         {"predicted_s", Round(l.predicted_s, 1e-4)},
+                         {"measured_s", Round(l.measured_s, 1e-4)},
                          {"pose_error_mm", Round(1000 * l.pose_error_m, 1e-4)},
                          {"pose_error_deg", Round(l.pose_error_rad * 180 / M_PI, 1e-4)},
-                         {"reached", l.reached}, {"settled", l.settled}, {"contacts", l.contacts}});
+                         {"reached", l.reached},
+                         {"settled", l.settled},
+                         {"contacts", l.contacts}});
     start += d;
   }
   json stops_json = json::array();
   const auto poses = StopPoses(p);
-  for (size_t s = 0; s < poses.size(); ++s) stops_json.push_back({{"pose", Vec(poses[s])}, {"color", StopColor(static_cast<int>(s))}});
+  for (size_t s = 0; s < poses.size(); ++s)
+    stops_json.push_back({{"pose", Vec(poses[s])}, {"color", StopColor(static_cast<int>(s))}});
   json start_pose = nullptr;
   if (!p.configurations.empty() && p.configurations[0].q.size() >= 3) {
     start_pose = Vec(Eigen::Vector3d(p.configurations[0].q.head<3>()));
@@ -140,22 +159,25 @@ std::string ViewerDataJson(const ReportInputs& in, const std::vector<LegFacts>& 
   json t_json = json::array(), leg_json = json::array();
   for (double t : in.animation.t_s) t_json.push_back(Round(t, 1e-3));
   for (int l : in.animation.leg) leg_json.push_back(l);
-  const json data = {
-      {"tasks", tasks},
-      {"stops", stops_json},
-      {"start", start_pose},
-      {"tool_path", tool_path},
-      {"legs", legs_json},
-      {"measured", in.replay.has_value()},
-      {"joint_names", p.joint_names},
-      {"meshes", meshes},
-      {"statics", statics},
-      {"robot", {{"bodies", in.geometry.robot_bodies}, {"geoms", robot}}},
-      {"anim", {{"t", t_json}, {"leg", leg_json}, {"bodies", in.animation.bodies},
-                {"poses", PosesBase64(in.animation)}}}};
+  const json data = {{"tasks", tasks},
+                     {"stops", stops_json},
+                     {"start", start_pose},
+                     {"tool_path", tool_path},
+                     {"legs", legs_json},
+                     {"measured", in.replay.has_value()},
+                     {"joint_names", p.joint_names},
+                     {"meshes", meshes},
+                     {"statics", statics},
+                     {"robot", {{"bodies", in.geometry.robot_bodies}, {"geoms", robot}}},
+                     {"anim",
+                      {{"t", t_json},
+                       {"leg", leg_json},
+                       {"bodies", in.animation.bodies},
+                       {"poses", PosesBase64(in.animation)}}}};
   // Safe inside <script>: no "</" can end the element early.
   std::string text = data.dump();
-  for (size_t pos = 0; (pos = text.find("</", pos)) != std::string::npos; pos += 3) text.replace(pos, 2, "<\\/");
+  for (size_t pos = 0; (pos = text.find("</", pos)) != std::string::npos; pos += 3)
+    text.replace(pos, 2, "<\\/");
   return text;
 }
 
@@ -178,12 +200,16 @@ std::string ViewerHtml(const ReportInputs& in, const std::vector<LegFacts>& legs
     << "<div id=\"viewer-ui\"><button id=\"viewer-play\">Play</button><label>speed <select "
        "id=\"viewer-speed\"><option>0.5</option><option selected>1</option><option>2</option>"
        "<option>5</option><option>10</option></select>×</label><input id=\"viewer-time\" "
-       "type=\"range\" min=\"0\" max=\"1\" step=\"0.01\" value=\"0\"><span id=\"viewer-now\"></span>"
-       "</div></div>\n<p id=\"viewer-help\">Drag to turn, wheel to zoom, right-drag to pan. Click a "
+       "type=\"range\" min=\"0\" max=\"1\" step=\"0.01\" value=\"0\"><span "
+       "id=\"viewer-now\"></span>"
+       "</div></div>\n<p id=\"viewer-help\">Drag to turn, wheel to zoom, right-drag to pan. Click "
+       "a "
        "task arrow for its leg. Arrows point along the approach axis and are coloured by base stop "
-       "(numbered discs on the floor); red: unreached. Dark line: the base's path; grey: the tool's "
+       "(numbered discs on the floor); red: unreached. Dark line: the base's path; grey: the "
+       "tool's "
        "path through the tasks.</p>\n";
-  h << "<script type=\"application/json\" id=\"viewer-data\">" << ViewerDataJson(in, legs) << "</script>\n";
+  h << "<script type=\"application/json\" id=\"viewer-data\">" << ViewerDataJson(in, legs)
+    << "</script>\n";
   if (!in.three_js.empty()) {
     std::string three = in.three_js;
     for (size_t pos = 0; (pos = three.find("</script", pos)) != std::string::npos; pos += 9) {

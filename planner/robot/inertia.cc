@@ -65,7 +65,8 @@ PrincipalInertia PrincipalInertiaOf(double mass_kg, const Eigen::Matrix3d& I_in)
   d = d.cwiseMax(kMinMoment);
   // d stays ascending: clamping keeps the order.
   if (valid) {
-    // Within rounding of the boundary (a thin rod or ring): onto it, so the engine's exact check holds.
+    // Within rounding of the boundary (a thin rod or ring): onto it, so the engine's exact check
+    // holds.
     d[2] = std::min(d[2], d[0] + d[1]);
     return out;
   }

@@ -7,7 +7,8 @@
 namespace manitour::robot {
 namespace {
 
-// Rotation by `angle` about unit `axis`, with a fast path for the coordinate axes (the common case).
+// Rotation by `angle` about unit `axis`, with a fast path for the coordinate axes (the common
+// case).
 Eigen::Matrix3d AxisRotation(const Eigen::Vector3d& axis, double angle) {
   const double c = std::cos(angle);
   const double s = std::sin(angle);
@@ -72,8 +73,8 @@ void ForwardKinematics(const RobotModel& model, const Eigen::Ref<const Eigen::Ve
   MANITOUR_DEMAND(q.size() == model.num_q());
   const std::vector<Link>& links = model.links();
   MANITOUR_DEMAND(data->X_WL.size() == links.size());
-  data->X_WL[0] = model.num_base_joints() == 3 ? BasePose(q[0], q[1], q[2])
-                                               : Eigen::Isometry3d::Identity();
+  data->X_WL[0] =
+      model.num_base_joints() == 3 ? BasePose(q[0], q[1], q[2]) : Eigen::Isometry3d::Identity();
   for (std::size_t i = 1; i < links.size(); ++i) {
     const Link& link = links[i];
     Eigen::Isometry3d X = data->X_WL[link.parent] * link.X_PJ;
@@ -90,7 +91,8 @@ void ForwardKinematics(const RobotModel& model, const Eigen::Ref<const Eigen::Ve
   data->X_WT = data->X_WL[model.tool_link()];
 }
 
-const Eigen::Isometry3d& ToolPose(const RobotModel& model, const Eigen::Ref<const Eigen::VectorXd>& q,
+const Eigen::Isometry3d& ToolPose(const RobotModel& model,
+                                  const Eigen::Ref<const Eigen::VectorXd>& q,
                                   KinematicsData* data) {
   Chain(model, q, data);
   return data->X_WT;

@@ -21,11 +21,13 @@ YAML::Node LoadYaml(const std::filesystem::path& path) {
   }
 }
 
-[[noreturn]] void Fail(const std::filesystem::path& path, const YAML::Node& node, const std::string& msg) {
+[[noreturn]] void Fail(const std::filesystem::path& path, const YAML::Node& node,
+                       const std::string& msg) {
   throw InputError(AtLine(path.string(), node.Mark().line + 1, msg));
 }
 
-std::string Scalar(const std::filesystem::path& path, const YAML::Node& node, const std::string& what) {
+std::string Scalar(const std::filesystem::path& path, const YAML::Node& node,
+                   const std::string& what) {
   if (!node.IsScalar()) Fail(path, node, what + ": expected a string");
   return node.as<std::string>();
 }
@@ -35,11 +37,13 @@ double Number(const std::filesystem::path& path, const YAML::Node& node, const s
     if (node.IsScalar()) return node.as<double>();
   } catch (const YAML::Exception&) {
   }
-  Fail(path, node, what + ": expected a number, found '" + (node.IsScalar() ? node.Scalar() : "?") + "'");
+  Fail(path, node,
+       what + ": expected a number, found '" + (node.IsScalar() ? node.Scalar() : "?") + "'");
 }
 
-// ---- Tool (issue 11) --------------------------------------------------------------------------------
-// `tool: {working_point: {offset: m} | {link: NAME}, length: m}`.
+// ---- Tool (issue 11)
+// -------------------------------------------------------------------------------- `tool:
+// {working_point: {offset: m} | {link: NAME}, length: m}`.
 ToolInfo ReadTool(const std::filesystem::path& path, const YAML::Node& node) {
   if (!node.IsMap()) Fail(path, node, "tool: expected a mapping {working_point, length}");
   ToolInfo tool;
@@ -87,25 +91,29 @@ std::vector<DisabledCollision> ParseDisabledCollisions(const std::string& text,
                                                     "menagerie"};
   const YAML::Node doc = yaml::Load(text, source);
   if (!doc.IsDefined() || doc.IsNull()) {
-    throw InputError(source + ": empty file: expected a key 'disabled_collisions' with a list of pairs");
+    throw InputError(source +
+                     ": empty file: expected a key 'disabled_collisions' with a list of pairs");
   }
   yaml::Where where{source, "disabled_collisions"};
   if (doc.IsMap()) {
-    yaml::MapFields top(doc, yaml::Where{source, ""}, {"robot", "disabled_collisions", "disabled_pairs"});
+    yaml::MapFields top(doc, yaml::Where{source, ""},
+                        {"robot", "disabled_collisions", "disabled_pairs"});
     if (YAML::Node robot = top.Optional("robot")) yaml::ReadString(robot, top.Child("robot"));
     YAML::Node list = top.Optional("disabled_collisions");
     YAML::Node alias = top.Optional("disabled_pairs");
     if (list && alias) {
-      yaml::Fail(top.Child("disabled_pairs"), alias, "expected either 'disabled_collisions' or 'disabled_pairs', found both");
+      yaml::Fail(top.Child("disabled_pairs"), alias,
+                 "expected either 'disabled_collisions' or 'disabled_pairs', found both");
     }
     if (alias) where = top.Child("disabled_pairs");
     if (!list && !alias) top.Required("disabled_collisions");
   }
-  const YAML::Node items = !doc.IsMap() ? doc
+  const YAML::Node items = !doc.IsMap()                 ? doc
                            : doc["disabled_collisions"] ? doc["disabled_collisions"]
                                                         : doc["disabled_pairs"];
   if (items.IsNull()) return {};
-  if (!items.IsSequence()) yaml::Fail(where, items, "expected a list of pairs, found " + yaml::Describe(items));
+  if (!items.IsSequence())
+    yaml::Fail(where, items, "expected a list of pairs, found " + yaml::Describe(items));
   std::vector<DisabledCollision> out;
   for (size_t i = 0; i < items.size(); ++i) {
     const YAML::Node entry = items[i];
@@ -113,7 +121,8 @@ std::vector<DisabledCollision> ParseDisabledCollisions(const std::string& text,
     DisabledCollision pair;
     // (A YAML::Node is not assigned to: Node::operator= writes through to the node it refers to.)
     auto reason = [&](const YAML::Node& node) {
-      return kReasons[static_cast<size_t>(yaml::ReadChoice(node, {source, item.key + ".reason"}, kReasons))];
+      return kReasons[static_cast<size_t>(
+          yaml::ReadChoice(node, {source, item.key + ".reason"}, kReasons))];
     };
     if (entry.IsMap()) {
       yaml::MapFields f(entry, item, {"link1", "link2", "reason"});
@@ -125,8 +134,9 @@ std::vector<DisabledCollision> ParseDisabledCollisions(const std::string& text,
       pair.link_b = yaml::ReadString(entry[1], {source, item.key + "[1]"});
       if (entry.size() == 3) pair.reason = reason(entry[2]);
     } else {
-      yaml::Fail(item, entry, "expected a disabled pair [link_a, link_b] or [link_a, link_b, reason], found " +
-                                  yaml::Describe(entry));
+      yaml::Fail(item, entry,
+                 "expected a disabled pair [link_a, link_b] or [link_a, link_b, reason], found " +
+                     yaml::Describe(entry));
     }
     if (pair.link_a == pair.link_b) {
       yaml::Fail(item, entry, "expected two different links, found '" + pair.link_a + "' twice");
@@ -165,13 +175,16 @@ ModelInfo LoadModelInfo(const std::filesystem::path& path) {
     } else if (key == "collision") {
       info.collision = dir / Scalar(path, value, "collision");
     } else if (key == "base_joints") {
-      if (!value.IsSequence() || value.size() != 3) Fail(path, value, "base_joints: expected 3 names");
+      if (!value.IsSequence() || value.size() != 3)
+        Fail(path, value, "base_joints: expected 3 names");
       for (const YAML::Node& n : value) info.base_joints.push_back(Scalar(path, n, "base_joints"));
     } else if (key == "named_poses") {
-      if (!value.IsMap()) Fail(path, value, "named_poses: expected a mapping name -> {joint: value}");
+      if (!value.IsMap())
+        Fail(path, value, "named_poses: expected a mapping name -> {joint: value}");
       for (const auto& pose : value) {
         const std::string name = pose.first.as<std::string>();
-        if (!pose.second.IsMap()) Fail(path, pose.second, "named_poses." + name + ": expected a mapping");
+        if (!pose.second.IsMap())
+          Fail(path, pose.second, "named_poses." + name + ": expected a mapping");
         auto& joints = info.named_poses[name];
         for (const auto& jv : pose.second) {
           const std::string joint = jv.first.as<std::string>();
@@ -185,7 +198,8 @@ ModelInfo LoadModelInfo(const std::filesystem::path& path) {
       if (value.IsScalar()) {
         info.package_path.push_back(dir / Scalar(path, value, "package_path"));
       } else if (value.IsSequence()) {
-        for (const YAML::Node& n : value) info.package_path.push_back(dir / Scalar(path, n, "package_path"));
+        for (const YAML::Node& n : value)
+          info.package_path.push_back(dir / Scalar(path, n, "package_path"));
       } else {
         Fail(path, value, "package_path: expected a folder or a list of folders");
       }
@@ -217,8 +231,8 @@ Eigen::VectorXd NamedPose(const RobotModel& model, const ModelInfo& info, const 
   for (const auto& [joint, value] : it->second) {
     const int i = model.JointIndex(joint);
     if (i < 0) {
-      throw InputError("named pose '" + name + "': joint '" + joint + "' is not in the chain of robot '" +
-                       model.name() + "'");
+      throw InputError("named pose '" + name + "': joint '" + joint +
+                       "' is not in the chain of robot '" + model.name() + "'");
     }
     q[i] = value;
   }

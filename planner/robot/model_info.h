@@ -29,18 +29,22 @@ std::vector<DisabledCollision> LoadDisabledCollisions(const std::filesystem::pat
 /// The same from text (`source` names it in messages): a map {robot, disabled_collisions} or the
 /// list alone; entries [link_a, link_b(, reason)] or {link1, link2(, reason)}, reason one of rigid,
 /// adjacent, never, default, menagerie. @throws InputError "FILE:LINE: field '…': …".
-std::vector<DisabledCollision> ParseDisabledCollisions(const std::string& text, const std::string& source);
+std::vector<DisabledCollision> ParseDisabledCollisions(const std::string& text,
+                                                       const std::string& source);
 
 /// True if (a, b) or (b, a) is in `pairs`.
-bool IsDisabled(const std::vector<DisabledCollision>& pairs, const std::string& a, const std::string& b);
+bool IsDisabled(const std::vector<DisabledCollision>& pairs, const std::string& a,
+                const std::string& b);
 
-// ---- Tool (issue 11: the tool belongs to the robot) -------------------------------------------------
+// ---- Tool (issue 11: the tool belongs to the robot)
+// -------------------------------------------------
 /// The tool's working point and length, the `tool:` block of the metadata YAML. A scene's
 /// `tool.standoff` is measured from the working point (planner/robot/tool.h), so that a scene needs
 /// to know nothing about the gripper or drill the robot carries.
 struct ToolInfo {
-  /// Working point (fingertip, drill tip) as an offset along the X axis (approach) of the metadata's
-  /// `tool_frame`, m, ≥ 0. Used when `working_link` is empty. Default 0: the tool frame itself.
+  /// Working point (fingertip, drill tip) as an offset along the X axis (approach) of the
+  /// metadata's `tool_frame`, m, ≥ 0. Used when `working_link` is empty. Default 0: the tool frame
+  /// itself.
   double working_offset_m = 0.0;
   /// Alternatively a URDF link whose origin is the working point (rigidly attached to the tool
   /// frame; its offset along the tool frame's X is used). Empty: use `working_offset_m`.
@@ -54,7 +58,7 @@ struct ToolInfo {
 
 /// Contents of a robot's metadata YAML (e.g. models/tiago/tiago.yaml).
 struct ModelInfo {
-  std::filesystem::path urdf;            ///< absolute (resolved against the YAML's folder)
+  std::filesystem::path urdf;  ///< absolute (resolved against the YAML's folder)
   std::string tool_frame = "tool_tip";
   std::filesystem::path collision;       ///< absolute; empty if the file names none
   std::vector<std::string> base_joints;  ///< e.g. base_x, base_y, base_yaw
@@ -62,7 +66,8 @@ struct ModelInfo {
   std::map<std::string, std::map<std::string, double>> named_poses;
   ToolInfo tool;  ///< issue 11: working point and length of the tool (the `tool:` block)
 
-  // ---- Vendor robot descriptions (issue 11, part 6): where meshes are, what to do with bad inertias.
+  // ---- Vendor robot descriptions (issue 11, part 6): where meshes are, what to do with bad
+  // inertias.
   /// `package_path`: folders searched first for the packages of `package://` URIs
   /// (planner/robot/package_path.h); absolute (resolved against the YAML's folder). Default none.
   std::vector<std::filesystem::path> package_path;

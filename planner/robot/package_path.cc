@@ -39,7 +39,8 @@ bool IsPackage(const fs::path& folder, const std::string& package) {
 }
 
 // Packages named `package` below `folder` (not inside packages, not in hidden folders).
-void Crawl(const fs::path& folder, const std::string& package, int depth, std::vector<fs::path>* out) {
+void Crawl(const fs::path& folder, const std::string& package, int depth,
+           std::vector<fs::path>* out) {
   if (depth <= 0) return;
   std::error_code ec;
   std::vector<fs::path> children;
@@ -93,7 +94,8 @@ struct Searcher {
     std::vector<fs::path> packages;
     Crawl(folder, package, kPackageSearchDepth, &packages);
     for (const fs::path& p : packages) {
-      const std::string named = p.filename() == package ? where : where + ", package.xml of " + package;
+      const std::string named =
+          p.filename() == package ? where : where + ", package.xml of " + package;
       if (Try(p, named)) return true;
     }
     return false;
@@ -155,8 +157,8 @@ fs::path ResolvePackageUri(const std::string& uri, const PackageSearchOptions& o
   message += "; looked for ";
   for (size_t i = 0; i < s.looked.size(); ++i) message += (i ? ", " : "") + s.looked[i];
   if (s.looked.empty()) message += "nothing (no package path, no URDF folder)";
-  message += "; add the folder that holds '" + s.package +
-             "' to robot.package_path or ROS_PACKAGE_PATH";
+  message +=
+      "; add the folder that holds '" + s.package + "' to robot.package_path or ROS_PACKAGE_PATH";
   throw InputError(message);
 }
 

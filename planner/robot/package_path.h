@@ -4,13 +4,14 @@
 /// resolved as ROS does, through a package path: the folders the user names (scene
 /// `robot.package_path`, the robot metadata's `package_path`, `--package-path`), then the ROS 1
 /// convention `ROS_PACKAGE_PATH` (colon-separated folders that contain packages), then the ROS 2
-/// convention `AMENT_PREFIX_PATH` (colon-separated install prefixes; a package is `PREFIX/share/PKG`),
-/// then a walk up from the URDF's folder (a package folder among its ancestors or beside one).
+/// convention `AMENT_PREFIX_PATH` (colon-separated install prefixes; a package is
+/// `PREFIX/share/PKG`), then a walk up from the URDF's folder (a package folder among its ancestors
+/// or beside one).
 ///
 /// A package is a folder named PKG, or a folder whose `package.xml` says `<name>PKG</name>`. Within
 /// each folder of a package path manitour looks at the folder itself, at `FOLDER/PKG`, and at the
-/// packages found below it (up to kPackageSearchDepth levels, not inside packages or hidden folders,
-/// like rospack's crawl). The first place that holds REL wins.
+/// packages found below it (up to kPackageSearchDepth levels, not inside packages or hidden
+/// folders, like rospack's crawl). The first place that holds REL wins.
 
 #include <filesystem>
 #include <string>

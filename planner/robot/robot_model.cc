@@ -37,13 +37,20 @@ bool IsMovable(int type) {
 
 const char* TypeName(int type) {
   switch (type) {
-    case urdf::Joint::REVOLUTE: return "revolute";
-    case urdf::Joint::CONTINUOUS: return "continuous";
-    case urdf::Joint::PRISMATIC: return "prismatic";
-    case urdf::Joint::FLOATING: return "floating";
-    case urdf::Joint::PLANAR: return "planar";
-    case urdf::Joint::FIXED: return "fixed";
-    default: return "unknown";
+    case urdf::Joint::REVOLUTE:
+      return "revolute";
+    case urdf::Joint::CONTINUOUS:
+      return "continuous";
+    case urdf::Joint::PRISMATIC:
+      return "prismatic";
+    case urdf::Joint::FLOATING:
+      return "floating";
+    case urdf::Joint::PLANAR:
+      return "planar";
+    case urdf::Joint::FIXED:
+      return "fixed";
+    default:
+      return "unknown";
   }
 }
 
@@ -72,7 +79,9 @@ RobotModel RobotModel::FromUrdfFile(const std::filesystem::path& path,
 
 RobotModel RobotModel::FromUrdfString(const std::string& urdf_xml, const RobotModelOptions& options,
                                       const std::string& source_name) {
-  const auto fail = [&](const std::string& message) { throw InputError(source_name + ": " + message); };
+  const auto fail = [&](const std::string& message) {
+    throw InputError(source_name + ": " + message);
+  };
   if (!(options.base_linear_velocity_mps > 0.0) || !(options.base_angular_velocity_radps > 0.0)) {
     fail("base velocity limits must be > 0");
   }
@@ -138,8 +147,8 @@ RobotModel RobotModel::FromUrdfString(const std::string& urdf_xml, const RobotMo
     X_acc = X_acc * link.X_PJ;
     if (uj->type == urdf::Joint::FIXED) continue;
     if (!IsMovable(uj->type)) {
-      fail(std::string("joint '") + uj->name + "' on the chain to '" + options.tool_frame + "' is " +
-           TypeName(uj->type) + "; expected revolute, continuous, prismatic or fixed");
+      fail(std::string("joint '") + uj->name + "' on the chain to '" + options.tool_frame +
+           "' is " + TypeName(uj->type) + "; expected revolute, continuous, prismatic or fixed");
     }
     Joint j;
     j.name = uj->name;
@@ -164,8 +173,9 @@ RobotModel RobotModel::FromUrdfString(const std::string& urdf_xml, const RobotMo
       if (!(j.upper - j.lower <= kMaxJointRange)) {
         char found[96];
         std::snprintf(found, sizeof found, "lower = %g, upper = %g", j.lower, j.upper);
-        fail(std::string(TypeName(uj->type)) + " joint '" + uj->name + "': expected limits at most " +
-             std::to_string(static_cast<int>(kMaxJointRange)) + " apart, found " + found +
+        fail(std::string(TypeName(uj->type)) + " joint '" + uj->name +
+             "': expected limits at most " + std::to_string(static_cast<int>(kMaxJointRange)) +
+             " apart, found " + found +
              " (a revolute joint without limits is type=\"continuous\")");
       }
     }
@@ -174,7 +184,8 @@ RobotModel RobotModel::FromUrdfString(const std::string& urdf_xml, const RobotMo
       j.effort = uj->limits->effort;
     }
     if (!(j.velocity > 0.0) || !std::isfinite(j.velocity)) {
-      fail("joint '" + uj->name + "' has no velocity limit: expected a finite <limit velocity> > 0");
+      fail("joint '" + uj->name +
+           "' has no velocity limit: expected a finite <limit velocity> > 0");
     }
     j.R_prev = X_acc.linear();
     j.p_prev = X_acc.translation();

@@ -1,14 +1,15 @@
 #pragma once
 /// @file
-/// The planner's immutable description of a robot: the kinematic chain from the world to a named tool
-/// frame, loaded from any URDF with urdfdom, with the mobile base as three virtual joints in front
+/// The planner's immutable description of a robot: the kinematic chain from the world to a named
+/// tool frame, loaded from any URDF with urdfdom, with the mobile base as three virtual joints in
+/// front
 /// (`base_x`, `base_y` slides and the `base_yaw` hinge). For the TIAGo the configuration vector is
-/// `q = [x, y, yaw, torso, arm_1 … arm_7]` (11 values, m and rad). Joints of the URDF that are not on
-/// the path from the root to the tool (head, fingers) are held at 0. Every link of the URDF is kept
-/// with its parent, so the pose of every link can be computed (kinematics.h).
+/// `q = [x, y, yaw, torso, arm_1 … arm_7]` (11 values, m and rad). Joints of the URDF that are not
+/// on the path from the root to the tool (head, fingers) are held at 0. Every link of the URDF is
+/// kept with its parent, so the pose of every link can be computed (kinematics.h).
 ///
-/// Model and data are separate (MuJoCo mjModel/mjData, Pinocchio Model/Data): a RobotModel is shared
-/// read-only between threads, each thread owns a KinematicsData.
+/// Model and data are separate (MuJoCo mjModel/mjData, Pinocchio Model/Data): a RobotModel is
+/// shared read-only between threads, each thread owns a KinematicsData.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -42,8 +43,8 @@ struct Joint {
   double upper = 0.0;            ///< m or rad; +inf when unbounded
   double velocity = 0.0;         ///< velocity limit, m/s or rad/s (> 0)
   double effort = 0.0;           ///< N or N·m (0 when the URDF gives none)
-  /// Fixed transform from the previous chain joint's moving frame (the world for the first joint) to
-  /// this joint's frame; fixed URDF joints in between are folded in.
+  /// Fixed transform from the previous chain joint's moving frame (the world for the first joint)
+  /// to this joint's frame; fixed URDF joints in between are folded in.
   Eigen::Matrix3d R_prev;
   Eigen::Vector3d p_prev;
   Eigen::Vector3d axis;  ///< unit axis in this joint's frame
@@ -52,11 +53,11 @@ struct Joint {
 /// One URDF link (plus nothing virtual); links are stored parents first.
 struct Link {
   std::string name;
-  int parent = -1;          ///< index in links(), -1 for the URDF root
-  std::string joint;        ///< name of the URDF joint from the parent ("" for the root)
-  int q_index = -1;         ///< index in q of that joint, -1 if it does not move in the chain
-  JointType type = JointType::kRevolute;  ///< meaningful when q_index >= 0
-  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  ///< joint axis in the joint frame
+  int parent = -1;    ///< index in links(), -1 for the URDF root
+  std::string joint;  ///< name of the URDF joint from the parent ("" for the root)
+  int q_index = -1;   ///< index in q of that joint, -1 if it does not move in the chain
+  JointType type = JointType::kRevolute;                   ///< meaningful when q_index >= 0
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();         ///< joint axis in the joint frame
   Eigen::Isometry3d X_PJ = Eigen::Isometry3d::Identity();  ///< URDF joint origin in the parent link
 };
 
@@ -75,12 +76,13 @@ class RobotModel {
  public:
   /// Loads a URDF file. @throws InputError naming the file when it cannot be read, is not a URDF
   /// (urdfdom's reason is quoted), names no link `options.tool_frame`, has a revolute or prismatic
-  /// joint on the chain without limits, an unsupported joint type (floating, planar) on the chain, or
-  /// more than kMaxDof chain joints.
+  /// joint on the chain without limits, an unsupported joint type (floating, planar) on the chain,
+  /// or more than kMaxDof chain joints.
   static RobotModel FromUrdfFile(const std::filesystem::path& path,
                                  const RobotModelOptions& options = {});
   /// Same from URDF text; `source_name` names it in error messages.
-  static RobotModel FromUrdfString(const std::string& urdf_xml, const RobotModelOptions& options = {},
+  static RobotModel FromUrdfString(const std::string& urdf_xml,
+                                   const RobotModelOptions& options = {},
                                    const std::string& source_name = "<urdf string>");
 
   const std::string& name() const { return name_; }      ///< URDF robot name

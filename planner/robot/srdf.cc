@@ -13,7 +13,8 @@ namespace {
 bool Attribute(const std::string& attributes, const std::string& name, std::string* value) {
   for (size_t at = attributes.find(name); at != std::string::npos;
        at = attributes.find(name, at + 1)) {
-    const bool starts_word = at == 0 || std::isspace(static_cast<unsigned char>(attributes[at - 1]));
+    const bool starts_word =
+        at == 0 || std::isspace(static_cast<unsigned char>(attributes[at - 1]));
     size_t p = at + name.size();
     while (p < attributes.size() && std::isspace(static_cast<unsigned char>(attributes[p]))) ++p;
     if (!starts_word || p >= attributes.size() || attributes[p] != '=') continue;
@@ -43,10 +44,11 @@ std::vector<DisabledCollision> ParseSrdfDisabledCollisions(const std::string& te
     }
     const std::string attributes = text.substr(at + tag.size(), close - at - tag.size());
     DisabledCollision pair;
-    if (!Attribute(attributes, "link1", &pair.link_a) || !Attribute(attributes, "link2", &pair.link_b)) {
-      throw InputError(AtLine(source, line,
-                              "disable_collisions needs attributes link1 and link2, found '" +
-                                  attributes + "'"));
+    if (!Attribute(attributes, "link1", &pair.link_a) ||
+        !Attribute(attributes, "link2", &pair.link_b)) {
+      throw InputError(AtLine(
+          source, line,
+          "disable_collisions needs attributes link1 and link2, found '" + attributes + "'"));
     }
     Attribute(attributes, "reason", &pair.reason);
     std::transform(pair.reason.begin(), pair.reason.end(), pair.reason.begin(),

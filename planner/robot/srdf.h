@@ -1,8 +1,8 @@
 #pragma once
 /// @file
 /// Disabled collision pairs from a MoveIt SRDF (`<disable_collisions link1="a" link2="b"
-/// reason="Adjacent"/>`), as robot makers ship them in their `*_moveit_config` packages, and the one
-/// reader of a disabled-pairs file that the planner and the simulator share.
+/// reason="Adjacent"/>`), as robot makers ship them in their `*_moveit_config` packages, and the
+/// one reader of a disabled-pairs file that the planner and the simulator share.
 
 #include <filesystem>
 #include <string>

@@ -39,8 +39,10 @@ double WorkingPointOffset(const RobotModel& model, const ModelInfo* info) {
   const Eigen::Vector3d p_TP = data.X_WT.inverse() * p_WP;
   if (std::hypot(p_TP.y(), p_TP.z()) > 1e-3 || p_TP.x() < -1e-9 ||
       (MovingAncestor(model, frame_link) != MovingAncestor(model, model.tool_link()))) {
-    throw InputError("robot metadata: the tool's working point (" + frame + ") is not on the X axis of "
-                     "the tool frame '" + model.tool_frame() + "' in front of it, rigidly attached");
+    throw InputError("robot metadata: the tool's working point (" + frame +
+                     ") is not on the X axis of "
+                     "the tool frame '" +
+                     model.tool_frame() + "' in front of it, rigidly attached");
   }
   return std::max(0.0, p_TP.x());
 }

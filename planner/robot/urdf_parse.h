@@ -1,7 +1,7 @@
 #pragma once
 /// @file
-/// The one urdfdom entry point of manitour (the planner's RobotModel and the simulator's URDF → MJCF
-/// converter both parse through it). urdfdom reports why it rejects a file only through
+/// The one urdfdom entry point of manitour (the planner's RobotModel and the simulator's URDF →
+/// MJCF converter both parse through it). urdfdom reports why it rejects a file only through
 /// console_bridge, whose output handler is process-wide: the parse runs under one lock with a
 /// handler that keeps the first error (or else the first warning), so the InputError quotes it.
 

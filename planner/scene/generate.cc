@@ -53,14 +53,16 @@ GeneratedScene GenerateScene(const std::string& kind) {
     options.small = true;
     return GenerateAirfoil(options);
   }
-  throw InputError("scene kind: expected 'pylon', 'airfoil' or 'airfoil-small', found '" + kind + "'");
+  throw InputError("scene kind: expected 'pylon', 'airfoil' or 'airfoil-small', found '" + kind +
+                   "'");
 }
 
 std::string FormatSceneYaml(const GeneratedScene& scene, const std::string& urdf) {
   std::ostringstream out;
-  out << "# manitour scene '" << scene.kind << "', written by `manitour scene generate " << scene.kind
-      << "`.\n# " << scene.description << "\n"
-      << "# Keys, units and defaults: planner/scene/README.md. Task coordinates are in the part frame.\n"
+  out << "# manitour scene '" << scene.kind << "', written by `manitour scene generate "
+      << scene.kind << "`.\n# " << scene.description << "\n"
+      << "# Keys, units and defaults: planner/scene/README.md. Task coordinates are in the part "
+         "frame.\n"
       << "# robot.start and robot.fold are left to the model's defaults (origin, home pose).\n"
       << "robot: {urdf: " << urdf << ", tool_frame: tool_tip}\n"
       << "part: {mesh: part.stl, pose: {xyz: " << List(scene.part_xyz)
@@ -79,9 +81,10 @@ std::string FormatSceneYaml(const GeneratedScene& scene, const std::string& urdf
     }
   }
   const IsodataSpec& iso = scene.isodata;
-  // The standoff is the tool's working point's (the TIAGo's closed fingertips, 0.10 m past tool_tip:
-  // models/tiago/tiago.yaml): 2 cm from each hole, the tool frame 0.12 m.
-  out << "tool: {standoff: 0.02}   # m, of the working point (the fingertips, models/tiago/tiago.yaml)\n"
+  // The standoff is the tool's working point's (the TIAGo's closed fingertips, 0.10 m past
+  // tool_tip: models/tiago/tiago.yaml): 2 cm from each hole, the tool frame 0.12 m.
+  out << "tool: {standoff: 0.02}   # m, of the working point (the fingertips, "
+         "models/tiago/tiago.yaml)\n"
       << "metric: {k_tasks: 0.3, k_config: 1.0, k_base: 0.5, arm: max}\n"
       << "isodata: {k_init: " << iso.k_init << ", n_min: " << iso.n_min << ", i_max: " << iso.i_max
       << ", sigma_max: " << Num(iso.sigma_max_m) << ", l_min: " << Num(iso.l_min_m)
@@ -96,7 +99,9 @@ std::string RelativePath(const fs::path& target, const fs::path& from_dir) {
   const fs::path f = fs::weakly_canonical(fs::absolute(from_dir));
   // Relative only within a common top-level folder (repo/scenes → repo/models);
   // otherwise (/tmp/x → /home/me/…) the absolute path reads better and survives moves of either.
-  auto first = [](const fs::path& p) { return std::next(p.begin()) == p.end() ? fs::path() : *std::next(p.begin()); };
+  auto first = [](const fs::path& p) {
+    return std::next(p.begin()) == p.end() ? fs::path() : *std::next(p.begin());
+  };
   const fs::path rel = t.lexically_relative(f);
   if (rel.empty() || first(t) != first(f)) return t.generic_string();
   return rel.generic_string();
@@ -156,7 +161,8 @@ TriMesh LoftAlongY(const std::vector<std::vector<Eigen::Vector2d>>& sections_xz,
   return mesh;
 }
 
-void WriteGeneratedScene(const GeneratedScene& scene, const fs::path& out_dir, const fs::path& urdf) {
+void WriteGeneratedScene(const GeneratedScene& scene, const fs::path& out_dir,
+                         const fs::path& urdf) {
   std::error_code ec;
   fs::create_directories(out_dir, ec);
   if (ec) throw InputError(out_dir.string() + ": cannot create the folder: " + ec.message());

@@ -1,8 +1,8 @@
 #pragma once
 /// @file
-/// Scene generators (issue 7): the two parts of the thesis (§5.5), built from their geometry so that
-/// the planner has ready, reproducible scenes. A generated scene is a closed part mesh and its tasks
-/// in the part frame, the part's pose in the world, fixed obstacles (the stand) and a few
+/// Scene generators (issue 7): the two parts of the thesis (§5.5), built from their geometry so
+/// that the planner has ready, reproducible scenes. A generated scene is a closed part mesh and its
+/// tasks in the part frame, the part's pose in the world, fixed obstacles (the stand) and a few
 /// scene-file settings. `WriteGeneratedScene` writes `part.stl` (binary), `tasks.csv` and
 /// `scene.yaml` into a folder. Everything is deterministic: no randomness at all.
 ///
@@ -23,13 +23,13 @@
 namespace manitour::scene {
 
 struct GeneratedScene {
-  std::string kind;                ///< "pylon", "airfoil", "airfoil-small"
-  std::string description;         ///< one line, written as a comment into scene.yaml
-  TriMesh part_P;                  ///< closed, outward normals, in the part frame P (m)
+  std::string kind;                  ///< "pylon", "airfoil", "airfoil-small"
+  std::string description;           ///< one line, written as a comment into scene.yaml
+  TriMesh part_P;                    ///< closed, outward normals, in the part frame P (m)
   std::vector<tasks::Task> tasks_P;  ///< on the surface of part_P; X axis points into the part
   Eigen::Vector3d part_xyz = Eigen::Vector3d::Zero();  ///< part pose in the world: translation (m)
   Eigen::Vector3d part_rpy = Eigen::Vector3d::Zero();  ///< and URDF rpy (rad)
-  std::vector<Obstacle> obstacles;  ///< boxes in the world frame (the stand)
+  std::vector<Obstacle> obstacles;                     ///< boxes in the world frame (the stand)
   int n_config = 2;
   IsodataSpec isodata;
 
@@ -39,22 +39,22 @@ struct GeneratedScene {
 
 /// Engine-pylon-like part: a beam 1.5 m long along the world y axis, 0.25 m tall and 0.2 m deep,
 /// tapered over its last 0.45 m (+y end of the part frame), its front face vertical and facing
-/// the robot (-x), on two legs at working height (beam from 0.80 m to 1.05 m). 18 holes on the front
-/// face, 2 rows (z = 0.88 m and 0.98 m) × 9 columns over 0.6 m, all with the same orientation
+/// the robot (-x), on two legs at working height (beam from 0.80 m to 1.05 m). 18 holes on the
+/// front face, 2 rows (z = 0.88 m and 0.98 m) × 9 columns over 0.6 m, all with the same orientation
 /// (X = +x into the part, Z up). Part frame: on the floor under the beam centre, axes as the world;
 /// pose xyz (1.2, 0, 0): the front face is at x = 1.1 m.
 GeneratedScene GeneratePylon();
 
 /// Options of the airfoil generator.
 struct AirfoilOptions {
-  std::string naca = "2412";    ///< NACA 4-digit profile (camber %, camber position /10, thickness %)
-  double chord_m = 0.5;         ///< chord length, > 0
-  double span_m = 2.0;          ///< span (world y extent), > 0
+  std::string naca = "2412";  ///< NACA 4-digit profile (camber %, camber position /10, thickness %)
+  double chord_m = 0.5;       ///< chord length, > 0
+  double span_m = 2.0;        ///< span (world y extent), > 0
   double pitch_rad = M_PI / 3;  ///< inclination of the chord (leading edge up, away from the robot)
   double cut_at_chord = 0.70;   ///< the vertical cut passes through the camber line here, (0, 1)
   /// World position of the leading edge (the part frame's origin), m.
   Eigen::Vector3d leading_edge_W = Eigen::Vector3d(1.3, 0.0, 0.87);
-  bool small = false;           ///< the reduced set of 40 tasks for CI (a subset of the 336)
+  bool small = false;  ///< the reduced set of 40 tasks for CI (a subset of the 336)
 };
 
 /// Wing section: a NACA 4-digit profile cut by a vertical plane at 70 % chord (the back spar face)
@@ -83,8 +83,10 @@ std::string FormatSceneYaml(const GeneratedScene& scene, const std::string& urdf
 void WriteGeneratedScene(const GeneratedScene& scene, const std::filesystem::path& out_dir,
                          const std::filesystem::path& urdf);
 
-/// `target` relative to `from_dir` (both made absolute first), e.g. "../../models/tiago/tiago.urdf".
-std::string RelativePath(const std::filesystem::path& target, const std::filesystem::path& from_dir);
+/// `target` relative to `from_dir` (both made absolute first), e.g.
+/// "../../models/tiago/tiago.urdf".
+std::string RelativePath(const std::filesystem::path& target,
+                         const std::filesystem::path& from_dir);
 
 /// A closed prism-like mesh through cross-sections: section k is a polygon in the (x, z) plane at
 /// y = ys[k] (all with the same vertex count, ≥ 3, in the same order). Side quads join consecutive

@@ -1,5 +1,5 @@
-// The airfoil scene (thesis §5.5, the layout of Nguyen et al. 2023): 288 holes on the inclined upper
-// face and 48 on the vertical back face of a NACA 4-digit wing section.
+// The airfoil scene (thesis §5.5, the layout of Nguyen et al. 2023): 288 holes on the inclined
+// upper face and 48 on the vertical back face of a NACA 4-digit wing section.
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -32,8 +32,9 @@ struct Naca {
     return {m / q * ((1 - 2 * p) + 2 * p * x - x * x), 2 * m / q * (p - x)};
   }
   double HalfThickness(double x) const {
-    return 5 * t * (0.2969 * std::sqrt(x) - 0.1260 * x - 0.3516 * x * x + 0.2843 * x * x * x -
-                    0.1015 * x * x * x * x);
+    return 5 * t *
+           (0.2969 * std::sqrt(x) - 0.1260 * x - 0.3516 * x * x + 0.2843 * x * x * x -
+            0.1015 * x * x * x * x);
   }
   // Upper (side = +1) or lower (side = -1) surface point at camber station x.
   Eigen::Vector2d Surface(double x, int side) const {
@@ -48,7 +49,8 @@ Naca ParseNaca(const std::string& code) {
   const bool digits = code.size() == 4 && std::all_of(code.begin(), code.end(), [](char c) {
                         return std::isdigit(static_cast<unsigned char>(c));
                       });
-  if (!digits) throw InputError("airfoil naca: expected 4 digits (e.g. 2412), found '" + code + "'");
+  if (!digits)
+    throw InputError("airfoil naca: expected 4 digits (e.g. 2412), found '" + code + "'");
   Naca n{(code[0] - '0') / 100.0, (code[1] - '0') / 10.0, std::stoi(code.substr(2)) / 100.0};
   if (n.t <= 0) throw InputError("airfoil naca '" + code + "': expected a thickness > 0");
   if (n.m > 0 && n.p == 0) {
@@ -82,7 +84,8 @@ GeneratedScene GenerateAirfoil(const AirfoilOptions& options) {
   // The part frame maps to the world by R = Rz(π)·Ry(pitch): world x = x0 - cp·x - sp·z, so the
   // vertical world plane of the cut is g(x, z) = cp·x + sp·z = D and the part is where g < D.
   auto g = [&](const Eigen::Vector2d& p) { return cp * p.x() + sp * p.y(); };
-  const double D = g(Eigen::Vector2d(options.cut_at_chord, naca.Camber(options.cut_at_chord).x()) * c);
+  const double D =
+      g(Eigen::Vector2d(options.cut_at_chord, naca.Camber(options.cut_at_chord).x()) * c);
   auto surface = [&](double x, int side) -> Eigen::Vector2d { return naca.Surface(x, side) * c; };
   const double cut_x[2] = {Bisect([&](double x) { return g(surface(x, +1)) - D; }, 0.05, 0.99),
                            Bisect([&](double x) { return g(surface(x, -1)) - D; }, 0.05, 0.99)};
@@ -101,8 +104,8 @@ GeneratedScene GenerateAirfoil(const AirfoilOptions& options) {
     const double x_end = (side > 0 ? cut_x[0] : cut_x[1]) - 0.01;
     for (int i = 1; i <= kSamplesPerSide; ++i) {
       const double x = x_end * (1 - std::cos(0.5 * M_PI * i / kSamplesPerSide));
-      const bool near_row = std::any_of(rows.begin(), rows.end(),
-                                        [&](double r) { return side > 0 && std::abs(r - x) < 0.004; });
+      const bool near_row = std::any_of(
+          rows.begin(), rows.end(), [&](double r) { return side > 0 && std::abs(r - x) < 0.004; });
       if (!near_row) xs.push_back(x);
     }
     if (side > 0) xs.insert(xs.end(), rows.begin(), rows.end());
@@ -116,12 +119,13 @@ GeneratedScene GenerateAirfoil(const AirfoilOptions& options) {
   GeneratedScene scene;
   scene.kind = options.small ? "airfoil-small" : "airfoil";
   char text[256];
-  std::snprintf(text, sizeof(text),
-                "NACA %s wing section, chord %.2f m, span %.2f m, pitched %.0f deg, cut by a "
-                "vertical back face; holes on the inclined upper face (12 x 24) and on the vertical "
-                "face (2 x 24)%s",
-                options.naca.c_str(), c, options.span_m, options.pitch_rad * 180 / M_PI,
-                options.small ? ", reduced to a subset of 40 for CI." : ".");
+  std::snprintf(
+      text, sizeof(text),
+      "NACA %s wing section, chord %.2f m, span %.2f m, pitched %.0f deg, cut by a "
+      "vertical back face; holes on the inclined upper face (12 x 24) and on the vertical "
+      "face (2 x 24)%s",
+      options.naca.c_str(), c, options.span_m, options.pitch_rad * 180 / M_PI,
+      options.small ? ", reduced to a subset of 40 for CI." : ".");
   scene.description = text;
   const double half_span = options.span_m / 2;
   scene.part_P = LoftAlongY({section, section}, {-half_span, half_span});
@@ -129,7 +133,9 @@ GeneratedScene GenerateAirfoil(const AirfoilOptions& options) {
   scene.part_rpy = Eigen::Vector3d(0, options.pitch_rad, M_PI);
 
   // Columns in the world run from -0.92 to +0.92 m; the part's y axis is the world's -y.
-  auto column_y_P = [&](int col) { return -(-(kColumns - 1) * kColumnStep / 2 + kColumnStep * col); };
+  auto column_y_P = [&](int col) {
+    return -(-(kColumns - 1) * kColumnStep / 2 + kColumnStep * col);
+  };
   // The reduced set: upper rows 1, 4, 8, 12 × 8 columns (2, 5, …, 23) and both back rows × 4
   // columns (2, 8, 17, 23); both symmetric about the middle of the span.
   auto keep = [&](bool upper, int row, int col) {

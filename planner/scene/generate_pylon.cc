@@ -8,8 +8,8 @@ namespace manitour::scene {
 namespace {
 
 // Beam in the part frame (on the floor under the beam centre, axes as the world).
-constexpr double kHalfLength = 0.75;   // beam from y = -0.75 to +0.75
-constexpr double kFrontX = -0.10;      // front face (toward the robot), vertical
+constexpr double kHalfLength = 0.75;  // beam from y = -0.75 to +0.75
+constexpr double kFrontX = -0.10;     // front face (toward the robot), vertical
 constexpr double kBackX = 0.10;
 constexpr double kBottomZ = 0.80;
 constexpr double kTopZ = 1.05;
@@ -37,9 +37,9 @@ GeneratedScene GeneratePylon() {
   scene.description =
       "Engine-pylon-like beam, 1.5 m long, tapered at one end, on two legs; 18 holes (2 x 9) on "
       "the vertical face toward the robot, all with the same orientation.";
-  scene.part_P = LoftAlongY({Section(kBackX, kTopZ), Section(kBackX, kTopZ),
-                             Section(kTipBackX, kTipTopZ)},
-                            {-kHalfLength, kTaperStartY, kHalfLength});
+  scene.part_P =
+      LoftAlongY({Section(kBackX, kTopZ), Section(kBackX, kTopZ), Section(kTipBackX, kTipTopZ)},
+                 {-kHalfLength, kTaperStartY, kHalfLength});
 
   // X = +x (into the front face), Y = +y, Z = +z: the identity for every hole.
   int index = 0;

@@ -21,11 +21,16 @@ using Family = GeneratedScene (*)(zoo::Draw&);
 
 const std::vector<std::pair<std::string, Family>>& Registry() {
   static const std::vector<std::pair<std::string, Family>> registry = {
-      {"cylinder", zoo::Cylinder},          {"barrel-out", zoo::BarrelOut},
-      {"barrel-in", zoo::BarrelIn},         {"box-faces", zoo::BoxFaces},
-      {"box-top", zoo::BoxTop},             {"panel-convex", zoo::PanelConvex},
-      {"panel-concave", zoo::PanelConcave}, {"stand", zoo::Stand},
-      {"obstacles", zoo::Obstacles},        {"wall", zoo::Wall}};
+      {"cylinder", zoo::Cylinder},
+      {"barrel-out", zoo::BarrelOut},
+      {"barrel-in", zoo::BarrelIn},
+      {"box-faces", zoo::BoxFaces},
+      {"box-top", zoo::BoxTop},
+      {"panel-convex", zoo::PanelConvex},
+      {"panel-concave", zoo::PanelConcave},
+      {"stand", zoo::Stand},
+      {"obstacles", zoo::Obstacles},
+      {"wall", zoo::Wall}};
   return registry;
 }
 
@@ -87,7 +92,8 @@ std::string FormatZooSceneYaml(const GeneratedScene& scene, const std::string& u
   std::ostringstream out;
   out << "# manitour zoo scene '" << scene.kind << "' (`manitour scene generate` with a family and "
       << "a seed).\n# " << scene.description << "\n"
-      << "# Written as a new user would: no tool, metric or isodata keys (the defaults are tested).\n"
+      << "# Written as a new user would: no tool, metric or isodata keys (the defaults are "
+         "tested).\n"
       << "robot: {urdf: " << urdf << ", tool_frame: tool_tip}\n"
       << "part: {mesh: part.stl, pose: {xyz: " << List(scene.part_xyz)
       << ", rpy: " << List(scene.part_rpy) << "}}\n"

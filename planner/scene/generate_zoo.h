@@ -2,15 +2,15 @@
 /// @file
 /// The scene zoo (issue 11, part 5): parametric families of parts that the planner was never tuned
 /// for, each drawn from a seed. A family fixes the kind of part and the kind of surroundings; the
-/// seed picks dimensions, hole counts and layout, and the pose within ranges that suit a TIAGo-sized
-/// mobile manipulator (holes between 0.45 m and 1.2 m high, the part 0.9–1.6 m in front of the robot,
-/// which starts at the origin facing +x). Every scene has 20–150 tasks.
+/// seed picks dimensions, hole counts and layout, and the pose within ranges that suit a
+/// TIAGo-sized mobile manipulator (holes between 0.45 m and 1.2 m high, the part 0.9–1.6 m in front
+/// of the robot, which starts at the origin facing +x). Every scene has 20–150 tasks.
 ///
 /// The scene files are written as a new user would write them: robot, part, tasks, obstacles and
-/// a seed — no `tool:`, `metric:` or `isodata:` key, so the library's defaults are what is measured.
-/// Same family and seed → the same bytes in every file; the randomness is a SplitMix64-seeded
-/// std::mt19937_64 turned into doubles by hand (no std::uniform_*_distribution, whose output is
-/// not specified by the standard).
+/// a seed — no `tool:`, `metric:` or `isodata:` key, so the library's defaults are what is
+/// measured. Same family and seed → the same bytes in every file; the randomness is a
+/// SplitMix64-seeded std::mt19937_64 turned into doubles by hand (no std::uniform_*_distribution,
+/// whose output is not specified by the standard).
 ///
 /// Families (ZooFamilies()):
 /// - `cylinder`      closed vertical tank on the floor, holes around its front (outside)
@@ -20,9 +20,11 @@
 /// - `box-top`       low wide box (a table-like part), holes mostly on the top face
 /// - `panel-convex`  panel curved about a horizontal axis, convex side toward the robot, on a post
 /// - `panel-concave` the same, concave side toward the robot, holes on the inner face
-/// - `stand`         horizontal tube on a stand (two legs and a foot plate), holes on its upper front
+/// - `stand`         horizontal tube on a stand (two legs and a foot plate), holes on its upper
+/// front
 /// - `obstacles`     box with holes on its front, pillars and crates around it
-/// - `wall`          box with holes on front and side, standing close to a side wall (and a back wall)
+/// - `wall`          box with holes on front and side, standing close to a side wall (and a back
+/// wall)
 
 #include <cstdint>
 #include <filesystem>

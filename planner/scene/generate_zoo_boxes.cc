@@ -14,7 +14,8 @@ struct Box {
 };
 
 void AddBox(GeneratedScene* s, const Box& b) {
-  s->part_P = BoxMesh(Eigen::Vector3d(-b.sx / 2, -b.sy / 2, 0), Eigen::Vector3d(b.sx / 2, b.sy / 2, b.sz));
+  s->part_P =
+      BoxMesh(Eigen::Vector3d(-b.sx / 2, -b.sy / 2, 0), Eigen::Vector3d(b.sx / 2, b.sy / 2, b.sz));
 }
 
 // Holes on the front face (x = −sx/2, approach +x): rows over z in [z_lo, z_hi], columns over y.
@@ -76,8 +77,8 @@ GeneratedScene BoxFaces(Draw& d) {
   SideHoles(&s, b, side, d.Int(2, 3), d.Int(3, 4), 0.4, z_hi);
   TopHoles(&s, b, d.Int(2, 3), d.Int(3, 7), d.Coin(0.4), 0.35);
   Place(&s, b, d.Mm(1.0, 1.3), d.Mm(-0.3, 0.3), d.Deg(-15, 15));
-  s.description = Describe("Box on the floor, holes on the front, one side and the top", b,
-                           s.tasks_P.size());
+  s.description =
+      Describe("Box on the floor, holes on the front, one side and the top", b, s.tasks_P.size());
   return s;
 }
 
@@ -89,8 +90,10 @@ GeneratedScene BoxTop(Draw& d) {
   const double z = b.sz - d.Mm(0.08, 0.15);
   FrontHoles(&s, b, 1, d.Int(4, 8), false, z, z);
   Place(&s, b, d.Mm(1.0, 1.3), d.Mm(-0.3, 0.3), d.Deg(-15, 15));
-  s.description = Describe("Low wide box (a table-like part), holes on its top and one row on "
-                           "its front", b, s.tasks_P.size());
+  s.description = Describe(
+      "Low wide box (a table-like part), holes on its top and one row on "
+      "its front",
+      b, s.tasks_P.size());
   return s;
 }
 
@@ -108,9 +111,9 @@ GeneratedScene Obstacles(Draw& d) {
   std::vector<std::pair<Eigen::Vector2d, double>> placed;  // centre (part frame), half side
   for (int tries = 0; tries < 200 && static_cast<int>(placed.size()) < wanted; ++tries) {
     const bool pillar = d.Coin(0.5);
-    const Eigen::Vector3d size = pillar
-        ? Eigen::Vector3d(d.Mm(0.12, 0.25), d.Mm(0.12, 0.25), d.Mm(1.2, 2.0))
-        : Eigen::Vector3d(d.Mm(0.3, 0.5), d.Mm(0.3, 0.5), d.Mm(0.4, 0.8));
+    const Eigen::Vector3d size =
+        pillar ? Eigen::Vector3d(d.Mm(0.12, 0.25), d.Mm(0.12, 0.25), d.Mm(1.2, 2.0))
+               : Eigen::Vector3d(d.Mm(0.3, 0.5), d.Mm(0.3, 0.5), d.Mm(0.4, 0.8));
     const double half = size.head<2>().norm() / 2;  // any yaw
     Eigen::Vector2d c;
     if (d.Coin(0.5)) {  // in front
@@ -127,12 +130,13 @@ GeneratedScene Obstacles(Draw& d) {
     if (!ok) continue;
     placed.emplace_back(c, half);
     const std::string name = (pillar ? "pillar_" : "crate_") + std::to_string(placed.size());
-    s.obstacles.push_back(BoxObstacle(name, size, Eigen::Vector3d(c.x(), c.y(), size.z() / 2),
-                                      d.Deg(0, 89)));
+    s.obstacles.push_back(
+        BoxObstacle(name, size, Eigen::Vector3d(c.x(), c.y(), size.z() / 2), d.Deg(0, 89)));
   }
   ObstaclesToWorld(&s);
-  s.description = Describe("Box with holes on its front face", b, s.tasks_P.size(),
-                           ", " + std::to_string(s.obstacles.size()) + " pillars and crates around it");
+  s.description =
+      Describe("Box with holes on its front face", b, s.tasks_P.size(),
+               ", " + std::to_string(s.obstacles.size()) + " pillars and crates around it");
   return s;
 }
 
@@ -156,7 +160,8 @@ GeneratedScene Wall(Draw& d) {
     // Behind the part, from the side wall across to 1.2 m past the part's other side.
     const double bx = b.sx / 2 + d.Mm(0.05, 0.3) + 0.05;
     const double y_in = wall_y - wall_side * 0.05, y_out = -wall_side * (b.sy / 2 + 1.2);
-    s.obstacles.push_back(BoxObstacle("back_wall", Eigen::Vector3d(0.1, std::abs(y_in - y_out), height),
+    s.obstacles.push_back(BoxObstacle("back_wall",
+                                      Eigen::Vector3d(0.1, std::abs(y_in - y_out), height),
                                       Eigen::Vector3d(bx, (y_in + y_out) / 2, height / 2)));
   }
   Place(&s, b, d.Mm(1.0, 1.3), wall_side * d.Mm(0.0, 0.3), d.Deg(-10, 10));

@@ -67,13 +67,15 @@ GeneratedScene Cylinder(Draw& d) {
   Place(&s, R + d.Mm(0.9, 1.3), d.Mm(-0.4, 0.4), d.Deg(-25, 25));
   s.description = Describe(
       "Closed vertical tank, radius %.3f m, %.3f m tall, holes outside over %.0f deg of its front; "
-      "%zu tasks.", R, H, span / kDeg, s.tasks_P.size());
+      "%zu tasks.",
+      R, H, span / kDeg, s.tasks_P.size());
   return s;
 }
 
 GeneratedScene BarrelOut(Draw& d) {
   GeneratedScene s;
-  const double R = d.Mm(0.45, 0.8), T = d.Mm(0.02, 0.04), z0 = d.Mm(0.25, 0.45), H = d.Mm(0.75, 1.0);
+  const double R = d.Mm(0.45, 0.8), T = d.Mm(0.02, 0.04), z0 = d.Mm(0.25, 0.45),
+               H = d.Mm(0.75, 1.0);
   const double span = d.Deg(160, 240), a0 = M_PI - span / 2;  // convex side toward the robot
   const int n = Segments(span);
   s.part_P = VerticalShell(R, T, z0, H, a0, span, n);
@@ -90,8 +92,10 @@ GeneratedScene BarrelOut(Draw& d) {
   }
   Place(&s, R + d.Mm(1.0, 1.3), d.Mm(-0.3, 0.3), d.Deg(-20, 20));
   s.description = Describe(
-      "Vertical barrel section, radius %.3f m, %.0f deg, %.3f m tall, convex side toward the robot, "
-      "holes outside; %zu tasks.", R, span / kDeg, H, s.tasks_P.size());
+      "Vertical barrel section, radius %.3f m, %.0f deg, %.3f m tall, convex side toward the "
+      "robot, "
+      "holes outside; %zu tasks.",
+      R, span / kDeg, H, s.tasks_P.size());
   return s;
 }
 
@@ -115,7 +119,8 @@ GeneratedScene BarrelIn(Draw& d) {
   Place(&s, d.Mm(0.9, 1.3), d.Mm(-0.3, 0.3), d.Deg(-20, 20));
   s.description = Describe(
       "Vertical barrel section, radius %.3f m, %.0f deg, %.3f m tall, open toward the robot, holes "
-      "on the inner surface; %zu tasks.", R, span / kDeg, H, s.tasks_P.size());
+      "on the inner surface; %zu tasks.",
+      R, span / kDeg, H, s.tasks_P.size());
   return s;
 }
 
@@ -125,9 +130,9 @@ namespace {
 // (x_edge, z_edge) and every point of the panel lies at x ≥ x_edge and z ≥ z_edge near it.
 void PanelPosts(GeneratedScene* s, double x_edge, double z_edge, double w) {
   for (int side : {-1, 1}) {
-    s->obstacles.push_back(BoxObstacle(side < 0 ? "post_left" : "post_right",
-                                       Eigen::Vector3d(0.06, 0.06, z_edge),
-                                       Eigen::Vector3d(x_edge + 0.03, side * (w / 2 - 0.12), z_edge / 2)));
+    s->obstacles.push_back(
+        BoxObstacle(side < 0 ? "post_left" : "post_right", Eigen::Vector3d(0.06, 0.06, z_edge),
+                    Eigen::Vector3d(x_edge + 0.03, side * (w / 2 - 0.12), z_edge / 2)));
   }
 }
 
@@ -173,7 +178,8 @@ GeneratedScene PanelConvex(Draw& d) {
   ObstaclesToWorld(&s);
   s.description = Describe(
       "Panel curved about a horizontal axis, radius %.3f m, %.3f m wide, middle at %.3f m, convex "
-      "side toward the robot, on two posts; %zu tasks.", p.R, p.W, p.zc, s.tasks_P.size());
+      "side toward the robot, on two posts; %zu tasks.",
+      p.R, p.W, p.zc, s.tasks_P.size());
   return s;
 }
 
@@ -235,7 +241,8 @@ GeneratedScene Stand(Draw& d) {
   ObstaclesToWorld(&s);
   s.description = Describe(
       "Horizontal tube, radius %.3f m, %.3f m long, axis at %.3f m, on a stand (two legs on feet), "
-      "holes on its upper front; %zu tasks.", r, L, zc, s.tasks_P.size());
+      "holes on its upper front; %zu tasks.",
+      r, L, zc, s.tasks_P.size());
   return s;
 }
 

@@ -32,7 +32,9 @@ class Draw {
   /// Uniform angle in whole degrees in [lo_deg, hi_deg], returned in radians.
   double Deg(int lo_deg, int hi_deg) { return Int(lo_deg, hi_deg) * M_PI / 180.0; }
   /// Uniform integer in [lo, hi].
-  int Int(int lo, int hi) { return lo + static_cast<int>(rng_() % static_cast<uint64_t>(hi - lo + 1)); }
+  int Int(int lo, int hi) {
+    return lo + static_cast<int>(rng_() % static_cast<uint64_t>(hi - lo + 1));
+  }
   bool Coin(double p_true) { return Uniform(0.0, 1.0) < p_true; }
 
  private:

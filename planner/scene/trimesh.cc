@@ -3,8 +3,8 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <limits>
 #include <map>
@@ -170,7 +170,8 @@ double DistanceToMesh(const Eigen::Vector3d& p, const TriMesh& mesh) {
 }
 
 bool IsInside(const Eigen::Vector3d& p, const TriMesh& mesh) {
-  // Generic directions make hits on edges and vertices practically impossible; the vote absorbs one.
+  // Generic directions make hits on edges and vertices practically impossible; the vote absorbs
+  // one.
   static const std::array<Eigen::Vector3d, 3> kDirections = {
       Eigen::Vector3d(0.5773, 0.5774, 0.5775).normalized(),
       Eigen::Vector3d(-0.3127, 0.8119, -0.4931).normalized(),

@@ -28,7 +28,8 @@ struct TriMesh {
 /// The binary STL bytes of `mesh`: an 80-byte header (starting with "binary", never "solid", so
 /// that readers do not take it for ASCII), the triangle count, then per triangle the unit normal,
 /// three vertices (float32, little-endian) and a zero attribute word.
-std::string FormatBinaryStl(const TriMesh& mesh, const std::string& header = "binary STL, manitour");
+std::string FormatBinaryStl(const TriMesh& mesh,
+                            const std::string& header = "binary STL, manitour");
 
 /// Writes FormatBinaryStl atomically. @throws InputError when the file cannot be written.
 void WriteBinaryStl(const std::filesystem::path& path, const TriMesh& mesh,

@@ -9,7 +9,8 @@
 namespace manitour::surface {
 namespace {
 
-Eigen::Vector3d ClosestOnSegment(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+Eigen::Vector3d ClosestOnSegment(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                                 const Eigen::Vector3d& b) {
   const Eigen::Vector3d ab = b - a;
   const double len2 = ab.squaredNorm();
   if (len2 <= 0.0) return a;
@@ -18,13 +19,15 @@ Eigen::Vector3d ClosestOnSegment(const Eigen::Vector3d& p, const Eigen::Vector3d
 }
 
 // Slab test: entry distance of the ray into the box, or +inf if it misses within [0, max_t].
-double RayBox(const Eigen::AlignedBox3d& box, const Eigen::Vector3d& o, const Eigen::Vector3d& inv, double max_t) {
+double RayBox(const Eigen::AlignedBox3d& box, const Eigen::Vector3d& o, const Eigen::Vector3d& inv,
+              double max_t) {
   double t0 = 0.0, t1 = max_t;
   for (int k = 0; k < 3; ++k) {
     double near = (box.min()[k] - o[k]) * inv[k];
     double far = (box.max()[k] - o[k]) * inv[k];
     if (std::isnan(near) || std::isnan(far)) {  // 0 · inf: the ray lies in the slab's plane
-      if (o[k] < box.min()[k] || o[k] > box.max()[k]) return std::numeric_limits<double>::infinity();
+      if (o[k] < box.min()[k] || o[k] > box.max()[k])
+        return std::numeric_limits<double>::infinity();
       continue;
     }
     if (near > far) std::swap(near, far);
@@ -56,8 +59,8 @@ double RayTriangle(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const Eig
 inline float Max(float a, float b) { return a > b ? a : b; }
 
 // Entry distance of the ray into child k's box (see RayBox).
-double RayEntry(const internal::WideNode& node, int k, const Eigen::Vector3d& o, const Eigen::Vector3d& inv,
-                double max_t) {
+double RayEntry(const internal::WideNode& node, int k, const Eigen::Vector3d& o,
+                const Eigen::Vector3d& inv, double max_t) {
   const Eigen::AlignedBox3d box(Eigen::Vector3d(node.lo[0][k], node.lo[1][k], node.lo[2][k]),
                                 Eigen::Vector3d(node.hi[0][k], node.hi[1][k], node.hi[2][k]));
   return RayBox(box, o, inv, max_t);
@@ -168,8 +171,8 @@ SurfacePoint Bvh::Closest(const Eigen::Vector3d& p) const {
           best_point = q;
           const double r = std::sqrt(best2) + round_m;
           const double bound = r * r * (1.0 + 1e-6);
-          limit = bound >= kMaxFloat ? kMaxFloat
-                                     : std::nextafter(static_cast<float>(bound), kMaxFloat);
+          limit =
+              bound >= kMaxFloat ? kMaxFloat : std::nextafter(static_cast<float>(bound), kMaxFloat);
         }
       }
       continue;
@@ -270,7 +273,8 @@ std::optional<RayHit> Bvh::Raycast(const Eigen::Vector3d& origin, const Eigen::V
       kept[j] = k;
     }
     MANITOUR_DEMAND(top + m <= kStack);
-    for (int j = 0; j < m; ++j) stack[top++] = {node.child[kept[j]], node.count[kept[j]], t[kept[j]]};
+    for (int j = 0; j < m; ++j)
+      stack[top++] = {node.child[kept[j]], node.count[kept[j]], t[kept[j]]};
   }
   if (best_i < 0) return std::nullopt;
   RayHit hit;
@@ -281,7 +285,8 @@ std::optional<RayHit> Bvh::Raycast(const Eigen::Vector3d& origin, const Eigen::V
   return hit;
 }
 
-std::optional<RayHit> Bvh::IntersectSegment(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
+std::optional<RayHit> Bvh::IntersectSegment(const Eigen::Vector3d& a,
+                                            const Eigen::Vector3d& b) const {
   const double len = (b - a).norm();
   if (len <= 0.0) return std::nullopt;
   return Raycast(a, b - a, len);
@@ -319,7 +324,10 @@ int Bvh::CountCrossings(const Eigen::Vector3d& origin, const Eigen::Vector3d& di
 
 bool Bvh::Contains(const Eigen::Vector3d& p) const {
   // A skew direction makes hitting an edge or a vertex exactly very unlikely.
-  return CountCrossings(p, Eigen::Vector3d(0.5773502691896258, 0.6123724356957945, 0.5400617248673217)) % 2 == 1;
+  return CountCrossings(
+             p, Eigen::Vector3d(0.5773502691896258, 0.6123724356957945, 0.5400617248673217)) %
+             2 ==
+         1;
 }
 
 }  // namespace manitour::surface

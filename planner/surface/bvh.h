@@ -30,7 +30,7 @@ struct SurfacePoint {
 };
 
 struct RayHit {
-  double distance = 0.0;                             ///< from the ray origin (m)
+  double distance = 0.0;  ///< from the ray origin (m)
   Eigen::Vector3d point = Eigen::Vector3d::Zero();
   int triangle = -1;
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();  ///< face normal of the hit triangle
@@ -52,8 +52,9 @@ class Bvh {
 
   /// The first triangle hit by the ray origin + s·direction/‖direction‖, 0 ≤ s ≤ max_distance (m),
   /// if any. Both faces of a triangle count. @pre direction nonzero.
-  std::optional<RayHit> Raycast(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
-                                double max_distance = std::numeric_limits<double>::infinity()) const;
+  std::optional<RayHit> Raycast(
+      const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+      double max_distance = std::numeric_limits<double>::infinity()) const;
   /// The hit closest to `a` on the segment [a, b], if any.
   std::optional<RayHit> IntersectSegment(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
   /// Number of triangles the whole ray crosses (distance ≥ 0); an odd count from a point means
@@ -71,7 +72,7 @@ class Bvh {
 
   TriangleMesh mesh_;
   std::vector<internal::WideNode> nodes_;  ///< boxes relative to bounds_.origin()
-  std::vector<int> order_;  ///< mesh triangle of every leaf entry
+  std::vector<int> order_;                 ///< mesh triangle of every leaf entry
   // The exact geometry in leaf order, compact so that it stays in cache: the corners of every
   // leaf entry, indices into the vertices, which are renumbered by first use.
   std::vector<Eigen::Vector3i> corners_;

@@ -59,7 +59,8 @@ class BinaryBuilder {
  private:
   // Partitions [first, first + count) and returns the first entry of the right half, or −1 when
   // the entries should stay one leaf.
-  int Split(int first, int count, const Eigen::AlignedBox3d& box, const Eigen::AlignedBox3d& centres) {
+  int Split(int first, int count, const Eigen::AlignedBox3d& box,
+            const Eigen::AlignedBox3d& centres) {
     const int bins = options_.bins;
     const Eigen::Vector3d lo = centres.min(), extent = centres.sizes();
     auto bin_of = [&](int t, int axis) {
@@ -125,8 +126,12 @@ class BinaryBuilder {
 };
 
 // Float bounds that contain the double ones.
-float Down(double x) { return std::nextafter(static_cast<float>(x), -std::numeric_limits<float>::infinity()); }
-float Up(double x) { return std::nextafter(static_cast<float>(x), std::numeric_limits<float>::infinity()); }
+float Down(double x) {
+  return std::nextafter(static_cast<float>(x), -std::numeric_limits<float>::infinity());
+}
+float Up(double x) {
+  return std::nextafter(static_cast<float>(x), std::numeric_limits<float>::infinity());
+}
 
 class Collapser {
  public:
@@ -141,7 +146,8 @@ class Collapser {
       int open = -1;
       for (int k = 0; k < static_cast<int>(kids.size()); ++k) {
         const BinaryNode& b = binary_[kids[k]];
-        if (b.left >= 0 && (open < 0 || HalfArea(b.box) > HalfArea(binary_[kids[open]].box))) open = k;
+        if (b.left >= 0 && (open < 0 || HalfArea(b.box) > HalfArea(binary_[kids[open]].box)))
+          open = k;
       }
       if (open < 0) break;
       const BinaryNode& b = binary_[kids[open]];
@@ -192,8 +198,9 @@ class Collapser {
 
 WideBvh BuildWideBvh(const std::vector<Eigen::AlignedBox3d>& boxes, const WideBvhOptions& options) {
   MANITOUR_DEMAND_MSG(!boxes.empty(), "a BVH needs at least one triangle");
-  MANITOUR_DEMAND(options.max_leaf_size >= 1 && options.bins >= 2 && options.traversal_cost >= 0.0 &&
-                  options.max_depth >= 1 && options.max_depth <= 64);
+  MANITOUR_DEMAND(options.max_leaf_size >= 1 && options.bins >= 2 &&
+                  options.traversal_cost >= 0.0 && options.max_depth >= 1 &&
+                  options.max_depth <= 64);
   const int n = static_cast<int>(boxes.size());
   WideBvh out;
   out.order.resize(n);

@@ -26,11 +26,11 @@ struct alignas(64) WideNode {
 };
 
 struct WideBvhOptions {
-  int max_leaf_size = 4;       ///< a leaf holds at most this many triangles, unless they cannot be
-                               ///< split (coincident centroids, depth limit); ≥ 1
-  int bins = 16;               ///< SAH bins per axis, ≥ 2
+  int max_leaf_size = 4;        ///< a leaf holds at most this many triangles, unless they cannot be
+                                ///< split (coincident centroids, depth limit); ≥ 1
+  int bins = 16;                ///< SAH bins per axis, ≥ 2
   double traversal_cost = 1.0;  ///< cost of a box test relative to a triangle test, ≥ 0
-  int max_depth = 64;          ///< binary depth beyond which the rest becomes one leaf, 1..64
+  int max_depth = 64;           ///< binary depth beyond which the rest becomes one leaf, 1..64
 };
 
 struct WideBvh {
@@ -41,6 +41,7 @@ struct WideBvh {
 
 /// Builds the tree over triangles with the given bounding boxes (one per triangle, finite).
 /// @pre boxes is non-empty and the options are in range (MANITOUR_DEMAND).
-WideBvh BuildWideBvh(const std::vector<Eigen::AlignedBox3d>& boxes, const WideBvhOptions& options = {});
+WideBvh BuildWideBvh(const std::vector<Eigen::AlignedBox3d>& boxes,
+                     const WideBvhOptions& options = {});
 
 }  // namespace manitour::surface::internal

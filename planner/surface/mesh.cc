@@ -1,9 +1,9 @@
 #include "planner/surface/mesh.h"
 
-#include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <assimp/Importer.hpp>
 #include <cmath>
 #include <map>
 #include <string>
@@ -17,7 +17,8 @@ namespace manitour::surface {
 
 Eigen::Vector3d TriangleMesh::FaceNormal(size_t t) const {
   const Eigen::Vector3i& f = triangles[t];
-  const Eigen::Vector3d n = (vertices[f[1]] - vertices[f[0]]).cross(vertices[f[2]] - vertices[f[0]]);
+  const Eigen::Vector3d n =
+      (vertices[f[1]] - vertices[f[0]]).cross(vertices[f[2]] - vertices[f[0]]);
   const double len = n.norm();
   return len > 0.0 ? Eigen::Vector3d(n / len) : Eigen::Vector3d::Zero();
 }
@@ -61,7 +62,8 @@ std::vector<Eigen::Vector3d> TriangleMesh::VertexNormals() const {
   std::vector<Eigen::Vector3d> n(vertices.size(), Eigen::Vector3d::Zero());
   for (const auto& f : triangles) {
     // Cross product = 2·area·normal: area weighting for free.
-    const Eigen::Vector3d w = (vertices[f[1]] - vertices[f[0]]).cross(vertices[f[2]] - vertices[f[0]]);
+    const Eigen::Vector3d w =
+        (vertices[f[1]] - vertices[f[0]]).cross(vertices[f[2]] - vertices[f[0]]);
     for (int k = 0; k < 3; ++k) n[f[k]] += w;
   }
   for (auto& v : n) {
@@ -86,7 +88,8 @@ size_t WeldVertices(TriangleMesh& mesh) {
   std::vector<Eigen::Vector3d> kept;
   for (size_t v = 0; v < mesh.vertices.size(); ++v) {
     const Eigen::Vector3d& p = mesh.vertices[v];
-    const auto [it, inserted] = index_of.emplace(std::make_tuple(p.x(), p.y(), p.z()), static_cast<int>(kept.size()));
+    const auto [it, inserted] =
+        index_of.emplace(std::make_tuple(p.x(), p.y(), p.z()), static_cast<int>(kept.size()));
     if (inserted) kept.push_back(p);
     remap[v] = it->second;
   }
@@ -122,7 +125,8 @@ bool OrientOutward(TriangleMesh& mesh) {
 
 namespace {
 
-void AddNode(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent, TriangleMesh& out) {
+void AddNode(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent,
+             TriangleMesh& out) {
   const aiMatrix4x4 X = parent * node->mTransformation;
   for (unsigned m = 0; m < node->mNumMeshes; ++m) {
     const aiMesh* mesh = scene->mMeshes[node->mMeshes[m]];
@@ -147,12 +151,14 @@ void AddNode(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent
 TriangleMesh LoadMesh(const std::filesystem::path& path, const MeshLoadOptions& options) {
   const std::string name = path.string();
   if (!std::isfinite(options.scale) || options.scale <= 0.0) {
-    throw InputError(name + ": mesh scale: expected a number > 0, found " + std::to_string(options.scale));
+    throw InputError(name + ": mesh scale: expected a number > 0, found " +
+                     std::to_string(options.scale));
   }
   CheckMeshFile(path);  // a regular file whose header counts its size can hold
   Assimp::Importer importer;
-  const aiScene* scene = importer.ReadFile(
-      name, aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
+  const aiScene* scene =
+      importer.ReadFile(name, aiProcess_ValidateDataStructure | aiProcess_Triangulate |
+                                  aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
   if (!scene || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || !scene->mRootNode) {
     throw InputError(name + ": cannot read mesh: " + importer.GetErrorString());
   }

@@ -29,7 +29,8 @@ struct TriangleMesh {
 
 /// p ↦ X · (scale · p) for every vertex (scale first, then the pose). A negative-determinant
 /// transform (negative scale) reverses the winding so normals stay outward.
-TriangleMesh TransformMesh(const TriangleMesh& mesh, const Eigen::Isometry3d& X, double scale = 1.0);
+TriangleMesh TransformMesh(const TriangleMesh& mesh, const Eigen::Isometry3d& X,
+                           double scale = 1.0);
 
 /// Merges vertices with exactly equal positions (files such as STL repeat them per face, and
 /// assimp keeps vertices apart when their per-face normals differ), drops triangles that then
@@ -42,8 +43,8 @@ bool OrientOutward(TriangleMesh& mesh);
 
 struct MeshLoadOptions {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  ///< X_WM: mesh frame in the world
-  double scale = 1.0;                                       ///< applied before the pose, > 0
-  bool orient_outward = true;                               ///< OrientOutward after loading
+  double scale = 1.0;                                      ///< applied before the pose, > 0
+  bool orient_outward = true;                              ///< OrientOutward after loading
 };
 
 /// Loads every mesh of the file (aiProcess_Triangulate | aiProcess_JoinIdenticalVertices), with

@@ -22,7 +22,8 @@ constexpr size_t kHeadBytes = 1 << 16;
 
 bool StartsWithWord(const std::string& text, const std::string& word) {
   return text.size() >= word.size() && text.compare(0, word.size(), word) == 0 &&
-         (text.size() == word.size() || std::isspace(static_cast<unsigned char>(text[word.size()])));
+         (text.size() == word.size() ||
+          std::isspace(static_cast<unsigned char>(text[word.size()])));
 }
 
 // A non-negative decimal count, or false.
@@ -33,8 +34,8 @@ bool ParseCount(const std::string& token, unsigned long long* value) {
   return errno != ERANGE;
 }
 
-[[noreturn]] void TooMany(const std::string& name, const std::string& what, unsigned long long count,
-                          size_t file_size) {
+[[noreturn]] void TooMany(const std::string& name, const std::string& what,
+                          unsigned long long count, size_t file_size) {
   throw InputError(name + ": header declares " + std::to_string(count) + " " + what +
                    ", more than the file's " + std::to_string(file_size) + " bytes can hold");
 }
@@ -61,12 +62,13 @@ void CheckPly(const std::string& head, size_t file_size, const std::string& name
                        "', found '" + count_text + "'");
     }
     // Every entry takes at least one byte, in ASCII and in binary.
-    if (count > file_size || total + count > file_size) TooMany(name, "'" + element + "' entries", count, file_size);
+    if (count > file_size || total + count > file_size)
+      TooMany(name, "'" + element + "' entries", count, file_size);
     total += count;
   }
   if (!ended && head.size() >= kHeadBytes) {
-    throw InputError(name + ": PLY header: no 'end_header' in the first " + std::to_string(kHeadBytes) +
-                     " bytes");
+    throw InputError(name + ": PLY header: no 'end_header' in the first " +
+                     std::to_string(kHeadBytes) + " bytes");
   }
 }
 
@@ -121,7 +123,8 @@ void CheckMeshFile(const std::filesystem::path& path) {
     throw InputError(name + ": cannot open mesh file: " + std::strerror(errno));
   }
   if (S_ISDIR(st.st_mode)) throw InputError(name + ": is a folder, expected a mesh file");
-  if (!S_ISREG(st.st_mode)) throw InputError(name + ": is not a regular file, expected a mesh file");
+  if (!S_ISREG(st.st_mode))
+    throw InputError(name + ": is not a regular file, expected a mesh file");
   const size_t size = static_cast<size_t>(st.st_size);
   if (size > MaxInputBytes()) {
     throw InputError(name + ": is " + std::to_string(size >> 20) + " MiB, larger than the " +

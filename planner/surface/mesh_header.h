@@ -14,7 +14,8 @@ namespace manitour::surface {
 ///   declares more elements than `file_size` bytes can hold.
 void CheckMeshFile(const std::filesystem::path& path);
 
-/// The header check alone, on the first bytes of a file of `file_size` bytes (for tests and fuzzing).
+/// The header check alone, on the first bytes of a file of `file_size` bytes (for tests and
+/// fuzzing).
 /// @throws InputError naming `name`.
 void CheckMeshHeader(const std::string& head, size_t file_size, const std::string& name);
 

@@ -10,7 +10,8 @@ TriangleMesh MakeBox(const Eigen::Vector3d& size) {
   const Eigen::Vector3d h = 0.5 * size;
   TriangleMesh m;
   for (int i = 0; i < 8; ++i) {
-    m.vertices.emplace_back((i & 1) ? h.x() : -h.x(), (i & 2) ? h.y() : -h.y(), (i & 4) ? h.z() : -h.z());
+    m.vertices.emplace_back((i & 1) ? h.x() : -h.x(), (i & 2) ? h.y() : -h.y(),
+                            (i & 4) ? h.z() : -h.z());
   }
   // Two triangles per face, counter-clockwise seen from outside.
   const int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
@@ -44,7 +45,8 @@ TriangleMesh MakeUvSphere(double radius, int slices, int stacks) {
       m.triangles.emplace_back(ring(i, j), ring(i + 1, j + 1), ring(i, j + 1));
     }
   }
-  for (int j = 0; j < slices; ++j) m.triangles.emplace_back(south, ring(stacks - 1, j + 1), ring(stacks - 1, j));
+  for (int j = 0; j < slices; ++j)
+    m.triangles.emplace_back(south, ring(stacks - 1, j + 1), ring(stacks - 1, j));
   return m;
 }
 

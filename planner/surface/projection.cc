@@ -17,7 +17,8 @@ const char* ToString(ProjectionMethod method) {
   return method == ProjectionMethod::kClosestSurfacePoint ? "closest-point" : "nearest-vertex";
 }
 
-Projection ProjectTask(const Bvh& bvh, const tasks::Task& centroid, const ProjectionOptions& options) {
+Projection ProjectTask(const Bvh& bvh, const tasks::Task& centroid,
+                       const ProjectionOptions& options) {
   Projection out;
   const TriangleMesh& mesh = bvh.mesh();
   Eigen::Vector3d point, normal;
@@ -41,7 +42,8 @@ Projection ProjectTask(const Bvh& bvh, const tasks::Task& centroid, const Projec
     Eigen::Vector3d n = Eigen::Vector3d::Zero();
     for (const auto& f : mesh.triangles) {
       if (f[0] == out.vertex || f[1] == out.vertex || f[2] == out.vertex) {
-        n += (mesh.vertices[f[1]] - mesh.vertices[f[0]]).cross(mesh.vertices[f[2]] - mesh.vertices[f[0]]);
+        n += (mesh.vertices[f[1]] - mesh.vertices[f[0]])
+                 .cross(mesh.vertices[f[2]] - mesh.vertices[f[0]]);
       }
     }
     normal = n.norm() > 0.0 ? Eigen::Vector3d(n.normalized()) : Eigen::Vector3d::Zero();
@@ -50,15 +52,17 @@ Projection ProjectTask(const Bvh& bvh, const tasks::Task& centroid, const Projec
     // Degenerate geometry: fall back on the thesis's direction, centroid → projection, or keep
     // the centroid's own axis.
     const Eigen::Vector3d d = point - centroid.p;
-    normal = d.norm() > 1e-12 ? Eigen::Vector3d(-d.normalized()) : Eigen::Vector3d(-centroid.Axis());
+    normal =
+        d.norm() > 1e-12 ? Eigen::Vector3d(-d.normalized()) : Eigen::Vector3d(-centroid.Axis());
   }
   out.outward_normal = normal;
   out.moved_m = (point - centroid.p).norm();
   out.task.name = centroid.name;
   out.task.p = point;
   const Eigen::Vector3d approach = -normal;  // into the part
-  out.task.q = options.frame == ProjectionFrame::kGramSchmidt ? tasks::FrameFromAxis(approach)
-                                                              : tasks::AlignAxis(centroid.q, approach);
+  out.task.q = options.frame == ProjectionFrame::kGramSchmidt
+                   ? tasks::FrameFromAxis(approach)
+                   : tasks::AlignAxis(centroid.q, approach);
   return out;
 }
 

@@ -18,8 +18,8 @@ enum class ProjectionMethod {
 };
 
 enum class ProjectionFrame {
-  kGramSchmidt,   ///< §7.2.2: Gram–Schmidt of {d, (0,1,0), (0,0,1)}, det = +1 (default)
-  kKeepRoll,      ///< the centroid's frame turned by the smallest rotation that puts X on d
+  kGramSchmidt,  ///< §7.2.2: Gram–Schmidt of {d, (0,1,0), (0,0,1)}, det = +1 (default)
+  kKeepRoll,     ///< the centroid's frame turned by the smallest rotation that puts X on d
 };
 
 /// "closest-point" / "nearest-vertex"; @throws InputError naming `field` otherwise.
@@ -33,15 +33,16 @@ struct ProjectionOptions {
 };
 
 struct Projection {
-  tasks::Task task;            ///< the fictitious task on the surface (name of the centroid)
-  int triangle = -1;           ///< triangle it lies on (kClosestSurfacePoint), or -1
-  int vertex = -1;             ///< vertex it lies on (kNearestVertex), or -1
-  double moved_m = 0.0;        ///< distance from the centroid to its projection (m)
+  tasks::Task task;      ///< the fictitious task on the surface (name of the centroid)
+  int triangle = -1;     ///< triangle it lies on (kClosestSurfacePoint), or -1
+  int vertex = -1;       ///< vertex it lies on (kNearestVertex), or -1
+  double moved_m = 0.0;  ///< distance from the centroid to its projection (m)
   Eigen::Vector3d outward_normal = Eigen::Vector3d::Zero();  ///< unit, at the projection
 };
 
 /// Projects `centroid` onto the surface of `bvh`'s mesh (mesh and task in the same frame).
 /// The nearest-vertex method scans all vertices (O(V)), as the thesis did.
-Projection ProjectTask(const Bvh& bvh, const tasks::Task& centroid, const ProjectionOptions& options = {});
+Projection ProjectTask(const Bvh& bvh, const tasks::Task& centroid,
+                       const ProjectionOptions& options = {});
 
 }  // namespace manitour::surface

@@ -47,7 +47,8 @@ std::string FormatStlAscii(const TriangleMesh& mesh, const std::string& name) {
   char buf[256];
   for (size_t t = 0; t < mesh.size(); ++t) {
     const Eigen::Vector3d n = mesh.FaceNormal(t);
-    std::snprintf(buf, sizeof buf, "  facet normal %.9g %.9g %.9g\n    outer loop\n", n.x(), n.y(), n.z());
+    std::snprintf(buf, sizeof buf, "  facet normal %.9g %.9g %.9g\n    outer loop\n", n.x(), n.y(),
+                  n.z());
     out += buf;
     for (int v = 0; v < 3; ++v) {
       const Eigen::Vector3d& p = mesh.vertices[mesh.triangles[t][v]];

@@ -13,11 +13,14 @@ Eigen::Vector3d RoundedToFloat(const Eigen::Vector3d& x) {
   return {static_cast<float>(x.x()), static_cast<float>(x.y()), static_cast<float>(x.z())};
 }
 
-float Up(double x) { return std::nextafter(static_cast<float>(x), std::numeric_limits<float>::infinity()); }
+float Up(double x) {
+  return std::nextafter(static_cast<float>(x), std::numeric_limits<float>::infinity());
+}
 
 }  // namespace
 
-void TriangleBounds::Add(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+void TriangleBounds::Add(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                         const Eigen::Vector3d& c) {
   TrianglePlanes t{};  // all zero: the trivial bound
   const Eigen::Vector3d v[3] = {a - origin_, b - origin_, c - origin_};
   Eigen::Vector3d n = (b - a).cross(c - a);

@@ -37,14 +37,15 @@ class TriangleBounds {
 
   /// The query point in the bounds' frame, with the error terms of the float evaluation.
   struct Query {
-    float q[3];        ///< p − origin, rounded to float
-    float eps_plane;   ///< subtracted from |distance to plane 0| (m)
-    float eps_edge;    ///< subtracted from the edge planes' signed distances (m)
-    double round_m;    ///< ≥ ‖(p − origin) − q‖: the float rounding of the query (m)
+    float q[3];       ///< p − origin, rounded to float
+    float eps_plane;  ///< subtracted from |distance to plane 0| (m)
+    float eps_edge;   ///< subtracted from the edge planes' signed distances (m)
+    double round_m;   ///< ≥ ‖(p − origin) − q‖: the float rounding of the query (m)
   };
 
   /// `origin` is the frame of the float planes (the mesh's centre keeps their rounding small).
-  explicit TriangleBounds(const Eigen::Vector3d& origin = Eigen::Vector3d::Zero()) : origin_(origin) {}
+  explicit TriangleBounds(const Eigen::Vector3d& origin = Eigen::Vector3d::Zero())
+      : origin_(origin) {}
 
   /// Appends triangle (a, b, c) as entry size() − 1.
   void Add(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c);

@@ -22,18 +22,20 @@ void IsodataOptions::Validate() const {
   if (k_init < 0) fail("k_init", "an integer >= 0 (0: automatic)", k_init);
   if (n_min < 1) fail("n_min", "an integer >= 1", n_min);
   if (i_max < 1) fail("i_max", "an integer >= 1", i_max);
-  if (!std::isfinite(sigma_max) || sigma_max <= 0.0) fail("sigma_max", "a number > 0 (m)", sigma_max);
+  if (!std::isfinite(sigma_max) || sigma_max <= 0.0)
+    fail("sigma_max", "a number > 0 (m)", sigma_max);
   if (!std::isfinite(l_min) || l_min < 0.0) fail("l_min", "a number >= 0 (m)", l_min);
   if (p_max < 0) fail("p_max", "an integer >= 0", p_max);
-  if (!std::isfinite(alpha) || alpha <= 0.0 || alpha > 1.0) fail("alpha", "a number in (0, 1]", alpha);
+  if (!std::isfinite(alpha) || alpha <= 0.0 || alpha > 1.0)
+    fail("alpha", "a number in (0, 1]", alpha);
   metric.Validate();
 }
 
 namespace {
 
 struct Work {
-  std::vector<Task> z;                 // centroids
-  std::vector<std::vector<int>> S;     // members
+  std::vector<Task> z;              // centroids
+  std::vector<std::vector<int>> S;  // members
 };
 
 // Step 5: every task to its closest centroid (ties: lowest index).
@@ -104,8 +106,8 @@ Clustering Isodata(const std::vector<Task>& tasks, const IsodataOptions& opt) {
   const int n = static_cast<int>(tasks.size());
   if (n == 0) return result;
   const TaskMetricOptions& metric = opt.metric;
-  const int k_init =
-      opt.k_init == 0 ? std::max(1, static_cast<int>(std::lround(n / 25.0))) : std::min(opt.k_init, n);
+  const int k_init = opt.k_init == 0 ? std::max(1, static_cast<int>(std::lround(n / 25.0)))
+                                     : std::min(opt.k_init, n);
 
   // Steps 1–3: k_init distinct tasks drawn at random (partial Fisher–Yates).
   std::mt19937_64 rng(opt.seed);
@@ -121,7 +123,7 @@ Clustering Isodata(const std::vector<Task>& tasks, const IsodataOptions& opt) {
   double l_min = opt.l_min;
 
   while (true) {
-    ++iteration;  // step 4
+    ++iteration;                 // step 4
     Allocate(tasks, w, metric);  // step 5
     // Step 6: clusters smaller than n_min go (all of them never: the largest stays).
     bool removed = false;

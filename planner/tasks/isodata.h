@@ -3,9 +3,9 @@
 /// ISODATA clustering of tasks (thesis §5.3, Algorithms 1 and 2) with the T-space metric.
 ///
 /// Points are tasks; centroids are tasks too (MeanTask: mean origin, proper mean direction, §7.2).
-/// The per-coordinate deviations σ_il of Algorithm 1 step 15 are taken in the 6 local coordinates of
-/// task_mean.h (3 position coordinates, 3 √k_tasks-scaled rotation-vector coordinates, all in m),
-/// so that ‖σ_i‖ is the RMS of d_tasks to the centroid and σ_max is in metres.
+/// The per-coordinate deviations σ_il of Algorithm 1 step 15 are taken in the 6 local coordinates
+/// of task_mean.h (3 position coordinates, 3 √k_tasks-scaled rotation-vector coordinates, all in
+/// m), so that ‖σ_i‖ is the RMS of d_tasks to the centroid and σ_max is in metres.
 ///
 /// Algorithm 2 displaces the centroid along the coordinate of largest σ. The thesis writes
 /// z^pos ± α·z^pos, which depends on where the frame's origin is and does nothing for a coordinate

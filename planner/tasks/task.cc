@@ -32,7 +32,8 @@ Eigen::Isometry3d Task::Pose() const {
 
 Eigen::Quaterniond FrameFromAxis(const Eigen::Vector3d& d) {
   const double n = d.norm();
-  MANITOUR_DEMAND_MSG(std::isfinite(n) && n > 0.0, "FrameFromAxis needs a finite nonzero direction");
+  MANITOUR_DEMAND_MSG(std::isfinite(n) && n > 0.0,
+                      "FrameFromAxis needs a finite nonzero direction");
   const Eigen::Vector3d e1 = d / n;
   // Gram–Schmidt on {d, y, z}: e2 is y minus its component along e1. If d is (nearly) parallel to
   // y, that residual vanishes, and the next vector of the set, z, is used instead.

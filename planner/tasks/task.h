@@ -25,8 +25,8 @@ TaskKind TaskKindFromString(const std::string& name);
 
 struct Task {
   std::string name;
-  Eigen::Vector3d p = Eigen::Vector3d::Zero();                ///< origin O_t (m)
-  Eigen::Quaterniond q = Eigen::Quaterniond::Identity();      ///< orientation, unit (w, x, y, z)
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();            ///< origin O_t (m)
+  Eigen::Quaterniond q = Eigen::Quaterniond::Identity();  ///< orientation, unit (w, x, y, z)
 
   /// Approach direction: the X axis of the task frame, unit, pointing into the surface.
   Eigen::Vector3d Axis() const { return q * Eigen::Vector3d::UnitX(); }

@@ -41,8 +41,8 @@ double ParseNumber(const std::string& cell, const std::string& field, const std:
   char* end = nullptr;
   const double v = std::strtod(cell.c_str(), &end);
   if (cell.empty() || end != cell.c_str() + cell.size() || errno == ERANGE || !std::isfinite(v)) {
-    throw InputError(AtLine(source, line, "column '" + field + "': expected a finite number, found '" +
-                                              cell + "'"));
+    throw InputError(AtLine(
+        source, line, "column '" + field + "': expected a finite number, found '" + cell + "'"));
   }
   return v;
 }
@@ -50,16 +50,18 @@ double ParseNumber(const std::string& cell, const std::string& field, const std:
 // Normalises the quaternion and checks the name; shared by both formats.
 void Finish(Task& t, std::unordered_map<std::string, int>& seen, const std::string& source,
             int line) {
-  if (t.name.empty()) throw InputError(AtLine(source, line, "task name: expected a name, found ''"));
+  if (t.name.empty())
+    throw InputError(AtLine(source, line, "task name: expected a name, found ''"));
   const auto [it, inserted] = seen.emplace(t.name, line);
   if (!inserted) {
-    throw InputError(AtLine(source, line, "duplicate task name '" + t.name + "' (first on line " +
-                                              std::to_string(it->second) + ")"));
+    throw InputError(AtLine(
+        source, line,
+        "duplicate task name '" + t.name + "' (first on line " + std::to_string(it->second) + ")"));
   }
   const double n = t.q.coeffs().norm();
   if (!(n > 1e-12)) {
-    throw InputError(AtLine(source, line, "task '" + t.name +
-                                              "': expected a nonzero quaternion, found (0, 0, 0, 0)"));
+    throw InputError(AtLine(
+        source, line, "task '" + t.name + "': expected a nonzero quaternion, found (0, 0, 0, 0)"));
   }
   t.q.coeffs() /= n;
 }
@@ -87,28 +89,33 @@ std::vector<Task> ParseTasksCsv(const std::string& text, const std::string& sour
         for (size_t k = 0; k < kColumns.size(); ++k) {
           if (cells[c] != kColumns[k]) continue;
           if (column_of[k] >= 0) {
-            throw InputError(AtLine(source, line, "header: column '" + cells[c] + "' appears twice"));
+            throw InputError(
+                AtLine(source, line, "header: column '" + cells[c] + "' appears twice"));
           }
           column_of[k] = static_cast<int>(c);
           known = true;
         }
         if (!known) {
-          throw InputError(AtLine(source, line, "header: expected the columns name,x,y,z,qw,qx,qy,qz, "
-                                                "found unknown column '" + cells[c] + "'"));
+          throw InputError(AtLine(source, line,
+                                  "header: expected the columns name,x,y,z,qw,qx,qy,qz, "
+                                  "found unknown column '" +
+                                      cells[c] + "'"));
         }
       }
       for (size_t k = 0; k < kColumns.size(); ++k) {
         if (column_of[k] < 0) {
-          throw InputError(AtLine(source, line, std::string("header: missing column '") +
-                                                    kColumns[k] + "' (expected name,x,y,z,qw,qx,qy,qz)"));
+          throw InputError(AtLine(source, line,
+                                  std::string("header: missing column '") + kColumns[k] +
+                                      "' (expected name,x,y,z,qw,qx,qy,qz)"));
         }
       }
       have_header = true;
       continue;
     }
     if (cells.size() != header_size) {
-      throw InputError(AtLine(source, line, "expected " + std::to_string(header_size) +
-                                                " columns, found " + std::to_string(cells.size())));
+      throw InputError(AtLine(source, line,
+                              "expected " + std::to_string(header_size) + " columns, found " +
+                                  std::to_string(cells.size())));
     }
     Task t;
     t.name = cells[column_of[0]];
@@ -122,7 +129,8 @@ std::vector<Task> ParseTasksCsv(const std::string& text, const std::string& sour
     tasks.push_back(std::move(t));
   }
   if (!have_header) {
-    throw InputError(AtLine(source, 0, "empty task file: expected a header line name,x,y,z,qw,qx,qy,qz"));
+    throw InputError(
+        AtLine(source, 0, "empty task file: expected a header line name,x,y,z,qw,qx,qy,qz"));
   }
   if (tasks.empty()) throw InputError(AtLine(source, 0, "expected at least one task, found none"));
   return tasks;
@@ -130,11 +138,13 @@ std::vector<Task> ParseTasksCsv(const std::string& text, const std::string& sour
 
 std::vector<Task> ParseTasksYaml(const std::string& text, const std::string& source) {
   const YAML::Node doc = yaml::Load(text, source);
-  if (!doc || doc.IsNull()) throw InputError(AtLine(source, 0, "empty task file: expected a list of tasks"));
+  if (!doc || doc.IsNull())
+    throw InputError(AtLine(source, 0, "empty task file: expected a list of tasks"));
   // A list of tasks, or a map {tasks: list}; either way the entries are named tasks[i].
   const std::string list_key = "tasks";
-  const YAML::Node root = doc.IsMap() ? yaml::MapFields(doc, yaml::Where{source, ""}, {"tasks"}).Required("tasks")
-                                      : doc;
+  const YAML::Node root =
+      doc.IsMap() ? yaml::MapFields(doc, yaml::Where{source, ""}, {"tasks"}).Required("tasks")
+                  : doc;
   if (!root.IsSequence()) {
     yaml::Fail(yaml::Where{source, list_key}, root,
                "expected a list of tasks {name, xyz, quat}, found " + yaml::Describe(root));

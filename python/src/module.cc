@@ -9,7 +9,8 @@ PYBIND11_MODULE(_manitour, m) {
   m.doc() =
       "manitour: task sequencing for a mobile manipulator (TIAGo): scenes, plans (GTSP over IK "
       "configurations), MuJoCo replays, the GTSP solver, IK and the C-space / T-space metrics. "
-      "Units are SI (m, rad, s); quaternions are (w, x, y, z); vectors and matrices are numpy arrays.";
+      "Units are SI (m, rad, s); quaternions are (w, x, y, z); vectors and matrices are numpy "
+      "arrays.";
   m.attr("__version__") = MANITOUR_VERSION;
 
   // Bad input (a file, a field, an option) is ValueError with the command line's one-line message.
@@ -26,7 +27,8 @@ PYBIND11_MODULE(_manitour, m) {
   BindReplay(m);
   auto gtsp = m.def_submodule("gtsp", "The native GTSP solver and GTSP-LIB files.");
   BindGtsp(gtsp);
-  auto ik = m.def_submodule("ik", "Inverse kinematics of the scene's robot (fixed-base and whole-body).");
+  auto ik =
+      m.def_submodule("ik", "Inverse kinematics of the scene's robot (fixed-base and whole-body).");
   BindIk(ik);
   BindMetrics(m);
 }

@@ -17,7 +17,8 @@ inline std::string Text(const uint8_t* data, size_t size) {
 /// Writes `bytes` to a per-process scratch file named `name` and returns its path.
 inline std::filesystem::path ScratchFile(const std::string& name, const std::string& bytes) {
   const std::filesystem::path dir = std::filesystem::exists("/dev/shm") ? "/dev/shm" : "/tmp";
-  const std::filesystem::path path = dir / ("manitour_fuzz_" + std::to_string(::getpid()) + "_" + name);
+  const std::filesystem::path path =
+      dir / ("manitour_fuzz_" + std::to_string(::getpid()) + "_" + name);
   std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
   return path;
 }

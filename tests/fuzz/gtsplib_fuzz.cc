@@ -1,5 +1,5 @@
-// GTSP-LIB instances and tour files (planner/gtsp/gtsplib.h); a parsed instance is also written back
-// and read again, which must give the same sizes.
+// GTSP-LIB instances and tour files (planner/gtsp/gtsplib.h); a parsed instance is also written
+// back and read again, which must give the same sizes.
 #include <cstdlib>
 
 #include "planner/common/error.h"
@@ -16,11 +16,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     }
     manitour::gtsp::GtspLibOptions options;
     options.max_dense_vertices = 200;
-    const manitour::gtsp::Instance instance = manitour::gtsp::ParseGtspLib(text, "fuzz.gtsp", options);
+    const manitour::gtsp::Instance instance =
+        manitour::gtsp::ParseGtspLib(text, "fuzz.gtsp", options);
     if (instance.dense() && instance.num_vertices() <= 200) {
-      const manitour::gtsp::Instance again =
-          manitour::gtsp::ParseGtspLib(manitour::gtsp::FormatGtspLib(instance, "again"), "again.gtsp");
-      if (again.num_vertices() != instance.num_vertices() || again.num_clusters() != instance.num_clusters()) {
+      const manitour::gtsp::Instance again = manitour::gtsp::ParseGtspLib(
+          manitour::gtsp::FormatGtspLib(instance, "again"), "again.gtsp");
+      if (again.num_vertices() != instance.num_vertices() ||
+          again.num_clusters() != instance.num_clusters()) {
         std::abort();
       }
     }

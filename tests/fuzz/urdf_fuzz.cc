@@ -1,4 +1,5 @@
-// URDF (planner/robot/robot_model.h, through urdfdom): any text gives a RobotModel or an InputError.
+// URDF (planner/robot/robot_model.h, through urdfdom): any text gives a RobotModel or an
+// InputError.
 #include "planner/common/error.h"
 #include "planner/robot/robot_model.h"
 #include "tests/fuzz/fuzz_input.h"

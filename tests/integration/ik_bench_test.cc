@@ -11,14 +11,15 @@ namespace manitour {
 namespace {
 
 TEST(IkBenchTest, JsonHasEveryModeAndKey) {
-  const auto r = testing::RunManitour("bench ik --samples 20 --seed 3 --json", /*merge_stderr=*/false);
+  const auto r =
+      testing::RunManitour("bench ik --samples 20 --seed 3 --json", /*merge_stderr=*/false);
   ASSERT_EQ(r.status, 0) << r.output;
   const nlohmann::json j = nlohmann::json::parse(r.output);
   for (const char* mode : {"fixed_5dof", "fixed_6dof", "whole_5dof"}) {
     ASSERT_TRUE(j["modes"].contains(mode)) << mode;
     const nlohmann::json& m = j["modes"][mode];
-    for (const char* key : {"success_rate", "median_us", "p95_us", "kdl_success_rate", "kdl_median_us",
-                            "speedup_vs_kdl"}) {
+    for (const char* key : {"success_rate", "median_us", "p95_us", "kdl_success_rate",
+                            "kdl_median_us", "speedup_vs_kdl"}) {
       ASSERT_TRUE(m.contains(key)) << mode << "." << key;
       EXPECT_GE(m[key].get<double>(), 0.0);
     }

@@ -34,7 +34,8 @@ class IkCollisionTest : public ::testing::Test {
     table.X_WO.translation() = Eigen::Vector3d(0.85, 0.0, 0.35);
     spec.obstacles.push_back(table);
     scene_ = sim::Scene::Build(spec);
-    model_ = std::make_unique<robot::RobotModel>(robot::RobotModel::FromUrdfFile(ModelPath("tiago.urdf")));
+    model_ = std::make_unique<robot::RobotModel>(
+        robot::RobotModel::FromUrdfFile(ModelPath("tiago.urdf")));
     checker_ = std::make_unique<sim::MujocoCollisionChecker>(scene_, model_->joint_names());
   }
   static void TearDownTestSuite() {
@@ -46,13 +47,15 @@ class IkCollisionTest : public ::testing::Test {
   // Targets just above the table top and around the robot, approach pointing down or forward.
   static std::vector<Target> Targets(int count, uint64_t seed) {
     std::mt19937_64 rng(seed);
-    std::uniform_real_distribution<double> ux(0.45, 0.75), uy(-0.45, 0.2), uz(0.70, 0.95), coin(0, 1);
+    std::uniform_real_distribution<double> ux(0.45, 0.75), uy(-0.45, 0.2), uz(0.70, 0.95),
+        coin(0, 1);
     std::vector<Target> targets;
     for (int i = 0; i < count; ++i) {
       Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
       X.translation() << ux(rng), uy(rng), uz(rng);
       if (coin(rng) < 0.5) {
-        X.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();  // x down
+        X.linear() =
+            Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();  // x down
       }
       targets.push_back(Target::Axis(X, 0.05));
     }
@@ -96,7 +99,8 @@ TEST_F(IkCollisionTest, ASolutionInCollisionIsNeverReturned) {
     if (b.ok()) {
       ++ok_with;
       CollisionPair pair;
-      EXPECT_TRUE(checker_->IsFree(b.q, &pair)) << "target " << i << ": " << pair.body_a << " – " << pair.body_b;
+      EXPECT_TRUE(checker_->IsFree(b.q, &pair))
+          << "target " << i << ": " << pair.body_a << " – " << pair.body_b;
     }
     if (b.status == IkStatus::kInCollision) ++in_collision_status;
     if (b.ok() && a.ok() && !checker_->IsFree(a.q)) ++rescued;

@@ -1,5 +1,5 @@
-// End to end through the manitour command: plan the committed scenes, replay them in MuJoCo, and the
-// error contract on bad input. These run the real pipeline (IK, GTSP, OMPL, MuJoCo).
+// End to end through the manitour command: plan the committed scenes, replay them in MuJoCo, and
+// the error contract on bad input. These run the real pipeline (IK, GTSP, OMPL, MuJoCo).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -54,11 +54,12 @@ TEST(PipelineTest, PylonPlanReachesEveryTaskFromOneBaseStopWithAnOptimalTour) {
 
 // Motion feedback re-solves the GTSP with the planned durations of the tour's detours: on the
 // pylon (whose metric-optimal tour has RRT detours around the part) it gives faster motions.
-// The part-aware costs (planner/plan/part_aware_cost.h) see the pylon's detours before the solve, so
-// feedback has little or nothing left to correct there; it must never make the motions slower.
+// The part-aware costs (planner/plan/part_aware_cost.h) see the pylon's detours before the solve,
+// so feedback has little or nothing left to correct there; it must never make the motions slower.
 TEST(PipelineTest, MotionFeedbackNeverSlowsThePylonMotions) {
   const fs::path a = TempDir("feedback_off"), b = TempDir("feedback_on");
-  const auto off = RunManitour("plan scenes/pylon/scene.yaml --json --motion-feedback 0 --out " + a.string(), false);
+  const auto off = RunManitour(
+      "plan scenes/pylon/scene.yaml --json --motion-feedback 0 --out " + a.string(), false);
   const auto on = RunManitour("plan scenes/pylon/scene.yaml --json --out " + b.string(), false);
   ASSERT_EQ(off.status, 0) << off.output;
   ASSERT_EQ(on.status, 0) << on.output;
@@ -75,8 +76,12 @@ TEST(PipelineTest, MotionFeedbackNeverSlowsThePylonMotions) {
 
 TEST(PipelineTest, SameSeedGivesTheSamePlan) {
   const fs::path a = TempDir("seed_a"), b = TempDir("seed_b");
-  ASSERT_EQ(RunManitour("plan scenes/pylon/scene.yaml --json --seed 7 --out " + a.string(), false).status, 0);
-  ASSERT_EQ(RunManitour("plan scenes/pylon/scene.yaml --json --seed 7 --out " + b.string(), false).status, 0);
+  ASSERT_EQ(
+      RunManitour("plan scenes/pylon/scene.yaml --json --seed 7 --out " + a.string(), false).status,
+      0);
+  ASSERT_EQ(
+      RunManitour("plan scenes/pylon/scene.yaml --json --seed 7 --out " + b.string(), false).status,
+      0);
   json pa = json::parse(ReadFile(a / "plan.json")), pb = json::parse(ReadFile(b / "plan.json"));
   pa["stats"].erase("time_s");  // wall-clock timings are the only thing allowed to differ
   pb["stats"].erase("time_s");
@@ -87,7 +92,8 @@ TEST(PipelineTest, SameSeedGivesTheSamePlan) {
 
 TEST(PipelineTest, ReducedAirfoilIsPlannedAndReplayedWithoutCollisions) {
   const fs::path dir = TempDir("airfoil_small");
-  const auto r = RunManitour("plan scenes/airfoil-small/scene.yaml --json --out " + dir.string(), false);
+  const auto r =
+      RunManitour("plan scenes/airfoil-small/scene.yaml --json --out " + dir.string(), false);
   ASSERT_EQ(r.status, 0) << r.output;
   const json s = json::parse(r.output);
   EXPECT_EQ(s["tasks"], 40);
@@ -103,7 +109,8 @@ TEST(PipelineTest, ReducedAirfoilIsPlannedAndReplayedWithoutCollisions) {
 TEST(PipelineTest, ValidateMetricReplaysPairsAndWritesPlotAndCalibration) {
   const fs::path dir = TempDir("validate");
   const auto r = RunManitour(
-      "validate-metric scenes/airfoil-small/scene.yaml --pairs 8 --json --out " + dir.string(), false);
+      "validate-metric scenes/airfoil-small/scene.yaml --pairs 8 --json --out " + dir.string(),
+      false);
   ASSERT_EQ(r.status, 0) << r.output;
   const json v = json::parse(r.output);
   EXPECT_EQ(v["pairs"].get<int>() + v["skipped"].get<int>(), 8);
@@ -120,10 +127,12 @@ TEST(PipelineTest, ValidateMetricReplaysPairsAndWritesPlotAndCalibration) {
   EXPECT_GE(v["fitted"]["k_base"].get<double>(), 0.0);
   ASSERT_EQ(v["fits"].size(), 4u);
   double best_spearman = -2.0;
-  for (const json& f : v["fits"]) best_spearman = std::max(best_spearman, f["spearman"].get<double>());
+  for (const json& f : v["fits"])
+    best_spearman = std::max(best_spearman, f["spearman"].get<double>());
   EXPECT_DOUBLE_EQ(v["fitted"]["spearman"].get<double>(), best_spearman);
   EXPECT_TRUE(fs::exists(v["plot"].get<std::string>()));
-  EXPECT_NE(ReadFile(v["calibration"].get<std::string>()).find("metric: {k_config: "), std::string::npos);
+  EXPECT_NE(ReadFile(v["calibration"].get<std::string>()).find("metric: {k_config: "),
+            std::string::npos);
   fs::remove_all(dir);
 }
 

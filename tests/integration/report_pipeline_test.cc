@@ -33,10 +33,12 @@ TEST(ReportPipelineTest, PylonReportShowsEveryTaskAndTheMovingRobotInABrowser) {
   const fs::path dir = fs::temp_directory_path() / "manitour_report_pipeline";
   fs::remove_all(dir);
   fs::create_directories(dir);
-  const auto p = testing::RunManitour("plan scenes/pylon/scene.yaml --json --out " + dir.string(), false);
+  const auto p =
+      testing::RunManitour("plan scenes/pylon/scene.yaml --json --out " + dir.string(), false);
   ASSERT_EQ(p.status, 0) << p.output;
-  const auto r = testing::RunManitour("replay " + (dir / "plan.json").string() + " --json --report " +
-                                      (dir / "report").string(), false);
+  const auto r = testing::RunManitour(
+      "replay " + (dir / "plan.json").string() + " --json --report " + (dir / "report").string(),
+      false);
   ASSERT_EQ(r.status, 0) << r.output;
   const fs::path html = dir / "report" / "report.html";
   ASSERT_TRUE(fs::exists(html));
@@ -55,7 +57,8 @@ TEST(ReportPipelineTest, PylonReportShowsEveryTaskAndTheMovingRobotInABrowser) {
   const double duration = data.at("anim").at("t").back();
   EXPECT_NEAR(static_cast<double>(data.at("anim").at("t").size()), 10 * duration, 2.0);
 
-  const json b = testing::CheckInBrowser(html, fs::path(MANITOUR_SOURCE_DIR) / "renders" / "browser_test" / "pylon");
+  const json b = testing::CheckInBrowser(
+      html, fs::path(MANITOUR_SOURCE_DIR) / "renders" / "browser_test" / "pylon");
   ASSERT_FALSE(b.contains("error")) << b.dump();
   EXPECT_TRUE(b.at("console_errors").empty()) << b.at("console_errors").dump();
   ASSERT_TRUE(b.at("webgl").get<bool>());

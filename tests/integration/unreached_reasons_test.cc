@@ -1,16 +1,15 @@
-// Reasons that diagnose (issue 11), end to end through `manitour plan`: a standoff too small for the
-// closed fingers gives the part-collision cause naming the finger link and the standoff that frees
-// it, with a one-line summary and its fix on stderr; a task far above the floor gives out-of-reach
-// with the distance against the arm's reach; both round-trip through plan.json.
+// Reasons that diagnose (issue 11), end to end through `manitour plan`: a standoff too small for
+// the closed fingers gives the part-collision cause naming the finger link and the standoff that
+// frees it, with a one-line summary and its fix on stderr; a task far above the floor gives
+// out-of-reach with the distance against the arm's reach; both round-trip through plan.json.
 #include <gtest/gtest.h>
-
-#include <sstream>
 
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 
 #include "planner/common/atomic_file.h"
@@ -28,10 +27,12 @@ using testing::RunManitour;
 void WriteBoxStl(const fs::path& file, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
   std::vector<std::array<Eigen::Vector3d, 3>> tris;
   auto corner = [&](int i) {
-    return Eigen::Vector3d(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(), i & 4 ? hi.z() : lo.z());
+    return Eigen::Vector3d(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(),
+                           i & 4 ? hi.z() : lo.z());
   };
   // Faces as corner quadruples, counter-clockwise seen from outside.
-  const int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  const int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                           {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
   for (const auto& f : faces) {
     tris.push_back({corner(f[0]), corner(f[1]), corner(f[2])});
     tris.push_back({corner(f[0]), corner(f[2]), corner(f[3])});
@@ -46,7 +47,8 @@ void WriteBoxStl(const fs::path& file, const Eigen::Vector3d& lo, const Eigen::V
     float v[12];
     for (int k = 0; k < 3; ++k) v[k] = static_cast<float>(nrm[k]);
     for (int c = 0; c < 3; ++c) {
-      for (int k = 0; k < 3; ++k) v[3 + 3 * c + k] = static_cast<float>(t[static_cast<size_t>(c)][k]);
+      for (int k = 0; k < 3; ++k)
+        v[3 + 3 * c + k] = static_cast<float>(t[static_cast<size_t>(c)][k]);
     }
     out.write(reinterpret_cast<const char*>(v), sizeof v);
     const uint16_t attr = 0;
@@ -76,12 +78,13 @@ TEST(UnreachedReasonsTest, TooSmallStandoffNamesTheFingerAndFarTaskGivesTheDista
   const fs::path out = dir / "out";
   // stdout and stderr together: the JSON object is the one line that starts with '{', the rest is
   // what the command says on stderr.
-  const auto r = RunManitour("plan " + (dir / "scene.yaml").string() + " --json --no-motions --out " +
-                             out.string(), true);
+  const auto r = RunManitour(
+      "plan " + (dir / "scene.yaml").string() + " --json --no-motions --out " + out.string(), true);
   EXPECT_EQ(r.status, 1) << r.output;  // unreached tasks: planned, but not everything
   std::string json_line, err;
   std::istringstream lines(r.output);
-  for (std::string line; std::getline(lines, line);) (line.rfind('{', 0) == 0 ? json_line : err) += line + "\n";
+  for (std::string line; std::getline(lines, line);)
+    (line.rfind('{', 0) == 0 ? json_line : err) += line + "\n";
   const json s = json::parse(json_line);
   ASSERT_EQ(s["unreached_tasks"].size(), 4u) << r.output;
 

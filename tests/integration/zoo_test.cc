@@ -1,7 +1,7 @@
 // The scene zoo end to end through the manitour command: `bench zoo` plans and replays two small
-// zoo scenes (the real pipeline: IK, GTSP, OMPL, MuJoCo) and every task is either reached or given a
-// reason; the scene files it wrote parse; `scene generate` with the same family and seed writes the
-// same bytes, with another seed another scene.
+// zoo scenes (the real pipeline: IK, GTSP, OMPL, MuJoCo) and every task is either reached or given
+// a reason; the scene files it wrote parse; `scene generate` with the same family and seed writes
+// the same bytes, with another seed another scene.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -39,10 +39,10 @@ TEST(ZooTest, BenchPlansAndReplaysTwoScenesWithEveryTaskReachedOrExplained) {
   const fs::path dir = TempDir("bench");
   // --standoff is the bench's temporary override (until the robot's metadata owns the tool's
   // working point): with the library's default every task is "out of reach".
-  const auto r = RunManitour(std::string("bench zoo --families ") + kFamilies +
-                                 " --first-seed " + std::to_string(kSeed) +
-                                 " --seeds 1 --threads 2 --standoff 0.12 --json --out " + dir.string(),
-                             false);
+  const auto r = RunManitour(
+      std::string("bench zoo --families ") + kFamilies + " --first-seed " + std::to_string(kSeed) +
+          " --seeds 1 --threads 2 --standoff 0.12 --json --out " + dir.string(),
+      false);
   ASSERT_EQ(r.status, 0) << r.output;
   const json out = json::parse(r.output);
   ASSERT_EQ(out["rows"].size(), 2u);
@@ -64,8 +64,8 @@ TEST(ZooTest, BenchPlansAndReplaysTwoScenesWithEveryTaskReachedOrExplained) {
       EXPECT_GT(row["tour_cost_s"].get<double>(), 0.0);
       EXPECT_GT(row["motion_over_tour"].get<double>(), 0.0);
       EXPECT_LE(row["replay_tasks_reached"].get<int>(), reached);
-      EXPECT_TRUE(fs::exists(fs::path(row["scene_file"].get<std::string>()).parent_path() /
-                             "replay.json"));
+      EXPECT_TRUE(
+          fs::exists(fs::path(row["scene_file"].get<std::string>()).parent_path() / "replay.json"));
     }
     // The scene file the bench wrote is what a user would load.
     const scene::Scene s = scene::LoadScene(row["scene_file"].get<std::string>());
@@ -84,9 +84,15 @@ TEST(ZooTest, BenchPlansAndReplaysTwoScenesWithEveryTaskReachedOrExplained) {
   const json first = out["rows"][0];
   const std::string family = first["family"];
   ASSERT_EQ(RunManitour("scene generate " + family + " --seed " + std::to_string(kSeed) +
-                            " --urdf " + urdf.string() + " --out " + again.string(), false).status, 0);
+                            " --urdf " + urdf.string() + " --out " + again.string(),
+                        false)
+                .status,
+            0);
   ASSERT_EQ(RunManitour("scene generate " + family + " --seed " + std::to_string(kSeed + 1) +
-                            " --urdf " + urdf.string() + " --out " + other.string(), false).status, 0);
+                            " --urdf " + urdf.string() + " --out " + other.string(),
+                        false)
+                .status,
+            0);
   const fs::path written = fs::path(first["scene_file"].get<std::string>()).parent_path();
   EXPECT_EQ(Bytes(again), Bytes(written));
   EXPECT_NE(ReadFile(other / "part.stl") + ReadFile(other / "tasks.csv"),

@@ -89,7 +89,8 @@ TEST(MetricValidationTest, CalibrationThatIsAFolderOrHasABadValueIsNamed) {
   const auto dir = std::filesystem::temp_directory_path() / "manitour_calibration_bad_value";
   std::filesystem::create_directories(dir);
   WriteFileAtomic(dir / "c.yaml", std::string("metric: {k_base: fast}\n"));
-  EXPECT_NE(error_of((dir / "c.yaml").string()).find("c.yaml:1: field 'metric.k_base': expected a number, found 'fast'"),
+  EXPECT_NE(error_of((dir / "c.yaml").string())
+                .find("c.yaml:1: field 'metric.k_base': expected a number, found 'fast'"),
             std::string::npos)
       << error_of((dir / "c.yaml").string());
   std::filesystem::remove_all(dir);

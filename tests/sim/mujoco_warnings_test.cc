@@ -43,7 +43,8 @@ TEST(MujocoWarningsTest, AStepFromABadStateIsCountedAndReported) {
   ASSERT_NE(m, nullptr);
   std::unique_ptr<mjData, DataDeleter> d(mj_makeData(m.get()));
   std::vector<std::string> heard;
-  const int id = AddMujocoWarningListener([&heard](const std::string& msg) { heard.push_back(msg); });
+  const int id =
+      AddMujocoWarningListener([&heard](const std::string& msg) { heard.push_back(msg); });
   {
     testing::ExpectMujocoWarnings expected;
     d->qvel[0] = std::numeric_limits<double>::quiet_NaN();

@@ -1,6 +1,4 @@
 // The MuJoCo collision checker on the TIAGo scene.
-#include "sim/collision_checker.h"
-
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -9,6 +7,7 @@
 
 #include "planner/common/atomic_file.h"
 #include "planner/common/random.h"
+#include "sim/collision_checker.h"
 #include "tests/sim/tiago_fixture.h"
 
 namespace manitour::sim {
@@ -18,7 +17,9 @@ using testing::TiagoHome;
 using testing::TiagoModel;
 using testing::TiagoScene;
 
-bool IsArm(const std::string& body) { return body.rfind("arm_", 0) == 0 || body.rfind("gripper", 0) == 0; }
+bool IsArm(const std::string& body) {
+  return body.rfind("arm_", 0) == 0 || body.rfind("gripper", 0) == 0;
+}
 bool IsTorsoOrBase(const std::string& body) {
   return body.rfind("torso", 0) == 0 || body == "base_link";
 }
@@ -62,7 +63,8 @@ TEST(TiagoCollisionTest, PartPlacedOnTheRobotCollides) {
   const MujocoCollisionChecker dut(Scene::Build(spec), TiagoModel().joint_names());
   CollisionPair pair;
   ASSERT_FALSE(dut.IsFree(TiagoHome(), &pair));
-  EXPECT_TRUE(pair.body_a == "part" || pair.body_b == "part") << pair.body_a << " - " << pair.body_b;
+  EXPECT_TRUE(pair.body_a == "part" || pair.body_b == "part")
+      << pair.body_a << " - " << pair.body_b;
   Eigen::VectorXd away = TiagoHome();
   away[0] = -2.0;  // drive away from it
   EXPECT_TRUE(dut.IsFree(away, &pair)) << pair.body_a << " - " << pair.body_b;
@@ -78,7 +80,8 @@ TEST(TiagoCollisionTest, ConcurrentChecksAgreeWithSequentialOnes) {
   for (int k = 0; k < 400; ++k) {
     Eigen::VectorXd q = TiagoHome();
     for (int i = 3; i < model.num_q(); ++i) {
-      q[i] = model.lower_limits()[i] + unit(rng) * (model.upper_limits()[i] - model.lower_limits()[i]);
+      q[i] =
+          model.lower_limits()[i] + unit(rng) * (model.upper_limits()[i] - model.lower_limits()[i]);
     }
     qs.push_back(q);
   }

@@ -1,7 +1,5 @@
 // Vertex clustering of heavy visual meshes (sim/mesh_simplify.h) and their fast-frame copies in the
 // URDF → MJCF conversion.
-#include "sim/mesh_simplify.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,6 +8,7 @@
 #include <regex>
 
 #include "planner/common/atomic_file.h"
+#include "sim/mesh_simplify.h"
 #include "sim/mesh_stl.h"
 #include "sim/urdf_to_mjcf.h"
 #include "tests/sim/inline_robot.h"
@@ -27,14 +26,16 @@ std::string SphereObj(int rings, int segments) {
     for (int j = 0; j < segments; ++j) {
       const double phi = 2 * M_PI * j / segments;
       obj += "v " + std::to_string(std::sin(theta) * std::cos(phi)) + " " +
-             std::to_string(std::sin(theta) * std::sin(phi)) + " " + std::to_string(std::cos(theta)) + "\n";
+             std::to_string(std::sin(theta) * std::sin(phi)) + " " +
+             std::to_string(std::cos(theta)) + "\n";
     }
   }
   const auto id = [&](int i, int j) { return std::to_string(1 + i * segments + (j % segments)); };
   for (int i = 0; i < rings; ++i) {
     for (int j = 0; j < segments; ++j) {
       if (i > 0) obj += "f " + id(i, j) + " " + id(i + 1, j) + " " + id(i, j + 1) + "\n";
-      if (i < rings - 1) obj += "f " + id(i, j + 1) + " " + id(i + 1, j) + " " + id(i + 1, j + 1) + "\n";
+      if (i < rings - 1)
+        obj += "f " + id(i, j + 1) + " " + id(i + 1, j) + " " + id(i + 1, j + 1) + "\n";
     }
   }
   return obj;

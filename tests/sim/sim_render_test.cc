@@ -1,6 +1,4 @@
 // Off-screen rendering (OSMesa) and the PNG writer. The PNG is decoded by ffmpeg, not by us.
-#include "sim/renderer.h"
-
 #include <gtest/gtest.h>
 
 #include <array>
@@ -10,6 +8,7 @@
 #include "planner/common/error.h"
 #include "sim/png.h"
 #include "sim/render_robot.h"
+#include "sim/renderer.h"
 #include "tests/sim/tiago_fixture.h"
 
 namespace manitour::sim {
@@ -17,7 +16,8 @@ namespace {
 
 // Decodes a PNG with ffmpeg into RGB bytes; returns "" on failure.
 std::string DecodeWithFfmpeg(const std::string& path) {
-  const std::string cmd = "ffmpeg -v error -i '" + path + "' -f rawvideo -pix_fmt rgb24 - 2>/dev/null";
+  const std::string cmd =
+      "ffmpeg -v error -i '" + path + "' -f rawvideo -pix_fmt rgb24 - 2>/dev/null";
   FILE* pipe = ::popen(cmd.c_str(), "r");
   if (!pipe) return "";
   std::string out;

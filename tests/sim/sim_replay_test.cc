@@ -1,11 +1,10 @@
 // Replay of synthetic legs on the TIAGo in MuJoCo physics.
-#include "sim/replay.h"
-
 #include <gtest/gtest.h>
 
 #include "planner/common/error.h"
 #include "planner/robot/kinematics.h"
 #include "sim/collision_checker.h"
+#include "sim/replay.h"
 #include "tests/sim/tiago_fixture.h"
 
 namespace manitour::sim {
@@ -46,7 +45,8 @@ TEST(ReplayTest, ArmAndBaseLegsReachTheirGoalsWithoutCollisions) {
   ASSERT_EQ(r.legs.size(), legs.size());
   EXPECT_EQ(r.collisions, 0);
   for (const auto& leg : r.legs) {
-    for (const auto& c : leg.contacts) ADD_FAILURE() << c.body_a << " - " << c.body_b << " at " << c.t_s;
+    for (const auto& c : leg.contacts)
+      ADD_FAILURE() << c.body_a << " - " << c.body_b << " at " << c.t_s;
     EXPECT_TRUE(leg.settled) << ToString(leg.kind);
     // Measured time: the reference plus a short settling, never shorter than the reference.
     EXPECT_GE(leg.measured_s, leg.predicted_s - 1e-9);
@@ -61,7 +61,8 @@ TEST(ReplayTest, ArmAndBaseLegsReachTheirGoalsWithoutCollisions) {
 TEST(ReplayTest, CollidingMotionIsDetectedAndNamesTheBodies) {
   const Replayer dut(TiagoScene(), TiagoModel().joint_names());
   Eigen::VectorXd into_torso = TiagoHome();
-  into_torso[4] = 1.5;  // the home pose with arm_1 swung by 1.3 rad: the wrist goes through the torso
+  into_torso[4] =
+      1.5;  // the home pose with arm_1 swung by 1.3 rad: the wrist goes through the torso
   // The checker agrees that the goal is in collision.
   ASSERT_FALSE(MujocoCollisionChecker(TiagoScene(), TiagoModel().joint_names()).IsFree(into_torso));
   const std::vector<Leg> legs = {

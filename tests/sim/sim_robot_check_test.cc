@@ -1,7 +1,5 @@
 // manitour robot check as a library call (sim/robot_check.h), on the TIAGo and on the vendor-like
 // fixture of tests/data/vendor_robot/.
-#include "sim/robot_check.h"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,6 +8,7 @@
 #include "planner/common/atomic_file.h"
 #include "planner/common/error.h"
 #include "planner/robot/model_info.h"
+#include "sim/robot_check.h"
 
 namespace manitour::sim {
 namespace {
@@ -17,7 +16,8 @@ namespace {
 namespace fs = std::filesystem;
 const fs::path kSource(MANITOUR_SOURCE_DIR);
 const std::string kTiago = (kSource / "models" / "tiago" / "tiago.urdf").string();
-const std::string kVendor = (kSource / "tests" / "data" / "vendor_robot" / "vendor_arm.urdf").string();
+const std::string kVendor =
+    (kSource / "tests" / "data" / "vendor_robot" / "vendor_arm.urdf").string();
 
 const CheckedJoint* Find(const std::vector<CheckedJoint>& joints, const std::string& name) {
   for (const auto& j : joints) {

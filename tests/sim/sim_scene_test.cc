@@ -1,6 +1,4 @@
 // The MuJoCo scene: URDF → MJCF conversion of the TIAGo, composition, and planner FK = MuJoCo FK.
-#include "sim/scene.h"
-
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -10,6 +8,7 @@
 #include "planner/common/error.h"
 #include "planner/common/random.h"
 #include "planner/robot/kinematics.h"
+#include "sim/scene.h"
 #include "tests/sim/tiago_fixture.h"
 
 namespace manitour::sim {

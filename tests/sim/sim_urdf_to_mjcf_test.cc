@@ -1,6 +1,4 @@
 // URDF → MJCF conversion on small inline robots: structure, errors, disabled pairs, meshes.
-#include "sim/urdf_to_mjcf.h"
-
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -9,6 +7,7 @@
 #include "planner/common/atomic_file.h"
 #include "planner/common/error.h"
 #include "sim/collision_checker.h"
+#include "sim/urdf_to_mjcf.h"
 #include "tests/sim/inline_robot.h"
 
 namespace manitour::sim {
@@ -31,8 +30,8 @@ TEST(UrdfToMjcfTest, EveryLinkIsABodyAndEveryJointHasAPositionServo) {
   for (const char* link : {"base_footprint", "body", "wheel", "upper", "fore", "tip", "tool_tip"}) {
     EXPECT_GE(IdOf(*m, mjOBJ_BODY, link), 0) << link;
   }
-  EXPECT_EQ(robot.joint_names,
-            (std::vector<std::string>{"base_x", "base_y", "base_yaw", "upper_joint", "fore_joint"}));
+  EXPECT_EQ(robot.joint_names, (std::vector<std::string>{"base_x", "base_y", "base_yaw",
+                                                         "upper_joint", "fore_joint"}));
   ASSERT_EQ(m->nu, 5);
   const int upper = IdOf(*m, mjOBJ_JOINT, "upper_joint");
   EXPECT_TRUE(m->jnt_limited[upper]);
@@ -44,7 +43,7 @@ TEST(UrdfToMjcfTest, EveryLinkIsABodyAndEveryJointHasAPositionServo) {
   const double kp = m->actuator_gainprm[a * mjNGAIN];
   const double damping = m->dof_damping[m->jnt_dofadr[upper]];
   EXPECT_NEAR(kp / damping, 2 * M_PI * 6.0 / 2.0, 1e-9);  // ω / (2ζ)
-  EXPECT_EQ(m->actuator_forcerange[2 * a + 1], 10.0);  // URDF effort
+  EXPECT_EQ(m->actuator_forcerange[2 * a + 1], 10.0);     // URDF effort
 }
 
 TEST(UrdfToMjcfTest, WheelRestsOnTheFloorAndTheSphereDoesNot) {
@@ -59,8 +58,11 @@ TEST(UrdfToMjcfTest, NotUrdfIsAnErrorNamingTheSource) {
 
 TEST(UrdfToMjcfTest, RevoluteJointWithoutLimitsIsAnErrorNamingTheJoint) {
   std::string urdf = kInlineUrdf;
-  urdf = std::regex_replace(urdf, std::regex(R"(<limit lower="-2" upper="2" effort="10" velocity="1"/></joint>\n  <joint name="tip_joint")"),
-                            "</joint>\n  <joint name=\"tip_joint\"");
+  urdf = std::regex_replace(
+      urdf,
+      std::regex(
+          R"(<limit lower="-2" upper="2" effort="10" velocity="1"/></joint>\n  <joint name="tip_joint")"),
+      "</joint>\n  <joint name=\"tip_joint\"");
   const std::string error = ErrorOf(urdf);
   // urdfdom itself may reject it; either way the message says what is wrong.
   EXPECT_TRUE(std::regex_search(error, std::regex("limit|fore_joint"))) << error;
@@ -75,7 +77,8 @@ TEST(UrdfToMjcfTest, DisabledPairWithUnknownLinkIsAnError) {
 }
 
 TEST(UrdfToMjcfTest, ReservedBaseJointNameIsAnError) {
-  std::string urdf = std::regex_replace(std::string(kInlineUrdf), std::regex("upper_joint"), "base_x");
+  std::string urdf =
+      std::regex_replace(std::string(kInlineUrdf), std::regex("upper_joint"), "base_x");
   EXPECT_NE(ErrorOf(urdf).find("'base_x' is reserved"), std::string::npos) << ErrorOf(urdf);
 }
 
@@ -92,7 +95,8 @@ TEST(UrdfToMjcfTest, MeshGeometryIsConvertedToBinaryStl) {
                   "vertex 0.1 0 0\nvertex 0 0.1 0\nvertex 0 0 0.1\nendloop\nendfacet\n"
                   "endsolid t\n");
   std::string urdf = std::regex_replace(
-      std::string(kInlineUrdf), std::regex(R"(<geometry><cylinder radius="0.02" length="0.2"/></geometry>)"),
+      std::string(kInlineUrdf),
+      std::regex(R"(<geometry><cylinder radius="0.02" length="0.2"/></geometry>)"),
       R"(<geometry><mesh filename="tetra.stl" scale="2 2 2"/></geometry>)");
   WriteFileAtomic(path, urdf);
   const RobotMjcf robot = ConvertUrdfFile(path);
@@ -127,10 +131,12 @@ TEST(InlineCollisionTest, SelfCollisionIsReportedUnlessThePairIsDisabled) {
   MujocoCollisionChecker checked(Scene::Build(InlineSpec("self_checked")), kInlineJoints);
   CollisionPair pair;
   EXPECT_FALSE(checked.IsFree(q0, &pair));
-  EXPECT_EQ(std::minmax(pair.body_a, pair.body_b), std::minmax(std::string("body"), std::string("tip")));
+  EXPECT_EQ(std::minmax(pair.body_a, pair.body_b),
+            std::minmax(std::string("body"), std::string("tip")));
   EXPECT_TRUE(checked.IsFree(q_free));
-  MujocoCollisionChecker disabled(Scene::Build(InlineSpec("self_disabled", "disabled_collisions:\n  - [tip, body]\n")),
-                                  kInlineJoints);
+  MujocoCollisionChecker disabled(
+      Scene::Build(InlineSpec("self_disabled", "disabled_collisions:\n  - [tip, body]\n")),
+      kInlineJoints);
   EXPECT_TRUE(disabled.IsFree(q0));
 }
 

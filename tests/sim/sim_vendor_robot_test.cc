@@ -1,5 +1,5 @@
-// A vendor-like robot description (tests/data/vendor_robot/): package:// meshes in COLLADA through a
-// package path, invalid inertias repaired with one warning or refused with one error.
+// A vendor-like robot description (tests/data/vendor_robot/): package:// meshes in COLLADA through
+// a package path, invalid inertias repaired with one warning or refused with one error.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -32,7 +32,8 @@ TEST(VendorRobotTest, InvalidInertiasAreRepairedWithOneWarningNamingEveryLinkAnd
   ASSERT_EQ(robot.warnings.size(), 1u);
   const std::string& w = robot.warnings[0];
   EXPECT_NE(w.find("invalid inertia on 4 links"), std::string::npos) << w;
-  for (const std::string& link : kInvalidLinks) EXPECT_NE(w.find(link + ": "), std::string::npos) << w;
+  for (const std::string& link : kInvalidLinks)
+    EXPECT_NE(w.find(link + ": "), std::string::npos) << w;
   EXPECT_EQ(w.find("base_link"), std::string::npos) << w;  // valid links are not named
   EXPECT_EQ(robot.repaired_inertia_links, kInvalidLinks);
   const ModelPtr m = CompileMjcf(StandaloneRobotMjcf(robot), kUrdf);
@@ -48,8 +49,9 @@ TEST(VendorRobotTest, InvalidInertiasAreRepairedWithOneWarningNamingEveryLinkAnd
   // The valid link keeps its numbers.
   const int base = IdOf(*m, mjOBJ_BODY, "base_link");
   EXPECT_NEAR(m->body_mass[base], 20.0, 1e-12);
-  EXPECT_NEAR(m->body_inertia[3 * base] + m->body_inertia[3 * base + 1] + m->body_inertia[3 * base + 2],
-              1.2, 1e-12);
+  EXPECT_NEAR(
+      m->body_inertia[3 * base] + m->body_inertia[3 * base + 1] + m->body_inertia[3 * base + 2],
+      1.2, 1e-12);
   // The COLLADA meshes are there: the base box is 0.5 × 0.4 × 0.25 m.
   const int geom = IdOf(*m, mjOBJ_GEOM, "base_link_collision_0");
   ASSERT_GE(geom, 0);
@@ -70,7 +72,8 @@ TEST(VendorRobotTest, ErrorModeNamesEveryInvalidLinkInOneError) {
   } catch (const InputError& e) {
     const std::string m = e.what();
     EXPECT_EQ(m.rfind(kUrdf + ": invalid inertia on 4 links (", 0), 0u) << m;
-    for (const std::string& link : kInvalidLinks) EXPECT_NE(m.find(link + ": "), std::string::npos) << m;
+    for (const std::string& link : kInvalidLinks)
+      EXPECT_NE(m.find(link + ": "), std::string::npos) << m;
     EXPECT_NE(m.find("violate A + B >= C"), std::string::npos) << m;
   }
 }
@@ -94,7 +97,10 @@ TEST(VendorRobotTest, RosPackagePathFindsTheMeshes) {
   UrdfConversionOptions o;
   o.print_warnings = false;
   EXPECT_NO_THROW(ConvertUrdfFile(kUrdf, o));
-  if (saved) setenv("ROS_PACKAGE_PATH", restore.c_str(), 1); else unsetenv("ROS_PACKAGE_PATH");
+  if (saved)
+    setenv("ROS_PACKAGE_PATH", restore.c_str(), 1);
+  else
+    unsetenv("ROS_PACKAGE_PATH");
 }
 
 TEST(VendorRobotTest, WithoutAPackagePathTheErrorNamesThePackageAndThePlacesLooked) {
@@ -106,9 +112,12 @@ TEST(VendorRobotTest, WithoutAPackagePathTheErrorNamesThePackageAndThePlacesLook
   } catch (const InputError& e) {
     const std::string m = e.what();
     EXPECT_NE(m.find("package://vendor_arm_description/meshes/base.dae not found: package "
-                     "'vendor_arm_description'"), std::string::npos) << m;
+                     "'vendor_arm_description'"),
+              std::string::npos)
+        << m;
     EXPECT_NE(m.find((kFixture / "vendor_arm_description" / "meshes" / "base.dae").string()),
-              std::string::npos) << m;
+              std::string::npos)
+        << m;
   }
 }
 

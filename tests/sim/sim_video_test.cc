@@ -1,6 +1,4 @@
 // Video of a replay: the MP4 decodes (ffprobe) with the expected number of frames; key frames.
-#include "sim/video.h"
-
 #include <gtest/gtest.h>
 
 #include <array>
@@ -10,6 +8,7 @@
 
 #include "planner/common/error.h"
 #include "sim/replay.h"
+#include "sim/video.h"
 #include "tests/sim/tiago_fixture.h"
 
 namespace manitour::sim {

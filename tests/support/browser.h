@@ -17,7 +17,8 @@ inline std::string ChromiumPath() {
 }
 
 /// Screenshots go to `out_dir`; `flag` is "" or "--no-webgl".
-inline nlohmann::json CheckInBrowser(const std::filesystem::path& html, const std::filesystem::path& out_dir,
+inline nlohmann::json CheckInBrowser(const std::filesystem::path& html,
+                                     const std::filesystem::path& out_dir,
                                      const std::string& flag = "") {
   const std::string cmd = "node '" + std::string(MANITOUR_SOURCE_DIR) +
                           "/tests/planner/report/browser_check.js' '" + ChromiumPath() + "' '" +

@@ -1,9 +1,10 @@
 #pragma once
 // Test support: runs the built `manitour` command and captures its output and exit status.
+#include <sys/wait.h>
+
 #include <array>
 #include <cstdio>
 #include <string>
-#include <sys/wait.h>
 
 namespace manitour::testing {
 
@@ -12,7 +13,8 @@ struct CommandResult {
   std::string output;  ///< stdout (and stderr when merged)
 };
 
-/// Runs `build/manitour ARGS`. With `merge_stderr`, stderr is captured too; otherwise it is dropped.
+/// Runs `build/manitour ARGS`. With `merge_stderr`, stderr is captured too; otherwise it is
+/// dropped.
 inline CommandResult RunManitour(const std::string& args, bool merge_stderr = true) {
   const std::string cmd = std::string(MANITOUR_BINARY_DIR) + "/manitour " + args +
                           (merge_stderr ? " 2>&1" : " 2>/dev/null");

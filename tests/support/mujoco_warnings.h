@@ -15,9 +15,10 @@ inline std::atomic<bool>& MujocoWarningsExpected() {
   return expected;
 }
 
-inline const int kFailOnMujocoWarning = sim::AddMujocoWarningListener([](const std::string& message) {
-  if (!MujocoWarningsExpected()) ADD_FAILURE() << "MuJoCo warning: " << message;
-});
+inline const int kFailOnMujocoWarning =
+    sim::AddMujocoWarningListener([](const std::string& message) {
+      if (!MujocoWarningsExpected()) ADD_FAILURE() << "MuJoCo warning: " << message;
+    });
 
 /// Within its scope, MuJoCo warnings do not fail the test.
 class ExpectMujocoWarnings {

@@ -1,16 +1,15 @@
 #pragma once
 // Test support: a collision world for configurations [x, y, yaw, j1, j2] without a robot model.
-#include <cmath>
-
 #include <Eigen/Core>
+#include <cmath>
 
 #include "planner/common/collision_checker.h"
 
 namespace manitour::testing {
 
-// The point (j1, j2) must stay out of the square |j1| < 0.5, |j2| < 0.5 (enlarged by the margin), so an
-// arm move whose straight line crosses it needs a detour. The base coordinates are free everywhere
-// except in the band 2 < x < 3, |y| < 1, which blocks straight base drives along y = 0.
+// The point (j1, j2) must stay out of the square |j1| < 0.5, |j2| < 0.5 (enlarged by the margin),
+// so an arm move whose straight line crosses it needs a detour. The base coordinates are free
+// everywhere except in the band 2 < x < 3, |y| < 1, which blocks straight base drives along y = 0.
 class PlanarWorld : public CollisionChecker {
  public:
   bool IsFree(const Eigen::Ref<const Eigen::VectorXd>& q, CollisionPair* pair) const override {

@@ -1,7 +1,7 @@
 // Smoke tests of the manitour command line: help, unknown commands, exit statuses.
-#include <gtest/gtest.h>
-
 #include "tests/support/cli.h"
+
+#include <gtest/gtest.h>
 
 namespace manitour {
 namespace {

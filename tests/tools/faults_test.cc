@@ -1,6 +1,7 @@
-// The failures users meet outside their inputs: a full disk (a file-size limit stands in for it), an
-// output folder that cannot be created, ffmpeg missing from PATH. Each is one clean error line with
-// exit status 2 and leaves no half-written output; the plan stays written when only the video fails.
+// The failures users meet outside their inputs: a full disk (a file-size limit stands in for it),
+// an output folder that cannot be created, ffmpeg missing from PATH. Each is one clean error line
+// with exit status 2 and leaves no half-written output; the plan stays written when only the video
+// fails.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -32,8 +33,10 @@ testing::CommandResult Shell(const std::string& script) {
 }
 
 fs::path TempDir() {
-  const fs::path dir = fs::temp_directory_path() /
-                       ("manitour_faults_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+  const fs::path dir =
+      fs::temp_directory_path() /
+      ("manitour_faults_" +
+       std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -50,9 +53,11 @@ TEST(FaultsTest, FullDiskWhileWritingThePlanIsACleanErrorAndLeavesNoPlan) {
   const fs::path dir = TempDir();
   // 2 blocks of 512 bytes: plan.json (tens of KB) cannot be written; SIGXFSZ ignored so that the
   // write fails with EFBIG as it would with ENOSPC.
-  const auto r = Shell("trap \"\" XFSZ; ulimit -f 2; " + kBinary + " plan " + kPylon + " --out " + dir.string());
+  const auto r = Shell("trap \"\" XFSZ; ulimit -f 2; " + kBinary + " plan " + kPylon + " --out " +
+                       dir.string());
   EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_TRUE(Matches(r.output, "manitour: error: .*plan\\.json: write failed: File too large")) << r.output;
+  EXPECT_TRUE(Matches(r.output, "manitour: error: .*plan\\.json: write failed: File too large"))
+      << r.output;
   EXPECT_FALSE(fs::exists(dir / "plan.json"));
   ExpectNoTemporaries(dir);
   fs::remove_all(dir);
@@ -61,7 +66,8 @@ TEST(FaultsTest, FullDiskWhileWritingThePlanIsACleanErrorAndLeavesNoPlan) {
 TEST(FaultsTest, OutputFolderThatCannotBeCreatedIsNamed) {
   const auto r = testing::RunManitour("plan " + kPylon + " --out /proc/manitour_cannot_be_here");
   EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_TRUE(Matches(r.output, "manitour: error: /proc/manitour_cannot_be_here.*cannot")) << r.output;
+  EXPECT_TRUE(Matches(r.output, "manitour: error: /proc/manitour_cannot_be_here.*cannot"))
+      << r.output;
 }
 
 TEST(FaultsTest, MissingFfmpegIsACleanErrorAndThePlanStays) {
@@ -71,7 +77,9 @@ TEST(FaultsTest, MissingFfmpegIsACleanErrorAndThePlanStays) {
   const auto r = Shell("PATH=/nonexistent " + kBinary + " replay " + (dir / "plan.json").string() +
                        " --video " + (dir / "v.mp4").string());
   EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_TRUE(Matches(r.output, "manitour: error: .*v\\.mp4: cannot write the video: ffmpeg is not on PATH")) << r.output;
+  EXPECT_TRUE(Matches(r.output,
+                      "manitour: error: .*v\\.mp4: cannot write the video: ffmpeg is not on PATH"))
+      << r.output;
   EXPECT_TRUE(fs::exists(dir / "plan.json"));
   EXPECT_FALSE(fs::exists(dir / "v.mp4"));
   ExpectNoTemporaries(dir);

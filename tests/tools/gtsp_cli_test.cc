@@ -14,8 +14,7 @@ namespace {
 using testing::RunManitour;
 
 std::string Instance(const std::string& name) {
-  return std::string(MANITOUR_SOURCE_DIR) + "/tests/data/gtsplib/" + name +
-         ".gtsp";
+  return std::string(MANITOUR_SOURCE_DIR) + "/tests/data/gtsplib/" + name + ".gtsp";
 }
 
 TEST(GtspCliTest, SolvePrintsTheJsonContract) {

@@ -1,13 +1,13 @@
 // Ctrl-C on `manitour plan`: the command stops early, exits 130 and says whether it wrote the best
 // plan so far (then a complete, readable plan.json) or nothing (then no plan.json at all).
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <regex>
 #include <string>
-#include <sys/wait.h>
 
 #include "planner/plan/plan_io.h"
 
@@ -38,8 +38,10 @@ void InterruptAfter(double seconds, const std::string& name) {
   SCOPED_TRACE(out);
   EXPECT_NE(out.find("exit=130"), std::string::npos);
   std::smatch m;
-  const bool wrote = std::regex_search(out, m, std::regex("interrupted during [a-z ]+: wrote the best plan so far"));
-  const bool nothing = std::regex_search(out, m, std::regex("interrupted during [a-z ]+: no tour yet, nothing written"));
+  const bool wrote = std::regex_search(
+      out, m, std::regex("interrupted during [a-z ]+: wrote the best plan so far"));
+  const bool nothing = std::regex_search(
+      out, m, std::regex("interrupted during [a-z ]+: no tour yet, nothing written"));
   EXPECT_NE(wrote, nothing) << "exactly one of the two outcomes must be reported";
   EXPECT_EQ(fs::exists(dir / "plan.json"), wrote);
   if (wrote) {
@@ -55,9 +57,13 @@ void InterruptAfter(double seconds, const std::string& name) {
   }
 }
 
-TEST(InterruptTest, EarlyInterruptWritesNothingOrAWholePlanAndSaysWhich) { InterruptAfter(0.8, "early"); }
+TEST(InterruptTest, EarlyInterruptWritesNothingOrAWholePlanAndSaysWhich) {
+  InterruptAfter(0.8, "early");
+}
 
-TEST(InterruptTest, LateInterruptWritesNothingOrAWholePlanAndSaysWhich) { InterruptAfter(3.0, "late"); }
+TEST(InterruptTest, LateInterruptWritesNothingOrAWholePlanAndSaysWhich) {
+  InterruptAfter(3.0, "late");
+}
 
 }  // namespace
 }  // namespace manitour

@@ -1,6 +1,7 @@
 // `manitour replay PLAN --out OUT`: OUT is a folder (created when missing) unless it names a .json
 // file.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 
@@ -15,12 +16,12 @@ using testing::RunManitour;
 class ReplayOutTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = fs::temp_directory_path() / "manitour_replay_out";
+    // One folder per process: ctest runs each test of the suite as its own process, in parallel.
+    dir_ = fs::temp_directory_path() / ("manitour_replay_out_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
-    const auto r = RunManitour("plan scenes/pylon/scene.yaml --json --motion-feedback 0 --out " +
-                                   dir_.string(),
-                               false);
+    const auto r = RunManitour(
+        "plan scenes/pylon/scene.yaml --json --motion-feedback 0 --out " + dir_.string(), false);
     ASSERT_EQ(r.status, 0) << r.output;
   }
   static void TearDownTestSuite() { fs::remove_all(dir_); }
@@ -31,8 +32,8 @@ fs::path ReplayOutTest::dir_;
 TEST_F(ReplayOutTest, AFolderThatDoesNotExistYetIsCreatedAndHoldsReplayJson) {
   const fs::path out = dir_ / "new" / "replay_folder";
   ASSERT_FALSE(fs::exists(out));
-  const auto r = RunManitour("replay " + (dir_ / "plan.json").string() + " --json --out " + out.string(),
-                             false);
+  const auto r = RunManitour(
+      "replay " + (dir_ / "plan.json").string() + " --json --out " + out.string(), false);
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_TRUE(fs::is_directory(out));
   EXPECT_TRUE(fs::is_regular_file(out / "replay.json"));
@@ -40,8 +41,8 @@ TEST_F(ReplayOutTest, AFolderThatDoesNotExistYetIsCreatedAndHoldsReplayJson) {
 
 TEST_F(ReplayOutTest, ANameEndingInJsonIsAFile) {
   const fs::path out = dir_ / "sub" / "mine.json";
-  const auto r = RunManitour("replay " + (dir_ / "plan.json").string() + " --json --out " + out.string(),
-                             false);
+  const auto r = RunManitour(
+      "replay " + (dir_ / "plan.json").string() + " --json --out " + out.string(), false);
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_TRUE(fs::is_regular_file(out));
 }

@@ -21,7 +21,8 @@ class ReadFileTest : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("manitour_read_file_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("manitour_read_file_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -50,8 +51,10 @@ TEST_F(ReadFileTest, FolderIsNamedAsAFolder) {
 TEST_F(ReadFileTest, SymlinkLoopAndMissingFileSayWhy) {
   fs::create_symlink(dir_ / "b", dir_ / "a");
   fs::create_symlink(dir_ / "a", dir_ / "b");
-  ExpectInputError([&] { ReadFile(dir_ / "a"); }, "/a: cannot open file: Too many levels of symbolic links$");
-  ExpectInputError([&] { ReadFile(dir_ / "missing"); }, "/missing: cannot open file: No such file or directory$");
+  ExpectInputError([&] { ReadFile(dir_ / "a"); },
+                   "/a: cannot open file: Too many levels of symbolic links$");
+  ExpectInputError([&] { ReadFile(dir_ / "missing"); },
+                   "/missing: cannot open file: No such file or directory$");
 }
 
 TEST_F(ReadFileTest, FileAboveTheSizeLimitIsRefusedNamingHowToRaiseIt) {
@@ -59,7 +62,9 @@ TEST_F(ReadFileTest, FileAboveTheSizeLimitIsRefusedNamingHowToRaiseIt) {
   std::ofstream(big) << std::string(3 << 20, 'x');
   ::setenv("MANITOUR_MAX_INPUT_MB", "2", 1);
   EXPECT_EQ(MaxInputBytes(), size_t{2} << 20);
-  ExpectInputError([&] { ReadFile(big); }, "big\\.txt: is 3 MiB, larger than the 2 MiB an input file may have \\(set MANITOUR_MAX_INPUT_MB");
+  ExpectInputError([&] { ReadFile(big); },
+                   "big\\.txt: is 3 MiB, larger than the 2 MiB an input file may have \\(set "
+                   "MANITOUR_MAX_INPUT_MB");
   ::setenv("MANITOUR_MAX_INPUT_MB", "4", 1);
   EXPECT_EQ(ReadFile(big).size(), size_t{3} << 20);
   ::setenv("MANITOUR_MAX_INPUT_MB", "nonsense", 1);

@@ -133,16 +133,21 @@ TEST(GtspLibTest, CoordinatesBeyondIntegerDistancesAreRefused) {
 
 TEST(GtspLibTest, CountsBeyondTheFileSizeAreRefusedBeforeAllocating) {
   // A 28 KB file declaring 20,000 vertices would allocate a 3.2 GB matrix before failing.
-  std::string big = "NAME : big\nTYPE : GTSP\nDIMENSION : 20000\nGTSP_SETS : 2\nEDGE_WEIGHT_TYPE : EXPLICIT\n"
-                    "EDGE_WEIGHT_FORMAT : FULL_MATRIX\nEDGE_WEIGHT_SECTION\n";
+  std::string big =
+      "NAME : big\nTYPE : GTSP\nDIMENSION : 20000\nGTSP_SETS : 2\nEDGE_WEIGHT_TYPE : EXPLICIT\n"
+      "EDGE_WEIGHT_FORMAT : FULL_MATRIX\nEDGE_WEIGHT_SECTION\n";
   for (int i = 0; i < 14000; ++i) big += "1 ";
-  EXPECT_TRUE(StartsWith(ErrorOf(big), "bad.gtsp:3: DIMENSION 20000 is more vertices than the file's"));
-  EXPECT_TRUE(StartsWith(ErrorOf("NAME : x\nGTSP_SETS : 100000\n"), "bad.gtsp:2: GTSP_SETS 100000 is more sets"));
+  EXPECT_TRUE(
+      StartsWith(ErrorOf(big), "bad.gtsp:3: DIMENSION 20000 is more vertices than the file's"));
+  EXPECT_TRUE(StartsWith(ErrorOf("NAME : x\nGTSP_SETS : 100000\n"),
+                         "bad.gtsp:2: GTSP_SETS 100000 is more sets"));
   // DIMENSION fits the file but the matrix does not: refused at the section, before its n² doubles.
-  std::string matrix = "NAME : m\nTYPE : TSP\nDIMENSION : 3000\nEDGE_WEIGHT_TYPE : EXPLICIT\n"
-                       "EDGE_WEIGHT_FORMAT : FULL_MATRIX\nEDGE_WEIGHT_SECTION\n";
+  std::string matrix =
+      "NAME : m\nTYPE : TSP\nDIMENSION : 3000\nEDGE_WEIGHT_TYPE : EXPLICIT\n"
+      "EDGE_WEIGHT_FORMAT : FULL_MATRIX\nEDGE_WEIGHT_SECTION\n";
   for (int i = 0; i < 6000; ++i) matrix += "1 ";
-  EXPECT_TRUE(StartsWith(ErrorOf(matrix), "bad.gtsp:6: EDGE_WEIGHT_SECTION of DIMENSION 3000 needs 9000000 weights"))
+  EXPECT_TRUE(StartsWith(ErrorOf(matrix),
+                         "bad.gtsp:6: EDGE_WEIGHT_SECTION of DIMENSION 3000 needs 9000000 weights"))
       << ErrorOf(matrix);
 }
 

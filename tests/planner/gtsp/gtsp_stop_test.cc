@@ -110,8 +110,7 @@ TEST(GtspStopTest, ExactSolverReturnsInterruptedWithoutATour) {
   EXPECT_FALSE(dut.optimal());
   EXPECT_TRUE(dut.tour.empty());
   flag = false;
-  EXPECT_TRUE(SolveExact(testing::RandomInstance(20, 8, true, 2), {},
-                         StopCondition::OnFlag(&flag))
+  EXPECT_TRUE(SolveExact(testing::RandomInstance(20, 8, true, 2), {}, StopCondition::OnFlag(&flag))
                   .optimal());
 }
 

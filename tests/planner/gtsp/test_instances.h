@@ -35,14 +35,12 @@ inline Instance RandomInstance(int n, int m, bool symmetric, uint64_t seed) {
 /// Path of a GTSP-LIB file among the test data (tests/data/gtsplib: the few files the tests read,
 /// copied from GTSP-LIB with their rows of its optimum table).
 inline std::string GtspLibPath(const std::string& name) {
-  return std::string(MANITOUR_SOURCE_DIR) + "/tests/data/gtsplib/" + name +
-         ".gtsp";
+  return std::string(MANITOUR_SOURCE_DIR) + "/tests/data/gtsplib/" + name + ".gtsp";
 }
 
 /// The `value` column of tests/data/gtsplib/optimum_table.csv for `name` (-1 if absent).
 inline double TableOptimum(const std::string& name) {
-  std::ifstream in(std::string(MANITOUR_SOURCE_DIR) +
-                   "/tests/data/gtsplib/optimum_table.csv");
+  std::ifstream in(std::string(MANITOUR_SOURCE_DIR) + "/tests/data/gtsplib/optimum_table.csv");
   std::string line;
   std::getline(in, line);  // header: instance,n_vertices,m_clusters,symmetric,file_TYPE,...,value
   while (std::getline(in, line)) {

@@ -1,19 +1,19 @@
-#include "planner/ik/solver.h"
-
 #include <gtest/gtest.h>
+#include <regex.h>
 
 #include <cmath>
 #include <random>
-#include <regex.h>
 #include <string>
 
 #include "planner/common/error.h"
+#include "planner/ik/solver.h"
 #include "planner/robot/kinematics.h"
 
 namespace manitour::ik {
 namespace {
 
-// POSIX extended regex search (std::regex trips GCC 12's -Wmaybe-uninitialized under the sanitizers).
+// POSIX extended regex search (std::regex trips GCC 12's -Wmaybe-uninitialized under the
+// sanitizers).
 bool Matches(const std::string& text, const char* pattern) {
   regex_t re;
   if (regcomp(&re, pattern, REG_EXTENDED | REG_NOSUB) != 0) return false;
@@ -26,17 +26,20 @@ using robot::RobotModel;
 
 const std::string kTiagoUrdf = std::string(MANITOUR_SOURCE_DIR) + "/models/tiago/tiago.urdf";
 
-Eigen::VectorXd RandomArm(const RobotModel& model, const Eigen::Vector3d& base, std::mt19937_64& rng) {
+Eigen::VectorXd RandomArm(const RobotModel& model, const Eigen::Vector3d& base,
+                          std::mt19937_64& rng) {
   Eigen::VectorXd q(model.num_q());
   q.head(model.num_base_joints()) = base.head(model.num_base_joints());
   for (int i = model.num_base_joints(); i < model.num_q(); ++i) {
-    q[i] = std::uniform_real_distribution<double>(model.joints()[i].lower, model.joints()[i].upper)(rng);
+    q[i] = std::uniform_real_distribution<double>(model.joints()[i].lower,
+                                                  model.joints()[i].upper)(rng);
   }
   return q;
 }
 
 // A target reached exactly by configuration q, with the standoff applied along the approach.
-Target TargetOf(const RobotModel& model, const Eigen::VectorXd& q, TargetKind kind, double standoff) {
+Target TargetOf(const RobotModel& model, const Eigen::VectorXd& q, TargetKind kind,
+                double standoff) {
   robot::KinematicsData data(model);
   Eigen::Isometry3d X = robot::ToolPose(model, q, &data);
   X.translation() += standoff * X.linear().col(0);
@@ -79,15 +82,18 @@ TEST_F(TiagoIkTest, FixedBaseRoundTripOnRandomReachableTargets) {
 TEST_F(TiagoIkTest, AxisTargetLeavesRollFreeButAlignsTheApproach) {
   Solver dut(model_);
   std::mt19937_64 gen(3), rng(4);
-  const Target target = TargetOf(model_, RandomArm(model_, Eigen::Vector3d::Zero(), gen), TargetKind::kAxis, 0.1);
+  const Target target =
+      TargetOf(model_, RandomArm(model_, Eigen::Vector3d::Zero(), gen), TargetKind::kAxis, 0.1);
   const IkResult r = dut.SolveFixedBase(Eigen::Vector3d::Zero(), target, rng);
   ASSERT_TRUE(r.ok());
   robot::KinematicsData data(model_);
   const Eigen::Isometry3d X = robot::ToolPose(model_, r.q, &data);
   EXPECT_LT((X.linear().col(0) - target.X_WTask.linear().col(0)).norm(), 1e-5);
   // The tool point is standoff in front of the task point (outside, against the approach).
-  EXPECT_LT((X.translation() - (target.X_WTask.translation() - 0.1 * target.X_WTask.linear().col(0))).norm(),
-            1e-6);
+  EXPECT_LT(
+      (X.translation() - (target.X_WTask.translation() - 0.1 * target.X_WTask.linear().col(0)))
+          .norm(),
+      1e-6);
 }
 
 TEST_F(TiagoIkTest, WholeBodyKeepsTheBaseInItsRegion) {
@@ -96,7 +102,8 @@ TEST_F(TiagoIkTest, WholeBodyKeepsTheBaseInItsRegion) {
   int ok = 0;
   const int samples = 100;
   for (int k = 0; k < samples; ++k) {
-    const Target target = TargetOf(model_, RandomArm(model_, Eigen::Vector3d(1, 2, 0.5), gen), TargetKind::kAxis, 0.05);
+    const Target target = TargetOf(model_, RandomArm(model_, Eigen::Vector3d(1, 2, 0.5), gen),
+                                   TargetKind::kAxis, 0.05);
     const BaseRegion region = BaseRegion::InFrontOf(target);
     const IkResult r = dut.SolveWholeBody(target, region, rng);
     if (!r.ok()) continue;
@@ -122,7 +129,8 @@ TEST_F(TiagoIkTest, TargetTwoMetresAboveTheRobotIsNotConvergedQuickly) {
 
 TEST_F(TiagoIkTest, SameSeedGivesTheSameSolution) {
   std::mt19937_64 gen(8);
-  const Target target = TargetOf(model_, RandomArm(model_, Eigen::Vector3d::Zero(), gen), TargetKind::kAxis, 0.05);
+  const Target target =
+      TargetOf(model_, RandomArm(model_, Eigen::Vector3d::Zero(), gen), TargetKind::kAxis, 0.05);
   const BaseRegion region = BaseRegion::InFrontOf(target);
   Solver a(model_), b(model_);
   std::mt19937_64 rng_a(42), rng_b(42);
@@ -137,8 +145,10 @@ TEST_F(TiagoIkTest, SolveManyReturnsDistinctSolutions) {
   IkOptions options;
   Solver dut(model_, options);
   std::mt19937_64 gen(9), rng(10);
-  const Target target = TargetOf(model_, RandomArm(model_, Eigen::Vector3d::Zero(), gen), TargetKind::kAxis, 0.05);
-  const std::vector<IkResult> many = dut.SolveMany(target, Eigen::Vector3d::Zero(), nullptr, 4, rng);
+  const Target target =
+      TargetOf(model_, RandomArm(model_, Eigen::Vector3d::Zero(), gen), TargetKind::kAxis, 0.05);
+  const std::vector<IkResult> many =
+      dut.SolveMany(target, Eigen::Vector3d::Zero(), nullptr, 4, rng);
   ASSERT_GE(many.size(), 2u);
   for (std::size_t i = 0; i < many.size(); ++i) {
     ExpectRoundTrip(model_, many[i], target);
@@ -275,7 +285,8 @@ TEST_F(TiagoIkTest, TimeBudgetStopsAfterTheFirstAttempt) {
 
 TEST(PlanarIkTest, TargetJustBeyondAJointLimitIsAtLimits) {
   // Two 5 cm links, joints limited to ±1 rad: the target of q = (1.1, 0) is 5 mm out of reach.
-  const char* urdf = R"(<robot name="planar"><link name="r"/><link name="a"/><link name="b"/><link name="t"/>
+  const char* urdf =
+      R"(<robot name="planar"><link name="r"/><link name="a"/><link name="b"/><link name="t"/>
     <joint name="j1" type="revolute"><parent link="r"/><child link="a"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" velocity="1" effort="1"/></joint>
     <joint name="j2" type="revolute"><parent link="a"/><child link="b"/><origin xyz="0.05 0 0"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" velocity="1" effort="1"/></joint>
     <joint name="f" type="fixed"><parent link="b"/><child link="t"/><origin xyz="0.05 0 0"/></joint></robot>)";
@@ -318,7 +329,8 @@ TEST(GenericIkTest, SixAxisArmWithoutTorsoSolvesPoses) {
   std::mt19937_64 gen(12), rng(13);
   int ok = 0;
   for (int k = 0; k < 50; ++k) {
-    const Target target = TargetOf(model, RandomArm(model, Eigen::Vector3d::Zero(), gen), TargetKind::kPose, 0.0);
+    const Target target =
+        TargetOf(model, RandomArm(model, Eigen::Vector3d::Zero(), gen), TargetKind::kPose, 0.0);
     const IkResult r = dut.SolveFixedBase(Eigen::Vector3d::Zero(), target, rng);
     if (!r.ok()) continue;
     ++ok;

@@ -64,7 +64,8 @@ TEST(FloorPathsTest, BlockedDriveGoesAroundAndEverySegmentIsFree) {
     const bool turn = d.norm() < 1e-12;
     EXPECT_TRUE(turn || std::abs(p.waypoints[i].z() - p.waypoints[i - 1].z()) < 1e-12);
     for (int k = 0; k <= 50; ++k) {
-      const Eigen::Vector3d x = p.waypoints[i - 1] + (p.waypoints[i] - p.waypoints[i - 1]) * (k / 50.0);
+      const Eigen::Vector3d x =
+          p.waypoints[i - 1] + (p.waypoints[i] - p.waypoints[i - 1]) * (k / 50.0);
       EXPECT_TRUE(world.IsFree(Eigen::Vector4d(x.x(), x.y(), x.z(), 0.3), nullptr));
     }
   }
@@ -87,8 +88,9 @@ TEST(FloorPathsTest, TourMotionDrivesTheFloorPath) {
   l.upper = Eigen::Vector4d(6, 3, 4 * M_PI, 1);
   l.v_max = Eigen::Vector4d::Constant(1.0);
   l.a_max = Eigen::Vector4d::Constant(2.0);
-  const TourMotion tm = PlanTourMotion(world, l, Fold(), {{Eigen::Vector4d(0, 0, 0, 0.3), -1, ""},
-                                                          {Eigen::Vector4d(5, 0, 0, 0.3), 1, "t"}}, mo);
+  const TourMotion tm = PlanTourMotion(
+      world, l, Fold(),
+      {{Eigen::Vector4d(0, 0, 0, 0.3), -1, ""}, {Eigen::Vector4d(5, 0, 0, 0.3), 1, "t"}}, mo);
   EXPECT_TRUE(tm.failures.empty());
   ASSERT_EQ(tm.legs.size(), 3u);
   const Leg& base = tm.legs[1];

@@ -5,12 +5,11 @@
 
 #include <gtest/gtest.h>
 
-#include "tests/support/planar_world.h"
-
 #include <algorithm>
 #include <cmath>
 
 #include "planner/motion/tour_motion.h"
+#include "tests/support/planar_world.h"
 
 namespace manitour::motion {
 namespace {
@@ -178,7 +177,8 @@ TEST(TourMotionTest, RotateDriveRotateDrivesBackwardsWhenFaster) {
   ASSERT_EQ(w.size(), 2u);
   EXPECT_NEAR(w.back()[0], -2.0, 1e-12);
   EXPECT_NEAR(w.back()[2], 0.0, 1e-12);
-  EXPECT_NEAR(BaseMoveTime(Q(0, 0, 0, 0, 0), Q(-2, 0, 0, 0, 0), limits), 2.0 / 1.0 + 1.0 / 0.5, 1e-9);
+  EXPECT_NEAR(BaseMoveTime(Q(0, 0, 0, 0, 0), Q(-2, 0, 0, 0, 0), limits), 2.0 / 1.0 + 1.0 / 0.5,
+              1e-9);
   BaseLimits forward_only = limits;
   forward_only.reverse = false;
   w = RotateDriveRotate(Q(0, 0, 0, 0, 0), Q(-2, 0, 0, 0, 0), forward_only);

@@ -31,7 +31,8 @@ class ThinWall : public CollisionChecker {
 
 TEST(SweptCheckTest, JointStepAloneStepsOverAThinWallAndTheSweepStepDoesNot) {
   ThinWall wall;
-  const Eigen::VectorXd a = Eigen::VectorXd::Constant(1, 0.0), b = Eigen::VectorXd::Constant(1, 0.6);
+  const Eigen::VectorXd a = Eigen::VectorXd::Constant(1, 0.0),
+                        b = Eigen::VectorXd::Constant(1, 0.6);
   // 0.02 rad per check: samples at 0.30 and 0.32 are 10 mm from the mid-line, both free.
   EXPECT_TRUE(SegmentIsFree(wall, a, b, 0.02, 0.0));
   SweepResolution r;

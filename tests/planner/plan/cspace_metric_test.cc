@@ -54,8 +54,8 @@ TEST(CspaceMetricTest, SameBaseIsTheArmTermOnly) {
   Eigen::VectorXd a = Eigen::VectorXd::Zero(11), b = a;
   a.head<3>() << 1.0, 2.0, 0.5;
   b.head<3>() << 1.0, 2.0, 0.5 + 2.0 * M_PI;  // the same yaw, wrapped
-  b[3] = 0.07;   // torso: 1 s at 0.07 m/s
-  b[4] = 1.35;   // arm_1: 0.5 s at 2.7 rad/s
+  b[3] = 0.07;                                // torso: 1 s at 0.07 m/s
+  b[4] = 1.35;                                // arm_1: 0.5 s at 2.7 rad/s
   const CspaceCost cost = dut.Evaluate(a, b);
   EXPECT_FALSE(cost.base_moves);
   EXPECT_NEAR(cost.total_s, 1.0, 1e-12);  // eq. 10: the slowest joint
@@ -85,8 +85,8 @@ TEST(CspaceMetricTest, BaseChangeAddsFoldAndUnfold) {
   Eigen::VectorXd a(11), b(11);
   a << 0, 0, 0, opt.fold;
   b << 0, 0, 0, opt.fold;
-  a[4] += 0.54;                     // 0.2 s away from the fold pose
-  b[5] += 3.66;                     // 1.0 s away from the fold pose
+  a[4] += 0.54;                        // 0.2 s away from the fold pose
+  b[5] += 3.66;                        // 1.0 s away from the fold pose
   b.head<3>() << 1.0, -2.0, M_PI / 2;  // Manhattan 3 m, Δyaw π/2
   const CspaceCost cost = dut.Evaluate(a, b);
   EXPECT_TRUE(cost.base_moves);
@@ -188,12 +188,14 @@ TEST(CspaceMetricTest, IndexedMetricEqualsTheMetric) {
     std::vector<Eigen::VectorXd> q;
     for (int i = 0; i < 40; ++i) {
       q.push_back(RandomConfig(rng, 11));
-      if (i % 3 && i > 0) q.back().head<3>() = q[static_cast<size_t>(i - 1)].head<3>();  // same stops
+      if (i % 3 && i > 0)
+        q.back().head<3>() = q[static_cast<size_t>(i - 1)].head<3>();  // same stops
     }
     const IndexedCspaceMetric indexed(metric, &q);
     for (int u = 0; u < 40; ++u) {
       for (int v = 0; v < 40; ++v) {
-        EXPECT_NEAR(indexed(u, v), metric(q[static_cast<size_t>(u)], q[static_cast<size_t>(v)]), 1e-12);
+        EXPECT_NEAR(indexed(u, v), metric(q[static_cast<size_t>(u)], q[static_cast<size_t>(v)]),
+                    1e-12);
       }
     }
   }
@@ -248,7 +250,8 @@ TEST(CspaceMetricTest, OptionsAreValidatedByName) {
   EXPECT_EQ(TimeProfileFromString("trapezoid"), TimeProfile::kTrapezoid);
   EXPECT_THROW(TimeProfileFromString("jerk"), InputError);
   EXPECT_EQ(ArmMetricFromString("l2"), ArmMetric::kL2);
-  EXPECT_EQ(BaseMetricFromString(ToString(BaseMetric::kRotateDriveRotate)), BaseMetric::kRotateDriveRotate);
+  EXPECT_EQ(BaseMetricFromString(ToString(BaseMetric::kRotateDriveRotate)),
+            BaseMetric::kRotateDriveRotate);
   EXPECT_THROW(ArmMetricFromString("l1"), InputError);
 }
 

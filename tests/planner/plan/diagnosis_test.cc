@@ -19,8 +19,8 @@ using ik::IkResult;
 using ik::IkStatus;
 
 const robot::RobotModel& Tiago() {
-  static const robot::RobotModel model =
-      robot::RobotModel::FromUrdfFile(std::string(MANITOUR_SOURCE_DIR) + "/models/tiago/tiago.urdf");
+  static const robot::RobotModel model = robot::RobotModel::FromUrdfFile(
+      std::string(MANITOUR_SOURCE_DIR) + "/models/tiago/tiago.urdf");
   return model;
 }
 
@@ -43,7 +43,8 @@ IkResult Missed(IkStatus status = IkStatus::kNotConverged, int pinned_joint = -1
 TEST(DiagnosisTest, CollisionsDominateAndTheMostFrequentPairIsNamedRobotLinkFirst) {
   TaskEvidence e;
   e.AddFailure(Missed(), 2.0);
-  e.AddFailure(Collided({{{"part", "gripper_left_finger_link"}, 5}, {{"arm_4_link", "part"}, 2}}), 0.7);
+  e.AddFailure(Collided({{{"part", "gripper_left_finger_link"}, 5}, {{"arm_4_link", "part"}, 2}}),
+               0.7);
   e.AddFailure(Collided({{{"gripper_left_finger_link", "part"}, 3}}), 0.6);
   const UnreachedTask dut = Diagnose(7, e, Tiago(), 1.2, 0.01);
   EXPECT_EQ(dut.task, 7);
@@ -99,7 +100,8 @@ TEST(DiagnosisTest, OutOfReachGivesTheNearestBaseAgainstTheReach) {
   EXPECT_NE(dut.reason.find("reaches 1.20 m"), std::string::npos) << dut.reason;
   TaskEvidence near;
   near.AddFailure(Missed(), 0.6);
-  EXPECT_NE(Diagnose(0, near, Tiago(), 1.2, 0.01).reason.find("approach direction"), std::string::npos);
+  EXPECT_NE(Diagnose(0, near, Tiago(), 1.2, 0.01).reason.find("approach direction"),
+            std::string::npos);
 }
 
 // The fingers end 0.10 m past the tool frame: free only when the tool frame is at least that far
@@ -128,7 +130,8 @@ TEST(DiagnosisTest, ProbeBacksTheToolOffUntilTheFingersAreFree) {
   q[model.JointIndex("arm_4_joint")] = 1.2;
   robot::KinematicsData data(model);
   Eigen::Isometry3d X_WTask = robot::ToolPose(model, q, &data);
-  X_WTask.translation() += 0.02 * X_WTask.linear().col(0);  // the tool is 0.02 m in front of the task
+  X_WTask.translation() +=
+      0.02 * X_WTask.linear().col(0);  // the tool is 0.02 m in front of the task
   const ik::Target target = ik::Target::Axis(X_WTask, 0.02);
   const FingertipChecker fingers(X_WTask);
   ASSERT_FALSE(fingers.IsFree(q, nullptr));
@@ -178,12 +181,14 @@ TEST(DiagnosisTest, SharedCauseGivesOneLineWithTheStandoffInTheScenesTerms) {
   p.unreached.push_back(far);
   const auto lines = UnreachedSummary(p, 0.02);
   ASSERT_EQ(lines.size(), 1u);  // the out-of-reach task is alone
-  EXPECT_EQ(lines[0],
-            "3 of 5 tasks unreached: every IK solution puts gripper_left_finger_link into the part: "
-            "raise tool.standoff to >= 0.10 m");
+  EXPECT_EQ(
+      lines[0],
+      "3 of 5 tasks unreached: every IK solution puts gripper_left_finger_link into the part: "
+      "raise tool.standoff to >= 0.10 m");
   const auto with_far = UnreachedSummary(p, 0.02, 1);
   ASSERT_EQ(with_far.size(), 2u);
-  EXPECT_NE(with_far[1].find("out of reach: the nearest base tried is >= 2.50 m"), std::string::npos)
+  EXPECT_NE(with_far[1].find("out of reach: the nearest base tried is >= 2.50 m"),
+            std::string::npos)
       << with_far[1];
   p.unreached[1].count = 7;  // not every solution
   EXPECT_NE(UnreachedSummary(p, 0.02)[0].find("most IK solutions put"), std::string::npos);
@@ -191,9 +196,10 @@ TEST(DiagnosisTest, SharedCauseGivesOneLineWithTheStandoffInTheScenesTerms) {
   p.unreached[2].link = "gripper_right_finger_link";
   const auto fingers = UnreachedSummary(p, 0.02);
   ASSERT_EQ(fingers.size(), 1u);
-  EXPECT_NE(fingers[0].find("3 of 5 tasks unreached: most IK solutions put gripper_left_finger_link "
-                            "(or 1 other link) into the part: raise tool.standoff to >= 0.10 m"),
-            std::string::npos)
+  EXPECT_NE(
+      fingers[0].find("3 of 5 tasks unreached: most IK solutions put gripper_left_finger_link "
+                      "(or 1 other link) into the part: raise tool.standoff to >= 0.10 m"),
+      std::string::npos)
       << fingers[0];
 }
 
@@ -240,7 +246,8 @@ TEST(DiagnosisTest, ReasonRoundTripsThroughPlanJson) {
     PlanFromJson(bad, "bad.json");
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
-    EXPECT_TRUE(std::regex_search(e.what(), std::regex("bad.json: field 'unreached_tasks\\[0\\]\\.cause'.*'gremlins'")))
+    EXPECT_TRUE(std::regex_search(
+        e.what(), std::regex("bad.json: field 'unreached_tasks\\[0\\]\\.cause'.*'gremlins'")))
         << e.what();
   }
 }

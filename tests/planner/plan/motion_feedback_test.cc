@@ -37,8 +37,9 @@ struct Problem {
     mo.profile = TimeProfile::kTrapezoid;
     mo.fold = Eigen::Vector2d(-1, -1);
     metric = std::make_unique<CspaceMetric>(mo);
-    // Start at (−1, 1); task 0 at (1, 1); task 1 at (1, −1) or (−1, −1); task 2 at (0, 1.2) or (0, −1.2).
-    configurations = {{Q(-1, 1), -1, -1}, {Q(1, 1), 0, 0},  {Q(1, -1), 1, 0},
+    // Start at (−1, 1); task 0 at (1, 1); task 1 at (1, −1) or (−1, −1); task 2 at (0, 1.2) or (0,
+    // −1.2).
+    configurations = {{Q(-1, 1), -1, -1}, {Q(1, 1), 0, 0},   {Q(1, -1), 1, 0},
                       {Q(-1, -1), 1, 0},  {Q(0, 1.2), 2, 0}, {Q(0, -1.2), 2, 0}};
     for (const auto& c : configurations) q.push_back(c.q);
     tasks.resize(3);
@@ -59,8 +60,8 @@ TEST(MotionFeedbackTest, KeepsATourWhoseArcsArePlannedAndProvesItOptimalForTheUp
   ArcCosts costs(*p.metric, &p.q);
   TourSolverOptions so;
   so.gtsp.max_iterations = 200;
-  TourSolver solver(p.configurations, [&costs](int u, int v) { return costs(u, v); }, p.tasks,
-                    tasks::Task{}, so);
+  TourSolver solver(
+      p.configurations, [&costs](int u, int v) { return costs(u, v); }, p.tasks, tasks::Task{}, so);
   ASSERT_TRUE(solver.exact_allowed());
   const auto exact = solver.SolveExact();
   ASSERT_TRUE(exact.has_value());
@@ -96,10 +97,9 @@ TEST(MotionFeedbackTest, KeepsATourWhoseArcsArePlannedAndProvesItOptimalForTheUp
   // Every arc of the kept tour was planned: planning it again changes no cost.
   for (size_t i = 0; i < r.tour.size(); ++i) {
     const int u = r.tour[i], v = r.tour[(i + 1) % r.tour.size()];
-    const motion::TourMotion arc =
-        motion::PlanTourMotion(p.world, p.limits, p.fold,
-                               {{p.q[static_cast<size_t>(u)], u, ""}, {p.q[static_cast<size_t>(v)], v, ""}},
-                               p.motion);
+    const motion::TourMotion arc = motion::PlanTourMotion(
+        p.world, p.limits, p.fold,
+        {{p.q[static_cast<size_t>(u)], u, ""}, {p.q[static_cast<size_t>(v)], v, ""}}, p.motion);
     EXPECT_LE(arc.predicted_s, std::max(costs(u, v), 1.01 * costs.Metric(u, v) + 0.01) + 1e-9)
         << "arc " << u << "-" << v;
   }
@@ -108,8 +108,9 @@ TEST(MotionFeedbackTest, KeepsATourWhoseArcsArePlannedAndProvesItOptimalForTheUp
 TEST(MotionFeedbackTest, AFiredStopConditionEndsBeforeAnyArcIsPlanned) {
   Problem p;
   ArcCosts costs(*p.metric, &p.q);
-  TourSolver solver(p.configurations, [&costs](int u, int v) { return costs(u, v); }, p.tasks,
-                    tasks::Task{}, TourSolverOptions{});
+  TourSolver solver(
+      p.configurations, [&costs](int u, int v) { return costs(u, v); }, p.tasks, tasks::Task{},
+      TourSolverOptions{});
   const gtsp::Tour tour = solver.SolveExact()->tour;
   MotionFeedback dut(p.world, p.limits, p.fold, p.motion,
                      [](const gtsp::Tour&) { return std::vector<motion::TourStop>{}; }, {});

@@ -50,8 +50,9 @@ motion::RobotLimits Limits() {
 TEST(PartAwareCostTest, EqualsTheMetricWhereTheDriveIsFreeAndGoesAroundWhereItIsNot) {
   Square world;
   const CspaceMetric metric(Options());
-  const std::vector<Eigen::VectorXd> q = {Eigen::Vector4d(0, 0, 0, 0.3), Eigen::Vector4d(0, 0, 0, 1.0),
-                                          Eigen::Vector4d(0, 1.5, 0, 0.8), Eigen::Vector4d(5, 0, 0, -0.4)};
+  const std::vector<Eigen::VectorXd> q = {
+      Eigen::Vector4d(0, 0, 0, 0.3), Eigen::Vector4d(0, 0, 0, 1.0), Eigen::Vector4d(0, 1.5, 0, 0.8),
+      Eigen::Vector4d(5, 0, 0, -0.4)};
   const IndexedCspaceMetric indexed(metric, &q);
   motion::MotionOptions mo;
   const PartAwareCost dut(indexed, Configs(q), world, Eigen::Vector4d(0, 0, 0, 0.3), mo, Limits());
@@ -72,11 +73,13 @@ TEST(PartAwareCostTest, EqualsTheMetricWhereTheDriveIsFreeAndGoesAroundWhereItIs
 TEST(PartAwareCostTest, DisabledFloorPathsGiveTheMetric) {
   Square world;
   const CspaceMetric metric(Options());
-  const std::vector<Eigen::VectorXd> q = {Eigen::Vector4d(0, 0, 0, 0.3), Eigen::Vector4d(5, 0, 0, -0.4)};
+  const std::vector<Eigen::VectorXd> q = {Eigen::Vector4d(0, 0, 0, 0.3),
+                                          Eigen::Vector4d(5, 0, 0, -0.4)};
   const IndexedCspaceMetric indexed(metric, &q);
   PartAwareCostOptions o;
   o.floor_paths = false;
-  const PartAwareCost dut(indexed, Configs(q), world, Eigen::Vector4d(0, 0, 0, 0.3), motion::MotionOptions{}, Limits(), o);
+  const PartAwareCost dut(indexed, Configs(q), world, Eigen::Vector4d(0, 0, 0, 0.3),
+                          motion::MotionOptions{}, Limits(), o);
   EXPECT_EQ(dut.floor(), nullptr);
   EXPECT_EQ(dut(0, 1), indexed(0, 1));
 }

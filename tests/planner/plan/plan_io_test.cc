@@ -53,7 +53,8 @@ Plan SmallPlan() {
   arm.predicted_s = arm.points.back().t_s;
   Leg base;
   base.kind = LegKind::kBase;
-  base.waypoints = motion::RotateDriveRotate(Q({0, 0, 0, 0.1}), Q({1, 0, 0.5, 0.1}), motion::BaseLimits{});
+  base.waypoints =
+      motion::RotateDriveRotate(Q({0, 0, 0, 0.1}), Q({1, 0, 0.5, 0.1}), motion::BaseLimits{});
   base.points = motion::LegReference(base, p.limits, p.motion);
   base.predicted_s = base.points.back().t_s;
   p.legs = {base, arm};
@@ -107,7 +108,8 @@ TEST(PlanIoTest, MissingFieldIsNamed) {
     PlanFromJson(j, "p.json");
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_TRUE(std::regex_search(e.what(), std::regex("missing field 'limits\\.v_max'"))) << e.what();
+    EXPECT_TRUE(std::regex_search(e.what(), std::regex("missing field 'limits\\.v_max'")))
+        << e.what();
   }
 }
 
@@ -150,7 +152,8 @@ TEST(GtspModelTest, StartIsItsOwnClusterAndTourStartsAndEndsThere) {
 }  // namespace
 }  // namespace manitour::plan
 
-// ---- Hostile plan.json: each field a replay trusts is checked when the plan is read -----------------
+// ---- Hostile plan.json: each field a replay trusts is checked when the plan is read
+// -----------------
 
 namespace manitour::plan {
 namespace {
@@ -166,9 +169,11 @@ void ExpectRejected(Edit edit, const std::string& pattern) {
 }
 
 TEST(PlanIoHostileTest, NumBaseDofsBeyondTheJointsIsRefused) {
-  ExpectRejected([](auto& j) { j["limits"]["num_base_dofs"] = 99; },
-                 "^p\\.json: field 'limits\\.num_base_dofs': expected an integer in \\[0, 3\\], found 99$");
-  ExpectRejected([](auto& j) { j["limits"]["num_base_dofs"] = 2; }, "limits\\.num_base_dofs': expected 0 .* or 3");
+  ExpectRejected(
+      [](auto& j) { j["limits"]["num_base_dofs"] = 99; },
+      "^p\\.json: field 'limits\\.num_base_dofs': expected an integer in \\[0, 3\\], found 99$");
+  ExpectRejected([](auto& j) { j["limits"]["num_base_dofs"] = 2; },
+                 "limits\\.num_base_dofs': expected 0 .* or 3");
 }
 
 TEST(PlanIoHostileTest, ZeroOrNegativeSpeedLimitsAreRefusedByName) {
@@ -176,10 +181,14 @@ TEST(PlanIoHostileTest, ZeroOrNegativeSpeedLimitsAreRefusedByName) {
                  "^p\\.json: field 'motion\\.base\\.v_lin_mps': expected a limit > 0");
   ExpectRejected([](auto& j) { j["motion"]["base"]["a_lin_mps2"] = -1; },
                  "field 'motion\\.base\\.a_lin_mps2': expected a number in \\[0, ");
-  ExpectRejected([](auto& j) { j["limits"]["v_max"] = {0, 0, 0, 0}; },
-                 "field 'limits\\.v_max\\[3\\]': expected a finite limit > 0 for joint 'j1', found 0");
+  ExpectRejected(
+      [](auto& j) {
+        j["limits"]["v_max"] = {0, 0, 0, 0};
+      },
+      "field 'limits\\.v_max\\[3\\]': expected a finite limit > 0 for joint 'j1', found 0");
   ExpectRejected([](auto& j) { j["limits"]["a_max"][3] = -2; }, "field 'limits\\.a_max\\[3\\]'");
-  ExpectRejected([](auto& j) { j["limits"]["lower"][3] = 5; }, "field 'limits\\.upper\\[3\\]': expected an upper limit at or above");
+  ExpectRejected([](auto& j) { j["limits"]["lower"][3] = 5; },
+                 "field 'limits\\.upper\\[3\\]': expected an upper limit at or above");
 }
 
 TEST(PlanIoHostileTest, MotionsTooLongForTheReplayAreRefused) {
@@ -187,10 +196,14 @@ TEST(PlanIoHostileTest, MotionsTooLongForTheReplayAreRefused) {
   // waypoint 10⁶ m away, and a sampling period of 1e-9 s would each never finish or exhaust memory.
   ExpectRejected([](auto& j) { j["legs"][1]["waypoints"][1][3] = 1e308; },
                  "field 'legs\\[1\\]\\.waypoints\\[1\\]\\[3\\]': expected a finite number");
-  ExpectRejected([](auto& j) { j["limits"]["v_max"][3] = 1e-300; }, "^p\\.json: the legs' motions last .* more than the");
-  ExpectRejected([](auto& j) { j["legs"][1]["waypoints"][1][3] = 0.7e6; }, "the legs' motions last");
-  ExpectRejected([](auto& j) { j["legs"][0]["waypoints"].back()[0] = 1e6; }, "the legs' motions last");
-  ExpectRejected([](auto& j) { j["motion"]["dt_s"] = 1e-9; }, "reference samples, more than .* \\(raise motion\\.dt_s\\)$");
+  ExpectRejected([](auto& j) { j["limits"]["v_max"][3] = 1e-300; },
+                 "^p\\.json: the legs' motions last .* more than the");
+  ExpectRejected([](auto& j) { j["legs"][1]["waypoints"][1][3] = 0.7e6; },
+                 "the legs' motions last");
+  ExpectRejected([](auto& j) { j["legs"][0]["waypoints"].back()[0] = 1e6; },
+                 "the legs' motions last");
+  ExpectRejected([](auto& j) { j["motion"]["dt_s"] = 1e-9; },
+                 "reference samples, more than .* \\(raise motion\\.dt_s\\)$");
   ExpectRejected([](auto& j) { j["motion"]["dt_s"] = 0; }, "field 'motion\\.dt_s'");
 }
 
@@ -200,24 +213,35 @@ TEST(PlanIoHostileTest, OutOfRangeIndicesAreRefused) {
   ExpectRejected([](auto& j) { j["tour"][1]["vertex"] = 7; },
                  "field 'tour\\[1\\]\\.vertex': expected an integer in \\[0, 1\\], found 7");
   ExpectRejected([](auto& j) { j["tour"][1]["task"] = 3; }, "field 'tour\\[1\\]\\.task'");
-  ExpectRejected([](auto& j) { j["tour"][1]["base_stop"] = -1; }, "field 'tour\\[1\\]\\.base_stop'");
-  ExpectRejected([](auto& j) { j["configurations"][1]["base"] = 5; }, "field 'configurations\\[1\\]\\.base'");
+  ExpectRejected([](auto& j) { j["tour"][1]["base_stop"] = -1; },
+                 "field 'tour\\[1\\]\\.base_stop'");
+  ExpectRejected([](auto& j) { j["configurations"][1]["base"] = 5; },
+                 "field 'configurations\\[1\\]\\.base'");
   ExpectRejected([](auto& j) { j["base_candidates"][0]["fictitious"] = 0; },
                  "field 'base_candidates\\[0\\]\\.fictitious'");
   ExpectRejected([](auto& j) { j["legs"][0]["to_vertex"] = 9; }, "field 'legs\\[0\\]\\.to_vertex'");
 }
 
 TEST(PlanIoHostileTest, ShortFoldAndWrongSizesAreRefused) {
-  ExpectRejected([](auto& j) { j["fold"] = {0.0}; }, "field 'fold': expected a list of 4 numbers, found a list of 1");
-  ExpectRejected([](auto& j) { j["legs"][0]["waypoints"][0] = {1.0, 2.0}; },
-                 "field 'legs\\[0\\]\\.waypoints\\[0\\]': expected a list of 4 numbers");
-  ExpectRejected([](auto& j) { j["joint_names"] = nlohmann::json::array(); }, "field 'joint_names'");
+  ExpectRejected([](auto& j) { j["fold"] = {0.0}; },
+                 "field 'fold': expected a list of 4 numbers, found a list of 1");
+  ExpectRejected(
+      [](auto& j) {
+        j["legs"][0]["waypoints"][0] = {1.0, 2.0};
+      },
+      "field 'legs\\[0\\]\\.waypoints\\[0\\]': expected a list of 4 numbers");
+  ExpectRejected([](auto& j) { j["joint_names"] = nlohmann::json::array(); },
+                 "field 'joint_names'");
 }
 
 TEST(PlanIoHostileTest, TypeErrorsAreInPlainWords) {
-  ExpectRejected([](auto& j) { j["seed"] = "x"; }, "^p\\.json: field 'seed': expected a non-negative integer, found the string \"x\"$");
-  ExpectRejected([](auto& j) { j["stats"]["tasks"] = "many"; }, "^p\\.json: field 'stats\\.tasks': expected an integer");
-  ExpectRejected([](auto& j) { j["legs"][0]["waypoints"] = 3; }, "field 'legs\\[0\\]\\.waypoints': expected a list, found 3");
+  ExpectRejected(
+      [](auto& j) { j["seed"] = "x"; },
+      "^p\\.json: field 'seed': expected a non-negative integer, found the string \"x\"$");
+  ExpectRejected([](auto& j) { j["stats"]["tasks"] = "many"; },
+                 "^p\\.json: field 'stats\\.tasks': expected an integer");
+  ExpectRejected([](auto& j) { j["legs"][0]["waypoints"] = 3; },
+                 "field 'legs\\[0\\]\\.waypoints': expected a list, found 3");
   nlohmann::json j = PlanToJson(SmallPlan());
   j["tasks"][0]["xyz"][1] = "two";
   try {
@@ -232,15 +256,20 @@ TEST(PlanIoHostileTest, SyntaxErrorsSayWhereWithoutLibraryText) {
   const auto dir = std::filesystem::temp_directory_path() / "manitour_plan_io_hostile";
   std::filesystem::create_directories(dir);
   const auto path = dir / "plan.json";
-  for (const std::string text : {"{\"format\": \"manitour-plan\",\n  \"version\": tru}", "{\"a\": [1, 2", "",
-                                 "\xff\xfe", "{\"format\": \"manitour-plan\", \"version\": 1e3001}"}) {
+  for (const std::string text :
+       {"{\"format\": \"manitour-plan\",\n  \"version\": tru}", "{\"a\": [1, 2", "", "\xff\xfe",
+        "{\"format\": \"manitour-plan\", \"version\": 1e3001}"}) {
     WriteFileAtomic(path, text);
     try {
       ReadPlan(path);
       FAIL() << text;
     } catch (const InputError& e) {
       const std::string what = e.what();
-      EXPECT_TRUE(manitour::testing::Matches(what, "plan\\.json: not valid JSON: (line [0-9]+, column [0-9]+|the file ends early|number overflow parsing '1e3001')")) << what;
+      EXPECT_TRUE(
+          manitour::testing::Matches(what,
+                                     "plan\\.json: not valid JSON: (line [0-9]+, column [0-9]+|the "
+                                     "file ends early|number overflow parsing '1e3001')"))
+          << what;
       EXPECT_EQ(what.find("json.exception"), std::string::npos) << what;
     }
   }

@@ -18,7 +18,8 @@ TEST(SceneOptionsTest, ASceneThatSetsNothingGivesTheLibraryDefaults) {
   const scene::Scene s = scene::ParseScene(kMinimal, "/tmp/scene.yaml");
   const PlannerOptions dut = PlannerOptionsFromScene(s);
   const PlannerOptions defaults;
-  EXPECT_EQ(nlohmann::json::parse(OptionsJson(dut, "r")), nlohmann::json::parse(OptionsJson(defaults, "r")));
+  EXPECT_EQ(nlohmann::json::parse(OptionsJson(dut, "r")),
+            nlohmann::json::parse(OptionsJson(defaults, "r")));
   EXPECT_EQ(dut.configs.fixed_base_ik.max_attempts, defaults.configs.fixed_base_ik.max_attempts);
   EXPECT_EQ(dut.configs.isodata.metric.k_tasks, defaults.configs.isodata.metric.k_tasks);
   EXPECT_EQ(dut.configs.isodata.sigma_max, defaults.configs.isodata.sigma_max);

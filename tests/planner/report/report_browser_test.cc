@@ -2,7 +2,8 @@
 // through tests/planner/report/browser_check.js (DevTools protocol over a pipe, Node only) and
 // the page is checked: no console errors, one task marker per task, the robot moves between two
 // replay times and nothing else does, a click on a task shows its leg, and without WebGL a message
-// stands where the view was while the rest of the page is there. Screenshots: renders/browser_test/.
+// stands where the view was while the rest of the page is there. Screenshots:
+// renders/browser_test/.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -89,7 +90,8 @@ ReportInputs Inputs() {
     const double s = k / 55.0;
     in.animation.t_s.push_back(0.1 * k);
     in.animation.leg.push_back(std::min(4, static_cast<int>(0.1 * k / 1.1)));
-    for (float v : {static_cast<float>(0.8 * s), 0.0f, 0.0f, 1.0f, 0.0f, 0.0f, 0.0f}) in.animation.poses.push_back(v);
+    for (float v : {static_cast<float>(0.8 * s), 0.0f, 0.0f, 1.0f, 0.0f, 0.0f, 0.0f})
+      in.animation.poses.push_back(v);
   }
   in.three_js = ThreeJsText();
   return in;
@@ -102,8 +104,10 @@ json Check(const fs::path& html, const std::string& flag = "") {
 class ReportBrowserTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    ASSERT_TRUE(fs::exists(testing::ChromiumPath())) << testing::ChromiumPath() << " missing: run tools/install_deps.sh (Debian chromium)";
-    ASSERT_FALSE(ThreeJsText().empty()) << "three.js missing: run tools/install_deps.sh (Debian libjs-three)";
+    ASSERT_TRUE(fs::exists(testing::ChromiumPath()))
+        << testing::ChromiumPath() << " missing: run tools/install_deps.sh (Debian chromium)";
+    ASSERT_FALSE(ThreeJsText().empty())
+        << "three.js missing: run tools/install_deps.sh (Debian libjs-three)";
     fs::create_directories(kOut);
     html_ = kOut / "report.html";
     WriteReport(html_, Inputs());
@@ -120,14 +124,14 @@ TEST_F(ReportBrowserTest, ViewerDrawsEveryTaskAnimatesTheRobotAndShowsAClickedTa
   EXPECT_EQ(r.at("plan_tasks"), 5);
   EXPECT_EQ(r.at("timeline_bars"), 5);
   const json& d = r.at("diff");
-  EXPECT_GT(d.at("robot").get<int>(), 500) << d.dump();  // the robot moved
+  EXPECT_GT(d.at("robot").get<int>(), 500) << d.dump();    // the robot moved
   EXPECT_EQ(d.at("elsewhere").get<int>(), 0) << d.dump();  // nothing else did
   const json& c = r.at("click");
   EXPECT_TRUE(c.at("shown").get<bool>()) << c.dump();
   EXPECT_EQ(c.at("shown_task"), c.at("task")) << c.dump();
   EXPECT_NE(c.at("text").get<std::string>().find("measured1.10 s"), std::string::npos) << c.dump();
-  std::printf("load %d ms, viewer ready %d ms, %.1f frames/s; screenshots %s, %s\n", r.at("load_ms").get<int>(),
-              r.at("ready_ms").get<int>(), r.at("fps").get<double>(),
+  std::printf("load %d ms, viewer ready %d ms, %.1f frames/s; screenshots %s, %s\n",
+              r.at("load_ms").get<int>(), r.at("ready_ms").get<int>(), r.at("fps").get<double>(),
               r.at("shot_0").get<std::string>().c_str(), r.at("shot_1").get<std::string>().c_str());
 }
 
@@ -136,7 +140,8 @@ TEST_F(ReportBrowserTest, WithoutWebglAMessageStandsAndTheRestOfThePageIsThere) 
   ASSERT_FALSE(r.contains("error")) << r.dump();
   EXPECT_TRUE(r.at("console_errors").empty()) << r.at("console_errors").dump();
   EXPECT_FALSE(r.at("webgl").get<bool>());
-  EXPECT_NE(r.at("message").get<std::string>().find("WebGL is not available"), std::string::npos) << r.dump();
+  EXPECT_NE(r.at("message").get<std::string>().find("WebGL is not available"), std::string::npos)
+      << r.dump();
   EXPECT_TRUE(r.at("summary").get<bool>());
   EXPECT_EQ(r.at("timeline_bars"), 5);
   EXPECT_GE(r.at("sections").size(), 5u) << r.dump();

@@ -5,9 +5,9 @@
 #include "planner/common/error.h"
 #include "planner/report/footprint.h"
 #include "planner/report/html_report.h"
+#include "planner/report/svg.h"
 #include "planner/report/timeline.h"
 #include "planner/report/viewer.h"
-#include "planner/report/svg.h"
 
 namespace manitour::report {
 namespace {
@@ -33,7 +33,8 @@ TEST(ReportTest, ScatterHasOnePointPerSampleAndEscapesText) {
   EXPECT_NE(svg.find("t &amp; u"), std::string::npos);
   EXPECT_NE(svg.find("a&lt;b"), std::string::npos);
   const std::regex point("<circle cx=\"[0-9.]+\" cy=\"[0-9.]+\" r=\"3\"");
-  const auto n = std::distance(std::sregex_iterator(svg.begin(), svg.end(), point), std::sregex_iterator());
+  const auto n =
+      std::distance(std::sregex_iterator(svg.begin(), svg.end(), point), std::sregex_iterator());
   EXPECT_EQ(n, 3);
 }
 
@@ -193,12 +194,25 @@ TEST(ReportTest, AReplayOfAnotherPlanIsAnError) {
 }
 
 TEST(ReportTest, ReplayJsonWithAMissingFieldIsAnErrorNamingIt) {
-  json j = {{"collisions", 0}, {"tasks", 1}, {"tasks_reached", 1}, {"max_pose_error_m", 0.0},
-            {"max_pose_error_rad", 0.0}, {"predicted_time_s", 1.0}, {"measured_time_s", 1.1},
-            {"simulated_s", 1.1}, {"contacts", json::array()},
-            {"legs", {{{"kind", "arm"}, {"task", "h1"}, {"predicted_s", 1.0}, {"measured_s", 1.1},
-                       {"settled", true}, {"pose_error_m", 0.0}, {"pose_error_rad", 0.0},
-                       {"reached", true}, {"contacts", json::array()}}}}};
+  json j = {{"collisions", 0},
+            {"tasks", 1},
+            {"tasks_reached", 1},
+            {"max_pose_error_m", 0.0},
+            {"max_pose_error_rad", 0.0},
+            {"predicted_time_s", 1.0},
+            {"measured_time_s", 1.1},
+            {"simulated_s", 1.1},
+            {"contacts", json::array()},
+            {"legs",
+             {{{"kind", "arm"},
+               {"task", "h1"},
+               {"predicted_s", 1.0},
+               {"measured_s", 1.1},
+               {"settled", true},
+               {"pose_error_m", 0.0},
+               {"pose_error_rad", 0.0},
+               {"reached", true},
+               {"contacts", json::array()}}}}};
   EXPECT_EQ(ReplayFactsFromJson(j).legs.size(), 1u);
   json renamed = j;
   renamed.erase("collisions");
@@ -207,7 +221,8 @@ TEST(ReportTest, ReplayJsonWithAMissingFieldIsAnErrorNamingIt) {
     ReplayFactsFromJson(renamed, "r.json");
     FAIL() << "no error";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("r.json.collisions: missing"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("r.json.collisions: missing"), std::string::npos)
+        << e.what();
   }
   json bad_leg = j;
   bad_leg["legs"][0].erase("measured_s");
@@ -218,9 +233,10 @@ TEST(ReportTest, ReplayJsonWithAMissingFieldIsAnErrorNamingIt) {
 }
 
 TEST(ReportTest, CompareRowWithAMissingFieldIsAnError) {
-  json row = {{"method", "naive"}, {"configurations", 3}, {"base_candidates", 2}, {"base_stops", 1},
-              {"unreached_tasks", 0}, {"time_s", 1.0}, {"tour_cost_s", 2.0}, {"motion_time_s", 3.0},
-              {"measured_time_s", 3.5}, {"collisions", 0}};
+  json row = {{"method", "naive"},  {"configurations", 3},  {"base_candidates", 2},
+              {"base_stops", 1},    {"unreached_tasks", 0}, {"time_s", 1.0},
+              {"tour_cost_s", 2.0}, {"motion_time_s", 3.0}, {"measured_time_s", 3.5},
+              {"collisions", 0}};
   EXPECT_DOUBLE_EQ(MethodRowFromJson(row).measured_time_s, 3.5);
   row.erase("collisions");
   EXPECT_THROW(MethodRowFromJson(row), InputError);
@@ -262,7 +278,8 @@ TEST(ReportTest, SimplifiedMeshFitsTheBudget) {
   Mesh grid;
   const int n = 60;
   for (int i = 0; i <= n; ++i) {
-    for (int j = 0; j <= n; ++j) grid.vertices.emplace_back(i / 60.0f, j / 60.0f, 0.1f * std::sin(i * 0.2f));
+    for (int j = 0; j <= n; ++j)
+      grid.vertices.emplace_back(i / 60.0f, j / 60.0f, 0.1f * std::sin(i * 0.2f));
   }
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) {

@@ -1,11 +1,10 @@
-#include "planner/robot/kinematics.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 #include <string>
 
+#include "planner/robot/kinematics.h"
 #include "planner/robot/robot_model.h"
 
 namespace manitour::robot {
@@ -14,7 +13,8 @@ namespace {
 const std::string kTiagoUrdf = std::string(MANITOUR_SOURCE_DIR) + "/models/tiago/tiago.urdf";
 
 // [x, y, yaw, torso, arm_1..arm_7]
-Eigen::VectorXd TiagoQ(double x, double y, double yaw, double torso, std::initializer_list<double> arm) {
+Eigen::VectorXd TiagoQ(double x, double y, double yaw, double torso,
+                       std::initializer_list<double> arm) {
   Eigen::VectorXd q(11);
   q << x, y, yaw, torso, 0, 0, 0, 0, 0, 0, 0;
   int i = 4;
@@ -48,21 +48,28 @@ TEST_F(TiagoKinematicsTest, ZeroPoseMatchesTheReferenceTable) {
   ForwardKinematics(model_, Eigen::VectorXd::Zero(11), &data_);
   EXPECT_TRUE(LinkPosition("torso_lift_link").isApprox(Eigen::Vector3d(-0.062, 0, 0.8885), 1e-9));
   EXPECT_LT((LinkPosition("arm_1_link") - Eigen::Vector3d(0.09305, 0.014, 0.7375)).norm(), 1e-4);
-  EXPECT_LT((LinkPosition("arm_4_link") - Eigen::Vector3d(0.08705, -0.42250, 0.68650)).norm(), 1e-4);
-  EXPECT_LT((LinkPosition("arm_6_link") - Eigen::Vector3d(0.11405, -0.73450, 0.70650)).norm(), 1e-4);
-  EXPECT_LT((LinkPosition("arm_tool_link") - Eigen::Vector3d(0.11405, -0.78050, 0.70650)).norm(), 1e-4);
-  EXPECT_LT((LinkPosition("gripper_grasping_frame") - Eigen::Vector3d(0.11405, -0.93108, 0.70650)).norm(),
+  EXPECT_LT((LinkPosition("arm_4_link") - Eigen::Vector3d(0.08705, -0.42250, 0.68650)).norm(),
             1e-4);
+  EXPECT_LT((LinkPosition("arm_6_link") - Eigen::Vector3d(0.11405, -0.73450, 0.70650)).norm(),
+            1e-4);
+  EXPECT_LT((LinkPosition("arm_tool_link") - Eigen::Vector3d(0.11405, -0.78050, 0.70650)).norm(),
+            1e-4);
+  EXPECT_LT(
+      (LinkPosition("gripper_grasping_frame") - Eigen::Vector3d(0.11405, -0.93108, 0.70650)).norm(),
+      1e-4);
   EXPECT_LT((LinkPosition("head_2_link") - Eigen::Vector3d(0.125, 0, 0.9865)).norm(), 1e-4);
   // Approach axis (tool X) points along -y at q = 0.
   EXPECT_LT((data_.X_WT.linear().col(0) - Eigen::Vector3d(0, -1, 0)).norm(), 1e-9);
 }
 
 TEST_F(TiagoKinematicsTest, HomePoseMatchesTheReference) {
-  ForwardKinematics(model_, TiagoQ(0, 0, 0, 0.15, {0.20, -1.34, -0.20, 1.94, -1.57, 1.37, 0.0}), &data_);
+  ForwardKinematics(model_, TiagoQ(0, 0, 0, 0.15, {0.20, -1.34, -0.20, 1.94, -1.57, 1.37, 0.0}),
+                    &data_);
   EXPECT_LT((data_.X_WT.translation() - Eigen::Vector3d(0.14117, 0.16832, 0.76942)).norm(), 1e-4);
-  EXPECT_LT((LinkPosition("arm_tool_link") - Eigen::Vector3d(0.14793, 0.15963, 0.61925)).norm(), 1e-4);
-  ForwardKinematics(model_, TiagoQ(0, 0, 0, 0.0, {0.20, -1.34, -0.20, 1.94, -1.57, 1.37, 0.0}), &data_);
+  EXPECT_LT((LinkPosition("arm_tool_link") - Eigen::Vector3d(0.14793, 0.15963, 0.61925)).norm(),
+            1e-4);
+  ForwardKinematics(model_, TiagoQ(0, 0, 0, 0.0, {0.20, -1.34, -0.20, 1.94, -1.57, 1.37, 0.0}),
+                    &data_);
   EXPECT_NEAR(data_.X_WT.translation().z(), 0.61942, 1e-4);
 }
 
@@ -126,7 +133,8 @@ TEST_F(TiagoKinematicsTest, JacobianMatchesFiniteDifferences) {
 }
 
 TEST(GenericKinematicsTest, JacobianMatchesFiniteDifferencesOnASkewedArm) {
-  const char* urdf = R"(<robot name="skew"><link name="r"/><link name="a"/><link name="b"/><link name="c"/><link name="t"/>
+  const char* urdf =
+      R"(<robot name="skew"><link name="r"/><link name="a"/><link name="b"/><link name="c"/><link name="t"/>
     <joint name="s" type="prismatic"><parent link="r"/><child link="a"/><origin xyz="0.1 0.2 0.3" rpy="0.3 -0.2 0.1"/>
       <axis xyz="1 1 0"/><limit lower="-0.5" upper="0.5" velocity="1" effort="1"/></joint>
     <joint name="h1" type="revolute"><parent link="a"/><child link="b"/><origin xyz="0.3 0 0" rpy="1 0.5 0"/>

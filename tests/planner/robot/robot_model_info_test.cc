@@ -1,19 +1,19 @@
-#include "planner/robot/model_info.h"
-
 #include <gtest/gtest.h>
+#include <regex.h>
 
 #include <filesystem>
 #include <fstream>
-#include <regex.h>
 #include <string>
 
 #include "planner/common/error.h"
 #include "planner/robot/kinematics.h"
+#include "planner/robot/model_info.h"
 
 namespace manitour::robot {
 namespace {
 
-// POSIX extended regex search (std::regex trips GCC 12's -Wmaybe-uninitialized under the sanitizers).
+// POSIX extended regex search (std::regex trips GCC 12's -Wmaybe-uninitialized under the
+// sanitizers).
 bool Matches(const std::string& text, const char* pattern) {
   regex_t re;
   if (regcomp(&re, pattern, REG_EXTENDED | REG_NOSUB) != 0) return false;
@@ -44,7 +44,8 @@ TEST(ModelInfoTest, TiagoMetadataLoadsAndHomeIsTheReferencePose) {
 }
 
 TEST(ModelInfoTest, TiagoDisabledPairsNameRealLinksAndIncludeTheSrdfPairs) {
-  const std::vector<DisabledCollision> pairs = LoadDisabledCollisions(kTiagoDir / "tiago.collision.yaml");
+  const std::vector<DisabledCollision> pairs =
+      LoadDisabledCollisions(kTiagoDir / "tiago.collision.yaml");
   const RobotModel model = RobotModel::FromUrdfFile(kTiagoDir / "tiago.urdf");
   ASSERT_GT(pairs.size(), 50u);
   for (const DisabledCollision& p : pairs) {
@@ -86,20 +87,44 @@ TEST(ModelInfoTest, DisabledPairsRefuseUnknownKeysAndMalformedPairsWithFileAndLi
     }
     return std::string();
   };
-  { const std::string m = error_of("robot: r\ndisabled_colisions:\n  - [a, b]\n"); EXPECT_TRUE(Matches(m, "^c\\.yaml:2: unknown key 'disabled_colisions'$")) << m; }
+  {
+    const std::string m = error_of("robot: r\ndisabled_colisions:\n  - [a, b]\n");
+    EXPECT_TRUE(Matches(m, "^c\\.yaml:2: unknown key 'disabled_colisions'$")) << m;
+  }
   EXPECT_TRUE(Matches(error_of("disabled_collisions:\n  - [a, b]\n  - [a]\n"),
                       "^c\\.yaml:3: field 'disabled_collisions\\[1\\]': expected a disabled pair"));
-  { const std::string m = error_of("disabled_collisions:\n  - [a, b, c, d]\n"); EXPECT_TRUE(Matches(m, "^c\\.yaml:2: field 'disabled_collisions\\[0\\]'")) << m; }
-  EXPECT_TRUE(Matches(error_of("disabled_collisions:\n  - [a, [b]]\n"),
-                      "^c\\.yaml:2: field 'disabled_collisions\\[0\\]\\[1\\]': expected a non-empty string"));
-  EXPECT_TRUE(Matches(error_of("disabled_collisions:\n  - [a, b, sometimes]\n"),
-                      "^c\\.yaml:2: field 'disabled_collisions\\[0\\]\\.reason': expected 'rigid', 'adjacent'"));
-  { const std::string m = error_of("disabled_collisions:\n  - [a, a]\n"); EXPECT_TRUE(Matches(m, "expected two different links, found 'a' twice")) << m; }
-  { const std::string m = error_of("disabled_collisions:\n  - {link1: a, link3: b}\n"); EXPECT_TRUE(Matches(m, "^c\\.yaml:2: unknown key 'disabled_collisions\\[0\\]\\.link3'")) << m; }
-  { const std::string m = error_of("? [x]\n: 1\n"); EXPECT_TRUE(Matches(m, "^c\\.yaml:1: unknown key '\\?'")) << m; }
-  { const std::string m = error_of("disabled_collisions: [a, b\n"); EXPECT_TRUE(Matches(m, "^c\\.yaml:[0-9]+: invalid YAML")) << m; }
+  {
+    const std::string m = error_of("disabled_collisions:\n  - [a, b, c, d]\n");
+    EXPECT_TRUE(Matches(m, "^c\\.yaml:2: field 'disabled_collisions\\[0\\]'")) << m;
+  }
+  EXPECT_TRUE(Matches(
+      error_of("disabled_collisions:\n  - [a, [b]]\n"),
+      "^c\\.yaml:2: field 'disabled_collisions\\[0\\]\\[1\\]': expected a non-empty string"));
+  EXPECT_TRUE(Matches(
+      error_of("disabled_collisions:\n  - [a, b, sometimes]\n"),
+      "^c\\.yaml:2: field 'disabled_collisions\\[0\\]\\.reason': expected 'rigid', 'adjacent'"));
+  {
+    const std::string m = error_of("disabled_collisions:\n  - [a, a]\n");
+    EXPECT_TRUE(Matches(m, "expected two different links, found 'a' twice")) << m;
+  }
+  {
+    const std::string m = error_of("disabled_collisions:\n  - {link1: a, link3: b}\n");
+    EXPECT_TRUE(Matches(m, "^c\\.yaml:2: unknown key 'disabled_collisions\\[0\\]\\.link3'")) << m;
+  }
+  {
+    const std::string m = error_of("? [x]\n: 1\n");
+    EXPECT_TRUE(Matches(m, "^c\\.yaml:1: unknown key '\\?'")) << m;
+  }
+  {
+    const std::string m = error_of("disabled_collisions: [a, b\n");
+    EXPECT_TRUE(Matches(m, "^c\\.yaml:[0-9]+: invalid YAML")) << m;
+  }
   // The accepted forms: a map with the list, the list alone, pairs as lists or maps.
-  EXPECT_EQ(ParseDisabledCollisions("robot: r\ndisabled_collisions:\n  - [a, b, never]\n  - {link1: c, link2: d}\n", "c.yaml").size(), 2u);
+  EXPECT_EQ(
+      ParseDisabledCollisions(
+          "robot: r\ndisabled_collisions:\n  - [a, b, never]\n  - {link1: c, link2: d}\n", "c.yaml")
+          .size(),
+      2u);
   EXPECT_EQ(ParseDisabledCollisions("- [a, b]\n", "c.yaml").size(), 1u);
 }
 

@@ -1,9 +1,9 @@
 #include "planner/robot/robot_model.h"
 
 #include <gtest/gtest.h>
+#include <regex.h>
 
 #include <cmath>
-#include <regex.h>
 #include <string>
 
 #include "planner/common/error.h"
@@ -11,7 +11,8 @@
 namespace manitour::robot {
 namespace {
 
-// POSIX extended regex search (std::regex trips GCC 12's -Wmaybe-uninitialized under the sanitizers).
+// POSIX extended regex search (std::regex trips GCC 12's -Wmaybe-uninitialized under the
+// sanitizers).
 bool Matches(const std::string& text, const char* pattern) {
   regex_t re;
   if (regcomp(&re, pattern, REG_EXTENDED | REG_NOSUB) != 0) return false;
@@ -139,26 +140,32 @@ TEST(RobotModelTest, RevoluteWithEmptyRangeIsAnInputErrorNamingTheJoint) {
     RobotModel::FromUrdfString(urdf, options, "bad.urdf");
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
-    EXPECT_TRUE(Matches(e.what(), "bad\\.urdf: revolute joint 'elbow' has no position")) << e.what();
+    EXPECT_TRUE(Matches(e.what(), "bad\\.urdf: revolute joint 'elbow' has no position"))
+        << e.what();
   }
 }
 
 TEST(RobotModelTest, HugeOrInfiniteLimitsAreAnInputErrorNamingTheJoint) {
-  // ±1e308 would reach OMPL as an infinite extent ("The fraction of the extent must be larger than 0").
-  for (const std::string limit : {"lower=\"-1e308\" upper=\"1e308\" velocity=\"1\"",
-                                  "lower=\"-1\" upper=\"1\" velocity=\"inf\"",
-                                  "lower=\"-1\" upper=\"1\" velocity=\"nan\""}) {
+  // ±1e308 would reach OMPL as an infinite extent ("The fraction of the extent must be larger than
+  // 0").
+  for (const std::string limit :
+       {"lower=\"-1e308\" upper=\"1e308\" velocity=\"1\"",
+        "lower=\"-1\" upper=\"1\" velocity=\"inf\"", "lower=\"-1\" upper=\"1\" velocity=\"nan\""}) {
     const std::string urdf = R"(<robot name="bad"><link name="a"/><link name="b"/>
       <joint name="elbow" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/>
-      <limit effort="1" )" + limit + R"(/></joint></robot>)";
+      <limit effort="1" )" + limit +
+                             R"(/></joint></robot>)";
     RobotModelOptions options;
     options.tool_frame = "b";
     try {
       RobotModel::FromUrdfString(urdf, options, "huge.urdf");
       FAIL() << "expected InputError for " << limit;
     } catch (const InputError& e) {
-      EXPECT_TRUE(Matches(e.what(), "^huge\\.urdf: (.*joint 'elbow': expected limits at most 1000 apart, found lower = -1e\\+308"
-                          "|not a valid URDF.*velocity value \\((inf|nan)\\) is not a valid float)"))
+      EXPECT_TRUE(
+          Matches(e.what(),
+                  "^huge\\.urdf: (.*joint 'elbow': expected limits at most 1000 apart, found lower "
+                  "= -1e\\+308"
+                  "|not a valid URDF.*velocity value \\((inf|nan)\\) is not a valid float)"))
           << e.what();
     }
   }

@@ -1,7 +1,5 @@
 // package:// resolution through a package path (option, ROS_PACKAGE_PATH, AMENT_PREFIX_PATH, the
 // folders above the URDF), on the vendor-like fixture tests/data/vendor_robot/.
-#include "planner/robot/package_path.h"
-
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -11,6 +9,7 @@
 #include <vector>
 
 #include "planner/common/error.h"
+#include "planner/robot/package_path.h"
 
 namespace manitour::robot {
 namespace {
@@ -32,7 +31,10 @@ class PackagePathTest : public ::testing::Test {
   }
   void TearDown() override {
     for (const auto& [name, value] : saved_) {
-      if (value) setenv(name.c_str(), value->c_str(), 1); else unsetenv(name.c_str());
+      if (value)
+        setenv(name.c_str(), value->c_str(), 1);
+      else
+        unsetenv(name.c_str());
     }
   }
   std::vector<std::pair<std::string, std::optional<std::string>>> saved_;
@@ -45,14 +47,16 @@ TEST_F(PackagePathTest, AnOptionFolderFindsThePackageByItsPackageXml) {
   EXPECT_TRUE(fs::equivalent(found, kPackage / "meshes" / "base.dae")) << found;
   // The package folder itself is a package-path entry too.
   o.package_path = {kPackage};
-  EXPECT_TRUE(fs::equivalent(ResolvePackageUri(kUri, o, "robot.urdf"), kPackage / "meshes" / "base.dae"));
+  EXPECT_TRUE(
+      fs::equivalent(ResolvePackageUri(kUri, o, "robot.urdf"), kPackage / "meshes" / "base.dae"));
 }
 
 TEST_F(PackagePathTest, RosPackagePathIsSearchedEntryByEntry) {
   const std::string list = "/nonexistent/one:" + (kFixture / "ros_ws").string();  // crawled below
   setenv("ROS_PACKAGE_PATH", list.c_str(), 1);
   PackageSearchOptions o;
-  EXPECT_TRUE(fs::equivalent(ResolvePackageUri(kUri, o, "robot.urdf"), kPackage / "meshes" / "base.dae"));
+  EXPECT_TRUE(
+      fs::equivalent(ResolvePackageUri(kUri, o, "robot.urdf"), kPackage / "meshes" / "base.dae"));
   o.use_environment = false;
   EXPECT_THROW(ResolvePackageUri(kUri, o, "robot.urdf"), InputError);
 }
@@ -78,14 +82,16 @@ TEST_F(PackagePathTest, OptionFoldersComeBeforeTheEnvironment) {
   setenv("AMENT_PREFIX_PATH", prefix.string().c_str(), 1);
   PackageSearchOptions o;
   o.package_path = {kFixture / "ros_ws" / "src"};
-  EXPECT_TRUE(fs::equivalent(ResolvePackageUri(kUri, o, "robot.urdf"), kPackage / "meshes" / "base.dae"));
+  EXPECT_TRUE(
+      fs::equivalent(ResolvePackageUri(kUri, o, "robot.urdf"), kPackage / "meshes" / "base.dae"));
   fs::remove_all(prefix);
 }
 
 TEST_F(PackagePathTest, TheFoldersAboveTheUrdfAreSearchedLast) {
   PackageSearchOptions o;
   o.urdf_dir = kPackage / "meshes";  // as if the URDF were inside the package
-  EXPECT_TRUE(fs::equivalent(ResolvePackageUri(kUri, o, "robot.urdf"), kPackage / "meshes" / "base.dae"));
+  EXPECT_TRUE(
+      fs::equivalent(ResolvePackageUri(kUri, o, "robot.urdf"), kPackage / "meshes" / "base.dae"));
 }
 
 TEST_F(PackagePathTest, AMissingFileNamesTheUriThePackageAndEveryPlaceLooked) {
@@ -101,15 +107,18 @@ TEST_F(PackagePathTest, AMissingFileNamesTheUriThePackageAndEveryPlaceLooked) {
   } catch (const InputError& e) {
     const std::string m = e.what();
     EXPECT_NE(m.find("arm.urdf: package://vendor_arm_description/meshes/missing.dae not found"),
-              std::string::npos) << m;
+              std::string::npos)
+        << m;
     EXPECT_NE(m.find("package 'vendor_arm_description'"), std::string::npos) << m;
     for (const std::string& place : std::vector<std::string>{
              "/nonexistent/option/vendor_arm_description/meshes/missing.dae (package path)",
-          "/nonexistent/ros/vendor_arm_description/meshes/missing.dae (ROS_PACKAGE_PATH)",
-          (prefix / "share/vendor_arm_description/meshes/missing.dae").string() + " (AMENT_PREFIX_PATH)",
-          (kFixture / "vendor_arm_description/meshes/missing.dae").string() + " (above the URDF)",
-          (kPackage / "meshes/missing.dae").string() +
-              " (package path, package.xml of vendor_arm_description)"}) {
+             "/nonexistent/ros/vendor_arm_description/meshes/missing.dae (ROS_PACKAGE_PATH)",
+             (prefix / "share/vendor_arm_description/meshes/missing.dae").string() +
+                 " (AMENT_PREFIX_PATH)",
+             (kFixture / "vendor_arm_description/meshes/missing.dae").string() +
+                 " (above the URDF)",
+             (kPackage / "meshes/missing.dae").string() +
+                 " (package path, package.xml of vendor_arm_description)"}) {
       EXPECT_NE(m.find(place), std::string::npos) << place << "\n" << m;
     }
   }

@@ -1,12 +1,11 @@
 // The one disabled-pairs reader: MoveIt SRDF elements or manitour's YAML (planner/robot/srdf.h).
-#include "planner/robot/srdf.h"
-
 #include <gtest/gtest.h>
 
 #include <filesystem>
 
 #include "planner/common/atomic_file.h"
 #include "planner/common/error.h"
+#include "planner/robot/srdf.h"
 
 namespace manitour::robot {
 namespace {
@@ -20,11 +19,12 @@ fs::path Write(const std::string& name, const std::string& text) {
 }
 
 TEST(DisabledPairsReaderTest, ReadsSrdfElementsWithTheirReasons) {
-  const fs::path path = Write("a.srdf",
-                              "<?xml version=\"1.0\"?>\n<robot name=\"r\">\n"
-                              "  <group name=\"arm\"/>\n"
-                              "  <disable_collisions link1=\"a\" link2=\"b\" reason=\"Adjacent\"/>\n"
-                              "  <disable_collisions reason='Never' link2='d' link1='c'/>\n</robot>\n");
+  const fs::path path =
+      Write("a.srdf",
+            "<?xml version=\"1.0\"?>\n<robot name=\"r\">\n"
+            "  <group name=\"arm\"/>\n"
+            "  <disable_collisions link1=\"a\" link2=\"b\" reason=\"Adjacent\"/>\n"
+            "  <disable_collisions reason='Never' link2='d' link1='c'/>\n</robot>\n");
   const auto pairs = ReadDisabledCollisions(path);
   ASSERT_EQ(pairs.size(), 2u);
   EXPECT_EQ(pairs[0].link_a, "a");
@@ -37,7 +37,8 @@ TEST(DisabledPairsReaderTest, ReadsSrdfElementsWithTheirReasons) {
 }
 
 TEST(DisabledPairsReaderTest, ReadsManitoursYaml) {
-  const fs::path path = Write("b.yaml", "robot: r\ndisabled_collisions:\n  - [a, b, adjacent]\n  - [c, d]\n");
+  const fs::path path =
+      Write("b.yaml", "robot: r\ndisabled_collisions:\n  - [a, b, adjacent]\n  - [c, d]\n");
   const auto pairs = ReadDisabledCollisions(path);
   ASSERT_EQ(pairs.size(), 2u);
   EXPECT_EQ(pairs[0].reason, "adjacent");
@@ -50,7 +51,9 @@ TEST(DisabledPairsReaderTest, AnSrdfElementWithoutLink2NamesFileAndLine) {
     ParseSrdfDisabledCollisions("<robot>\n\n<disable_collisions link1=\"a\"/></robot>", "r.srdf");
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("r.srdf:3: disable_collisions needs attributes link1 and link2", 0), 0u)
+    EXPECT_EQ(std::string(e.what()).rfind(
+                  "r.srdf:3: disable_collisions needs attributes link1 and link2", 0),
+              0u)
         << e.what();
   }
 }

@@ -3,10 +3,10 @@
 #include "planner/robot/tool.h"
 
 #include <gtest/gtest.h>
+#include <regex.h>
 
 #include <filesystem>
 #include <fstream>
-#include <regex.h>
 #include <string>
 
 #include "planner/common/error.h"
@@ -117,7 +117,8 @@ TEST(ToolTest, ToolLinksAreThoseMovingRigidlyWithTheToolFrame) {
                            "tool_tip", "arm_7_link"}) {
     EXPECT_TRUE(IsToolLink(model, link)) << link;
   }
-  for (const char* link : {"arm_6_link", "arm_4_link", "head_2_link", "base_link", "no_such_link"}) {
+  for (const char* link :
+       {"arm_6_link", "arm_4_link", "head_2_link", "base_link", "no_such_link"}) {
     EXPECT_FALSE(IsToolLink(model, link)) << link;
   }
 }

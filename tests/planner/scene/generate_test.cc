@@ -3,11 +3,11 @@
 #include "planner/scene/generate.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <map>
 #include <set>
-#include <unistd.h>
 
 #include "planner/common/atomic_file.h"
 #include "planner/common/error.h"
@@ -112,7 +112,8 @@ TEST_P(GenerateTest, GenerationIsDeterministic) {
   EXPECT_EQ(FormatSceneYaml(a, "r.urdf"), FormatSceneYaml(b, "r.urdf"));
 }
 
-INSTANTIATE_TEST_SUITE_P(Kinds, GenerateTest, ::testing::Values("pylon", "airfoil", "airfoil-small"),
+INSTANTIATE_TEST_SUITE_P(Kinds, GenerateTest,
+                         ::testing::Values("pylon", "airfoil", "airfoil-small"),
                          [](const auto& info) {
                            std::string s = info.param;
                            for (char& c : s) c = c == '-' ? '_' : c;
@@ -163,7 +164,8 @@ TEST(AirfoilTest, UpperAndBackFacesHoldTheLayoutOfNguyenEtAl) {
   EXPECT_EQ(back, 48);
   const auto [lo, hi] = Bounds(dut.part_P);
   EXPECT_NEAR(hi.y() - lo.y(), 2.0, 1e-9);
-  EXPECT_NEAR(hi.x() - lo.x(), 0.5 * AirfoilOptions().cut_at_chord, 0.03);  // cut of the 0.5 m chord
+  EXPECT_NEAR(hi.x() - lo.x(), 0.5 * AirfoilOptions().cut_at_chord,
+              0.03);  // cut of the 0.5 m chord
 }
 
 TEST(AirfoilTest, SmallIsASubsetOfTheFullLayout) {
@@ -204,9 +206,11 @@ TEST(CommittedScenesTest, AreUpToDateAndLoad) {
     const GeneratedScene generated = GenerateScene(kind);
     EXPECT_EQ(ReadFile(dir / "part.stl"),
               FormatBinaryStl(generated.part_P, "binary STL, manitour scene " + kind))
-        << kind << ": regenerate with `manitour scene generate " << kind << " --out scenes/" << kind << "`";
+        << kind << ": regenerate with `manitour scene generate " << kind << " --out scenes/" << kind
+        << "`";
     EXPECT_EQ(ReadFile(dir / "tasks.csv"), tasks::FormatTasksCsv(generated.tasks_P)) << kind;
-    EXPECT_EQ(ReadFile(dir / "scene.yaml"), FormatSceneYaml(generated, "../../models/tiago/tiago.urdf"))
+    EXPECT_EQ(ReadFile(dir / "scene.yaml"),
+              FormatSceneYaml(generated, "../../models/tiago/tiago.urdf"))
         << kind;
     const Scene scene = LoadScene(dir / "scene.yaml");
     EXPECT_TRUE(fs::is_regular_file(scene.robot.urdf)) << scene.robot.urdf;

@@ -88,15 +88,16 @@ TEST_P(ZooFamilyTest, SameSeedSameBytesAndAnotherSeedAnotherScene) {
 }
 
 TEST_P(ZooFamilyTest, WritesASceneFileWithoutToolKeyThatLoads) {
-  const fs::path dir = fs::temp_directory_path() /
-                       ("manitour_zoo_" + std::to_string(::getpid()) + "_" + GetParam());
+  const fs::path dir =
+      fs::temp_directory_path() / ("manitour_zoo_" + std::to_string(::getpid()) + "_" + GetParam());
   const fs::path urdf = dir / "models" / "robot.urdf";
   WriteFileAtomic(urdf, std::string("<robot name='r'/>"));
   const GeneratedScene generated = GenerateZooScene(GetParam(), 7);
   WriteZooScene(generated, dir / "scene", urdf);
   const std::string yaml = ReadFile(dir / "scene" / "scene.yaml");
   EXPECT_FALSE(std::regex_search(yaml, std::regex("(^|\\n)\\s*(tool|metric|isodata):")))
-      << "a zoo scene sets only what a new user writes:\n" << yaml;
+      << "a zoo scene sets only what a new user writes:\n"
+      << yaml;
   const Scene loaded = LoadScene(dir / "scene" / "scene.yaml");
   EXPECT_EQ(loaded.tool.standoff_m, ToolSpec{}.standoff_m);  // the library's default applies
   EXPECT_EQ(fs::weakly_canonical(loaded.robot.urdf), fs::weakly_canonical(urdf));

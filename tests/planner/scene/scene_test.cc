@@ -1,4 +1,3 @@
-#include "tests/support/regex.h"
 #include "planner/scene/scene.h"
 
 #include <gtest/gtest.h>
@@ -10,6 +9,7 @@
 
 #include "planner/common/atomic_file.h"
 #include "planner/common/error.h"
+#include "tests/support/regex.h"
 
 namespace manitour::scene {
 namespace {
@@ -22,7 +22,8 @@ class SceneTest : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("manitour_scene_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("manitour_scene_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -156,8 +157,8 @@ TEST_F(SceneTest, UnknownKeysNameTheKeyPathTheFileAndTheLine) {
   EXPECT_TRUE(Matches(
       ErrorOf("robot: {urdf: r.urdf}\npart:\n  mesh: p.stl\n  colour: red\ntasks: {file: t.csv}\n"),
       R"(scene\.yaml:4: unknown key 'part\.colour')"));
-  EXPECT_TRUE(Matches(ErrorOf(std::string(kMinimal) + "sed: 3\n"),
-                                R"(scene\.yaml:5: unknown key 'sed')"));
+  EXPECT_TRUE(
+      Matches(ErrorOf(std::string(kMinimal) + "sed: 3\n"), R"(scene\.yaml:5: unknown key 'sed')"));
   EXPECT_TRUE(Matches(
       ErrorOf(std::string(kMinimal) + "obstacles:\n  - {box: [1, 1, 1], pos: {xyz: [0, 0, 0]}}\n"),
       R"(scene\.yaml:[0-9]+: unknown key 'obstacles\[0\]\.pos')"));
@@ -169,50 +170,48 @@ TEST_F(SceneTest, UnknownKeysNameTheKeyPathTheFileAndTheLine) {
 
 TEST_F(SceneTest, MissingRequiredKeysAreNamed) {
   EXPECT_TRUE(Matches(ErrorOf("part: {mesh: p.stl}\ntasks: {file: t.csv}\n"),
-                                R"(scene\.yaml.*missing required key 'robot')"));
-  EXPECT_TRUE(Matches(
-      ErrorOf("robot: {tool_frame: x}\npart: {mesh: p.stl}\ntasks: {file: t.csv}\n"),
-      R"(scene\.yaml:1: missing required key 'robot\.urdf')"));
+                      R"(scene\.yaml.*missing required key 'robot')"));
+  EXPECT_TRUE(
+      Matches(ErrorOf("robot: {tool_frame: x}\npart: {mesh: p.stl}\ntasks: {file: t.csv}\n"),
+              R"(scene\.yaml:1: missing required key 'robot\.urdf')"));
   EXPECT_TRUE(Matches(ErrorOf("robot: {urdf: r}\npart: {mesh: p.stl}\ntasks: {kind: axis}\n"),
-                                R"(missing required key 'tasks\.file')"));
+                      R"(missing required key 'tasks\.file')"));
 }
 
 TEST_F(SceneTest, WrongTypesNameTheFieldAndWhatWasFound) {
   EXPECT_TRUE(Matches(ErrorOf(std::string(kMinimal) + "n_config: two\n"),
-                                R"(scene\.yaml:5: field 'n_config': expected an integer.*found 'two')"));
+                      R"(scene\.yaml:5: field 'n_config': expected an integer.*found 'two')"));
   EXPECT_TRUE(Matches(ErrorOf(std::string(kMinimal) + "isodata: {sigma_max: [1]}\n"),
-                                R"(field 'isodata\.sigma_max': expected a number, found a list of 1)"));
+                      R"(field 'isodata\.sigma_max': expected a number, found a list of 1)"));
   EXPECT_TRUE(Matches(
       ErrorOf("robot: {urdf: r}\npart: {mesh: p.stl, pose: {xyz: [1, 2]}}\ntasks: {file: t}\n"),
       R"(field 'part\.pose\.xyz': expected a list of 3 numbers, found a list of 2)"));
-  EXPECT_TRUE(Matches(
-      ErrorOf("robot: {urdf: r, start: [0, a]}\npart: {mesh: p}\ntasks: {file: t}\n"),
-      R"(field 'robot\.start\[1\]': expected a number, found 'a')"));
+  EXPECT_TRUE(
+      Matches(ErrorOf("robot: {urdf: r, start: [0, a]}\npart: {mesh: p}\ntasks: {file: t}\n"),
+              R"(field 'robot\.start\[1\]': expected a number, found 'a')"));
   EXPECT_TRUE(Matches(ErrorOf(std::string(kMinimal) + "metric: {arm: L3}\n"),
-                                R"(field 'metric\.arm': expected 'max' or 'l2', found 'L3')"));
+                      R"(field 'metric\.arm': expected 'max' or 'l2', found 'L3')"));
   EXPECT_TRUE(Matches(ErrorOf("robot: {urdf: r}\npart: {mesh: p}\ntasks: {file: t, kind: 6dof}\n"),
-                                R"(field 'tasks\.kind': expected 'axis' or 'pose', found '6dof')"));
+                      R"(field 'tasks\.kind': expected 'axis' or 'pose', found '6dof')"));
   EXPECT_TRUE(Matches(ErrorOf("robot: r.urdf\npart: {mesh: p}\ntasks: {file: t}\n"),
-                                R"(field 'robot': expected a map, found 'r\.urdf')"));
+                      R"(field 'robot': expected a map, found 'r\.urdf')"));
   EXPECT_TRUE(Matches(ErrorOf(std::string(kMinimal) + "seed: -1\n"),
-                                R"(field 'seed': expected a non-negative integer, found '-1')"));
+                      R"(field 'seed': expected a non-negative integer, found '-1')"));
 }
 
 TEST_F(SceneTest, OutOfRangeAndNonFiniteValuesAreRejected) {
-  EXPECT_TRUE(Matches(
-      ErrorOf("robot: {urdf: r}\npart: {mesh: p, scale: 0}\ntasks: {file: t}\n"),
-      R"(field 'part\.scale': expected a number in \(0, inf\), found '0')"));
+  EXPECT_TRUE(Matches(ErrorOf("robot: {urdf: r}\npart: {mesh: p, scale: 0}\ntasks: {file: t}\n"),
+                      R"(field 'part\.scale': expected a number in \(0, inf\), found '0')"));
   EXPECT_TRUE(Matches(ErrorOf(std::string(kMinimal) + "tool: {standoff: -0.01}\n"),
-                                R"(field 'tool\.standoff': expected a number in \[0, inf\))"));
+                      R"(field 'tool\.standoff': expected a number in \[0, inf\))"));
   EXPECT_TRUE(Matches(ErrorOf(std::string(kMinimal) + "isodata: {k_init: 0}\n"),
-                                R"(field 'isodata\.k_init': expected an integer in \[1, )"));
+                      R"(field 'isodata\.k_init': expected an integer in \[1, )"));
   EXPECT_TRUE(Matches(ErrorOf(std::string(kMinimal) + "isodata: {alpha: 1}\n"),
-                                R"(field 'isodata\.alpha': expected a number in \(0, 1\))"));
+                      R"(field 'isodata\.alpha': expected a number in \(0, 1\))"));
   EXPECT_TRUE(Matches(ErrorOf(std::string(kMinimal) + "metric: {k_config: .nan}\n"),
-                                R"(field 'metric\.k_config': expected a finite number, found '\.nan')"));
-  EXPECT_TRUE(Matches(
-      ErrorOf(std::string(kMinimal) + "obstacles:\n  - {box: [1, 0, 1]}\n"),
-      R"(field 'obstacles\[0\]\.box': expected 3 positive side lengths)"));
+                      R"(field 'metric\.k_config': expected a finite number, found '\.nan')"));
+  EXPECT_TRUE(Matches(ErrorOf(std::string(kMinimal) + "obstacles:\n  - {box: [1, 0, 1]}\n"),
+                      R"(field 'obstacles\[0\]\.box': expected 3 positive side lengths)"));
   EXPECT_TRUE(Matches(
       ErrorOf("robot: {urdf: r}\npart: {mesh: p, pose: {quat: [0, 0, 0, 0]}}\ntasks: {file: t}\n"),
       R"(field 'part\.pose\.quat': expected a non-zero quaternion)"));
@@ -220,21 +219,21 @@ TEST_F(SceneTest, OutOfRangeAndNonFiniteValuesAreRejected) {
 
 TEST_F(SceneTest, InconsistentChoicesAreRejected) {
   EXPECT_TRUE(Matches(ErrorOf(std::string(kMinimal) + "obstacles:\n  - {pose: {xyz: [0, 0, 0]}}\n"),
-                                R"(field 'obstacles\[0\]': expected a 'box' or a 'mesh' key)"));
-  EXPECT_TRUE(Matches(
-      ErrorOf(std::string(kMinimal) + "obstacles:\n  - {box: [1, 1, 1], mesh: m.stl}\n"),
-      R"(expected either 'box' or 'mesh', found both)"));
+                      R"(field 'obstacles\[0\]': expected a 'box' or a 'mesh' key)"));
+  EXPECT_TRUE(
+      Matches(ErrorOf(std::string(kMinimal) + "obstacles:\n  - {box: [1, 1, 1], mesh: m.stl}\n"),
+              R"(expected either 'box' or 'mesh', found both)"));
   EXPECT_TRUE(Matches(
       ErrorOf("robot: {urdf: r}\npart: {mesh: p, pose: {rpy: [0, 0, 0], quat: [1, 0, 0, 0]}}\n"
               "tasks: {file: t}\n"),
       R"(expected either 'rpy' or 'quat', found both)"));
   EXPECT_TRUE(Matches(ErrorOf(std::string(kMinimal) + "obstacles: {box: [1, 1, 1]}\n"),
-                                R"(field 'obstacles': expected a list of obstacles, found a map)"));
+                      R"(field 'obstacles': expected a list of obstacles, found a map)"));
 }
 
 TEST_F(SceneTest, DuplicateKeysAreRejected) {
   EXPECT_TRUE(Matches(ErrorOf(std::string(kMinimal) + "seed: 1\nseed: 2\n"),
-                                R"(scene\.yaml:6: duplicate key 'seed')"));
+                      R"(scene\.yaml:6: duplicate key 'seed')"));
 }
 
 TEST_F(SceneTest, BrokenFilesNameTheFile) {

@@ -1,4 +1,3 @@
-#include "tests/support/regex.h"
 #include "planner/scene/trimesh.h"
 
 #include <gtest/gtest.h>
@@ -11,6 +10,7 @@
 #include "planner/common/atomic_file.h"
 #include "planner/common/error.h"
 #include "planner/scene/generate.h"
+#include "tests/support/regex.h"
 
 namespace manitour::scene {
 namespace {
@@ -33,7 +33,8 @@ TEST(TriMeshTest, CubeIsClosedWithUnitVolumeAndOutwardNormals) {
   for (const Eigen::Vector3i& t : dut.triangles) {
     const Eigen::Vector3d n =
         (dut.vertices[t[1]] - dut.vertices[t[0]]).cross(dut.vertices[t[2]] - dut.vertices[t[0]]);
-    const Eigen::Vector3d centre = (dut.vertices[t[0]] + dut.vertices[t[1]] + dut.vertices[t[2]]) / 3;
+    const Eigen::Vector3d centre =
+        (dut.vertices[t[0]] + dut.vertices[t[1]] + dut.vertices[t[2]]) / 3;
     EXPECT_GT(n.dot(centre - Eigen::Vector3d::Constant(0.5)), 0);  // points away from the centre
   }
 }
@@ -60,7 +61,7 @@ TEST(TriMeshTest, OrientOutwardFixesAnInsideOutMesh) {
 
 TEST(TriMeshTest, PointTriangleDistanceInEveryRegion) {
   const Eigen::Vector3d a(0, 0, 0), b(1, 0, 0), c(0, 1, 0);
-  EXPECT_NEAR(PointTriangleDistance({0.2, 0.2, 0.5}, a, b, c), 0.5, 1e-15);     // face
+  EXPECT_NEAR(PointTriangleDistance({0.2, 0.2, 0.5}, a, b, c), 0.5, 1e-15);         // face
   EXPECT_NEAR(PointTriangleDistance({-1, -1, 0}, a, b, c), std::sqrt(2.0), 1e-15);  // vertex a
   EXPECT_NEAR(PointTriangleDistance({2, 0, 1}, a, b, c), std::sqrt(2.0), 1e-15);    // vertex b
   EXPECT_NEAR(PointTriangleDistance({0, 3, 0}, a, b, c), 2.0, 1e-15);               // vertex c
@@ -83,7 +84,8 @@ TEST(TriMeshTest, DistanceAndInsideOnTheCube) {
 }
 
 TEST(TriMeshTest, BinaryStlRoundTripsAndRejectsTruncatedFiles) {
-  const fs::path dir = fs::temp_directory_path() / ("manitour_trimesh_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("manitour_trimesh_" + std::to_string(::getpid()));
   const TriMesh cube = UnitCube();
   WriteBinaryStl(dir / "cube.stl", cube, "solid-looking header");
   const std::string bytes = ReadFile(dir / "cube.stl");
@@ -99,7 +101,8 @@ TEST(TriMeshTest, BinaryStlRoundTripsAndRejectsTruncatedFiles) {
     ReadBinaryStl(dir / "cut.stl");
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
-    EXPECT_TRUE(Matches(e.what(), R"(cut\.stl: not a binary STL: 677 bytes, expected 84 \+ 50 \* 12 = 684)"))
+    EXPECT_TRUE(Matches(e.what(),
+                        R"(cut\.stl: not a binary STL: 677 bytes, expected 84 \+ 50 \* 12 = 684)"))
         << e.what();
   }
   WriteFileAtomic(dir / "tiny.stl", std::string("solid x\n"));

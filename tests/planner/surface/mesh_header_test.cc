@@ -15,8 +15,10 @@ namespace {
 using testing::ExpectInputError;
 
 const std::string kPlyTriangle =
-    "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
-    "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+    "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float "
+    "z\n"
+    "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 "
+    "1 2\n";
 
 TEST(MeshHeaderTest, CountsTheFileCanHoldAreAccepted) {
   EXPECT_NO_THROW(CheckMeshHeader(kPlyTriangle, kPlyTriangle.size(), "t.ply"));
@@ -28,12 +30,17 @@ TEST(MeshHeaderTest, AbsurdPlyAndOffCountsAreRefused) {
   std::string ply = kPlyTriangle;
   ply.replace(ply.find("vertex 3"), 8, "vertex 99999999999");
   ExpectInputError([&] { CheckMeshHeader(ply, ply.size(), "p.ply"); },
-                   "^p\\.ply: header declares 99999999999 'vertex' entries, more than the file's [0-9]+ bytes can hold$");
-  ExpectInputError([&] { CheckMeshHeader("ply\nformat ascii 1.0\nelement vertex x\nend_header\n", 50, "q.ply"); },
-                   "^q\\.ply: PLY header: expected a count after 'element vertex', found 'x'$");
+                   "^p\\.ply: header declares 99999999999 'vertex' entries, more than the file's "
+                   "[0-9]+ bytes can hold$");
+  ExpectInputError(
+      [&] {
+        CheckMeshHeader("ply\nformat ascii 1.0\nelement vertex x\nend_header\n", 50, "q.ply");
+      },
+      "^q\\.ply: PLY header: expected a count after 'element vertex', found 'x'$");
   ExpectInputError([] { CheckMeshHeader("OFF\n# c\n1000000 1 0\n", 22, "o.off"); },
                    "^o\\.off: header declares 1000000 vertices");
-  ExpectInputError([] { CheckMeshHeader("OFF 3 99999999999 0\n", 20, "f.off"); }, "^f\\.off: header declares 99999999999 faces");
+  ExpectInputError([] { CheckMeshHeader("OFF 3 99999999999 0\n", 20, "f.off"); },
+                   "^f\\.off: header declares 99999999999 faces");
 }
 
 TEST(MeshHeaderTest, LoadMeshRefusesAbsurdHeaderBeforeAssimp) {

@@ -1,5 +1,3 @@
-#include "planner/surface/bvh.h"
-
 #include <gtest/gtest.h>
 
 #include <array>
@@ -7,6 +5,7 @@
 #include <limits>
 #include <random>
 
+#include "planner/surface/bvh.h"
 #include "planner/surface/primitives.h"
 #include "planner/surface/triangle_bound.h"
 
@@ -17,7 +16,8 @@ namespace {
 double BruteForceDistance(const TriangleMesh& mesh, const Eigen::Vector3d& p) {
   double best = std::numeric_limits<double>::infinity();
   for (const auto& f : mesh.triangles) {
-    const Eigen::Vector3d q = ClosestPointOnTriangle(p, mesh.vertices[f[0]], mesh.vertices[f[1]], mesh.vertices[f[2]]);
+    const Eigen::Vector3d q =
+        ClosestPointOnTriangle(p, mesh.vertices[f[0]], mesh.vertices[f[1]], mesh.vertices[f[2]]);
     best = std::min(best, (q - p).norm());
   }
   return best;
@@ -25,7 +25,9 @@ double BruteForceDistance(const TriangleMesh& mesh, const Eigen::Vector3d& p) {
 
 TEST(BvhTest, ClosestPointOnTriangleCoversEveryRegion) {
   const Eigen::Vector3d a(0, 0, 0), b(1, 0, 0), c(0, 1, 0);
-  auto cp = [&](double x, double y, double z) { return ClosestPointOnTriangle({x, y, z}, a, b, c); };
+  auto cp = [&](double x, double y, double z) {
+    return ClosestPointOnTriangle({x, y, z}, a, b, c);
+  };
   EXPECT_NEAR((cp(0.2, 0.3, 0.7) - Eigen::Vector3d(0.2, 0.3, 0)).norm(), 0, 1e-15);  // face
   EXPECT_NEAR((cp(-1, -1, 0.5) - a).norm(), 0, 1e-15);                               // vertex A
   EXPECT_NEAR((cp(2, -0.5, 0) - b).norm(), 0, 1e-15);                                // vertex B
@@ -42,7 +44,8 @@ TEST(BvhTest, ClosestPointOnTriangleBeatsSampling) {
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> u(-2, 2);
   for (int i = 0; i < 200; ++i) {
-    const Eigen::Vector3d a(u(rng), u(rng), u(rng)), b(u(rng), u(rng), u(rng)), c(u(rng), u(rng), u(rng));
+    const Eigen::Vector3d a(u(rng), u(rng), u(rng)), b(u(rng), u(rng), u(rng)),
+        c(u(rng), u(rng), u(rng));
     const Eigen::Vector3d p(u(rng), u(rng), u(rng));
     const Eigen::Vector3d q = ClosestPointOnTriangle(p, a, b, c);
     // q lies in the triangle's plane, and no sampled point of the triangle is closer.
@@ -106,14 +109,16 @@ TEST(BvhTest, TriangleLowerBoundNeverExceedsTheDistance) {
     const Eigen::Vector3d a(u(rng), u(rng), u(rng));
     Eigen::Vector3d b = a + scale * Eigen::Vector3d(u(rng), u(rng), u(rng));
     Eigen::Vector3d c = a + scale * Eigen::Vector3d(u(rng), u(rng), u(rng));
-    if (i % 5 == 1) c = a + (b - a) * 0.5 + 1e-9 * Eigen::Vector3d(u(rng), u(rng), u(rng));  // sliver
+    if (i % 5 == 1)
+      c = a + (b - a) * 0.5 + 1e-9 * Eigen::Vector3d(u(rng), u(rng), u(rng));  // sliver
     bounds.Add(a, b, c);
     tris.push_back({a, b, c});
   }
   int tight = 0;
   for (int q = 0; q < 300; ++q) {
     const double reach = q % 2 == 0 ? 0.01 : 3.0;
-    const Eigen::Vector3d p = tris[q % tris.size()][0] + reach * Eigen::Vector3d(u(rng), u(rng), u(rng));
+    const Eigen::Vector3d p =
+        tris[q % tris.size()][0] + reach * Eigen::Vector3d(u(rng), u(rng), u(rng));
     const internal::TriangleBounds::Query query = bounds.MakeQuery(p);
     for (size_t i = 0; i < tris.size(); ++i) {
       const auto& t = tris[i];
@@ -151,7 +156,7 @@ TEST(BvhTest, RaysAndSegmentsHitTheNearestFace) {
   EXPECT_NEAR(hit->distance, 4.0, 1e-12);
   EXPECT_NEAR((hit->point - Eigen::Vector3d(-1, 0.1, 0.2)).norm(), 0.0, 1e-12);
   EXPECT_NEAR((hit->normal + Eigen::Vector3d::UnitX()).norm(), 0.0, 1e-12);
-  EXPECT_FALSE(dut.Raycast({-5, 0.1, 0.2}, {-1, 0, 0}).has_value());     // pointing away
+  EXPECT_FALSE(dut.Raycast({-5, 0.1, 0.2}, {-1, 0, 0}).has_value());      // pointing away
   EXPECT_FALSE(dut.Raycast({-5, 0.1, 0.2}, {1, 0, 0}, 3.9).has_value());  // too short
   EXPECT_FALSE(dut.Raycast({-5, 3, 0}, {1, 0, 0}).has_value());           // passes beside
   // From inside, the ray leaves through the far face; a segment ending inside hits nothing.

@@ -1,16 +1,15 @@
-#include "tests/support/regex.h"
-#include "planner/surface/mesh.h"
-
 #include <gtest/gtest.h>
+#include <regex.h>
 
 #include <cmath>
 #include <filesystem>
-#include <regex.h>
 
 #include "planner/common/atomic_file.h"
 #include "planner/common/error.h"
+#include "planner/surface/mesh.h"
 #include "planner/surface/primitives.h"
 #include "planner/surface/stl_io.h"
+#include "tests/support/regex.h"
 
 namespace manitour::surface {
 namespace {
@@ -18,8 +17,10 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path TempDir() {
-  const fs::path dir = fs::temp_directory_path() /
-                       ("manitour_mesh_test_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+  const fs::path dir =
+      fs::temp_directory_path() /
+      ("manitour_mesh_test_" +
+       std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -34,7 +35,8 @@ TEST(MeshTest, PrimitivesAreClosedWithOutwardNormals) {
   EXPECT_NEAR(box.SignedVolume(), 6.0, 1e-12);
   for (size_t t = 0; t < box.size(); ++t) {
     const auto& f = box.triangles[t];
-    const Eigen::Vector3d centre = (box.vertices[f[0]] + box.vertices[f[1]] + box.vertices[f[2]]) / 3.0;
+    const Eigen::Vector3d centre =
+        (box.vertices[f[0]] + box.vertices[f[1]] + box.vertices[f[2]]) / 3.0;
     EXPECT_GT(box.FaceNormal(t).dot(centre), 0.0);  // outward from the centre
   }
   const TriangleMesh sphere = MakeUvSphere(0.5, 32, 16);
@@ -72,8 +74,12 @@ TEST(MeshTest, LoadsAsciiStlObjAndPly) {
   WriteStlAscii(dir / "s.stl", sphere);
   EXPECT_EQ(LoadMesh(dir / "s.stl").size(), sphere.size());
   std::string obj, ply;
-  for (const auto& v : sphere.vertices) obj += "v " + std::to_string(v.x()) + " " + std::to_string(v.y()) + " " + std::to_string(v.z()) + "\n";
-  for (const auto& f : sphere.triangles) obj += "f " + std::to_string(f[0] + 1) + " " + std::to_string(f[1] + 1) + " " + std::to_string(f[2] + 1) + "\n";
+  for (const auto& v : sphere.vertices)
+    obj += "v " + std::to_string(v.x()) + " " + std::to_string(v.y()) + " " +
+           std::to_string(v.z()) + "\n";
+  for (const auto& f : sphere.triangles)
+    obj += "f " + std::to_string(f[0] + 1) + " " + std::to_string(f[1] + 1) + " " +
+           std::to_string(f[2] + 1) + "\n";
   WriteFileAtomic(dir / "s.obj", obj);
   const TriangleMesh from_obj = LoadMesh(dir / "s.obj");
   EXPECT_EQ(from_obj.size(), sphere.size());
@@ -81,8 +87,11 @@ TEST(MeshTest, LoadsAsciiStlObjAndPly) {
   ply = "ply\nformat ascii 1.0\nelement vertex " + std::to_string(sphere.vertices.size()) +
         "\nproperty float x\nproperty float y\nproperty float z\nelement face " +
         std::to_string(sphere.size()) + "\nproperty list uchar int vertex_indices\nend_header\n";
-  for (const auto& v : sphere.vertices) ply += std::to_string(v.x()) + " " + std::to_string(v.y()) + " " + std::to_string(v.z()) + "\n";
-  for (const auto& f : sphere.triangles) ply += "3 " + std::to_string(f[0]) + " " + std::to_string(f[1]) + " " + std::to_string(f[2]) + "\n";
+  for (const auto& v : sphere.vertices)
+    ply += std::to_string(v.x()) + " " + std::to_string(v.y()) + " " + std::to_string(v.z()) + "\n";
+  for (const auto& f : sphere.triangles)
+    ply += "3 " + std::to_string(f[0]) + " " + std::to_string(f[1]) + " " + std::to_string(f[2]) +
+           "\n";
   WriteFileAtomic(dir / "s.ply", ply);
   EXPECT_EQ(LoadMesh(dir / "s.ply").size(), sphere.size());
   fs::remove_all(dir);
@@ -118,7 +127,8 @@ TEST(MeshTest, BadMeshFilesAreInputErrorsNamingTheFile) {
   MeshLoadOptions bad;
   bad.scale = -1.0;
   WriteStlBinary(dir / "ok.stl", MakeBox({1, 1, 1}));
-  ExpectInputError([&] { LoadMesh(dir / "ok.stl", bad); }, "ok.stl: mesh scale: expected a number > 0");
+  ExpectInputError([&] { LoadMesh(dir / "ok.stl", bad); },
+                   "ok.stl: mesh scale: expected a number > 0");
   fs::remove_all(dir);
 }
 

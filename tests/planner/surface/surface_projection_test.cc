@@ -1,5 +1,3 @@
-#include "planner/surface/projection.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,6 +5,7 @@
 
 #include "planner/common/error.h"
 #include "planner/surface/primitives.h"
+#include "planner/surface/projection.h"
 #include "planner/tasks/tspace_metric.h"
 
 namespace manitour::surface {
@@ -81,7 +80,8 @@ TEST(ProjectionTest, KeepRollFrameTurnsTheCentroidMinimally) {
   opt.frame = ProjectionFrame::kKeepRoll;
   const Projection dut = ProjectTask(bvh, c, opt);
   EXPECT_NEAR((dut.task.Axis() + Eigen::Vector3d::UnitZ()).norm(), 0.0, 1e-12);
-  EXPECT_NEAR(tasks::RotationAngle(dut.task.q, c.q), tasks::AxisAngle(c.Axis(), -Eigen::Vector3d::UnitZ()), 1e-9);
+  EXPECT_NEAR(tasks::RotationAngle(dut.task.q, c.q),
+              tasks::AxisAngle(c.Axis(), -Eigen::Vector3d::UnitZ()), 1e-9);
 }
 
 }  // namespace

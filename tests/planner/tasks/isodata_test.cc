@@ -12,8 +12,9 @@ namespace {
 
 // `count` tasks around `centre` (Gaussian, σ = `spread` m per coordinate), axis along `axis`, each
 // tagged with `group` in `groups`.
-void AddGroup(std::vector<Task>& tasks, std::vector<int>& groups, int group, const Eigen::Vector3d& centre,
-              const Eigen::Vector3d& axis, double spread, int count, std::mt19937_64& rng) {
+void AddGroup(std::vector<Task>& tasks, std::vector<int>& groups, int group,
+              const Eigen::Vector3d& centre, const Eigen::Vector3d& axis, double spread, int count,
+              std::mt19937_64& rng) {
   std::normal_distribution<double> n(0.0, spread);
   for (int i = 0; i < count; ++i) {
     Task t;
@@ -26,7 +27,8 @@ void AddGroup(std::vector<Task>& tasks, std::vector<int>& groups, int group, con
 }
 
 // Every cluster holds tasks of one group only; returns the number of clusters per group.
-std::vector<int> ClustersPerGroup(const Clustering& c, const std::vector<int>& groups, int n_groups) {
+std::vector<int> ClustersPerGroup(const Clustering& c, const std::vector<int>& groups,
+                                  int n_groups) {
   std::vector<std::set<int>> of_group(n_groups);
   for (const Cluster& cl : c.clusters) {
     std::set<int> seen;
@@ -119,7 +121,8 @@ TEST(IsodataTest, OppositeApproachAxesAtOnePlaceAreTwoClusters) {
   ASSERT_EQ(dut.clusters.size(), 2u);
   EXPECT_EQ(ClustersPerGroup(dut, groups, 2), std::vector<int>({1, 1}));
   for (const Cluster& c : dut.clusters) {
-    const Eigen::Vector3d expected = groups[c.members[0]] == 0 ? Eigen::Vector3d(0, 0, -1) : Eigen::Vector3d(0, 0, 1);
+    const Eigen::Vector3d expected =
+        groups[c.members[0]] == 0 ? Eigen::Vector3d(0, 0, -1) : Eigen::Vector3d(0, 0, 1);
     EXPECT_GT(c.centroid.Axis().dot(expected), 0.95);
   }
 }

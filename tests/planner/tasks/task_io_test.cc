@@ -1,14 +1,14 @@
-#include "tests/support/regex.h"
 #include "planner/tasks/task_io.h"
 
 #include <gtest/gtest.h>
+#include <regex.h>
 
 #include <cmath>
 #include <filesystem>
-#include <regex.h>
 
 #include "planner/common/atomic_file.h"
 #include "planner/common/error.h"
+#include "tests/support/regex.h"
 
 namespace manitour::tasks {
 namespace {
@@ -56,13 +56,15 @@ TEST(TaskIoTest, CsvErrorsNameTheLine) {
                    "^t.csv:2: expected 8 columns, found 7");
   ExpectInputError([&] { ParseTasksCsv(header + "a,0,0,0,1,0,0,0,9\n", "t.csv"); },
                    "^t.csv:2: expected 8 columns, found 9");
-  ExpectInputError([&] { ParseTasksCsv(header + ",0,0,0,1,0,0,0\n", "t.csv"); }, "^t.csv:2: task name");
+  ExpectInputError([&] { ParseTasksCsv(header + ",0,0,0,1,0,0,0\n", "t.csv"); },
+                   "^t.csv:2: task name");
   ExpectInputError([&] { ParseTasksCsv("name,x,y,z,qw,qx,qy\n", "t.csv"); },
                    "^t.csv:1: header: missing column 'qz'");
   ExpectInputError([&] { ParseTasksCsv("name,x,y,z,qw,qx,qy,qz,w\n", "t.csv"); },
                    "^t.csv:1: header: .*unknown column 'w'");
   ExpectInputError([&] { ParseTasksCsv("", "t.csv"); }, "^t.csv: empty task file");
-  ExpectInputError([&] { ParseTasksCsv("\n# only a comment\n", "t.csv"); }, "^t.csv: empty task file");
+  ExpectInputError([&] { ParseTasksCsv("\n# only a comment\n", "t.csv"); },
+                   "^t.csv: empty task file");
   ExpectInputError([&] { ParseTasksCsv(header, "t.csv"); }, "^t.csv: expected at least one task");
 }
 
@@ -77,29 +79,34 @@ TEST(TaskIoTest, ParsesYamlListAndTasksMap) {
   EXPECT_DOUBLE_EQ(dut[0].q.y(), 1.0);
   EXPECT_DOUBLE_EQ(dut[0].p.z(), 3.0);
   EXPECT_EQ(dut[1].name, "b");
-  const auto in_map = ParseTasksYaml("tasks:\n  - {name: a, xyz: [1, 2, 3], quat: [1, 0, 0, 0]}\n",
-                                     "t.yaml");
+  const auto in_map =
+      ParseTasksYaml("tasks:\n  - {name: a, xyz: [1, 2, 3], quat: [1, 0, 0, 0]}\n", "t.yaml");
   EXPECT_EQ(in_map.size(), 1u);
 }
 
 TEST(TaskIoTest, YamlErrorsNameTheLine) {
-  ExpectInputError([] { ParseTasksYaml("- {name: a, xyz: [1, 2, 3], quat: [0, 0, 0, 0]}\n", "t.yaml"); },
-                   "^t.yaml:1: task 'a': expected a nonzero quaternion");
+  ExpectInputError(
+      [] { ParseTasksYaml("- {name: a, xyz: [1, 2, 3], quat: [0, 0, 0, 0]}\n", "t.yaml"); },
+      "^t.yaml:1: task 'a': expected a nonzero quaternion");
   ExpectInputError(
       [] {
-        ParseTasksYaml("- {name: a, xyz: [1, 2, 3], quat: [1, 0, 0, 0]}\n"
-                       "- {name: a, xyz: [1, 2, 3], quat: [1, 0, 0, 0]}\n",
-                       "t.yaml");
+        ParseTasksYaml(
+            "- {name: a, xyz: [1, 2, 3], quat: [1, 0, 0, 0]}\n"
+            "- {name: a, xyz: [1, 2, 3], quat: [1, 0, 0, 0]}\n",
+            "t.yaml");
       },
       "^t.yaml:2: duplicate task name 'a'");
-  ExpectInputError([] { ParseTasksYaml("- {name: a, xyz: [1, .nan, 3], quat: [1, 0, 0, 0]}\n", "t.yaml"); },
-                   "^t.yaml:1: field 'tasks\\[0\\]\\.xyz\\[1\\]': expected a finite number");
-  ExpectInputError([] { ParseTasksYaml("- {name: a, xyz: [1, 3], quat: [1, 0, 0, 0]}\n", "t.yaml"); },
-                   "^t.yaml:1: field 'tasks\\[0\\]\\.xyz': expected a list of 3 numbers");
+  ExpectInputError(
+      [] { ParseTasksYaml("- {name: a, xyz: [1, .nan, 3], quat: [1, 0, 0, 0]}\n", "t.yaml"); },
+      "^t.yaml:1: field 'tasks\\[0\\]\\.xyz\\[1\\]': expected a finite number");
+  ExpectInputError(
+      [] { ParseTasksYaml("- {name: a, xyz: [1, 3], quat: [1, 0, 0, 0]}\n", "t.yaml"); },
+      "^t.yaml:1: field 'tasks\\[0\\]\\.xyz': expected a list of 3 numbers");
   ExpectInputError([] { ParseTasksYaml("- {name: a, xyz: [1, 2, 3]}\n", "t.yaml"); },
                    "^t.yaml:1: missing required key 'tasks\\[0\\]\\.quat'");
-  ExpectInputError([] { ParseTasksYaml("- {name: a, xyz: [1, 2, 3], quat: [1, 0, 0, 0], r: 1}\n", "t.yaml"); },
-                   "^t.yaml:1: unknown key 'tasks\\[0\\]\\.r'");
+  ExpectInputError(
+      [] { ParseTasksYaml("- {name: a, xyz: [1, 2, 3], quat: [1, 0, 0, 0], r: 1}\n", "t.yaml"); },
+      "^t.yaml:1: unknown key 'tasks\\[0\\]\\.r'");
   ExpectInputError([] { ParseTasksYaml("", "t.yaml"); }, "^t.yaml: empty task file");
   ExpectInputError([] { ParseTasksYaml("- [1, 2\n", "t.yaml"); }, "^t.yaml:[0-9]+: invalid YAML");
 }
@@ -109,7 +116,8 @@ TEST(TaskIoTest, CsvRoundTripsExactlyThroughAFile) {
   for (int i = 0; i < 3; ++i) {
     tasks[i].name = "t" + std::to_string(i);
     tasks[i].p = Eigen::Vector3d(0.1 * i, -1.0 / 3.0, std::sqrt(2.0) * i);
-    tasks[i].q = Eigen::Quaterniond(Eigen::AngleAxisd(0.3 * i + 0.1, Eigen::Vector3d(1, 2, 3).normalized()));
+    tasks[i].q =
+        Eigen::Quaterniond(Eigen::AngleAxisd(0.3 * i + 0.1, Eigen::Vector3d(1, 2, 3).normalized()));
   }
   const fs::path path = fs::temp_directory_path() / "manitour_task_io_test" / "tasks.csv";
   WriteTasksCsv(path, tasks);
@@ -130,8 +138,10 @@ TEST(TaskIoTest, CsvWriterRejectsNamesItCannotWrite) {
 }
 
 TEST(TaskIoTest, ReadTasksRejectsUnknownExtensionAndMissingFile) {
-  ExpectInputError([] { ReadTasks("/nonexistent/tasks.txt"); }, "expected extension .csv, .yaml or .yml");
-  ExpectInputError([] { ReadTasks("/nonexistent/tasks.csv"); }, "^/nonexistent/tasks.csv: cannot open");
+  ExpectInputError([] { ReadTasks("/nonexistent/tasks.txt"); },
+                   "expected extension .csv, .yaml or .yml");
+  ExpectInputError([] { ReadTasks("/nonexistent/tasks.csv"); },
+                   "^/nonexistent/tasks.csv: cannot open");
 }
 
 }  // namespace

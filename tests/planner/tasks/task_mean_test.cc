@@ -18,7 +18,8 @@ Eigen::Quaterniond RandomRotation(std::mt19937_64& rng) {
 TEST(TaskMeanTest, MeanRotationIgnoresSignsAndIsTheSymmetricCentre) {
   const Eigen::Quaterniond base(Eigen::AngleAxisd(2.5, Eigen::Vector3d(1, 1, 0).normalized()));
   std::vector<Eigen::Quaterniond> qs;
-  for (const Eigen::Vector3d& axis : {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(0, 0, 1)}) {
+  for (const Eigen::Vector3d& axis :
+       {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(0, 0, 1)}) {
     qs.push_back(Eigen::Quaterniond(Eigen::AngleAxisd(0.4, axis)) * base);
     Eigen::Quaterniond other = Eigen::Quaterniond(Eigen::AngleAxisd(-0.4, axis)) * base;
     other.coeffs() = -other.coeffs();  // the same rotation with the other sign

@@ -28,8 +28,9 @@ TEST(TaskTest, FrameFromAxisIsRightHandedWithXAlongD) {
 
 TEST(TaskTest, FrameFromAxisFollowsGramSchmidtOfYThenZ) {
   // d = x: Gram–Schmidt of {x, y, z} gives the identity.
-  EXPECT_NEAR(FrameFromAxis(Eigen::Vector3d::UnitX()).angularDistance(Eigen::Quaterniond::Identity()),
-              0.0, 1e-12);
+  EXPECT_NEAR(
+      FrameFromAxis(Eigen::Vector3d::UnitX()).angularDistance(Eigen::Quaterniond::Identity()), 0.0,
+      1e-12);
   // d = z: e2 = y, e3 = z × y = −x.
   const Eigen::Matrix3d R = FrameFromAxis(Eigen::Vector3d::UnitZ()).toRotationMatrix();
   EXPECT_NEAR((R.col(1) - Eigen::Vector3d::UnitY()).norm(), 0.0, 1e-12);
@@ -49,7 +50,8 @@ TEST(TaskTest, TransformTaskMovesOriginAndAxis) {
   t.name = "a";
   t.p = Eigen::Vector3d(1, 0, 0);
   t.q = Eigen::Quaterniond::Identity();
-  const Eigen::Isometry3d X_WP = PoseFromXyzRpy(Eigen::Vector3d(1.2, 0, 0.5), Eigen::Vector3d(0, 0, M_PI / 2));
+  const Eigen::Isometry3d X_WP =
+      PoseFromXyzRpy(Eigen::Vector3d(1.2, 0, 0.5), Eigen::Vector3d(0, 0, M_PI / 2));
   const Task dut = TransformTask(X_WP, t);
   EXPECT_EQ(dut.name, "a");
   EXPECT_NEAR((dut.p - Eigen::Vector3d(1.2, 1.0, 0.5)).norm(), 0.0, 1e-12);
@@ -59,10 +61,12 @@ TEST(TaskTest, TransformTaskMovesOriginAndAxis) {
 }
 
 TEST(TaskTest, RpyIsFixedAxesXYZ) {
-  const Eigen::Isometry3d X = PoseFromXyzRpy(Eigen::Vector3d::Zero(), Eigen::Vector3d(0.1, 0.2, 0.3));
+  const Eigen::Isometry3d X =
+      PoseFromXyzRpy(Eigen::Vector3d::Zero(), Eigen::Vector3d(0.1, 0.2, 0.3));
   const Eigen::Matrix3d expected = (Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()) *
                                     Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitY()) *
-                                    Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitX())).toRotationMatrix();
+                                    Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitX()))
+                                       .toRotationMatrix();
   EXPECT_NEAR((X.linear() - expected).norm(), 0.0, 1e-15);
 }
 

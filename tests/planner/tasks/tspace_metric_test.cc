@@ -73,11 +73,13 @@ TEST(TspaceMetricTest, AccurateAtTinyAngles) {
 
 TEST(TspaceMetricTest, OppositeAxesArePi) {
   Task u = MakeTask(Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity());
-  Task v = MakeTask(Eigen::Vector3d::Zero(), Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ())));
+  Task v = MakeTask(Eigen::Vector3d::Zero(),
+                    Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ())));
   EXPECT_NEAR(DirectionDistance(u, v, TaskKind::kAxis), M_PI, 1e-12);
   EXPECT_NEAR(DirectionDistance(u, v, TaskKind::kPose), M_PI, 1e-12);
   // Pure roll about X: same approach axis, different pose.
-  Task w = MakeTask(Eigen::Vector3d::Zero(), Eigen::Quaterniond(Eigen::AngleAxisd(1.0, Eigen::Vector3d::UnitX())));
+  Task w = MakeTask(Eigen::Vector3d::Zero(),
+                    Eigen::Quaterniond(Eigen::AngleAxisd(1.0, Eigen::Vector3d::UnitX())));
   EXPECT_NEAR(DirectionDistance(u, w, TaskKind::kAxis), 0.0, 1e-15);
   EXPECT_NEAR(DirectionDistance(u, w, TaskKind::kPose), 1.0, 1e-12);
 }
