@@ -8,6 +8,7 @@
 #include "planner/common/atomic_file.h"
 #include "planner/common/demand.h"
 #include "planner/common/error.h"
+#include "planner/scene/scene_text.h"
 #include "planner/tasks/task_io.h"
 
 namespace manitour::scene {
@@ -16,30 +17,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Shortest decimal that reads back to the same double.
-std::string Num(double v) {
-  if (v == 0) return "0";
-  for (int precision = 6; precision <= 17; ++precision) {
-    std::ostringstream out;
-    out << std::setprecision(precision) << v;
-    if (std::stod(out.str()) == v) return out.str();
-  }
-  std::ostringstream out;
-  out << std::setprecision(17) << v;
-  return out.str();
-}
-
-std::string List(const Eigen::Vector3d& v) {
-  return "[" + Num(v.x()) + ", " + Num(v.y()) + ", " + Num(v.z()) + "]";
-}
-
-// rpy of a rotation in the URDF convention R = Rz(y)·Ry(p)·Rx(r).
-Eigen::Vector3d RpyOf(const Eigen::Matrix3d& R) {
-  const double pitch = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
-  const double roll = std::atan2(R(2, 1), R(2, 2));
-  const double yaw = std::atan2(R(1, 0), R(0, 0));
-  return {roll, pitch, yaw};
-}
+using internal::List;
+using internal::Num;
+using internal::RpyOf;
 
 }  // namespace
 

@@ -1,4 +1,5 @@
 // The scene zoo: family registry, scene files, and the shared mesh and task builders.
+
 #include "planner/scene/generate_zoo.h"
 
 #include <algorithm>
@@ -9,6 +10,7 @@
 #include "planner/common/demand.h"
 #include "planner/common/error.h"
 #include "planner/scene/generate_zoo_internal.h"
+#include "planner/scene/scene_text.h"
 #include "planner/tasks/task_io.h"
 
 namespace manitour::scene {
@@ -34,28 +36,9 @@ const std::vector<std::pair<std::string, Family>>& Registry() {
   return registry;
 }
 
-// Shortest decimal that reads back to the same double.
-std::string Num(double v) {
-  if (v == 0) return "0";
-  for (int precision = 6; precision <= 17; ++precision) {
-    std::ostringstream out;
-    out << std::setprecision(precision) << v;
-    if (std::stod(out.str()) == v) return out.str();
-  }
-  std::ostringstream out;
-  out << std::setprecision(17) << v;
-  return out.str();
-}
-
-std::string List(const Eigen::Vector3d& v) {
-  return "[" + Num(v.x()) + ", " + Num(v.y()) + ", " + Num(v.z()) + "]";
-}
-
-// rpy of a rotation in the URDF convention R = Rz(y)·Ry(p)·Rx(r).
-Eigen::Vector3d RpyOf(const Eigen::Matrix3d& R) {
-  const double pitch = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
-  return {std::atan2(R(2, 1), R(2, 2)), pitch, std::atan2(R(1, 0), R(0, 0))};
-}
+using internal::List;
+using internal::Num;
+using internal::RpyOf;
 
 }  // namespace
 

@@ -13,11 +13,8 @@ struct CommandResult {
   std::string output;  ///< stdout (and stderr when merged)
 };
 
-/// Runs `build/manitour ARGS`. With `merge_stderr`, stderr is captured too; otherwise it is
-/// dropped.
-inline CommandResult RunManitour(const std::string& args, bool merge_stderr = true) {
-  const std::string cmd = std::string(MANITOUR_BINARY_DIR) + "/manitour " + args +
-                          (merge_stderr ? " 2>&1" : " 2>/dev/null");
+/// Runs the shell command `cmd` and captures its stdout.
+inline CommandResult RunShell(const std::string& cmd) {
   CommandResult r;
   FILE* pipe = ::popen(cmd.c_str(), "r");
   if (!pipe) return r;
@@ -29,22 +26,20 @@ inline CommandResult RunManitour(const std::string& args, bool merge_stderr = tr
   return r;
 }
 
+/// Runs `build/manitour ARGS`. With `merge_stderr`, stderr is captured too; otherwise it is
+/// dropped.
+inline CommandResult RunManitour(const std::string& args, bool merge_stderr = true) {
+  return RunShell(std::string(MANITOUR_BINARY_DIR) + "/manitour " + args +
+                  (merge_stderr ? " 2>&1" : " 2>/dev/null"));
+}
+
 /// Runs `build/manitour ARGS` (stderr merged) under `ulimit -v VMEM_KB` and `timeout TIMEOUT_S`: a
 /// hang exits 124, an out-of-memory abort or a crash shows as a status other than 2.
 inline CommandResult RunManitourCapped(const std::string& args, long vmem_kb = 8000000,
                                        int timeout_s = 60) {
-  const std::string cmd = "ulimit -v " + std::to_string(vmem_kb) + "; timeout " +
-                          std::to_string(timeout_s) + " " + std::string(MANITOUR_BINARY_DIR) +
-                          "/manitour " + args + " 2>&1";
-  CommandResult r;
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.output.append(buf.data(), n);
-  const int st = ::pclose(pipe);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
+  return RunShell("ulimit -v " + std::to_string(vmem_kb) + "; timeout " +
+                  std::to_string(timeout_s) + " " + std::string(MANITOUR_BINARY_DIR) +
+                  "/manitour " + args + " 2>&1");
 }
 
 }  // namespace manitour::testing
