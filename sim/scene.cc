@@ -7,6 +7,8 @@
 #include "planner/common/demand.h"
 #include "planner/common/error.h"
 #include "planner/robot/srdf.h"
+#include "planner/surface/convex_pieces.h"
+#include "planner/surface/mesh.h"
 #include "sim/mesh_stl.h"
 #include "sim/mujoco_warnings.h"
 
@@ -67,6 +69,41 @@ std::string AddMesh(const std::string& path, double scale, const std::string& na
   return name;
 }
 
+// The geoms that collide for a mesh asset `name` (added by AddMesh). MuJoCo collides a mesh as
+// its convex hull, so a concave mesh (a barrel seen from inside, a concave panel, an inner corner)
+// would fill its own concavity: it collides through its convex pieces instead
+// (planner/surface/convex_pieces.h), in group 3 (never drawn), and the mesh itself is only drawn.
+// Returns "" for a convex mesh, which collides as it is.
+std::string ConvexPieceGeoms(const std::string& path, double scale, const std::string& name,
+                             std::string* asset_xml) {
+  surface::MeshLoadOptions load;
+  load.scale = scale;
+  const surface::ConvexPieces pieces = surface::DecomposeConvex(surface::LoadMesh(path, load));
+  if (pieces.convex) return "";
+  const surface::ConvexPiecesOptions defaults;
+  if (pieces.max_concavity_m > defaults.tolerance_m) {
+    std::fprintf(stderr,
+                 "manitour: warning: %s: split into %zu convex pieces for collisions, the most "
+                 "concave still %.1f mm deep (collisions there are conservative)\n",
+                 path.c_str(), pieces.pieces.size(), 1e3 * pieces.max_concavity_m);
+  }
+  std::string geoms;
+  char buf[96];
+  for (size_t k = 0; k < pieces.pieces.size(); ++k) {
+    const std::string piece = name + "_piece" + std::to_string(k);
+    std::string vertex;
+    for (const Eigen::Vector3d& p : pieces.pieces[k]) {
+      std::snprintf(buf, sizeof buf, "%s%.9g %.9g %.9g", vertex.empty() ? "" : " ", p.x(), p.y(),
+                    p.z());
+      vertex += buf;
+    }
+    *asset_xml += "    <mesh name=\"" + piece + "\" vertex=\"" + vertex + "\"/>\n";
+    geoms += "      <geom name=\"" + piece + "\" type=\"mesh\" mesh=\"" + piece +
+             "\" contype=\"1\" conaffinity=\"1\" group=\"3\" rgba=\"0 0 0 0\"/>\n";
+  }
+  return geoms;
+}
+
 std::string CameraXml(const Eigen::Vector3d& center, double radius) {
   // From the front left, above: robot at the origin faces +x, the part usually lies ahead.
   const Eigen::Vector3d dir = Eigen::Vector3d(-0.55, -0.75, 0.45).normalized();
@@ -123,21 +160,27 @@ MjcfFiles ComposeScene(const SceneSpec& spec, RobotMjcf* robot_out, Eigen::Vecto
     CheckPose(spec.part.X_WP, "part.pose");
     AddMesh(spec.part.mesh_path, spec.part.scale, "part_mesh", spec.part.X_WP, "part.mesh", &files,
             &asset_xml, &bounds);
+    const std::string pieces =
+        ConvexPieceGeoms(spec.part.mesh_path, spec.part.scale, "part_mesh", &asset_xml);
+    const char* collides = pieces.empty() ? "1" : "0";
     bodies += "    <body name=\"part\" " + PoseAttributes(spec.part.X_WP) +
               ">\n      <geom name=\"part\" type=\"mesh\" mesh=\"part_mesh\" material=\"part\" "
-              "contype=\"1\" conaffinity=\"1\" group=\"0\"/>\n    </body>\n";
+              "contype=\"" +
+              collides + "\" conaffinity=\"" + collides + "\" group=\"0\"/>\n" + pieces +
+              "    </body>\n";
   }
   for (size_t i = 0; i < spec.obstacles.size(); ++i) {
     const ObstacleSpec& o = spec.obstacles[i];
     const std::string field = "obstacles[" + std::to_string(i) + "]";
     const std::string name = o.name.empty() ? "obstacle_" + std::to_string(i) : o.name;
     CheckPose(o.X_WO, field + ".pose");
-    std::string shape;
+    std::string shape, pieces;
     if (!o.mesh_path.empty()) {
       shape = "type=\"mesh\" mesh=\"" +
               AddMesh(o.mesh_path, o.scale, name + "_mesh", o.X_WO, field + ".mesh", &files,
                       &asset_xml, &bounds) +
               "\"";
+      pieces = ConvexPieceGeoms(o.mesh_path, o.scale, name + "_mesh", &asset_xml);
     } else {
       if (!(o.box_size_m.minCoeff() > 0) || !o.box_size_m.allFinite()) {
         throw InputError(field + ".box: expected three side lengths > 0 m, found " +
@@ -146,9 +189,11 @@ MjcfFiles ComposeScene(const SceneSpec& spec, RobotMjcf* robot_out, Eigen::Vecto
       shape = "type=\"box\" size=\"" + Vec(o.box_size_m / 2) + "\"";
       bounds.Add(o.X_WO.translation());
     }
+    const char* collides = pieces.empty() ? "1" : "0";
     bodies += "    <body name=\"" + name + "\" " + PoseAttributes(o.X_WO) +
               ">\n      <geom name=\"" + name + "\" " + shape +
-              " material=\"obstacle\" contype=\"1\" conaffinity=\"1\" group=\"0\"/>\n    </body>\n";
+              " material=\"obstacle\" contype=\"" + collides + "\" conaffinity=\"" + collides +
+              "\" group=\"0\"/>\n" + pieces + "    </body>\n";
   }
 
   const Eigen::Vector3d center = (bounds.lo + bounds.hi) / 2;

@@ -94,6 +94,22 @@ struct Generator {
           }
           continue;
         }
+        if (opt.fold.size() == s.q.size()) {
+          Eigen::VectorXd folded = opt.fold;
+          folded.head<3>() = s.q.head<3>();
+          CollisionPair pair;
+          if (!clearance.IsFree(folded, &pair)) {
+            ++result.unfoldable_bases;
+            if (!real.empty()) {
+              ik::IkResult r = s;
+              r.status = ik::IkStatus::kInCollision;
+              r.collision = pair;
+              evidence[static_cast<size_t>(real[i])].AddFailure(
+                  r, FirstJointDistance(s.q.head<3>(), queries[i].target));
+            }
+            continue;
+          }
+        }
         BaseCandidate b;
         b.pose = s.q.head<3>();
         b.round = round;

@@ -32,6 +32,10 @@ struct ConfigGenOptions {
   int ik_branches = 1;  ///< fixed-base solutions kept per (base candidate, task), ≥ 1
   ik::TargetKind target_kind = ik::TargetKind::kAxis;
   double standoff_m = 0.05;
+  /// When set (num_q values), a full configuration whose non-base part is the fold (tuck) pose:
+  /// the robot drives with its arm folded, so a base candidate whose folded configuration is not
+  /// clear of everything is dropped (it could be reached only through a collision).
+  Eigen::VectorXd fold;
   /// Clearance (m) a configuration must keep from everything (the motion planner's margin, so that
   /// every task configuration is a valid start and goal of a motion), ≥ 0.
   double clearance_m = 0.01;
@@ -56,7 +60,8 @@ struct ConfigGenResult {
   std::vector<Configuration> configurations;  ///< the GTSP vertices (no start)
   std::vector<UnreachedTask> unreached;
   int ik_solves = 0;
-  int rounds = 0;                        ///< rounds that generated bases (1–3)
+  int unfoldable_bases = 0;  ///< whole-body solutions dropped: their folded configuration collides
+  int rounds = 0;            ///< rounds that generated bases (1–3)
   std::map<std::string, double> time_s;  ///< "clustering", "fictitious", "bases", "reachability"
 };
 

@@ -1,6 +1,7 @@
 #include "planner/plan/part_aware_cost.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -51,7 +52,8 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
                              const motion::MotionOptions& motion, const motion::RobotLimits& limits,
                              PartAwareCostOptions options)
     : indexed_(&indexed) {
-  MANITOUR_DEMAND(options.sweep_step_m > 0 && options.arm_neighbours >= 0);
+  MANITOUR_DEMAND(options.sweep_step_m > 0 && options.arm_neighbours >= 0 &&
+                  options.fold_anchor_tries >= 0);
   const CspaceMetric& metric = indexed.metric();
   k_config_ = metric.options().k_config;
   const int nb = metric.options().base_dofs;
@@ -81,29 +83,6 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
   auto q = [&](int v) -> const Eigen::VectorXd& {
     return configurations[static_cast<size_t>(v)].q;
   };
-
-  // Fold moves: a blocked straight one costs its planned path (the tour motion's problem, planned
-  // here at the coarser resolution and with a smaller budget: an estimate).
-  motion::PathPlannerOptions fold_planning = motion.path;
-  fold_planning.sweep_step_m = coarse.sweep_step_m;
-  fold_planning.check_step = coarse.check_step;
-  fold_planning.max_iterations = std::min(fold_planning.max_iterations, options.fold_iterations);
-  fold_planning.simplify_steps = std::min(fold_planning.simplify_steps, 20);
-  fold_planning.max_time_s = std::min(fold_planning.max_time_s, 0.5);
-  if (options.fold_paths && nb == 3) {
-    for (size_t v = 0; v < n; ++v) {
-      Eigen::VectorXd folded = q(static_cast<int>(v));
-      folded.tail(dofs - nb) = fold.tail(dofs - nb);
-      if (free_move(q(static_cast<int>(v)), folded)) continue;
-      ++stats_.blocked_folds;
-      const motion::PathResult path =
-          motion::PlanPath(checker, q(static_cast<int>(v)), folded, joints, limits.lower,
-                           limits.upper, fold_planning);
-      if (!path.ok()) continue;
-      ++stats_.planned_folds;
-      fold_s_[v] = std::max(fold_s_[v], path_time(path.waypoints));
-    }
-  }
 
   // Base stops: vertices whose bases agree within the metric's tolerances share one.
   if (nb == 3) {
@@ -135,7 +114,70 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
     base_of_.assign(n, 0);
   }
 
+  // Fold moves: a blocked straight one costs its planned path (the tour motion's problem, planned
+  // here at the coarser resolution and with a smaller budget: an estimate). The planned paths of
+  // one base stop are shared: a blocked vertex first tries a straight move onto the nearest
+  // waypoints of the paths planned so far on its stop (then costing that move plus the rest of
+  // the path), and is planned only when none is free. Configurations of one stop are alike, so
+  // most fold moves are a check, not a plan.
+  motion::PathPlannerOptions fold_planning = motion.path;
+  fold_planning.sweep_step_m = coarse.sweep_step_m;
+  fold_planning.check_step = coarse.check_step;
+  fold_planning.max_iterations = std::min(fold_planning.max_iterations, options.fold_iterations);
+  fold_planning.simplify_steps = std::min(fold_planning.simplify_steps, 20);
+  fold_planning.max_time_s = std::min(fold_planning.max_time_s, 0.5);
+  using Clock = std::chrono::steady_clock;
+  const auto since = [](Clock::time_point t0) {
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+  };
+  auto t0 = Clock::now();
+  if (options.fold_paths && nb == 3) {
+    struct Anchor {
+      Eigen::VectorXd q;  // a waypoint of a planned fold path
+      double rest_s;      // from it to the fold pose along the path
+    };
+    std::vector<std::vector<Anchor>> anchors(bases_.size());
+    for (size_t v = 0; v < n; ++v) {
+      const Eigen::VectorXd& qv = q(static_cast<int>(v));
+      Eigen::VectorXd folded = qv;
+      folded.tail(dofs - nb) = fold.tail(dofs - nb);
+      if (free_move(qv, folded)) continue;
+      ++stats_.blocked_folds;
+      std::vector<Anchor>& mine = anchors[static_cast<size_t>(base_of_[v])];
+      std::vector<std::pair<double, size_t>> near;
+      for (size_t a = 0; a < mine.size(); ++a) {
+        near.emplace_back((mine[a].q.tail(dofs - nb) - qv.tail(dofs - nb)).norm(), a);
+      }
+      const size_t k = std::min(near.size(), static_cast<size_t>(options.fold_anchor_tries));
+      std::partial_sort(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(k), near.end());
+      double best = std::numeric_limits<double>::infinity();
+      for (size_t i = 0; i < k; ++i) {
+        Eigen::VectorXd qa = mine[near[i].second].q;
+        qa.head(nb) = qv.head(nb);
+        if (!free_move(qv, qa)) continue;
+        best = std::min(best, path_time({qv, qa}) + mine[near[i].second].rest_s);
+      }
+      if (std::isfinite(best)) {
+        ++stats_.anchored_folds;
+        fold_s_[v] = std::max(fold_s_[v], best);
+        continue;
+      }
+      const motion::PathResult path =
+          motion::PlanPath(checker, qv, folded, joints, limits.lower, limits.upper, fold_planning);
+      if (!path.ok()) continue;
+      ++stats_.planned_folds;
+      fold_s_[v] = std::max(fold_s_[v], path_time(path.waypoints));
+      double rest = 0;
+      for (size_t w = path.waypoints.size() - 1; w-- > 1;) {
+        rest += motion::SegmentDuration(path.waypoints[w], path.waypoints[w + 1], v_joint, a_joint);
+        mine.push_back({path.waypoints[w], rest});
+      }
+    }
+  }
+  stats_.folds_s = since(t0);
+
   // Arm moves on one stop: each vertex's nearest vertices of other tasks, checked straight.
+  t0 = Clock::now();
   if (options.arm_neighbours > 0) {
     const int stops = nb == 3 ? static_cast<int>(bases_.size()) : 1;
     roadmaps_.resize(static_cast<size_t>(stops));
@@ -187,6 +229,7 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
       roadmaps_[static_cast<size_t>(b)] = std::move(rm);
     }
   }
+  stats_.arm_moves_s = since(t0);
 }
 
 double PartAwareCost::BaseTime(int u, int v) const {

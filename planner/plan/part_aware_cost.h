@@ -34,6 +34,9 @@ struct PartAwareCostOptions {
   bool fold_paths = true;
   /// RRTConnect iterations per planned fold move, > 0. Default 2000.
   int fold_iterations = 2000;
+  /// A blocked fold move first tries straight moves onto this many nearest waypoints of the fold
+  /// paths already planned on its base stop, ≥ 0 (0: plan every blocked fold). Default 4.
+  int fold_anchor_tries = 4;
   /// Straight arm moves checked per vertex, to its nearest vertices of other tasks on the same
   /// base stop (by the metric), ≥ 0; 0: the metric's arm term everywhere. Default 8.
   int arm_neighbours = 8;
@@ -48,10 +51,13 @@ struct PartAwareCostOptions {
 /// What the part-aware cost found blocked.
 struct PartAwareCostStats {
   int blocked_folds = 0;        ///< vertices whose straight fold move is blocked
+  int anchored_folds = 0;       ///< ... of which joined a path planned for another vertex
   int planned_folds = 0;        ///< ... of which a planned path was found
   int checked_arm_moves = 0;    ///< straight arm moves checked
   int blocked_arm_moves = 0;    ///< ... blocked
   int detoured_base_pairs = 0;  ///< pairs of base stops whose straight drive is blocked (so far)
+  double folds_s = 0.0;         ///< time spent checking and planning the fold moves
+  double arm_moves_s = 0.0;     ///< time spent checking the arm moves on each stop
 };
 
 class PartAwareCost {

@@ -217,8 +217,11 @@ Plan MakePlan(const PlanInputs& in, const PlannerOptions& options, const PlanCon
 
   // Steps 2–6: clustering, fictitious tasks, base candidates, reachability (configurations.h).
   report("configurations", 0, 0);
+  ConfigGenOptions config_options = options.configs;
+  if (model.num_base_joints() == 3 && in.fold.size() == model.num_q())
+    config_options.fold = in.fold;  // every base must let the robot fold (it drives folded)
   const ConfigGenResult gen =
-      GenerateConfigurations(model, *in.checker, in.tasks, in.part, options.configs);
+      GenerateConfigurations(model, *in.checker, in.tasks, in.part, config_options);
   plan.fictitious_tasks = gen.fictitious;
   plan.base_candidates = gen.bases;
   plan.unreached = gen.unreached;
@@ -252,6 +255,8 @@ Plan MakePlan(const PlanInputs& in, const PlannerOptions& options, const PlanCon
       plan.configurations, [&costs](int u, int v) { return costs(u, v); }, in.tasks,
       StartTask(model, in.start), tso);
   plan.stats.time_s["gtsp_model"] = Since(t0);
+  plan.stats.time_s["gtsp_model_folds"] = part_aware.stats().folds_s;
+  plan.stats.time_s["gtsp_model_arm_moves"] = part_aware.stats().arm_moves_s;
   if (!options.export_gtsp_path.empty())
     WriteGtspMilliseconds(solver.instance(), options.export_gtsp_path);
 

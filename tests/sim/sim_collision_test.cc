@@ -1,5 +1,6 @@
 // The MuJoCo collision checker on the TIAGo scene.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <random>
@@ -7,8 +8,10 @@
 
 #include "planner/common/atomic_file.h"
 #include "planner/common/random.h"
+#include "planner/surface/stl_io.h"
 #include "sim/collision_checker.h"
 #include "tests/sim/tiago_fixture.h"
+#include "tests/support/shell_mesh.h"
 
 namespace manitour::sim {
 namespace {
@@ -68,6 +71,41 @@ TEST(TiagoCollisionTest, PartPlacedOnTheRobotCollides) {
   Eigen::VectorXd away = TiagoHome();
   away[0] = -2.0;  // drive away from it
   EXPECT_TRUE(dut.IsFree(away, &pair)) << pair.body_a << " - " << pair.body_b;
+  std::filesystem::remove_all(dir);
+}
+
+// MuJoCo collides a mesh as its convex hull: a barrel around the robot would fill its inside. The
+// scene collides a concave part through its convex pieces, so the robot standing inside is free
+// and the wall itself still collides.
+TEST(TiagoCollisionTest, TheRobotStandsFreeInsideAConcavePart) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("manitour_concave_part_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  // 240° of wall, radius 1.0–1.04 m, 1.4 m tall, open behind the robot (−x).
+  const surface::TriangleMesh shell =
+      manitour::testing::ShellMesh(1.0, 1.04, 1.4, -2 * M_PI / 3, 4 * M_PI / 3, 48);
+  WriteFileAtomic(dir / "barrel.stl", surface::FormatStlBinary(shell));
+  SceneSpec spec = testing::TiagoSpec();
+  spec.part.mesh_path = (dir / "barrel.stl").string();
+  const MujocoCollisionChecker dut(Scene::Build(spec), TiagoModel().joint_names());
+  CollisionPair pair;
+  EXPECT_TRUE(dut.IsFree(TiagoHome(), &pair)) << pair.body_a << " - " << pair.body_b;
+  EXPECT_TRUE(dut.IsFreeWithMargin(TiagoHome(), 0.01, &pair))
+      << pair.body_a << " - " << pair.body_b;
+  Eigen::VectorXd into_wall = TiagoHome();
+  into_wall[0] = 0.85;  // the base (radius ≈ 0.27 m) half through the wall ahead
+  ASSERT_FALSE(dut.IsFree(into_wall, &pair));
+  EXPECT_TRUE(pair.body_a == "part" || pair.body_b == "part")
+      << pair.body_a << " - " << pair.body_b;
+  // The drawn part is the mesh itself: one visible geom of the part body (the pieces are hidden).
+  const mjModel& m = dut.scene().model();
+  int drawn = 0, pieces = 0;
+  for (int g = 0; g < m.ngeom; ++g) {
+    if (m.geom_bodyid[g] != dut.scene().part_body()) continue;
+    (m.geom_group[g] <= 2 ? drawn : pieces) += 1;
+  }
+  EXPECT_EQ(drawn, 1);
+  EXPECT_GE(pieces, 10);
   std::filesystem::remove_all(dir);
 }
 
