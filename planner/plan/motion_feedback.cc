@@ -39,7 +39,7 @@ int MotionFeedback::PlanNewArcs(const gtsp::Tour& tour, ArcCosts* costs) {
   for (size_t k = 1; k < stops.size(); ++k) {
     const int u = stops[k - 1].vertex, v = stops[k].vertex;
     if (u == v || !evaluated_.insert(costs->Key(u, v)).second) continue;
-    const motion::TourMotion arc =
+    motion::TourMotion arc =
         motion::PlanTourMotion(checker_, limits_, fold_, {stops[k - 1], stops[k]}, motion_);
     if (arc.predicted_s > tol * costs->Metric(u, v) + 0.01) {
       costs->SetPlanned(u, v, arc.predicted_s);
@@ -56,8 +56,40 @@ int MotionFeedback::PlanNewArcs(const gtsp::Tour& tour, ArcCosts* costs) {
           ++raised;
       }
     }
+    for (Leg& leg : arc.legs) leg.points = {};
+    arcs_[{u, v}] = std::move(arc);
   }
   return raised;
+}
+
+motion::TourMotion MotionFeedback::TourMotionOf(const std::vector<motion::TourStop>& stops) const {
+  motion::TourMotion out;
+  if (stops.empty()) return out;
+  Eigen::VectorXd current = stops.front().q;
+  for (size_t k = 1; k < stops.size(); ++k) {
+    const auto it = arcs_.find({stops[k - 1].vertex, stops[k].vertex});
+    const bool reuse = it != arcs_.end() && !it->second.legs.empty() &&
+                       it->second.legs.front().waypoints.front().size() == current.size() &&
+                       (it->second.legs.front().waypoints.front().array() == current.array()).all();
+    motion::TourMotion piece;
+    if (reuse) {
+      piece = it->second;
+      for (Leg& leg : piece.legs) leg.points = motion::LegReference(leg, limits_, motion_);
+    } else {
+      motion::TourStop from = stops[k - 1];
+      from.q = current;
+      piece = motion::PlanTourMotion(checker_, limits_, fold_, {from, stops[k]}, motion_);
+    }
+    for (motion::LegFailure f : piece.failures) {
+      f.leg += static_cast<int>(out.legs.size());
+      out.failures.push_back(std::move(f));
+    }
+    for (Leg& leg : piece.legs) out.legs.push_back(std::move(leg));
+    out.replanned_legs += piece.replanned_legs;
+    if (!out.legs.empty()) current = out.legs.back().points.back().q;
+  }
+  for (const Leg& leg : out.legs) out.predicted_s += leg.predicted_s;
+  return out;
 }
 
 MotionFeedbackResult MotionFeedback::Run(gtsp::Tour tour, bool tour_optimal, ArcCosts* costs,

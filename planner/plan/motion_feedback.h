@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 #include <functional>
+#include <map>
 #include <unordered_set>
 #include <vector>
 
@@ -57,6 +58,11 @@ class MotionFeedback {
   MotionFeedbackResult Run(gtsp::Tour tour, bool tour_optimal, ArcCosts* costs, TourSolver* solver,
                            const StopCondition& stop, const std::function<void(int)>& on_round);
 
+  /// The motion of the tour through `stops`, reusing every arc planned during Run that starts
+  /// exactly where the tour is (the same seeded problems: the same legs), planning the others.
+  /// Equal to motion::PlanTourMotion over `stops`, at a fraction of its cost.
+  motion::TourMotion TourMotionOf(const std::vector<motion::TourStop>& stops) const;
+
  private:
   /// Plans every arc of `tour` not planned before; returns how many costs it raised.
   int PlanNewArcs(const gtsp::Tour& tour, ArcCosts* costs);
@@ -68,6 +74,9 @@ class MotionFeedback {
   std::function<std::vector<motion::TourStop>(const gtsp::Tour&)> stops_of_;
   MotionFeedbackOptions options_;
   std::unordered_set<int64_t> evaluated_;
+  /// The arcs planned, by (from vertex, to vertex): legs without their dense reference points
+  /// (recomputed from the waypoints on reuse), so that memory stays small.
+  std::map<std::pair<int, int>, motion::TourMotion> arcs_;
 };
 
 /// Σ cost(t[i], t[i+1 mod m]) of the closed tour (0 for one vertex).

@@ -125,7 +125,8 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
   fold_planning.check_step = coarse.check_step;
   fold_planning.max_iterations = std::min(fold_planning.max_iterations, options.fold_iterations);
   fold_planning.simplify_steps = std::min(fold_planning.simplify_steps, 20);
-  fold_planning.max_time_s = std::min(fold_planning.max_time_s, 0.5);
+  fold_planning.max_time_s =
+      std::min(fold_planning.max_time_s, 2.0);  // a safety net: iterations bound it
   using Clock = std::chrono::steady_clock;
   const auto since = [](Clock::time_point t0) {
     return std::chrono::duration<double>(Clock::now() - t0).count();

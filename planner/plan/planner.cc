@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <utility>
 
 #include "planner/common/demand.h"
@@ -290,14 +291,15 @@ Plan MakePlan(const PlanInputs& in, const PlannerOptions& options, const PlanCon
     return stops;
   };
   double motions_s = 0.0;
+  std::optional<MotionFeedback> feedback;
   if (options.plan_motions && tso.joint && options.motion_feedback_rounds > 0 &&
       solver.instance().num_clusters() > 1 && !stopped("gtsp", &plan)) {
-    MotionFeedback feedback(*in.checker, plan.limits, in.fold, motion_options, stops_of,
-                            FeedbackOptionsFor(options));
+    feedback.emplace(*in.checker, plan.limits, in.fold, motion_options, stops_of,
+                     FeedbackOptionsFor(options));
     Progress progress("motion feedback",
                       static_cast<std::size_t>(options.motion_feedback_rounds) + 1);
     const MotionFeedbackResult fr =
-        feedback.Run(tour, plan.stats.tour_optimal, &costs, &solver, control.stop, [&](int round) {
+        feedback->Run(tour, plan.stats.tour_optimal, &costs, &solver, control.stop, [&](int round) {
           progress.Update(static_cast<std::size_t>(round));
           report("motion feedback", round, options.motion_feedback_rounds + 1);
         });
@@ -318,8 +320,10 @@ Plan MakePlan(const PlanInputs& in, const PlannerOptions& options, const PlanCon
   if (options.plan_motions) {
     report("motions", 0, 1);
     t0 = Clock::now();
-    motion::TourMotion tm =
-        motion::PlanTourMotion(*in.checker, plan.limits, in.fold, stops_of(tour), motion_options);
+    // The arcs planned during feedback are the tour's legs: reused, not planned again.
+    motion::TourMotion tm = feedback ? feedback->TourMotionOf(stops_of(tour))
+                                     : motion::PlanTourMotion(*in.checker, plan.limits, in.fold,
+                                                              stops_of(tour), motion_options);
     plan.legs = std::move(tm.legs);
     plan.motion_failures = std::move(tm.failures);
     plan.stats.motion_time_s = tm.predicted_s;

@@ -105,6 +105,46 @@ TEST(MotionFeedbackTest, KeepsATourWhoseArcsArePlannedAndProvesItOptimalForTheUp
   }
 }
 
+TEST(MotionFeedbackTest, TheTourMotionReusesThePlannedArcsAndEqualsPlanningItAgain) {
+  Problem p;
+  p.motion.path.max_time_s = 60;  // iteration budgets only: the same problem gives the same path
+  ArcCosts costs(*p.metric, &p.q);
+  TourSolverOptions so;
+  so.gtsp.max_iterations = 200;
+  TourSolver solver(
+      p.configurations, [&costs](int u, int v) { return costs(u, v); }, p.tasks, tasks::Task{}, so);
+  const auto stops_of = [&](const gtsp::Tour& t) {
+    std::vector<motion::TourStop> stops;
+    for (const auto& s : TourSteps(solver.instance(), t, p.configurations, 1e-6, 1e-6, 3)) {
+      stops.push_back({p.configurations[static_cast<size_t>(s.vertex)].q, s.vertex, ""});
+    }
+    return stops;
+  };
+  MotionFeedbackOptions fo;
+  fo.max_rounds = 3;
+  fo.resolve.max_iterations = 200;
+  MotionFeedback dut(p.world, p.limits, p.fold, p.motion, stops_of, fo);
+  const MotionFeedbackResult r =
+      dut.Run(solver.SolveExact()->tour, true, &costs, &solver, StopCondition{}, {});
+  const std::vector<motion::TourStop> stops = stops_of(r.tour);
+  const motion::TourMotion reused = dut.TourMotionOf(stops);
+  const motion::TourMotion planned =
+      motion::PlanTourMotion(p.world, p.limits, p.fold, stops, p.motion);
+  ASSERT_EQ(reused.legs.size(), planned.legs.size());
+  ASSERT_GE(reused.legs.size(), 3u);
+  EXPECT_DOUBLE_EQ(reused.predicted_s, planned.predicted_s);
+  for (size_t i = 0; i < planned.legs.size(); ++i) {
+    const Leg &a = reused.legs[i], &b = planned.legs[i];
+    EXPECT_EQ(a.kind, b.kind) << "leg " << i;
+    ASSERT_EQ(a.waypoints.size(), b.waypoints.size()) << "leg " << i;
+    for (size_t w = 0; w < a.waypoints.size(); ++w)
+      EXPECT_EQ(a.waypoints[w], b.waypoints[w]) << "leg " << i << " waypoint " << w;
+    ASSERT_EQ(a.points.size(), b.points.size()) << "leg " << i;
+    EXPECT_EQ(a.points.back().q, b.points.back().q) << "leg " << i;
+  }
+  EXPECT_EQ(reused.failures.size(), planned.failures.size());
+}
+
 TEST(MotionFeedbackTest, AFiredStopConditionEndsBeforeAnyArcIsPlanned) {
   Problem p;
   ArcCosts costs(*p.metric, &p.q);
