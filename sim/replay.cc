@@ -145,7 +145,8 @@ ReplayResult Replayer::Run(const Eigen::VectorXd& q_start, const std::vector<Leg
       for (int c = 0; c < d->ncon; ++c) {
         const mjContact& con = d->contact[c];
         if (con.dist >= 0) continue;
-        const int b1 = m.geom_bodyid[con.geom1], b2 = m.geom_bodyid[con.geom2];
+        const int b1 = scene_->ReportedBody(m.geom_bodyid[con.geom1]),
+                  b2 = scene_->ReportedBody(m.geom_bodyid[con.geom2]);
         const auto key = std::minmax(b1, b2);
         auto it = pair_index.find(key);
         if (it == pair_index.end()) {

@@ -1,5 +1,6 @@
 #include "sim/scene.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -87,9 +88,29 @@ std::string ConvexPieceGeoms(const std::string& path, double scale, const std::s
                  "concave still %.1f mm deep (collisions there are conservative)\n",
                  path.c_str(), pieces.pieces.size(), 1e3 * pieces.max_concavity_m);
   }
+  // The pieces in bodies of about √n neighbours each (static children of the part's body):
+  // MuJoCo's broadphase sorts bodies by their bounding boxes (a cost per body) and then tests
+  // every geom pair of two overlapping bodies (a cost per geom), so groups balance the two.
+  const size_t n = pieces.pieces.size();
+  std::vector<Eigen::Vector3d> centre(n, Eigen::Vector3d::Zero());
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
+  for (size_t k = 0; k < n; ++k) {
+    for (const Eigen::Vector3d& p : pieces.pieces[k]) centre[k] += p;
+    centre[k] /= static_cast<double>(std::max<size_t>(pieces.pieces[k].size(), 1));
+    lo = lo.cwiseMin(centre[k]);
+    hi = hi.cwiseMax(centre[k]);
+  }
+  int axis = 0;
+  (hi - lo).maxCoeff(&axis);
+  std::vector<size_t> order(n);
+  for (size_t k = 0; k < n; ++k) order[k] = k;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t a, size_t b) { return centre[a][axis] < centre[b][axis]; });
+  const size_t per_body = static_cast<size_t>(std::ceil(std::sqrt(static_cast<double>(n))));
   std::string geoms;
   char buf[96];
-  for (size_t k = 0; k < pieces.pieces.size(); ++k) {
+  for (size_t i = 0; i < n; ++i) {
+    const size_t k = order[i];
     const std::string piece = name + "_piece" + std::to_string(k);
     std::string vertex;
     for (const Eigen::Vector3d& p : pieces.pieces[k]) {
@@ -98,8 +119,12 @@ std::string ConvexPieceGeoms(const std::string& path, double scale, const std::s
       vertex += buf;
     }
     *asset_xml += "    <mesh name=\"" + piece + "\" vertex=\"" + vertex + "\"/>\n";
-    geoms += "      <geom name=\"" + piece + "\" type=\"mesh\" mesh=\"" + piece +
+    if (i % per_body == 0) {
+      geoms += "      <body name=\"" + name + "_pieces" + std::to_string(i / per_body) + "\">\n";
+    }
+    geoms += "        <geom name=\"" + piece + "\" type=\"mesh\" mesh=\"" + piece +
              "\" contype=\"1\" conaffinity=\"1\" group=\"3\" rgba=\"0 0 0 0\"/>\n";
+    if (i % per_body == per_body - 1 || i + 1 == n) geoms += "      </body>\n";
   }
   return geoms;
 }
@@ -275,8 +300,8 @@ std::shared_ptr<const Scene> Scene::Build(const SceneSpec& spec) {
       scene->kinds_[b] = BodyKind::kWorld;
     } else if (m.body_rootid[b] == scene->root_body_) {
       scene->kinds_[b] = BodyKind::kRobot;
-    } else if (b == scene->part_body_) {
-      scene->kinds_[b] = BodyKind::kPart;
+    } else if (scene->part_body_ >= 0 && m.body_rootid[b] == scene->part_body_) {
+      scene->kinds_[b] = BodyKind::kPart;  // the part's body and its convex pieces
     } else if (b == floor_body) {
       scene->kinds_[b] = BodyKind::kFloor;
     }

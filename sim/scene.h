@@ -65,7 +65,14 @@ class Scene {
   void Write(const std::string& dir) const;
 
   BodyKind Kind(int body) const { return kinds_[body]; }
-  std::string BodyName(int body) const { return NameOf(*model_, mjOBJ_BODY, body); }
+  /// The body's name; for the convex pieces of a part or an obstacle (static children of its
+  /// body), the name of that part or obstacle.
+  std::string BodyName(int body) const { return NameOf(*model_, mjOBJ_BODY, ReportedBody(body)); }
+  /// The body contacts are reported for: `body` itself on the robot, else its root body (the part
+  /// or obstacle whose convex piece it is).
+  int ReportedBody(int body) const {
+    return kinds_[body] == BodyKind::kRobot ? body : model_->body_rootid[body];
+  }
   int tool_site() const { return tool_site_; }  ///< site id of the tool frame, -1 if none
   int floor_geom() const { return floor_geom_; }
   int part_body() const { return part_body_; }  ///< -1 without a part

@@ -39,8 +39,12 @@ int MotionFeedback::PlanNewArcs(const gtsp::Tour& tour, ArcCosts* costs) {
   for (size_t k = 1; k < stops.size(); ++k) {
     const int u = stops[k - 1].vertex, v = stops[k].vertex;
     if (u == v || !evaluated_.insert(costs->Key(u, v)).second) continue;
+    // Costs only: the dense check of each leg waits until the leg is in the tour kept
+    // (TourMotionOf), which plans it again exactly as the tour motion would if it fails.
+    motion::MotionOptions unchecked = motion_;
+    unchecked.verify_margin_m = -1;
     motion::TourMotion arc =
-        motion::PlanTourMotion(checker_, limits_, fold_, {stops[k - 1], stops[k]}, motion_);
+        motion::PlanTourMotion(checker_, limits_, fold_, {stops[k - 1], stops[k]}, unchecked);
     if (arc.predicted_s > tol * costs->Metric(u, v) + 0.01) {
       costs->SetPlanned(u, v, arc.predicted_s);
       ++raised;
@@ -72,10 +76,19 @@ motion::TourMotion MotionFeedback::TourMotionOf(const std::vector<motion::TourSt
                        it->second.legs.front().waypoints.front().size() == current.size() &&
                        (it->second.legs.front().waypoints.front().array() == current.array()).all();
     motion::TourMotion piece;
+    bool clean = reuse;
     if (reuse) {
       piece = it->second;
-      for (Leg& leg : piece.legs) leg.points = motion::LegReference(leg, limits_, motion_);
-    } else {
+      for (Leg& leg : piece.legs) {
+        leg.points = motion::LegReference(leg, limits_, motion_);
+        // The check the tour motion makes of every leg: a reused leg that fails it is planned
+        // again (with a larger margin) below, as the tour motion would.
+        if (clean && motion_.verify_margin_m >= 0 &&
+            !motion::VerifyLeg(checker_, leg, motion_).clean)
+          clean = false;
+      }
+    }
+    if (!clean) {
       motion::TourStop from = stops[k - 1];
       from.q = current;
       piece = motion::PlanTourMotion(checker_, limits_, fold_, {from, stops[k]}, motion_);

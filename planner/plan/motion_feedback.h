@@ -59,8 +59,9 @@ class MotionFeedback {
                            const StopCondition& stop, const std::function<void(int)>& on_round);
 
   /// The motion of the tour through `stops`, reusing every arc planned during Run that starts
-  /// exactly where the tour is (the same seeded problems: the same legs), planning the others.
-  /// Equal to motion::PlanTourMotion over `stops`, at a fraction of its cost.
+  /// exactly where the tour is (the same seeded problems: the same legs) once its legs pass the
+  /// tour motion's dense check (Run plans arcs without it: they only give costs), planning the
+  /// others. Equal to motion::PlanTourMotion over `stops`, at a fraction of its cost.
   motion::TourMotion TourMotionOf(const std::vector<motion::TourStop>& stops) const;
 
  private:

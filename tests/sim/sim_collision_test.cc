@@ -101,7 +101,7 @@ TEST(TiagoCollisionTest, TheRobotStandsFreeInsideAConcavePart) {
   const mjModel& m = dut.scene().model();
   int drawn = 0, pieces = 0;
   for (int g = 0; g < m.ngeom; ++g) {
-    if (m.geom_bodyid[g] != dut.scene().part_body()) continue;
+    if (m.body_rootid[m.geom_bodyid[g]] != dut.scene().part_body()) continue;
     (m.geom_group[g] <= 2 ? drawn : pieces) += 1;
   }
   EXPECT_EQ(drawn, 1);
