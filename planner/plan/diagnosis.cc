@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdio>
 
-#include "planner/common/error.h"
 #include "planner/ik/solver.h"
 
 namespace manitour::plan {
@@ -30,34 +29,6 @@ std::string World(const std::string& body) {
 double UpToCm(double m) { return std::ceil(m * 100 - 1e-6) / 100; }
 
 }  // namespace
-
-const char* ToString(UnreachedCause cause) {
-  switch (cause) {
-    case UnreachedCause::kOutOfReach:
-      return "out_of_reach";
-    case UnreachedCause::kJointLimits:
-      return "joint_limits";
-    case UnreachedCause::kSelfCollision:
-      return "self_collision";
-    case UnreachedCause::kPartCollision:
-      return "part_collision";
-    case UnreachedCause::kObstacleCollision:
-      return "obstacle_collision";
-  }
-  return "out_of_reach";
-}
-
-UnreachedCause UnreachedCauseFromString(const std::string& name, const std::string& field) {
-  for (UnreachedCause c :
-       {UnreachedCause::kOutOfReach, UnreachedCause::kJointLimits, UnreachedCause::kSelfCollision,
-        UnreachedCause::kPartCollision, UnreachedCause::kObstacleCollision}) {
-    if (name == ToString(c)) return c;
-  }
-  throw InputError(field +
-                   ": expected out_of_reach, joint_limits, self_collision, part_collision or "
-                   "obstacle_collision, found '" +
-                   name + "'");
-}
 
 void TaskEvidence::AddFailure(const ik::IkResult& r, double distance_m) {
   ++solves;
