@@ -66,10 +66,12 @@ void CheckPly(const std::string& head, size_t file_size, const std::string& name
       TooMany(name, "'" + element + "' entries", count, file_size);
     total += count;
   }
+  // Without it assimp's PLY reader never returns (fuzz finding).
   if (!ended && head.size() >= kHeadBytes) {
     throw InputError(name + ": PLY header: no 'end_header' in the first " +
                      std::to_string(kHeadBytes) + " bytes");
   }
+  if (!ended) throw InputError(name + ": PLY header: no 'end_header' line (truncated header?)");
 }
 
 void CheckOff(const std::string& head, size_t file_size, const std::string& name) {

@@ -55,6 +55,19 @@ TEST(MeshHeaderTest, LoadMeshRefusesAbsurdHeaderBeforeAssimp) {
   ExpectInputError([] { LoadMesh("/dev/zero"); }, "^/dev/zero: is not a regular file");
 }
 
+TEST(MeshHeaderTest, PlyWithoutEndHeaderIsRefusedBeforeAssimpHangs) {
+  // Found by mesh_fuzz (make fuzz-smoke in CI): assimp's PLY reader never returns on a header
+  // without its end_header line.
+  std::string ply = kPlyTriangle;
+  ply.erase(ply.find("end_header\n"), 11);
+  ExpectInputError([&] { CheckMeshHeader(ply, ply.size(), "h.ply"); },
+                   "^h\\.ply: PLY header: no 'end_header' line");
+  const auto path = std::filesystem::temp_directory_path() / "manitour_mesh_header_no_end.ply";
+  std::ofstream(path) << ply;
+  ExpectInputError([&] { LoadMesh(path); }, "no 'end_header' line");
+  std::filesystem::remove(path);
+}
+
 TEST(MeshHeaderTest, OffWithInconsistentFacesIsAnInputErrorNotAnAssimpAbort) {
   // Found by mesh_fuzz: assimp's OFF reader builds a face whose index count disagrees with the
   // triangulation step, which then aborts on an internal assertion. Validating the imported data
