@@ -154,7 +154,9 @@ MetricValidation ValidateMetric(const SceneSetup& setup, const plan::Plan& plan,
   if (vertices.size() < 2)
     throw InputError(plan.scene_file + ": too few configurations to validate the metric");
   std::uniform_int_distribution<size_t> pick(0, vertices.size() - 1);
-  Replayer replayer(setup.sim_scene, plan.joint_names);
+  ReplayOptions replay_options;
+  replay_options.stop = vo.stop;
+  Replayer replayer(setup.sim_scene, plan.joint_names, replay_options);
   // Motions as the planner plans them (each problem seeded by itself from the plan's seed), and
   // the cost the planner gives the GTSP: the part-aware metric.
   motion::MotionOptions motion_options = options.motion;
@@ -171,6 +173,7 @@ MetricValidation ValidateMetric(const SceneSetup& setup, const plan::Plan& plan,
   motion_options.floor = part_aware.floor();
   Progress progress("validate-metric", static_cast<size_t>(vo.pairs));
   for (int k = 0, tries = 0; k < vo.pairs && tries < 20 * vo.pairs; ++tries) {
+    if (vo.stop()) throw Interrupted("the metric validation");
     const bool want_change = k % 2 == 1;
     const int a = vertices[pick(rng)];
     const Eigen::VectorXd& qa = cfg[static_cast<size_t>(a)].q;

@@ -44,6 +44,9 @@ struct MetricValidationOptions {
   int neighbours = 12;           ///< kNeighbours: nearest clusters to draw from, ≥ 1
   std::string plot_path;         ///< SVG scatter ("" = none)
   std::string calibration_path;  ///< calibration YAML to write ("" = none)
+  /// Checked before every pair and during its replay; when it fires, ValidateMetric throws
+  /// Interrupted before writing anything. Default: never.
+  StopCondition stop;
 };
 
 /// One form of the metric: arm term and time profile.

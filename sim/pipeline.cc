@@ -30,8 +30,10 @@ nlohmann::json ReplayAndReport(const SceneSetup& setup, const plan::Plan& plan,
   o.render.fast = out.fast;
   o.fps = out.fps;
   o.follow_robot = out.follow;
+  o.replay.stop = out.stop;
   if (!out.report_dir.empty()) o.pose_sample_hz = 10.0;  // the report's 3D view
   const PlanReplay replay = ReplayPlan(setup, plan, o);
+  if (out.stop()) throw Interrupted("the replay");
   const nlohmann::json j = ReplayJson(replay, o);
   std::string json_path = out.replay_json;
   if (json_path.empty() && !out.report_dir.empty()) json_path = out.report_dir + "/replay.json";
@@ -43,6 +45,7 @@ nlohmann::json ReplayAndReport(const SceneSetup& setup, const plan::Plan& plan,
     if (rows) *rows = compare;
   }
   if (!out.report_dir.empty()) {
+    if (out.stop()) throw Interrupted("the report");
     report::ReportInputs in;
     in.title = "manitour: " + plan.scene_file;
     in.plan = plan;
@@ -52,7 +55,7 @@ nlohmann::json ReplayAndReport(const SceneSetup& setup, const plan::Plan& plan,
     in.animation = replay.poses;
     in.three_js = report::ThreeJsText();
     const std::vector<std::string> jpegs =
-        KeyFrameJpegs(replay.keyframes, 480, in.max_embedded_frames);
+        KeyFrameJpegs(replay.keyframes, 480, in.max_embedded_frames, out.stop);
     std::vector<std::string> worked;
     for (const auto& leg : replay.result.legs) {
       if (!leg.to_task.empty()) worked.push_back(leg.to_task);
@@ -84,11 +87,17 @@ Comparison CompareMethods(const SceneSetup& setup, const plan::PlannerOptions& o
   for (plan::Method m : {plan::Method::kNaive, plan::Method::kTwoStage}) {
     plan::PlannerOptions o = options;
     o.configs.method = m;
-    const plan::Plan p = PlanScene(setup, o);
+    plan::PlanControl control;
+    control.stop = main_outputs.stop;
+    const plan::Plan p = PlanScene(setup, o, control);
+    if (p.stats.interrupted) {
+      throw Interrupted("the " + std::string(plan::ToString(m)) + " baseline's plan");
+    }
     const std::string dir = baselines_dir + "/" + plan::ToString(m);
     plan::WritePlan(dir + "/plan.json", p);
     ReplayOutputs ro;
     ro.replay_json = dir + "/replay.json";
+    ro.stop = main_outputs.stop;
     const nlohmann::json replay = ReplayAndReport(setup, p, ro);
     c.all_clean = c.all_clean && Clean(p, replay);
     baselines.push_back(CompareRow(p, replay));

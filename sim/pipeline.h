@@ -23,6 +23,9 @@ struct ReplayOutputs {
   bool fast = false;        ///< render without MSAA, shadows and reflections
   double fps = 30.0;        ///< video frames per simulated second
   bool follow = false;      ///< the camera follows the robot
+  /// Checked during the replay (and the baselines' plans of CompareMethods); when it fires, the
+  /// call throws Interrupted, leaving the outputs not yet written unwritten. Default: never.
+  StopCondition stop;
 };
 
 /// Replays `plan` on `setup`, writes the outputs asked for and returns replay.json's object.

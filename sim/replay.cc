@@ -124,6 +124,7 @@ ReplayResult Replayer::Run(const Eigen::VectorXd& q_start, const std::vector<Leg
     std::map<std::pair<int, int>, size_t> pair_index;
     size_t segment = 0;
     while (true) {
+      if (options_.stop()) throw Interrupted("the replay");
       const double t = d->time - t0;
       Sample(leg, t + dt, &segment, &ref);  // reference at the end of this step
       mj_step1(&m, d);

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/common/stop_condition.h"
 #include "planner/common/trajectory.h"
 #include "sim/scene.h"
 
@@ -29,6 +30,8 @@ struct ReplayOptions {
   bool feed_forward = true;            ///< gravity, Coriolis, inertia and damping feed-forward
   double task_position_tol_m = 0.002;  ///< a task is reached within 2 mm …
   double task_angle_tol_rad = M_PI / 180.0;  ///< … and 1° between approach axes
+  /// Checked at every physics step; when it fires, Run throws Interrupted. Default: never.
+  StopCondition stop;
 };
 
 struct ReplayContact {
@@ -82,7 +85,8 @@ class Replayer {
 
   /// Replays `legs` from `q_start`. `task_poses` maps a task name to the expected tool pose in
   /// the world (only its X axis and origin are compared); a task without an entry is timed but
-  /// not scored. @throws InputError naming the leg for a malformed leg (sizes, times).
+  /// not scored. @throws InputError naming the leg for a malformed leg (sizes, times);
+  /// Interrupted when ReplayOptions::stop fires.
   ReplayResult Run(const Eigen::VectorXd& q_start, const std::vector<Leg>& legs,
                    const std::map<std::string, Eigen::Isometry3d>& task_poses = {},
                    const StepCallback& on_step = {}) const;

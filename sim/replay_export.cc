@@ -1,8 +1,17 @@
 #include "sim/replay_export.h"
 
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
+#include <thread>
 
 #include "planner/common/error.h"
 #include "planner/report/footprint.h"
@@ -125,16 +134,60 @@ void PoseSampler::OnStep(const mjData& d, int leg, double t_s) {
   }
 }
 
-std::vector<std::string> KeyFrameJpegs(const std::vector<std::string>& pngs, int width,
-                                       size_t max) {
+namespace {
+
+// Runs `args` (args[0] looked up on PATH) with stdin from /dev/null; true when it exits 0. Unlike
+// std::system, the caller keeps its SIGINT handler (system() ignores SIGINT while the child runs,
+// so a Ctrl-C then would be lost); when `stop` fires the child is terminated and Interrupted
+// thrown.
+bool RunProgram(std::vector<std::string> args, const StopCondition& stop) {
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+  pid_t pid = 0;
+  const int err = ::posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (err != 0) return false;
+  int status = 0;
+  while (true) {
+    const pid_t r = ::waitpid(pid, &status, WNOHANG);
+    if (r == pid) break;
+    if (r < 0 && errno != EINTR) return false;
+    if (stop()) {
+      ::kill(pid, SIGTERM);
+      ::waitpid(pid, &status, 0);
+      throw Interrupted("the report's key frames");
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
+}  // namespace
+
+std::vector<std::string> KeyFrameJpegs(const std::vector<std::string>& pngs, int width, size_t max,
+                                       const StopCondition& stop) {
   std::vector<std::string> out;
   for (size_t i = 0; i < pngs.size() && i < max; ++i) {
+    if (stop()) throw Interrupted("the report's key frames");
     const std::string jpg = std::filesystem::path(pngs[i]).replace_extension(".jpg").string();
-    const std::string cmd = "ffmpeg -y -loglevel error -i '" + pngs[i] +
-                            "' -vf scale=" + std::to_string(width) + ":-2 -q:v 5 '" + jpg +
-                            "' < /dev/null";
-    const bool quoted_ok = pngs[i].find('\'') == std::string::npos;
-    out.push_back(quoted_ok && std::system(cmd.c_str()) == 0 ? jpg : "");
+    const std::string tmp = jpg + ".tmp." + std::to_string(::getpid()) + ".jpg";
+    bool ok = false;
+    try {
+      ok = RunProgram({"ffmpeg", "-nostdin", "-y", "-loglevel", "error", "-i", pngs[i], "-vf",
+                       "scale=" + std::to_string(width) + ":-2", "-q:v", "5", tmp},
+                      stop);
+    } catch (...) {
+      std::error_code ec;
+      std::filesystem::remove(tmp, ec);
+      throw;
+    }
+    std::error_code ec;
+    if (ok) std::filesystem::rename(tmp, jpg, ec);
+    if (!ok || ec) std::filesystem::remove(tmp, ec);
+    out.push_back(ok && !ec ? jpg : "");
   }
   return out;
 }

@@ -5,6 +5,7 @@
 /// sampled from a replay at a fixed rate of simulated time, and the replay's facts as the report's
 /// typed input.
 
+#include "planner/common/stop_condition.h"
 #include "planner/report/report_inputs.h"
 #include "sim/replay.h"
 #include "sim/scene.h"
@@ -34,8 +35,10 @@ class PoseSampler {
 
 /// JPEG copies (`ffmpeg`, quality 5 of 31, `width` pixels wide) of the first `max` key frames,
 /// each beside its PNG with the extension .jpg, for the report. Returns one path per frame, ""
-/// where ffmpeg failed.
-std::vector<std::string> KeyFrameJpegs(const std::vector<std::string>& pngs, int width, size_t max);
+/// where ffmpeg failed. Each JPEG is written under a temporary name and renamed when complete.
+/// @throws Interrupted when `stop` fires (checked before each frame and while ffmpeg runs).
+std::vector<std::string> KeyFrameJpegs(const std::vector<std::string>& pngs, int width, size_t max,
+                                       const StopCondition& stop = {});
 
 /// The report's facts of a replay.
 report::ReplayFacts ReplayFactsOf(const ReplayResult& result);

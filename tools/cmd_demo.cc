@@ -7,6 +7,7 @@
 
 #include "planner/common/atomic_file.h"
 #include "planner/common/error.h"
+#include "planner/common/stop_condition.h"
 #include "planner/plan/plan_io.h"
 #include "sim/pipeline.h"
 #include "tools/command.h"
@@ -44,6 +45,12 @@ int RunDemo(int argc, char** argv) {
                "skip the naive and two-stage baselines (the report's comparison table)");
   ParseArgs(app, argc, argv);
   if (scene_file.empty()) scene_file = FindDemoScene();
+  // SIGINT/SIGTERM stop the demo at once: outputs already written stay complete, the others are
+  // not written; the exit status is 130/143.
+  InstallInterruptHandler();
+  plan::PlanControl control;
+  control.stop = StopCondition::OnInterrupt();
+  control.motions_after_stop = false;  // the plan is not used once interrupted
   const auto t0 = std::chrono::steady_clock::now();
   auto elapsed = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -51,7 +58,11 @@ int RunDemo(int argc, char** argv) {
 
   std::fprintf(stderr, "[1/4] loading %s and planning …\n", scene_file.c_str());
   const sim::SceneSetup setup = sim::LoadSceneSetup(scene_file);
-  const plan::Plan p = sim::PlanScene(setup, setup.options);
+  const plan::Plan p = [&] {
+    const InterruptWatchdog watchdog("planning");
+    return sim::PlanScene(setup, setup.options, control);
+  }();
+  RequireNotInterrupted(p);
   plan::WritePlan(out + "/plan.json", p);
   std::fprintf(stderr,
                "      %d tasks, %d configurations, %d base stop(s), tour %.1f s (metric)%s, "
@@ -68,6 +79,7 @@ int RunDemo(int argc, char** argv) {
   run.frames_dir = out + "/frames";
   run.report_dir = out;
   run.fast = fast;
+  run.stop = control.stop;
   nlohmann::json r;
   bool baselines_clean = true;
   if (no_compare) {

@@ -1,4 +1,6 @@
 // `manitour plan SCENE.yaml`: DESIGN.md steps 1–9, written to DIR/plan.json.
+#include <unistd.h>
+
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -54,9 +56,16 @@ void PrintSummary(const plan::Plan& p, const std::string& out) {
 // replayed, into DIR/<method>/, DIR/compare.json and DIR/report.html.
 int RunCompare(const sim::SceneSetup& setup, const plan::PlannerOptions& options,
                const std::string& out_dir, bool json) {
-  const plan::Plan p = sim::PlanScene(setup, options);
+  plan::PlanControl control;
+  control.stop = StopCondition::OnInterrupt();
+  const plan::Plan p = [&] {
+    const InterruptWatchdog watchdog("planning");
+    return sim::PlanScene(setup, options, control);
+  }();
+  RequireNotInterrupted(p);
   plan::WritePlan(out_dir + "/clustered/plan.json", p);
   sim::ReplayOutputs main;
+  main.stop = control.stop;
   main.replay_json = out_dir + "/clustered/replay.json";
   main.report_dir = out_dir;
   const sim::Comparison c =
@@ -95,7 +104,8 @@ int RunPlan(int argc, char** argv) {
   app.add_flag("--json", json, "print one JSON object");
   ParseArgs(app, argc, argv);
   if (json) Progress::SetEnabled(false);
-  // Ctrl-C stops the plan early: the best tour so far is planned and written, or nothing.
+  // Ctrl-C (or SIGTERM) stops the plan early: the best tour so far is planned and written, or
+  // nothing; the exit status is 128 + the signal (130, 143).
   InstallInterruptHandler();
 
   const sim::SceneSetup setup = sim::LoadSceneSetup(scene_file);
@@ -112,20 +122,29 @@ int RunPlan(int argc, char** argv) {
   options.export_gtsp_path = export_gtsp;
   plan::PlanControl control;
   control.stop = StopCondition::OnInterrupt();
-  const plan::Plan p = sim::PlanScene(setup, options, control);
+  control.motions_after_stop = false;  // the tour at once, without the motions not yet planned
+  const plan::Plan p = [&] {
+    const InterruptWatchdog watchdog("planning",
+                                     {export_gtsp + ".tmp." + std::to_string(::getpid())});
+    return sim::PlanScene(setup, options, control);
+  }();
   if (!p.complete()) {
-    std::fprintf(stderr, "manitour: interrupted during %s: no tour yet, nothing written\n",
-                 p.stats.interrupted_in.c_str());
-    return 130;
+    std::fprintf(stderr, "manitour: %s: interrupted during %s: no tour yet, nothing written\n",
+                 InterruptName().c_str(), p.stats.interrupted_in.c_str());
+    return InterruptExitCode();
   }
   const std::string out = out_dir + "/plan.json";
   plan::WritePlan(out, p);
   plan::PrintUnreachedSummary(p,
                               setup.scene.tool.standoff_m);  // issue 11: shared causes, on stderr
   if (p.stats.interrupted) {
-    std::fprintf(stderr, "manitour: interrupted during %s: wrote the best plan so far to %s\n",
-                 p.stats.interrupted_in.c_str(), out.c_str());
-    return 130;
+    std::fprintf(stderr,
+                 "manitour: %s: interrupted during %s: wrote the best plan so far to %s%s\n",
+                 InterruptName().c_str(), p.stats.interrupted_in.c_str(), out.c_str(),
+                 options.plan_motions && p.legs.empty()
+                     ? " (its tour, without motions: plan again to replay it)"
+                     : "");
+    return InterruptExitCode();
   }
   if (json) {
     nlohmann::json j = plan::PlanSummaryJson(p);

@@ -5,6 +5,7 @@
 
 #include "planner/common/error.h"
 #include "planner/common/progress.h"
+#include "planner/common/stop_condition.h"
 #include "planner/plan/plan_io.h"
 #include "sim/pipeline.h"
 #include "tools/command.h"
@@ -53,6 +54,10 @@ int RunReplay(int argc, char** argv) {
   app.add_flag("--json", json, "print one JSON object");
   ParseArgs(app, argc, argv);
   if (json) Progress::SetEnabled(false);
+  // SIGINT/SIGTERM stop the replay within a physics step: nothing more is written (each output is
+  // written atomically, so it is complete or absent) and the exit status is 130/143.
+  InstallInterruptHandler();
+  run.stop = StopCondition::OnInterrupt();
 
   const plan::Plan plan = plan::ReadPlan(plan_file);
   const sim::SceneSetup setup = sim::LoadSceneSetup(plan.scene_file);

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "planner/common/progress.h"
+#include "planner/common/stop_condition.h"
 #include "sim/metric_validation.h"
 #include "tools/command.h"
 #include "tools/run_helpers.h"
@@ -39,11 +40,21 @@ int RunValidateMetric(int argc, char** argv) {
   if (out_dir.empty()) out_dir = DefaultOutDir(scene_file);
   vo.plot_path = out_dir + "/metric_validation.svg";
   vo.calibration_path = out_dir + "/calibration.yaml";
+  // SIGINT/SIGTERM stop the validation at once, before it writes anything; exit status 130/143.
+  InstallInterruptHandler();
+  vo.stop = StopCondition::OnInterrupt();
+  plan::PlanControl control;
+  control.stop = vo.stop;
+  control.motions_after_stop = false;  // the plan is not used once interrupted
 
   const sim::SceneSetup setup = sim::LoadSceneSetup(scene_file);
   plan::PlannerOptions options = sim::PlannerOptionsFor(setup);
   options.plan_motions = false;
-  const plan::Plan p = sim::PlanScene(setup, options);
+  const plan::Plan p = [&] {
+    const InterruptWatchdog watchdog("planning");
+    return sim::PlanScene(setup, options, control);
+  }();
+  RequireNotInterrupted(p);
   const sim::MetricValidation v = sim::ValidateMetric(setup, p, options, vo);
   const nlohmann::json j = sim::MetricValidationJson(v, vo);
   if (json) {

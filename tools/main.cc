@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "planner/common/error.h"
+#include "planner/common/stop_condition.h"
 #include "tools/command.h"
 
 namespace {
@@ -24,6 +25,15 @@ void PrintHelp(std::ostream& out) {
     out << "  " << c.name << std::string(c.name.size() < 24 ? 24 - c.name.size() : 1, ' ')
         << c.summary << "\n";
   }
+}
+
+// A command stopped by SIGINT/SIGTERM: one line, exit 128 + the signal. `what` is the
+// Interrupted exception's "interrupted during …", or the failure the signal caused.
+int ReportInterrupt(const std::string& what, bool interrupted) {
+  std::cerr << "manitour: " << manitour::InterruptName() << ": "
+            << (interrupted ? what : "interrupted (" + what + ")")
+            << "; nothing half-written (finished outputs are complete, the rest not written)\n";
+  return manitour::InterruptExitCode();
 }
 
 }  // namespace
@@ -72,18 +82,31 @@ int main(int argc, char** argv) {
   sub_argv.push_back(full.data());
   for (int i = 1 + words; i < argc; ++i) sub_argv.push_back(argv[i]);
   try {
-    return found->run(static_cast<int>(sub_argv.size()), sub_argv.data());
+    const int status = found->run(static_cast<int>(sub_argv.size()), sub_argv.data());
+    if (manitour::InterruptFlag() && status < 128) {
+      // The signal came after the last check: everything was written.
+      std::cerr << "manitour: " << manitour::InterruptName()
+                << ": interrupted as it finished; every output is complete\n";
+      return manitour::InterruptExitCode();
+    }
+    return status;
   } catch (const manitour::tools::ExitRequest& e) {
     return e.code;
+  } catch (const manitour::Interrupted& e) {
+    return ReportInterrupt(e.what(), true);
   } catch (const manitour::InputError& e) {
+    if (manitour::InterruptFlag()) return ReportInterrupt(e.what(), false);
     std::cerr << "manitour: error: " << e.what() << "\n";
     return 2;
   } catch (const std::filesystem::filesystem_error& e) {
+    if (manitour::InterruptFlag()) return ReportInterrupt(e.what(), false);
     // A path the user gave that the system refuses (a symlink loop, no permission): name it
     // plainly.
     std::cerr << "manitour: error: " << e.path1().string() << ": " << e.code().message() << "\n";
     return 2;
   } catch (const std::exception& e) {
+    // After a signal, a failure is its consequence (Ctrl-C also stops ffmpeg, whose pipe breaks).
+    if (manitour::InterruptFlag()) return ReportInterrupt(e.what(), false);
     std::cerr << "manitour: error: " << e.what() << "\n";
     return 1;
   }

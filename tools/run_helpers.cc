@@ -1,13 +1,52 @@
 #include "tools/run_helpers.h"
 
+#include <unistd.h>
+
+#include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+
+#include "planner/common/stop_condition.h"
 
 namespace manitour::tools {
 
 std::string DefaultOutDir(const std::string& scene_file) {
   const auto dir = std::filesystem::absolute(scene_file).parent_path();
   return "renders/" + dir.filename().string();
+}
+
+void RequireNotInterrupted(const plan::Plan& p) {
+  if (p.stats.interrupted) throw Interrupted("planning (" + p.stats.interrupted_in + ")");
+}
+
+InterruptWatchdog::InterruptWatchdog(std::string what, std::vector<std::string> temporaries,
+                                     double grace_s) {
+  thread_ = std::thread([this, what = std::move(what), temporaries = std::move(temporaries),
+                         grace_s] {
+    std::unique_lock<std::mutex> lock(mutex_);
+    // Polls the flag (a signal handler cannot notify a condition variable).
+    while (!done_ && !InterruptFlag().load()) {
+      returned_.wait_for(lock, std::chrono::milliseconds(20));
+    }
+    if (done_) return;
+    if (returned_.wait_for(lock, std::chrono::duration<double>(grace_s), [this] { return done_; }))
+      return;
+    for (const std::string& t : temporaries) ::unlink(t.c_str());
+    std::fprintf(stderr, "\nmanitour: %s: interrupted during %s: no tour yet, nothing written\n",
+                 InterruptName().c_str(), what.c_str());
+    std::fflush(stderr);
+    std::_Exit(InterruptExitCode());
+  });
+}
+
+InterruptWatchdog::~InterruptWatchdog() {
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    done_ = true;
+  }
+  returned_.notify_all();
+  thread_.join();
 }
 
 void PrintCompareTable(const nlohmann::json& rows) {

@@ -1,13 +1,44 @@
 #pragma once
 // Glue shared by the subcommands that run the pipeline (plan, replay, demo, validate-metric):
 // output locations and tables on stdout. The pipeline itself is library code (sim/pipeline.h).
+#include <condition_variable>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <thread>
+#include <vector>
+
+#include "planner/plan/plan.h"
 
 namespace manitour::tools {
 
 /// renders/<name of the scene's folder>.
 std::string DefaultOutDir(const std::string& scene_file);
+
+/// For the commands that cannot use a partial plan (demo, validate-metric, plan --compare):
+/// @throws Interrupted when `p` was stopped by an interrupt.
+void RequireNotInterrupted(const plan::Plan& p);
+
+/// While alive, bounds how long a computation that writes nothing (a plan) may take to return
+/// after SIGINT/SIGTERM (InterruptFlag()): not every stage checks its StopCondition (IK batches,
+/// the GTSP model), so when it has not returned `grace_s` after the signal the process prints
+/// "manitour: SIGINT: interrupted during WHAT: no tour yet, nothing written",
+/// removes `temporaries` (files an atomic write of the computation may have started) and exits
+/// at once with 128 + the signal.
+class InterruptWatchdog {
+ public:
+  explicit InterruptWatchdog(std::string what, std::vector<std::string> temporaries = {},
+                             double grace_s = 1.0);
+  ~InterruptWatchdog();  ///< the computation returned: stops watching
+  InterruptWatchdog(const InterruptWatchdog&) = delete;
+  InterruptWatchdog& operator=(const InterruptWatchdog&) = delete;
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable returned_;
+  bool done_ = false;
+  std::thread thread_;
+};
 
 /// The comparison table (sim::CompareMethods's rows) on stdout.
 void PrintCompareTable(const nlohmann::json& rows);

@@ -7,6 +7,7 @@ namespace manitour {
 
 namespace {
 std::atomic<bool> g_interrupted{false};
+std::atomic<int> g_signal{0};
 
 extern "C" void HandleInterrupt(int signal) {
   if (g_interrupted.load()) {
@@ -14,6 +15,7 @@ extern "C" void HandleInterrupt(int signal) {
     std::raise(signal);
     return;
   }
+  g_signal.store(signal);
   g_interrupted.store(true);
 }
 }  // namespace
@@ -59,6 +61,21 @@ bool StopCondition::operator()() const {
 }
 
 std::atomic<bool>& InterruptFlag() { return g_interrupted; }
+
+int InterruptSignal() { return g_signal.load(); }
+
+int InterruptExitCode() { return 128 + (g_signal.load() != 0 ? g_signal.load() : SIGINT); }
+
+std::string InterruptName() {
+  switch (g_signal.load()) {
+    case SIGINT:
+      return "SIGINT";
+    case SIGTERM:
+      return "SIGTERM";
+    default:
+      return "interrupt";
+  }
+}
 
 void InstallInterruptHandler() {
   std::signal(SIGINT, HandleInterrupt);

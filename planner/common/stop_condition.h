@@ -10,6 +10,8 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <stdexcept>
+#include <string>
 
 namespace manitour {
 
@@ -47,6 +49,26 @@ class StopCondition {
 
 /// The process-wide interrupt flag that InstallInterruptHandler()'s handler sets.
 std::atomic<bool>& InterruptFlag();
+
+/// The signal that set InterruptFlag() (SIGINT or SIGTERM), 0 when none did.
+int InterruptSignal();
+
+/// The exit status of a command stopped by InterruptSignal(): 128 + the signal (130 for SIGINT,
+/// 143 for SIGTERM; 130 when the flag was set without a signal).
+int InterruptExitCode();
+
+/// "SIGINT", "SIGTERM" (or "interrupt" when the flag was set without a signal).
+std::string InterruptName();
+
+/// Thrown by a computation that cannot return a useful partial result (a replay, a metric
+/// validation) when its StopCondition fires: it unwinds without writing the outputs it had not
+/// written yet (outputs are written atomically, so each is complete or absent). The command
+/// prints one line and exits InterruptExitCode().
+class Interrupted : public std::runtime_error {
+ public:
+  explicit Interrupted(const std::string& where)
+      : std::runtime_error("interrupted during " + where) {}
+};
 
 /// Installs a SIGINT/SIGTERM handler that sets InterruptFlag() (a second signal restores the
 /// default action and re-raises it, so a second Ctrl-C kills the process at once).

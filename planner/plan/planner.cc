@@ -310,7 +310,8 @@ Plan MakePlan(const PlanInputs& in, const PlannerOptions& options, const PlanCon
     }
   }
   plan.tour = steps_of(tour);
-  if (options.plan_motions) {
+  if (!plan.stats.interrupted) stopped("gtsp", &plan);
+  if (options.plan_motions && (control.motions_after_stop || !plan.stats.interrupted)) {
     report("motions", 0, 1);
     t0 = Clock::now();
     motion::TourMotion tm =

@@ -74,6 +74,10 @@ struct PlanControl {
   /// plan stops early with what it has (Plan::stats.interrupted). Default: never.
   StopCondition stop;
   PlanProgress progress;  ///< may be empty
+  /// When `stop` has fired before the motions (step 9) of the tour kept: true plans them anyway
+  /// (a time limit that should still give a replayable plan); false returns the tour without
+  /// motions at once (Ctrl-C on the command: it must stop within a second).
+  bool motions_after_stop = true;
 };
 
 struct PlanInputs {
@@ -90,7 +94,8 @@ struct PlanInputs {
 /// Plans (DESIGN.md steps 2–9). Unreachable tasks are listed in Plan::unreached (the tour covers
 /// the rest); motions that found no path in Plan::motion_failures. When `control.stop` fires the
 /// plan is returned early with stats.interrupted set: with its best tour and its motions if it had
-/// a tour by then (stats.interrupted_in names the stage), else without a tour (Plan::complete()
+/// a tour by then (stats.interrupted_in names the stage; without its motions when
+/// control.motions_after_stop is false), else without a tour (Plan::complete()
 /// false). @throws InputError for invalid options.
 Plan MakePlan(const PlanInputs& inputs, const PlannerOptions& options,
               const PlanControl& control = {});
