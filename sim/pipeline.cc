@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "planner/common/atomic_file.h"
+#include "planner/common/error.h"
 #include "planner/plan/plan_io.h"
 #include "planner/report/html_report.h"
 #include "planner/report/viewer.h"
@@ -66,10 +67,12 @@ nlohmann::json ReplayAndReport(const SceneSetup& setup, const plan::Plan& plan,
           i < jpegs.size() && !jpegs[i].empty() ? jpegs[i] : replay.keyframes[i];
       in.key_frames.push_back({"task " + std::to_string(i + 1) + ": " + task, task, file});
     }
-    if (!out.video.empty())
+    if (!out.video.empty() && replay.video_error.empty())
       in.video = std::filesystem::relative(out.video, out.report_dir).string();
     report::WriteReport(out.report_dir + "/report.html", in);
   }
+  // Only the video failed: everything else is written, then the command says why (exit 2).
+  if (!replay.video_error.empty()) throw InputError(replay.video_error);
   return j;
 }
 

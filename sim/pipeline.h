@@ -29,6 +29,8 @@ struct ReplayOutputs {
 };
 
 /// Replays `plan` on `setup`, writes the outputs asked for and returns replay.json's object.
+/// @throws InputError naming the MP4 and the reason when only the video could not be written
+/// (ffmpeg missing or failing): replay.json and the report are written first, without the video.
 /// `other_rows` (CompareRow rows of other methods, or null): the report shows the comparison table,
 /// this plan's row first; the whole table is also stored in `*rows` when not null.
 nlohmann::json ReplayAndReport(const SceneSetup& setup, const plan::Plan& plan,

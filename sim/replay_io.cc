@@ -44,6 +44,7 @@ PlanReplay ReplayPlan(const SceneSetup& setup, const plan::Plan& plan,
     vo.fps = options.fps;
     vo.render = options.render;
     vo.follow_robot = options.follow_robot;
+    vo.keep_going_without_video = true;
     VideoRecorder recorder(*setup.sim_scene, vo);
     out.result =
         replayer.Run(q_start, plan.legs, poses,
@@ -56,6 +57,7 @@ PlanReplay ReplayPlan(const SceneSetup& setup, const plan::Plan& plan,
     recorder.Finish();
     out.keyframes = recorder.keyframes();
     out.video_frames = recorder.frames();
+    out.video_error = recorder.video_error();
   }
   progress.Finish();
   if (sampler) out.poses = sampler->samples();
@@ -87,21 +89,23 @@ nlohmann::json ReplayJson(const PlanReplay& replay, const PlanReplayOptions& opt
                     {"reached", l.reached},
                     {"contacts", lc}});
   }
-  return {{"collisions", r.collisions},
-          {"tasks_reached", r.tasks_reached},
-          {"tasks", r.tasks},
-          {"max_pose_error_m", r.max_pose_error_m},
-          {"max_pose_error_rad", r.max_pose_error_rad},
-          {"predicted_time_s", r.predicted_time_s},
-          {"measured_time_s", r.measured_time_s},
-          {"simulated_s", r.simulated_s},
-          {"wall_s", replay.wall_s},
-          {"mujoco_warnings", r.mujoco_warnings},
-          {"contacts", contacts},
-          {"legs", legs},
-          {"video", options.video_path},
-          {"video_frames", replay.video_frames},
-          {"frames", replay.keyframes}};
+  json j = {{"collisions", r.collisions},
+            {"tasks_reached", r.tasks_reached},
+            {"tasks", r.tasks},
+            {"max_pose_error_m", r.max_pose_error_m},
+            {"max_pose_error_rad", r.max_pose_error_rad},
+            {"predicted_time_s", r.predicted_time_s},
+            {"measured_time_s", r.measured_time_s},
+            {"simulated_s", r.simulated_s},
+            {"wall_s", replay.wall_s},
+            {"mujoco_warnings", r.mujoco_warnings},
+            {"contacts", contacts},
+            {"legs", legs},
+            {"video", replay.video_error.empty() ? json(options.video_path) : json(nullptr)},
+            {"video_frames", replay.video_frames},
+            {"frames", replay.keyframes}};
+  if (!replay.video_error.empty()) j["video_error"] = replay.video_error;
+  return j;
 }
 
 }  // namespace manitour::sim

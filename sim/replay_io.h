@@ -37,6 +37,9 @@ struct PlanReplay {
   ReplayResult result;
   std::vector<std::string> keyframes;
   int video_frames = 0;
+  /// Why the video asked for was not written ("" when it was): the replay's other outputs are
+  /// still written, then the caller reports this (VideoRecorder::video_error()).
+  std::string video_error;
   double wall_s = 0.0;
   report::SceneGeometry geometry;  ///< with PlanReplayOptions::pose_sample_hz > 0
   report::PoseSamples poses;

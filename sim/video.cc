@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <deque>
 #include <filesystem>
+#include <fstream>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
@@ -175,18 +176,19 @@ VideoRecorder::VideoRecorder(const Scene& scene, const VideoOptions& options)
   if (!options.keyframe_dir.empty()) fs::create_directories(options.keyframe_dir);
   if (!options.mp4_path.empty()) {
     if (!OnPath("ffmpeg")) {
-      throw InputError(options.mp4_path +
-                       ": cannot write the video: ffmpeg is not on PATH (Debian "
-                       "package ffmpeg)");
+      Fail("ffmpeg is not on PATH (Debian package ffmpeg)");
+      return;
     }
     const fs::path out(options.mp4_path);
     if (out.has_parent_path()) fs::create_directories(out.parent_path());
     tmp_path_ = options.mp4_path + ".tmp." + std::to_string(::getpid()) + ".mp4";
+    log_path_ = tmp_path_ + ".log";
     const std::string cmd =
         "ffmpeg -y -loglevel error -f rawvideo -pix_fmt rgb24 -s " +
         std::to_string(options.render.width) + "x" + std::to_string(options.render.height) +
         " -r " + std::to_string(options.fps) +
-        " -i - -vf vflip -c:v libx264 -preset veryfast -pix_fmt yuv420p -f mp4 " + Quote(tmp_path_);
+        " -i - -vf vflip -c:v libx264 -preset veryfast -pix_fmt yuv420p -f mp4 " +
+        Quote(tmp_path_) + " 2> " + Quote(log_path_);
     std::signal(SIGPIPE, SIG_IGN);  // a dying ffmpeg must not kill the replay
     ffmpeg_ = ::popen(cmd.c_str(), "w");
     if (!ffmpeg_) throw InputError("cannot start ffmpeg for " + options.mp4_path);
@@ -201,6 +203,27 @@ VideoRecorder::~VideoRecorder() {
     std::error_code ec;
     fs::remove(tmp_path_, ec);
   }
+  std::error_code ec;
+  if (!log_path_.empty()) fs::remove(log_path_, ec);
+}
+
+void VideoRecorder::Fail(const std::string& why) {
+  if (ffmpeg_) ClosePipe();  // waits for ffmpeg, so that its log is complete
+  std::string message = why;
+  if (!log_path_.empty()) {
+    // ffmpeg's last message says what went wrong (e.g. "… File too large").
+    std::ifstream log(log_path_);
+    std::string line, last;
+    while (std::getline(log, line)) {
+      if (line.find_first_not_of(" \t\r") != std::string::npos) last = line;
+    }
+    if (!last.empty()) message += ": ffmpeg: " + last;
+  }
+  std::error_code ec;
+  if (!tmp_path_.empty()) fs::remove(tmp_path_, ec);
+  if (!log_path_.empty()) fs::remove(log_path_, ec);
+  video_error_ = options_.mp4_path + ": cannot write the video: " + message;
+  if (!options_.keep_going_without_video) throw InputError(video_error_);
 }
 
 double VideoRecorder::encoder_wait_ms_total() const { return pipe_ ? pipe_->wait_ms() : 0.0; }
@@ -223,8 +246,10 @@ void VideoRecorder::OnStep(const mjModel& m, const mjData& d, int leg, double t_
   mjData* data = const_cast<mjData*>(&d);
   while (ffmpeg_ && frames_ <= std::floor(t_s * options_.fps + 1e-9)) {
     std::vector<uint8_t>* frame = pipe_->Acquire();
-    if (!frame)
-      throw std::runtime_error("ffmpeg stopped accepting frames for " + options_.mp4_path);
+    if (!frame) {
+      Fail("ffmpeg stopped accepting frames");
+      break;
+    }
     const auto t0 = std::chrono::steady_clock::now();
     renderer_.Render(data, ViewFor(d), frame);
     render_ms_ +=
@@ -258,11 +283,13 @@ void VideoRecorder::Finish() {
   if (!ffmpeg_) return;
   const int status = ClosePipe();
   if (status != 0) {
-    std::error_code ec;
-    fs::remove(tmp_path_, ec);
-    throw std::runtime_error("ffmpeg failed writing " + options_.mp4_path);
+    Fail("ffmpeg failed (exit status " + std::to_string(status) + ")");
+    return;
   }
-  fs::rename(tmp_path_, options_.mp4_path);
+  std::error_code ec;
+  fs::rename(tmp_path_, options_.mp4_path, ec);
+  if (ec) Fail("cannot rename " + tmp_path_ + ": " + ec.message());
+  fs::remove(log_path_, ec);
 }
 
 }  // namespace manitour::sim

@@ -27,6 +27,10 @@ struct VideoOptions {
   /// Camera: the scene's overview (robot and part in view); with follow_robot its aim point
   /// moves with the robot base (half way between the base and the scene centre).
   bool follow_robot = false;
+  /// When the video cannot be made (ffmpeg missing from PATH, or failing: a full disk), false
+  /// throws; true keeps recording the key frames without the video and states why in
+  /// VideoRecorder::video_error() (the replay goes on and writes its other outputs).
+  bool keep_going_without_video = false;
 };
 
 class VideoRecorder {
@@ -42,9 +46,12 @@ class VideoRecorder {
   /// empty (the StepCallback of Replayer::Run).
   void OnStep(const mjModel& m, const mjData& d, int leg, double t_s, const std::string& task_done);
 
-  /// Closes the pipe and moves the finished MP4 into place. @throws std::runtime_error when
-  /// ffmpeg failed.
+  /// Closes the pipe and moves the finished MP4 into place. @throws InputError naming the MP4 and
+  /// ffmpeg's last message when ffmpeg failed (unless keep_going_without_video).
   void Finish();
+
+  /// Why no video was written with keep_going_without_video ("" when it was, or none was asked).
+  const std::string& video_error() const { return video_error_; }
 
   int frames() const { return frames_; }
   const std::vector<std::string>& keyframes() const { return keyframes_; }
@@ -57,6 +64,8 @@ class VideoRecorder {
   class FramePipe;
   CameraView ViewFor(const mjData& d) const;
   int ClosePipe();
+  // The video failed: "<mp4>: cannot write the video: <why>" thrown, or kept with keep_going.
+  void Fail(const std::string& why);
 
   const Scene& scene_;
   VideoOptions options_;
@@ -65,6 +74,8 @@ class VideoRecorder {
   FILE* ffmpeg_ = nullptr;
   std::unique_ptr<FramePipe> pipe_;  // writer thread into ffmpeg_
   std::string tmp_path_;
+  std::string log_path_;  // ffmpeg's stderr
+  std::string video_error_;
   int frames_ = 0;
   int tasks_ = 0;
   double render_ms_ = 0.0;

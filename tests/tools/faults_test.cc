@@ -5,8 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 
+#include "planner/plan/plan_io.h"
 #include "tests/support/cli.h"
 #include "tests/support/regex.h"
 
@@ -18,6 +21,8 @@ using testing::Matches;
 
 const std::string kBinary = std::string(MANITOUR_BINARY_DIR) + "/manitour";
 const std::string kPylon = std::string(MANITOUR_SOURCE_DIR) + "/scenes/pylon/scene.yaml";
+const std::string kSmall =
+    std::string(MANITOUR_SOURCE_DIR) + "/tests/data/python/pylon6/scene.yaml";
 
 testing::CommandResult Shell(const std::string& script) {
   const std::string cmd = "sh -c '" + script + "' 2>&1";
@@ -40,6 +45,16 @@ fs::path TempDir() {
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
+}
+
+// replay.json is complete and names no video, but why there is none.
+void ExpectReplayWithoutVideo(const fs::path& path) {
+  std::ifstream in(path);
+  ASSERT_TRUE(in) << path;
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_TRUE(j["video"].is_null()) << j["video"];
+  EXPECT_NE(j.value("video_error", "").find("cannot write the video"), std::string::npos);
+  EXPECT_EQ(j["tasks_reached"], j["tasks"]);
 }
 
 // No file in `dir` is a temporary left behind by an atomic write.
@@ -82,6 +97,70 @@ TEST(FaultsTest, MissingFfmpegIsACleanErrorAndThePlanStays) {
       << r.output;
   EXPECT_TRUE(fs::exists(dir / "plan.json"));
   EXPECT_FALSE(fs::exists(dir / "v.mp4"));
+  // Only the video failed: the replay itself is written, without a video.
+  ExpectReplayWithoutVideo(dir / "replay.json");
+  ExpectNoTemporaries(dir);
+  fs::remove_all(dir);
+}
+
+// pylon6's plan.json (tests/data/python/pylon6) in a fresh folder.
+fs::path SmallPlan() {
+  const fs::path dir = TempDir();
+  const auto r = testing::RunManitour("plan " + kSmall + " --out " + dir.string());
+  EXPECT_EQ(r.status, 0) << r.output;
+  return dir;
+}
+
+TEST(FaultsTest, FullDiskWhileWritingTheVideoNamesTheCauseAndKeepsTheReplay) {
+  const fs::path dir = SmallPlan();
+  // 40 blocks of 512 bytes: replay.json (a few KB) fits, the MP4 (hundreds of KB) does not.
+  const auto r =
+      Shell("trap \"\" XFSZ; ulimit -f 40; " + kBinary + " replay " + (dir / "plan.json").string() +
+            " --video " + (dir / "v.mp4").string() + " --fast");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_TRUE(
+      Matches(r.output, "manitour: error: .*v\\.mp4: cannot write the video: .*File too large"))
+      << r.output;
+  EXPECT_FALSE(fs::exists(dir / "v.mp4"));
+  ExpectReplayWithoutVideo(dir / "replay.json");
+  ExpectNoTemporaries(dir);
+  fs::remove_all(dir);
+}
+
+TEST(FaultsTest, FullDiskWhileWritingTheReplayIsACleanErrorAndLeavesNoReplay) {
+  const fs::path dir = SmallPlan();
+  const auto r =
+      Shell("trap \"\" XFSZ; ulimit -f 2; " + kBinary + " replay " + (dir / "plan.json").string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_TRUE(Matches(r.output, "manitour: error: .*replay\\.json: write failed: File too large"))
+      << r.output;
+  EXPECT_FALSE(fs::exists(dir / "replay.json"));
+  ExpectNoTemporaries(dir);
+  fs::remove_all(dir);
+}
+
+TEST(FaultsTest, OutputFolderThatExistsButCannotBeWrittenIsNamed) {
+  // /proc/self exists and takes no new files, even for root (a read-only folder would not stop
+  // root).
+  const auto r = testing::RunManitour("plan " + kSmall + " --out /proc/self");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_TRUE(
+      Matches(r.output, "^manitour: error: /proc/self/plan\\.json: cannot open for writing\n$"))
+      << r.output;
+}
+
+TEST(FaultsTest, DemoWithoutFfmpegWritesPlanReplayAndReportAndNamesFfmpeg) {
+  const fs::path dir = TempDir();
+  const auto r = Shell("PATH=/nonexistent " + kBinary + " demo --scene " + kSmall +
+                       " --no-compare --fast --out " + dir.string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_TRUE(Matches(
+      r.output, "manitour: error: .*video\\.mp4: cannot write the video: ffmpeg is not on PATH"))
+      << r.output;
+  EXPECT_NO_THROW(plan::ReadPlan(dir / "plan.json"));
+  ExpectReplayWithoutVideo(dir / "replay.json");
+  EXPECT_TRUE(fs::exists(dir / "report.html"));
+  EXPECT_FALSE(fs::exists(dir / "video.mp4"));
   ExpectNoTemporaries(dir);
   fs::remove_all(dir);
 }
