@@ -149,6 +149,7 @@ int RunPlan(int argc, char** argv) {
   if (json) {
     nlohmann::json j = plan::PlanSummaryJson(p);
     j["plan"] = out;
+    j["peak_rss_mb"] = PeakRssMb();
     std::cout << j.dump() << "\n";
   } else {
     PrintSummary(p, out);

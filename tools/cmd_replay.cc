@@ -68,6 +68,7 @@ int RunReplay(int argc, char** argv) {
     nlohmann::json s = r;
     s.erase("legs");
     s["legs"] = r["legs"].size();
+    s["peak_rss_mb"] = PeakRssMb();
     std::cout << s.dump() << "\n";
   } else {
     std::printf(

@@ -1,5 +1,6 @@
 #include "tools/run_helpers.h"
 
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -14,6 +15,12 @@ namespace manitour::tools {
 std::string DefaultOutDir(const std::string& scene_file) {
   const auto dir = std::filesystem::absolute(scene_file).parent_path();
   return "renders/" + dir.filename().string();
+}
+
+double PeakRssMb() {
+  struct rusage usage {};
+  if (::getrusage(RUSAGE_SELF, &usage) != 0) return 0.0;
+  return static_cast<double>(usage.ru_maxrss) / 1024.0;  // KiB on Linux
 }
 
 void RequireNotInterrupted(const plan::Plan& p) {

@@ -15,6 +15,10 @@ namespace manitour::tools {
 /// renders/<name of the scene's folder>.
 std::string DefaultOutDir(const std::string& scene_file);
 
+/// The process's peak resident memory so far (MB = 2^20 bytes; getrusage's ru_maxrss), for the
+/// `--json` outputs of plan and replay (issue 15: `peak_rss_mb`).
+double PeakRssMb();
+
 /// For the commands that cannot use a partial plan (demo, validate-metric, plan --compare):
 /// @throws Interrupted when `p` was stopped by an interrupt.
 void RequireNotInterrupted(const plan::Plan& p);
