@@ -28,8 +28,19 @@ YAML::Node LoadYaml(const std::filesystem::path& path) {
 
 std::string Scalar(const std::filesystem::path& path, const YAML::Node& node,
                    const std::string& what) {
-  if (!node.IsScalar()) Fail(path, node, what + ": expected a string");
-  return node.as<std::string>();
+  if (!node.IsScalar())
+    Fail(path, node, what + ": expected a string, found " + yaml::Describe(node));
+  return node.Scalar();
+}
+
+// A map key: a name, not a list or a map (`[a, b]: x` is valid YAML). `in` names the map ("" for
+// the top level).
+std::string Key(const std::filesystem::path& path, const YAML::Node& key, const std::string& in) {
+  if (!key.IsScalar()) {
+    Fail(path, key,
+         (in.empty() ? "" : in + ": ") + "expected a key name, found " + yaml::Describe(key));
+  }
+  return key.Scalar();
 }
 
 double Number(const std::filesystem::path& path, const YAML::Node& node, const std::string& what) {
@@ -37,8 +48,7 @@ double Number(const std::filesystem::path& path, const YAML::Node& node, const s
     if (node.IsScalar()) return node.as<double>();
   } catch (const YAML::Exception&) {
   }
-  Fail(path, node,
-       what + ": expected a number, found '" + (node.IsScalar() ? node.Scalar() : "?") + "'");
+  Fail(path, node, what + ": expected a number, found " + yaml::Describe(node));
 }
 
 // ---- Tool (issue 11)
@@ -49,13 +59,13 @@ ToolInfo ReadTool(const std::filesystem::path& path, const YAML::Node& node) {
   ToolInfo tool;
   tool.given = true;
   for (const auto& kv : node) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = Key(path, kv.first, "tool");
     const YAML::Node& value = kv.second;
     if (key == "working_point") {
       if (!value.IsMap() || value.size() != 1) {
         Fail(path, value, "tool.working_point: expected {offset: m} or {link: NAME}");
       }
-      const std::string kind = value.begin()->first.as<std::string>();
+      const std::string kind = Key(path, value.begin()->first, "tool.working_point");
       const YAML::Node& v = value.begin()->second;
       if (kind == "offset") {
         tool.working_offset_m = Number(path, v, "tool.working_point.offset");
@@ -165,7 +175,7 @@ ModelInfo LoadModelInfo(const std::filesystem::path& path) {
   ModelInfo info;
   bool has_urdf = false;
   for (const auto& kv : root) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = Key(path, kv.first, "");
     const YAML::Node& value = kv.second;
     if (key == "urdf") {
       info.urdf = dir / Scalar(path, value, "urdf");
@@ -182,12 +192,12 @@ ModelInfo LoadModelInfo(const std::filesystem::path& path) {
       if (!value.IsMap())
         Fail(path, value, "named_poses: expected a mapping name -> {joint: value}");
       for (const auto& pose : value) {
-        const std::string name = pose.first.as<std::string>();
+        const std::string name = Key(path, pose.first, "named_poses");
         if (!pose.second.IsMap())
           Fail(path, pose.second, "named_poses." + name + ": expected a mapping");
         auto& joints = info.named_poses[name];
         for (const auto& jv : pose.second) {
-          const std::string joint = jv.first.as<std::string>();
+          const std::string joint = Key(path, jv.first, "named_poses." + name);
           joints[joint] = Number(path, jv.second, "named_poses." + name + "." + joint);
         }
       }

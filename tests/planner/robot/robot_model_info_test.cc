@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 #include <regex.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -126,6 +127,56 @@ TEST(ModelInfoTest, DisabledPairsRefuseUnknownKeysAndMalformedPairsWithFileAndLi
           .size(),
       2u);
   EXPECT_EQ(ParseDisabledCollisions("- [a, b]\n", "c.yaml").size(), 1u);
+}
+
+// A map or a list where a name or a number is expected, as a value or as a key: one line naming
+// the file, the line and the field, never yaml-cpp's "bad conversion".
+TEST(ModelInfoTest, NonScalarWhereAScalarIsExpectedNamesTheFileLineAndField) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("manitour_model_info_nonscalar_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path file = dir / "robot.yaml";
+  const auto error_of = [&](const std::string& text) -> std::string {
+    std::ofstream(file) << text;
+    try {
+      LoadModelInfo(file);
+    } catch (const InputError& e) {
+      return e.what();
+    } catch (const std::exception& e) {
+      return std::string("not an InputError: ") + e.what();
+    }
+    return "";
+  };
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"urdf: {a: 1}\n", "/robot\\.yaml:1: urdf: expected a string, found a map$"},
+      {"urdf: r.urdf\ntool_frame: [a, b]\n",
+       "/robot\\.yaml:2: tool_frame: expected a string, found a list of 2$"},
+      {"urdf: r.urdf\n[a, b]: x\n", "/robot\\.yaml:2: expected a key name, found a list of 2$"},
+      {"urdf: r.urdf\n{a: 1}: x\n", "/robot\\.yaml:2: expected a key name, found a map$"},
+      {"urdf: r.urdf\nnamed_poses: {[a]: {j: 1}}\n",
+       "/robot\\.yaml:2: named_poses: expected a key name, found a list of 1$"},
+      {"urdf: r.urdf\nnamed_poses:\n  home: {{j: 1}: 0.5}\n",
+       "/robot\\.yaml:3: named_poses\\.home: expected a key name, found a map$"},
+      {"urdf: r.urdf\nnamed_poses:\n  home: {j: [1, 2]}\n",
+       "/robot\\.yaml:3: named_poses\\.home\\.j: expected a number, found a list of 2$"},
+      {"urdf: r.urdf\ntool: {[x]: 1}\n",
+       "/robot\\.yaml:2: tool: expected a key name, found a list of 1$"},
+      {"urdf: r.urdf\ntool: {working_point: {[o]: 1}}\n",
+       "/robot\\.yaml:2: tool\\.working_point: expected a key name, found a list of 1$"},
+      {"urdf: r.urdf\ntool: {length: {m: 1}}\n",
+       "/robot\\.yaml:2: tool\\.length: expected a number, found a map$"},
+      {"urdf: r.urdf\ninertia: [repair]\n",
+       "/robot\\.yaml:2: inertia: expected a string, found a list of 1$"},
+      {"urdf: r.urdf\nbase_joints: [a, {b: 1}, c]\n",
+       "/robot\\.yaml:2: base_joints: expected a string, found a map$"},
+      {"urdf: r.urdf\npackage_path: [a, [b]]\n",
+       "/robot\\.yaml:2: package_path: expected a string, found a list of 1$"},
+  };
+  for (const auto& [text, pattern] : cases) {
+    const std::string m = error_of(text);
+    EXPECT_TRUE(Matches(m, pattern.c_str())) << text << "\n -> " << m;
+  }
+  fs::remove_all(dir);
 }
 
 }  // namespace
