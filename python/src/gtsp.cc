@@ -100,9 +100,7 @@ py::tuple Solve(const py::object& what, const py::object& clusters,
   gtsp::SolveResult r;
   {
     py::gil_scoped_release release;
-    // TODO(issue 12 / GTSP StopCondition): pass `stop` to gtsp::Solve once it takes one.
-    (void)stop;
-    r = gtsp::Solve(*inst, o, warm ? &*warm : nullptr);
+    r = gtsp::Solve(*inst, o, warm ? &*warm : nullptr, stop);
   }
   interrupt.RethrowIfRaised();
   py::dict stats;
@@ -225,11 +223,16 @@ The GIL is released while solving.)doc");
         if (max_clusters < 1 || max_clusters > 30)
           throw InputError("max_clusters: expected 1 … 30");
         o.max_clusters = max_clusters;
+        // Ctrl-C stops the dynamic programme (checked through PyErr_CheckSignals with the GIL
+        // re-acquired) and raises KeyboardInterrupt.
+        PythonInterrupt interrupt;
+        const StopCondition stop = interrupt.Condition();
         gtsp::ExactResult r;
         {
           py::gil_scoped_release release;
-          r = gtsp::SolveExact(*inst, o);
+          r = gtsp::SolveExact(*inst, o, stop);
         }
+        interrupt.RethrowIfRaised();
         if (!r.optimal()) return py::object(py::none());
         return py::object(py::make_tuple(IntArray(r.tour), r.cost));
       },
