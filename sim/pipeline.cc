@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "planner/common/atomic_file.h"
+#include "planner/common/error.h"
 #include "planner/plan/plan_io.h"
 #include "planner/report/html_report.h"
 #include "planner/report/viewer.h"
@@ -30,8 +31,10 @@ nlohmann::json ReplayAndReport(const SceneSetup& setup, const plan::Plan& plan,
   o.render.fast = out.fast;
   o.fps = out.fps;
   o.follow_robot = out.follow;
+  o.replay.stop = out.stop;
   if (!out.report_dir.empty()) o.pose_sample_hz = 10.0;  // the report's 3D view
   const PlanReplay replay = ReplayPlan(setup, plan, o);
+  if (out.stop()) throw Interrupted("the replay");
   const nlohmann::json j = ReplayJson(replay, o);
   std::string json_path = out.replay_json;
   if (json_path.empty() && !out.report_dir.empty()) json_path = out.report_dir + "/replay.json";
@@ -43,6 +46,7 @@ nlohmann::json ReplayAndReport(const SceneSetup& setup, const plan::Plan& plan,
     if (rows) *rows = compare;
   }
   if (!out.report_dir.empty()) {
+    if (out.stop()) throw Interrupted("the report");
     report::ReportInputs in;
     in.title = "manitour: " + plan.scene_file;
     in.plan = plan;
@@ -52,7 +56,7 @@ nlohmann::json ReplayAndReport(const SceneSetup& setup, const plan::Plan& plan,
     in.animation = replay.poses;
     in.three_js = report::ThreeJsText();
     const std::vector<std::string> jpegs =
-        KeyFrameJpegs(replay.keyframes, 480, in.max_embedded_frames);
+        KeyFrameJpegs(replay.keyframes, 480, in.max_embedded_frames, out.stop);
     std::vector<std::string> worked;
     for (const auto& leg : replay.result.legs) {
       if (!leg.to_task.empty()) worked.push_back(leg.to_task);
@@ -63,10 +67,12 @@ nlohmann::json ReplayAndReport(const SceneSetup& setup, const plan::Plan& plan,
           i < jpegs.size() && !jpegs[i].empty() ? jpegs[i] : replay.keyframes[i];
       in.key_frames.push_back({"task " + std::to_string(i + 1) + ": " + task, task, file});
     }
-    if (!out.video.empty())
+    if (!out.video.empty() && replay.video_error.empty())
       in.video = std::filesystem::relative(out.video, out.report_dir).string();
     report::WriteReport(out.report_dir + "/report.html", in);
   }
+  // Only the video failed: everything else is written, then the command says why (exit 2).
+  if (!replay.video_error.empty()) throw InputError(replay.video_error);
   return j;
 }
 
@@ -84,11 +90,17 @@ Comparison CompareMethods(const SceneSetup& setup, const plan::PlannerOptions& o
   for (plan::Method m : {plan::Method::kNaive, plan::Method::kTwoStage}) {
     plan::PlannerOptions o = options;
     o.configs.method = m;
-    const plan::Plan p = PlanScene(setup, o);
+    plan::PlanControl control;
+    control.stop = main_outputs.stop;
+    const plan::Plan p = PlanScene(setup, o, control);
+    if (p.stats.interrupted) {
+      throw Interrupted("the " + std::string(plan::ToString(m)) + " baseline's plan");
+    }
     const std::string dir = baselines_dir + "/" + plan::ToString(m);
     plan::WritePlan(dir + "/plan.json", p);
     ReplayOutputs ro;
     ro.replay_json = dir + "/replay.json";
+    ro.stop = main_outputs.stop;
     const nlohmann::json replay = ReplayAndReport(setup, p, ro);
     c.all_clean = c.all_clean && Clean(p, replay);
     baselines.push_back(CompareRow(p, replay));
