@@ -43,7 +43,6 @@ ZooRow RunZooScene(const std::string& family, uint64_t seed, const ZooBenchOptio
 
   SceneSetup setup = LoadSceneSetup(scene_file);
   plan::PlannerOptions po = setup.options;
-  if (options.standoff_override_m > 0) po.configs.standoff_m = options.standoff_override_m;
   po.configs.threads = options.threads;
   const std::clock_t cpu0 = std::clock();
   const plan::Plan p = PlanScene(setup, po);

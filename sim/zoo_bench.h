@@ -24,10 +24,6 @@ struct ZooBenchOptions {
   std::filesystem::path out_dir =
       "renders/zoo";           ///< DIR/<family>-s<seed>/{scene.yaml, …, plan.json, replay.json}
   std::filesystem::path urdf;  ///< robot URDF the scene files reference (required)
-  /// TEMPORARY, until the robot's metadata owns the tool's working point (issue 11, part 1): when
-  /// > 0 (m) it replaces the scene's tool.standoff, which zoo scene files do not set (the library
-  /// default then applies). 0 (default): the scene file's value, i.e. what a new user gets.
-  double standoff_override_m = 0.0;
   int threads = 0;     ///< planner worker threads; 0 = all cores (results do not depend on it)
   bool replay = true;  ///< replay every plan in MuJoCo (false: plan only; contacts stay 0)
 };

@@ -39,11 +39,6 @@ int RunBenchZoo(int argc, char** argv) {
   app.add_option("--urdf", urdf, "robot URDF (default models/tiago/tiago.urdf of the project)");
   app.add_option("--threads", options.threads, "planner threads (0 = all cores)")
       ->capture_default_str();
-  app.add_option("--standoff", options.standoff_override_m,
-                 "TEMPORARY (until the robot owns its tool's working point, issue 11 part 1): "
-                 "replace every scene's tool.standoff by this (m); default 0 = the scene's, i.e. "
-                 "the library default, as a new user gets it")
-      ->check(CLI::Range(0.0, 1.0));
   app.add_flag("--no-replay", no_replay, "plan only");
   app.add_flag("--json", json, "print one JSON object");
   ParseArgs(app, argc, argv);
@@ -58,14 +53,9 @@ int RunBenchZoo(int argc, char** argv) {
   options.replay = !no_replay;
 
   if (!json) {
-    std::printf("zoo: %d seed(s) x %zu families into %s%s\n", options.seeds,
+    std::printf("zoo: %d seed(s) x %zu families into %s\n", options.seeds,
                 options.families.empty() ? scene::ZooFamilies().size() : options.families.size(),
-                out.c_str(),
-                options.standoff_override_m > 0
-                    ? (" (TEMPORARY standoff override " +
-                       std::to_string(options.standoff_override_m) + " m)")
-                          .c_str()
-                    : "");
+                out.c_str());
     std::fflush(stdout);
   }
   const std::vector<sim::ZooRow> rows = sim::RunZooBench(options, [&](const sim::ZooRow& r) {
@@ -79,8 +69,7 @@ int RunBenchZoo(int argc, char** argv) {
   });
   const sim::ZooSummary summary = sim::Summarize(rows);
   nlohmann::json result = {{"rows", nlohmann::json::array()},
-                           {"summary", sim::ZooSummaryJson(summary)},
-                           {"standoff_override_m", options.standoff_override_m}};
+                           {"summary", sim::ZooSummaryJson(summary)}};
   for (const sim::ZooRow& r : rows) result["rows"].push_back(sim::ZooRowJson(r));
   WriteFileAtomic(options.out_dir / "zoo.json", result.dump(1) + "\n");
   if (json) {

@@ -1,6 +1,8 @@
 #include "planner/common/motion_time.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "planner/common/demand.h"
 
@@ -12,6 +14,25 @@ double RestToRestTime(double distance, double v_max, double a_max) {
   const double d_acc = v_max * v_max / a_max;  // distance covered by accelerating and braking fully
   if (distance >= d_acc) return distance / v_max + v_max / a_max;
   return 2.0 * std::sqrt(distance / a_max);
+}
+
+double SynchronizedTime(const double* distance, const double* v_max, const double* a_max, long n,
+                        double* t_acc) {
+  // In the path parameter s: speed ≤ min v_i / d_i, acceleration ≤ min a_i / d_i, distance 1.
+  double v = std::numeric_limits<double>::infinity(), a = v;
+  for (long i = 0; i < n; ++i) {
+    if (!(distance[i] > 0)) continue;
+    MANITOUR_DEMAND_MSG(v_max[i] > 0 && a_max[i] > 0, "a coordinate without limits must not move");
+    v = std::min(v, v_max[i] / distance[i]);
+    a = std::min(a, a_max[i] / distance[i]);
+  }
+  if (std::isinf(v)) {
+    if (t_acc) *t_acc = 0.0;
+    return 0.0;
+  }
+  const double duration = RestToRestTime(1.0, v, a);
+  if (t_acc) *t_acc = std::isinf(a) ? 0.0 : std::min(v / a, duration / 2);
+  return duration;
 }
 
 RotateDriveRotateMove PlanRotateDriveRotate(double yaw1, double dx, double dy, double yaw2,

@@ -11,6 +11,15 @@ namespace manitour {
 /// when the cruise speed is reached, else triangular.
 double RestToRestTime(double distance, double v_max, double a_max);
 
+/// The synchronised straight move: every coordinate i covers `distance[i]` (≥ 0) along one shared
+/// rest-to-rest profile s(t) ∈ [0, 1] that keeps each within its speed `v_max[i]` and acceleration
+/// `a_max[i]` (> 0, or +∞) — the move the time parametrisation executes. Its duration (s), ≥ the
+/// largest RestToRestTime of the coordinates (equal when one coordinate limits both speed and
+/// acceleration); `t_acc` (if given) receives the profile's acceleration phase. Coordinates with
+/// distance 0 are ignored (their limits may be anything). `n` values each.
+double SynchronizedTime(const double* distance, const double* v_max, const double* a_max, long n,
+                        double* t_acc = nullptr);
+
 /// Speed and acceleration limits of a differential-drive base (m/s, m/s², rad/s, rad/s²); an
 /// acceleration of +∞ gives velocity-only times.
 struct DiffDriveLimits {

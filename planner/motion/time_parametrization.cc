@@ -4,27 +4,9 @@
 #include <cmath>
 
 #include "planner/common/demand.h"
+#include "planner/common/motion_time.h"
 
 namespace manitour::motion {
-
-namespace {
-
-// Acceleration-phase duration of a profile of `duration` limited by (v, a) for unit distance,
-// chosen so that the unit distance is covered in exactly `duration` with acceleration ≤ a.
-// For a synchronised segment each joint's own limits are satisfied because the slowest joint's
-// profile is used for all, scaled to their distances.
-double AccelPhase(double duration, double v_max, double a_max, double distance) {
-  if (distance <= 0) return duration / 2;
-  // Trapezoid with cruise speed v over `duration`: distance = v (duration - t_acc), t_acc = v / a.
-  // Solve for the smallest cruise speed v ≤ v_max that covers `distance`, acceleration a_max:
-  // a t_acc^2 - a duration t_acc + distance = 0.
-  const double disc = duration * duration - 4.0 * distance / a_max;
-  double t_acc = disc > 0 ? 0.5 * (duration - std::sqrt(disc)) : duration / 2;
-  (void)v_max;
-  return std::clamp(t_acc, 1e-9, duration / 2);
-}
-
-}  // namespace
 
 void ProfileAt(double t, double duration, double t_acc, double* s, double* s_dot) {
   if (duration <= 0) {
@@ -68,14 +50,9 @@ double SegmentDuration(const Eigen::Ref<const Eigen::VectorXd>& a,
                        const Eigen::Ref<const Eigen::VectorXd>& v_max,
                        const Eigen::Ref<const Eigen::VectorXd>& a_max) {
   MANITOUR_DEMAND(a.size() == b.size() && a.size() == v_max.size() && a.size() == a_max.size());
-  double duration = 0;
-  for (Eigen::Index i = 0; i < a.size(); ++i) {
-    const double d = std::abs(b[i] - a[i]);
-    if (d == 0) continue;
-    MANITOUR_DEMAND_MSG(v_max[i] > 0 && a_max[i] > 0, "a coordinate without limits must not move");
-    duration = std::max(duration, RestToRestTime(d, v_max[i], a_max[i]));
-  }
-  return duration;
+  const Eigen::VectorXd d = (b - a).cwiseAbs();
+  const Eigen::VectorXd v = v_max, acc = a_max;
+  return SynchronizedTime(d.data(), v.data(), acc.data(), d.size());
 }
 
 std::vector<TrajectoryPoint> TimeParametrize(const std::vector<Eigen::VectorXd>& waypoints,
@@ -92,27 +69,14 @@ std::vector<TrajectoryPoint> TimeParametrize(const std::vector<Eigen::VectorXd>&
     const Eigen::VectorXd& a = waypoints[k - 1];
     const Eigen::VectorXd& b = waypoints[k];
     MANITOUR_DEMAND(b.size() == n);
-    // One shared normalised profile for all coordinates. Its acceleration phase is the longest any
-    // coordinate needs to stay within its acceleration limit in this duration; if that makes a
-    // coordinate exceed its speed limit (limits of different shapes), lengthen the segment a
-    // little.
-    double duration = SegmentDuration(a, b, v_max, a_max);
-    if (duration <= 0) continue;
+    // One shared normalised profile for all coordinates, as fast as the tightest speed and
+    // acceleration allow (SynchronizedTime).
+    const Eigen::VectorXd d = (b - a).cwiseAbs();
+    const Eigen::VectorXd v = v_max, acc = a_max;
     double t_acc = 0;
-    for (int attempt = 0;; ++attempt) {
-      t_acc = 1e-9;
-      for (Eigen::Index i = 0; i < n; ++i) {
-        const double d = std::abs(b[i] - a[i]);
-        if (d > 0) t_acc = std::max(t_acc, AccelPhase(duration, v_max[i], a_max[i], d));
-      }
-      bool speed_ok = true;
-      for (Eigen::Index i = 0; i < n; ++i) {
-        const double d = std::abs(b[i] - a[i]);
-        if (d > 0 && d / (duration - t_acc) > v_max[i] * (1 + 1e-9)) speed_ok = false;
-      }
-      if (speed_ok || attempt > 60) break;
-      duration *= 1.02;
-    }
+    const double duration = SynchronizedTime(d.data(), v.data(), acc.data(), n, &t_acc);
+    if (duration <= 0) continue;
+    t_acc = std::clamp(t_acc, 1e-9, duration / 2);
     AppendSegment(a, b, t0, duration, t_acc, options.dt_s, &out);
     t0 += duration;
   }

@@ -34,8 +34,8 @@ struct TimingOptions {
   double dt_s = 0.01;
 };
 
-/// The synchronised rest-to-rest duration of one segment from `a` to `b`: the max over coordinates
-/// of RestToRestTime(|b_i − a_i|, v_max_i, a_max_i). Coordinates with v_max_i ≤ 0 must not move.
+/// The synchronised rest-to-rest duration of one segment from `a` to `b` (SynchronizedTime of
+/// |b − a|): the duration TimeParametrize gives it. Coordinates with v_max_i ≤ 0 must not move.
 double SegmentDuration(const Eigen::Ref<const Eigen::VectorXd>& a,
                        const Eigen::Ref<const Eigen::VectorXd>& b,
                        const Eigen::Ref<const Eigen::VectorXd>& v_max,

@@ -87,6 +87,13 @@ double CspaceMetric::Arm(const Eigen::Ref<const Eigen::VectorXd>& j1,
     }
     return (j2 - j1).cwiseProduct(inv_limits_).norm();
   }
+  if (options_.arm == ArmMetric::kMax) {
+    // The synchronised straight move the time parametrisation executes (not merely the slowest
+    // joint's own time: one shared profile must respect every joint's speed and acceleration).
+    const Eigen::VectorXd d = (j2 - j1).cwiseAbs();
+    return SynchronizedTime(d.data(), options_.joint_velocity_limits.data(), accel_limits_.data(),
+                            d.size());
+  }
   double max_t = 0.0, sum_t2 = 0.0;
   for (Eigen::Index i = 0; i < j1.size(); ++i) {
     const double t = RestToRestTime(std::abs(j2[i] - j1[i]), options_.joint_velocity_limits[i],

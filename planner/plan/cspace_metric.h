@@ -13,8 +13,11 @@
 ///       (trapezoidal, or triangular for short moves): the time the synchronised straight-line
 ///       motion of planner/motion takes, which the velocity-only term underestimates for short
 ///       moves
-///   kMax (eq. 10): max_i t_i                 — the slowest joint sets the time
-///   kL2  (eq. 11): sqrt(Σ_i t_i²)            — so kMax ≤ kL2 ≤ √n · kMax
+///   kMax (eq. 10): max_i t_i                 — the slowest joint sets the time; with kTrapezoid
+///       exactly the synchronised straight move (SynchronizedTime: one shared profile within
+///       every joint's speed and acceleration, ≥ max_i t_i, equal when one joint limits both),
+///       the duration planner/motion gives it (issue 11: the max alone ranked fold moves wrong)
+///   kL2  (eq. 11): sqrt(Σ_i t_i²)            — so kMax ≤ kL2 ≤ √n · max_i t_i
 /// Same base (|Δx|, |Δy| ≤ base_tolerance_m and |wrap(Δyaw)| ≤ base_tolerance_rad):
 ///   d_config = arm(c1, c2).
 /// Different bases (a base move is fold arm → drive → unfold arm, §2.5):

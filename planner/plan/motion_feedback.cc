@@ -143,6 +143,10 @@ MotionFeedbackResult MotionFeedback::Run(gtsp::Tour tour, bool tour_optimal, Arc
       const auto exact = solver->exact_allowed() ? solver->SolveExact() : std::nullopt;
       if (exact && exact->cost >= best_cost - 1e-9) r.proven = true;
       if (!exact || r.proven) {
+        // Converged: the kept tour's arcs are all planned and the solver, on the raised costs,
+        // finds nothing better (a tour it would return costs at least its estimate, which the
+        // planned durations only raise), so no further round can re-cost anything useful.
+        r.last_new_arcs = 0;
         r.solve_s += Since(t0);
         break;
       }

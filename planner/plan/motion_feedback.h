@@ -35,7 +35,9 @@ struct MotionFeedbackResult {
   gtsp::Tour tour;      ///< the best tour, every arc planned
   bool proven = false;  ///< optimal for the metric with the planned durations
   int resolves = 0;     ///< GTSP re-solves made
-  /// Costs raised in the last round (0: converged, the last tour evaluated showed nothing new).
+  /// Costs raised in the last round; 0: converged (the last tour evaluated showed nothing new, or
+  /// the re-solve on the raised costs found nothing better than the kept tour, all of whose arcs
+  /// are planned).
   int last_new_arcs = 0;
   double motions_s = 0.0;  ///< time spent planning arcs (s)
   double solve_s = 0.0;    ///< time spent in GTSP re-solves and exact proofs (s)

@@ -98,7 +98,8 @@ struct PlanStats {
   int motion_feedback_rounds = 0;
   int motion_feedback_arcs = 0;
   /// Arcs (and fold moves) re-costed in the last feedback round; 0 = converged (nothing new was
-  /// found on the last tour evaluated). 0 when feedback did not run.
+  /// found on the last tour evaluated, or the re-solve found nothing better than the kept tour).
+  /// 0 when feedback did not run.
   int motion_feedback_last_new_arcs = 0;
   std::map<std::string, double> time_s;  ///< per stage ("clustering", "bases", …) and "total"
   /// A GTSP solve stopped on its time cap (PlannerOptions::gtsp.time_limit_s) instead of its

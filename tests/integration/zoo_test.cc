@@ -37,12 +37,12 @@ std::string Bytes(const fs::path& dir) {
 
 TEST(ZooTest, BenchPlansAndReplaysTwoScenesWithEveryTaskReachedOrExplained) {
   const fs::path dir = TempDir("bench");
-  // --standoff is the bench's temporary override (until the robot's metadata owns the tool's
-  // working point): with the library's default every task is "out of reach".
-  const auto r = RunManitour(
-      std::string("bench zoo --families ") + kFamilies + " --first-seed " + std::to_string(kSeed) +
-          " --seeds 1 --threads 2 --standoff 0.12 --json --out " + dir.string(),
-      false);
+  // The scene files say nothing about the tool, as a new user writes them: the robot's metadata
+  // gives the working point the standoff is measured from.
+  const auto r =
+      RunManitour(std::string("bench zoo --families ") + kFamilies + " --first-seed " +
+                      std::to_string(kSeed) + " --seeds 1 --threads 2 --json --out " + dir.string(),
+                  false);
   ASSERT_EQ(r.status, 0) << r.output;
   const json out = json::parse(r.output);
   ASSERT_EQ(out["rows"].size(), 2u);
@@ -64,6 +64,10 @@ TEST(ZooTest, BenchPlansAndReplaysTwoScenesWithEveryTaskReachedOrExplained) {
       EXPECT_GT(row["tour_cost_s"].get<double>(), 0.0);
       EXPECT_GT(row["motion_over_tour"].get<double>(), 0.0);
       EXPECT_LE(row["replay_tasks_reached"].get<int>(), reached);
+      // What the planner accepts replays without contact (issue 11): no leg it could not make
+      // clean, and none touching anything in physics.
+      EXPECT_EQ(row["motion_failures"].get<int>(), 0);
+      EXPECT_EQ(row["contacts"].get<int>(), 0);
       EXPECT_TRUE(
           fs::exists(fs::path(row["scene_file"].get<std::string>()).parent_path() / "replay.json"));
     }
@@ -71,7 +75,8 @@ TEST(ZooTest, BenchPlansAndReplaysTwoScenesWithEveryTaskReachedOrExplained) {
     const scene::Scene s = scene::LoadScene(row["scene_file"].get<std::string>());
     EXPECT_EQ(tasks::ReadTasks(s.tasks.file).size(), static_cast<size_t>(tasks));
   }
-  EXPECT_GT(reached_total, 0) << "the zoo scenes plan with a standoff that clears the fingers";
+  EXPECT_GT(reached_total, 0)
+      << "the zoo scenes plan with the default standoff from the fingertips";
   const json summary = out["summary"];
   EXPECT_EQ(summary["scenes"], 2);
   EXPECT_GE(summary["worst_motion_over_tour"].get<double>(),

@@ -141,7 +141,12 @@ TEST(CspaceMetricTest, TrapezoidArmTermCountsAccelerationPhases) {
   b[3] = 0.07;  // torso 0.07 m at 0.07 m/s, 0.2 m/s²: trapezoid, 1 s + 0.35 s
   b[4] = 1.35;  // arm_1 1.35 rad at 2.7 rad/s, 2 rad/s²: triangle, 2·sqrt(1.35 / 2)
   const double torso = 1.0 + 0.07 / 0.2, arm1 = 2.0 * std::sqrt(1.35 / 2.0);
-  EXPECT_NEAR(CspaceMetric(opt)(a, b), std::max(torso, arm1), 1e-12);
+  // kMax is the synchronised straight move: in the shared profile's parameter the torso limits
+  // the speed (0.07 / 0.07 = 1 per s) and arm_1 the acceleration (2 / 1.35 per s²), so it takes
+  // 1 + 1.35 / 2 s, longer than either joint alone (1.35 s, 1.64 s).
+  const double synchronised = 1.0 + 1.35 / 2.0;
+  EXPECT_NEAR(CspaceMetric(opt)(a, b), synchronised, 1e-12);
+  EXPECT_GT(synchronised, std::max(torso, arm1));
   opt.arm = ArmMetric::kL2;
   EXPECT_NEAR(CspaceMetric(opt)(a, b), std::hypot(torso, arm1), 1e-12);
   // Acceleration only adds time: the trapezoid metric bounds the velocity-only one from above.
