@@ -1,5 +1,5 @@
-// `manitour scene generate pylon|airfoil|airfoil-small|<zoo family> [--seed N] --out DIR`: writes a
-// ready scene (binary STL part, CSV tasks, scene.yaml) with planner/scene's generators.
+// `manitour scene generate pylon|airfoil|airfoil-small|<zoo family>|scale [--seed N] [--tasks N]
+// --out DIR`: writes a ready scene (binary STL part, CSV tasks, scene.yaml) with planner/scene's generators.
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -7,6 +7,7 @@
 
 #include "planner/common/error.h"
 #include "planner/scene/generate.h"
+#include "planner/scene/generate_scale.h"
 #include "planner/scene/generate_zoo.h"
 #include "tools/command.h"
 
@@ -37,7 +38,8 @@ int RunSceneGenerate(int argc, char** argv) {
   std::string urdf;
   uint64_t seed = 1;
   bool json = false;
-  std::vector<std::string> kinds = {"pylon", "airfoil", "airfoil-small"};
+  int tasks = 1000;
+  std::vector<std::string> kinds = {"pylon", "airfoil", "airfoil-small", "scale"};
   std::string zoo_list;
   for (const std::string& f : scene::ZooFamilies()) {
     kinds.push_back(f);
@@ -46,11 +48,16 @@ int RunSceneGenerate(int argc, char** argv) {
   app.add_option("kind", kind,
                  "pylon (18 tasks), airfoil (336 tasks), airfoil-small (40 tasks), or a zoo family "
                  "drawn with --seed (20-150 tasks, no tool key): " +
-                     zoo_list)
+                     zoo_list +
+                     ", or scale (a long tank with --tasks holes 6 cm apart, no tool key)")
       ->required()
       ->check(CLI::IsMember(kinds));
-  app.add_option("--seed", seed, "zoo families: the seed that draws the scene")
+  app.add_option("--seed", seed,
+                 "zoo families: the seed that draws the scene; scale: the scene file's seed")
       ->capture_default_str();
+  app.add_option("--tasks", tasks, "scale: the number of holes")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000));
   app.add_option("--out", out, "output folder (created)")->required();
   app.add_option("--urdf", urdf,
                  "robot URDF to reference (default: models/tiago/tiago.urdf found above --out, "
@@ -60,10 +67,16 @@ int RunSceneGenerate(int argc, char** argv) {
 
   const fs::path out_dir(out);
   const fs::path urdf_path = urdf.empty() ? LocateUrdf(out_dir) : fs::path(urdf);
-  const bool zoo = scene::IsZooFamily(kind);
+  const bool scale = kind == "scale";
+  const bool zoo = scene::IsZooFamily(kind) || scale;
+  scene::ScaleOptions scale_options;
+  scale_options.tasks = tasks;
   const scene::GeneratedScene generated =
-      zoo ? scene::GenerateZooScene(kind, seed) : scene::GenerateScene(kind);
-  if (zoo) {
+      scale ? scene::GenerateScale(scale_options)
+            : (zoo ? scene::GenerateZooScene(kind, seed) : scene::GenerateScene(kind));
+  if (scale) {
+    scene::WriteScaleScene(generated, out_dir, urdf_path, seed);
+  } else if (zoo) {
     scene::WriteZooScene(generated, out_dir, urdf_path);
   } else {
     scene::WriteGeneratedScene(generated, out_dir, urdf_path);
@@ -102,7 +115,7 @@ int RunSceneGenerate(int argc, char** argv) {
 }
 
 MANITOUR_COMMAND("scene generate",
-                 "write a ready scene (pylon, airfoil, airfoil-small, zoo families)",
+                 "write a ready scene (pylon, airfoil, airfoil-small, zoo families, scale)",
                  RunSceneGenerate);
 
 }  // namespace
