@@ -30,8 +30,14 @@ int RunGtspSolve(int argc, char** argv) {
   app.add_option("--max-dense-vertices", read_options.max_dense_vertices,
                  "largest instance whose costs are stored as an n x n matrix (above: computed on "
                  "demand from the coordinates)");
-  app.add_option("--mode", mode, "fast | default | slow");
+  app.add_option("--mode", mode, "fast | default | slow | reproducible");
   app.add_option("--max-iterations", max_iterations, "LNS iterations per thread (0: no limit)");
+  double iterations_per_cluster = -1, stagnation_per_cluster = -1;
+  app.add_option("--iterations-per-cluster", iterations_per_cluster,
+                 "without --max-iterations: LNS iterations = this x clusters (default: the mode's)");
+  app.add_option("--stagnation-per-cluster", stagnation_per_cluster,
+                 "stop after this x clusters iterations without a new best (0: never; default: "
+                 "the mode's)");
   app.add_option("--target", target, "stop at this cost or lower");
   app.add_option("--threads", threads, "search threads");
   app.add_option("--warm-start", warm_path, "tour file (1-based vertex ids) to start from");
@@ -78,6 +84,8 @@ int RunGtspSolve(int argc, char** argv) {
   options.time_limit_s = time_limit_s;
   options.seed = seed;
   options.max_iterations = max_iterations;
+  if (iterations_per_cluster >= 0) options.iterations_per_cluster = iterations_per_cluster;
+  if (stagnation_per_cluster >= 0) options.stagnation_per_cluster = stagnation_per_cluster;
   options.target_cost = target;
   options.num_threads = threads;
   options.cpu_time = cpu_time;
