@@ -219,11 +219,11 @@ std::vector<ScaleRow> RunScaleBench(const ScaleBenchOptions& options,
       if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && fs::exists(row_file)) {
         row = ScaleRowFromJson(nlohmann::json::parse(ReadFile(row_file)));
       } else {
-        row.error = WIFSIGNALED(status)
-                        ? "the size's process was killed by signal " +
-                              std::to_string(WTERMSIG(status))
-                        : "the size's process failed (exit status " +
-                              std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")";
+        row.error =
+            WIFSIGNALED(status)
+                ? "the size's process was killed by signal " + std::to_string(WTERMSIG(status))
+                : "the size's process failed (exit status " +
+                      std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")";
       }
       row.cpu_s = Seconds(ru.ru_utime) + Seconds(ru.ru_stime);
       row.peak_rss_mb = std::max(row.peak_rss_mb, static_cast<double>(ru.ru_maxrss) / 1024.0);
@@ -311,12 +311,13 @@ std::string FormatScaleTable(const std::vector<ScaleRow>& rows) {
     }
     char reached[32];
     std::snprintf(reached, sizeof(reached), "%d/%d", r.reached, r.tasks);
-    std::snprintf(line, sizeof(line),
-                  "%6d %9s %7d %5d %8.1f %8.1f %8.1f %8.1f %8.1f %8.1f %8.1f %8.0f %4s %10.1f  %s\n",
-                  r.tasks, reached, r.configurations, r.base_stops, Stage(r, Groups()[0].names),
-                  Stage(r, Groups()[1].names), Stage(r, Groups()[2].names),
-                  Stage(r, Groups()[3].names), r.plan_s, r.wall_s, r.cpu_s, r.peak_rss_mb,
-                  r.gtsp_hit_time_limit ? "hit" : "no", r.tour_cost_s, r.tour_hash.c_str());
+    std::snprintf(
+        line, sizeof(line),
+        "%6d %9s %7d %5d %8.1f %8.1f %8.1f %8.1f %8.1f %8.1f %8.1f %8.0f %4s %10.1f  %s\n", r.tasks,
+        reached, r.configurations, r.base_stops, Stage(r, Groups()[0].names),
+        Stage(r, Groups()[1].names), Stage(r, Groups()[2].names), Stage(r, Groups()[3].names),
+        r.plan_s, r.wall_s, r.cpu_s, r.peak_rss_mb, r.gtsp_hit_time_limit ? "hit" : "no",
+        r.tour_cost_s, r.tour_hash.c_str());
     out << line;
   }
   return out.str();
@@ -352,10 +353,13 @@ std::string ScaleSvg(const std::vector<ScaleRow>& rows, const GrowthFit& fit,
   }
   if (ok.empty()) x_lo = 10, x_hi = 1000, y_lo = 0.1, y_hi = 10;
   // Whole decades around the data.
-  const double dx0 = std::floor(std::log10(x_lo)), dx1 = std::max(dx0 + 1, std::ceil(std::log10(x_hi)));
+  const double dx0 = std::floor(std::log10(x_lo)),
+               dx1 = std::max(dx0 + 1, std::ceil(std::log10(x_hi)));
   const double dy0 = std::floor(std::log10(std::max(y_lo, 1e-3))),
                dy1 = std::max(dy0 + 1, std::ceil(std::log10(y_hi)));
-  auto X = [&](double n) { return left + (std::log10(n) - dx0) / (dx1 - dx0) * (W - left - right); };
+  auto X = [&](double n) {
+    return left + (std::log10(n) - dx0) / (dx1 - dx0) * (W - left - right);
+  };
   auto Y = [&](double t) {
     return H - bottom - (std::log10(t) - dy0) / (dy1 - dy0) * (H - top - bottom);
   };
@@ -390,13 +394,14 @@ std::string ScaleSvg(const std::vector<ScaleRow>& rows, const GrowthFit& fit,
       s << buf;
     }
   }
-  std::snprintf(buf, sizeof(buf),
-                "<rect x=\"%d\" y=\"%d\" width=\"%d\" height=\"%d\" fill=\"none\" stroke=\"#444\"/>\n"
-                "<text x=\"%d\" y=\"%d\" text-anchor=\"middle\">tasks (holes)</text>\n"
-                "<text x=\"16\" y=\"%d\" text-anchor=\"middle\" transform=\"rotate(-90 16 %d)\">"
-                "time (s)</text>\n",
-                left, top, W - left - right, H - top - bottom, left + (W - left - right) / 2,
-                H - 12, top + (H - top - bottom) / 2, top + (H - top - bottom) / 2);
+  std::snprintf(
+      buf, sizeof(buf),
+      "<rect x=\"%d\" y=\"%d\" width=\"%d\" height=\"%d\" fill=\"none\" stroke=\"#444\"/>\n"
+      "<text x=\"%d\" y=\"%d\" text-anchor=\"middle\">tasks (holes)</text>\n"
+      "<text x=\"16\" y=\"%d\" text-anchor=\"middle\" transform=\"rotate(-90 16 %d)\">"
+      "time (s)</text>\n",
+      left, top, W - left - right, H - top - bottom, left + (W - left - right) / 2, H - 12,
+      top + (H - top - bottom) / 2, top + (H - top - bottom) / 2);
   s << buf;
   // Series: plan total, then the stages.
   struct Series {
@@ -428,11 +433,12 @@ std::string ScaleSvg(const std::vector<ScaleRow>& rows, const GrowthFit& fit,
                     X(n), Y(t), se.color.c_str());
       s << buf;
     }
-    std::snprintf(buf, sizeof(buf),
-                  "<line x1=\"%d\" y1=\"%d\" x2=\"%d\" y2=\"%d\" stroke=\"%s\" stroke-width=\"%.1f\"/>"
-                  "<text x=\"%d\" y=\"%d\">%s</text>\n",
-                  W - right + 10, legend_y, W - right + 30, legend_y, se.color.c_str(), se.width,
-                  W - right + 35, legend_y + 4, se.label.c_str());
+    std::snprintf(
+        buf, sizeof(buf),
+        "<line x1=\"%d\" y1=\"%d\" x2=\"%d\" y2=\"%d\" stroke=\"%s\" stroke-width=\"%.1f\"/>"
+        "<text x=\"%d\" y=\"%d\">%s</text>\n",
+        W - right + 10, legend_y, W - right + 30, legend_y, se.color.c_str(), se.width,
+        W - right + 35, legend_y + 4, se.label.c_str());
     s << buf;
     legend_y += 18;
   }

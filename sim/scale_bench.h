@@ -25,8 +25,8 @@ struct ScaleBenchOptions {
   uint64_t seed = 1;                                ///< the scene's top-level seed
   std::filesystem::path out_dir = "renders/scale";  ///< DIR/n<N>/{scene.yaml, …, plan.json}
   std::filesystem::path urdf;                       ///< robot URDF (required)
-  int threads = 0;    ///< planner worker threads; 0 = all cores (results do not depend on it)
-  bool fork = true;   ///< each size in a child process (its own peak RSS); false: in-process
+  int threads = 0;   ///< planner worker threads; 0 = all cores (results do not depend on it)
+  bool fork = true;  ///< each size in a child process (its own peak RSS); false: in-process
 };
 
 /// One size planned.
@@ -37,8 +37,8 @@ struct ScaleRow {
   int base_stops = 0;
   std::map<std::string, double> time_s;  ///< Plan::stats.time_s (bases, reachability, …, total)
   double plan_s = 0;                     ///< time_s["total"]
-  double wall_s = 0;    ///< the size's whole run: generate, write, load, plan, write plan.json
-  double cpu_s = 0;     ///< its CPU time (user + system, all threads)
+  double wall_s = 0;       ///< the size's whole run: generate, write, load, plan, write plan.json
+  double cpu_s = 0;        ///< its CPU time (user + system, all threads)
   double peak_rss_mb = 0;  ///< its peak resident memory (MiB); in-process runs: the process's
   bool gtsp_hit_time_limit = false;
   bool tour_optimal = false;
@@ -53,8 +53,8 @@ struct ScaleRow {
 /// Least squares fit of log(time) = exponent · log(tasks) + c.
 struct GrowthFit {
   double exponent = 0;
-  double log_constant = 0;  ///< c (natural log)
-  int points = 0;           ///< sizes used (0: fewer than two distinct sizes, no fit)
+  double log_constant = 0;         ///< c (natural log)
+  int points = 0;                  ///< sizes used (0: fewer than two distinct sizes, no fit)
   int lo_tasks = 0, hi_tasks = 0;  ///< their range
 };
 

@@ -33,8 +33,9 @@ int RunGtspSolve(int argc, char** argv) {
   app.add_option("--mode", mode, "fast | default | slow | reproducible");
   app.add_option("--max-iterations", max_iterations, "LNS iterations per thread (0: no limit)");
   double iterations_per_cluster = -1, stagnation_per_cluster = -1;
-  app.add_option("--iterations-per-cluster", iterations_per_cluster,
-                 "without --max-iterations: LNS iterations = this x clusters (default: the mode's)");
+  app.add_option(
+      "--iterations-per-cluster", iterations_per_cluster,
+      "without --max-iterations: LNS iterations = this x clusters (default: the mode's)");
   app.add_option("--stagnation-per-cluster", stagnation_per_cluster,
                  "stop after this x clusters iterations without a new best (0: never; default: "
                  "the mode's)");

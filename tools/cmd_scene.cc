@@ -1,5 +1,6 @@
 // `manitour scene generate pylon|airfoil|airfoil-small|<zoo family>|scale [--seed N] [--tasks N]
-// --out DIR`: writes a ready scene (binary STL part, CSV tasks, scene.yaml) with planner/scene's generators.
+// --out DIR`: writes a ready scene (binary STL part, CSV tasks, scene.yaml) with planner/scene's
+// generators.
 #include <cstdio>
 #include <filesystem>
 #include <iostream>

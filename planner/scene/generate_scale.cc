@@ -17,7 +17,7 @@ namespace manitour::scene {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
-constexpr int kSegments = 180;  // facets around the tank (2° each)
+constexpr int kSegments = 180;      // facets around the tank (2° each)
 constexpr double kEndMargin = 0.1;  // m of tank beyond the first and last column
 
 std::string TaskName(int index, int total) {
@@ -53,8 +53,8 @@ GeneratedScene GenerateScale(const ScaleOptions& o) {
       const double alpha = M_PI - zoo::Lerp(theta_lo, theta_hi, t);
       const double re = zoo::FacetRadius(R, 0.0, 2 * M_PI / kSegments, kSegments, alpha, true);
       const Eigen::Vector3d radial(std::cos(alpha), 0.0, std::sin(alpha));
-      tasks::Task task = zoo::MakeTask("h", ++index, Eigen::Vector3d(0, y, zc) + re * radial,
-                                       -radial);
+      tasks::Task task =
+          zoo::MakeTask("h", ++index, Eigen::Vector3d(0, y, zc) + re * radial, -radial);
       task.name = TaskName(index, o.tasks);
       s.tasks_P.push_back(task);
     }

@@ -20,13 +20,13 @@
 namespace manitour::scene {
 
 struct ScaleOptions {
-  int tasks = 1000;              ///< holes, in [1, 100000]
-  double spacing_m = 0.06;       ///< along the axis, in [0.02, 0.5]
-  double radius_m = 0.45;        ///< of the tank
-  int rows = 8;                  ///< around the front, ≥ 1
-  double axis_height_m = 0.75;   ///< of the tank's axis
-  double front_x_m = 1.0;        ///< world x of the tank's front line
-  double saddle_every_m = 2.5;   ///< distance between the saddles under the tank
+  int tasks = 1000;             ///< holes, in [1, 100000]
+  double spacing_m = 0.06;      ///< along the axis, in [0.02, 0.5]
+  double radius_m = 0.45;       ///< of the tank
+  int rows = 8;                 ///< around the front, ≥ 1
+  double axis_height_m = 0.75;  ///< of the tank's axis
+  double front_x_m = 1.0;       ///< world x of the tank's front line
+  double saddle_every_m = 2.5;  ///< distance between the saddles under the tank
 };
 
 /// The tank of `options.tasks` holes; GeneratedScene::kind is "scale-n<tasks>".

@@ -55,7 +55,7 @@ TEST(GenerateScaleTest, GrowsWithNAtConstantSpacingAndIsDeterministic) {
     for (const tasks::Task& t : s.tasks_P) lo = std::min(lo, t.p.y()), hi = std::max(hi, t.p.y());
     return hi - lo;
   };
-  EXPECT_NEAR(length(800), 99 * 0.06, 1e-9);   // 100 columns
+  EXPECT_NEAR(length(800), 99 * 0.06, 1e-9);    // 100 columns
   EXPECT_NEAR(length(3000), 374 * 0.06, 1e-9);  // 375 columns
   ScaleOptions o;
   o.tasks = 50;
