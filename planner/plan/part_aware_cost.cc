@@ -1,7 +1,11 @@
 #include "planner/plan/part_aware_cost.h"
 
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <map>
 #include <queue>
@@ -51,7 +55,8 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
                              const motion::MotionOptions& motion, const motion::RobotLimits& limits,
                              PartAwareCostOptions options)
     : indexed_(&indexed) {
-  MANITOUR_DEMAND(options.sweep_step_m > 0 && options.arm_neighbours >= 0);
+  MANITOUR_DEMAND(options.sweep_step_m > 0 && options.arm_neighbours >= 0 &&
+                  options.fold_join_tries >= 0 && options.fold_time_cap_s > 0);
   const CspaceMetric& metric = indexed.metric();
   k_config_ = metric.options().k_config;
   const int nb = metric.options().base_dofs;
@@ -82,28 +87,16 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
     return configurations[static_cast<size_t>(v)].q;
   };
 
-  // Fold moves: a blocked straight one costs its planned path (the tour motion's problem, planned
-  // here at the coarser resolution and with a smaller budget: an estimate).
-  motion::PathPlannerOptions fold_planning = motion.path;
-  fold_planning.sweep_step_m = coarse.sweep_step_m;
-  fold_planning.check_step = coarse.check_step;
-  fold_planning.max_iterations = std::min(fold_planning.max_iterations, options.fold_iterations);
-  fold_planning.simplify_steps = std::min(fold_planning.simplify_steps, 20);
-  fold_planning.max_time_s = std::min(fold_planning.max_time_s, 0.5);
-  if (options.fold_paths && nb == 3) {
-    for (size_t v = 0; v < n; ++v) {
-      Eigen::VectorXd folded = q(static_cast<int>(v));
-      folded.tail(dofs - nb) = fold.tail(dofs - nb);
-      if (free_move(q(static_cast<int>(v)), folded)) continue;
-      ++stats_.blocked_folds;
-      const motion::PathResult path =
-          motion::PlanPath(checker, q(static_cast<int>(v)), folded, joints, limits.lower,
-                           limits.upper, fold_planning);
-      if (!path.ok()) continue;
-      ++stats_.planned_folds;
-      fold_s_[v] = std::max(fold_s_[v], path_time(path.waypoints));
-    }
-  }
+  // Worker threads for the independent checks below (results do not depend on their number).
+  tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
+  auto parallel = [&arena](size_t count, const std::function<void(size_t)>& body) {
+    arena.execute([&] {
+      tbb::parallel_for(tbb::blocked_range<size_t>(0, count),
+                        [&](const tbb::blocked_range<size_t>& r) {
+                          for (size_t i = r.begin(); i != r.end(); ++i) body(i);
+                        });
+    });
+  };
 
   // Base stops: vertices whose bases agree within the metric's tolerances share one.
   if (nb == 3) {
@@ -134,40 +127,133 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
   } else {
     base_of_.assign(n, 0);
   }
+  const int stops = nb == 3 ? static_cast<int>(bases_.size()) : 1;
+  std::vector<std::vector<int>> stop_vertices(static_cast<size_t>(stops));
+  for (size_t v = 0; v < n; ++v)
+    stop_vertices[static_cast<size_t>(base_of_[v])].push_back(static_cast<int>(v));
 
-  // Arm moves on one stop: each vertex's nearest vertices of other tasks, checked straight.
+  // Fold moves: a blocked straight one costs its planned path (the tour motion's problem, planned
+  // here at the coarser resolution and with a smaller budget: an estimate). On one stop the arm
+  // folds from nearby configurations along nearly the same way: a blocked vertex first tries to
+  // join a path already planned on its stop (the straight move to that path's first waypoint after
+  // its start, from the nearest starts first), and plans its own only when none joins. The straight
+  // checks run in parallel; each stop's paths in vertex order (the same on every run).
+  motion::PathPlannerOptions fold_planning = motion.path;
+  fold_planning.sweep_step_m = coarse.sweep_step_m;
+  fold_planning.check_step = coarse.check_step;
+  fold_planning.max_iterations = std::min(fold_planning.max_iterations, options.fold_iterations);
+  fold_planning.simplify_steps = std::min(fold_planning.simplify_steps, 20);
+  fold_planning.max_time_s = options.fold_time_cap_s;
+  if (options.fold_paths && nb == 3) {
+    auto folded_of = [&](int v) {
+      Eigen::VectorXd folded = q(v);
+      folded.tail(dofs - nb) = fold.tail(dofs - nb);
+      return folded;
+    };
+    std::vector<char> blocked(n, 0);
+    parallel(n, [&](size_t v) {
+      blocked[v] = !free_move(q(static_cast<int>(v)), folded_of(static_cast<int>(v)));
+    });
+    std::vector<int> blocked_count(static_cast<size_t>(stops), 0),
+        planned_count(static_cast<size_t>(stops), 0);
+    const bool join = static_cast<int>(n) > options.fold_join_above;
+    parallel(static_cast<size_t>(stops), [&](size_t b) {
+      std::vector<motion::PathResult> library;  // paths planned on this stop
+      for (int v : stop_vertices[b]) {
+        if (!blocked[static_cast<size_t>(v)]) continue;
+        ++blocked_count[b];
+        std::vector<std::pair<double, size_t>> nearest;
+        for (size_t k = 0; k < library.size() && join; ++k) {
+          if (library[k].waypoints.size() < 3) continue;
+          nearest.emplace_back((library[k].waypoints.front() - q(v)).tail(dofs - nb).norm(), k);
+        }
+        const size_t tries =
+            std::min<size_t>(nearest.size(), static_cast<size_t>(options.fold_join_tries));
+        std::partial_sort(nearest.begin(), nearest.begin() + static_cast<std::ptrdiff_t>(tries),
+                          nearest.end());
+        std::vector<Eigen::VectorXd> path;
+        for (size_t t = 0; t < tries && path.empty(); ++t) {
+          const std::vector<Eigen::VectorXd>& w = library[nearest[t].second].waypoints;
+          Eigen::VectorXd entry = w[1];
+          entry.head(nb) = q(v).head(nb);
+          if (!free_move(q(v), entry)) continue;
+          path.push_back(q(v));
+          for (size_t i = 1; i < w.size(); ++i) {
+            path.push_back(w[i]);
+            path.back().head(nb) = q(v).head(nb);
+          }
+        }
+        if (path.empty()) {
+          motion::PathResult planned = motion::PlanPath(checker, q(v), folded_of(v), joints,
+                                                        limits.lower, limits.upper, fold_planning);
+          if (!planned.ok()) continue;
+          path = planned.waypoints;
+          library.push_back(std::move(planned));
+        }
+        ++planned_count[b];
+        fold_s_[static_cast<size_t>(v)] =
+            std::max(fold_s_[static_cast<size_t>(v)], path_time(path));
+      }
+    });
+    for (int b = 0; b < stops; ++b) {
+      stats_.blocked_folds += blocked_count[static_cast<size_t>(b)];
+      stats_.planned_folds += planned_count[static_cast<size_t>(b)];
+    }
+  }
+
+  // Arm moves on one stop: each vertex's nearest vertices of other tasks, checked straight (the
+  // neighbour lists and the checks in parallel, the roadmaps built in vertex order).
   if (options.arm_neighbours > 0) {
-    const int stops = nb == 3 ? static_cast<int>(bases_.size()) : 1;
     roadmaps_.resize(static_cast<size_t>(stops));
     for (int b = 0; b < stops; ++b) {
       auto rm = std::make_unique<Roadmap>();
-      for (size_t v = 0; v < n; ++v) {
-        if (base_of_[v] != b) continue;
-        rm->node_of[static_cast<int>(v)] = static_cast<int>(rm->vertices.size());
-        rm->vertices.push_back(static_cast<int>(v));
-      }
+      rm->vertices = stop_vertices[static_cast<size_t>(b)];
+      for (size_t i = 0; i < rm->vertices.size(); ++i)
+        rm->node_of[rm->vertices[i]] = static_cast<int>(i);
       const int m = static_cast<int>(rm->vertices.size());
       rm->adj.resize(static_cast<size_t>(m) + (nb == 3 ? 1 : 0));
-      bool any_blocked = false;
-      for (int i = 0; i < m; ++i) {
-        const int u = rm->vertices[static_cast<size_t>(i)];
-        std::vector<std::pair<double, int>> near;
+      // Per node: its nearest nodes of other tasks (metric value, node), nearest first.
+      std::vector<std::vector<std::pair<double, int>>> near(static_cast<size_t>(m));
+      parallel(static_cast<size_t>(m), [&](size_t i) {
+        const int u = rm->vertices[i];
+        std::vector<std::pair<double, int>> all;
         for (int j = 0; j < m; ++j) {
           const int w = rm->vertices[static_cast<size_t>(j)];
           if (configurations[static_cast<size_t>(w)].task ==
               configurations[static_cast<size_t>(u)].task)
             continue;
-          near.emplace_back(indexed(u, w), j);
+          all.emplace_back(indexed(u, w), j);
         }
-        const size_t k = std::min(near.size(), static_cast<size_t>(options.arm_neighbours));
-        std::partial_sort(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(k), near.end());
-        for (size_t t = 0; t < k; ++t) {
-          const int j = near[t].second;
+        const size_t k = std::min(all.size(), static_cast<size_t>(options.arm_neighbours));
+        std::partial_sort(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(k), all.end());
+        all.resize(k);
+        near[i] = std::move(all);
+      });
+      // The distinct pairs in the order the loop below meets them, checked in parallel.
+      std::vector<std::pair<int, int>> pairs;
+      std::unordered_map<int64_t, size_t> pair_index;
+      auto key_of = [n](int u, int w) {
+        return static_cast<int64_t>(std::min(u, w)) * static_cast<int64_t>(n) + std::max(u, w);
+      };
+      for (int i = 0; i < m; ++i) {
+        const int u = rm->vertices[static_cast<size_t>(i)];
+        for (const auto& [d, j] : near[static_cast<size_t>(i)]) {
           const int w = rm->vertices[static_cast<size_t>(j)];
-          const int64_t key =
-              static_cast<int64_t>(std::min(u, w)) * static_cast<int64_t>(n) + std::max(u, w);
+          if (pair_index.emplace(key_of(u, w), pairs.size()).second) pairs.emplace_back(u, w);
+        }
+      }
+      std::vector<char> pair_blocked(pairs.size(), 0);
+      parallel(pairs.size(), [&](size_t k) {
+        pair_blocked[k] = !free_move(q(pairs[k].first), q(pairs[k].second));
+      });
+      bool any_blocked = false;
+      for (int i = 0; i < m; ++i) {
+        const int u = rm->vertices[static_cast<size_t>(i)];
+        for (const auto& [d, j] : near[static_cast<size_t>(i)]) {
+          const int w = rm->vertices[static_cast<size_t>(j)];
+          const int64_t key = key_of(u, w);
           if (arm_blocked_.count(key)) continue;
-          const bool blocked = !free_move(q(u), q(w));
+          const bool blocked = pair_blocked[pair_index.at(key)] != 0;
           arm_blocked_[key] = blocked;
           ++stats_.checked_arm_moves;
           if (blocked) {
@@ -175,8 +261,8 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
             any_blocked = true;
             continue;
           }
-          rm->adj[static_cast<size_t>(i)].push_back({j, near[t].first});
-          rm->adj[static_cast<size_t>(j)].push_back({i, near[t].first});
+          rm->adj[static_cast<size_t>(i)].push_back({j, d});
+          rm->adj[static_cast<size_t>(j)].push_back({i, d});
         }
         if (nb == 3) {  // the fold pose joins every configuration of the stop
           rm->adj[static_cast<size_t>(i)].push_back({m, fold_s_[static_cast<size_t>(u)]});

@@ -32,8 +32,20 @@ struct PartAwareCostOptions {
   bool floor_paths = true;
   /// Plan the fold moves whose straight line is blocked (false: the metric's fold term).
   bool fold_paths = true;
-  /// RRTConnect iterations per planned fold move, > 0. Default 2000.
+  /// RRTConnect iterations per planned fold move, > 0: what ends a fold plan that finds no path
+  /// (the costs do not depend on the machine's speed). Default 2000.
   int fold_iterations = 2000;
+  /// Safety cap on one fold plan's wall time (s), > 0; only hit in pathological cases. Default 5.
+  double fold_time_cap_s = 5.0;
+  /// On instances of more than `fold_join_above` configurations, a blocked fold move first tries
+  /// to join this many of the fold paths already planned on its base stop (the nearest starts
+  /// first) before planning its own, ≥ 0: one or two straight-move checks instead of an RRT plan.
+  /// Smaller instances plan every blocked fold. Defaults 3 and 3000 (the airfoil has 2,421
+  /// configurations; a 1,000-hole part ~4,700, with ~2,800 blocked folds).
+  int fold_join_tries = 3;
+  int fold_join_above = 3000;
+  /// Worker threads of the straight-move checks; 0 = all cores (the costs do not depend on it).
+  int threads = 0;
   /// Straight arm moves checked per vertex, to its nearest vertices of other tasks on the same
   /// base stop (by the metric), ≥ 0; 0: the metric's arm term everywhere. Default 8.
   int arm_neighbours = 8;
