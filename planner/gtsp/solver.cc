@@ -222,7 +222,8 @@ SolveResult Solve(const Instance& instance, const SolverOptions& options, const 
       options.max_iterations > 0
           ? options.max_iterations
           : (options.iterations_per_cluster > 0.0
-                 ? std::max<int64_t>(1000, std::llround(options.iterations_per_cluster * m))
+                 ? std::max<int64_t>(options.min_iterations,
+                                     std::llround(options.iterations_per_cluster * m))
                  : 0);
   setup.stagnation_limit =
       options.stagnation_iterations > 0

@@ -33,10 +33,12 @@ struct SolverOptions {
   /// clock, and unless the time cap is hit (SolveResult::hit_time_limit) the result depends only
   /// on (instance, options, warm start): the same on a fast or a slow machine. Default 0.
   int64_t max_iterations = 0;
-  /// Used when max_iterations == 0: iteration limit = this × clusters (at least 1000), ≥ 0;
-  /// 0 = no iteration limit (then the acceptance schedule follows the clock). Default 0
+  /// Used when max_iterations == 0: iteration limit = this × clusters (at least min_iterations),
+  /// ≥ 0; 0 = no iteration limit (then the acceptance schedule follows the clock). Default 0
   /// (Reproducible(): 25).
   double iterations_per_cluster = 0.0;
+  /// The least iteration limit iterations_per_cluster gives, ≥ 1. Default 1000.
+  int64_t min_iterations = 1000;
   /// Stop after this many consecutive iterations without a new best, ≥ 0; 0 means
   /// `stagnation_per_cluster` decides. Default 0.
   int64_t stagnation_iterations = 0;

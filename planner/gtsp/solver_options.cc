@@ -51,6 +51,7 @@ void SolverOptions::Validate() const {
   if (!(iterations_per_cluster >= 0.0) || !std::isfinite(iterations_per_cluster)) {
     fail("iterations_per_cluster", "a finite value >= 0", iterations_per_cluster);
   }
+  if (min_iterations < 1) fail("min_iterations", ">= 1", static_cast<double>(min_iterations));
   if (stagnation_iterations < 0) {
     fail("stagnation_iterations", ">= 0", static_cast<double>(stagnation_iterations));
   }

@@ -142,10 +142,17 @@ CspaceMetricOptions DefaultPlanMetric() {
 
 gtsp::SolverOptions DefaultPlanGtsp() {
   gtsp::SolverOptions g = gtsp::SolverOptions::Default();
-  // Reproducible: stop on stagnation or iterations; the time limit is only a safety cap.
+  // Reproducible at every size: stop on stagnation (3 × clusters without a new best) or on the
+  // iteration limit max(10,000, 3 × clusters) — at ~0.5 ms an iteration on 2 cores, a few seconds
+  // up to ~3,000 clusters (20,000 fixed iterations stopped on the 10 s cap from ~1,000 clusters).
+  // The time limit is only a safety cap, counted in the search thread's CPU time so that a busy
+  // machine does not cut the search short; a solve that hits it says so (gtsp_hit_time_limit).
   g.time_limit_s = 10.0;
+  g.cpu_time = true;
   g.stagnation_per_cluster = 3;
-  g.max_iterations = 20000;
+  g.max_iterations = 0;
+  g.iterations_per_cluster = 3;
+  g.min_iterations = 10000;
   return g;
 }
 
@@ -240,10 +247,13 @@ Plan MakePlan(const PlanInputs& in, const PlannerOptions& options, const PlanCon
   for (const Configuration& c : plan.configurations) vertex_q.push_back(c.q);
   ArcCosts costs(metric, &vertex_q);
   // The ways around the part and the obstacles, before the solve (part_aware_cost.h).
+  PartAwareCostOptions part_aware_options;
+  part_aware_options.threads = options.configs.threads;
   const PartAwareCost part_aware(
       costs.indexed(), plan.configurations, *in.checker, in.fold, motion_options,
       MotionLimits(model, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(), options.arm_accel,
-                   options.prismatic_accel));
+                   options.prismatic_accel),
+      part_aware_options);
   motion_options.floor = part_aware.floor();
   costs.SetPartAware(&part_aware);
   TourSolverOptions tso = TourOptionsFor(options);

@@ -28,8 +28,8 @@ ConfigGenOptions DefaultConfigGenOptions();  ///< standoff 0.02 m; ISODATA k_ini
 tasks::TaskMetricOptions DefaultTaskMetric();  ///< k_tasks 0.3, axis distance
 CspaceMetricOptions
 DefaultPlanMetric();  ///< trapezoid, rotate-drive-rotate at the motions' base limits, k_base 0.5
-gtsp::SolverOptions
-DefaultPlanGtsp();  ///< Default() preset, stagnation 3 × clusters, 20,000 iterations, 10 s cap
+gtsp::SolverOptions DefaultPlanGtsp();  ///< Default() preset, stagnation 3 × clusters, max(10,000,
+                                        ///< 3 × clusters) iterations, 10 s cap of CPU time
 
 struct PlannerOptions {
   ConfigGenOptions configs =

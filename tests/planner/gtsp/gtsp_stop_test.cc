@@ -3,6 +3,7 @@
 
 #include <atomic>
 
+#include "planner/common/error.h"
 #include "planner/common/stop_condition.h"
 #include "planner/gtsp/exact.h"
 #include "planner/gtsp/gtsplib.h"
@@ -124,6 +125,15 @@ TEST(GtspStopTest, IterationBudgetScalesWithTheClusters) {
     EXPECT_EQ(dut.stop, StopReason::kIterationLimit);
     EXPECT_EQ(dut.iterations, std::max<int64_t>(1000, 40 * m));
   }
+  // The floor of the per-cluster limit is min_iterations (the planner's: 10,000).
+  const Instance inst = testing::RandomInstance(90, 30, true, 11);
+  SolverOptions o = Unbounded();
+  o.population_size = 1;
+  o.iterations_per_cluster = 3.0;
+  o.min_iterations = 1500;
+  EXPECT_EQ(Solve(inst, o).iterations, 1500);
+  o.min_iterations = 0;
+  EXPECT_THROW(Solve(inst, o), InputError);
 }
 
 TEST(GtspStopTest, ReproduciblePresetGivesTheSameTourOnASlowOracle) {
