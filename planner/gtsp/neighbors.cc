@@ -104,7 +104,10 @@ ClusterNeighbors ComputeNeighbors(const Instance& inst, int k, const Deadline& d
   k = std::min(k, m - 1);
   if (k <= 0) return out;
   const double nn = static_cast<double>(n) * n, mm = static_cast<double>(m) * m;
-  const bool exact = nn <= 3e7;
+  // Exact lists cost n² arc evaluations: a stored matrix up to 3·10⁷, costs computed on demand (a
+  // plan above 3,000 configurations) up to 4·10⁶ — beyond, one vertex per cluster (m² evaluations)
+  // so that the lists are not cut short by the time cap (the plan would depend on the clock).
+  const bool exact = inst.dense() ? nn <= 3e7 : nn <= 4e6;
   if (!exact && !inst.points().empty()) return GridNeighbors(inst, k, deadline);
   if (!exact && mm > 4e8) return out;
   constexpr double kInf = std::numeric_limits<double>::infinity();
