@@ -295,6 +295,16 @@ GrowthFit FitPlanTime(const std::vector<ScaleRow>& rows) {
   return FitGrowth(n, t);
 }
 
+GrowthFit FitCpuTime(const std::vector<ScaleRow>& rows) {
+  std::vector<double> n, t;
+  for (const ScaleRow& r : rows) {
+    if (!r.error.empty()) continue;
+    n.push_back(r.tasks);
+    t.push_back(r.cpu_s);
+  }
+  return FitGrowth(n, t);
+}
+
 std::string FormatScaleTable(const std::vector<ScaleRow>& rows) {
   std::ostringstream out;
   char line[512];

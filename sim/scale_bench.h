@@ -80,6 +80,8 @@ nlohmann::json GrowthFitJson(const GrowthFit& fit);
 
 /// The fit of plan time (time_s["total"]) over the rows without an error.
 GrowthFit FitPlanTime(const std::vector<ScaleRow>& rows);
+/// The same for the CPU time of the sizes' runs (less sensitive to a busy machine than wall time).
+GrowthFit FitCpuTime(const std::vector<ScaleRow>& rows);
 
 /// The table, as printed by `manitour bench scale`, and the fit's line.
 std::string FormatScaleTable(const std::vector<ScaleRow>& rows);

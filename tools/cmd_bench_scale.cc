@@ -77,9 +77,10 @@ int RunBenchScale(int argc, char** argv) {
                    r.gtsp_hit_time_limit ? ", GTSP hit its time cap" : "");
     }
   });
-  const sim::GrowthFit fit = sim::FitPlanTime(rows);
+  const sim::GrowthFit fit = sim::FitPlanTime(rows), cpu_fit = sim::FitCpuTime(rows);
   nlohmann::json result = {{"rows", nlohmann::json::array()},
                            {"growth", sim::GrowthFitJson(fit)},
+                           {"growth_cpu", sim::GrowthFitJson(cpu_fit)},
                            {"seed", options.seed},
                            {"motions", options.motions}};
   for (const sim::ScaleRow& r : rows) result["rows"].push_back(sim::ScaleRowJson(r));
@@ -92,6 +93,8 @@ int RunBenchScale(int argc, char** argv) {
     std::cout << result.dump() << "\n";
   } else {
     std::cout << sim::FormatScaleTable(rows) << sim::FormatGrowth(fit);
+    if (cpu_fit.points >= 2)
+      std::printf("growth exponent of the sizes' CPU time: %.2f\n", cpu_fit.exponent);
   }
   int failed = 0;
   for (const sim::ScaleRow& r : rows) failed += !r.error.empty();
