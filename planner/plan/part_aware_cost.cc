@@ -1,5 +1,9 @@
 #include "planner/plan/part_aware_cost.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -138,11 +142,23 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
       double rest_s;      // from it to the fold pose along the path
     };
     std::vector<std::vector<Anchor>> anchors(bases_.size());
+    // The straight fold moves, checked in parallel (independent checks: the same on every run).
+    std::vector<char> straight_free(n, 0);
+    tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
+    arena.execute([&] {
+      tbb::parallel_for(tbb::blocked_range<size_t>(0, n), [&](const tbb::blocked_range<size_t>& r) {
+        for (size_t v = r.begin(); v != r.end(); ++v) {
+          Eigen::VectorXd folded = q(static_cast<int>(v));
+          folded.tail(dofs - nb) = fold.tail(dofs - nb);
+          straight_free[v] = free_move(q(static_cast<int>(v)), folded);
+        }
+      });
+    });
     for (size_t v = 0; v < n; ++v) {
       const Eigen::VectorXd& qv = q(static_cast<int>(v));
       Eigen::VectorXd folded = qv;
       folded.tail(dofs - nb) = fold.tail(dofs - nb);
-      if (free_move(qv, folded)) continue;
+      if (straight_free[v]) continue;
       ++stats_.blocked_folds;
       std::vector<Anchor>& mine = anchors[static_cast<size_t>(base_of_[v])];
       std::vector<std::pair<double, size_t>> near;

@@ -37,6 +37,9 @@ struct PartAwareCostOptions {
   /// A blocked fold move first tries straight moves onto this many nearest waypoints of the fold
   /// paths already planned on its base stop, ≥ 0 (0: plan every blocked fold). Default 4.
   int fold_anchor_tries = 4;
+  /// Worker threads of the straight fold-move checks; 0 = all cores (the costs do not depend on
+  /// it).
+  int threads = 0;
   /// Straight arm moves checked per vertex, to its nearest vertices of other tasks on the same
   /// base stop (by the metric), ≥ 0; 0: the metric's arm term everywhere. Default 8.
   int arm_neighbours = 8;
