@@ -171,6 +171,7 @@ MetricValidation ValidateMetric(const SceneSetup& setup, const plan::Plan& plan,
   const plan::PartAwareCost part_aware(indexed, cfg, *setup.checker, setup.fold, motion_options,
                                        plan.limits);
   motion_options.floor = part_aware.floor();
+  motion_options.fold_paths = &part_aware;
   Progress progress("validate-metric", static_cast<size_t>(vo.pairs));
   for (int k = 0, tries = 0; k < vo.pairs && tries < 20 * vo.pairs; ++tries) {
     if (vo.stop()) throw Interrupted("the metric validation");

@@ -200,8 +200,24 @@ TourMotion PlanTourMotion(const CollisionChecker& checker, const RobotLimits& li
 
   // Plans one leg with `o`, re-planning with a doubled margin while its reference fails the
   // dense check; a leg still not clean (or without a path) is kept and reported.
+  // The fold path the costs assumed for a fold (from `vertex`) or unfold (into `vertex`) leg, at
+  // the leg's base, ending exactly at its ends; empty when there is none.
+  auto assumed_fold_path = [&](LegKind kind, int vertex, const Eigen::VectorXd& from,
+                               const Eigen::VectorXd& to) {
+    std::vector<Eigen::VectorXd> w;
+    if (!options.fold_paths || vertex < 0 || (kind != LegKind::kFold && kind != LegKind::kUnfold))
+      return w;
+    const std::vector<Eigen::VectorXd>* stored = options.fold_paths->FoldPath(vertex);
+    if (!stored || stored->size() < 3) return w;
+    w = *stored;
+    if (kind == LegKind::kUnfold) std::reverse(w.begin(), w.end());
+    for (Eigen::VectorXd& q : w) q.head(nb) = from.head(nb);
+    w.front() = from;
+    w.back() = to;
+    return w;
+  };
   auto add_leg = [&](LegKind kind, const Eigen::VectorXd& from, const Eigen::VectorXd& to,
-                     const TourStop* target, int from_vertex) {
+                     const TourStop* target, int from_vertex, int fold_vertex) {
     MotionOptions o = options;
     Leg kept;  // the last leg with a path that failed the check
     CollisionPair kept_pair;
@@ -212,6 +228,23 @@ TourMotion PlanTourMotion(const CollisionChecker& checker, const RobotLimits& li
       } else {
         path = PlanPath(checker, from, to, joints, limits.lower, limits.upper, o.path);
         if (!path.ok()) path.waypoints = {from, to};
+        // A blocked fold or unfold: the path the costs assumed when it is the faster one (the
+        // dense check below decides whether it is clean).
+        std::vector<Eigen::VectorXd> assumed;
+        if (attempt == 0 && path.status != PathStatus::kStraight)
+          assumed = assumed_fold_path(kind, fold_vertex, from, to);
+        if (!assumed.empty()) {
+          auto duration = [&](const std::vector<Eigen::VectorXd>& w) {
+            double t = 0;
+            for (size_t i = 1; i < w.size(); ++i)
+              t += SegmentDuration(w[i - 1], w[i], v_joint, a_joint);
+            return t;
+          };
+          if (!path.ok() || duration(assumed) < duration(path.waypoints)) {
+            path.status = PathStatus::kPlanned;
+            path.waypoints = std::move(assumed);
+          }
+        }
       }
       auto points = kind == LegKind::kBase
                         ? BaseReference(path.waypoints, o.base, o.timing.dt_s)
@@ -251,18 +284,18 @@ TourMotion PlanTourMotion(const CollisionChecker& checker, const RobotLimits& li
     if (nb > 0) goal[2] = current[2] + WrapAngle(goal[2] - current[2]);  // unwrap the yaw
     if (SameBase(current, goal, nb, options)) {
       goal.head(nb) = current.head(nb);
-      add_leg(LegKind::kArm, current, goal, &next, from_vertex);
+      add_leg(LegKind::kArm, current, goal, &next, from_vertex, -1);
     } else {
       // Fold at the current base, drive with the arm folded, unfold at the next base.
       Eigen::VectorXd folded_here = current;
       folded_here.tail(n - nb) = fold.tail(n - nb);
       Eigen::VectorXd folded_there = folded_here;
       folded_there.head(nb) = goal.head(nb);
-      add_leg(LegKind::kFold, current, folded_here, nullptr, from_vertex);
-      add_leg(LegKind::kBase, folded_here, folded_there, nullptr, from_vertex);
+      add_leg(LegKind::kFold, current, folded_here, nullptr, from_vertex, from_vertex);
+      add_leg(LegKind::kBase, folded_here, folded_there, nullptr, from_vertex, -1);
       const Eigen::VectorXd arrived = tour.legs.back().points.back().q;
       goal.head(nb) = arrived.head(nb);
-      add_leg(LegKind::kUnfold, arrived, goal, &next, from_vertex);
+      add_leg(LegKind::kUnfold, arrived, goal, &next, from_vertex, next.vertex);
     }
     current = tour.legs.back().points.back().q;
   }

@@ -46,6 +46,15 @@ struct BaseLimits {
 inline constexpr double kDefaultArmAccel = 2.0;
 inline constexpr double kDefaultPrismaticAccel = 0.2;
 
+/// The fold paths the GTSP's costs assumed (planner/plan/part_aware_cost.h): for a vertex whose
+/// straight fold move is blocked, the path from its configuration to its folded configuration.
+class FoldPathSource {
+ public:
+  virtual ~FoldPathSource() = default;
+  /// Null when the vertex has none (its straight fold move is free, or no path was found).
+  virtual const std::vector<Eigen::VectorXd>* FoldPath(int vertex) const = 0;
+};
+
 struct MotionOptions {
   PathPlannerOptions path;
   TimingOptions timing;
@@ -66,6 +75,9 @@ struct MotionOptions {
   /// When set (not owned), a base move whose straight drive is blocked first tries the floor
   /// path around the blocking geometry (the one the GTSP's costs assumed), then OMPL.
   const FloorPaths* floor = nullptr;
+  /// When set (not owned), a fold or unfold move first tries the fold path of its vertex (the one
+  /// the GTSP's costs assumed, at the leg's own base), then OMPL; the dense check decides.
+  const FoldPathSource* fold_paths = nullptr;
 };
 
 /// One configuration of the tour: the first is the start, the last normally the start again.

@@ -63,6 +63,7 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
   const int nb = metric.options().base_dofs;
   const size_t n = configurations.size();
   for (size_t v = 0; v < n; ++v) fold_s_.push_back(indexed.fold_s(static_cast<int>(v)));
+  fold_paths_.resize(n);
   const Eigen::Index dofs = metric.size();
   MANITOUR_DEMAND(fold.size() == dofs && limits.lower.size() == dofs);
   std::vector<int> joints;
@@ -140,7 +141,10 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
     struct Anchor {
       Eigen::VectorXd q;  // a waypoint of a planned fold path
       double rest_s;      // from it to the fold pose along the path
+      size_t path;        // that path (index into `planned`)
+      size_t index;       // the waypoint's index in it
     };
+    std::vector<std::vector<Eigen::VectorXd>> planned;  // every fold path planned
     std::vector<std::vector<Anchor>> anchors(bases_.size());
     // The straight fold moves, checked in parallel (independent checks: the same on every run).
     std::vector<char> straight_free(n, 0);
@@ -168,15 +172,25 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
       const size_t k = std::min(near.size(), static_cast<size_t>(options.fold_anchor_tries));
       std::partial_sort(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(k), near.end());
       double best = std::numeric_limits<double>::infinity();
+      const Anchor* best_anchor = nullptr;
       for (size_t i = 0; i < k; ++i) {
-        Eigen::VectorXd qa = mine[near[i].second].q;
+        const Anchor& anchor = mine[near[i].second];
+        Eigen::VectorXd qa = anchor.q;
         qa.head(nb) = qv.head(nb);
         if (!free_move(qv, qa)) continue;
-        best = std::min(best, path_time({qv, qa}) + mine[near[i].second].rest_s);
+        const double t = path_time({qv, qa}) + anchor.rest_s;
+        if (t < best) best = t, best_anchor = &anchor;
       }
-      if (std::isfinite(best)) {
+      if (best_anchor) {
         ++stats_.anchored_folds;
         fold_s_[v] = std::max(fold_s_[v], best);
+        std::vector<Eigen::VectorXd>& w = fold_paths_[v];
+        w.push_back(qv);
+        const std::vector<Eigen::VectorXd>& source = planned[best_anchor->path];
+        for (size_t i = best_anchor->index; i < source.size(); ++i) {
+          w.push_back(source[i]);
+          w.back().head(nb) = qv.head(nb);
+        }
         continue;
       }
       const motion::PathResult path =
@@ -184,11 +198,13 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
       if (!path.ok()) continue;
       ++stats_.planned_folds;
       fold_s_[v] = std::max(fold_s_[v], path_time(path.waypoints));
+      fold_paths_[v] = path.waypoints;
       double rest = 0;
       for (size_t w = path.waypoints.size() - 1; w-- > 1;) {
         rest += motion::SegmentDuration(path.waypoints[w], path.waypoints[w + 1], v_joint, a_joint);
-        mine.push_back({path.waypoints[w], rest});
+        mine.push_back({path.waypoints[w], rest, planned.size(), w});
       }
+      planned.push_back(path.waypoints);
     }
   }
   stats_.folds_s = since(t0);
@@ -296,6 +312,12 @@ double PartAwareCost::operator()(int u, int v) const {
   const double detour = fold_s_[static_cast<size_t>(u)] + k_config_ * BaseTime(u, v) +
                         fold_s_[static_cast<size_t>(v)];
   return detour > metric + 1e-9 ? detour : metric;
+}
+
+const std::vector<Eigen::VectorXd>* PartAwareCost::FoldPath(int vertex) const {
+  if (vertex < 0 || static_cast<size_t>(vertex) >= fold_paths_.size()) return nullptr;
+  const std::vector<Eigen::VectorXd>& w = fold_paths_[static_cast<size_t>(vertex)];
+  return w.empty() ? nullptr : &w;
 }
 
 PartAwareCostStats PartAwareCost::stats() const {

@@ -63,7 +63,7 @@ struct PartAwareCostStats {
   double arm_moves_s = 0.0;     ///< time spent checking the arm moves on each stop
 };
 
-class PartAwareCost {
+class PartAwareCost : public motion::FoldPathSource {
  public:
   /// `indexed` must index the q of `configurations` (whose tasks tell the clusters); it and
   /// `checker` must outlive this object. `fold` is a full configuration whose joint part is the
@@ -73,7 +73,7 @@ class PartAwareCost {
                 const std::vector<Configuration>& configurations, const CollisionChecker& checker,
                 const Eigen::VectorXd& fold, const motion::MotionOptions& motion,
                 const motion::RobotLimits& limits, PartAwareCostOptions options = {});
-  ~PartAwareCost();
+  ~PartAwareCost() override;
 
   /// The arc cost (s) from vertex u to vertex v (symmetric).
   double operator()(int u, int v) const;
@@ -84,6 +84,10 @@ class PartAwareCost {
   /// The base term (s, before k_config) between the stops of u and v (0 on one base).
   double BaseTime(int u, int v) const;
   PartAwareCostStats stats() const;
+  /// The fold path whose duration is fold_s(vertex) when its straight fold move is blocked (from
+  /// the vertex's configuration to its folded one), null otherwise: the tour motion folds along it
+  /// (MotionOptions::fold_paths), so that the motions are the moves the costs assumed.
+  const std::vector<Eigen::VectorXd>* FoldPath(int vertex) const override;
   /// The floor paths (null when disabled or for a fixed base): the tour motion drives the same.
   const motion::FloorPaths* floor() const { return floor_.get(); }
 
@@ -95,9 +99,10 @@ class PartAwareCost {
   std::unique_ptr<motion::FloorPaths> floor_;
   double k_config_ = 1.0;
   std::vector<double> fold_s_;
-  std::vector<int> base_of_;                       ///< vertex → base stop index
-  std::vector<Eigen::Vector3d> bases_;             ///< base stop poses
-  mutable std::vector<double> base_time_;          ///< B × B, < 0: not computed
+  std::vector<std::vector<Eigen::VectorXd>> fold_paths_;  ///< per vertex, empty: none
+  std::vector<int> base_of_;                              ///< vertex → base stop index
+  std::vector<Eigen::Vector3d> bases_;                    ///< base stop poses
+  mutable std::vector<double> base_time_;                 ///< B × B, < 0: not computed
   std::unordered_map<int64_t, bool> arm_blocked_;  ///< checked straight arm moves, key min·n + max
   std::vector<std::unique_ptr<Roadmap>> roadmaps_;  ///< per base stop
   PartAwareCostStats stats_;

@@ -259,6 +259,7 @@ Plan MakePlan(const PlanInputs& in, const PlannerOptions& options, const PlanCon
                    options.prismatic_accel),
       part_aware_options);
   motion_options.floor = part_aware.floor();
+  motion_options.fold_paths = &part_aware;
   costs.SetPartAware(&part_aware);
   TourSolverOptions tso = TourOptionsFor(options);
   tso.stop = control.stop;
