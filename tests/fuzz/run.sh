@@ -2,13 +2,15 @@
 # Usage: run.sh [BUILD_DIR] [SECONDS] [TARGET…]. Runs every libFuzzer target of BUILD_DIR (or the
 # TARGETs named) for SECONDS each on a working copy of its seed corpus
 # (tests/fuzz/corpus/<target>/, with tests/fuzz/dict/<target>.dict when present), 1 s per input and
-# 2 GB at most, and prints one line per target: executions, executions/s, coverage, slowest input
+# 2 GB at most (FUZZ_TIMEOUT=seconds per input overrides the 1 s; CI's smoke run allows 10 s so
+# that a slow shared machine does not report a merely slow input), and prints one line per target: executions, executions/s, coverage, slowest input
 # (s), peak memory (MB), findings.
 # Exits 1 if any target found a crash, a leak, a timeout or an out-of-memory input (its reproducer
 # is left in BUILD_DIR/fuzz-findings/<target>/).
 set -uo pipefail
 build=${1:-build/fuzz}
 seconds=${2:-60}
+timeout=${FUZZ_TIMEOUT:-1}
 only=" ${*:3} "  # optional target names (e.g. plan_json mesh); all when none
 here=$(cd "$(dirname "$0")" && pwd)
 status=0
@@ -26,7 +28,7 @@ for exe in "$build"/*_fuzz; do
   [ -f "$here/dict/$name.dict" ] && dict=("-dict=$here/dict/$name.dict")
   log="$build/fuzz-$name.log"
   ASAN_OPTIONS=detect_leaks=0:allocator_may_return_null=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-    "$exe" -max_total_time="$seconds" -timeout=1 -rss_limit_mb=2048 -malloc_limit_mb=2048 -max_len=65536 \
+    "$exe" -max_total_time="$seconds" -timeout="$timeout" -rss_limit_mb=2048 -malloc_limit_mb=2048 -max_len=65536 \
     -print_final_stats=1 -artifact_prefix="$findings/" "${dict[@]}" "$work" >"$log" 2>&1
   rc=$?
   stat() { awk -v key="stat::$1:" '$1 == key {v = $2} END {print v}' "$log"; }
