@@ -184,12 +184,12 @@ std::string FormatZooTable(const std::vector<ZooRow>& rows) {
     std::snprintf(converged, sizeof(converged), "%s(%d,%d)",
                   r.feedback_last_new_arcs == 0 ? "yes" : "no", r.feedback_rounds,
                   r.feedback_last_new_arcs);
-    std::snprintf(line, sizeof(line), "%-18s %9s %5d %8s %9.3f %10s %7.1f %7.1f %8.1f %5d  %s\n",
+    // The reasons after the fixed columns (they can be longer than any line buffer).
+    std::snprintf(line, sizeof(line), "%-18s %9s %5d %8s %9.3f %10s %7.1f %7.1f %8.1f %5d  ",
                   r.scene.c_str(), reached, r.base_stops,
                   r.replayed ? std::to_string(r.contacts).c_str() : "-", r.motion_over_tour,
-                  converged, r.plan_s, r.plan_cpu_s, r.replay_s, r.motion_failures,
-                  reasons.c_str());
-    out << line;
+                  converged, r.plan_s, r.plan_cpu_s, r.replay_s, r.motion_failures);
+    out << line << reasons << "\n";
   }
   return out.str();
 }

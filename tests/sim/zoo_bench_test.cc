@@ -54,6 +54,16 @@ TEST(ZooBenchTest, TableListsEverySceneWithItsReasonCounts) {
   EXPECT_NE(summary.find("contacts 2"), std::string::npos) << summary;
 }
 
+TEST(ZooBenchTest, EveryRowIsOneLineHoweverLongItsReasons) {
+  std::vector<ZooRow> rows = {Row("a-s1", 30, 20, 1.2, 0, 0), Row("b-s2", 40, 40, 1.3, 0, 0)};
+  for (int i = 0; i < 10; ++i) rows[0].unreached[std::string(90, 'x') + std::to_string(i)] = 1;
+  const std::string dut = FormatZooTable(rows);
+  const size_t b = dut.find("b-s2");
+  ASSERT_NE(b, std::string::npos) << dut;
+  EXPECT_EQ(dut[b - 1], '\n') << "the row after long reasons starts a line of its own";
+  EXPECT_NE(dut.find(std::string(90, 'x') + "9"), std::string::npos) << "no reason cut off";
+}
+
 TEST(ZooBenchTest, UnknownFamilyIsAnInputError) {
   ZooBenchOptions options;
   options.families = {"cylinder", "teapot"};
