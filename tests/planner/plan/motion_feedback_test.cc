@@ -55,6 +55,16 @@ struct Problem {
   std::vector<tasks::Task> tasks;
 };
 
+// The motion stops of a tour of `solver`'s instance over p's configurations.
+std::vector<motion::TourStop> StopsOf(const TourSolver& solver, const Problem& p,
+                                      const gtsp::Tour& t) {
+  std::vector<motion::TourStop> stops;
+  for (const auto& s : TourSteps(solver.instance(), t, p.configurations, 1e-6, 1e-6, 3)) {
+    stops.push_back({p.configurations[static_cast<size_t>(s.vertex)].q, s.vertex, ""});
+  }
+  return stops;
+}
+
 TEST(MotionFeedbackTest, KeepsATourWhoseArcsArePlannedAndProvesItOptimalForTheUpdatedCosts) {
   Problem p;
   ArcCosts costs(*p.metric, &p.q);
@@ -65,13 +75,7 @@ TEST(MotionFeedbackTest, KeepsATourWhoseArcsArePlannedAndProvesItOptimalForTheUp
   ASSERT_TRUE(solver.exact_allowed());
   const auto exact = solver.SolveExact();
   ASSERT_TRUE(exact.has_value());
-  const auto stops_of = [&](const gtsp::Tour& t) {
-    std::vector<motion::TourStop> stops;
-    for (const auto& s : TourSteps(solver.instance(), t, p.configurations, 1e-6, 1e-6, 3)) {
-      stops.push_back({p.configurations[static_cast<size_t>(s.vertex)].q, s.vertex, ""});
-    }
-    return stops;
-  };
+  const auto stops_of = [&](const gtsp::Tour& t) { return StopsOf(solver, p, t); };
   MotionFeedbackOptions fo;
   fo.max_rounds = 6;
   fo.resolve.max_iterations = 200;
@@ -113,13 +117,7 @@ TEST(MotionFeedbackTest, TheTourMotionReusesThePlannedArcsAndEqualsPlanningItAga
   so.gtsp.max_iterations = 200;
   TourSolver solver(
       p.configurations, [&costs](int u, int v) { return costs(u, v); }, p.tasks, tasks::Task{}, so);
-  const auto stops_of = [&](const gtsp::Tour& t) {
-    std::vector<motion::TourStop> stops;
-    for (const auto& s : TourSteps(solver.instance(), t, p.configurations, 1e-6, 1e-6, 3)) {
-      stops.push_back({p.configurations[static_cast<size_t>(s.vertex)].q, s.vertex, ""});
-    }
-    return stops;
-  };
+  const auto stops_of = [&](const gtsp::Tour& t) { return StopsOf(solver, p, t); };
   MotionFeedbackOptions fo;
   fo.max_rounds = 3;
   fo.resolve.max_iterations = 200;
