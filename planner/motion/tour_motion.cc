@@ -198,8 +198,6 @@ TourMotion PlanTourMotion(const CollisionChecker& checker, const RobotLimits& li
   JointMoveLimits(limits, &v_joint, &a_joint);
   const bool verify = options.verify_margin_m >= 0;
 
-  // Plans one leg with `o`, re-planning with a doubled margin while its reference fails the
-  // dense check; a leg still not clean (or without a path) is kept and reported.
   // The fold path the costs assumed for a fold (from `vertex`) or unfold (into `vertex`) leg, at
   // the leg's base, ending exactly at its ends; empty when there is none.
   auto assumed_fold_path = [&](LegKind kind, int vertex, const Eigen::VectorXd& from,
@@ -216,6 +214,8 @@ TourMotion PlanTourMotion(const CollisionChecker& checker, const RobotLimits& li
     w.back() = to;
     return w;
   };
+  // Plans one leg with `o`, re-planning with a doubled margin while its reference fails the
+  // dense check; a leg still not clean (or without a path) is kept and reported.
   auto add_leg = [&](LegKind kind, const Eigen::VectorXd& from, const Eigen::VectorXd& to,
                      const TourStop* target, int from_vertex, int fold_vertex) {
     MotionOptions o = options;
