@@ -106,6 +106,13 @@ void CheckOff(const std::string& head, size_t file_size, const std::string& name
 }  // namespace
 
 void CheckMeshHeader(const std::string& head, size_t file_size, const std::string& name) {
+  // A text mesh (an ASCII PLY, even one whose magic word is damaged) holds no NUL byte: assimp's
+  // PLY reader crashes on one in the vertex data (found by the mesh fuzz target).
+  const size_t ascii = head.find("format ascii");
+  if (ascii != std::string::npos && head.find('\0') != std::string::npos &&
+      head.find("ply") < ascii) {
+    throw InputError(name + ": ASCII PLY contains a NUL byte (a binary or damaged file?)");
+  }
   if (StartsWithWord(head, "ply")) {
     CheckPly(head, file_size, name);
     return;

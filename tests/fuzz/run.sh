@@ -11,6 +11,10 @@ set -uo pipefail
 build=${1:-build/fuzz}
 seconds=${2:-60}
 timeout=${FUZZ_TIMEOUT:-1}
+# FUZZ_SEED fixes libFuzzer's mutation sequence (CI: a slower machine then runs a prefix of what a
+# local run with the same seed tried); unset, each run explores anew.
+seed=()
+[ -n "${FUZZ_SEED:-}" ] && seed=("-seed=$FUZZ_SEED")
 only=" ${*:3} "  # optional target names (e.g. plan_json mesh); all when none
 here=$(cd "$(dirname "$0")" && pwd)
 status=0
@@ -29,7 +33,7 @@ for exe in "$build"/*_fuzz; do
   log="$build/fuzz-$name.log"
   ASAN_OPTIONS=detect_leaks=0:allocator_may_return_null=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
     "$exe" -max_total_time="$seconds" -timeout="$timeout" -rss_limit_mb=2048 -malloc_limit_mb=2048 -max_len=65536 \
-    -print_final_stats=1 -artifact_prefix="$findings/" "${dict[@]}" "$work" >"$log" 2>&1
+    -print_final_stats=1 -artifact_prefix="$findings/" "${seed[@]}" "${dict[@]}" "$work" >"$log" 2>&1
   rc=$?
   stat() { awk -v key="stat::$1:" '$1 == key {v = $2} END {print v}' "$log"; }
   execs=$(stat number_of_executed_units)

@@ -27,7 +27,8 @@ TEST(CiTest, RunsTheSuiteThenTheFuzzSmokeTargetsAndStopsOnAFailure) {
   const std::string ci = Slurp(kSource + "/.ci/run");
   EXPECT_NE(ci.find("set -euo pipefail"), std::string::npos);
   const size_t test = ci.find("\nmake test\n");
-  const size_t smoke = ci.find("\nFUZZ_TIMEOUT=10 make fuzz-smoke");  // slow inputs: make fuzz's
+  const size_t smoke =
+      ci.find("\nFUZZ_TIMEOUT=10 FUZZ_SEED=1 make fuzz-smoke");  // slow inputs: make fuzz's
   ASSERT_NE(test, std::string::npos) << ci;
   ASSERT_NE(smoke, std::string::npos) << ci;
   EXPECT_LT(test, smoke);

@@ -26,6 +26,16 @@ TEST(MeshHeaderTest, CountsTheFileCanHoldAreAccepted) {
   EXPECT_NO_THROW(CheckMeshHeader("solid x\nendsolid x\n", 19, "t.stl"));
 }
 
+// Found by the mesh fuzz target: assimp's PLY reader crashes on a NUL byte in ASCII vertex data,
+// even when the magic word is damaged.
+TEST(MeshHeaderTest, AnAsciiPlyWithANulByteIsRefusedBeforeAssimpCrashes) {
+  std::string ply = "\x01" + kPlyTriangle;
+  ply.replace(ply.find("1 0 0\n0 1 0"), 5, std::string("1 0") + '\0' + '\0');
+  ExpectInputError([&] { CheckMeshHeader(ply, ply.size(), "n.ply"); },
+                   "^n\\.ply: ASCII PLY contains a NUL byte \\(a binary or damaged file\\?\\)$");
+  EXPECT_NO_THROW(CheckMeshHeader(kPlyTriangle, kPlyTriangle.size(), "t.ply"));
+}
+
 TEST(MeshHeaderTest, AbsurdPlyAndOffCountsAreRefused) {
   std::string ply = kPlyTriangle;
   ply.replace(ply.find("vertex 3"), 8, "vertex 99999999999");
