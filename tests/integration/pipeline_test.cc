@@ -18,10 +18,7 @@ using nlohmann::json;
 using testing::RunManitour;
 
 fs::path TempDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("manitour_pipeline_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  return testing::FreshTempDir("manitour_pipeline_" + name);
 }
 
 TEST(PipelineTest, PylonPlanReachesEveryTaskFromOneBaseStopWithAnOptimalTour) {

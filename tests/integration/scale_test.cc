@@ -18,11 +18,7 @@ using nlohmann::json;
 using testing::RunManitour;
 
 fs::path TempDir(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("manitour_scale_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  return testing::FreshTempDir("manitour_scale_" + name + "_" + std::to_string(::getpid()));
 }
 
 json Bench(const fs::path& dir) {

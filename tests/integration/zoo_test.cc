@@ -19,12 +19,7 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 using testing::RunManitour;
 
-fs::path TempDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("manitour_zoo_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path TempDir(const std::string& name) { return testing::FreshTempDir("manitour_zoo_" + name); }
 
 // Two of the smallest zoo scenes (see `manitour scene generate`): a box with holes on three faces
 // and a tube on a stand.

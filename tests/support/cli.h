@@ -4,9 +4,18 @@
 
 #include <array>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
 namespace manitour::testing {
+
+/// An empty folder `<temp>/<name>` for a test's outputs (emptied if it exists).
+inline std::filesystem::path FreshTempDir(const std::string& name) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
 
 struct CommandResult {
   int status = -1;     ///< exit status, -1 if killed by a signal
