@@ -55,6 +55,15 @@ double SegmentDuration(const Eigen::Ref<const Eigen::VectorXd>& a,
   return SynchronizedTime(d.data(), v.data(), acc.data(), d.size());
 }
 
+double PathDuration(const std::vector<Eigen::VectorXd>& waypoints,
+                    const Eigen::Ref<const Eigen::VectorXd>& v_max,
+                    const Eigen::Ref<const Eigen::VectorXd>& a_max) {
+  double t = 0;
+  for (size_t i = 1; i < waypoints.size(); ++i)
+    t += SegmentDuration(waypoints[i - 1], waypoints[i], v_max, a_max);
+  return t;
+}
+
 std::vector<TrajectoryPoint> TimeParametrize(const std::vector<Eigen::VectorXd>& waypoints,
                                              const Eigen::Ref<const Eigen::VectorXd>& v_max,
                                              const Eigen::Ref<const Eigen::VectorXd>& a_max,

@@ -41,6 +41,11 @@ double SegmentDuration(const Eigen::Ref<const Eigen::VectorXd>& a,
                        const Eigen::Ref<const Eigen::VectorXd>& v_max,
                        const Eigen::Ref<const Eigen::VectorXd>& a_max);
 
+/// Σ SegmentDuration over the path's segments: the duration TimeParametrize gives the path.
+double PathDuration(const std::vector<Eigen::VectorXd>& waypoints,
+                    const Eigen::Ref<const Eigen::VectorXd>& v_max,
+                    const Eigen::Ref<const Eigen::VectorXd>& a_max);
+
 /// Time-parametrises the piecewise-linear path through `waypoints` (each of the size of v_max),
 /// rest to rest at every waypoint. Returns samples every dt_s plus one exactly at each waypoint;
 /// the first sample is at t = 0 and the last at the total duration, with zero velocity at both.

@@ -234,13 +234,8 @@ TourMotion PlanTourMotion(const CollisionChecker& checker, const RobotLimits& li
         if (attempt == 0 && path.status != PathStatus::kStraight)
           assumed = assumed_fold_path(kind, fold_vertex, from, to);
         if (!assumed.empty()) {
-          auto duration = [&](const std::vector<Eigen::VectorXd>& w) {
-            double t = 0;
-            for (size_t i = 1; i < w.size(); ++i)
-              t += SegmentDuration(w[i - 1], w[i], v_joint, a_joint);
-            return t;
-          };
-          if (!path.ok() || duration(assumed) < duration(path.waypoints)) {
+          if (!path.ok() || PathDuration(assumed, v_joint, a_joint) <
+                                PathDuration(path.waypoints, v_joint, a_joint)) {
             path.status = PathStatus::kPlanned;
             path.waypoints = std::move(assumed);
           }

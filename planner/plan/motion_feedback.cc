@@ -35,14 +35,14 @@ MotionFeedback::MotionFeedback(
 int MotionFeedback::PlanNewArcs(const gtsp::Tour& tour, ArcCosts* costs) {
   const std::vector<motion::TourStop> stops = stops_of_(tour);
   const double tol = options_.tolerance;
+  // Costs only: the dense check of each leg waits until the leg is in the tour kept
+  // (TourMotionOf), which plans it again exactly as the tour motion would if it fails.
+  motion::MotionOptions unchecked = motion_;
+  unchecked.verify_margin_m = -1;
   int raised = 0;
   for (size_t k = 1; k < stops.size(); ++k) {
     const int u = stops[k - 1].vertex, v = stops[k].vertex;
     if (u == v || !evaluated_.insert(costs->Key(u, v)).second) continue;
-    // Costs only: the dense check of each leg waits until the leg is in the tour kept
-    // (TourMotionOf), which plans it again exactly as the tour motion would if it fails.
-    motion::MotionOptions unchecked = motion_;
-    unchecked.verify_margin_m = -1;
     motion::TourMotion arc =
         motion::PlanTourMotion(checker_, limits_, fold_, {stops[k - 1], stops[k]}, unchecked);
     if (arc.predicted_s > tol * costs->Metric(u, v) + 0.01) {

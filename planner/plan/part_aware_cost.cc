@@ -73,10 +73,7 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
   v_joint.head(nb).setOnes();
   a_joint.head(nb).setOnes();
   auto path_time = [&](const std::vector<Eigen::VectorXd>& w) {
-    double t = 0;
-    for (size_t i = 1; i < w.size(); ++i)
-      t += motion::SegmentDuration(w[i - 1], w[i], v_joint, a_joint);
-    return t;
+    return motion::PathDuration(w, v_joint, a_joint);
   };
   motion::SweepResolution coarse = motion.path.resolution();
   coarse.sweep_step_m = std::max(coarse.sweep_step_m, options.sweep_step_m);
