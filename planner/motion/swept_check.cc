@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
+#include <utility>
 
 #include "planner/common/demand.h"
 
@@ -45,13 +47,31 @@ bool SweptSegmentIsFree(const CollisionChecker& checker, const Eigen::VectorXd& 
                         double margin_m, CollisionPair* pair, double* where) {
   const int steps = resolution.Steps(a, b);
   Eigen::VectorXd q(a.size());
-  for (int i = 0; i <= steps; ++i) {
-    const double s = static_cast<double>(i) / steps;
-    q = a + (b - a) * s;
-    if (!checker.IsFreeWithMargin(q, margin_m, pair)) {
-      if (where) *where = s;
-      return false;
+  auto free_at = [&](int i) {
+    q = a + (b - a) * (static_cast<double>(i) / steps);
+    return checker.IsFreeWithMargin(q, margin_m, pair);
+  };
+  if (where) {  // the first failure along the segment: in order
+    for (int i = 0; i <= steps; ++i) {
+      if (!free_at(i)) {
+        *where = static_cast<double>(i) / steps;
+        return false;
+      }
     }
+    return true;
+  }
+  // The ends, then the midpoints coarse to fine: a blocked segment (between two free ends, as
+  // most are) fails after a few checks instead of half of them on average. The same points.
+  if (!free_at(0) || !free_at(steps)) return false;
+  std::deque<std::pair<int, int>> open{{0, steps}};
+  while (!open.empty()) {
+    const auto [lo, hi] = open.front();
+    open.pop_front();
+    if (hi - lo < 2) continue;
+    const int mid = lo + (hi - lo) / 2;
+    if (!free_at(mid)) return false;
+    open.emplace_back(lo, mid);
+    open.emplace_back(mid, hi);
   }
   return true;
 }

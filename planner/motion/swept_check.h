@@ -42,8 +42,9 @@ struct SweepResolution {
 };
 
 /// True if every checked configuration of the straight segment a→b (both ends included) is free
-/// with `margin_m`. On failure `pair` (if not null) receives the colliding pair and `where` (if not
-/// null) the fraction of the segment at the first failure.
+/// with `margin_m`. On failure `pair` (if not null) receives a colliding pair and `where` (if not
+/// null) the fraction of the segment at the first failure. Without `where` the points are checked
+/// ends first, then coarse to fine (a blocked segment fails sooner), with it in order along a→b.
 bool SweptSegmentIsFree(const CollisionChecker& checker, const Eigen::VectorXd& a,
                         const Eigen::VectorXd& b, const SweepResolution& resolution,
                         double margin_m, CollisionPair* pair = nullptr, double* where = nullptr);

@@ -4,11 +4,15 @@
 /// corrected by what motion planning found out (step 9's feedback). An arc whose motion was planned
 /// and took markedly longer than the metric (a detour around the part) costs its planned duration;
 /// a vertex whose planned fold (or, reversed, unfold) move is longer than the metric's fold term
-/// raises every base-change arc at that vertex by the excess, since they all make that move.
+/// raises every base-change arc at that vertex by the excess, since they all make that move; a
+/// planned base move longer than the base term raises every arc between its two stops, and an arm
+/// move planned around something raises the blocked arm moves between the vertices near its ends.
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <functional>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "planner/plan/cspace_metric.h"
@@ -36,11 +40,32 @@ class ArcCosts {
   void SetPartAware(const PartAwareCost* part_aware) { part_aware_ = part_aware; }
   bool SameBase(int u, int v) const { return indexed_.SameBase(u, v); }
 
+  /// Optimistic costs: every arm move on one stop not planned yet costs the C-space metric (its
+  /// straight move, a lower bound) instead of the part-aware estimate (which goes around a blocked
+  /// straight line through the stop's roadmap, often longer than the way the planner finds). What
+  /// an exact proof needs: a tour optimal for these costs whose arcs are all planned is optimal.
+  void SetOptimistic(bool optimistic) { optimistic_ = optimistic; }
   /// Records the planned duration of arc (u, v) (s); it replaces the metric from then on.
   void SetPlanned(int u, int v, double duration_s);
   /// Raises every base-change arc at v by `excess_s` when that is more than its current excess;
   /// returns true if it did.
   bool RaiseFold(int v, double excess_s);
+  /// The base term (s, before k_config) between the stops of u and v in the cost before motion
+  /// feedback: the part-aware one when set (a floor path around what blocks the straight drive),
+  /// else the metric's rotate–drive–rotate time; 0 on one stop.
+  double BaseTerm(int u, int v) const;
+  /// Raises every base-change arc between the stops of u and v so that its base term is at least
+  /// `base_s` (a planned base move between them: every such arc drives it); returns true if it did.
+  bool RaiseBase(int u, int v, double base_s);
+  /// An arm move from u to v on one stop was planned around something and took `excess_s` more
+  /// than its estimate: the arm moves between the `near` vertices of u's stop nearest to u
+  /// (u among them) and those nearest to v likely go around the same thing. Each whose straight
+  /// line is blocked (`blocked(a, b)`, asked only for moves PartAwareCost did not check) costs at
+  /// least its estimate plus that excess from now on. Returns how many arcs it raised.
+  int RaiseAround(int u, int v, double excess_s, int near,
+                  const std::function<bool(int, int)>& blocked);
+  /// Vertex v's configuration.
+  const Eigen::VectorXd& q(int v) const { return indexed_.q(v); }
   /// Arcs whose cost is a planned duration.
   int planned_arcs() const { return static_cast<int>(planned_.size()); }
 
@@ -48,11 +73,19 @@ class ArcCosts {
   int64_t Key(int u, int v) const;
 
  private:
+  /// A key for the unordered pair of u's and v's base stops.
+  int64_t StopKey(int u, int v) const;
+
   IndexedCspaceMetric indexed_;
   const PartAwareCost* part_aware_ = nullptr;
   int64_t num_vertices_;
   std::unordered_map<int64_t, double> planned_;
   std::vector<double> fold_excess_;  ///< empty until a fold is raised
+  /// Base-term excess (s) by stop pair (min · stops + max).
+  std::unordered_map<int64_t, double> base_excess_;
+  bool optimistic_ = false;
+  /// Arm-move excess (s) by arc key, from RaiseAround.
+  std::unordered_map<int64_t, double> arm_excess_;
 };
 
 }  // namespace manitour::plan

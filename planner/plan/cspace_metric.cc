@@ -159,6 +159,21 @@ IndexedCspaceMetric::IndexedCspaceMetric(const CspaceMetric& metric,
   for (const Eigen::VectorXd& q : *q_) {
     MANITOUR_DEMAND_MSG(q.size() == metric.size(), "configuration size differs from the metric's");
     fold_s_.push_back(nb > 0 ? metric.Arm(q.tail(n), metric.options().fold) : 0.0);
+    int id = -1;
+    if (nb == 0) {
+      id = 0;
+    } else {
+      Eigen::VectorXd qs = q;
+      for (size_t s = 0; s < stop_base_.size() && id < 0; ++s) {
+        qs.head<3>() = stop_base_[s];
+        if (metric.SameBase(q, qs)) id = static_cast<int>(s);
+      }
+    }
+    if (id < 0 || stop_base_.empty()) {
+      id = static_cast<int>(stop_base_.size());
+      stop_base_.push_back(nb > 0 ? Eigen::Vector3d(q.head<3>()) : Eigen::Vector3d::Zero());
+    }
+    stop_of_.push_back(id);
   }
 }
 

@@ -156,11 +156,22 @@ class IndexedCspaceMetric {
   bool SameBase(int u, int v) const {
     return metric_->SameBase((*q_)[static_cast<size_t>(u)], (*q_)[static_cast<size_t>(v)]);
   }
+  /// The base stop of vertex v: vertices whose bases agree within the metric's tolerances (with
+  /// the first vertex of the stop) share one, numbered in the order of their first vertex; 0 for
+  /// every vertex of a fixed-base robot.
+  int stop(int v) const { return stop_of_[static_cast<size_t>(v)]; }
+  int num_stops() const { return static_cast<int>(stop_base_.size()); }
+  /// Vertex v's configuration.
+  const Eigen::VectorXd& q(int v) const { return (*q_)[static_cast<size_t>(v)]; }
+  /// The base pose (x, y, yaw) of stop s (its first vertex's); zero for a fixed-base robot.
+  const Eigen::Vector3d& stop_base(int s) const { return stop_base_[static_cast<size_t>(s)]; }
 
  private:
   const CspaceMetric* metric_;
   const std::vector<Eigen::VectorXd>* q_;
   std::vector<double> fold_s_;
+  std::vector<int> stop_of_;
+  std::vector<Eigen::Vector3d> stop_base_;
 };
 
 }  // namespace manitour::plan

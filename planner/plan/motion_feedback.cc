@@ -1,8 +1,11 @@
 #include "planner/plan/motion_feedback.h"
 
+#include <algorithm>
 #include <chrono>
 #include <limits>
 #include <utility>
+
+#include "planner/motion/swept_check.h"
 
 namespace manitour::plan {
 
@@ -11,6 +14,8 @@ using Clock = std::chrono::steady_clock;
 double Since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
+/// What an arc without a path costs on top of its straight duration (s): more than any tour.
+constexpr double kNoPathPenaltyS = 3600.0;
 }  // namespace
 
 double CycleCost(const gtsp::Tour& tour, const std::function<double(int, int)>& cost) {
@@ -32,22 +37,44 @@ MotionFeedback::MotionFeedback(
       stops_of_(std::move(stops_of)),
       options_(std::move(options)) {}
 
-int MotionFeedback::PlanNewArcs(const gtsp::Tour& tour, ArcCosts* costs) {
+int MotionFeedback::PlanNewArcs(const gtsp::Tour& tour, ArcCosts* costs, int* lowered) {
   const std::vector<motion::TourStop> stops = stops_of_(tour);
   const double tol = options_.tolerance;
   // Costs only: the dense check of each leg waits until the leg is in the tour kept
   // (TourMotionOf), which plans it again exactly as the tour motion would if it fails.
   motion::MotionOptions unchecked = motion_;
   unchecked.verify_margin_m = -1;
+  // The straight-move check of the part-aware cost (coarser than the tour motion's: an estimate).
+  motion::SweepResolution coarse = motion_.path.resolution();
+  coarse.sweep_step_m = std::max(coarse.sweep_step_m, 0.02);
+  coarse.check_step = std::max(coarse.check_step, 0.05);
+  const auto blocked = [&](int a, int b) {
+    return !motion::SweptSegmentIsFree(checker_, costs->q(a), costs->q(b), coarse,
+                                       motion_.path.margin_m);
+  };
   int raised = 0;
   for (size_t k = 1; k < stops.size(); ++k) {
     const int u = stops[k - 1].vertex, v = stops[k].vertex;
     if (u == v || !evaluated_.insert(costs->Key(u, v)).second) continue;
     motion::TourMotion arc =
         motion::PlanTourMotion(checker_, limits_, fold_, {stops[k - 1], stops[k]}, unchecked);
-    if (arc.predicted_s > tol * costs->Metric(u, v) + 0.01) {
+    const double estimate = costs->Metric(u, v);
+    if (!arc.failures.empty()) {
+      // No path found for one of its legs (kept as a straight move through the part): the GTSP
+      // must not take it while another way exists.
+      costs->SetPlanned(u, v, arc.predicted_s + kNoPathPenaltyS);
+      ++raised;
+    } else if (arc.predicted_s > tol * estimate + 0.01) {
       costs->SetPlanned(u, v, arc.predicted_s);
       ++raised;
+      if (arc.legs.size() == 1 && arc.legs.front().kind == LegKind::kArm)
+        raised += costs->RaiseAround(u, v, arc.predicted_s - estimate, options_.near, blocked);
+    } else if (arc.predicted_s < estimate / tol - 0.01) {
+      // A way around shorter than the part-aware estimate (its roadmap goes through the
+      // configurations checked, the planner anywhere): the arc costs what it takes. Not counted
+      // as raised: the tour just evaluated, which uses it, only gets cheaper.
+      costs->SetPlanned(u, v, arc.predicted_s);
+      ++*lowered;
     }
     if (limits_.num_base_dofs > 0 && arc.legs.size() == 3 &&
         arc.legs.front().kind == LegKind::kFold) {
@@ -59,6 +86,9 @@ int MotionFeedback::PlanNewArcs(const gtsp::Tour& tour, ArcCosts* costs) {
         if (excess > (tol - 1.0) * costs->FoldTerm(w) + 0.01 && costs->RaiseFold(w, excess))
           ++raised;
       }
+      // Its base leg is the drive between the two stops that every arc between them makes.
+      const double base_s = arc.legs[1].predicted_s;
+      if (base_s > tol * costs->BaseTerm(u, v) + 0.01 && costs->RaiseBase(u, v, base_s)) ++raised;
     }
     for (Leg& leg : arc.legs) leg.points = {};
     arcs_[{u, v}] = std::move(arc);
@@ -111,6 +141,7 @@ MotionFeedbackResult MotionFeedback::Run(gtsp::Tour tour, bool tour_optimal, Arc
   MotionFeedbackResult r;
   r.tour = tour;
   double best_cost = std::numeric_limits<double>::infinity();
+  bool optimistic = false;
   const auto cost = [costs](int u, int v) { return (*costs)(u, v); };
   for (int round = 0;; ++round) {
     if (on_round) on_round(round);
@@ -119,7 +150,8 @@ MotionFeedbackResult MotionFeedback::Run(gtsp::Tour tour, bool tour_optimal, Arc
       break;
     }
     auto t0 = Clock::now();
-    const int raised = PlanNewArcs(tour, costs);
+    int lowered = 0;
+    const int raised = PlanNewArcs(tour, costs, &lowered);
     r.last_new_arcs = raised;
     r.motions_s += Since(t0);
     // Every arc of `tour` is planned now: its cost with the planned durations is its time.
@@ -128,24 +160,34 @@ MotionFeedbackResult MotionFeedback::Run(gtsp::Tour tour, bool tour_optimal, Arc
       best_cost = tour_cost;
       r.tour = tour;
     }
-    if (round == 0 && raised == 0 && tour_optimal) {
-      r.proven = true;  // the metric's optimum has no detour
+    if (round >= options_.max_rounds || (raised == 0 && lowered == 0 && !solver->exact_allowed()))
       break;
-    }
-    if (round >= options_.max_rounds || (raised == 0 && !solver->exact_allowed())) break;
     t0 = Clock::now();
-    if (raised > 0) solver->Rebuild();
+    if (raised > 0 || lowered > 0) solver->Rebuild();
     const gtsp::Tour previous = r.tour;
-    gtsp::Tour next = solver->Solve(&previous, options_.resolve);
-    ++r.resolves;
-    if (gtsp::TourCost(solver->instance(), next) >= best_cost - 1e-9) {
+    // The metric's proved optimum with no detour: only the exact solver can say more.
+    const bool proved = round == 0 && raised == 0 && lowered == 0 && tour_optimal;
+    gtsp::Tour next;
+    if (!proved) {
+      next = solver->Solve(&previous, options_.resolve);
+      ++r.resolves;
+    }
+    if (proved || gtsp::TourCost(solver->instance(), next) >= best_cost - 1e-9) {
       // The heuristic finds nothing better than the best tour: the exact solver decides.
-      const auto exact = solver->exact_allowed() ? solver->SolveExact() : std::nullopt;
+      auto exact = solver->exact_allowed() ? solver->SolveExact() : std::nullopt;
+      if (exact && exact->cost >= best_cost - 1e-9 && !optimistic) {
+        // Proved for the part-aware estimates; the proof that counts is for lower bounds: the
+        // same with every unplanned arm move at its straight-line cost (evaluated lazily).
+        optimistic = true;
+        costs->SetOptimistic(true);
+        solver->Rebuild();
+        best_cost = CycleCost(r.tour, cost);
+        exact = solver->SolveExact();
+      }
       if (exact && exact->cost >= best_cost - 1e-9) r.proven = true;
       if (!exact || r.proven) {
-        // Converged: the kept tour's arcs are all planned and the solver, on the raised costs,
-        // finds nothing better (a tour it would return costs at least its estimate, which the
-        // planned durations only raise), so no further round can re-cost anything useful.
+        // Converged: the kept tour's arcs are all planned and the solver, on the corrected costs,
+        // finds nothing better, so no further round can re-cost anything useful.
         r.last_new_arcs = 0;
         r.solve_s += Since(t0);
         break;

@@ -3,7 +3,8 @@
 /// Motion feedback (DESIGN.md step 9; lazy arc evaluation): the motion of every arc of the tour is
 /// planned; an arc that takes markedly longer than its metric cost (a detour around the part, a
 /// blocked drive) costs its planned duration from then on, a planned fold or unfold longer than the
-/// metric's fold term raises every base-change arc of its vertex, and the GTSP is re-solved from
+/// metric's fold term raises every base-change arc of its vertex, a planned base move longer than
+/// the base term every arc between its two stops, and the GTSP is re-solved from
 /// the best tour. The tour kept is the one whose arcs, all planned, take the least time; on small
 /// instances the exact solver proves it optimal for the updated costs.
 
@@ -27,6 +28,9 @@ struct MotionFeedbackOptions {
   int max_rounds = 8;
   /// An arc is re-costed when its planned duration exceeds tolerance × metric + 10 ms.
   double tolerance = 1.01;
+  /// An arm move planned around something raises the blocked moves between the
+  /// `near` vertices nearest to each of its ends (ArcCosts::RaiseAround), ≥ 0 (0: only itself).
+  int near = 4;
   /// The re-solves' GTSP options (the planner passes a single LNS walk).
   gtsp::SolverOptions resolve;
 };
@@ -67,8 +71,9 @@ class MotionFeedback {
   motion::TourMotion TourMotionOf(const std::vector<motion::TourStop>& stops) const;
 
  private:
-  /// Plans every arc of `tour` not planned before; returns how many costs it raised.
-  int PlanNewArcs(const gtsp::Tour& tour, ArcCosts* costs);
+  /// Plans every arc of `tour` not planned before; returns how many costs it raised and adds to
+  /// `lowered` how many it lowered (an arc planned faster than its part-aware estimate).
+  int PlanNewArcs(const gtsp::Tour& tour, ArcCosts* costs, int* lowered);
 
   const CollisionChecker& checker_;
   const motion::RobotLimits& limits_;

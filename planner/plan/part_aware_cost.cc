@@ -10,6 +10,7 @@
 #include <limits>
 #include <map>
 #include <queue>
+#include <tuple>
 #include <utility>
 
 #include "planner/common/demand.h"
@@ -88,20 +89,11 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
 
   // Base stops: vertices whose bases agree within the metric's tolerances share one.
   if (nb == 3) {
+    for (int b = 0; b < indexed.num_stops(); ++b) bases_.push_back(indexed.stop_base(b));
     Eigen::Vector2d lo = Eigen::Vector2d::Constant(1e300), hi = -lo;
     for (size_t v = 0; v < n; ++v) {
       const Eigen::VectorXd& qv = q(static_cast<int>(v));
-      int id = -1;
-      for (size_t b = 0; b < bases_.size() && id < 0; ++b) {
-        Eigen::VectorXd qb = qv;
-        qb.head<3>() = bases_[b];
-        if (metric.SameBase(qv, qb)) id = static_cast<int>(b);
-      }
-      if (id < 0) {
-        id = static_cast<int>(bases_.size());
-        bases_.push_back(qv.head<3>());
-      }
-      base_of_.push_back(id);
+      base_of_.push_back(indexed.stop(static_cast<int>(v)));
       lo = lo.cwiseMin(qv.head<2>());
       hi = hi.cwiseMax(qv.head<2>());
     }
@@ -206,57 +198,82 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
   }
   stats_.folds_s = since(t0);
 
-  // Arm moves on one stop: each vertex's nearest vertices of other tasks, checked straight.
+  // Arm moves on one stop: each vertex's nearest vertices of other tasks, checked straight (in
+  // parallel: independent checks, the same on every run).
   t0 = Clock::now();
   if (options.arm_neighbours > 0) {
     const int stops = nb == 3 ? static_cast<int>(bases_.size()) : 1;
     roadmaps_.resize(static_cast<size_t>(stops));
+    std::vector<std::vector<int>> members(static_cast<size_t>(stops));
+    for (size_t v = 0; v < n; ++v)
+      members[static_cast<size_t>(base_of_[v])].push_back(static_cast<int>(v));
+    // The pairs to check, once each: (u, w, metric), u < w.
+    std::vector<std::tuple<int, int, double>> pairs;
     for (int b = 0; b < stops; ++b) {
-      auto rm = std::make_unique<Roadmap>();
-      for (size_t v = 0; v < n; ++v) {
-        if (base_of_[v] != b) continue;
-        rm->node_of[static_cast<int>(v)] = static_cast<int>(rm->vertices.size());
-        rm->vertices.push_back(static_cast<int>(v));
-      }
-      const int m = static_cast<int>(rm->vertices.size());
-      rm->adj.resize(static_cast<size_t>(m) + (nb == 3 ? 1 : 0));
-      bool any_blocked = false;
-      for (int i = 0; i < m; ++i) {
-        const int u = rm->vertices[static_cast<size_t>(i)];
+      const std::vector<int>& mine = members[static_cast<size_t>(b)];
+      for (const int u : mine) {
         std::vector<std::pair<double, int>> near;
-        for (int j = 0; j < m; ++j) {
-          const int w = rm->vertices[static_cast<size_t>(j)];
+        for (const int w : mine) {
           if (configurations[static_cast<size_t>(w)].task ==
               configurations[static_cast<size_t>(u)].task)
             continue;
-          near.emplace_back(indexed(u, w), j);
+          near.emplace_back(indexed(u, w), w);
         }
         const size_t k = std::min(near.size(), static_cast<size_t>(options.arm_neighbours));
         std::partial_sort(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(k), near.end());
         for (size_t t = 0; t < k; ++t) {
-          const int j = near[t].second;
-          const int w = rm->vertices[static_cast<size_t>(j)];
+          const int w = near[t].second;
           const int64_t key =
               static_cast<int64_t>(std::min(u, w)) * static_cast<int64_t>(n) + std::max(u, w);
-          if (arm_blocked_.count(key)) continue;
-          const bool blocked = !free_move(q(u), q(w));
-          arm_blocked_[key] = blocked;
-          ++stats_.checked_arm_moves;
-          if (blocked) {
-            ++stats_.blocked_arm_moves;
-            any_blocked = true;
-            continue;
-          }
-          rm->adj[static_cast<size_t>(i)].push_back({j, near[t].first});
-          rm->adj[static_cast<size_t>(j)].push_back({i, near[t].first});
-        }
-        if (nb == 3) {  // the fold pose joins every configuration of the stop
-          rm->adj[static_cast<size_t>(i)].push_back({m, fold_s_[static_cast<size_t>(u)]});
-          rm->adj[static_cast<size_t>(m)].push_back({i, fold_s_[static_cast<size_t>(u)]});
+          if (arm_blocked_.emplace(key, false).second)
+            pairs.emplace_back(std::min(u, w), std::max(u, w), near[t].first);
         }
       }
-      if (!any_blocked) rm.reset();  // nothing to go around on this stop
+    }
+    std::vector<char> blocked(pairs.size(), 0);
+    tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
+    arena.execute([&] {
+      tbb::parallel_for(tbb::blocked_range<size_t>(0, pairs.size()),
+                        [&](const tbb::blocked_range<size_t>& r) {
+                          for (size_t i = r.begin(); i != r.end(); ++i) {
+                            const auto& [u, w, t] = pairs[i];
+                            blocked[i] = !free_move(q(u), q(w));
+                          }
+                        });
+    });
+    std::vector<bool> any_blocked(static_cast<size_t>(stops), false);
+    for (size_t i = 0; i < pairs.size(); ++i) {
+      const auto& [u, w, t] = pairs[i];
+      ++stats_.checked_arm_moves;
+      if (!blocked[i]) continue;
+      arm_blocked_[static_cast<int64_t>(u) * static_cast<int64_t>(n) + w] = true;
+      ++stats_.blocked_arm_moves;
+      any_blocked[static_cast<size_t>(base_of_[static_cast<size_t>(u)])] = true;
+    }
+    // Each stop with a blocked move gets its roadmap: the free checked moves and the fold moves.
+    for (int b = 0; b < stops; ++b) {
+      if (!any_blocked[static_cast<size_t>(b)]) continue;  // nothing to go around on this stop
+      auto rm = std::make_unique<Roadmap>();
+      rm->vertices = members[static_cast<size_t>(b)];
+      const int m = static_cast<int>(rm->vertices.size());
+      for (int i = 0; i < m; ++i) rm->node_of[rm->vertices[static_cast<size_t>(i)]] = i;
+      rm->adj.resize(static_cast<size_t>(m) + (nb == 3 ? 1 : 0));
+      if (nb == 3) {  // the fold pose joins every configuration of the stop
+        for (int i = 0; i < m; ++i) {
+          const double f = fold_s_[static_cast<size_t>(rm->vertices[static_cast<size_t>(i)])];
+          rm->adj[static_cast<size_t>(i)].push_back({m, f});
+          rm->adj[static_cast<size_t>(m)].push_back({i, f});
+        }
+      }
       roadmaps_[static_cast<size_t>(b)] = std::move(rm);
+    }
+    for (size_t i = 0; i < pairs.size(); ++i) {
+      const auto& [u, w, t] = pairs[i];
+      Roadmap* rm = roadmaps_[static_cast<size_t>(base_of_[static_cast<size_t>(u)])].get();
+      if (blocked[i] || !rm) continue;
+      const int iu = rm->node_of.at(u), iw = rm->node_of.at(w);
+      rm->adj[static_cast<size_t>(iu)].push_back({iw, t});
+      rm->adj[static_cast<size_t>(iw)].push_back({iu, t});
     }
   }
   stats_.arm_moves_s = since(t0);
@@ -299,16 +316,19 @@ double PartAwareCost::operator()(int u, int v) const {
   const double metric = (*indexed_)(u, v);
   if (u == v) return metric;
   if (indexed_->SameBase(u, v)) {
-    if (arm_blocked_.empty()) return metric;
-    const int64_t n = static_cast<int64_t>(fold_s_.size());
-    const auto it = arm_blocked_.find(static_cast<int64_t>(std::min(u, v)) * n + std::max(u, v));
-    if (it == arm_blocked_.end() || !it->second) return metric;
+    if (arm_blocked_.empty() || StraightArmMove(u, v) != 1) return metric;
     return std::max(metric, ArmDetour(u, v));
   }
   // The metric's own value where nothing is blocked (exact as before), else the detour.
   const double detour = fold_s_[static_cast<size_t>(u)] + k_config_ * BaseTime(u, v) +
                         fold_s_[static_cast<size_t>(v)];
   return detour > metric + 1e-9 ? detour : metric;
+}
+
+int PartAwareCost::StraightArmMove(int u, int v) const {
+  const int64_t n = static_cast<int64_t>(fold_s_.size());
+  const auto it = arm_blocked_.find(static_cast<int64_t>(std::min(u, v)) * n + std::max(u, v));
+  return it == arm_blocked_.end() ? -1 : (it->second ? 1 : 0);
 }
 
 const std::vector<Eigen::VectorXd>* PartAwareCost::FoldPath(int vertex) const {

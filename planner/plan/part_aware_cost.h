@@ -41,8 +41,8 @@ struct PartAwareCostOptions {
   /// it).
   int threads = 0;
   /// Straight arm moves checked per vertex, to its nearest vertices of other tasks on the same
-  /// base stop (by the metric), ≥ 0; 0: the metric's arm term everywhere. Default 8.
-  int arm_neighbours = 8;
+  /// base stop (by the metric), ≥ 0; 0: the metric's arm term everywhere. Default 24.
+  int arm_neighbours = 24;
   /// Largest motion (m) of a robot point between two checks of the cost's straight-move checks,
   /// > 0 (coarser than the tour motion's: these only estimate). Default 0.02.
   double sweep_step_m = 0.02;
@@ -84,6 +84,9 @@ class PartAwareCost : public motion::FoldPathSource {
   /// The base term (s, before k_config) between the stops of u and v (0 on one base).
   double BaseTime(int u, int v) const;
   PartAwareCostStats stats() const;
+  /// The straight arm move between u and v (on one stop) as checked: 1 blocked, 0 free, -1 not
+  /// checked (not among either vertex's arm_neighbours).
+  int StraightArmMove(int u, int v) const;
   /// The fold path whose duration is fold_s(vertex) when its straight fold move is blocked (from
   /// the vertex's configuration to its folded one), null otherwise: the tour motion folds along it
   /// (MotionOptions::fold_paths), so that the motions are the moves the costs assumed.
