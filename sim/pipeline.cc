@@ -52,6 +52,7 @@ nlohmann::json ReplayAndReport(const SceneSetup& setup, const plan::Plan& plan,
     in.plan = plan;
     in.replay = ReplayFactsOf(replay.result);
     for (const auto& r : compare) in.compare.push_back(report::MethodRowFromJson(r));
+    in.metric_validation = out.metric_validation;
     in.geometry = replay.geometry;
     in.animation = replay.poses;
     in.three_js = report::ThreeJsText();

@@ -6,10 +6,12 @@
 /// `plan --compare` and `demo` are these calls plus flags.
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "planner/plan/plan.h"
 #include "planner/plan/planner.h"
+#include "planner/report/report_inputs.h"
 #include "sim/scene_setup.h"
 
 namespace manitour::sim {
@@ -26,6 +28,9 @@ struct ReplayOutputs {
   /// Checked during the replay (and the baselines' plans of CompareMethods); when it fires, the
   /// call throws Interrupted, leaving the outputs not yet written unwritten. Default: never.
   StopCondition stop;
+  /// The metric validation of the plan's scene, shown in the report (report::FindMetricValidation);
+  /// nullopt: none.
+  std::optional<report::MetricValidationFacts> metric_validation;
 };
 
 /// Replays `plan` on `setup`, writes the outputs asked for and returns replay.json's object.

@@ -202,6 +202,7 @@ report::ReplayFacts ReplayFactsOf(const ReplayResult& r) {
   f.predicted_time_s = r.predicted_time_s;
   f.measured_time_s = r.measured_time_s;
   f.simulated_s = r.simulated_s;
+  f.mujoco_warnings = r.mujoco_warnings;
   for (size_t i = 0; i < r.legs.size(); ++i) {
     const LegReplay& l = r.legs[i];
     report::LegFacts lf;

@@ -80,6 +80,7 @@ int RunDemo(int argc, char** argv) {
   run.report_dir = out;
   run.fast = fast;
   run.stop = control.stop;
+  run.metric_validation = MetricValidationForReport(scene_file, {out});
   nlohmann::json r;
   bool baselines_clean = true;
   if (no_compare) {

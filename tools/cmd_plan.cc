@@ -68,6 +68,7 @@ int RunCompare(const sim::SceneSetup& setup, const plan::PlannerOptions& options
   main.stop = control.stop;
   main.replay_json = out_dir + "/clustered/replay.json";
   main.report_dir = out_dir;
+  main.metric_validation = MetricValidationForReport(p.scene_file, {out_dir});
   const sim::Comparison c =
       sim::CompareMethods(setup, options, p, main, out_dir, out_dir + "/compare.json");
   if (json) {

@@ -43,7 +43,9 @@ int RunReplay(int argc, char** argv) {
   app.add_option("PLAN", plan_file, "plan.json written by `manitour plan`")->required();
   app.add_option("--video", run.video, "write an MP4 (H.264) here");
   app.add_option("--frames", run.frames_dir, "write a PNG key frame per task into this folder");
-  app.add_option("--report", run.report_dir, "write report.html and replay.json into this folder");
+  app.add_option("--report", run.report_dir,
+                 "write report.html and replay.json into this folder (with the metric validation "
+                 "of a metric_validation.json found there or beside the plan)");
   app.add_option("--out", run.replay_json,
                  "write replay.json into this folder (created when missing), or to this file when "
                  "the name ends in .json (default: beside the plan)");
@@ -62,6 +64,10 @@ int RunReplay(int argc, char** argv) {
   const plan::Plan plan = plan::ReadPlan(plan_file);
   const sim::SceneSetup setup = sim::LoadSceneSetup(plan.scene_file);
   run.replay_json = ReplayJsonPath(plan_file, run.replay_json);
+  if (!run.report_dir.empty()) {
+    run.metric_validation = MetricValidationForReport(
+        plan.scene_file, {run.report_dir, fs::path(plan_file).parent_path().string()});
+  }
   const nlohmann::json r = sim::ReplayAndReport(setup, plan, run);
   const bool ok = r["collisions"].get<int>() == 0 && r["tasks_reached"] == r["tasks"];
   if (json) {

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "planner/common/atomic_file.h"
 #include "planner/common/progress.h"
 #include "planner/common/stop_condition.h"
 #include "sim/metric_validation.h"
@@ -16,7 +17,9 @@ int RunValidateMetric(int argc, char** argv) {
   CLI::App app(
       "Samples pairs of the scene's configurations (same base and base change), plans and "
       "replays each motion in MuJoCo, compares the C-space metric with the measured time and "
-      "fits k_config and k_base; writes a scatter plot (SVG) and a calibration file.",
+      "fits k_config and k_base; writes a scatter plot (SVG), the pairs (metric_validation.json, "
+      "shown by the report of a plan of the scene written into the same folder) and a "
+      "calibration file.",
       argv[0]);
   std::string scene_file, out_dir;
   sim::MetricValidationOptions vo;
@@ -56,7 +59,12 @@ int RunValidateMetric(int argc, char** argv) {
   }();
   RequireNotInterrupted(p);
   const sim::MetricValidation v = sim::ValidateMetric(setup, p, options, vo);
-  const nlohmann::json j = sim::MetricValidationJson(v, vo);
+  nlohmann::json j = sim::MetricValidationJson(v, vo);
+  // Beside the SVG, for the report of a plan of this scene written into the same folder.
+  j["scene"] = scene_file;
+  const std::string json_path = out_dir + "/metric_validation.json";
+  j["json"] = json_path;
+  WriteFileAtomic(json_path, j.dump(1) + "\n");
   if (json) {
     std::cout << j.dump() << "\n";
   } else {
@@ -76,7 +84,8 @@ int RunValidateMetric(int argc, char** argv) {
     }
     std::printf("  calibration: arm %s, %s profile\n", plan::ToString(v.best.variant.arm),
                 plan::ToString(v.best.variant.profile));
-    std::printf("  wrote %s and %s\n", vo.plot_path.c_str(), vo.calibration_path.c_str());
+    std::printf("  wrote %s, %s and %s\n", vo.plot_path.c_str(), json_path.c_str(),
+                vo.calibration_path.c_str());
   }
   return 0;
 }

@@ -70,3 +70,15 @@ void PrintCompareTable(const nlohmann::json& rows) {
 }
 
 }  // namespace manitour::tools
+
+namespace manitour::tools {
+
+std::optional<report::MetricValidationFacts> MetricValidationForReport(
+    const std::string& scene_file, const std::vector<std::string>& dirs) {
+  std::string note;
+  auto v = report::FindMetricValidation(scene_file, dirs, &note);
+  if (!note.empty()) std::fprintf(stderr, "manitour: note: %s\n", note.c_str());
+  return v;
+}
+
+}  // namespace manitour::tools

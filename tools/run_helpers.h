@@ -4,11 +4,13 @@
 #include <condition_variable>
 #include <mutex>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "planner/plan/plan.h"
+#include "planner/report/report_inputs.h"
 
 namespace manitour::tools {
 
@@ -43,6 +45,12 @@ class InterruptWatchdog {
   bool done_ = false;
   std::thread thread_;
 };
+
+/// The metric validation a report written into one of `dirs` shows (report::FindMetricValidation:
+/// the first metric_validation.json there, written by validate-metric); a note on stderr when it
+/// is of another scene. @throws InputError when the file is broken.
+std::optional<report::MetricValidationFacts> MetricValidationForReport(
+    const std::string& scene_file, const std::vector<std::string>& dirs);
 
 /// The comparison table (sim::CompareMethods's rows) on stdout.
 void PrintCompareTable(const nlohmann::json& rows);

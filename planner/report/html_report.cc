@@ -65,7 +65,15 @@ const char* kStyle =
     "figure{display:inline-block;margin:4px;position:relative}figure img{width:320px;display:block}"
     "figure .mark{position:absolute;width:34px;height:34px;margin:-17px 0 0 -17px;border:3px solid "
     "#ff9f1c;border-radius:50%;box-shadow:0 0 0 2px #0008}figcaption{font-size:12px}"
-    "details{margin:1em 0}summary{cursor:pointer;font-weight:600}";
+    "details{margin:1em 0}summary{cursor:pointer;font-weight:600}"
+    ".warning{background:#fde8e8;border:2px solid #b00;border-radius:6px;padding:8px 12px;"
+    "color:#800;font-weight:600}";
+
+int WarningTotal(const ReplayFacts& r) {
+  int n = 0;
+  for (const auto& [kind, count] : r.mujoco_warnings) n += std::max(count, 0);
+  return n;
+}
 
 // The facts at the top of the page.
 std::string Summary(const ReportInputs& in) {
@@ -95,6 +103,9 @@ std::string Summary(const ReportInputs& in) {
              Percent(r.measured_time_s, r.predicted_time_s) + ")");
     card(std::to_string(r.collisions), "collisions in the simulation",
          r.collisions == 0 ? "ok" : "bad");
+    const int warnings = WarningTotal(r);
+    card(std::to_string(warnings), "MuJoCo warnings (simulation instabilities)",
+         warnings == 0 ? "ok" : "bad");
     card(Fixed(1000 * r.max_pose_error_m, 2) + " mm",
          "largest tool position error (" + Fixed(r.max_pose_error_rad * 180 / M_PI, 2) +
              "° of angle)");
@@ -103,7 +114,20 @@ std::string Summary(const ReportInputs& in) {
   }
   const auto total = p.stats.time_s.find("total");
   if (total != p.stats.time_s.end()) card(Fixed(total->second, 1) + " s", "planning time");
-  h << "</div>\n<p>Scene <code>" << XmlEscape(p.scene_file) << "</code>, method <b>"
+  h << "</div>\n";
+  if (in.replay && WarningTotal(*in.replay) > 0) {
+    h << "<p class=\"warning\" id=\"mujoco-warnings\">Warning: MuJoCo reported "
+      << WarningTotal(*in.replay)
+      << " problems during the replay, so its measured times and tool errors may be wrong: ";
+    const char* sep = "";
+    for (const auto& [kind, n] : in.replay->mujoco_warnings) {
+      if (n <= 0) continue;
+      h << sep << XmlEscape(MujocoWarningLabel(kind)) << " (" << n << " ×)";
+      sep = "; ";
+    }
+    h << ".</p>\n";
+  }
+  h << "<p>Scene <code>" << XmlEscape(p.scene_file) << "</code>, method <b>"
     << plan::ToString(p.method) << "</b>, seed " << p.seed << ", " << p.tasks.size()
     << " tasks.</p>\n";
   return h.str();
@@ -253,6 +277,42 @@ std::string CompareSection(const ReportInputs& in) {
   return h.str();
 }
 
+std::string MetricValidationSection(const ReportInputs& in) {
+  if (!in.metric_validation) return "";
+  const MetricValidationFacts& v = *in.metric_validation;
+  ScatterSeries same{"same base (arm moves)", "#1f77b4", {}, {}},
+      change{"base change (fold, drive, unfold)", "#d62728", {}, {}};
+  for (const auto& p : v.pairs) {
+    (p.base_change ? change : same).x.push_back(p.predicted_s);
+    (p.base_change ? change : same).y.push_back(p.measured_s);
+  }
+  ScatterOptions o;
+  o.title = "The planner's predicted time against the measured time, per pair of configurations";
+  o.x_label = "predicted by the planner's costs (s)";
+  o.y_label = "measured in MuJoCo (s)";
+  o.clip_id = "plot-metric";
+  // validate-metric gives 0 for a kind with fewer than 3 pairs: no figure then.
+  auto rho = [](double value, size_t n) { return n < 3 ? std::string("–") : Fixed(value, 3); };
+  std::ostringstream h;
+  h << "<h2>Metric validation</h2>\n<div id=\"metric-validation\">" << ScatterSvg({same, change}, o)
+    << "<p>" << v.pairs.size() << " pairs of the scene's robot configurations (" << same.x.size()
+    << " on the same base, " << change.x.size() << " with a base change; "
+    << XmlEscape(v.sampling == "neighbours"
+                     ? "drawn among near clusters, the moves a tour is made of"
+                     : "drawn at random")
+    << (v.skipped > 0
+            ? "; " + std::to_string(v.skipped) + " skipped without a collision-free motion"
+            : std::string())
+    << "), each planned and replayed in MuJoCo. Dashed: predicted = measured. Spearman rank "
+       "correlation of predicted against measured: <b>"
+    << rho(v.spearman_same_base, same.x.size()) << "</b> within the same-base pairs, <b>"
+    << rho(v.spearman_base_change, change.x.size()) << "</b> within the base-change pairs, "
+    << Fixed(v.spearman, 3) << " over all (" << Fixed(v.fitted_spearman, 3)
+    << " with fitted constants). From <code>manitour validate-metric " << XmlEscape(v.scene)
+    << "</code>.</p></div>\n";
+  return h.str();
+}
+
 std::string KeyFramesSection(const ReportInputs& in) {
   if (in.key_frames.empty() && in.video.empty()) return "";
   std::ostringstream h;
@@ -320,9 +380,24 @@ std::string DetailsSection(const ReportInputs& in, const std::vector<LegFacts>& 
     o.title = "Predicted against measured time per leg";
     o.x_label = "predicted (s)";
     o.y_label = "measured in MuJoCo (s)";
+    o.clip_id = "plot-legs";
     h << "<details open><summary>Legs: predicted against measured</summary>"
       << ScatterSvg({arm, fold, base}, o) << "<p>Simulated " << Fixed(r.simulated_s, 1)
       << " s in all.</p></details>\n";
+    h << "<details" << (WarningTotal(r) > 0 ? " open" : "")
+      << " id=\"mujoco-warning-counts\"><summary" << (WarningTotal(r) > 0 ? " class=\"bad\"" : "")
+      << ">MuJoCo warnings</summary>";
+    if (WarningTotal(r) == 0) {
+      h << "<p class=\"ok\">None: the simulation stayed stable.</p>";
+    } else {
+      h << "<table><tr><th>problem</th><th>count</th></tr>";
+      for (const auto& [kind, n] : r.mujoco_warnings) {
+        h << "<tr><td>" << XmlEscape(MujocoWarningLabel(kind)) << "</td><td class=\"num bad\">" << n
+          << "</td></tr>";
+      }
+      h << "</table>";
+    }
+    h << "</details>\n";
     if (!r.contacts.empty()) {
       h << "<details open><summary class=\"bad\">Contacts</summary><table><tr><th>leg</th><th>time "
            "(s)"
@@ -347,8 +422,8 @@ std::string RenderReportHtml(const ReportInputs& in) {
     << XmlEscape(in.title) << "</title>\n<style>" << kStyle << ViewerCss()
     << "</style></head><body>\n<h1>" << XmlEscape(in.title) << "</h1>\n"
     << Summary(in) << ViewerHtml(in, legs) << TopViewSection(in) << TimelineSection(in, legs)
-    << UnreachedSection(in, legs) << CompareSection(in) << KeyFramesSection(in)
-    << DetailsSection(in, legs) << "</body></html>\n";
+    << UnreachedSection(in, legs) << CompareSection(in) << MetricValidationSection(in)
+    << KeyFramesSection(in) << DetailsSection(in, legs) << "</body></html>\n";
   return h.str();
 }
 

@@ -1,5 +1,10 @@
 #include "planner/report/report_inputs.h"
 
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+#include "planner/common/atomic_file.h"
 #include "planner/common/error.h"
 
 namespace manitour::report {
@@ -85,7 +90,35 @@ ReplayFacts ReplayFactsFromJson(const json& j, const std::string& source) {
     }
     r.contacts.push_back(f);
   }
+  const auto warnings = j.find("mujoco_warnings");
+  if (warnings == j.end()) throw InputError(w + ".mujoco_warnings: missing");
+  if (!warnings->is_object()) {
+    throw InputError(w + ".mujoco_warnings: expected an object of counts by kind, found " +
+                     warnings->dump());
+  }
+  for (const auto& [kind, count] : warnings->items()) {
+    if (!count.is_number_integer() || count.get<int64_t>() < 0 ||
+        count.get<int64_t>() > std::numeric_limits<int>::max()) {
+      throw InputError(w + ".mujoco_warnings." + kind + ": expected a count, found " +
+                       count.dump());
+    }
+    r.mujoco_warnings[kind] = count.get<int>();
+  }
   return r;
+}
+
+std::string MujocoWarningLabel(const std::string& kind) {
+  static const std::map<std::string, std::string> kLabels = {
+      {"inertia", "a body's inertia is singular or too small"},
+      {"contact_full", "the contact buffer was full (contacts were dropped)"},
+      {"constraint_full", "the constraint buffer was full (constraints were dropped)"},
+      {"vgeom_full", "the visual geom buffer was full (drawing only)"},
+      {"bad_qpos", "unstable simulation: bad joint positions (NaN or huge)"},
+      {"bad_qvel", "unstable simulation: bad joint velocities (NaN or huge)"},
+      {"bad_qacc", "unstable simulation: bad accelerations (NaN or huge)"},
+      {"bad_ctrl", "bad actuator controls (NaN or huge)"}};
+  const auto it = kLabels.find(kind);
+  return it == kLabels.end() ? kind : it->second;
 }
 
 MethodRow MethodRowFromJson(const json& j, const std::string& source) {
@@ -102,6 +135,60 @@ MethodRow MethodRowFromJson(const json& j, const std::string& source) {
   r.measured_time_s = Field<double>(j, "measured_time_s", w);
   r.collisions = Field<int>(j, "collisions", w);
   return r;
+}
+
+MetricValidationFacts MetricValidationFromJson(const json& j, const std::string& source) {
+  MetricValidationFacts v;
+  const std::string& w = source;
+  v.scene = Field<std::string>(j, "scene", w);
+  v.sampling = Field<std::string>(j, "sampling", w);
+  v.skipped = Field<int>(j, "skipped", w);
+  v.spearman = Field<double>(j, "spearman", w);
+  v.spearman_same_base = Field<double>(j, "spearman_same_base", w);
+  v.spearman_base_change = Field<double>(j, "spearman_base_change", w);
+  if (!j.contains("fitted")) throw InputError(w + ".fitted: missing");
+  v.fitted_spearman = Field<double>(j["fitted"], "spearman", w + ".fitted");
+  const json& pairs = Array(j, "pair_detail", w);
+  for (size_t i = 0; i < pairs.size(); ++i) {
+    const std::string at = w + ": pair_detail[" + std::to_string(i) + "]";
+    MetricPairFacts p;
+    p.base_change = Field<bool>(pairs[i], "base_change", at);
+    p.predicted_s = Field<double>(pairs[i], "predicted_s", at);
+    p.measured_s = Field<double>(pairs[i], "measured_s", at);
+    if (!std::isfinite(p.predicted_s) || !std::isfinite(p.measured_s)) {
+      throw InputError(at + ": times must be finite");
+    }
+    v.pairs.push_back(p);
+  }
+  return v;
+}
+
+std::optional<MetricValidationFacts> FindMetricValidation(const std::string& scene_file,
+                                                          const std::vector<std::string>& dirs,
+                                                          std::string* note) {
+  namespace fs = std::filesystem;
+  for (const std::string& dir : dirs) {
+    const fs::path path = fs::path(dir.empty() ? "." : dir) / "metric_validation.json";
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec)) continue;
+    json j;
+    try {
+      j = json::parse(ReadFile(path));
+    } catch (const json::exception& e) {
+      throw InputError(path.string() + ": not JSON (" + e.what() + ")");
+    }
+    MetricValidationFacts v = MetricValidationFromJson(j, path.string());
+    const fs::path a = fs::weakly_canonical(v.scene, ec), b = fs::weakly_canonical(scene_file, ec);
+    if (a != b) {
+      if (note) {
+        *note = path.string() + " validates " + v.scene + ", not " + scene_file +
+                ": the report shows no metric validation";
+      }
+      return std::nullopt;
+    }
+    return v;
+  }
+  return std::nullopt;
 }
 
 std::vector<int> TaskStops(const plan::Plan& plan) {

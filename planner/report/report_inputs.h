@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -43,7 +44,15 @@ struct ReplayFacts {
   double predicted_time_s = 0, measured_time_s = 0, simulated_s = 0;
   std::vector<LegFacts> legs;
   std::vector<ContactFacts> contacts;
+  /// MuJoCo's warnings during the replay by kind ("bad_qacc", "contact_full" …, see
+  /// sim/mujoco_warnings.h), kinds that never occurred left out: any makes the measurements
+  /// suspect.
+  std::map<std::string, int> mujoco_warnings;
 };
+
+/// A plain label of a MuJoCo warning kind ("bad_qacc" → "unstable simulation: bad
+/// accelerations"); an unknown kind is returned as it is.
+std::string MujocoWarningLabel(const std::string& kind);
 
 /// @throws InputError naming `source` and the field when a field is missing or of the wrong type.
 ReplayFacts ReplayFactsFromJson(const nlohmann::json& replay,
@@ -62,6 +71,36 @@ struct MethodRow {
 
 /// @throws InputError naming `source` and the field when a field is missing or of the wrong type.
 MethodRow MethodRowFromJson(const nlohmann::json& row, const std::string& source = "compare.json");
+
+/// One pair of the metric validation: the planner's predicted time against the measured one.
+struct MetricPairFacts {
+  bool base_change = false;
+  double predicted_s = 0, measured_s = 0;
+};
+
+/// What `manitour validate-metric --json` found (metric_validation.json beside its SVG).
+struct MetricValidationFacts {
+  std::string scene;     ///< the scene file validated, as given to validate-metric
+  std::string sampling;  ///< "neighbours" or "uniform"
+  int skipped = 0;
+  /// Spearman of the predicted against the measured times: all pairs, same-base pairs, base-change
+  /// pairs (0 with fewer than 3 pairs of a kind).
+  double spearman = 0, spearman_same_base = 0, spearman_base_change = 0;
+  double fitted_spearman = 0;  ///< after calibration ("fitted.spearman")
+  std::vector<MetricPairFacts> pairs;
+};
+
+/// @throws InputError naming `source` and the field when a field is missing or of the wrong type.
+MetricValidationFacts MetricValidationFromJson(
+    const nlohmann::json& validation, const std::string& source = "metric_validation.json");
+
+/// The metric validation a report of `scene_file` shows: the first `dirs`/metric_validation.json
+/// that exists, when it names the same scene file (compared as canonical paths); nullopt when none
+/// exists, or when the first names another scene (then `*note`, when not null, says so).
+/// @throws InputError naming the file when it cannot be read, is not JSON or lacks a field.
+std::optional<MetricValidationFacts> FindMetricValidation(const std::string& scene_file,
+                                                          const std::vector<std::string>& dirs,
+                                                          std::string* note = nullptr);
 
 /// A triangle mesh in its own frame.
 struct Mesh {
@@ -115,8 +154,10 @@ struct ReportInputs {
   plan::Plan plan;
   std::optional<ReplayFacts> replay;  ///< nullopt when the plan was not replayed
   std::vector<MethodRow> compare;     ///< empty: no comparison; else this plan's row among them
-  SceneGeometry geometry;             ///< empty: the top view draws no part outline, no 3D view
-  PoseSamples animation;              ///< empty: the 3D view shows the robot at no time
+  /// The metric validation of the plan's scene; nullopt: none (no scatter).
+  std::optional<MetricValidationFacts> metric_validation;
+  SceneGeometry geometry;  ///< empty: the top view draws no part outline, no 3D view
+  PoseSamples animation;   ///< empty: the 3D view shows the robot at no time
   std::vector<KeyFrame> key_frames;
   std::string video;  ///< video file name relative to the report ("" if none)
   int max_embedded_frames = 24;

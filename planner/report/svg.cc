@@ -118,8 +118,9 @@ std::string ScatterSvg(const std::vector<ScatterSeries>& series, const ScatterOp
         << "\" x2=\"" << Num(X(hi_x)) << "\" y2=\"" << Num(Y(o.slope * hi_x + o.intercept))
         << "\" stroke=\"#d62728\"/>\n";
   }
-  svg << "<clipPath id=\"plot\"><rect x=\"" << left << "\" y=\"" << top << "\" width=\"" << pw
-      << "\" height=\"" << ph << "\"/></clipPath>\n<g clip-path=\"url(#plot)\">\n";
+  svg << "<clipPath id=\"" << XmlEscape(o.clip_id) << "\"><rect x=\"" << left << "\" y=\"" << top
+      << "\" width=\"" << pw << "\" height=\"" << ph << "\"/></clipPath>\n<g clip-path=\"url(#"
+      << XmlEscape(o.clip_id) << ")\">\n";
   for (const auto& s : series) {
     for (size_t i = 0; i < std::min(s.x.size(), s.y.size()); ++i) {
       svg << "<circle cx=\"" << Num(X(s.x[i])) << "\" cy=\"" << Num(Y(s.y[i]))

@@ -25,6 +25,8 @@ struct ScatterOptions {
   /// Optional fitted line y = slope·x + intercept (drawn when slope is finite and fit_line is set).
   bool fit_line = false;
   double slope = 1.0, intercept = 0.0;
+  /// The id of the plot's clip path: unique within a page that holds several plots.
+  std::string clip_id = "plot";
 };
 
 /// An SVG document with one or more point series, axes with ticks, and a legend.

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "planner/common/atomic_file.h"
+#include "planner/report/report_inputs.h"
 #include "tests/support/cli.h"
 
 namespace manitour {
@@ -132,8 +133,29 @@ TEST(PipelineTest, ValidateMetricReplaysPairsAndWritesPlotAndCalibration) {
     best_spearman = std::max(best_spearman, f["spearman"].get<double>());
   EXPECT_DOUBLE_EQ(v["fitted"]["spearman"].get<double>(), best_spearman);
   EXPECT_TRUE(fs::exists(v["plot"].get<std::string>()));
+  // The pairs beside the plot, for the report of a plan of the scene in that folder.
+  EXPECT_EQ(v["json"], (dir / "metric_validation.json").string());
+  const auto facts =
+      report::FindMetricValidation("scenes/airfoil-small/scene.yaml", {dir.string()});
+  ASSERT_TRUE(facts);
+  EXPECT_EQ(facts->pairs.size(), v["pairs"].get<size_t>());
+  EXPECT_DOUBLE_EQ(facts->spearman_base_change, v["spearman_base_change"].get<double>());
   EXPECT_NE(ReadFile(v["calibration"].get<std::string>()).find("metric: {k_config: "),
             std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST(PipelineTest, ReportWithABrokenMetricValidationIsAnErrorNamingItBeforeTheReplay) {
+  const fs::path dir = TempDir("broken_validation");
+  ASSERT_EQ(RunManitour("plan scenes/pylon/scene.yaml --out " + dir.string()).status, 0);
+  { std::ofstream(dir / "metric_validation.json") << R"({"sampling": "neighbours"})"; }
+  const auto r = RunManitour("replay " + (dir / "plan.json").string() + " --report " +
+                             (dir / "report").string() + " --out " + (dir / "r").string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_EQ(r.output,
+            "manitour: error: " + (dir / "metric_validation.json").string() + ".scene: missing\n");
+  EXPECT_FALSE(fs::exists(dir / "r" / "replay.json"));
+  EXPECT_FALSE(fs::exists(dir / "report" / "report.html"));
   fs::remove_all(dir);
 }
 

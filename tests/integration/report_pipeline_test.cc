@@ -36,6 +36,21 @@ TEST(ReportPipelineTest, PylonReportShowsEveryTaskAndTheMovingRobotInABrowser) {
   const auto p =
       testing::RunManitour("plan scenes/pylon/scene.yaml --json --out " + dir.string(), false);
   ASSERT_EQ(p.status, 0) << p.output;
+  // A metric validation of the scene beside the plan (as `validate-metric --out DIR` writes it;
+  // made up here, a real one replays pairs for minutes): the report shows its scatter.
+  json validation = {{"scene", "scenes/pylon/scene.yaml"},
+                     {"sampling", "neighbours"},
+                     {"skipped", 0},
+                     {"spearman", 0.9},
+                     {"spearman_same_base", 0.8},
+                     {"spearman_base_change", 0.7},
+                     {"fitted", {{"spearman", 0.95}}},
+                     {"pair_detail", json::array()}};
+  for (int i = 0; i < 7; ++i) {
+    validation["pair_detail"].push_back(
+        {{"base_change", i % 2 == 1}, {"predicted_s", 0.5 * i}, {"measured_s", 0.55 * i}});
+  }
+  WriteFileAtomic(dir / "metric_validation.json", validation.dump());
   const auto r = testing::RunManitour(
       "replay " + (dir / "plan.json").string() + " --json --report " + (dir / "report").string(),
       false);
@@ -45,6 +60,17 @@ TEST(ReportPipelineTest, PylonReportShowsEveryTaskAndTheMovingRobotInABrowser) {
   EXPECT_LT(fs::file_size(html), 5u << 20);
   const std::string text = ReadFile(html);
   EXPECT_NE(text.find("18 / 18"), std::string::npos);
+  const size_t scatter = text.find("<div id=\"metric-validation\">");
+  ASSERT_NE(scatter, std::string::npos);
+  const std::string section = text.substr(scatter, text.find("</div>", scatter) - scatter);
+  const std::regex point("<circle [^>]* r=\"3\"");
+  EXPECT_EQ(std::distance(std::sregex_iterator(section.begin(), section.end(), point),
+                          std::sregex_iterator()),
+            7);
+  EXPECT_NE(section.find("<b>0.800</b> within the same-base pairs"), std::string::npos);
+  // replay.json's MuJoCo warnings are in the report: none in the pylon's replay.
+  EXPECT_EQ(json::parse(ReadFile(dir / "replay.json")).at("mujoco_warnings"), json::object());
+  EXPECT_NE(text.find("None: the simulation stayed stable."), std::string::npos);
   const json data = ViewerData(text);
   ASSERT_FALSE(data.is_null());
   EXPECT_EQ(data.at("tasks").size(), 18u);

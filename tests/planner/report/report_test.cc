@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <map>
 #include <regex>
 
 #include "planner/common/error.h"
@@ -202,6 +205,7 @@ TEST(ReportTest, ReplayJsonWithAMissingFieldIsAnErrorNamingIt) {
             {"predicted_time_s", 1.0},
             {"measured_time_s", 1.1},
             {"simulated_s", 1.1},
+            {"mujoco_warnings", json::object()},
             {"contacts", json::array()},
             {"legs",
              {{{"kind", "arm"},
@@ -230,6 +234,83 @@ TEST(ReportTest, ReplayJsonWithAMissingFieldIsAnErrorNamingIt) {
   json wrong_type = j;
   wrong_type["tasks_reached"] = "all";
   EXPECT_THROW(ReplayFactsFromJson(wrong_type), InputError);
+}
+
+TEST(ReportTest, ReplayJsonMujocoWarningsAreTypedCounts) {
+  json j = {{"collisions", 0},
+            {"tasks", 0},
+            {"tasks_reached", 0},
+            {"max_pose_error_m", 0.0},
+            {"max_pose_error_rad", 0.0},
+            {"predicted_time_s", 0.0},
+            {"measured_time_s", 0.0},
+            {"simulated_s", 0.0},
+            {"contacts", json::array()},
+            {"legs", json::array()},
+            {"mujoco_warnings", {{"bad_qacc", 3}, {"contact_full", 1}}}};
+  const ReplayFacts r = ReplayFactsFromJson(j, "r.json");
+  EXPECT_EQ(r.mujoco_warnings, (std::map<std::string, int>{{"bad_qacc", 3}, {"contact_full", 1}}));
+  auto message = [](const json& bad) {
+    try {
+      ReplayFactsFromJson(bad, "r.json");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  json missing = j;
+  missing.erase("mujoco_warnings");
+  EXPECT_NE(message(missing).find("r.json.mujoco_warnings: missing"), std::string::npos)
+      << message(missing);
+  json not_object = j;
+  not_object["mujoco_warnings"] = json::array({1});
+  EXPECT_NE(message(not_object).find("r.json.mujoco_warnings: expected an object"),
+            std::string::npos)
+      << message(not_object);
+  for (const json& count : {json("3"), json(-1), json(1.5)}) {
+    json bad = j;
+    bad["mujoco_warnings"]["bad_qacc"] = count;
+    EXPECT_NE(message(bad).find("r.json.mujoco_warnings.bad_qacc: expected a count"),
+              std::string::npos)
+        << message(bad);
+  }
+}
+
+TEST(ReportTest, MujocoWarningsAreShownAndAWarningWhenAny) {
+  ReportInputs in;
+  in.plan = TinyPlan();
+  in.replay = TinyReplay();
+  const std::string quiet = RenderReportHtml(in);
+  const size_t cards = quiet.find("id=\"summary\""), end = quiet.find("<h2>");
+  const std::string quiet_cards = quiet.substr(cards, end - cards);
+  EXPECT_NE(quiet_cards.find("<div class=\"card ok\"><div class=\"v\">0</div><div "
+                             "class=\"l\">MuJoCo warnings"),
+            std::string::npos)
+      << quiet_cards;
+  EXPECT_EQ(quiet.find("id=\"mujoco-warnings\""), std::string::npos);
+  EXPECT_NE(quiet.find("None: the simulation stayed stable."), std::string::npos);
+  EXPECT_EQ(quiet.find("bad_qacc"), std::string::npos);
+
+  in.replay->mujoco_warnings = {{"bad_qacc", 2}, {"contact_full", 5}};
+  const std::string html = RenderReportHtml(in);
+  const size_t summary = html.find("id=\"summary\""), first = html.find("<h2>");
+  const std::string top = html.substr(summary, first - summary);
+  EXPECT_NE(top.find("<div class=\"card bad\"><div class=\"v\">7</div><div class=\"l\">MuJoCo "
+                     "warnings"),
+            std::string::npos)
+      << top;
+  // The visible warning is above the first section and names each kind in plain words.
+  const size_t warning = top.find("<p class=\"warning\" id=\"mujoco-warnings\">");
+  ASSERT_NE(warning, std::string::npos) << top;
+  EXPECT_NE(top.find("unstable simulation: bad accelerations (NaN or huge) (2 ×)", warning),
+            std::string::npos)
+      << top;
+  EXPECT_NE(top.find("the contact buffer was full (contacts were dropped) (5 ×)", warning),
+            std::string::npos)
+      << top;
+  EXPECT_EQ(html.find("bad_qacc"), std::string::npos);  // no raw key names
+  EXPECT_EQ(Count(html, "<td class=\"num bad\">2</td>"), 1u);
+  EXPECT_EQ(MujocoWarningLabel("new_kind"), "new_kind");
 }
 
 TEST(ReportTest, CompareRowWithAMissingFieldIsAnError) {
@@ -267,6 +348,108 @@ TEST(ReportTest, ViewerHoldsEveryTaskAndTheSampledPoses) {
   in.three_js = "";
   const std::string html = RenderReportHtml(in);
   EXPECT_NE(html.find("id=\"viewer-message\""), std::string::npos);
+}
+
+json MetricValidationJson(const std::string& scene) {
+  json pairs = json::array();
+  for (int i = 0; i < 5; ++i) {
+    pairs.push_back({{"base_change", i >= 3}, {"predicted_s", 1.0 + i}, {"measured_s", 1.1 + i}});
+  }
+  return {{"scene", scene},
+          {"sampling", "neighbours"},
+          {"skipped", 1},
+          {"spearman", 0.9},
+          {"spearman_same_base", 0.875},
+          {"spearman_base_change", 0.0},
+          {"fitted", {{"spearman", 0.95}}},
+          {"pair_detail", pairs}};
+}
+
+TEST(ReportTest, MetricValidationIsAScatterByKindWithSpearmanPerKind) {
+  ReportInputs in;
+  in.plan = TinyPlan();
+  EXPECT_EQ(RenderReportHtml(in).find("Metric validation"), std::string::npos);
+  in.metric_validation = MetricValidationFromJson(MetricValidationJson("s.yaml"));
+  const std::string html = RenderReportHtml(in);
+  const size_t a = html.find("<div id=\"metric-validation\">");
+  ASSERT_NE(a, std::string::npos);
+  const std::string section = html.substr(a, html.find("</div>", a) - a);
+  // Three same-base points in one colour, two base-change points in another, and y = x.
+  EXPECT_EQ(Count(section, "r=\"3\" fill=\"#1f77b4\""), 3u);
+  EXPECT_EQ(Count(section, "r=\"3\" fill=\"#d62728\""), 2u);
+  EXPECT_EQ(Count(section, "stroke-dasharray=\"4 3\""), 1u);
+  EXPECT_NE(section.find("<b>0.875</b> within the same-base pairs"), std::string::npos) << section;
+  // Two base-change pairs are too few for a rank correlation: no figure rather than 0.
+  EXPECT_NE(section.find("<b>–</b> within the base-change pairs"), std::string::npos) << section;
+  EXPECT_NE(section.find("1 skipped"), std::string::npos);
+  // Its clip path does not share an id with the legs' scatter.
+  EXPECT_NE(section.find("clipPath id=\"plot-metric\""), std::string::npos);
+}
+
+TEST(ReportTest, MetricValidationJsonWithAMissingFieldIsAnErrorNamingIt) {
+  EXPECT_EQ(MetricValidationFromJson(MetricValidationJson("s.yaml")).pairs.size(), 5u);
+  for (const char* key : {"scene", "spearman_same_base", "pair_detail", "fitted"}) {
+    json j = MetricValidationJson("s.yaml");
+    j.erase(key);
+    try {
+      MetricValidationFromJson(j, "mv.json");
+      ADD_FAILURE() << key << ": no error";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(std::string("mv.json.") + key + ": missing"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+  json bad = MetricValidationJson("s.yaml");
+  bad["pair_detail"][2].erase("measured_s");
+  try {
+    MetricValidationFromJson(bad, "mv.json");
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("mv.json: pair_detail[2].measured_s: missing"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(ReportTest, FindMetricValidationTakesTheFirstFileAndOnlyOfTheSameScene) {
+  namespace fs = std::filesystem;
+  const fs::path root = fs::temp_directory_path() / "manitour_report_test_mv";
+  fs::remove_all(root);
+  fs::create_directories(root / "a");
+  fs::create_directories(root / "b");
+  const std::string scene = (root / "scene.yaml").string();
+  auto write = [](const fs::path& p, const std::string& text) { std::ofstream(p) << text; };
+  std::string note;
+  EXPECT_FALSE(FindMetricValidation(scene, {(root / "a").string()}, &note));
+  EXPECT_EQ(note, "");
+  json other = MetricValidationJson(scene);
+  other["pair_detail"].erase(0);
+  write(root / "b" / "metric_validation.json", other.dump());
+  // The scene named another way (an extra "./") is the same file.
+  write(root / "a" / "metric_validation.json",
+        MetricValidationJson((root / "." / "scene.yaml").string()).dump());
+  const auto found =
+      FindMetricValidation(scene, {(root / "a").string(), (root / "b").string()}, &note);
+  ASSERT_TRUE(found);
+  EXPECT_EQ(found->pairs.size(), 5u);
+  EXPECT_EQ(FindMetricValidation(scene, {(root / "b").string()})->pairs.size(), 4u);
+  // Of another scene: none, and a note that says so.
+  EXPECT_FALSE(
+      FindMetricValidation((root / "other.yaml").string(), {(root / "a").string()}, &note));
+  EXPECT_NE(note.find("not " + (root / "other.yaml").string()), std::string::npos) << note;
+  // A broken file is an error naming it.
+  write(root / "a" / "metric_validation.json", "{\"scene\": ");
+  try {
+    FindMetricValidation(scene, {(root / "a").string()});
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(
+        std::string(e.what()).find((root / "a" / "metric_validation.json").string() + ": not JSON"),
+        std::string::npos)
+        << e.what();
+  }
+  fs::remove_all(root);
 }
 
 TEST(ReportTest, ConvexHullKeepsTheCornersOnly) {
