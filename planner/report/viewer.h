@@ -9,8 +9,10 @@
 /// view is a message and the rest of the page is unchanged.
 ///
 /// The page exposes `window.manitourViewer` for tests: `ready`, `webgl`, `taskMarkers` (count),
-/// `duration`, `setTime(t)`, `taskScreenPosition(i)` and `frameTimes` (requestAnimationFrame
-/// stamps, ms).
+/// `duration`, `setTime(t)`, `taskScreenPosition(i)`, `frameTimes` (requestAnimationFrame
+/// stamps, ms), and for benchmarks `firstFrameMs` (performance.now() at the first frame drawn:
+/// ms since navigation started), `frames` (drawn so far), `drawCalls` and `triangles` (last
+/// frame).
 ///
 /// three.js comes from Debian's `libjs-three` (r111, /usr/share/javascript/three/three.min.js):
 /// a system package like every other dependency, no lockfile or network at build time.

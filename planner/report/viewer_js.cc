@@ -5,8 +5,11 @@ extern const char* const kViewerJs;
 const char* const kViewerJs = R"JS(
 (function () {
   'use strict';
+  // firstFrameMs: performance.now() (ms since navigation started) when the first frame was
+  // drawn; frames: frames drawn so far; drawCalls, triangles: of the last frame.
   const V = window.manitourViewer = {ready: false, webgl: false, taskMarkers: 0, duration: 0,
-                                     frameTimes: [], time: 0};
+                                     frameTimes: [], time: 0, frames: 0, firstFrameMs: null,
+                                     drawCalls: 0, triangles: 0, programs: 0};
   const data = JSON.parse(document.getElementById('viewer-data').textContent);
   const holder = document.getElementById('viewer');
   const ui = document.getElementById('viewer-ui');
@@ -56,7 +59,26 @@ const char* const kViewerJs = R"JS(
     g.computeVertexNormals();
     return g;
   });
-  function shapeObject(s, material) {
+  // Faceted copies for the part and obstacles: normals per triangle without a flat-shading
+  // material (which would be one more shader program to compile before the first frame).
+  const flatGeometries = meshGeometries.map(function (g) {
+    const f = g.toNonIndexed();
+    f.computeVertexNormals();
+    return f;
+  });
+  // Every surface is drawn with one Lambert program (double-sided) and every line with one
+  // vertex-coloured line program: each program costs SwiftShader ~0.2 s to compile.
+  function lambert(params) {
+    return new THREE.MeshLambertMaterial(Object.assign({side: THREE.DoubleSide}, params));
+  }
+  const lineMaterial = new THREE.LineBasicMaterial({vertexColors: THREE.VertexColors});
+  function line(points, hex) {
+    const g = new THREE.BufferGeometry().setFromPoints(points), c = new THREE.Color(hex), rgb = [];
+    for (let i = 0; i < points.length; ++i) rgb.push(c.r, c.g, c.b);
+    g.setAttribute('color', new THREE.Float32BufferAttribute(rgb, 3));
+    return new THREE.Line(g, lineMaterial);
+  }
+  function shapeObject(s, material, flat) {
     const r = s.size[0], h = s.size[1];
     let obj;
     if (s.type === 'box') {
@@ -78,7 +100,7 @@ const char* const kViewerJs = R"JS(
         obj = group;
       }
     } else {
-      obj = new THREE.Mesh(meshGeometries[s.mesh], material);
+      obj = new THREE.Mesh((flat ? flatGeometries : meshGeometries)[s.mesh], material);
     }
     obj.position.set(s.pos[0], s.pos[1], s.pos[2]);
     obj.quaternion.copy(quat(s.quat));
@@ -87,10 +109,10 @@ const char* const kViewerJs = R"JS(
   // Static scene: part and obstacles.
   const bounds = new THREE.Box3();
   for (const s of data.statics) {
-    const material = new THREE.MeshLambertMaterial({
-      color: s.part ? new THREE.Color(0.72, 0.77, 0.84) : color(s.rgba), flatShading: true,
-      transparent: s.part, opacity: s.part ? 0.85 : 1, side: THREE.DoubleSide});
-    const obj = shapeObject(s, material);
+    const material = lambert({
+      color: s.part ? new THREE.Color(0.72, 0.77, 0.84) : color(s.rgba),
+      transparent: s.part, opacity: s.part ? 0.85 : 1});
+    const obj = shapeObject(s, material, true);
     obj.name = s.name;
     scene.add(obj);
     bounds.expandByObject(obj);
@@ -104,7 +126,7 @@ const char* const kViewerJs = R"JS(
   headGeometry.translate(0, -0.015, 0);
   const targets = [];
   data.tasks.forEach(function (t, i) {
-    const material = new THREE.MeshLambertMaterial({color: new THREE.Color(t.color)});
+    const material = lambert({color: new THREE.Color(t.color)});
     const arrow = new THREE.Group();
     const shaft = new THREE.Mesh(shaftGeometry, material), head = new THREE.Mesh(headGeometry, material);
     // +y of the arrow's geometry points along the axis; the tip is at the origin.
@@ -136,7 +158,7 @@ const char* const kViewerJs = R"JS(
   if (data.start) basePath.push(new THREE.Vector3(data.start[0], data.start[1], 0.01));
   data.stops.forEach(function (s, i) {
     const disc = new THREE.Mesh(new THREE.CylinderBufferGeometry(0.27, 0.27, 0.008, 32),
-                                new THREE.MeshLambertMaterial({color: new THREE.Color(s.color), transparent: true, opacity: 0.45}));
+                                lambert({color: new THREE.Color(s.color), transparent: true, opacity: 0.45}));
     disc.rotation.x = Math.PI / 2;
     disc.position.set(s.pose[0], s.pose[1], 0.004);
     scene.add(disc);
@@ -149,19 +171,16 @@ const char* const kViewerJs = R"JS(
   });
   if (data.start) basePath.push(basePath[0].clone());
   if (basePath.length > 1) {
-    scene.add(new THREE.Line(new THREE.BufferGeometry().setFromPoints(basePath),
-                             new THREE.LineBasicMaterial({color: 0x333333})));
+    scene.add(line(basePath, 0x333333));
   }
   if (data.tool_path.length > 1) {
-    scene.add(new THREE.Line(new THREE.BufferGeometry().setFromPoints(
-        data.tool_path.map(function (p) { return new THREE.Vector3(p[0], p[1], p[2]); })),
-        new THREE.LineBasicMaterial({color: 0x888888})));
+    scene.add(line(data.tool_path.map(function (p) { return new THREE.Vector3(p[0], p[1], p[2]); }),
+                   0x888888));
   }
   // The robot: one group per body, its geoms inside.
   const bodies = data.robot.bodies.map(function () { const g = new THREE.Group(); scene.add(g); return g; });
   for (const s of data.robot.geoms) {
-    const material = new THREE.MeshLambertMaterial({color: color(s.rgba)});
-    bodies[s.body].add(shapeObject(s, material));
+    bodies[s.body].add(shapeObject(s, lambert({color: color(s.rgba)})));
   }
   // Sampled poses: int16 little-endian, mm and quaternion × 32767.
   const anim = data.anim, nb = anim.bodies, nt = anim.t.length;
@@ -342,6 +361,11 @@ const char* const kViewerJs = R"JS(
     }
     last = ms;
     renderer.render(scene, camera);
+    ++V.frames;
+    V.drawCalls = renderer.info.render.calls;
+    V.triangles = renderer.info.render.triangles;
+    V.programs = renderer.info.programs ? renderer.info.programs.length : 0;
+    if (V.firstFrameMs === null) V.firstFrameMs = performance.now();
     requestAnimationFrame(frame);
   }
   requestAnimationFrame(frame);

@@ -1,14 +1,18 @@
 // Loads a report in headless Chromium through the DevTools protocol over a pipe (no npm package:
 // Chromium's --remote-debugging-pipe reads and writes NUL-separated JSON on fds 3 and 4) and prints
 // one JSON object with what the report's tests assert.
-// node browser_check.js CHROMIUM REPORT.html OUT_DIR [--no-webgl]
+// node browser_check.js CHROMIUM REPORT.html OUT_DIR [--no-webgl] [--bench]
+// --bench: only the timings (tools/bench_report.sh): the time from navigation to the 3D view's
+// first frame (performance.now() in the page), the page's load events, and the frames drawn with
+// requestAnimationFrame during 3 s of playback.
 'use strict';
 const {spawn} = require('child_process');
 const fs = require('fs');
 const path = require('path');
 
-const [chromium, page, outDir, flag] = process.argv.slice(2);
-const noWebgl = flag === '--no-webgl';
+const [chromium, page, outDir, ...flags] = process.argv.slice(2);
+const noWebgl = flags.includes('--no-webgl');
+const bench = flags.includes('--bench');
 fs.mkdirSync(outDir, {recursive: true});
 const profile = fs.mkdtempSync(path.join(require('os').tmpdir(), 'manitour-chromium-'));
 const args = ['--headless=new', '--remote-debugging-pipe', '--no-sandbox', '--no-first-run',
@@ -73,11 +77,47 @@ async function main() {
     if (r.exceptionDetails) throw new Error('evaluate ' + expr + ': ' + JSON.stringify(r.exceptionDetails));
     return r.result.value;
   };
+  if (flags.includes('--warm')) {
+    // A browser already running: its GPU process is up (the first WebGL context of a fresh
+    // headless Chromium takes seconds to start SwiftShader, whatever the page).
+    await eval_(`!!document.createElement('canvas').getContext('webgl')`);
+  }
   const t0 = Date.now();
   await s('Page.navigate', {url: 'file://' + path.resolve(page)});
   while (!loaded && Date.now() - t0 < 120000) await sleep(20);
   while (!(await eval_('!!(window.manitourViewer && window.manitourViewer.ready)')) && Date.now() - t0 < 120000) await sleep(20);
   const out = {load_ms: (loaded || Date.now()) - t0, ready_ms: Date.now() - t0};
+  // Timings in the page's clock (ms since navigation started), once the first frame is drawn.
+  const timings = `(async () => {
+    const V = window.manitourViewer;
+    while (V.webgl && V.firstFrameMs === null) await new Promise((r) => setTimeout(r, 10));
+    while (performance.getEntriesByType('navigation')[0].loadEventEnd === 0) await new Promise((r) => setTimeout(r, 10));
+    const n = performance.getEntriesByType('navigation')[0];
+    return {first_frame_ms: V.firstFrameMs, dom_content_loaded_ms: n.domContentLoadedEventEnd,
+            load_event_ms: n.loadEventEnd, draw_calls: V.drawCalls, triangles: V.triangles, programs: V.programs,
+            marks: Object.fromEntries(performance.getEntriesByType('mark').map((m) => [m.name, m.startTime]))};
+  })()`;
+  // Frames drawn during `ms` of playback, counted in the page.
+  const playback = (ms) => `(async () => {
+    const V = window.manitourViewer, play = document.getElementById('viewer-play');
+    V.setTime(0);
+    play.click();
+    const f0 = V.frames, t0 = performance.now(), stamps0 = V.frameTimes.length;
+    await new Promise((r) => setTimeout(r, ${ms}));
+    const frames = V.frames - f0, elapsed = performance.now() - t0;
+    const stamps = V.frameTimes.slice(-Math.min(frames, V.frameTimes.length)), played = V.time;
+    play.click();
+    const gaps = stamps.slice(1).map((t, i) => t - stamps[i]).sort((a, b) => a - b);
+    return {fps: 1000 * frames / elapsed, frames, play_ms: elapsed, played_s: played,
+            frame_gap_ms: {median: gaps.length ? gaps[gaps.length >> 1] : null,
+                           max: gaps.length ? gaps[gaps.length - 1] : null}};
+  })()`;
+  if (bench) {
+    Object.assign(out, await eval_(timings));
+    if (out.first_frame_ms !== null) Object.assign(out, await eval_(playback(3000)));
+    out.console_errors = errors;
+    return out;
+  }
   Object.assign(out, await eval_(`(() => {
     const V = window.manitourViewer, m = document.getElementById('viewer-message');
     return {webgl: V.webgl, task_markers: V.taskMarkers,
@@ -88,13 +128,10 @@ async function main() {
             sections: Array.from(document.querySelectorAll('h2')).map((h) => h.textContent),
             duration: V.duration};
   })()`));
+  Object.assign(out, await eval_(timings));
   if (out.webgl) {
-    // Frame rate while playing: requestAnimationFrame stamps over 2 s.
-    await eval_(`document.getElementById('viewer-play').click()`);
-    await sleep(1500);
-    out.fps = await eval_(`(() => { const f = window.manitourViewer.frameTimes.slice(-120);
-      return f.length > 1 ? 1000 * (f.length - 1) / (f[f.length - 1] - f[0]) : 0; })()`);
-    await eval_(`document.getElementById('viewer-play').click()`);
+    // Frame rate while playing (a figure, not asserted: timings are benchmarks).
+    Object.assign(out, await eval_(playback(1500)));
     const rect = await eval_(`(() => { const r = document.querySelector('#viewer canvas').getBoundingClientRect();
       window.scrollTo(0, 0); return {x: r.left, y: r.top, width: r.width, height: r.height}; })()`);
     const shots = [], boxes = [];
