@@ -44,8 +44,8 @@ int RunReplay(int argc, char** argv) {
   app.add_option("--video", run.video, "write an MP4 (H.264) here");
   app.add_option("--frames", run.frames_dir, "write a PNG key frame per task into this folder");
   app.add_option("--report", run.report_dir,
-                 "write report.html and replay.json into this folder (with the metric validation "
-                 "of a metric_validation.json found there or beside the plan)");
+                 "write report.html into this folder (with the metric validation of a "
+                 "metric_validation.json found there or beside the plan)");
   app.add_option("--out", run.replay_json,
                  "write replay.json into this folder (created when missing), or to this file when "
                  "the name ends in .json (default: beside the plan)");

@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev libyaml-cpp-dev libcli11-dev
   libfmt-dev libtbb-dev liborocos-kdl-dev clang-format
   libjs-three chromium nodejs  # the report's 3D view (three.js inlined) and its browser tests
+  firefox-esr xvfb xauth libgl1-mesa-dri  # Firefox's test (WebGL with llvmpipe in a virtual X server)
   # The Python module (python/), its tests and the Dask sweep, for Debian's /usr/bin/python3.
   python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest python3-distributed
   python3-matplotlib

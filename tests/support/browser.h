@@ -1,7 +1,7 @@
 #pragma once
 // Test support: loads a report in headless Chromium through tests/planner/report/browser_check.js
-// (the DevTools protocol over a pipe, Node only) and returns what the script found, as JSON
-// ({"error": …} when the script failed).
+// (the DevTools protocol over a pipe, Node only), or in Firefox through firefox_check.js (WebDriver
+// BiDi), and returns what the script found, as JSON ({"error": …} when the script failed).
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -16,13 +16,14 @@ inline std::string ChromiumPath() {
   return env ? env : "/usr/bin/chromium";
 }
 
-/// Screenshots go to `out_dir`; `flag` is "" or "--no-webgl".
-inline nlohmann::json CheckInBrowser(const std::filesystem::path& html,
-                                     const std::filesystem::path& out_dir,
-                                     const std::string& flag = "") {
-  const std::string cmd = "node '" + std::string(MANITOUR_SOURCE_DIR) +
-                          "/tests/planner/report/browser_check.js' '" + ChromiumPath() + "' '" +
-                          html.string() + "' '" + out_dir.string() + "' " + flag + " 2>&1";
+/// $MANITOUR_FIREFOX or Debian's /usr/bin/firefox-esr.
+inline std::string FirefoxPath() {
+  const char* env = std::getenv("MANITOUR_FIREFOX");
+  return env ? env : "/usr/bin/firefox-esr";
+}
+
+/// The last JSON object a driver script printed, or {"error": …}.
+inline nlohmann::json RunDriver(const std::string& cmd) {
   FILE* pipe = ::popen(cmd.c_str(), "r");
   std::string out;
   char buf[4096];
@@ -32,8 +33,26 @@ inline nlohmann::json CheckInBrowser(const std::filesystem::path& html,
   try {
     return nlohmann::json::parse(start == std::string::npos ? out : out.substr(start + 1));
   } catch (const std::exception&) {
-    return {{"error", "browser_check.js printed no JSON: " + out}};
+    return {{"error", "the driver printed no JSON: " + out}};
   }
+}
+
+/// Loads `html` in Firefox under xvfb-run through tests/planner/report/firefox_check.js
+/// (WebDriver BiDi); screenshots go to `out_dir`.
+inline nlohmann::json CheckInFirefox(const std::filesystem::path& html,
+                                     const std::filesystem::path& out_dir) {
+  return RunDriver("node --experimental-websocket '" + std::string(MANITOUR_SOURCE_DIR) +
+                   "/tests/planner/report/firefox_check.js' '" + FirefoxPath() + "' '" +
+                   html.string() + "' '" + out_dir.string() + "' 2>&1");
+}
+
+/// Screenshots go to `out_dir`; `flag` is "" or "--no-webgl".
+inline nlohmann::json CheckInBrowser(const std::filesystem::path& html,
+                                     const std::filesystem::path& out_dir,
+                                     const std::string& flag = "") {
+  return RunDriver("node '" + std::string(MANITOUR_SOURCE_DIR) +
+                   "/tests/planner/report/browser_check.js' '" + ChromiumPath() + "' '" +
+                   html.string() + "' '" + out_dir.string() + "' " + flag + " 2>&1");
 }
 
 }  // namespace manitour::testing

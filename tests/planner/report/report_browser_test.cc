@@ -156,6 +156,24 @@ TEST_F(ReportBrowserTest, BenchModeMeasuresTheFirstFrameAndTheFramesDuringPlayba
               r.at("draw_calls").get<int>());
 }
 
+// Firefox (Debian firefox-esr, in a virtual X server: headless Firefox has no WebGL on Linux)
+// loads the same page without an error and its 3D view draws. Screenshot:
+// renders/browser_test/firefox_viewer.png.
+TEST_F(ReportBrowserTest, FirefoxDrawsTheViewWithoutErrors) {
+  ASSERT_TRUE(fs::exists(testing::FirefoxPath()))
+      << testing::FirefoxPath() << " missing: run tools/install_deps.sh (Debian firefox-esr, xvfb)";
+  const json r = testing::CheckInFirefox(html_, kOut);
+  ASSERT_FALSE(r.contains("error")) << r.dump();
+  EXPECT_TRUE(r.at("console_errors").empty()) << r.at("console_errors").dump();
+  ASSERT_TRUE(r.at("webgl").get<bool>()) << "no WebGL in Firefox: " << r.dump();
+  EXPECT_EQ(r.at("message"), "");
+  EXPECT_EQ(r.at("task_markers"), 5);
+  EXPECT_EQ(r.at("timeline_bars"), 5);
+  EXPECT_GE(r.at("frames").get<int>(), 3);
+  // The part, the robot and the arrows cover much of the canvas; an undrawn canvas is background.
+  EXPECT_GT(r.at("drawn_pixels").get<int>(), 5000) << r.dump();
+}
+
 TEST_F(ReportBrowserTest, WithoutWebglAMessageStandsAndTheRestOfThePageIsThere) {
   const json r = Check(html_, "--no-webgl");
   ASSERT_FALSE(r.contains("error")) << r.dump();
