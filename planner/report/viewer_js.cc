@@ -117,31 +117,50 @@ const char* const kViewerJs = R"JS(
     scene.add(obj);
     bounds.expandByObject(obj);
   }
-  // Tasks: arrows along the approach axis, ending at the task.
-  const taskGroup = new THREE.Group();
-  scene.add(taskGroup);
-  const shaftGeometry = new THREE.CylinderBufferGeometry(0.006, 0.006, 0.07, 8);
+  // Tasks: arrows along the approach axis, ending at the task. The arrows of one colour are one
+  // mesh (one draw call: the airfoil's 336 arrows as separate meshes cost 672 draw calls a frame);
+  // userData.faceTask maps each triangle to its task for picking.
+  const shaftGeometry = new THREE.CylinderBufferGeometry(0.006, 0.006, 0.07, 8).toNonIndexed();
   shaftGeometry.translate(0, -0.065, 0);
-  const headGeometry = new THREE.ConeBufferGeometry(0.016, 0.03, 12);
+  const headGeometry = new THREE.ConeBufferGeometry(0.016, 0.03, 12).toNonIndexed();
   headGeometry.translate(0, -0.015, 0);
-  const targets = [];
+  // +y of the arrow's geometry points along the axis; the tip is at the origin.
+  const arrowPositions = [], arrowNormals = [];
+  for (const g of [shaftGeometry, headGeometry]) {
+    arrowPositions.push(...g.getAttribute('position').array);
+    arrowNormals.push(...g.getAttribute('normal').array);
+  }
+  const buckets = new Map();
+  const arrowMatrix = new THREE.Matrix4(), normalMatrix = new THREE.Matrix3(), v3 = new THREE.Vector3();
+  const drawnTasks = new Set();
   data.tasks.forEach(function (t, i) {
-    const material = lambert({color: new THREE.Color(t.color)});
-    const arrow = new THREE.Group();
-    const shaft = new THREE.Mesh(shaftGeometry, material), head = new THREE.Mesh(headGeometry, material);
-    // +y of the arrow's geometry points along the axis; the tip is at the origin.
-    arrow.add(shaft);
-    arrow.add(head);
-    arrow.position.set(t.p[0], t.p[1], t.p[2]);
-    arrow.quaternion.setFromUnitVectors(new THREE.Vector3(0, 1, 0), new THREE.Vector3(t.axis[0], t.axis[1], t.axis[2]).normalize());
-    arrow.userData.task = i;
-    shaft.userData.task = i;
-    head.userData.task = i;
-    taskGroup.add(arrow);
-    targets.push(shaft, head);
+    if (!buckets.has(t.color)) buckets.set(t.color, {positions: [], normals: [], faceTask: []});
+    const bucket = buckets.get(t.color);
+    const q = new THREE.Quaternion().setFromUnitVectors(
+        new THREE.Vector3(0, 1, 0), new THREE.Vector3(t.axis[0], t.axis[1], t.axis[2]).normalize());
+    arrowMatrix.compose(new THREE.Vector3(t.p[0], t.p[1], t.p[2]), q, new THREE.Vector3(1, 1, 1));
+    normalMatrix.getNormalMatrix(arrowMatrix);
+    for (let k = 0; k < arrowPositions.length; k += 3) {
+      v3.set(arrowPositions[k], arrowPositions[k + 1], arrowPositions[k + 2]).applyMatrix4(arrowMatrix);
+      bucket.positions.push(v3.x, v3.y, v3.z);
+      v3.set(arrowNormals[k], arrowNormals[k + 1], arrowNormals[k + 2]).applyMatrix3(normalMatrix).normalize();
+      bucket.normals.push(v3.x, v3.y, v3.z);
+    }
+    for (let f = 0; f < arrowPositions.length / 9; ++f) bucket.faceTask.push(i);
+    drawnTasks.add(i);
     bounds.expandByPoint(new THREE.Vector3(t.p[0], t.p[1], t.p[2]));
   });
-  V.taskMarkers = taskGroup.children.length;
+  const targets = [];
+  buckets.forEach(function (bucket, hex) {
+    const g = new THREE.BufferGeometry();
+    g.setAttribute('position', new THREE.Float32BufferAttribute(bucket.positions, 3));
+    g.setAttribute('normal', new THREE.Float32BufferAttribute(bucket.normals, 3));
+    const mesh = new THREE.Mesh(g, lambert({color: new THREE.Color(hex)}));
+    mesh.userData.faceTask = bucket.faceTask;
+    scene.add(mesh);
+    targets.push(mesh);
+  });
+  V.taskMarkers = drawnTasks.size;
   // Base stops: discs with their number; the base's path; the tool's path.
   function label(text, fill) {
     const c = document.createElement('canvas');
@@ -312,7 +331,7 @@ const char* const kViewerJs = R"JS(
     pointer.set((e.clientX - r.left) / r.width * 2 - 1, -(e.clientY - r.top) / r.height * 2 + 1);
     raycaster.setFromCamera(pointer, camera);
     const hit = raycaster.intersectObjects(targets, false)[0];
-    if (hit) showTask(hit.object.userData.task); else info.style.display = 'none';
+    if (hit) showTask(hit.object.userData.faceTask[hit.faceIndex]); else info.style.display = 'none';
   }
   V.taskScreenPosition = function (i) {
     const t = data.tasks[i], r = canvas.getBoundingClientRect();
