@@ -32,7 +32,7 @@ while [ "$i" -le "$runs" ]; do
                   f(r.load_event_ms, 0) + " ms); playback " + f(r.fps, 1) + " frames/s (" + r.frames +
                   " frames in " + f(r.play_ms, 0) + " ms, median gap " + f(r.frame_gap_ms.median, 1) +
                   " ms, worst " + f(r.frame_gap_ms.max, 1) + " ms); " + r.draw_calls + " draw calls, " +
-                  r.triangles + " triangles, " + r.programs + " shader programs" +
+                  r.triangles + " triangles, " + r.programs + " shader programs, antialias " + r.antialias +
                   (r.console_errors.length ? "; console errors: " + JSON.stringify(r.console_errors) : ""));
     ' "$json" "$i" "$mode"
   done

@@ -56,22 +56,63 @@ json ShapeJson(const Shape& s) {
       {"part", s.is_part}};
 }
 
-// Little-endian int16 samples as base64: positions in mm, quaternions × 32767.
-std::string PosesBase64(const PoseSamples& p) {
+Eigen::Isometry3d SampledPose(const PoseSamples& p, size_t sample, size_t body) {
+  const float* x = &p.poses[7 * (sample * p.bodies + body)];
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::Quaterniond(x[3], x[4], x[5], x[6]).normalized().toRotationMatrix();
+  X.translation() = Eigen::Vector3d(x[0], x[1], x[2]);
+  return X;
+}
+
+// Little-endian int16 samples of the `moving` bodies as base64: positions in mm, quaternions ×
+// 32767.
+std::string PosesBase64(const PoseSamples& p, const std::vector<int>& moving) {
   std::string bytes;
-  bytes.reserve(p.poses.size() * 2);
-  for (size_t i = 0; i < p.poses.size(); ++i) {
-    const bool position = i % 7 < 3;
-    const double v = position ? 1000.0 * p.poses[i] : 32767.0 * p.poses[i];
-    const auto q = static_cast<int16_t>(std::lround(std::clamp(v, -32767.0, 32767.0)));
-    const auto u = static_cast<uint16_t>(q);
-    bytes += static_cast<char>(u & 0xff);
-    bytes += static_cast<char>(u >> 8);
+  bytes.reserve(p.t_s.size() * moving.size() * 14);
+  for (size_t k = 0; k < p.t_s.size(); ++k) {
+    for (int b : moving) {
+      for (size_t j = 0; j < 7; ++j) {
+        const size_t i = 7 * (k * p.bodies + static_cast<size_t>(b)) + j;
+        const bool position = j < 3;
+        const double v = position ? 1000.0 * p.poses[i] : 32767.0 * p.poses[i];
+        const auto q = static_cast<int16_t>(std::lround(std::clamp(v, -32767.0, 32767.0)));
+        const auto u = static_cast<uint16_t>(q);
+        bytes += static_cast<char>(u & 0xff);
+        bytes += static_cast<char>(u >> 8);
+      }
+    }
   }
   return Base64(bytes);
 }
 
 }  // namespace
+
+RigidAttachments FindRigidAttachments(const PoseSamples& p, double tolerance_m,
+                                      double tolerance_rad) {
+  RigidAttachments out;
+  const size_t n = p.t_s.size();
+  const bool usable = n > 0 && p.bodies > 0 && p.poses.size() == 7 * n * p.bodies;
+  for (size_t b = 0; b < p.bodies; ++b) {
+    bool attached = false;
+    for (size_t m = 0; usable && m < out.moving.size() && !attached; ++m) {
+      const auto c = static_cast<size_t>(out.moving[m]);
+      const Eigen::Isometry3d X0 = SampledPose(p, 0, c).inverse() * SampledPose(p, 0, b);
+      const Eigen::Quaterniond q0(X0.linear());
+      bool rigid = true;
+      for (size_t k = 1; k < n && rigid; ++k) {
+        const Eigen::Isometry3d X = SampledPose(p, k, c).inverse() * SampledPose(p, k, b);
+        rigid = (X.translation() - X0.translation()).norm() <= tolerance_m &&
+                Eigen::Quaterniond(X.linear()).angularDistance(q0) <= tolerance_rad;
+      }
+      if (rigid) {
+        out.fixed.push_back({static_cast<int>(b), static_cast<int>(c), X0});
+        attached = true;
+      }
+    }
+    if (!attached) out.moving.push_back(static_cast<int>(b));
+  }
+  return out;
+}
 
 std::string ThreeJsText() {
   const char* env = std::getenv("MANITOUR_THREE_JS");
@@ -156,24 +197,37 @@ std::string ViewerDataJson(const ReportInputs& in, const std::vector<LegFacts>& 
   }
   for (const auto& s : in.geometry.statics) statics.push_back(ShapeJson(s));
   for (const auto& s : in.geometry.robot) robot.push_back(ShapeJson(s));
+  const RigidAttachments rigid = FindRigidAttachments(in.animation);
+  json fixed = json::array();
+  for (const auto& f : rigid.fixed) {
+    const Eigen::Quaterniond q(f.X_ToBody.linear());
+    fixed.push_back(
+        {{"body", f.body},
+         {"to", f.to},
+         {"pos", Vec(f.X_ToBody.translation())},
+         {"quat",
+          {Round(q.w(), 1e-5), Round(q.x(), 1e-5), Round(q.y(), 1e-5), Round(q.z(), 1e-5)}}});
+  }
   json t_json = json::array(), leg_json = json::array();
   for (double t : in.animation.t_s) t_json.push_back(Round(t, 1e-3));
   for (int l : in.animation.leg) leg_json.push_back(l);
-  const json data = {{"tasks", tasks},
-                     {"stops", stops_json},
-                     {"start", start_pose},
-                     {"tool_path", tool_path},
-                     {"legs", legs_json},
-                     {"measured", in.replay.has_value()},
-                     {"joint_names", p.joint_names},
-                     {"meshes", meshes},
-                     {"statics", statics},
-                     {"robot", {{"bodies", in.geometry.robot_bodies}, {"geoms", robot}}},
-                     {"anim",
-                      {{"t", t_json},
-                       {"leg", leg_json},
-                       {"bodies", in.animation.bodies},
-                       {"poses", PosesBase64(in.animation)}}}};
+  const json data = {
+      {"tasks", tasks},
+      {"stops", stops_json},
+      {"start", start_pose},
+      {"tool_path", tool_path},
+      {"legs", legs_json},
+      {"measured", in.replay.has_value()},
+      {"joint_names", p.joint_names},
+      {"meshes", meshes},
+      {"statics", statics},
+      {"robot", {{"bodies", in.geometry.robot_bodies}, {"geoms", robot}, {"fixed", fixed}}},
+      {"anim",
+       {{"t", t_json},
+        {"leg", leg_json},
+        {"bodies", rigid.moving.size()},
+        {"moving", rigid.moving},
+        {"poses", PosesBase64(in.animation, rigid.moving)}}}};
   // Safe inside <script>: no "</" can end the element early.
   std::string text = data.dump();
   for (size_t pos = 0; (pos = text.find("</", pos)) != std::string::npos; pos += 3)

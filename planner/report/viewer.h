@@ -17,12 +17,30 @@
 /// three.js comes from Debian's `libjs-three` (r111, /usr/share/javascript/three/three.min.js):
 /// a system package like every other dependency, no lockfile or network at build time.
 
+#include <Eigen/Geometry>
 #include <string>
 #include <vector>
 
 #include "planner/report/report_inputs.h"
 
 namespace manitour::report {
+
+/// Robot bodies that never move relative to another body over the sampled poses (a fixed joint,
+/// a gripper that stays shut): the 3D view draws them on that body instead of storing their poses.
+struct RigidAttachments {
+  std::vector<int> moving;  ///< bodies whose poses are stored, increasing
+  struct Fixed {
+    int body = -1, to = -1;  ///< `body` is fixed on `to`, a moving body
+    Eigen::Isometry3d X_ToBody = Eigen::Isometry3d::Identity();
+  };
+  std::vector<Fixed> fixed;
+};
+
+/// Finds the bodies of `samples` fixed on an earlier moving body: within `tolerance_m` and
+/// `tolerance_rad` of their relative pose at the first sample at every sample. Without samples
+/// every body is moving.
+RigidAttachments FindRigidAttachments(const PoseSamples& samples, double tolerance_m = 5e-4,
+                                      double tolerance_rad = 2e-3);
 
 /// The three.js text to inline: the file named by $MANITOUR_THREE_JS, else Debian's
 /// /usr/share/javascript/three/three.min.js; "" when neither can be read.

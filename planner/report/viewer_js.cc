@@ -28,9 +28,23 @@ const char* const kViewerJs = R"JS(
          'this report was written. The rest of the report is complete.');
     return;
   }
+  // A software renderer (SwiftShader, llvmpipe: headless browsers, machines without a GPU) pays
+  // for multisampling on the CPU, four samples a pixel: no antialiasing there.
+  function softwareRenderer() {
+    try {
+      const probe = document.createElement('canvas').getContext('webgl');
+      if (!probe) return false;
+      const info = probe.getExtension('WEBGL_debug_renderer_info');
+      const name = String(probe.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : probe.RENDERER));
+      const lose = probe.getExtension('WEBGL_lose_context');
+      if (lose) lose.loseContext();
+      return /swiftshader|llvmpipe|softpipe|software/i.test(name);
+    } catch (e) { return false; }
+  }
+  V.antialias = !softwareRenderer();
   const canvas = document.createElement('canvas');
   let gl = null;
-  try { gl = canvas.getContext('webgl', {antialias: true}) || canvas.getContext('experimental-webgl'); }
+  try { gl = canvas.getContext('webgl', {antialias: V.antialias}) || canvas.getContext('experimental-webgl'); }
   catch (e) { gl = null; }
   if (!gl) {
     fail('This browser cannot show the 3D view: WebGL is not available. The rest of the report ' +
@@ -39,7 +53,7 @@ const char* const kViewerJs = R"JS(
   }
   V.webgl = true;
   THREE.Object3D.DefaultUp.set(0, 0, 1);
-  const renderer = new THREE.WebGLRenderer({canvas: canvas, context: gl, antialias: true});
+  const renderer = new THREE.WebGLRenderer({canvas: canvas, context: gl, antialias: V.antialias});
   renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
   holder.appendChild(canvas);
   const scene = new THREE.Scene();
@@ -201,8 +215,16 @@ const char* const kViewerJs = R"JS(
   for (const s of data.robot.geoms) {
     bodies[s.body].add(shapeObject(s, lambert({color: color(s.rgba)})));
   }
-  // Sampled poses: int16 little-endian, mm and quaternion × 32767.
-  const anim = data.anim, nb = anim.bodies, nt = anim.t.length;
+  // Bodies fixed on a moving body are drawn on it; the poses of the moving ones are sampled.
+  for (const f of data.robot.fixed) {
+    const g = bodies[f.body];
+    scene.remove(g);
+    bodies[f.to].add(g);
+    g.position.set(f.pos[0], f.pos[1], f.pos[2]);
+    g.quaternion.copy(quat(f.quat));
+  }
+  // Sampled poses of anim.moving: int16 little-endian, mm and quaternion × 32767.
+  const anim = data.anim, nb = anim.bodies, nt = anim.t.length, moving = anim.moving;
   let poses = new Float32Array(0);
   if (nt > 0 && nb > 0) {
     const bin = atob(anim.poses), n = bin.length / 2;
@@ -235,12 +257,12 @@ const char* const kViewerJs = R"JS(
       const k = sampleIndex(t), k1 = Math.min(k + 1, nt - 1);
       const span = anim.t[k1] - anim.t[k], w = span > 0 ? Math.min(Math.max((t - anim.t[k]) / span, 0), 1) : 0;
       for (let b = 0; b < nb; ++b) {
-        const a = 7 * (k * nb + b), c = 7 * (k1 * nb + b);
-        bodies[b].position.set(poses[a] + w * (poses[c] - poses[a]), poses[a + 1] + w * (poses[c + 1] - poses[a + 1]),
-                               poses[a + 2] + w * (poses[c + 2] - poses[a + 2]));
+        const a = 7 * (k * nb + b), c = 7 * (k1 * nb + b), g = bodies[moving[b]];
+        g.position.set(poses[a] + w * (poses[c] - poses[a]), poses[a + 1] + w * (poses[c + 1] - poses[a + 1]),
+                       poses[a + 2] + w * (poses[c + 2] - poses[a + 2]));
         qa.set(poses[a + 4], poses[a + 5], poses[a + 6], poses[a + 3]);
         qb.set(poses[c + 4], poses[c + 5], poses[c + 6], poses[c + 3]);
-        THREE.Quaternion.slerp(qa, qb, bodies[b].quaternion, w);
+        THREE.Quaternion.slerp(qa, qb, g.quaternion, w);
       }
     }
     const leg = legAt(t);

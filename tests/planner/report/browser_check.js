@@ -94,7 +94,7 @@ async function main() {
     while (performance.getEntriesByType('navigation')[0].loadEventEnd === 0) await new Promise((r) => setTimeout(r, 10));
     const n = performance.getEntriesByType('navigation')[0];
     return {first_frame_ms: V.firstFrameMs, dom_content_loaded_ms: n.domContentLoadedEventEnd,
-            load_event_ms: n.loadEventEnd, draw_calls: V.drawCalls, triangles: V.triangles, programs: V.programs,
+            load_event_ms: n.loadEventEnd, draw_calls: V.drawCalls, triangles: V.triangles, programs: V.programs, antialias: V.antialias,
             marks: Object.fromEntries(performance.getEntriesByType('mark').map((m) => [m.name, m.startTime]))};
   })()`;
   // Frames drawn during `ms` of playback, counted in the page.

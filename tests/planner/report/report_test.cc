@@ -452,6 +452,46 @@ TEST(ReportTest, FindMetricValidationTakesTheFirstFileAndOnlyOfTheSameScene) {
   fs::remove_all(root);
 }
 
+TEST(ReportTest, BodiesFixedOnAMovingBodyAreNotSampled) {
+  // Body 0 drives along x and turns; body 1 rides on it 0.1 m up; body 2 turns on its own.
+  PoseSamples p;
+  p.bodies = 3;
+  for (int k = 0; k < 4; ++k) {
+    const double yaw = 0.3 * k;
+    const Eigen::Quaterniond q(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
+    const Eigen::Quaterniond spin(Eigen::AngleAxisd(0.5 * k, Eigen::Vector3d::UnitX()));
+    const Eigen::Vector3d p0(0.2 * k, 0, 0), p1 = p0 + q * Eigen::Vector3d(0.05, 0, 0.1);
+    p.t_s.push_back(0.1 * k);
+    p.leg.push_back(0);
+    for (const auto& [x, r] : {std::pair{p0, q}, std::pair{p1, q}, std::pair{p1, spin}}) {
+      for (double v : {x.x(), x.y(), x.z(), r.w(), r.x(), r.y(), r.z()})
+        p.poses.push_back(static_cast<float>(v));
+    }
+  }
+  const RigidAttachments dut = FindRigidAttachments(p);
+  EXPECT_EQ(dut.moving, (std::vector<int>{0, 2}));
+  ASSERT_EQ(dut.fixed.size(), 1u);
+  EXPECT_EQ(dut.fixed[0].body, 1);
+  EXPECT_EQ(dut.fixed[0].to, 0);
+  EXPECT_TRUE(dut.fixed[0].X_ToBody.translation().isApprox(Eigen::Vector3d(0.05, 0, 0.1), 1e-5));
+  // The viewer's data: only the moving bodies' poses (2 bodies × 4 samples × 7 int16 = 112 bytes
+  // → 152 base64 characters).
+  ReportInputs in;
+  in.plan = TinyPlan();
+  in.geometry.robot_bodies = {"base", "mast", "wheel"};
+  in.animation = p;
+  const json data = json::parse(ViewerDataJson(in, {}));
+  EXPECT_EQ(data.at("anim").at("bodies"), 2);
+  EXPECT_EQ(data.at("anim").at("moving"), json::array({0, 2}));
+  EXPECT_EQ(data.at("anim").at("poses").get<std::string>().size(), 152u);
+  EXPECT_EQ(data.at("robot").at("fixed").size(), 1u);
+  EXPECT_EQ(data.at("robot").at("fixed")[0].at("to"), 0);
+  // Without samples every body is moving.
+  PoseSamples none;
+  none.bodies = 2;
+  EXPECT_EQ(FindRigidAttachments(none).moving, (std::vector<int>{0, 1}));
+}
+
 TEST(ReportTest, ConvexHullKeepsTheCornersOnly) {
   const auto hull = ConvexHull({{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0.5, 0.5}, {0.2, 0.7}, {1, 0}});
   EXPECT_EQ(hull.size(), 4u);
