@@ -134,9 +134,10 @@ const char* const kViewerJs = R"JS(
   // Tasks: arrows along the approach axis, ending at the task. The arrows of one colour are one
   // mesh (one draw call: the airfoil's 336 arrows as separate meshes cost 672 draw calls a frame);
   // userData.faceTask maps each triangle to its task for picking.
-  const shaftGeometry = new THREE.CylinderBufferGeometry(0.006, 0.006, 0.07, 8).toNonIndexed();
+  // Few sides and an open shaft (its ends are inside the head and the part): 20 triangles an arrow.
+  const shaftGeometry = new THREE.CylinderBufferGeometry(0.006, 0.006, 0.07, 6, 1, true).toNonIndexed();
   shaftGeometry.translate(0, -0.065, 0);
-  const headGeometry = new THREE.ConeBufferGeometry(0.016, 0.03, 12).toNonIndexed();
+  const headGeometry = new THREE.ConeBufferGeometry(0.016, 0.03, 8).toNonIndexed();
   headGeometry.translate(0, -0.015, 0);
   // +y of the arrow's geometry points along the axis; the tip is at the origin.
   const arrowPositions = [], arrowNormals = [];
@@ -188,17 +189,19 @@ const char* const kViewerJs = R"JS(
     return sprite;
   }
   const basePath = [];
-  if (data.start) basePath.push(new THREE.Vector3(data.start[0], data.start[1], 0.01));
+  if (data.start) basePath.push(new THREE.Vector3(data.start[0], data.start[1], 0.03));
   data.stops.forEach(function (s, i) {
     const disc = new THREE.Mesh(new THREE.CylinderBufferGeometry(0.27, 0.27, 0.008, 32),
-                                lambert({color: new THREE.Color(s.color), transparent: true, opacity: 0.45}));
+                                lambert({color: new THREE.Color(s.color), transparent: true, opacity: 0.45,
+                                         depthWrite: false}));
     disc.rotation.x = Math.PI / 2;
-    disc.position.set(s.pose[0], s.pose[1], 0.004);
+    // Overlapping discs do not fight for depth: each a little higher, none writing depth.
+    disc.position.set(s.pose[0], s.pose[1], 0.004 + 0.001 * i);
     scene.add(disc);
     const l = label(String(i + 1), s.color);
     l.position.set(s.pose[0], s.pose[1], 0.12);
     scene.add(l);
-    basePath.push(new THREE.Vector3(s.pose[0], s.pose[1], 0.01));
+    basePath.push(new THREE.Vector3(s.pose[0], s.pose[1], 0.03));
     bounds.expandByPoint(new THREE.Vector3(s.pose[0] - 0.3, s.pose[1] - 0.3, 0));
     bounds.expandByPoint(new THREE.Vector3(s.pose[0] + 0.3, s.pose[1] + 0.3, 0));
   });
