@@ -8,8 +8,8 @@
 # WebGL context made in about:blank first), as when a user opens the report in their browser.
 #   tools/bench_report.sh [REPORT.html] [RUNS]   (default renders/pylon/report.html, 3 runs)
 set -eu
-cd "$(dirname "$0")/.."
-report=${1:-renders/pylon/report.html}
+root=$(cd "$(dirname "$0")/.." && pwd)
+report=${1:-$root/renders/pylon/report.html}
 runs=${2:-3}
 chromium=${MANITOUR_CHROMIUM:-/usr/bin/chromium}
 [ -f "$report" ] || { echo "bench_report: $report: not found (build/manitour demo --fast --no-compare writes renders/pylon/report.html)" >&2; exit 2; }
@@ -22,7 +22,7 @@ while [ "$i" -le "$runs" ]; do
   for mode in cold warm; do
     flag=
     [ "$mode" = warm ] && flag=--warm
-    json=$(node tests/planner/report/browser_check.js "$chromium" "$report" "$out" --bench $flag | tail -n 1)
+    json=$(node "$root/tests/planner/report/browser_check.js" "$chromium" "$report" "$out" --bench $flag | tail -n 1)
     node -e '
       const [json, run, mode] = process.argv.slice(1), r = JSON.parse(json);
       if (r.error) { console.log("run " + run + ", " + mode + ": error: " + r.error); process.exit(1); }
