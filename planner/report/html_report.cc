@@ -307,8 +307,10 @@ std::string MetricValidationSection(const ReportInputs& in) {
        "correlation of predicted against measured: <b>"
     << rho(v.spearman_same_base, same.x.size()) << "</b> within the same-base pairs, <b>"
     << rho(v.spearman_base_change, change.x.size()) << "</b> within the base-change pairs, "
-    << Fixed(v.spearman, 3) << " over all (" << Fixed(v.fitted_spearman, 3)
-    << " with fitted constants). From <code>manitour validate-metric " << XmlEscape(v.scene)
+    << Fixed(v.spearman, 3)
+    << " over all; the C-space metric alone, its constants fitted to "
+       "these pairs: "
+    << Fixed(v.fitted_spearman, 3) << ". From <code>manitour validate-metric " << XmlEscape(v.scene)
     << "</code>.</p></div>\n";
   return h.str();
 }

@@ -86,7 +86,9 @@ struct MetricValidationFacts {
   /// Spearman of the predicted against the measured times: all pairs, same-base pairs, base-change
   /// pairs (0 with fewer than 3 pairs of a kind).
   double spearman = 0, spearman_same_base = 0, spearman_base_change = 0;
-  double fitted_spearman = 0;  ///< after calibration ("fitted.spearman")
+  /// Of the C-space metric alone (without the part-aware costs) with its constants fitted to the
+  /// pairs ("fitted.spearman").
+  double fitted_spearman = 0;
   std::vector<MetricPairFacts> pairs;
 };
 
