@@ -5,8 +5,11 @@ extern const char* const kViewerJs;
 const char* const kViewerJs = R"JS(
 (function () {
   'use strict';
+  // firstFrameMs: performance.now() (ms since navigation started) when the first frame was
+  // drawn; frames: frames drawn so far; drawCalls, triangles: of the last frame.
   const V = window.manitourViewer = {ready: false, webgl: false, taskMarkers: 0, duration: 0,
-                                     frameTimes: [], time: 0};
+                                     frameTimes: [], time: 0, frames: 0, firstFrameMs: null,
+                                     drawCalls: 0, triangles: 0, programs: 0};
   const data = JSON.parse(document.getElementById('viewer-data').textContent);
   const holder = document.getElementById('viewer');
   const ui = document.getElementById('viewer-ui');
@@ -25,9 +28,23 @@ const char* const kViewerJs = R"JS(
          'this report was written. The rest of the report is complete.');
     return;
   }
+  // A software renderer (SwiftShader, llvmpipe: headless browsers, machines without a GPU) pays
+  // for multisampling on the CPU, four samples a pixel: no antialiasing there.
+  function softwareRenderer() {
+    try {
+      const probe = document.createElement('canvas').getContext('webgl');
+      if (!probe) return false;
+      const info = probe.getExtension('WEBGL_debug_renderer_info');
+      const name = String(probe.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : probe.RENDERER));
+      const lose = probe.getExtension('WEBGL_lose_context');
+      if (lose) lose.loseContext();
+      return /swiftshader|llvmpipe|softpipe|software/i.test(name);
+    } catch (e) { return false; }
+  }
+  V.antialias = !softwareRenderer();
   const canvas = document.createElement('canvas');
   let gl = null;
-  try { gl = canvas.getContext('webgl', {antialias: true}) || canvas.getContext('experimental-webgl'); }
+  try { gl = canvas.getContext('webgl', {antialias: V.antialias}) || canvas.getContext('experimental-webgl'); }
   catch (e) { gl = null; }
   if (!gl) {
     fail('This browser cannot show the 3D view: WebGL is not available. The rest of the report ' +
@@ -36,7 +53,7 @@ const char* const kViewerJs = R"JS(
   }
   V.webgl = true;
   THREE.Object3D.DefaultUp.set(0, 0, 1);
-  const renderer = new THREE.WebGLRenderer({canvas: canvas, context: gl, antialias: true});
+  const renderer = new THREE.WebGLRenderer({canvas: canvas, context: gl, antialias: V.antialias});
   renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
   holder.appendChild(canvas);
   const scene = new THREE.Scene();
@@ -56,7 +73,26 @@ const char* const kViewerJs = R"JS(
     g.computeVertexNormals();
     return g;
   });
-  function shapeObject(s, material) {
+  // Faceted copies for the part and obstacles: normals per triangle without a flat-shading
+  // material (which would be one more shader program to compile before the first frame).
+  const flatGeometries = meshGeometries.map(function (g) {
+    const f = g.toNonIndexed();
+    f.computeVertexNormals();
+    return f;
+  });
+  // Every surface is drawn with one Lambert program (double-sided) and every line with one
+  // vertex-coloured line program: each program costs SwiftShader ~0.2 s to compile.
+  function lambert(params) {
+    return new THREE.MeshLambertMaterial(Object.assign({side: THREE.DoubleSide}, params));
+  }
+  const lineMaterial = new THREE.LineBasicMaterial({vertexColors: THREE.VertexColors});
+  function line(points, hex) {
+    const g = new THREE.BufferGeometry().setFromPoints(points), c = new THREE.Color(hex), rgb = [];
+    for (let i = 0; i < points.length; ++i) rgb.push(c.r, c.g, c.b);
+    g.setAttribute('color', new THREE.Float32BufferAttribute(rgb, 3));
+    return new THREE.Line(g, lineMaterial);
+  }
+  function shapeObject(s, material, flat) {
     const r = s.size[0], h = s.size[1];
     let obj;
     if (s.type === 'box') {
@@ -78,7 +114,7 @@ const char* const kViewerJs = R"JS(
         obj = group;
       }
     } else {
-      obj = new THREE.Mesh(meshGeometries[s.mesh], material);
+      obj = new THREE.Mesh((flat ? flatGeometries : meshGeometries)[s.mesh], material);
     }
     obj.position.set(s.pos[0], s.pos[1], s.pos[2]);
     obj.quaternion.copy(quat(s.quat));
@@ -87,39 +123,59 @@ const char* const kViewerJs = R"JS(
   // Static scene: part and obstacles.
   const bounds = new THREE.Box3();
   for (const s of data.statics) {
-    const material = new THREE.MeshLambertMaterial({
-      color: s.part ? new THREE.Color(0.72, 0.77, 0.84) : color(s.rgba), flatShading: true,
-      transparent: s.part, opacity: s.part ? 0.85 : 1, side: THREE.DoubleSide});
-    const obj = shapeObject(s, material);
+    const material = lambert({
+      color: s.part ? new THREE.Color(0.72, 0.77, 0.84) : color(s.rgba),
+      transparent: s.part, opacity: s.part ? 0.85 : 1});
+    const obj = shapeObject(s, material, true);
     obj.name = s.name;
     scene.add(obj);
     bounds.expandByObject(obj);
   }
-  // Tasks: arrows along the approach axis, ending at the task.
-  const taskGroup = new THREE.Group();
-  scene.add(taskGroup);
-  const shaftGeometry = new THREE.CylinderBufferGeometry(0.006, 0.006, 0.07, 8);
+  // Tasks: arrows along the approach axis, ending at the task. The arrows of one colour are one
+  // mesh (one draw call: the airfoil's 336 arrows as separate meshes cost 672 draw calls a frame);
+  // userData.faceTask maps each triangle to its task for picking.
+  // Few sides and an open shaft (its ends are inside the head and the part): 20 triangles an arrow.
+  const shaftGeometry = new THREE.CylinderBufferGeometry(0.006, 0.006, 0.07, 6, 1, true).toNonIndexed();
   shaftGeometry.translate(0, -0.065, 0);
-  const headGeometry = new THREE.ConeBufferGeometry(0.016, 0.03, 12);
+  const headGeometry = new THREE.ConeBufferGeometry(0.016, 0.03, 8).toNonIndexed();
   headGeometry.translate(0, -0.015, 0);
-  const targets = [];
+  // +y of the arrow's geometry points along the axis; the tip is at the origin.
+  const arrowPositions = [], arrowNormals = [];
+  for (const g of [shaftGeometry, headGeometry]) {
+    arrowPositions.push(...g.getAttribute('position').array);
+    arrowNormals.push(...g.getAttribute('normal').array);
+  }
+  const buckets = new Map();
+  const arrowMatrix = new THREE.Matrix4(), normalMatrix = new THREE.Matrix3(), v3 = new THREE.Vector3();
+  const drawnTasks = new Set();
   data.tasks.forEach(function (t, i) {
-    const material = new THREE.MeshLambertMaterial({color: new THREE.Color(t.color)});
-    const arrow = new THREE.Group();
-    const shaft = new THREE.Mesh(shaftGeometry, material), head = new THREE.Mesh(headGeometry, material);
-    // +y of the arrow's geometry points along the axis; the tip is at the origin.
-    arrow.add(shaft);
-    arrow.add(head);
-    arrow.position.set(t.p[0], t.p[1], t.p[2]);
-    arrow.quaternion.setFromUnitVectors(new THREE.Vector3(0, 1, 0), new THREE.Vector3(t.axis[0], t.axis[1], t.axis[2]).normalize());
-    arrow.userData.task = i;
-    shaft.userData.task = i;
-    head.userData.task = i;
-    taskGroup.add(arrow);
-    targets.push(shaft, head);
+    if (!buckets.has(t.color)) buckets.set(t.color, {positions: [], normals: [], faceTask: []});
+    const bucket = buckets.get(t.color);
+    const q = new THREE.Quaternion().setFromUnitVectors(
+        new THREE.Vector3(0, 1, 0), new THREE.Vector3(t.axis[0], t.axis[1], t.axis[2]).normalize());
+    arrowMatrix.compose(new THREE.Vector3(t.p[0], t.p[1], t.p[2]), q, new THREE.Vector3(1, 1, 1));
+    normalMatrix.getNormalMatrix(arrowMatrix);
+    for (let k = 0; k < arrowPositions.length; k += 3) {
+      v3.set(arrowPositions[k], arrowPositions[k + 1], arrowPositions[k + 2]).applyMatrix4(arrowMatrix);
+      bucket.positions.push(v3.x, v3.y, v3.z);
+      v3.set(arrowNormals[k], arrowNormals[k + 1], arrowNormals[k + 2]).applyMatrix3(normalMatrix).normalize();
+      bucket.normals.push(v3.x, v3.y, v3.z);
+    }
+    for (let f = 0; f < arrowPositions.length / 9; ++f) bucket.faceTask.push(i);
+    drawnTasks.add(i);
     bounds.expandByPoint(new THREE.Vector3(t.p[0], t.p[1], t.p[2]));
   });
-  V.taskMarkers = taskGroup.children.length;
+  const targets = [];
+  buckets.forEach(function (bucket, hex) {
+    const g = new THREE.BufferGeometry();
+    g.setAttribute('position', new THREE.Float32BufferAttribute(bucket.positions, 3));
+    g.setAttribute('normal', new THREE.Float32BufferAttribute(bucket.normals, 3));
+    const mesh = new THREE.Mesh(g, lambert({color: new THREE.Color(hex)}));
+    mesh.userData.faceTask = bucket.faceTask;
+    scene.add(mesh);
+    targets.push(mesh);
+  });
+  V.taskMarkers = drawnTasks.size;
   // Base stops: discs with their number; the base's path; the tool's path.
   function label(text, fill) {
     const c = document.createElement('canvas');
@@ -133,38 +189,45 @@ const char* const kViewerJs = R"JS(
     return sprite;
   }
   const basePath = [];
-  if (data.start) basePath.push(new THREE.Vector3(data.start[0], data.start[1], 0.01));
+  if (data.start) basePath.push(new THREE.Vector3(data.start[0], data.start[1], 0.03));
   data.stops.forEach(function (s, i) {
     const disc = new THREE.Mesh(new THREE.CylinderBufferGeometry(0.27, 0.27, 0.008, 32),
-                                new THREE.MeshLambertMaterial({color: new THREE.Color(s.color), transparent: true, opacity: 0.45}));
+                                lambert({color: new THREE.Color(s.color), transparent: true, opacity: 0.45,
+                                         depthWrite: false}));
     disc.rotation.x = Math.PI / 2;
-    disc.position.set(s.pose[0], s.pose[1], 0.004);
+    // Overlapping discs do not fight for depth: each a little higher, none writing depth.
+    disc.position.set(s.pose[0], s.pose[1], 0.004 + 0.001 * i);
     scene.add(disc);
     const l = label(String(i + 1), s.color);
     l.position.set(s.pose[0], s.pose[1], 0.12);
     scene.add(l);
-    basePath.push(new THREE.Vector3(s.pose[0], s.pose[1], 0.01));
+    basePath.push(new THREE.Vector3(s.pose[0], s.pose[1], 0.03));
     bounds.expandByPoint(new THREE.Vector3(s.pose[0] - 0.3, s.pose[1] - 0.3, 0));
     bounds.expandByPoint(new THREE.Vector3(s.pose[0] + 0.3, s.pose[1] + 0.3, 0));
   });
   if (data.start) basePath.push(basePath[0].clone());
   if (basePath.length > 1) {
-    scene.add(new THREE.Line(new THREE.BufferGeometry().setFromPoints(basePath),
-                             new THREE.LineBasicMaterial({color: 0x333333})));
+    scene.add(line(basePath, 0x333333));
   }
   if (data.tool_path.length > 1) {
-    scene.add(new THREE.Line(new THREE.BufferGeometry().setFromPoints(
-        data.tool_path.map(function (p) { return new THREE.Vector3(p[0], p[1], p[2]); })),
-        new THREE.LineBasicMaterial({color: 0x888888})));
+    scene.add(line(data.tool_path.map(function (p) { return new THREE.Vector3(p[0], p[1], p[2]); }),
+                   0x888888));
   }
   // The robot: one group per body, its geoms inside.
   const bodies = data.robot.bodies.map(function () { const g = new THREE.Group(); scene.add(g); return g; });
   for (const s of data.robot.geoms) {
-    const material = new THREE.MeshLambertMaterial({color: color(s.rgba)});
-    bodies[s.body].add(shapeObject(s, material));
+    bodies[s.body].add(shapeObject(s, lambert({color: color(s.rgba)})));
   }
-  // Sampled poses: int16 little-endian, mm and quaternion × 32767.
-  const anim = data.anim, nb = anim.bodies, nt = anim.t.length;
+  // Bodies fixed on a moving body are drawn on it; the poses of the moving ones are sampled.
+  for (const f of data.robot.fixed) {
+    const g = bodies[f.body];
+    scene.remove(g);
+    bodies[f.to].add(g);
+    g.position.set(f.pos[0], f.pos[1], f.pos[2]);
+    g.quaternion.copy(quat(f.quat));
+  }
+  // Sampled poses of anim.moving: int16 little-endian, mm and quaternion × 32767.
+  const anim = data.anim, nb = anim.bodies, nt = anim.t.length, moving = anim.moving;
   let poses = new Float32Array(0);
   if (nt > 0 && nb > 0) {
     const bin = atob(anim.poses), n = bin.length / 2;
@@ -197,12 +260,12 @@ const char* const kViewerJs = R"JS(
       const k = sampleIndex(t), k1 = Math.min(k + 1, nt - 1);
       const span = anim.t[k1] - anim.t[k], w = span > 0 ? Math.min(Math.max((t - anim.t[k]) / span, 0), 1) : 0;
       for (let b = 0; b < nb; ++b) {
-        const a = 7 * (k * nb + b), c = 7 * (k1 * nb + b);
-        bodies[b].position.set(poses[a] + w * (poses[c] - poses[a]), poses[a + 1] + w * (poses[c + 1] - poses[a + 1]),
-                               poses[a + 2] + w * (poses[c + 2] - poses[a + 2]));
+        const a = 7 * (k * nb + b), c = 7 * (k1 * nb + b), g = bodies[moving[b]];
+        g.position.set(poses[a] + w * (poses[c] - poses[a]), poses[a + 1] + w * (poses[c + 1] - poses[a + 1]),
+                       poses[a + 2] + w * (poses[c + 2] - poses[a + 2]));
         qa.set(poses[a + 4], poses[a + 5], poses[a + 6], poses[a + 3]);
         qb.set(poses[c + 4], poses[c + 5], poses[c + 6], poses[c + 3]);
-        THREE.Quaternion.slerp(qa, qb, bodies[b].quaternion, w);
+        THREE.Quaternion.slerp(qa, qb, g.quaternion, w);
       }
     }
     const leg = legAt(t);
@@ -293,7 +356,7 @@ const char* const kViewerJs = R"JS(
     pointer.set((e.clientX - r.left) / r.width * 2 - 1, -(e.clientY - r.top) / r.height * 2 + 1);
     raycaster.setFromCamera(pointer, camera);
     const hit = raycaster.intersectObjects(targets, false)[0];
-    if (hit) showTask(hit.object.userData.task); else info.style.display = 'none';
+    if (hit) showTask(hit.object.userData.faceTask[hit.faceIndex]); else info.style.display = 'none';
   }
   V.taskScreenPosition = function (i) {
     const t = data.tasks[i], r = canvas.getBoundingClientRect();
@@ -342,6 +405,11 @@ const char* const kViewerJs = R"JS(
     }
     last = ms;
     renderer.render(scene, camera);
+    ++V.frames;
+    V.drawCalls = renderer.info.render.calls;
+    V.triangles = renderer.info.render.triangles;
+    V.programs = renderer.info.programs ? renderer.info.programs.length : 0;
+    if (V.firstFrameMs === null) V.firstFrameMs = performance.now();
     requestAnimationFrame(frame);
   }
   requestAnimationFrame(frame);
