@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <mutex>
 
 #include "planner/common/demand.h"
@@ -60,6 +61,14 @@ std::uint_fast32_t ProblemSeed(uint64_t seed, const Eigen::VectorXd& a, const Ei
   }
   for (int j : moving) mix(static_cast<uint64_t>(j));
   return static_cast<std::uint_fast32_t>((h ^ (h >> 32)) & 0xffffffffu) | 1u;
+}
+}  // namespace
+
+namespace {
+double ThreadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 }  // namespace
 
@@ -179,12 +188,12 @@ PathResult PlanPath(const CollisionChecker& checker, const Eigen::VectorXd& q_st
   setup.setPlanner(std::make_shared<og::RRTConnect>(setup.getSpaceInformation()));
   setup.setup();
 
+  // The cap counts the planning thread's CPU time, not the clock: a loaded machine plans the same
+  // paths (the iteration budget decides), only slower.
   int iterations = 0;
-  const auto deadline =
-      std::chrono::steady_clock::now() + std::chrono::duration<double>(options.max_time_s);
-  ob::PlannerTerminationCondition ptc([&]() {
-    return ++iterations > options.max_iterations || std::chrono::steady_clock::now() > deadline;
-  });
+  const double deadline = ThreadCpuSeconds() + options.max_time_s;
+  ob::PlannerTerminationCondition ptc(
+      [&]() { return ++iterations > options.max_iterations || ThreadCpuSeconds() > deadline; });
   const ob::PlannerStatus status = setup.getPlanner()->solve(ptc);
   result.iterations = iterations;
   if (status != ob::PlannerStatus::EXACT_SOLUTION) {

@@ -30,7 +30,8 @@ struct PathPlannerOptions {
   double sweep_step_m = 0.0;
   /// RRTConnect iterations before giving up, > 0; default 20000. Reproducible runs stop on counts.
   int max_iterations = 20000;
-  /// Safety cap on planning wall time (s), > 0; default 5. Only hit in pathological cases.
+  /// Safety cap on the planning thread's CPU time (s), > 0; default 5. Only hit in pathological
+  /// cases; counted in CPU time so that a loaded machine plans the same paths.
   double max_time_s = 5.0;
   /// Shortcutting and vertex-reduction steps after planning, ≥ 0; default 200.
   int simplify_steps = 200;

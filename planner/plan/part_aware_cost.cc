@@ -118,7 +118,7 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
   fold_planning.sweep_step_m = coarse.sweep_step_m;
   fold_planning.check_step = coarse.check_step;
   fold_planning.max_iterations = std::min(fold_planning.max_iterations, options.fold_iterations);
-  fold_planning.simplify_steps = std::min(fold_planning.simplify_steps, 20);
+  fold_planning.simplify_steps = std::min(fold_planning.simplify_steps, 100);
   fold_planning.max_time_s =
       std::min(fold_planning.max_time_s, 2.0);  // a safety net: iterations bound it
   using Clock = std::chrono::steady_clock;
