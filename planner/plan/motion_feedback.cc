@@ -174,15 +174,18 @@ MotionFeedbackResult MotionFeedback::Run(gtsp::Tour tour, bool tour_optimal, Arc
     }
     if (proved || gtsp::TourCost(solver->instance(), next) >= best_cost - 1e-9) {
       // The heuristic finds nothing better than the best tour: the exact solver decides.
-      auto exact = solver->exact_allowed() ? solver->SolveExact() : std::nullopt;
-      if (exact && exact->cost >= best_cost - 1e-9 && !optimistic) {
-        // Proved for the part-aware estimates; the proof that counts is for lower bounds: the
-        // same with every unplanned arm move at its straight-line cost (evaluated lazily).
-        optimistic = true;
-        costs->SetOptimistic(true);
-        solver->Rebuild();
-        best_cost = CycleCost(r.tour, cost);
-        exact = solver->SolveExact();
+      std::optional<gtsp::ExactResult> exact;
+      if (solver->exact_allowed()) {
+        if (!proved) exact = solver->SolveExact();
+        if (!optimistic && (proved || (exact && exact->cost >= best_cost - 1e-9))) {
+          // Proved for the part-aware estimates; the proof that counts is for lower bounds: the
+          // same with every unplanned arm move at its straight-line cost (evaluated lazily).
+          optimistic = true;
+          costs->SetOptimistic(true);
+          solver->Rebuild();
+          best_cost = CycleCost(r.tour, cost);
+          exact = solver->SolveExact();
+        }
       }
       if (exact && exact->cost >= best_cost - 1e-9) r.proven = true;
       if (!exact || r.proven) {
