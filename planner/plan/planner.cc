@@ -336,6 +336,18 @@ Plan MakePlan(const PlanInputs& in, const PlannerOptions& options, const PlanCon
     motion::TourMotion tm = feedback ? feedback->TourMotionOf(stops_of(tour))
                                      : motion::PlanTourMotion(*in.checker, plan.limits, in.fold,
                                                               stops_of(tour), motion_options);
+    if (feedback && solver.exact_allowed() && tour.size() > 2) {
+      // The costs are symmetric, the planned paths are not (each problem is seeded by its start
+      // and goal): on an instance small enough to prove, the tour is also planned the other way
+      // round and the faster direction kept.
+      gtsp::Tour reversed(tour.rbegin(), tour.rend());
+      motion::TourMotion back = feedback->TourMotionOf(stops_of(reversed));
+      if (back.failures.size() <= tm.failures.size() && back.predicted_s < tm.predicted_s - 1e-6) {
+        tour = std::move(reversed);
+        tm = std::move(back);
+        plan.tour = steps_of(tour);
+      }
+    }
     plan.legs = std::move(tm.legs);
     plan.motion_failures = std::move(tm.failures);
     plan.stats.motion_time_s = tm.predicted_s;
