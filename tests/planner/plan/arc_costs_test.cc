@@ -62,28 +62,15 @@ TEST(ArcCostsTest, AFoldExcessRaisesOnlyBaseChangesAndOnlyUpwards) {
   EXPECT_DOUBLE_EQ(dut(0, 2), dut.Metric(0, 2) + 0.5);
 }
 
-// Two stops, two vertices each (0, 1 on the first; 2, 3 on the second), and a fifth vertex 4 on
-// the first stop.
-struct TwoStops {
+// Fixture's vertices and two more: 3 on vertex 2's base, 4 on the first base (near vertex 0).
+struct TwoStops : Fixture {
   TwoStops() {
-    CspaceMetricOptions o;
-    o.joint_velocity_limits = Eigen::Vector2d(1.0, 1.0);
-    o.fold = Eigen::Vector2d(0.0, 0.0);
-    metric = std::make_unique<CspaceMetric>(o);
     Eigen::VectorXd v(5);
-    v << 0, 0, 0, 0.5, 0.2;
-    q.push_back(v);
-    v << 0, 0, 0, -0.4, 0.9;
-    q.push_back(v);
-    v << 2, 1, 0.3, 0.1, -0.6;
-    q.push_back(v);
     v << 2, 1, 0.3, 0.7, 0.4;
     q.push_back(v);
     v << 0, 0, 0, 0.45, 0.25;
     q.push_back(v);
   }
-  std::unique_ptr<CspaceMetric> metric;
-  std::vector<Eigen::VectorXd> q;
 };
 
 TEST(ArcCostsTest, VerticesOnOneBaseShareAStop) {
