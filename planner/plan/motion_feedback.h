@@ -1,12 +1,15 @@
 #pragma once
 /// @file
 /// Motion feedback (DESIGN.md step 9; lazy arc evaluation): the motion of every arc of the tour is
-/// planned; an arc that takes markedly longer than its metric cost (a detour around the part, a
-/// blocked drive) costs its planned duration from then on, a planned fold or unfold longer than the
-/// metric's fold term raises every base-change arc of its vertex, a planned base move longer than
-/// the base term every arc between its two stops, and the GTSP is re-solved from
-/// the best tour. The tour kept is the one whose arcs, all planned, take the least time; on small
-/// instances the exact solver proves it optimal for the updated costs.
+/// planned; an arc whose planned duration differs markedly from its cost (a detour around the part,
+/// a blocked drive; or a way around shorter than the part-aware estimate) costs its planned
+/// duration from then on, and what it found out is spread to the arcs that make the same move: a
+/// planned fold or unfold longer than the fold term raises every base-change arc of its vertex, a
+/// planned base move longer than the base term every arc between its two stops, an arm detour the
+/// blocked arm moves between the vertices near its ends; an arc with no path costs an hour more.
+/// The GTSP is re-solved from the best tour. The tour kept is the one whose arcs, all planned, take
+/// the least time; on small instances the exact solver proves it optimal for lower bounds (every
+/// arm move not planned at its straight-line cost).
 
 #include <Eigen/Core>
 #include <functional>
