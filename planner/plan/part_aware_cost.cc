@@ -56,7 +56,7 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
                              const CollisionChecker& checker, const Eigen::VectorXd& fold,
                              const motion::MotionOptions& motion, const motion::RobotLimits& limits,
                              PartAwareCostOptions options)
-    : indexed_(&indexed) {
+    : indexed_(&indexed), checker_(&checker), fold_(fold), motion_(motion) {
   MANITOUR_DEMAND(options.sweep_step_m > 0 && options.arm_neighbours >= 0 &&
                   options.fold_anchor_tries >= 0);
   const CspaceMetric& metric = indexed.metric();
@@ -289,7 +289,18 @@ double PartAwareCost::BaseTime(int u, int v) const {
     const Eigen::Vector3d& pa = bases_[static_cast<size_t>(std::min(a, b))];
     const Eigen::Vector3d& pb = bases_[static_cast<size_t>(std::max(a, b))];
     t = indexed_->metric().Base(pa, pb);
+    bool straight = false;
     if (floor_) {
+      // The tour motion drives rotate–drive–rotate when its segments pass its checks.
+      Eigen::VectorXd qa = fold_, qb = fold_;
+      qa.head<3>() = pa;
+      qb.head<3>() = pb;
+      const std::vector<Eigen::VectorXd> w = motion::RotateDriveRotate(qa, qb, motion_.base);
+      straight = true;
+      for (size_t i = 1; i < w.size() && straight; ++i)
+        straight = motion::SegmentIsFree(*checker_, w[i - 1], w[i], motion_.path);
+    }
+    if (floor_ && !straight) {
       const motion::FloorPath path = floor_->Path(pa, pb);
       if (!path.straight) {
         ++detoured_;

@@ -99,6 +99,11 @@ class PartAwareCost : public motion::FoldPathSource {
   double ArmDetour(int u, int v) const;
 
   const IndexedCspaceMetric* indexed_;
+  /// The straight drive between two stops is checked as the tour motion checks it (the floor
+  /// grid's own check is conservative: cells, inflated footprints) before a floor path is costed.
+  const CollisionChecker* checker_ = nullptr;
+  Eigen::VectorXd fold_;
+  motion::MotionOptions motion_;
   std::unique_ptr<motion::FloorPaths> floor_;
   double k_config_ = 1.0;
   std::vector<double> fold_s_;
