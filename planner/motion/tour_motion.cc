@@ -127,6 +127,16 @@ TrajectoryCheck VerifyLeg(const CollisionChecker& checker, const Leg& leg,
   return CheckTrajectory(checker, leg.points, r, options.verify_margin_m);
 }
 
+bool StraightBaseMoveIsFree(const CollisionChecker& checker, const Eigen::VectorXd& from,
+                            const Eigen::VectorXd& to, const MotionOptions& options,
+                            CollisionPair* blocking) {
+  const std::vector<Eigen::VectorXd> w = RotateDriveRotate(from, to, options.base);
+  for (size_t i = 1; i < w.size(); ++i) {
+    if (!SegmentIsFree(checker, w[i - 1], w[i], options.path, blocking)) return false;
+  }
+  return true;
+}
+
 namespace {
 
 // The base leg from `from` to `to` (arm folded): rotate–drive–rotate when its segments are free,
@@ -136,12 +146,8 @@ std::vector<Eigen::VectorXd> BaseWaypoints(const CollisionChecker& checker,
                                            const Eigen::VectorXd& to, const MotionOptions& options,
                                            PathResult* status) {
   std::vector<Eigen::VectorXd> waypoints = RotateDriveRotate(from, to, options.base);
-  bool free = true;
-  for (size_t i = 1; i < waypoints.size() && free; ++i) {
-    free = SegmentIsFree(checker, waypoints[i - 1], waypoints[i], options.path, &status->blocking);
-  }
   status->status = PathStatus::kStraight;
-  if (free) return waypoints;
+  if (StraightBaseMoveIsFree(checker, from, to, options, &status->blocking)) return waypoints;
   const CollisionPair blocking = status->blocking;
   if (options.floor) {
     // The floor path around the blocking geometry, if every segment passes the planning checks.

@@ -125,6 +125,13 @@ std::vector<TrajectoryPoint> BaseReference(const std::vector<Eigen::VectorXd>& w
 std::vector<Eigen::VectorXd> RotateDriveRotate(const Eigen::VectorXd& a, const Eigen::VectorXd& b,
                                                const BaseLimits& limits);
 
+/// True if the rotate–drive–rotate move from `from` to `to` (full configurations) passes the
+/// planning checks segment by segment (`blocking`, if not null, receives the first blocking pair):
+/// then the tour motion drives it as it is.
+bool StraightBaseMoveIsFree(const CollisionChecker& checker, const Eigen::VectorXd& from,
+                            const Eigen::VectorXd& to, const MotionOptions& options,
+                            CollisionPair* blocking = nullptr);
+
 /// The dense check of one leg's reference (see MotionOptions::verify_margin_m).
 TrajectoryCheck VerifyLeg(const CollisionChecker& checker, const Leg& leg,
                           const MotionOptions& options);

@@ -45,9 +45,7 @@ int MotionFeedback::PlanNewArcs(const gtsp::Tour& tour, ArcCosts* costs, int* lo
   motion::MotionOptions unchecked = motion_;
   unchecked.verify_margin_m = -1;
   // The straight-move check of the part-aware cost (coarser than the tour motion's: an estimate).
-  motion::SweepResolution coarse = motion_.path.resolution();
-  coarse.sweep_step_m = std::max(coarse.sweep_step_m, 0.02);
-  coarse.check_step = std::max(coarse.check_step, 0.05);
+  const motion::SweepResolution coarse = EstimateResolution(motion_);
   const auto blocked = [&](int a, int b) {
     return !motion::SweptSegmentIsFree(checker_, costs->q(a), costs->q(b), coarse,
                                        motion_.path.margin_m);

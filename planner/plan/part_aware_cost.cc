@@ -49,6 +49,14 @@ struct PartAwareCost::Roadmap {
   }
 };
 
+motion::SweepResolution EstimateResolution(const motion::MotionOptions& motion,
+                                           double sweep_step_m) {
+  motion::SweepResolution coarse = motion.path.resolution();
+  coarse.sweep_step_m = std::max(coarse.sweep_step_m, sweep_step_m);
+  coarse.check_step = std::max(coarse.check_step, 0.05);
+  return coarse;
+}
+
 PartAwareCost::~PartAwareCost() = default;
 
 PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
@@ -76,9 +84,7 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
   auto path_time = [&](const std::vector<Eigen::VectorXd>& w) {
     return motion::PathDuration(w, v_joint, a_joint);
   };
-  motion::SweepResolution coarse = motion.path.resolution();
-  coarse.sweep_step_m = std::max(coarse.sweep_step_m, options.sweep_step_m);
-  coarse.check_step = std::max(coarse.check_step, 0.05);
+  const motion::SweepResolution coarse = EstimateResolution(motion, options.sweep_step_m);
   const double margin = motion.path.margin_m;
   auto free_move = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
     return motion::SweptSegmentIsFree(checker, a, b, coarse, margin);
@@ -87,25 +93,22 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
     return configurations[static_cast<size_t>(v)].q;
   };
 
-  // Base stops: vertices whose bases agree within the metric's tolerances share one.
+  // Base stops (IndexedCspaceMetric::stop): the floor paths cover the area around them.
+  const size_t num_stops = static_cast<size_t>(indexed.num_stops());
   if (nb == 3) {
-    for (int b = 0; b < indexed.num_stops(); ++b) bases_.push_back(indexed.stop_base(b));
     Eigen::Vector2d lo = Eigen::Vector2d::Constant(1e300), hi = -lo;
     for (size_t v = 0; v < n; ++v) {
       const Eigen::VectorXd& qv = q(static_cast<int>(v));
-      base_of_.push_back(indexed.stop(static_cast<int>(v)));
       lo = lo.cwiseMin(qv.head<2>());
       hi = hi.cwiseMax(qv.head<2>());
     }
-    base_time_.assign(bases_.size() * bases_.size(), -1.0);
-    if (options.floor_paths && bases_.size() > 1) {
+    base_time_.assign(num_stops * num_stops, -1.0);
+    if (options.floor_paths && num_stops > 1) {
       lo.array() -= options.workspace_pad_m;
       hi.array() += options.workspace_pad_m;
       floor_ = std::make_unique<motion::FloorPaths>(checker, fold, lo, hi, motion.base.diff_drive(),
                                                     options.floor);
     }
-  } else {
-    base_of_.assign(n, 0);
   }
 
   // Fold moves: a blocked straight one costs its planned path (the tour motion's problem, planned
@@ -134,7 +137,7 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
       size_t index;       // the waypoint's index in it
     };
     std::vector<std::vector<Eigen::VectorXd>> planned;  // every fold path planned
-    std::vector<std::vector<Anchor>> anchors(bases_.size());
+    std::vector<std::vector<Anchor>> anchors(num_stops);
     // The straight fold moves, checked in parallel (independent checks: the same on every run).
     std::vector<char> straight_free(n, 0);
     tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
@@ -153,7 +156,7 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
       folded.tail(dofs - nb) = fold.tail(dofs - nb);
       if (straight_free[v]) continue;
       ++stats_.blocked_folds;
-      std::vector<Anchor>& mine = anchors[static_cast<size_t>(base_of_[v])];
+      std::vector<Anchor>& mine = anchors[static_cast<size_t>(indexed.stop(static_cast<int>(v)))];
       std::vector<std::pair<double, size_t>> near;
       for (size_t a = 0; a < mine.size(); ++a) {
         near.emplace_back((mine[a].q.tail(dofs - nb) - qv.tail(dofs - nb)).norm(), a);
@@ -202,11 +205,12 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
   // parallel: independent checks, the same on every run).
   t0 = Clock::now();
   if (options.arm_neighbours > 0) {
-    const int stops = nb == 3 ? static_cast<int>(bases_.size()) : 1;
+    const int stops = indexed.num_stops();  // 1 for a fixed base
     roadmaps_.resize(static_cast<size_t>(stops));
     std::vector<std::vector<int>> members(static_cast<size_t>(stops));
     for (size_t v = 0; v < n; ++v)
-      members[static_cast<size_t>(base_of_[v])].push_back(static_cast<int>(v));
+      members[static_cast<size_t>(indexed.stop(static_cast<int>(v)))].push_back(
+          static_cast<int>(v));
     // The pairs to check, once each: (u, w, metric), u < w.
     std::vector<std::tuple<int, int, double>> pairs;
     for (int b = 0; b < stops; ++b) {
@@ -248,7 +252,7 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
       if (!blocked[i]) continue;
       arm_blocked_[static_cast<int64_t>(u) * static_cast<int64_t>(n) + w] = true;
       ++stats_.blocked_arm_moves;
-      any_blocked[static_cast<size_t>(base_of_[static_cast<size_t>(u)])] = true;
+      any_blocked[static_cast<size_t>(indexed_->stop(u))] = true;
     }
     // Each stop with a blocked move gets its roadmap: the free checked moves and the fold moves.
     for (int b = 0; b < stops; ++b) {
@@ -269,7 +273,7 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
     }
     for (size_t i = 0; i < pairs.size(); ++i) {
       const auto& [u, w, t] = pairs[i];
-      Roadmap* rm = roadmaps_[static_cast<size_t>(base_of_[static_cast<size_t>(u)])].get();
+      Roadmap* rm = roadmaps_[static_cast<size_t>(indexed_->stop(u))].get();
       if (blocked[i] || !rm) continue;
       const int iu = rm->node_of.at(u), iw = rm->node_of.at(w);
       rm->adj[static_cast<size_t>(iu)].push_back({iw, t});
@@ -280,14 +284,14 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
 }
 
 double PartAwareCost::BaseTime(int u, int v) const {
-  if (bases_.empty()) return 0.0;
-  const int a = base_of_[static_cast<size_t>(u)], b = base_of_[static_cast<size_t>(v)];
+  if (base_time_.empty()) return 0.0;  // a fixed base
+  const int a = indexed_->stop(u), b = indexed_->stop(v);
   if (a == b) return 0.0;
-  const size_t nb = bases_.size();
+  const size_t nb = static_cast<size_t>(indexed_->num_stops());
   double& t = base_time_[static_cast<size_t>(std::min(a, b)) * nb + std::max(a, b)];
   if (t < 0) {
-    const Eigen::Vector3d& pa = bases_[static_cast<size_t>(std::min(a, b))];
-    const Eigen::Vector3d& pb = bases_[static_cast<size_t>(std::max(a, b))];
+    const Eigen::Vector3d& pa = indexed_->stop_base(std::min(a, b));
+    const Eigen::Vector3d& pb = indexed_->stop_base(std::max(a, b));
     t = indexed_->metric().Base(pa, pb);
     bool straight = false;
     if (floor_) {
@@ -295,10 +299,7 @@ double PartAwareCost::BaseTime(int u, int v) const {
       Eigen::VectorXd qa = fold_, qb = fold_;
       qa.head<3>() = pa;
       qb.head<3>() = pb;
-      const std::vector<Eigen::VectorXd> w = motion::RotateDriveRotate(qa, qb, motion_.base);
-      straight = true;
-      for (size_t i = 1; i < w.size() && straight; ++i)
-        straight = motion::SegmentIsFree(*checker_, w[i - 1], w[i], motion_.path);
+      straight = motion::StraightBaseMoveIsFree(*checker_, qa, qb, motion_);
     }
     if (floor_ && !straight) {
       const motion::FloorPath path = floor_->Path(pa, pb);
@@ -312,9 +313,8 @@ double PartAwareCost::BaseTime(int u, int v) const {
 }
 
 double PartAwareCost::ArmDetour(int u, int v) const {
-  const Roadmap* rm = roadmaps_.empty()
-                          ? nullptr
-                          : roadmaps_[static_cast<size_t>(base_of_[static_cast<size_t>(u)])].get();
+  const Roadmap* rm =
+      roadmaps_.empty() ? nullptr : roadmaps_[static_cast<size_t>(indexed_->stop(u))].get();
   if (!rm) return 0.0;
   const auto iu = rm->node_of.find(u), iv = rm->node_of.find(v);
   if (iu == rm->node_of.end() || iv == rm->node_of.end()) return 0.0;

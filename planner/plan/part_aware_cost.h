@@ -51,6 +51,11 @@ struct PartAwareCostOptions {
   motion::FloorPathOptions floor;
 };
 
+/// The resolution of the part-aware cost's straight-move checks: the tour motion's, coarsened to
+/// `sweep_step_m` and a joint step of 0.05 (these only estimate; motion feedback uses the same).
+motion::SweepResolution EstimateResolution(const motion::MotionOptions& motion,
+                                           double sweep_step_m = 0.02);
+
 /// What the part-aware cost found blocked.
 struct PartAwareCostStats {
   int blocked_folds = 0;        ///< vertices whose straight fold move is blocked
@@ -108,8 +113,6 @@ class PartAwareCost : public motion::FoldPathSource {
   double k_config_ = 1.0;
   std::vector<double> fold_s_;
   std::vector<std::vector<Eigen::VectorXd>> fold_paths_;  ///< per vertex, empty: none
-  std::vector<int> base_of_;                              ///< vertex → base stop index
-  std::vector<Eigen::Vector3d> bases_;                    ///< base stop poses
   mutable std::vector<double> base_time_;                 ///< B × B, < 0: not computed
   std::unordered_map<int64_t, bool> arm_blocked_;  ///< checked straight arm moves, key min·n + max
   std::vector<std::unique_ptr<Roadmap>> roadmaps_;  ///< per base stop
