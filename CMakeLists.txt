@@ -93,7 +93,7 @@ manitour_module(robot   planner/robot   DEPS manitour_common urdfdom::urdfdom_mo
 manitour_module(ik      planner/ik      DEPS manitour_robot TBB::tbb)
 manitour_module(tasks   planner/tasks   DEPS manitour_common)
 manitour_module(surface planner/surface DEPS manitour_common manitour_tasks assimp::assimp)
-manitour_module(scene   planner/scene   DEPS manitour_robot manitour_tasks)
+manitour_module(scene   planner/scene   DEPS manitour_robot manitour_tasks manitour_surface)
 manitour_module(motion  planner/motion  DEPS manitour_robot manitour_ompl)
 manitour_module(plan    planner/plan    DEPS manitour_gtsp manitour_ik manitour_tasks manitour_surface
                                              manitour_scene manitour_motion TBB::tbb)

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "planner/common/demand.h"
+#include "planner/surface/stl_io.h"
 
 namespace manitour::sim {
 namespace {
@@ -31,27 +32,14 @@ std::vector<Triangle> ReadTriangles(const std::string& stl) {
   return out;
 }
 
-void AppendFloat(std::string* out, float v) {
-  char bytes[4];
-  std::memcpy(bytes, &v, 4);
-  out->append(bytes, 4);
-}
-
 std::string WriteTriangles(const std::vector<Triangle>& triangles) {
-  std::string out(80, '\0');
-  std::memcpy(out.data(), "manitour simplified STL", 23);
-  const uint32_t n = static_cast<uint32_t>(triangles.size());
-  char count[4];
-  std::memcpy(count, &n, 4);
-  out.append(count, 4);
+  std::string out =
+      surface::StlBinaryHeader("manitour simplified STL", static_cast<uint32_t>(triangles.size()));
   out.reserve(84 + 50 * triangles.size());
   for (const Triangle& t : triangles) {
-    const Eigen::Vector3f normal = (t[1] - t[0]).cross(t[2] - t[0]).normalized();
-    for (int k = 0; k < 3; ++k) AppendFloat(&out, normal[k]);
-    for (const auto& p : t) {
-      for (int k = 0; k < 3; ++k) AppendFloat(&out, p[k]);
-    }
-    out.append(2, '\0');
+    // The normal in float, as the clustered vertices are.
+    surface::AppendStlTriangle(&out, (t[1] - t[0]).cross(t[2] - t[0]).normalized(), t[0], t[1],
+                               t[2]);
   }
   return out;
 }

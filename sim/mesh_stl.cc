@@ -12,19 +12,11 @@
 
 #include "planner/common/demand.h"
 #include "planner/common/error.h"
+#include "planner/surface/mesh.h"
 #include "planner/surface/mesh_header.h"
+#include "planner/surface/stl_io.h"
 
 namespace manitour::sim {
-
-namespace {
-
-void AppendFloat(std::string* out, float v) {
-  char bytes[4];
-  std::memcpy(bytes, &v, 4);
-  out->append(bytes, 4);
-}
-
-}  // namespace
 
 std::string MeshFileToBinaryStl(const std::string& path, const Eigen::Vector3d& scale) {
   surface::CheckMeshFile(path);
@@ -38,8 +30,8 @@ std::string MeshFileToBinaryStl(const std::string& path, const Eigen::Vector3d& 
   if (!scene || !scene->mRootNode) {
     throw InputError(path + ": cannot read mesh: " + importer.GetErrorString());
   }
-  std::string body;
-  uint32_t count = 0;
+  // Every triangle with its own three vertices, as binary STL stores them.
+  surface::TriangleMesh soup;
   for (unsigned i = 0; i < scene->mNumMeshes; ++i) {
     const aiMesh* mesh = scene->mMeshes[i];
     for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
@@ -51,26 +43,17 @@ std::string MeshFileToBinaryStl(const std::string& path, const Eigen::Vector3d& 
         v[k] = Eigen::Vector3d(p.x, p.y, p.z).cwiseProduct(scale);
         if (!v[k].allFinite()) throw InputError(path + ": mesh has a non-finite vertex");
       }
-      Eigen::Vector3d n = (v[1] - v[0]).cross(v[2] - v[0]);
-      const double len = n.norm();
-      if (!(len > 0.0)) continue;  // degenerate triangle: MuJoCo would complain
-      n /= len;
-      for (int k = 0; k < 3; ++k) AppendFloat(&body, static_cast<float>(n[k]));
-      for (const auto& p : v) {
-        for (int k = 0; k < 3; ++k) AppendFloat(&body, static_cast<float>(p[k]));
-      }
-      body.append(2, '\0');
-      ++count;
+      // A degenerate triangle: MuJoCo would complain.
+      if (!((v[1] - v[0]).cross(v[2] - v[0]).norm() > 0.0)) continue;
+      const int first = static_cast<int>(soup.vertices.size());
+      soup.vertices.insert(soup.vertices.end(), v, v + 3);
+      soup.triangles.emplace_back(first, first + 1, first + 2);
     }
   }
-  if (count == 0) throw InputError(path + ": mesh has no triangles (expected a surface mesh)");
-  std::string out(80, '\0');
-  std::memcpy(out.data(), "manitour binary STL", 19);
-  char n[4];
-  std::memcpy(n, &count, 4);
-  out.append(n, 4);
-  out += body;
-  return out;
+  if (soup.triangles.empty()) {
+    throw InputError(path + ": mesh has no triangles (expected a surface mesh)");
+  }
+  return surface::FormatStlBinary(soup, "manitour binary STL");
 }
 
 void BinaryStlBounds(const std::string& stl, Eigen::Vector3d* lo, Eigen::Vector3d* hi) {

@@ -12,19 +12,13 @@
 
 #include "planner/common/atomic_file.h"
 #include "planner/common/error.h"
+#include "planner/surface/stl_io.h"
 
 namespace manitour::scene {
 
 namespace {
 
 // STL is little-endian; so is every platform manitour builds on (x86-64, aarch64).
-void PutFloat(std::string* out, double v) {
-  const float f = static_cast<float>(v);
-  char bytes[4];
-  std::memcpy(bytes, &f, 4);
-  out->append(bytes, 4);
-}
-
 float GetFloat(const char* p) {
   float f;
   std::memcpy(&f, p, 4);
@@ -39,27 +33,7 @@ int TriMesh::AddVertex(const Eigen::Vector3d& p) {
 }
 
 std::string FormatBinaryStl(const TriMesh& mesh, const std::string& header) {
-  std::string out(80, '\0');
-  std::memcpy(out.data(), header.data(), std::min<size_t>(header.size(), 80));
-  if (out.compare(0, 5, "solid") == 0) out[0] = 'S';  // never look like ASCII STL
-  const uint32_t count = static_cast<uint32_t>(mesh.triangles.size());
-  char count_bytes[4];
-  std::memcpy(count_bytes, &count, 4);
-  out.append(count_bytes, 4);
-  out.reserve(84 + 50 * mesh.triangles.size());
-  for (const Eigen::Vector3i& t : mesh.triangles) {
-    const Eigen::Vector3d& a = mesh.vertices[t[0]];
-    const Eigen::Vector3d& b = mesh.vertices[t[1]];
-    const Eigen::Vector3d& c = mesh.vertices[t[2]];
-    Eigen::Vector3d n = (b - a).cross(c - a);
-    if (n.norm() > 0) n.normalize();
-    for (int i = 0; i < 3; ++i) PutFloat(&out, n[i]);
-    for (const Eigen::Vector3d* v : {&a, &b, &c}) {
-      for (int i = 0; i < 3; ++i) PutFloat(&out, (*v)[i]);
-    }
-    out.append(2, '\0');
-  }
-  return out;
+  return surface::FormatStlBinary(surface::TriangleMesh{mesh.vertices, mesh.triangles}, header);
 }
 
 void WriteBinaryStl(const std::filesystem::path& path, const TriMesh& mesh,

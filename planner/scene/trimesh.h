@@ -25,9 +25,7 @@ struct TriMesh {
   int AddVertex(const Eigen::Vector3d& p);
 };
 
-/// The binary STL bytes of `mesh`: an 80-byte header (starting with "binary", never "solid", so
-/// that readers do not take it for ASCII), the triangle count, then per triangle the unit normal,
-/// three vertices (float32, little-endian) and a zero attribute word.
+/// The binary STL bytes of `mesh` (surface::FormatStlBinary).
 std::string FormatBinaryStl(const TriMesh& mesh,
                             const std::string& header = "binary STL, manitour");
 

@@ -1,5 +1,6 @@
 #include "planner/surface/stl_io.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -9,35 +10,36 @@
 namespace manitour::surface {
 namespace {
 
-void PutU32(std::string& out, uint32_t v) {
-  for (int i = 0; i < 4; ++i) out.push_back(static_cast<char>((v >> (8 * i)) & 0xff));
-}
-
-void PutF32(std::string& out, double v) {
-  const float f = static_cast<float>(v);
-  uint32_t bits;
-  std::memcpy(&bits, &f, sizeof bits);
-  PutU32(out, bits);
+// STL is little-endian; so is every platform manitour builds on (x86-64, aarch64).
+void PutBytes(std::string* out, const void* value) {
+  out->append(static_cast<const char*>(value), 4);
 }
 
 }  // namespace
 
+std::string StlBinaryHeader(const std::string& header, uint32_t count) {
+  std::string out(80, '\0');
+  std::memcpy(out.data(), header.data(), std::min<size_t>(header.size(), 80));
+  if (out.compare(0, 5, "solid") == 0) out[0] = 'S';  // "solid…" would read as ASCII
+  PutBytes(&out, &count);
+  return out;
+}
+
+void AppendStlTriangle(std::string* out, const Eigen::Vector3f& normal, const Eigen::Vector3f& a,
+                       const Eigen::Vector3f& b, const Eigen::Vector3f& c) {
+  for (const Eigen::Vector3f* v : {&normal, &a, &b, &c}) {
+    for (int k = 0; k < 3; ++k) PutBytes(out, &(*v)[k]);
+  }
+  out->append(2, '\0');
+}
+
 std::string FormatStlBinary(const TriangleMesh& mesh, const std::string& header) {
-  std::string h = header.substr(0, 80);
-  if (h.rfind("solid", 0) == 0) h = "binary " + h;  // "solid…" would read as ASCII
-  h.resize(80, ' ');
-  std::string out = h.substr(0, 80);
+  std::string out = StlBinaryHeader(header, static_cast<uint32_t>(mesh.size()));
   out.reserve(84 + 50 * mesh.size());
-  PutU32(out, static_cast<uint32_t>(mesh.size()));
   for (size_t t = 0; t < mesh.size(); ++t) {
-    const Eigen::Vector3d n = mesh.FaceNormal(t);
-    for (int k = 0; k < 3; ++k) PutF32(out, n[k]);
-    for (int v = 0; v < 3; ++v) {
-      const Eigen::Vector3d& p = mesh.vertices[mesh.triangles[t][v]];
-      for (int k = 0; k < 3; ++k) PutF32(out, p[k]);
-    }
-    out.push_back('\0');
-    out.push_back('\0');
+    const Eigen::Vector3i& f = mesh.triangles[t];
+    AppendStlTriangle(&out, mesh.FaceNormal(t).cast<float>(), mesh.vertices[f[0]].cast<float>(),
+                      mesh.vertices[f[1]].cast<float>(), mesh.vertices[f[2]].cast<float>());
   }
   return out;
 }
@@ -61,8 +63,9 @@ std::string FormatStlAscii(const TriangleMesh& mesh, const std::string& name) {
   return out;
 }
 
-void WriteStlBinary(const std::filesystem::path& path, const TriangleMesh& mesh) {
-  WriteFileAtomic(path, FormatStlBinary(mesh));
+void WriteStlBinary(const std::filesystem::path& path, const TriangleMesh& mesh,
+                    const std::string& header) {
+  WriteFileAtomic(path, FormatStlBinary(mesh, header));
 }
 
 void WriteStlAscii(const std::filesystem::path& path, const TriangleMesh& mesh) {

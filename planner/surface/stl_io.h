@@ -1,8 +1,11 @@
 #pragma once
 /// @file
-/// STL writer (binary, the format MuJoCo 2.2.2 accepts, and ASCII for tests and humans).
+/// STL writer (binary, the format MuJoCo 2.2.2 accepts, and ASCII for tests and humans): the one
+/// binary-STL writer of manitour (the scene generators' parts, the simulator's MuJoCo meshes).
 /// Reading goes through LoadMesh (assimp).
 
+#include <Eigen/Core>
+#include <cstdint>
 #include <filesystem>
 #include <string>
 
@@ -10,15 +13,24 @@
 
 namespace manitour::surface {
 
-/// Binary STL bytes: 80-byte header (starting with `header`, padded with spaces, never "solid"
-/// at the start), uint32 triangle count, then per triangle the face normal, 3 vertices (float32,
-/// little-endian) and a zero attribute word.
+/// Binary STL bytes: an 80-byte header (`header` cut to 80 bytes and padded with zero bytes; a
+/// leading "solid" becomes "Solid", so that readers do not take the file for ASCII STL), the
+/// uint32 triangle count, then per triangle the face normal (FaceNormal, zero for a degenerate
+/// triangle), the 3 vertices (float32, little-endian) and a zero attribute word.
 std::string FormatStlBinary(const TriangleMesh& mesh, const std::string& header = "manitour");
+/// The first 84 bytes of a binary STL: `header` as FormatStlBinary writes it, then `count`.
+std::string StlBinaryHeader(const std::string& header, uint32_t count);
+/// Appends one 50-byte triangle record of a binary STL: `normal`, the vertices a, b, c
+/// (float32, little-endian) and a zero attribute word. For triangles kept in float.
+void AppendStlTriangle(std::string* out, const Eigen::Vector3f& normal, const Eigen::Vector3f& a,
+                       const Eigen::Vector3f& b, const Eigen::Vector3f& c);
+
 /// ASCII STL text (`solid name … endsolid name`).
 std::string FormatStlAscii(const TriangleMesh& mesh, const std::string& name = "manitour");
 
 /// Writes FormatStlBinary atomically. @throws InputError when the file cannot be written.
-void WriteStlBinary(const std::filesystem::path& path, const TriangleMesh& mesh);
+void WriteStlBinary(const std::filesystem::path& path, const TriangleMesh& mesh,
+                    const std::string& header = "manitour");
 /// Writes FormatStlAscii atomically. @throws InputError when the file cannot be written.
 void WriteStlAscii(const std::filesystem::path& path, const TriangleMesh& mesh);
 
