@@ -9,6 +9,7 @@
 #include "planner/common/demand.h"
 #include "planner/common/error.h"
 #include "planner/scene/scene_text.h"
+#include "planner/surface/stl_io.h"
 #include "planner/tasks/task_io.h"
 
 namespace manitour::scene {
@@ -98,12 +99,12 @@ fs::path FindRobotUrdf(const fs::path& start) {
   return {};
 }
 
-TriMesh LoftAlongY(const std::vector<std::vector<Eigen::Vector2d>>& sections_xz,
-                   const std::vector<double>& ys) {
+surface::TriangleMesh LoftAlongY(const std::vector<std::vector<Eigen::Vector2d>>& sections_xz,
+                                 const std::vector<double>& ys) {
   MANITOUR_DEMAND(sections_xz.size() == ys.size() && ys.size() >= 2);
   const int n = static_cast<int>(sections_xz[0].size());
   MANITOUR_DEMAND(n >= 3);
-  TriMesh mesh;
+  surface::TriangleMesh mesh;
   for (size_t k = 0; k < ys.size(); ++k) {
     MANITOUR_DEMAND(static_cast<int>(sections_xz[k].size()) == n);
     for (const Eigen::Vector2d& p : sections_xz[k]) mesh.AddVertex({p.x(), ys[k], p.y()});
@@ -137,7 +138,7 @@ TriMesh LoftAlongY(const std::vector<std::vector<Eigen::Vector2d>>& sections_xz,
       }
     }
   }
-  OrientOutward(&mesh);
+  surface::OrientOutward(mesh);
   return mesh;
 }
 
@@ -146,7 +147,8 @@ void WriteGeneratedScene(const GeneratedScene& scene, const fs::path& out_dir,
   std::error_code ec;
   fs::create_directories(out_dir, ec);
   if (ec) throw InputError(out_dir.string() + ": cannot create the folder: " + ec.message());
-  WriteBinaryStl(out_dir / "part.stl", scene.part_P, "binary STL, manitour scene " + scene.kind);
+  surface::WriteStlBinary(out_dir / "part.stl", scene.part_P,
+                          "binary STL, manitour scene " + scene.kind);
   tasks::WriteTasksCsv(out_dir / "tasks.csv", scene.tasks_P);
   WriteFileAtomic(out_dir / "scene.yaml", FormatSceneYaml(scene, RelativePath(urdf, out_dir)));
 }

@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "planner/scene/scene.h"
-#include "planner/scene/trimesh.h"
+#include "planner/surface/mesh.h"
 #include "planner/tasks/task.h"
 
 namespace manitour::scene {
@@ -25,7 +25,7 @@ namespace manitour::scene {
 struct GeneratedScene {
   std::string kind;                  ///< "pylon", "airfoil", "airfoil-small"
   std::string description;           ///< one line, written as a comment into scene.yaml
-  TriMesh part_P;                    ///< closed, outward normals, in the part frame P (m)
+  surface::TriangleMesh part_P;      ///< closed, outward normals, in the part frame P (m)
   std::vector<tasks::Task> tasks_P;  ///< on the surface of part_P; X axis points into the part
   Eigen::Vector3d part_xyz = Eigen::Vector3d::Zero();  ///< part pose in the world: translation (m)
   Eigen::Vector3d part_rpy = Eigen::Vector3d::Zero();  ///< and URDF rpy (rad)
@@ -92,8 +92,8 @@ std::string RelativePath(const std::filesystem::path& target,
 /// y = ys[k] (all with the same vertex count, ≥ 3, in the same order). Side quads join consecutive
 /// sections; the two end caps are fans from vertex 0, so each end polygon must be star-shaped about
 /// its vertex 0 (checked: MANITOUR_DEMAND). The result is oriented outward.
-TriMesh LoftAlongY(const std::vector<std::vector<Eigen::Vector2d>>& sections_xz,
-                   const std::vector<double>& ys);
+surface::TriangleMesh LoftAlongY(const std::vector<std::vector<Eigen::Vector2d>>& sections_xz,
+                                 const std::vector<double>& ys);
 
 /// Looks for `models/tiago/tiago.urdf` in `start` and its parents; empty when not found.
 std::filesystem::path FindRobotUrdf(const std::filesystem::path& start);

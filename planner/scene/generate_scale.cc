@@ -10,6 +10,7 @@
 #include "planner/common/error.h"
 #include "planner/scene/generate_zoo.h"
 #include "planner/scene/generate_zoo_internal.h"
+#include "planner/surface/stl_io.h"
 #include "planner/tasks/task_io.h"
 
 namespace manitour::scene {
@@ -95,7 +96,7 @@ void WriteScaleScene(const GeneratedScene& scene, const std::filesystem::path& o
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
   if (ec) throw InputError(out_dir.string() + ": cannot create the folder: " + ec.message());
-  WriteBinaryStl(out_dir / "part.stl", scene.part_P, "binary STL, manitour " + scene.kind);
+  surface::WriteStlBinary(out_dir / "part.stl", scene.part_P, "binary STL, manitour " + scene.kind);
   tasks::WriteTasksCsv(out_dir / "tasks.csv", scene.tasks_P);
   WriteFileAtomic(out_dir / "scene.yaml",
                   FormatScaleSceneYaml(scene, RelativePath(urdf, out_dir), seed));

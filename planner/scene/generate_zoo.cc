@@ -11,6 +11,7 @@
 #include "planner/common/error.h"
 #include "planner/scene/generate_zoo_internal.h"
 #include "planner/scene/scene_text.h"
+#include "planner/surface/stl_io.h"
 #include "planner/tasks/task_io.h"
 
 namespace manitour::scene {
@@ -101,16 +102,18 @@ void WriteZooScene(const GeneratedScene& scene, const fs::path& out_dir, const f
   std::error_code ec;
   fs::create_directories(out_dir, ec);
   if (ec) throw InputError(out_dir.string() + ": cannot create the folder: " + ec.message());
-  WriteBinaryStl(out_dir / "part.stl", scene.part_P, "binary STL, manitour zoo " + scene.kind);
+  surface::WriteStlBinary(out_dir / "part.stl", scene.part_P,
+                          "binary STL, manitour zoo " + scene.kind);
   tasks::WriteTasksCsv(out_dir / "tasks.csv", scene.tasks_P);
   WriteFileAtomic(out_dir / "scene.yaml", FormatZooSceneYaml(scene, RelativePath(urdf, out_dir)));
 }
 
 namespace zoo {
 
-TriMesh ThickGrid(int nu, int nv, const std::function<Eigen::Vector3d(int, int, int)>& at) {
+surface::TriangleMesh ThickGrid(int nu, int nv,
+                                const std::function<Eigen::Vector3d(int, int, int)>& at) {
   MANITOUR_DEMAND(nu >= 1 && nv >= 1);
-  TriMesh mesh;
+  surface::TriangleMesh mesh;
   for (int k = 0; k <= 1; ++k) {
     for (int j = 0; j <= nv; ++j) {
       for (int i = 0; i <= nu; ++i) mesh.AddVertex(at(i, j, k));
@@ -136,11 +139,11 @@ TriMesh ThickGrid(int nu, int nv, const std::function<Eigen::Vector3d(int, int, 
     quad(id(nu, j, 0), id(nu, j + 1, 0), id(nu, j + 1, 1), id(nu, j, 1));
     quad(id(0, j, 0), id(0, j, 1), id(0, j + 1, 1), id(0, j + 1, 0));
   }
-  OrientOutward(&mesh);
+  surface::OrientOutward(mesh);
   return mesh;
 }
 
-TriMesh BoxMesh(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+surface::TriangleMesh BoxMesh(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
   return ThickGrid(1, 1, [&](int i, int j, int k) {
     return Eigen::Vector3d(i ? hi.x() : lo.x(), j ? hi.y() : lo.y(), k ? hi.z() : lo.z());
   });
@@ -157,17 +160,18 @@ std::vector<Eigen::Vector2d> Circle(double radius, double centre_z, int segments
 }
 }  // namespace
 
-TriMesh HorizontalCylinder(double radius, double centre_z, double y0, double y1, int segments) {
+surface::TriangleMesh HorizontalCylinder(double radius, double centre_z, double y0, double y1,
+                                         int segments) {
   const auto poly = Circle(radius, centre_z, segments);
   return LoftAlongY({poly, poly}, {y0, y1});
 }
 
-TriMesh VerticalCylinder(double radius, double z0, double z1, int segments) {
+surface::TriangleMesh VerticalCylinder(double radius, double z0, double z1, int segments) {
   // Loft along y, then swap y and z (a reflection: orient outward again).
   const auto poly = Circle(radius, 0.0, segments);
-  TriMesh mesh = LoftAlongY({poly, poly}, {z0, z1});
+  surface::TriangleMesh mesh = LoftAlongY({poly, poly}, {z0, z1});
   for (Eigen::Vector3d& v : mesh.vertices) v = Eigen::Vector3d(v.x(), v.z(), v.y());
-  OrientOutward(&mesh);
+  surface::OrientOutward(mesh);
   return mesh;
 }
 

@@ -28,7 +28,8 @@ int Segments(double span) { return std::max(4, static_cast<int>(std::ceil(span /
 
 // A vertical shell section (barrel): outer radius r_out, thickness t, z in [z0, z0 + h], angles
 // [a0, a0 + span], `n` segments around.
-TriMesh VerticalShell(double r_out, double t, double z0, double h, double a0, double span, int n) {
+surface::TriangleMesh VerticalShell(double r_out, double t, double z0, double h, double a0,
+                                    double span, int n) {
   return ThickGrid(n, 1, [=](int i, int j, int k) {
     const double a = a0 + span * i / n, r = k ? r_out : r_out - t;
     return Eigen::Vector3d(r * std::cos(a), r * std::sin(a), z0 + h * j);
@@ -37,8 +38,8 @@ TriMesh VerticalShell(double r_out, double t, double z0, double h, double a0, do
 
 // A panel curved about a horizontal axis along y through (xa, ·, za): radius r_out, thickness t,
 // y in [−w/2, w/2], angles [a0, a0 + span] in the x–z plane (from +x toward +z).
-TriMesh HorizontalShell(double xa, double za, double r_out, double t, double w, double a0,
-                        double span, int n) {
+surface::TriangleMesh HorizontalShell(double xa, double za, double r_out, double t, double w,
+                                      double a0, double span, int n) {
   return ThickGrid(n, 1, [=](int i, int j, int k) {
     const double a = a0 + span * i / n, r = k ? r_out : r_out - t;
     return Eigen::Vector3d(xa + r * std::cos(a), -w / 2 + w * j, za + r * std::sin(a));

@@ -13,7 +13,7 @@
 #include "planner/common/random.h"
 #include "planner/scene/generate.h"
 #include "planner/scene/scene.h"
-#include "planner/scene/trimesh.h"
+#include "planner/surface/mesh.h"
 #include "planner/tasks/task.h"
 
 namespace manitour::scene::zoo {
@@ -44,16 +44,18 @@ class Draw {
 /// A closed "thick grid": vertices at(i, j, k) for i in [0, nu], j in [0, nv], k in {0, 1} are the
 /// corners of a topological box subdivided nu × nv on its k faces (a shell section: i around, j
 /// along, k inner/outer). Closed and consistently oriented by construction; oriented outward.
-TriMesh ThickGrid(int nu, int nv, const std::function<Eigen::Vector3d(int i, int j, int k)>& at);
+surface::TriangleMesh ThickGrid(int nu, int nv,
+                                const std::function<Eigen::Vector3d(int i, int j, int k)>& at);
 
 /// Axis-aligned box [lo, hi] (m).
-TriMesh BoxMesh(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi);
+surface::TriangleMesh BoxMesh(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi);
 
 /// Closed cylinder of `radius` along the world z (vertical, z in [z0, z1]) or y (horizontal, y in
 /// [z0, z1], axis through (0, y, centre_z)), `segments` facets; vertex k at angle 2πk/segments
 /// (from +x toward +y for the vertical one, from +x toward +z for the horizontal one).
-TriMesh VerticalCylinder(double radius, double z0, double z1, int segments);
-TriMesh HorizontalCylinder(double radius, double centre_z, double y0, double y1, int segments);
+surface::TriangleMesh VerticalCylinder(double radius, double z0, double z1, int segments);
+surface::TriangleMesh HorizontalCylinder(double radius, double centre_z, double y0, double y1,
+                                         int segments);
 
 /// The radius at angle `a` of the polygon with vertices at angles a0 + k·step, k = 0…n (radius r):
 /// the point at that angle and radius lies exactly on the polygon's facet. `a` is taken modulo 2π

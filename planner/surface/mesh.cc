@@ -42,18 +42,58 @@ double TriangleMesh::SignedVolume() const {
   return six_v / 6.0;
 }
 
+namespace {
+
+using EdgeCounts = std::map<std::pair<int, int>, int>;
+
+// How many triangles traverse each directed edge (a, b) in their winding.
+EdgeCounts DirectedEdgeCounts(const TriangleMesh& mesh) {
+  EdgeCounts directed;
+  for (const auto& f : mesh.triangles) {
+    for (int k = 0; k < 3; ++k) ++directed[{f[k], f[(k + 1) % 3]}];
+  }
+  return directed;
+}
+
+int CountOf(const EdgeCounts& directed, int a, int b) {
+  const auto it = directed.find({a, b});
+  return it == directed.end() ? 0 : it->second;
+}
+
+}  // namespace
+
+int TriangleMesh::AddVertex(const Eigen::Vector3d& p) {
+  vertices.push_back(p);
+  return static_cast<int>(vertices.size()) - 1;
+}
+
 bool TriangleMesh::IsClosed() const {
   if (triangles.empty()) return false;
-  std::map<std::pair<int, int>, int> edges;
-  for (const auto& f : triangles) {
-    for (int k = 0; k < 3; ++k) {
-      int a = f[k], b = f[(k + 1) % 3];
-      if (a > b) std::swap(a, b);
-      ++edges[{a, b}];
-    }
+  const EdgeCounts directed = DirectedEdgeCounts(*this);
+  for (const auto& [edge, count] : directed) {
+    const auto [a, b] = edge;
+    if ((a == b ? count : count + CountOf(directed, b, a)) != 2) return false;
   }
-  for (const auto& [edge, count] : edges) {
-    if (count != 2) return false;
+  return true;
+}
+
+bool TriangleMesh::IsClosedAndOriented(std::string* why) const {
+  if (triangles.empty()) {
+    if (why) *why = "no triangles";
+    return false;
+  }
+  // A closed oriented manifold has each directed edge exactly once, with its reverse.
+  const EdgeCounts directed = DirectedEdgeCounts(*this);
+  for (const auto& [edge, count] : directed) {
+    const int back = CountOf(directed, edge.second, edge.first);
+    if (count != 1 || back != 1) {
+      if (why) {
+        *why = "edge " + std::to_string(edge.first) + "-" + std::to_string(edge.second) + " used " +
+               std::to_string(count) + " time(s) and reversed " + std::to_string(back) +
+               " time(s); expected once each";
+      }
+      return false;
+    }
   }
   return true;
 }

@@ -1,10 +1,12 @@
 #pragma once
 /// @file
-/// The part's surface as a triangle mesh, loaded through assimp (STL binary/ASCII, OBJ, PLY, …).
+/// The triangle mesh of manitour: the part's surface loaded through assimp (STL binary/ASCII, OBJ,
+/// PLY, …), the scene generators' parts, obstacles. Closedness, volume and orientation live here.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 namespace manitour::surface {
@@ -14,6 +16,10 @@ struct TriangleMesh {
   std::vector<Eigen::Vector3i> triangles;  ///< vertex indices, counter-clockwise seen from outside
 
   size_t size() const { return triangles.size(); }
+  /// Appends a vertex and returns its index.
+  int AddVertex(const Eigen::Vector3d& p);
+  /// Appends the triangle (a, b, c) of vertex indices.
+  void Add(int a, int b, int c) { triangles.emplace_back(a, b, c); }
   /// Unit normal of triangle t by the right-hand rule on its winding (zero for a degenerate one).
   Eigen::Vector3d FaceNormal(size_t t) const;
   /// Area of triangle t (m²).
@@ -23,6 +29,9 @@ struct TriangleMesh {
   double SignedVolume() const;
   /// True when every edge is shared by exactly two triangles (a closed 2-manifold surface).
   bool IsClosed() const;
+  /// True when every edge is traversed exactly once in each direction by the triangles' windings
+  /// (closed and consistently oriented). Otherwise `why` (if given) says which edge fails.
+  bool IsClosedAndOriented(std::string* why = nullptr) const;
   /// Area-weighted mean of the normals of the triangles around each vertex (unit; zero if none).
   std::vector<Eigen::Vector3d> VertexNormals() const;
 };

@@ -1,11 +1,14 @@
 #include "planner/surface/stl_io.h"
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <map>
 
 #include "planner/common/atomic_file.h"
+#include "planner/common/error.h"
 
 namespace manitour::surface {
 namespace {
@@ -13,6 +16,12 @@ namespace {
 // STL is little-endian; so is every platform manitour builds on (x86-64, aarch64).
 void PutBytes(std::string* out, const void* value) {
   out->append(static_cast<const char*>(value), 4);
+}
+
+float GetFloat(const char* p) {
+  float f;
+  std::memcpy(&f, p, 4);
+  return f;
 }
 
 }  // namespace
@@ -66,6 +75,37 @@ std::string FormatStlAscii(const TriangleMesh& mesh, const std::string& name) {
 void WriteStlBinary(const std::filesystem::path& path, const TriangleMesh& mesh,
                     const std::string& header) {
   WriteFileAtomic(path, FormatStlBinary(mesh, header));
+}
+
+TriangleMesh ReadStlBinary(const std::filesystem::path& path) {
+  const std::string bytes = ReadFile(path);
+  if (bytes.size() < 84) {
+    throw InputError(path.string() + ": not a binary STL: " + std::to_string(bytes.size()) +
+                     " bytes, expected at least 84");
+  }
+  uint32_t count;
+  std::memcpy(&count, bytes.data() + 80, 4);
+  const size_t expected = 84 + 50 * static_cast<size_t>(count);
+  if (bytes.size() != expected) {
+    throw InputError(path.string() + ": not a binary STL: " + std::to_string(bytes.size()) +
+                     " bytes, expected 84 + 50 * " + std::to_string(count) + " = " +
+                     std::to_string(expected));
+  }
+  TriangleMesh mesh;
+  std::map<std::array<float, 3>, int> index;
+  for (uint32_t t = 0; t < count; ++t) {
+    const char* rec = bytes.data() + 84 + 50 * static_cast<size_t>(t);
+    int ids[3];
+    for (int k = 0; k < 3; ++k) {
+      const std::array<float, 3> key = {GetFloat(rec + 12 + 12 * k), GetFloat(rec + 16 + 12 * k),
+                                        GetFloat(rec + 20 + 12 * k)};
+      auto [it, inserted] = index.emplace(key, static_cast<int>(mesh.vertices.size()));
+      if (inserted) mesh.vertices.emplace_back(key[0], key[1], key[2]);
+      ids[k] = it->second;
+    }
+    mesh.Add(ids[0], ids[1], ids[2]);
+  }
+  return mesh;
 }
 
 void WriteStlAscii(const std::filesystem::path& path, const TriangleMesh& mesh) {

@@ -2,7 +2,8 @@
 /// @file
 /// STL writer (binary, the format MuJoCo 2.2.2 accepts, and ASCII for tests and humans): the one
 /// binary-STL writer of manitour (the scene generators' parts, the simulator's MuJoCo meshes).
-/// Reading goes through LoadMesh (assimp).
+/// Reading any mesh format goes through LoadMesh (assimp); ReadStlBinary reads a binary STL back
+/// exactly as written (tests, fuzzing).
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -31,6 +32,11 @@ std::string FormatStlAscii(const TriangleMesh& mesh, const std::string& name = "
 /// Writes FormatStlBinary atomically. @throws InputError when the file cannot be written.
 void WriteStlBinary(const std::filesystem::path& path, const TriangleMesh& mesh,
                     const std::string& header = "manitour");
+/// Reads a binary STL; vertices with bit-identical coordinates are merged, so a closed mesh comes
+/// back closed. @throws InputError naming the file when it is not a well-formed binary STL (size
+/// must be 84 + 50·count bytes).
+TriangleMesh ReadStlBinary(const std::filesystem::path& path);
+
 /// Writes FormatStlAscii atomically. @throws InputError when the file cannot be written.
 void WriteStlAscii(const std::filesystem::path& path, const TriangleMesh& mesh);
 

@@ -29,7 +29,7 @@ fuzz_module(gtsp    SOURCES planner/gtsp/*.cc DEPS fuzz_common)
 fuzz_module(tasks   SOURCES planner/tasks/*.cc DEPS fuzz_common)
 fuzz_module(robot   SOURCES planner/robot/*.cc DEPS fuzz_common urdfdom::urdfdom_model)
 fuzz_module(surface SOURCES planner/surface/*.cc DEPS fuzz_tasks assimp::assimp)
-fuzz_module(scene   SOURCES planner/scene/scene.cc planner/scene/trimesh.cc DEPS fuzz_robot fuzz_tasks)
+fuzz_module(scene   SOURCES planner/scene/scene.cc DEPS fuzz_robot fuzz_tasks)
 fuzz_module(motion  SOURCES planner/motion/*.cc DEPS fuzz_robot manitour_ompl)
 fuzz_module(planio  SOURCES planner/plan/plan.cc planner/plan/plan_io.cc planner/plan/json_fields.cc planner/plan/plan_check.cc
                     DEPS fuzz_motion fuzz_tasks)

@@ -1,10 +1,10 @@
 // Part and obstacle meshes: the header check (planner/surface/mesh_header.h), binary STL
-// (planner/scene/trimesh.h) and assimp's importers through surface::LoadMesh. The first byte
+// (planner/surface/stl_io.h) and assimp's importers through surface::LoadMesh. The first byte
 // picks the file extension.
 #include "planner/common/error.h"
-#include "planner/scene/trimesh.h"
 #include "planner/surface/mesh.h"
 #include "planner/surface/mesh_header.h"
+#include "planner/surface/stl_io.h"
 #include "tests/fuzz/fuzz_input.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -16,7 +16,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     manitour::surface::CheckMeshHeader(bytes, bytes.size(), "fuzz" + ext);
     const auto path = manitour::fuzz::ScratchFile("mesh" + ext, bytes);
     if (data[0] & 4) {
-      manitour::scene::ReadBinaryStl(path);
+      manitour::surface::ReadStlBinary(path);
     } else {
       manitour::surface::LoadMesh(path);
     }

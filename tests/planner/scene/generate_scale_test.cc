@@ -8,7 +8,8 @@
 #include <set>
 
 #include "planner/common/error.h"
-#include "planner/scene/trimesh.h"
+#include "planner/surface/bvh.h"
+#include "planner/surface/stl_io.h"
 #include "planner/tasks/task_io.h"
 
 namespace manitour::scene {
@@ -22,16 +23,17 @@ TEST(GenerateScaleTest, ExactlyNHolesOnAClosedTankPointingInside) {
     const GeneratedScene dut = GenerateScale(o);
     EXPECT_EQ(dut.kind, "scale-n" + std::to_string(n));
     std::string why;
-    ASSERT_TRUE(IsClosed(dut.part_P, &why)) << why;
-    EXPECT_GT(SignedVolume(dut.part_P), 0.1);
+    ASSERT_TRUE(dut.part_P.IsClosedAndOriented(&why)) << why;
+    EXPECT_GT(dut.part_P.SignedVolume(), 0.1);
+    const surface::Bvh bvh(dut.part_P);
     ASSERT_EQ(dut.tasks_P.size(), static_cast<size_t>(n));
     std::set<std::string> names;
     const Eigen::Isometry3d X_WP = dut.X_WP();
     for (const tasks::Task& t : dut.tasks_P) {
       names.insert(t.name);
-      EXPECT_LE(DistanceToMesh(t.p, dut.part_P), 1e-6) << t.name;
-      EXPECT_TRUE(IsInside(t.p + 1e-3 * t.Axis(), dut.part_P)) << t.name;
-      EXPECT_FALSE(IsInside(t.p - 1e-3 * t.Axis(), dut.part_P)) << t.name;
+      EXPECT_LE(bvh.Closest(t.p).distance, 1e-6) << t.name;
+      EXPECT_TRUE(bvh.Contains(t.p + 1e-3 * t.Axis())) << t.name;
+      EXPECT_FALSE(bvh.Contains(t.p - 1e-3 * t.Axis())) << t.name;
       const Eigen::Vector3d p_W = X_WP * t.p;
       EXPECT_GE(p_W.z(), 0.55) << t.name;
       EXPECT_LE(p_W.z(), 1.1) << t.name;
@@ -60,9 +62,9 @@ TEST(GenerateScaleTest, GrowsWithNAtConstantSpacingAndIsDeterministic) {
   ScaleOptions o;
   o.tasks = 50;
   const GeneratedScene a = GenerateScale(o), b = GenerateScale(o);
-  EXPECT_EQ(FormatBinaryStl(a.part_P) + tasks::FormatTasksCsv(a.tasks_P) +
+  EXPECT_EQ(surface::FormatStlBinary(a.part_P) + tasks::FormatTasksCsv(a.tasks_P) +
                 FormatScaleSceneYaml(a, "robot.urdf", 7),
-            FormatBinaryStl(b.part_P) + tasks::FormatTasksCsv(b.tasks_P) +
+            surface::FormatStlBinary(b.part_P) + tasks::FormatTasksCsv(b.tasks_P) +
                 FormatScaleSceneYaml(b, "robot.urdf", 7));
   EXPECT_NE(FormatScaleSceneYaml(a, "robot.urdf", 7).find("seed: 7\n"), std::string::npos);
   o.tasks = 0;

@@ -12,7 +12,8 @@
 #include "planner/common/atomic_file.h"
 #include "planner/common/error.h"
 #include "planner/scene/scene.h"
-#include "planner/scene/trimesh.h"
+#include "planner/surface/bvh.h"
+#include "planner/surface/stl_io.h"
 #include "planner/tasks/task_io.h"
 
 namespace manitour::scene {
@@ -44,11 +45,12 @@ TEST_P(GenerateTest, WritesAClosedBinaryMeshWithTasksOnItsSurfacePointingInside)
   // Binary STL: size 84 + 50 n, header not "solid".
   const std::string bytes = ReadFile(out / "part.stl");
   EXPECT_NE(bytes.compare(0, 5, "solid"), 0);
-  const TriMesh mesh = ReadBinaryStl(out / "part.stl");
+  const surface::TriangleMesh mesh = surface::ReadStlBinary(out / "part.stl");
   EXPECT_EQ(bytes.size(), 84 + 50 * mesh.triangles.size());
   std::string why;
-  EXPECT_TRUE(IsClosed(mesh, &why)) << why;
-  EXPECT_GT(SignedVolume(mesh), 0.005);  // outward normals, and not a sliver (m³)
+  EXPECT_TRUE(mesh.IsClosedAndOriented(&why)) << why;
+  EXPECT_GT(mesh.SignedVolume(), 0.005);  // outward normals, and not a sliver (m³)
+  const surface::Bvh bvh(mesh);
 
   // Tasks read back through the tasks module: on the surface, X into the part.
   const std::vector<tasks::Task> tasks_P = tasks::ReadTasks(out / "tasks.csv");
@@ -56,9 +58,9 @@ TEST_P(GenerateTest, WritesAClosedBinaryMeshWithTasksOnItsSurfacePointingInside)
   std::set<std::string> names;
   for (const tasks::Task& t : tasks_P) {
     names.insert(t.name);
-    EXPECT_LE(DistanceToMesh(t.p, mesh), 1e-6) << t.name;
-    EXPECT_TRUE(IsInside(t.p + 1e-3 * t.Axis(), mesh)) << t.name << " +1 mm along X is outside";
-    EXPECT_FALSE(IsInside(t.p - 1e-3 * t.Axis(), mesh)) << t.name << " -1 mm along X is inside";
+    EXPECT_LE(bvh.Closest(t.p).distance, 1e-6) << t.name;
+    EXPECT_TRUE(bvh.Contains(t.p + 1e-3 * t.Axis())) << t.name << " +1 mm along X is outside";
+    EXPECT_FALSE(bvh.Contains(t.p - 1e-3 * t.Axis())) << t.name << " -1 mm along X is inside";
     EXPECT_NEAR(t.q.norm(), 1.0, 1e-12);
   }
   EXPECT_EQ(names.size(), tasks_P.size());
@@ -107,7 +109,7 @@ TEST_P(GenerateTest, PlacementSuitsTheTiago) {
 TEST_P(GenerateTest, GenerationIsDeterministic) {
   const GeneratedScene a = GenerateScene(GetParam());
   const GeneratedScene b = GenerateScene(GetParam());
-  EXPECT_EQ(FormatBinaryStl(a.part_P), FormatBinaryStl(b.part_P));
+  EXPECT_EQ(surface::FormatStlBinary(a.part_P), surface::FormatStlBinary(b.part_P));
   EXPECT_EQ(tasks::FormatTasksCsv(a.tasks_P), tasks::FormatTasksCsv(b.tasks_P));
   EXPECT_EQ(FormatSceneYaml(a, "r.urdf"), FormatSceneYaml(b, "r.urdf"));
 }
@@ -135,7 +137,8 @@ TEST(PylonTest, EighteenHolesTwoRowsOnOneFaceWithOneOrientation) {
   EXPECT_EQ(faces.size(), 1u);
   EXPECT_NEAR(*columns.rbegin() - *columns.begin(), 0.6, 1e-9);  // one base stop's worth
   // Tapered: the beam is lower at one end than at the other.
-  const auto [lo, hi] = Bounds(dut.part_P);
+  const Eigen::AlignedBox3d bounds = dut.part_P.Bounds();
+  const Eigen::Vector3d lo = bounds.min(), hi = bounds.max();
   double top_at_min_y = 0, top_at_max_y = 0;
   for (const Eigen::Vector3d& v : dut.part_P.vertices) {
     if (v.y() == lo.y()) top_at_min_y = std::max(top_at_min_y, v.z());
@@ -162,9 +165,9 @@ TEST(AirfoilTest, UpperAndBackFacesHoldTheLayoutOfNguyenEtAl) {
   }
   EXPECT_EQ(upper, 288);
   EXPECT_EQ(back, 48);
-  const auto [lo, hi] = Bounds(dut.part_P);
-  EXPECT_NEAR(hi.y() - lo.y(), 2.0, 1e-9);
-  EXPECT_NEAR(hi.x() - lo.x(), 0.5 * AirfoilOptions().cut_at_chord,
+  const Eigen::Vector3d size = dut.part_P.Bounds().sizes();
+  EXPECT_NEAR(size.y(), 2.0, 1e-9);
+  EXPECT_NEAR(size.x(), 0.5 * AirfoilOptions().cut_at_chord,
               0.03);  // cut of the 0.5 m chord
 }
 
@@ -180,7 +183,25 @@ TEST(AirfoilTest, SmallIsASubsetOfTheFullLayout) {
     ASSERT_EQ(by_name.count(t.name), 1u) << t.name;
     EXPECT_EQ(by_name[t.name].p, t.p);
   }
-  EXPECT_EQ(FormatBinaryStl(dut.part_P), FormatBinaryStl(full.part_P));
+  EXPECT_EQ(surface::FormatStlBinary(dut.part_P), surface::FormatStlBinary(full.part_P));
+}
+
+// The cube [0, 1]³ as a loft of two squares: closed, unit volume, outward normals, also when
+// built inside out.
+TEST(LoftAlongYTest, CubeIsClosedWithUnitVolumeAndOutwardNormals) {
+  const std::vector<Eigen::Vector2d> square = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  const surface::TriangleMesh dut = LoftAlongY({square, square}, {0, 1});
+  EXPECT_EQ(dut.triangles.size(), 12u);
+  EXPECT_TRUE(dut.IsClosedAndOriented());
+  EXPECT_NEAR(dut.SignedVolume(), 1.0, 1e-12);
+  for (size_t t = 0; t < dut.size(); ++t) {
+    const Eigen::Vector3i& f = dut.triangles[t];
+    const Eigen::Vector3d centre =
+        (dut.vertices[f[0]] + dut.vertices[f[1]] + dut.vertices[f[2]]) / 3;
+    EXPECT_GT(dut.FaceNormal(t).dot(centre - Eigen::Vector3d::Constant(0.5)), 0);
+  }
+  const std::vector<Eigen::Vector2d> reversed(square.rbegin(), square.rend());
+  EXPECT_NEAR(LoftAlongY({reversed, reversed}, {0, 1}).SignedVolume(), 1.0, 1e-12);
 }
 
 TEST(AirfoilTest, MalformedProfilesAreInputErrors) {
@@ -205,7 +226,7 @@ TEST(CommittedScenesTest, AreUpToDateAndLoad) {
     const fs::path dir = root / "scenes" / kind;
     const GeneratedScene generated = GenerateScene(kind);
     EXPECT_EQ(ReadFile(dir / "part.stl"),
-              FormatBinaryStl(generated.part_P, "binary STL, manitour scene " + kind))
+              surface::FormatStlBinary(generated.part_P, "binary STL, manitour scene " + kind))
         << kind << ": regenerate with `manitour scene generate " << kind << " --out scenes/" << kind
         << "`";
     EXPECT_EQ(ReadFile(dir / "tasks.csv"), tasks::FormatTasksCsv(generated.tasks_P)) << kind;

@@ -14,7 +14,8 @@
 #include "planner/common/atomic_file.h"
 #include "planner/common/error.h"
 #include "planner/scene/scene.h"
-#include "planner/scene/trimesh.h"
+#include "planner/surface/bvh.h"
+#include "planner/surface/stl_io.h"
 #include "planner/tasks/task_io.h"
 
 namespace manitour::scene {
@@ -39,17 +40,18 @@ TEST_P(ZooFamilyTest, EverySeedGivesAClosedPartWithTasksOnItsSurfacePointingInsi
     const GeneratedScene dut = GenerateZooScene(GetParam(), seed);
     EXPECT_EQ(dut.kind, GetParam() + "-s" + std::to_string(seed));
     std::string why;
-    ASSERT_TRUE(IsClosed(dut.part_P, &why)) << why;
-    EXPECT_GT(SignedVolume(dut.part_P), 1e-3);  // outward normals, not a sliver (m³)
+    ASSERT_TRUE(dut.part_P.IsClosedAndOriented(&why)) << why;
+    EXPECT_GT(dut.part_P.SignedVolume(), 1e-3);  // outward normals, not a sliver (m³)
+    const surface::Bvh bvh(dut.part_P);
     ASSERT_GE(dut.tasks_P.size(), 20u);
     ASSERT_LE(dut.tasks_P.size(), 150u);
     std::set<std::string> names;
     const Eigen::Isometry3d X_WP = dut.X_WP();
     for (const tasks::Task& t : dut.tasks_P) {
       names.insert(t.name);
-      EXPECT_LE(DistanceToMesh(t.p, dut.part_P), 1e-6) << t.name;
-      EXPECT_TRUE(IsInside(t.p + 1e-3 * t.Axis(), dut.part_P)) << t.name << ": X does not point in";
-      EXPECT_FALSE(IsInside(t.p - 1e-3 * t.Axis(), dut.part_P)) << t.name << ": -X is inside";
+      EXPECT_LE(bvh.Closest(t.p).distance, 1e-6) << t.name;
+      EXPECT_TRUE(bvh.Contains(t.p + 1e-3 * t.Axis())) << t.name << ": X does not point in";
+      EXPECT_FALSE(bvh.Contains(t.p - 1e-3 * t.Axis())) << t.name << ": -X is inside";
       const Eigen::Vector3d p_W = X_WP * t.p;
       EXPECT_GE(p_W.z(), 0.4) << t.name;
       EXPECT_LE(p_W.z(), 1.2) << t.name;
@@ -75,7 +77,7 @@ TEST_P(ZooFamilyTest, EverySeedGivesAClosedPartWithTasksOnItsSurfacePointingInsi
 TEST_P(ZooFamilyTest, SameSeedSameBytesAndAnotherSeedAnotherScene) {
   auto bytes = [&](uint64_t seed) {
     const GeneratedScene s = GenerateZooScene(GetParam(), seed);
-    return FormatBinaryStl(s.part_P) + tasks::FormatTasksCsv(s.tasks_P) +
+    return surface::FormatStlBinary(s.part_P) + tasks::FormatTasksCsv(s.tasks_P) +
            FormatZooSceneYaml(s, "robot.urdf");
   };
   EXPECT_EQ(bytes(3), bytes(3));
@@ -105,11 +107,12 @@ TEST_P(ZooFamilyTest, WritesASceneFileWithoutToolKeyThatLoads) {
   EXPECT_TRUE(loaded.part.X_WP.isApprox(generated.X_WP(), 1e-12));
   const std::vector<tasks::Task> tasks = tasks::ReadTasks(loaded.tasks.file);
   ASSERT_EQ(tasks.size(), generated.tasks_P.size());
-  const TriMesh mesh = ReadBinaryStl(loaded.part.mesh);
-  EXPECT_TRUE(IsClosed(mesh));
+  const surface::TriangleMesh mesh = surface::ReadStlBinary(loaded.part.mesh);
+  EXPECT_TRUE(mesh.IsClosedAndOriented());
+  const surface::Bvh bvh(mesh);
   for (size_t i = 0; i < tasks.size(); ++i) {
     EXPECT_LE((tasks[i].p - generated.tasks_P[i].p).norm(), 1e-9);
-    EXPECT_LE(DistanceToMesh(tasks[i].p, mesh), 1e-5);  // float32 vertices in the STL
+    EXPECT_LE(bvh.Closest(tasks[i].p).distance, 1e-5);  // float32 vertices in the STL
   }
   fs::remove_all(dir);
 }

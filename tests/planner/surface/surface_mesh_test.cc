@@ -68,6 +68,43 @@ TEST(MeshTest, BinaryStlRoundTripsThroughAssimpWithPoseAndScale) {
   fs::remove_all(dir);
 }
 
+TEST(MeshTest, OpenOrInconsistentMeshesAreNotClosedAndOriented) {
+  EXPECT_TRUE(MakeBox({1, 1, 1}).IsClosedAndOriented());
+  TriangleMesh open = MakeBox({1, 1, 1});
+  open.triangles.pop_back();
+  std::string why;
+  EXPECT_FALSE(open.IsClosed());
+  EXPECT_FALSE(open.IsClosedAndOriented(&why));
+  EXPECT_NE(why.find("edge"), std::string::npos);
+  TriangleMesh flipped = MakeBox({1, 1, 1});
+  std::swap(flipped.triangles[0][1], flipped.triangles[0][2]);
+  EXPECT_TRUE(flipped.IsClosed());  // every edge still has two triangles
+  EXPECT_FALSE(flipped.IsClosedAndOriented());
+  EXPECT_FALSE(TriangleMesh{}.IsClosed());
+  EXPECT_FALSE(TriangleMesh{}.IsClosedAndOriented(&why));
+  EXPECT_EQ(why, "no triangles");
+}
+
+TEST(MeshTest, BinaryStlReadsBackWeldedAndRejectsTruncatedFiles) {
+  const fs::path dir = TempDir();
+  WriteStlBinary(dir / "cube.stl", MakeBox({1, 1, 1}), "solid-looking header");
+  const std::string bytes = ReadFile(dir / "cube.stl");
+  EXPECT_EQ(bytes.size(), 84u + 50u * 12u);
+  EXPECT_NE(bytes.compare(0, 5, "solid"), 0);  // never mistaken for ASCII STL
+  const TriangleMesh back = ReadStlBinary(dir / "cube.stl");
+  EXPECT_EQ(back.vertices.size(), 8u);  // welded
+  EXPECT_TRUE(back.IsClosedAndOriented());
+  EXPECT_NEAR(back.SignedVolume(), 1.0, 1e-6);
+
+  WriteFileAtomic(dir / "cut.stl", bytes.substr(0, bytes.size() - 7));
+  ExpectInputError([&] { ReadStlBinary(dir / "cut.stl"); },
+                   R"(cut\.stl: not a binary STL: 677 bytes, expected 84 \+ 50 \* 12 = 684)");
+  WriteFileAtomic(dir / "tiny.stl", std::string("solid x\n"));
+  ExpectInputError([&] { ReadStlBinary(dir / "tiny.stl"); },
+                   "tiny.stl: not a binary STL: 8 bytes, expected at least 84");
+  fs::remove_all(dir);
+}
+
 TEST(MeshTest, LoadsAsciiStlObjAndPly) {
   const fs::path dir = TempDir();
   const TriangleMesh sphere = MakeUvSphere(0.3, 12, 6);
