@@ -20,6 +20,7 @@ namespace fs = std::filesystem;
 
 using internal::List;
 using internal::Num;
+using internal::ObstaclesYaml;
 using internal::RpyOf;
 
 }  // namespace
@@ -48,19 +49,8 @@ std::string FormatSceneYaml(const GeneratedScene& scene, const std::string& urdf
       << "robot: {urdf: " << urdf << ", tool_frame: tool_tip}\n"
       << "part: {mesh: part.stl, pose: {xyz: " << List(scene.part_xyz)
       << ", rpy: " << List(scene.part_rpy) << "}, scale: 1}\n"
-      << "tasks: {file: tasks.csv, kind: axis}\n";
-  if (scene.obstacles.empty()) {
-    out << "obstacles: []\n";
-  } else {
-    out << "obstacles:   # world frame, boxes by full side lengths (m)\n";
-    for (const Obstacle& o : scene.obstacles) {
-      out << "  - {name: " << o.name << ", box: " << List(o.size_m)
-          << ", pose: {xyz: " << List(o.X_WO.translation());
-      const Eigen::Vector3d rpy = RpyOf(o.X_WO.linear());
-      if (!rpy.isZero(0)) out << ", rpy: " << List(rpy);
-      out << "}}\n";
-    }
-  }
+      << "tasks: {file: tasks.csv, kind: axis}\n"
+      << ObstaclesYaml(scene.obstacles);
   const IsodataSpec& iso = scene.isodata;
   // The standoff is the tool's working point's (the TIAGo's closed fingertips, 0.10 m past
   // tool_tip: models/tiago/tiago.yaml): 2 cm from each hole, the tool frame 0.12 m.
@@ -142,15 +132,21 @@ surface::TriangleMesh LoftAlongY(const std::vector<std::vector<Eigen::Vector2d>>
   return mesh;
 }
 
-void WriteGeneratedScene(const GeneratedScene& scene, const fs::path& out_dir,
-                         const fs::path& urdf) {
+void WriteSceneFolder(const GeneratedScene& scene, const fs::path& out_dir, const fs::path& urdf,
+                      const std::string& stl_header,
+                      const std::function<std::string(const std::string& urdf)>& format_yaml) {
   std::error_code ec;
   fs::create_directories(out_dir, ec);
   if (ec) throw InputError(out_dir.string() + ": cannot create the folder: " + ec.message());
-  surface::WriteStlBinary(out_dir / "part.stl", scene.part_P,
-                          "binary STL, manitour scene " + scene.kind);
+  surface::WriteStlBinary(out_dir / "part.stl", scene.part_P, stl_header);
   tasks::WriteTasksCsv(out_dir / "tasks.csv", scene.tasks_P);
-  WriteFileAtomic(out_dir / "scene.yaml", FormatSceneYaml(scene, RelativePath(urdf, out_dir)));
+  WriteFileAtomic(out_dir / "scene.yaml", format_yaml(RelativePath(urdf, out_dir)));
+}
+
+void WriteGeneratedScene(const GeneratedScene& scene, const fs::path& out_dir,
+                         const fs::path& urdf) {
+  WriteSceneFolder(scene, out_dir, urdf, "binary STL, manitour scene " + scene.kind,
+                   [&](const std::string& u) { return FormatSceneYaml(scene, u); });
 }
 
 }  // namespace manitour::scene

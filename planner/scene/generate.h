@@ -13,6 +13,7 @@
 
 #include <Eigen/Geometry>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -76,6 +77,14 @@ GeneratedScene GenerateScene(const std::string& kind);
 
 /// The scene.yaml text; `urdf` is written as given (relative to the scene folder or absolute).
 std::string FormatSceneYaml(const GeneratedScene& scene, const std::string& urdf);
+
+/// Writes a scene folder: creates `out_dir`, then writes `part.stl` (binary STL with `stl_header`),
+/// `tasks.csv` and `scene.yaml` = format_yaml(RelativePath(urdf, out_dir)), each atomically. What
+/// WriteGeneratedScene, WriteZooScene and WriteScaleScene share.
+/// @throws InputError when the folder or a file cannot be written.
+void WriteSceneFolder(const GeneratedScene& scene, const std::filesystem::path& out_dir,
+                      const std::filesystem::path& urdf, const std::string& stl_header,
+                      const std::function<std::string(const std::string& urdf)>& format_yaml);
 
 /// Writes `out_dir/part.stl`, `out_dir/tasks.csv` and `out_dir/scene.yaml` (atomically, creating
 /// the folder). The robot URDF is referenced relative to `out_dir` when both are on the same

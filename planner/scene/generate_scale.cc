@@ -93,13 +93,8 @@ std::string FormatScaleSceneYaml(const GeneratedScene& scene, const std::string&
 
 void WriteScaleScene(const GeneratedScene& scene, const std::filesystem::path& out_dir,
                      const std::filesystem::path& urdf, uint64_t seed) {
-  std::error_code ec;
-  std::filesystem::create_directories(out_dir, ec);
-  if (ec) throw InputError(out_dir.string() + ": cannot create the folder: " + ec.message());
-  surface::WriteStlBinary(out_dir / "part.stl", scene.part_P, "binary STL, manitour " + scene.kind);
-  tasks::WriteTasksCsv(out_dir / "tasks.csv", scene.tasks_P);
-  WriteFileAtomic(out_dir / "scene.yaml",
-                  FormatScaleSceneYaml(scene, RelativePath(urdf, out_dir), seed));
+  WriteSceneFolder(scene, out_dir, urdf, "binary STL, manitour " + scene.kind,
+                   [&](const std::string& u) { return FormatScaleSceneYaml(scene, u, seed); });
 }
 
 }  // namespace manitour::scene

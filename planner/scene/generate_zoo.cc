@@ -39,6 +39,7 @@ const std::vector<std::pair<std::string, Family>>& Registry() {
 
 using internal::List;
 using internal::Num;
+using internal::ObstaclesYaml;
 using internal::RpyOf;
 
 }  // namespace
@@ -81,31 +82,15 @@ std::string FormatZooSceneYaml(const GeneratedScene& scene, const std::string& u
       << "robot: {urdf: " << urdf << ", tool_frame: tool_tip}\n"
       << "part: {mesh: part.stl, pose: {xyz: " << List(scene.part_xyz)
       << ", rpy: " << List(scene.part_rpy) << "}}\n"
-      << "tasks: {file: tasks.csv, kind: axis}\n";
-  if (scene.obstacles.empty()) {
-    out << "obstacles: []\n";
-  } else {
-    out << "obstacles:   # world frame, boxes by full side lengths (m)\n";
-    for (const Obstacle& o : scene.obstacles) {
-      out << "  - {name: " << o.name << ", box: " << List(o.size_m)
-          << ", pose: {xyz: " << List(o.X_WO.translation());
-      const Eigen::Vector3d rpy = RpyOf(o.X_WO.linear());
-      if (!rpy.isZero(0)) out << ", rpy: " << List(rpy);
-      out << "}}\n";
-    }
-  }
+      << "tasks: {file: tasks.csv, kind: axis}\n"
+      << ObstaclesYaml(scene.obstacles);
   out << "seed: 1\n";
   return out.str();
 }
 
 void WriteZooScene(const GeneratedScene& scene, const fs::path& out_dir, const fs::path& urdf) {
-  std::error_code ec;
-  fs::create_directories(out_dir, ec);
-  if (ec) throw InputError(out_dir.string() + ": cannot create the folder: " + ec.message());
-  surface::WriteStlBinary(out_dir / "part.stl", scene.part_P,
-                          "binary STL, manitour zoo " + scene.kind);
-  tasks::WriteTasksCsv(out_dir / "tasks.csv", scene.tasks_P);
-  WriteFileAtomic(out_dir / "scene.yaml", FormatZooSceneYaml(scene, RelativePath(urdf, out_dir)));
+  WriteSceneFolder(scene, out_dir, urdf, "binary STL, manitour zoo " + scene.kind,
+                   [&](const std::string& u) { return FormatZooSceneYaml(scene, u); });
 }
 
 namespace zoo {
