@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstring>
 #include <set>
 #include <unordered_map>
 #include <vector>
@@ -16,21 +15,7 @@
 namespace manitour::sim {
 namespace {
 
-using Triangle = std::array<Eigen::Vector3f, 3>;
-
-std::vector<Triangle> ReadTriangles(const std::string& stl) {
-  const uint32_t n = BinaryStlTriangleCount(stl);
-  std::vector<Triangle> out(n);
-  for (uint32_t t = 0; t < n; ++t) {
-    const char* tri = stl.data() + 84 + 50 * static_cast<size_t>(t) + 12;
-    for (int k = 0; k < 3; ++k) {
-      float p[3];
-      std::memcpy(p, tri + 12 * k, 12);
-      out[t][k] = Eigen::Vector3f(p[0], p[1], p[2]);
-    }
-  }
-  return out;
-}
+using Triangle = surface::StlTriangle;
 
 std::string WriteTriangles(const std::vector<Triangle>& triangles) {
   std::string out =
@@ -90,18 +75,10 @@ std::vector<Triangle> Cluster(const std::vector<Triangle>& in, const Eigen::Vect
 
 }  // namespace
 
-uint32_t BinaryStlTriangleCount(const std::string& stl) {
-  MANITOUR_DEMAND(stl.size() >= 84);
-  uint32_t n = 0;
-  std::memcpy(&n, stl.data() + 80, 4);
-  MANITOUR_DEMAND(stl.size() >= 84 + 50ull * n);
-  return n;
-}
-
 std::string SimplifyBinaryStl(const std::string& stl, uint32_t max_triangles) {
   MANITOUR_DEMAND(max_triangles >= 4);
-  if (BinaryStlTriangleCount(stl) <= max_triangles) return stl;
-  const std::vector<Triangle> in = ReadTriangles(stl);
+  if (surface::StlBinaryTriangleCount(stl) <= max_triangles) return stl;
+  const std::vector<Triangle> in = surface::StlBinaryTriangles(stl);
   Eigen::Vector3f lo = in[0][0], hi = in[0][0];
   for (const Triangle& t : in) {
     for (const auto& p : t) {

@@ -11,9 +11,6 @@
 
 namespace manitour::sim {
 
-/// Number of triangles of a binary STL (as written by MeshFileToBinaryStl).
-uint32_t BinaryStlTriangleCount(const std::string& stl);
-
 /// A binary STL with at most `max_triangles` triangles (>= 4) made from `stl` by vertex clustering;
 /// `stl` itself when it has no more (or when clustering would leave fewer than 4). Triangle normals
 /// are recomputed, duplicates and degenerate triangles dropped.

@@ -7,10 +7,8 @@
 #include <Eigen/Geometry>
 #include <assimp/Importer.hpp>
 #include <cstdint>
-#include <cstring>
 #include <limits>
 
-#include "planner/common/demand.h"
 #include "planner/common/error.h"
 #include "planner/surface/mesh.h"
 #include "planner/surface/mesh_header.h"
@@ -57,18 +55,11 @@ std::string MeshFileToBinaryStl(const std::string& path, const Eigen::Vector3d& 
 }
 
 void BinaryStlBounds(const std::string& stl, Eigen::Vector3d* lo, Eigen::Vector3d* hi) {
-  MANITOUR_DEMAND(stl.size() >= 84);
-  uint32_t count = 0;
-  std::memcpy(&count, stl.data() + 80, 4);
-  MANITOUR_DEMAND(stl.size() >= 84 + 50ull * count);
   lo->setConstant(std::numeric_limits<double>::infinity());
   hi->setConstant(-std::numeric_limits<double>::infinity());
-  for (uint32_t t = 0; t < count; ++t) {
-    const char* tri = stl.data() + 84 + 50 * t + 12;
-    for (int k = 0; k < 3; ++k) {
-      float p[3];
-      std::memcpy(p, tri + 12 * k, 12);
-      const Eigen::Vector3d v(p[0], p[1], p[2]);
+  for (const surface::StlTriangle& triangle : surface::StlBinaryTriangles(stl)) {
+    for (const Eigen::Vector3f& p : triangle) {
+      const Eigen::Vector3d v = p.cast<double>();
       *lo = lo->cwiseMin(v);
       *hi = hi->cwiseMax(v);
     }

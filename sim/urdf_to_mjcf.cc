@@ -18,6 +18,7 @@
 #include "planner/common/xml_depth.h"
 #include "planner/robot/package_path.h"
 #include "planner/robot/urdf_parse.h"
+#include "planner/surface/stl_io.h"
 #include "sim/mesh_simplify.h"
 #include "sim/mesh_stl.h"
 
@@ -268,7 +269,8 @@ class Emitter {
         shape = "type=\"mesh\" mesh=\"" + mesh + "\"";
         const int heavy = options_.fast_visual_min_triangles;
         if (!collision && heavy > 0 &&
-            BinaryStlTriangleCount(out_->assets.at(mesh + ".stl")) > static_cast<uint32_t>(heavy)) {
+            surface::StlBinaryTriangleCount(out_->assets.at(mesh + ".stl")) >
+                static_cast<uint32_t>(heavy)) {
           // A heavy visual: full detail for quality frames (group 4), a clustered copy for fast
           // frames (group 5); see renderer.h.
           EmitGeomXml(link + "_" + suffix, shape, origin, 0, 0, kQualityVisualGroup, rgba, pad,

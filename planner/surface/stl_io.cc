@@ -8,6 +8,7 @@
 #include <map>
 
 #include "planner/common/atomic_file.h"
+#include "planner/common/demand.h"
 #include "planner/common/error.h"
 
 namespace manitour::surface {
@@ -16,12 +17,6 @@ namespace {
 // STL is little-endian; so is every platform manitour builds on (x86-64, aarch64).
 void PutBytes(std::string* out, const void* value) {
   out->append(static_cast<const char*>(value), 4);
-}
-
-float GetFloat(const char* p) {
-  float f;
-  std::memcpy(&f, p, 4);
-  return f;
 }
 
 }  // namespace
@@ -77,6 +72,27 @@ void WriteStlBinary(const std::filesystem::path& path, const TriangleMesh& mesh,
   WriteFileAtomic(path, FormatStlBinary(mesh, header));
 }
 
+uint32_t StlBinaryTriangleCount(const std::string& bytes) {
+  MANITOUR_DEMAND(bytes.size() >= 84);
+  uint32_t count = 0;
+  std::memcpy(&count, bytes.data() + 80, 4);
+  MANITOUR_DEMAND(bytes.size() >= 84 + 50ull * count);
+  return count;
+}
+
+std::vector<StlTriangle> StlBinaryTriangles(const std::string& bytes) {
+  std::vector<StlTriangle> out(StlBinaryTriangleCount(bytes));
+  for (size_t t = 0; t < out.size(); ++t) {
+    const char* corners = bytes.data() + 84 + 50 * t + 12;
+    for (int k = 0; k < 3; ++k) {
+      float p[3];
+      std::memcpy(p, corners + 12 * k, 12);
+      out[t][k] = Eigen::Vector3f(p[0], p[1], p[2]);
+    }
+  }
+  return out;
+}
+
 TriangleMesh ReadStlBinary(const std::filesystem::path& path) {
   const std::string bytes = ReadFile(path);
   if (bytes.size() < 84) {
@@ -93,12 +109,10 @@ TriangleMesh ReadStlBinary(const std::filesystem::path& path) {
   }
   TriangleMesh mesh;
   std::map<std::array<float, 3>, int> index;
-  for (uint32_t t = 0; t < count; ++t) {
-    const char* rec = bytes.data() + 84 + 50 * static_cast<size_t>(t);
+  for (const StlTriangle& triangle : StlBinaryTriangles(bytes)) {
     int ids[3];
     for (int k = 0; k < 3; ++k) {
-      const std::array<float, 3> key = {GetFloat(rec + 12 + 12 * k), GetFloat(rec + 16 + 12 * k),
-                                        GetFloat(rec + 20 + 12 * k)};
+      const std::array<float, 3> key = {triangle[k].x(), triangle[k].y(), triangle[k].z()};
       auto [it, inserted] = index.emplace(key, static_cast<int>(mesh.vertices.size()));
       if (inserted) mesh.vertices.emplace_back(key[0], key[1], key[2]);
       ids[k] = it->second;

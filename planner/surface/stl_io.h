@@ -6,9 +6,11 @@
 /// exactly as written (tests, fuzzing).
 
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "planner/surface/mesh.h"
 
@@ -32,6 +34,15 @@ std::string FormatStlAscii(const TriangleMesh& mesh, const std::string& name = "
 /// Writes FormatStlBinary atomically. @throws InputError when the file cannot be written.
 void WriteStlBinary(const std::filesystem::path& path, const TriangleMesh& mesh,
                     const std::string& header = "manitour");
+/// A triangle of a binary STL: its three corners as stored (float32).
+using StlTriangle = std::array<Eigen::Vector3f, 3>;
+
+/// The triangle count of binary STL bytes. @pre `bytes` holds 84 + 50·count bytes or more, as
+/// FormatStlBinary writes them (MANITOUR_DEMAND).
+uint32_t StlBinaryTriangleCount(const std::string& bytes);
+/// The triangles of binary STL bytes, corners as stored. @pre as StlBinaryTriangleCount.
+std::vector<StlTriangle> StlBinaryTriangles(const std::string& bytes);
+
 /// Reads a binary STL; vertices with bit-identical coordinates are merged, so a closed mesh comes
 /// back closed. @throws InputError naming the file when it is not a well-formed binary STL (size
 /// must be 84 + 50·count bytes).

@@ -8,6 +8,7 @@
 #include <regex>
 
 #include "planner/common/atomic_file.h"
+#include "planner/surface/stl_io.h"
 #include "sim/mesh_simplify.h"
 #include "sim/mesh_stl.h"
 #include "sim/urdf_to_mjcf.h"
@@ -51,9 +52,9 @@ std::string SphereStl(int rings, int segments) {
 
 TEST(MeshSimplifyTest, AHeavySphereKeepsItsShapeWithinTheTriangleBudget) {
   const std::string heavy = SphereStl(120, 200);
-  ASSERT_GT(BinaryStlTriangleCount(heavy), 40000u);
+  ASSERT_GT(surface::StlBinaryTriangleCount(heavy), 40000u);
   const std::string coarse = SimplifyBinaryStl(heavy, 2000);
-  const uint32_t n = BinaryStlTriangleCount(coarse);
+  const uint32_t n = surface::StlBinaryTriangleCount(coarse);
   EXPECT_LE(n, 2000u);
   EXPECT_GE(n, 500u);  // not collapsed to a handful
   Eigen::Vector3d lo, hi;
@@ -87,8 +88,8 @@ TEST(MeshSimplifyTest, HeavyVisualMeshesGetAFastCopyAndCollisionMeshesDoNot) {
   UrdfConversionOptions o;
   const RobotMjcf robot = ConvertUrdfFile(path, o);
   ASSERT_EQ(robot.assets.size(), 2u);
-  EXPECT_GT(BinaryStlTriangleCount(robot.assets.at("robot_mesh_0.stl")), 20000u);
-  EXPECT_LE(BinaryStlTriangleCount(robot.assets.at("robot_mesh_0_fast.stl")),
+  EXPECT_GT(surface::StlBinaryTriangleCount(robot.assets.at("robot_mesh_0.stl")), 20000u);
+  EXPECT_LE(surface::StlBinaryTriangleCount(robot.assets.at("robot_mesh_0_fast.stl")),
             static_cast<uint32_t>(o.fast_visual_max_triangles));
   const ModelPtr m = CompileMjcf(StandaloneRobotMjcf(robot), path);
   const int full = IdOf(*m, mjOBJ_GEOM, "upper_visual_0");
