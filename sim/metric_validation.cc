@@ -244,6 +244,11 @@ MetricValidation ValidateMetric(const SceneSetup& setup, const plan::Plan& plan,
     for (const plan::CspaceMetric& m : variants)
       p.costs.push_back(m.Evaluate(stops[0].q, stops[1].q));
     p.predicted_s = part_aware(a, b);
+    if (p.base_change) {
+      p.aware_fold_s = part_aware.fold_s(a);
+      p.aware_base_s = part_aware.BaseTime(a, b);
+      p.aware_unfold_s = part_aware.fold_s(b);
+    }
     p.metric_s = metric(stops[0].q, stops[1].q);
     v.pairs.push_back(p);
     progress.Update(static_cast<size_t>(++k));
@@ -335,6 +340,8 @@ nlohmann::json MetricValidationJson(const MetricValidation& v, const MetricValid
       d["fold_s"] = p.parts.fold_s;
       d["base_s"] = p.parts.base_s;
       d["unfold_s"] = p.parts.unfold_s;
+      d["part_aware"] = {
+          {"fold_s", p.aware_fold_s}, {"base_s", p.aware_base_s}, {"unfold_s", p.aware_unfold_s}};
     }
     detail.push_back(d);
   }

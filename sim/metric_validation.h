@@ -68,7 +68,10 @@ struct MetricPair {
   /// Per leg (one for an arm move; fold, base, unfold for a base change): replayed (settled) and
   /// planned durations (s).
   std::vector<double> leg_measured_s, leg_planned_s;
-  plan::CspaceCost parts;  ///< the scene metric's parts of predicted_s
+  plan::CspaceCost parts;  ///< the scene metric's parts (straight moves)
+  /// The part-aware cost's parts of predicted_s for a base change: fold from a, base term (before
+  /// k_config), unfold into b (s).
+  double aware_fold_s = 0, aware_base_s = 0, aware_unfold_s = 0;
   /// Metric parts with the scene's constants, one per MetricVariants() entry.
   std::vector<plan::CspaceCost> costs;
 };

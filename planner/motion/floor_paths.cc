@@ -31,7 +31,9 @@ FloorPaths::FloorPaths(const CollisionChecker& checker, Eigen::VectorXd fold,
   }
   nx_ = static_cast<int>(std::floor(extent.x() / cell_)) + 1;
   ny_ = static_cast<int>(std::floor(extent.y() / cell_)) + 1;
-  free_.assign(static_cast<size_t>(nx_) * ny_, -1);
+  cells_ = static_cast<size_t>(nx_) * static_cast<size_t>(ny_);
+  free_ = std::make_unique<std::atomic<int8_t>[]>(cells_);
+  for (size_t c = 0; c < cells_; ++c) free_[c].store(-1, std::memory_order_relaxed);
 }
 
 bool FloorPaths::PoseFree(double x, double y, double yaw) const {
@@ -79,13 +81,15 @@ Eigen::Vector2d FloorPaths::Center(int cell) const {
 }
 
 bool FloorPaths::CellFree(int cell) const {
-  int8_t& f = free_[static_cast<size_t>(cell)];
+  std::atomic<int8_t>& cached = free_[static_cast<size_t>(cell)];
+  int8_t f = cached.load(std::memory_order_relaxed);
   if (f < 0) {
     // Free when the folded robot can stand there at every heading (it turns on the spot there).
     ++cells_checked_;
     const Eigen::Vector2d c = Center(cell);
     f = 1;
     for (int k = 0; k < 8 && f; ++k) f = PoseFree(c.x(), c.y(), k * M_PI / 4) ? 1 : 0;
+    cached.store(f, std::memory_order_relaxed);
   }
   return f == 1;
 }
@@ -145,7 +149,7 @@ FloorPath FloorPaths::Path(const Eigen::Vector3d& a, const Eigen::Vector3d& b) c
     return false;
   };
   auto passable = [&](int c) { return near_end(c) || CellFree(c); };
-  const size_t n = free_.size();
+  const size_t n = cells_;
   std::vector<double> g(n, std::numeric_limits<double>::infinity());
   std::vector<int> parent(n, -1);
   using Item = std::pair<double, int>;

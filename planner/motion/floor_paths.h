@@ -9,7 +9,9 @@
 /// floor path's time is what the base move takes, and the tour motion drives that same path.
 
 #include <Eigen/Core>
+#include <atomic>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "planner/common/collision_checker.h"
@@ -53,7 +55,7 @@ class FloorPaths {
   /// Duration of the rotate–drive–rotate moves through `waypoints` (s).
   double Duration(const std::vector<Eigen::Vector3d>& waypoints) const;
 
-  int cells_checked() const { return cells_checked_; }
+  int cells_checked() const { return cells_checked_.load(); }
 
  private:
   bool PoseFree(double x, double y, double yaw) const;
@@ -70,8 +72,11 @@ class FloorPaths {
   int nx_, ny_;
   DiffDriveLimits limits_;
   FloorPathOptions options_;
-  mutable std::vector<int8_t> free_;  ///< per cell: −1 unknown, 0 blocked, 1 free
-  mutable int cells_checked_ = 0;
+  /// Per cell: −1 unknown, 0 blocked, 1 free. Atomic: paths are asked from several threads at once
+  /// (motion feedback plans arcs in parallel); two threads may both check a cell, with one result.
+  mutable std::unique_ptr<std::atomic<int8_t>[]> free_;
+  size_t cells_ = 0;
+  mutable std::atomic<int> cells_checked_{0};
 };
 
 }  // namespace manitour::motion

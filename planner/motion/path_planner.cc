@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <memory>
 #include <mutex>
 
 #include "planner/common/demand.h"
@@ -65,6 +66,40 @@ std::uint_fast32_t ProblemSeed(uint64_t seed, const Eigen::VectorXd& a, const Ei
 }  // namespace
 
 namespace {
+// 0 (unseeded: OMPL's global generator) stays 0; otherwise a distinct nonzero seed per use.
+std::uint_fast32_t SubSeed(std::uint_fast32_t seed, uint32_t use) {
+  if (seed == 0) return 0;
+  uint64_t z = (static_cast<uint64_t>(seed) << 8 | use) + 0x9e3779b97f4a7c15ull;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  return static_cast<std::uint_fast32_t>((z ^ (z >> 31)) & 0xffffffffu) | 1u;
+}
+
+// OMPL's uniform sampler, planner and simplifier with their generators seeded locally (their
+// `rng_` members are protected for this).
+class SeededSampler : public ob::RealVectorStateSampler {
+ public:
+  SeededSampler(const ob::StateSpace* space, std::uint_fast32_t seed)
+      : ob::RealVectorStateSampler(space) {
+    rng_.setLocalSeed(seed);
+  }
+};
+
+class SeededRRTConnect : public og::RRTConnect {
+ public:
+  SeededRRTConnect(const ob::SpaceInformationPtr& si, std::uint_fast32_t seed) : RRTConnect(si) {
+    if (seed != 0) rng_.setLocalSeed(seed);
+  }
+};
+
+class SeededSimplifier : public og::PathSimplifier {
+ public:
+  SeededSimplifier(const ob::SpaceInformationPtr& si, std::uint_fast32_t seed)
+      : PathSimplifier(si) {
+    if (seed != 0) rng_.setLocalSeed(seed);
+  }
+};
+
 double ThreadCpuSeconds() {
   timespec ts{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
@@ -134,15 +169,14 @@ PathResult PlanPath(const CollisionChecker& checker, const Eigen::VectorXd& q_st
     return result;
   }
 
-  // Seeded per problem: OMPL draws the seeds of the RNGs made below (sampler, planner, simplifier)
-  // from its global generator, which is reset here and held until they are all made and used.
-  static std::mutex seeded_mutex;
-  std::unique_lock<std::mutex> seeded_lock(seeded_mutex, std::defer_lock);
-  if (options.seed != 0) {
-    seeded_lock.lock();
-    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);  // resetting the generator is reported as an error
-    ompl::RNG::setSeed(ProblemSeed(options.seed, q_start, q_goal, moving));
-  }
+  // Seeded per problem, without global state: the sampler, the planner and the simplifier each
+  // get their own generator seeded from the problem (OMPL's global generator, which would seed
+  // them otherwise, is shared by every thread), so problems can be planned concurrently and each
+  // gives the same path on every run.
+  const std::uint_fast32_t problem_seed =
+      options.seed != 0 ? ProblemSeed(options.seed, q_start, q_goal, moving) : 0;
+  static std::once_flag quiet;  // OMPL reports every solve on its console
+  std::call_once(quiet, [] { ompl::msg::setLogLevel(ompl::msg::LOG_NONE); });
 
   const unsigned dim = static_cast<unsigned>(moving.size());
   auto space = std::make_shared<ob::RealVectorStateSpace>(dim);
@@ -153,6 +187,11 @@ PathResult PlanPath(const CollisionChecker& checker, const Eigen::VectorXd& q_st
     bounds.setHigh(i, upper[j]);
   }
   space->setBounds(bounds);
+  if (problem_seed != 0) {
+    space->setStateSamplerAllocator([problem_seed](const ob::StateSpace* sp) {
+      return std::make_shared<SeededSampler>(sp, problem_seed);
+    });
+  }
   og::SimpleSetup setup(space);
   const Eigen::VectorXd base_q = q_start;
   auto to_full = [&moving, &base_q, dim](const ob::State* s) {
@@ -185,7 +224,8 @@ PathResult PlanPath(const CollisionChecker& checker, const Eigen::VectorXd& q_st
     goal[i] = q_goal[moving[i]];
   }
   setup.setStartAndGoalStates(start, goal);
-  setup.setPlanner(std::make_shared<og::RRTConnect>(setup.getSpaceInformation()));
+  setup.setPlanner(
+      std::make_shared<SeededRRTConnect>(setup.getSpaceInformation(), SubSeed(problem_seed, 1)));
   setup.setup();
 
   // The cap counts the planning thread's CPU time, not the clock: a loaded machine plans the same
@@ -202,7 +242,7 @@ PathResult PlanPath(const CollisionChecker& checker, const Eigen::VectorXd& q_st
   }
   og::PathGeometric path =
       *setup.getProblemDefinition()->getSolutionPath()->as<og::PathGeometric>();
-  og::PathSimplifier simplifier(setup.getSpaceInformation());
+  SeededSimplifier simplifier(setup.getSpaceInformation(), SubSeed(problem_seed, 2));
   simplifier.reduceVertices(path, static_cast<unsigned>(options.simplify_steps));
   simplifier.shortcutPath(path, static_cast<unsigned>(options.simplify_steps));
   simplifier.reduceVertices(path, static_cast<unsigned>(options.simplify_steps));

@@ -37,7 +37,8 @@ struct PathPlannerOptions {
   int simplify_steps = 200;
   /// When nonzero, every planning problem is seeded from this seed, its start, goal and moving
   /// coordinates: the same problem gives the same path whatever was planned before in the
-  /// process (OMPL's global seed generator is reset for the call; such calls are serialised).
+  /// process or concurrently (the sampler, planner and simplifier get their own generators, seeded
+  /// from the problem; no global state, so seeded calls run in parallel).
   /// 0: OMPL's process-wide sequence (SeedMotionPlanning). Default 0.
   uint64_t seed = 0;
 
@@ -76,8 +77,9 @@ bool SegmentIsFree(const CollisionChecker& checker, const Eigen::VectorXd& a,
 
 /// Plans from `q_start` to `q_goal` moving only the coordinates in `moving` (indices into q) within
 /// [lower, upper]; the other coordinates stay at their value in q_start (they must equal q_goal's).
-/// Reproducible: set options.seed (each problem seeded by itself), or call SeedMotionPlanning()
-/// once before the first call (one sequence for the process).
+/// Reproducible: set options.seed (each problem seeded by itself; safe to call from several
+/// threads at once), or call SeedMotionPlanning() once before the first call (one sequence for the
+/// process, which then depends on the order of the calls).
 PathResult PlanPath(const CollisionChecker& checker, const Eigen::VectorXd& q_start,
                     const Eigen::VectorXd& q_goal, const std::vector<int>& moving,
                     const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,

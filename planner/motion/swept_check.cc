@@ -76,6 +76,37 @@ bool SweptSegmentIsFree(const CollisionChecker& checker, const Eigen::VectorXd& 
   return true;
 }
 
+bool SweptPathIsFree(const CollisionChecker& checker, const std::vector<Eigen::VectorXd>& waypoints,
+                     const SweepResolution& resolution, double margin_m) {
+  for (const Eigen::VectorXd& w : waypoints) {
+    if (!checker.IsFreeWithMargin(w, margin_m)) return false;
+  }
+  struct Span {
+    size_t segment;
+    int lo, hi;
+  };
+  std::deque<Span> open;
+  std::vector<int> steps;
+  for (size_t k = 1; k < waypoints.size(); ++k) {
+    steps.push_back(resolution.Steps(waypoints[k - 1], waypoints[k]));
+    open.push_back({k - 1, 0, steps.back()});
+  }
+  Eigen::VectorXd q;
+  while (!open.empty()) {
+    const Span s = open.front();
+    open.pop_front();
+    if (s.hi - s.lo < 2) continue;
+    const int mid = s.lo + (s.hi - s.lo) / 2;
+    const Eigen::VectorXd& a = waypoints[s.segment];
+    const Eigen::VectorXd& b = waypoints[s.segment + 1];
+    q = a + (b - a) * (static_cast<double>(mid) / steps[s.segment]);
+    if (!checker.IsFreeWithMargin(q, margin_m)) return false;
+    open.push_back({s.segment, s.lo, mid});
+    open.push_back({s.segment, mid, s.hi});
+  }
+  return true;
+}
+
 TrajectoryCheck CheckTrajectory(const CollisionChecker& checker,
                                 const std::vector<TrajectoryPoint>& points,
                                 const SweepResolution& resolution, double margin_m) {

@@ -190,6 +190,16 @@ std::vector<Eigen::VectorXd> BaseWaypoints(const CollisionChecker& checker,
 
 }  // namespace
 
+double BaseLegDuration(const CollisionChecker& checker, const RobotLimits& limits,
+                       const Eigen::VectorXd& from, const Eigen::VectorXd& to,
+                       const MotionOptions& options, bool* detoured) {
+  PathResult status;
+  const std::vector<Eigen::VectorXd> w = BaseWaypoints(checker, limits, from, to, options, &status);
+  if (detoured) *detoured = status.status != PathStatus::kStraight;
+  const std::vector<TrajectoryPoint> ref = BaseReference(w, options.base, options.timing.dt_s);
+  return ref.empty() ? 0.0 : ref.back().t_s;
+}
+
 TourMotion PlanTourMotion(const CollisionChecker& checker, const RobotLimits& limits,
                           const Eigen::VectorXd& fold, const std::vector<TourStop>& stops,
                           const MotionOptions& options) {
@@ -220,6 +230,23 @@ TourMotion PlanTourMotion(const CollisionChecker& checker, const RobotLimits& li
     w.back() = to;
     return w;
   };
+  // The arm move the costs assumed from vertex u to v (a blocked straight move gone round through
+  // via configurations), at the leg's base, ending exactly at its ends; empty when there is none.
+  auto assumed_arm_path = [&](int u, int v, const Eigen::VectorXd& from,
+                              const Eigen::VectorXd& to) {
+    std::vector<Eigen::VectorXd> w;
+    if (!options.fold_paths || u < 0 || v < 0) return w;
+    std::vector<Eigen::VectorXd> via = options.fold_paths->ArmVia(u, v);
+    if (via.empty()) return w;
+    w.push_back(from);
+    for (Eigen::VectorXd& q : via) {
+      if (q.size() != from.size()) return std::vector<Eigen::VectorXd>{};
+      q.head(nb) = from.head(nb);
+      w.push_back(std::move(q));
+    }
+    w.push_back(to);
+    return w;
+  };
   // Plans one leg with `o`, re-planning with a doubled margin while its reference fails the
   // dense check; a leg still not clean (or without a path) is kept and reported.
   auto add_leg = [&](LegKind kind, const Eigen::VectorXd& from, const Eigen::VectorXd& to,
@@ -234,11 +261,14 @@ TourMotion PlanTourMotion(const CollisionChecker& checker, const RobotLimits& li
       } else {
         path = PlanPath(checker, from, to, joints, limits.lower, limits.upper, o.path);
         if (!path.ok()) path.waypoints = {from, to};
-        // A blocked fold or unfold: the path the costs assumed when it is the faster one (the
-        // dense check below decides whether it is clean).
+        // A blocked fold, unfold or arm move: the path the costs assumed when it is the faster
+        // one (the dense check below decides whether it is clean).
         std::vector<Eigen::VectorXd> assumed;
-        if (attempt == 0 && path.status != PathStatus::kStraight)
-          assumed = assumed_fold_path(kind, fold_vertex, from, to);
+        if (attempt == 0 && path.status != PathStatus::kStraight) {
+          assumed = kind == LegKind::kArm && target
+                        ? assumed_arm_path(from_vertex, target->vertex, from, to)
+                        : assumed_fold_path(kind, fold_vertex, from, to);
+        }
         if (!assumed.empty()) {
           if (!path.ok() || PathDuration(assumed, v_joint, a_joint) <
                                 PathDuration(path.waypoints, v_joint, a_joint)) {

@@ -46,13 +46,17 @@ struct BaseLimits {
 inline constexpr double kDefaultArmAccel = 2.0;
 inline constexpr double kDefaultPrismaticAccel = 0.2;
 
-/// The fold paths the GTSP's costs assumed (planner/plan/part_aware_cost.h): for a vertex whose
-/// straight fold move is blocked, the path from its configuration to its folded configuration.
+/// The paths the GTSP's costs assumed (planner/plan/part_aware_cost.h): for a vertex whose
+/// straight fold move is blocked, the path from its configuration to its folded configuration;
+/// for a blocked arm move between two vertices of one stop, the configurations it goes through.
 class FoldPathSource {
  public:
   virtual ~FoldPathSource() = default;
   /// Null when the vertex has none (its straight fold move is free, or no path was found).
   virtual const std::vector<Eigen::VectorXd>* FoldPath(int vertex) const = 0;
+  /// The via configurations of the arm move from vertex u to vertex v, in order: the move
+  /// u → via… → v was found free where u → v is blocked. Empty when there are none.
+  virtual std::vector<Eigen::VectorXd> ArmVia(int /*u*/, int /*v*/) const { return {}; }
 };
 
 struct MotionOptions {
@@ -131,6 +135,14 @@ std::vector<Eigen::VectorXd> RotateDriveRotate(const Eigen::VectorXd& a, const E
 bool StraightBaseMoveIsFree(const CollisionChecker& checker, const Eigen::VectorXd& from,
                             const Eigen::VectorXd& to, const MotionOptions& options,
                             CollisionPair* blocking = nullptr);
+
+/// The duration (s) of the base leg the tour motion drives from `from` to `to` (full
+/// configurations, arm folded) before its dense check: rotate–drive–rotate when free, else the
+/// floor path (options.floor) or the planned detour, as PlanTourMotion finds them; `detoured`
+/// (if not null): the straight move is blocked. `limits` bound the planned detour.
+double BaseLegDuration(const CollisionChecker& checker, const RobotLimits& limits,
+                       const Eigen::VectorXd& from, const Eigen::VectorXd& to,
+                       const MotionOptions& options, bool* detoured = nullptr);
 
 /// The dense check of one leg's reference (see MotionOptions::verify_margin_m).
 TrajectoryCheck VerifyLeg(const CollisionChecker& checker, const Leg& leg,

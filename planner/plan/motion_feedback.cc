@@ -1,5 +1,8 @@
 #include "planner/plan/motion_feedback.h"
 
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
 #include <algorithm>
 #include <chrono>
 #include <limits>
@@ -50,12 +53,26 @@ int MotionFeedback::PlanNewArcs(const gtsp::Tour& tour, ArcCosts* costs, int* lo
     return !motion::SweptSegmentIsFree(checker_, costs->q(a), costs->q(b), coarse,
                                        motion_.path.margin_m);
   };
-  int raised = 0;
+  // The arcs not planned before, planned concurrently (each problem seeded by itself: the same
+  // paths on any number of threads), then applied in tour order.
+  std::vector<size_t> fresh;  // k: the arc stops[k - 1] → stops[k]
   for (size_t k = 1; k < stops.size(); ++k) {
     const int u = stops[k - 1].vertex, v = stops[k].vertex;
-    if (u == v || !evaluated_.insert(costs->Key(u, v)).second) continue;
-    motion::TourMotion arc =
-        motion::PlanTourMotion(checker_, limits_, fold_, {stops[k - 1], stops[k]}, unchecked);
+    if (u != v && evaluated_.insert(costs->Key(u, v)).second) fresh.push_back(k);
+  }
+  std::vector<motion::TourMotion> planned(fresh.size());
+  tbb::task_arena arena(options_.threads > 0 ? options_.threads : tbb::task_arena::automatic);
+  arena.execute([&] {
+    tbb::parallel_for(size_t{0}, fresh.size(), [&](size_t i) {
+      const size_t k = fresh[i];
+      planned[i] =
+          motion::PlanTourMotion(checker_, limits_, fold_, {stops[k - 1], stops[k]}, unchecked);
+    });
+  });
+  int raised = 0;
+  for (size_t i = 0; i < fresh.size(); ++i) {
+    const int u = stops[fresh[i] - 1].vertex, v = stops[fresh[i]].vertex;
+    motion::TourMotion arc = std::move(planned[i]);
     const double estimate = costs->Metric(u, v);
     if (!arc.failures.empty()) {
       // No path found for one of its legs (kept as a straight move through the part): the GTSP
@@ -94,29 +111,54 @@ int MotionFeedback::PlanNewArcs(const gtsp::Tour& tour, ArcCosts* costs, int* lo
   return raised;
 }
 
+namespace {
+/// Within rounding (PlanPath seeds its problems on values rounded to 1e-9): a leg's last
+/// trajectory sample ends a few ulp off its goal.
+bool SameQ(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  return a.size() == b.size() && (a - b).cwiseAbs().maxCoeff() <= 1e-9;
+}
+}  // namespace
+
 motion::TourMotion MotionFeedback::TourMotionOf(const std::vector<motion::TourStop>& stops) const {
   motion::TourMotion out;
   if (stops.empty()) return out;
+  // Each arc's motion from its stop, concurrently: the one planned during Run once its legs pass
+  // the tour motion's dense check (a leg that fails it is planned again, with a larger margin, as
+  // the tour motion would), else planned now (an arc costed in the other direction, or not at
+  // all). Each problem is seeded by itself: the same legs on any number of threads.
+  const size_t m = stops.size() - 1;
+  std::vector<motion::TourMotion> pieces(m);
+  tbb::task_arena arena(options_.threads > 0 ? options_.threads : tbb::task_arena::automatic);
+  arena.execute([&] {
+    tbb::parallel_for(size_t{0}, m, [&](size_t i) {
+      const motion::TourStop& from = stops[i];
+      const motion::TourStop& to = stops[i + 1];
+      const auto it = arcs_.find({from.vertex, to.vertex});
+      if (it != arcs_.end() && !it->second.legs.empty() &&
+          SameQ(it->second.legs.front().waypoints.front(), from.q)) {
+        motion::TourMotion piece = it->second;
+        piece.legs.front().waypoints.front() = from.q;
+        bool clean = true;
+        for (Leg& leg : piece.legs) {
+          leg.points = motion::LegReference(leg, limits_, motion_);
+          if (clean && motion_.verify_margin_m >= 0 &&
+              !motion::VerifyLeg(checker_, leg, motion_).clean)
+            clean = false;
+        }
+        if (clean) {
+          pieces[i] = std::move(piece);
+          return;
+        }
+      }
+      pieces[i] = motion::PlanTourMotion(checker_, limits_, fold_, {from, to}, motion_);
+    });
+  });
+  // Joined in order; a piece that does not start where the robot is (a base kept within the
+  // stop's tolerance, a leg that ended off its goal) is planned again from there.
   Eigen::VectorXd current = stops.front().q;
   for (size_t k = 1; k < stops.size(); ++k) {
-    const auto it = arcs_.find({stops[k - 1].vertex, stops[k].vertex});
-    const bool reuse = it != arcs_.end() && !it->second.legs.empty() &&
-                       it->second.legs.front().waypoints.front().size() == current.size() &&
-                       (it->second.legs.front().waypoints.front().array() == current.array()).all();
-    motion::TourMotion piece;
-    bool clean = reuse;
-    if (reuse) {
-      piece = it->second;
-      for (Leg& leg : piece.legs) {
-        leg.points = motion::LegReference(leg, limits_, motion_);
-        // The check the tour motion makes of every leg: a reused leg that fails it is planned
-        // again (with a larger margin) below, as the tour motion would.
-        if (clean && motion_.verify_margin_m >= 0 &&
-            !motion::VerifyLeg(checker_, leg, motion_).clean)
-          clean = false;
-      }
-    }
-    if (!clean) {
+    motion::TourMotion piece = std::move(pieces[k - 1]);
+    if (piece.legs.empty() || !SameQ(piece.legs.front().waypoints.front(), current)) {
       motion::TourStop from = stops[k - 1];
       from.q = current;
       piece = motion::PlanTourMotion(checker_, limits_, fold_, {from, stops[k]}, motion_);

@@ -34,6 +34,10 @@ struct MotionFeedbackOptions {
   /// An arm move planned around something raises the blocked moves between the
   /// `near` vertices nearest to each of its ends (ArcCosts::RaiseAround), ≥ 0 (0: only itself).
   int near = 4;
+  /// Worker threads planning a round's new arcs, ≥ 0 (0 = all cores). The arcs are planned
+  /// concurrently (each seeded by itself) and their costs applied in tour order: the result does
+  /// not depend on it.
+  int threads = 0;
   /// The re-solves' GTSP options (the planner passes a single LNS walk).
   gtsp::SolverOptions resolve;
 };
@@ -67,10 +71,11 @@ class MotionFeedback {
   MotionFeedbackResult Run(gtsp::Tour tour, bool tour_optimal, ArcCosts* costs, TourSolver* solver,
                            const StopCondition& stop, const std::function<void(int)>& on_round);
 
-  /// The motion of the tour through `stops`, reusing every arc planned during Run that starts
-  /// exactly where the tour is (the same seeded problems: the same legs) once its legs pass the
-  /// tour motion's dense check (Run plans arcs without it: they only give costs), planning the
-  /// others. Equal to motion::PlanTourMotion over `stops`, at a fraction of its cost.
+  /// The motion of the tour through `stops`, reusing every arc planned during Run in the tour's
+  /// direction (the same seeded problems: the same legs) once its legs pass the tour motion's
+  /// dense check (Run plans arcs without it: they only give costs), planning the others; the arcs
+  /// are taken concurrently (options' threads), each from its stop, and joined in order. Equal to
+  /// motion::PlanTourMotion over `stops`, at a fraction of its cost.
   motion::TourMotion TourMotionOf(const std::vector<motion::TourStop>& stops) const;
 
  private:

@@ -66,7 +66,7 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
                              PartAwareCostOptions options)
     : indexed_(&indexed), checker_(&checker), fold_(fold), motion_(motion) {
   MANITOUR_DEMAND(options.sweep_step_m > 0 && options.arm_neighbours >= 0 &&
-                  options.fold_anchor_tries >= 0);
+                  options.fold_anchor_tries >= 0 && options.arm_via_steps >= 0);
   const CspaceMetric& metric = indexed.metric();
   k_config_ = metric.options().k_config;
   const int nb = metric.options().base_dofs;
@@ -108,6 +108,10 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
       hi.array() += options.workspace_pad_m;
       floor_ = std::make_unique<motion::FloorPaths>(checker, fold, lo, hi, motion.base.diff_drive(),
                                                     options.floor);
+      // The planned base detours stay on the floor grid's area.
+      base_limits_ = limits;
+      base_limits_.lower.head<2>() = lo;
+      base_limits_.upper.head<2>() = hi;
     }
   }
 
@@ -136,8 +140,6 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
       size_t path;        // that path (index into `planned`)
       size_t index;       // the waypoint's index in it
     };
-    std::vector<std::vector<Eigen::VectorXd>> planned;  // every fold path planned
-    std::vector<std::vector<Anchor>> anchors(num_stops);
     // The straight fold moves, checked in parallel (independent checks: the same on every run).
     std::vector<char> straight_free(n, 0);
     tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
@@ -150,53 +152,73 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
         }
       });
     });
+    // The blocked ones, stop by stop (in parallel: a stop's anchors are its own, and each
+    // planning problem is seeded by itself), in vertex order within a stop.
+    std::vector<std::vector<int>> blocked_of(num_stops);
     for (size_t v = 0; v < n; ++v) {
-      const Eigen::VectorXd& qv = q(static_cast<int>(v));
-      Eigen::VectorXd folded = qv;
-      folded.tail(dofs - nb) = fold.tail(dofs - nb);
-      if (straight_free[v]) continue;
-      ++stats_.blocked_folds;
-      std::vector<Anchor>& mine = anchors[static_cast<size_t>(indexed.stop(static_cast<int>(v)))];
-      std::vector<std::pair<double, size_t>> near;
-      for (size_t a = 0; a < mine.size(); ++a) {
-        near.emplace_back((mine[a].q.tail(dofs - nb) - qv.tail(dofs - nb)).norm(), a);
-      }
-      const size_t k = std::min(near.size(), static_cast<size_t>(options.fold_anchor_tries));
-      std::partial_sort(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(k), near.end());
-      double best = std::numeric_limits<double>::infinity();
-      const Anchor* best_anchor = nullptr;
-      for (size_t i = 0; i < k; ++i) {
-        const Anchor& anchor = mine[near[i].second];
-        Eigen::VectorXd qa = anchor.q;
-        qa.head(nb) = qv.head(nb);
-        if (!free_move(qv, qa)) continue;
-        const double t = path_time({qv, qa}) + anchor.rest_s;
-        if (t < best) best = t, best_anchor = &anchor;
-      }
-      if (best_anchor) {
-        ++stats_.anchored_folds;
-        fold_s_[v] = std::max(fold_s_[v], best);
-        std::vector<Eigen::VectorXd>& w = fold_paths_[v];
-        w.push_back(qv);
-        const std::vector<Eigen::VectorXd>& source = planned[best_anchor->path];
-        for (size_t i = best_anchor->index; i < source.size(); ++i) {
-          w.push_back(source[i]);
-          w.back().head(nb) = qv.head(nb);
+      if (!straight_free[v])
+        blocked_of[static_cast<size_t>(indexed.stop(static_cast<int>(v)))].push_back(
+            static_cast<int>(v));
+    }
+    std::vector<PartAwareCostStats> per_stop(num_stops);
+    const auto fold_stop = [&](size_t stop) {
+      PartAwareCostStats& st = per_stop[stop];
+      std::vector<std::vector<Eigen::VectorXd>> planned;  // the fold paths planned on this stop
+      std::vector<Anchor> mine;
+      for (const int vi : blocked_of[stop]) {
+        const size_t v = static_cast<size_t>(vi);
+        const Eigen::VectorXd& qv = q(vi);
+        Eigen::VectorXd folded = qv;
+        folded.tail(dofs - nb) = fold.tail(dofs - nb);
+        ++st.blocked_folds;
+        std::vector<std::pair<double, size_t>> near;
+        for (size_t a = 0; a < mine.size(); ++a) {
+          near.emplace_back((mine[a].q.tail(dofs - nb) - qv.tail(dofs - nb)).norm(), a);
         }
-        continue;
+        const size_t k = std::min(near.size(), static_cast<size_t>(options.fold_anchor_tries));
+        std::partial_sort(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(k), near.end());
+        double best = std::numeric_limits<double>::infinity();
+        const Anchor* best_anchor = nullptr;
+        for (size_t i = 0; i < k; ++i) {
+          const Anchor& anchor = mine[near[i].second];
+          Eigen::VectorXd qa = anchor.q;
+          qa.head(nb) = qv.head(nb);
+          if (!free_move(qv, qa)) continue;
+          const double t = path_time({qv, qa}) + anchor.rest_s;
+          if (t < best) best = t, best_anchor = &anchor;
+        }
+        if (best_anchor) {
+          ++st.anchored_folds;
+          fold_s_[v] = std::max(fold_s_[v], best);
+          std::vector<Eigen::VectorXd>& w = fold_paths_[v];
+          w.push_back(qv);
+          const std::vector<Eigen::VectorXd>& source = planned[best_anchor->path];
+          for (size_t i = best_anchor->index; i < source.size(); ++i) {
+            w.push_back(source[i]);
+            w.back().head(nb) = qv.head(nb);
+          }
+          continue;
+        }
+        const motion::PathResult path = motion::PlanPath(checker, qv, folded, joints, limits.lower,
+                                                         limits.upper, fold_planning);
+        if (!path.ok()) continue;
+        ++st.planned_folds;
+        fold_s_[v] = std::max(fold_s_[v], path_time(path.waypoints));
+        fold_paths_[v] = path.waypoints;
+        double rest = 0;
+        for (size_t w = path.waypoints.size() - 1; w-- > 1;) {
+          rest +=
+              motion::SegmentDuration(path.waypoints[w], path.waypoints[w + 1], v_joint, a_joint);
+          mine.push_back({path.waypoints[w], rest, planned.size(), w});
+        }
+        planned.push_back(path.waypoints);
       }
-      const motion::PathResult path =
-          motion::PlanPath(checker, qv, folded, joints, limits.lower, limits.upper, fold_planning);
-      if (!path.ok()) continue;
-      ++stats_.planned_folds;
-      fold_s_[v] = std::max(fold_s_[v], path_time(path.waypoints));
-      fold_paths_[v] = path.waypoints;
-      double rest = 0;
-      for (size_t w = path.waypoints.size() - 1; w-- > 1;) {
-        rest += motion::SegmentDuration(path.waypoints[w], path.waypoints[w + 1], v_joint, a_joint);
-        mine.push_back({path.waypoints[w], rest, planned.size(), w});
-      }
-      planned.push_back(path.waypoints);
+    };
+    arena.execute([&] { tbb::parallel_for(size_t{0}, num_stops, fold_stop); });
+    for (const PartAwareCostStats& st : per_stop) {
+      stats_.blocked_folds += st.blocked_folds;
+      stats_.anchored_folds += st.anchored_folds;
+      stats_.planned_folds += st.planned_folds;
     }
   }
   stats_.folds_s = since(t0);
@@ -245,14 +267,59 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
                           }
                         });
     });
+    // A blocked move's way round, drawn toward the fold pose (away from the part) by the smallest
+    // of 1/k, 2/k, …, 1 that makes the path free at the coarse resolution (k = arm_via_steps):
+    // first through the ends' midpoint so drawn, else back-across-in (each end so drawn). The
+    // planner's simplified detours are mostly two- or three-segment moves like these, found at
+    // the price of a plan each; the tour motion drives this one when it beats the planned path
+    // (ArmVia).
+    std::vector<double> via_s(pairs.size(), std::numeric_limits<double>::infinity());
+    std::vector<std::vector<Eigen::VectorXd>> via_q(pairs.size());
+    if (options.arm_via_steps > 0) {
+      const auto toward_fold = [&](const Eigen::VectorXd& x, double f, const Eigen::VectorXd& at) {
+        Eigen::VectorXd y = x;
+        y.tail(dofs - nb) += f * (fold.tail(dofs - nb) - x.tail(dofs - nb));
+        y.head(nb) = at.head(nb);
+        return y;
+      };
+      arena.execute([&] {
+        tbb::parallel_for(size_t{0}, pairs.size(), [&](size_t i) {
+          if (!blocked[i]) return;
+          const auto& [u, w, t] = pairs[i];
+          const Eigen::VectorXd mid = 0.5 * (q(u) + q(w));
+          for (int family = 0; family < 2 && !std::isfinite(via_s[i]); ++family) {
+            for (int s = 1; s <= options.arm_via_steps; ++s) {
+              const double f = static_cast<double>(s) / options.arm_via_steps;
+              std::vector<Eigen::VectorXd> path = {q(u)};
+              if (family == 0) {
+                path.push_back(toward_fold(mid, f, q(u)));
+              } else {
+                path.push_back(toward_fold(q(u), f, q(u)));
+                path.push_back(toward_fold(q(w), f, q(u)));
+              }
+              path.push_back(q(w));
+              if (!motion::SweptPathIsFree(checker, path, coarse, margin)) continue;
+              via_s[i] = path_time(path);
+              via_q[i].assign(path.begin() + 1, path.end() - 1);
+              break;
+            }
+          }
+        });
+      });
+    }
     std::vector<bool> any_blocked(static_cast<size_t>(stops), false);
     for (size_t i = 0; i < pairs.size(); ++i) {
       const auto& [u, w, t] = pairs[i];
       ++stats_.checked_arm_moves;
       if (!blocked[i]) continue;
-      arm_blocked_[static_cast<int64_t>(u) * static_cast<int64_t>(n) + w] = true;
+      const int64_t key = static_cast<int64_t>(u) * static_cast<int64_t>(n) + w;
+      arm_blocked_[key] = true;
       ++stats_.blocked_arm_moves;
       any_blocked[static_cast<size_t>(indexed_->stop(u))] = true;
+      if (std::isfinite(via_s[i])) {
+        ++stats_.via_arm_moves;
+        via_[key] = std::move(via_q[i]);
+      }
     }
     // Each stop with a blocked move gets its roadmap: the free checked moves and the fold moves.
     for (int b = 0; b < stops; ++b) {
@@ -274,13 +341,35 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
     for (size_t i = 0; i < pairs.size(); ++i) {
       const auto& [u, w, t] = pairs[i];
       Roadmap* rm = roadmaps_[static_cast<size_t>(indexed_->stop(u))].get();
-      if (blocked[i] || !rm) continue;
+      if (!rm || (blocked[i] && !std::isfinite(via_s[i]))) continue;
+      const double edge = blocked[i] ? via_s[i] : t;  // a blocked move through its via
       const int iu = rm->node_of.at(u), iw = rm->node_of.at(w);
-      rm->adj[static_cast<size_t>(iu)].push_back({iw, t});
-      rm->adj[static_cast<size_t>(iw)].push_back({iu, t});
+      rm->adj[static_cast<size_t>(iu)].push_back({iw, edge});
+      rm->adj[static_cast<size_t>(iw)].push_back({iu, edge});
     }
   }
   stats_.arm_moves_s = since(t0);
+
+  // The base term of every pair of stops (a floor path where the straight drive is blocked), in
+  // parallel: independent checks and searches, the same on every run.
+  if (!base_time_.empty()) {
+    std::vector<std::pair<int, int>> stop_pairs;
+    for (size_t a = 0; a < num_stops; ++a)
+      for (size_t b = a + 1; b < num_stops; ++b)
+        stop_pairs.emplace_back(static_cast<int>(a), static_cast<int>(b));
+    std::vector<char> detoured(stop_pairs.size(), 0);
+    tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
+    arena.execute([&] {
+      tbb::parallel_for(size_t{0}, stop_pairs.size(), [&](size_t i) {
+        const auto [a, b] = stop_pairs[i];
+        bool d = false;
+        base_time_[static_cast<size_t>(a) * num_stops + static_cast<size_t>(b)] =
+            StopsBaseTime(a, b, &d);
+        detoured[i] = d;
+      });
+    });
+    for (const char d : detoured) stats_.detoured_base_pairs += d;
+  }
 }
 
 double PartAwareCost::BaseTime(int u, int v) const {
@@ -288,28 +377,26 @@ double PartAwareCost::BaseTime(int u, int v) const {
   const int a = indexed_->stop(u), b = indexed_->stop(v);
   if (a == b) return 0.0;
   const size_t nb = static_cast<size_t>(indexed_->num_stops());
-  double& t = base_time_[static_cast<size_t>(std::min(a, b)) * nb + std::max(a, b)];
-  if (t < 0) {
-    const Eigen::Vector3d& pa = indexed_->stop_base(std::min(a, b));
-    const Eigen::Vector3d& pb = indexed_->stop_base(std::max(a, b));
-    t = indexed_->metric().Base(pa, pb);
-    bool straight = false;
-    if (floor_) {
-      // The tour motion drives rotate–drive–rotate when its segments pass its checks.
-      Eigen::VectorXd qa = fold_, qb = fold_;
-      qa.head<3>() = pa;
-      qb.head<3>() = pb;
-      straight = motion::StraightBaseMoveIsFree(*checker_, qa, qb, motion_);
-    }
-    if (floor_ && !straight) {
-      const motion::FloorPath path = floor_->Path(pa, pb);
-      if (!path.straight) {
-        ++detoured_;
-        if (path.found) t = std::max(t, path.time_s);
-      }
-    }
-  }
-  return t;
+  return base_time_[static_cast<size_t>(std::min(a, b)) * nb + std::max(a, b)];
+}
+
+double PartAwareCost::StopsBaseTime(int a, int b, bool* detoured) const {
+  const Eigen::Vector3d& pa = indexed_->stop_base(a);
+  const Eigen::Vector3d& pb = indexed_->stop_base(b);
+  const double t = indexed_->metric().Base(pa, pb);
+  *detoured = false;
+  if (!floor_) return t;
+  // The tour motion drives rotate–drive–rotate when its segments pass its checks (then the
+  // metric's term, exactly); else the floor path or, where that fails its checks, a planned
+  // detour (turning while driving where a turn on the spot is blocked): the same leg here.
+  Eigen::VectorXd qa = fold_, qb = fold_;
+  qa.head<3>() = pa;
+  qb.head<3>() = pb;
+  if (motion::StraightBaseMoveIsFree(*checker_, qa, qb, motion_)) return t;
+  *detoured = true;
+  motion::MotionOptions o = motion_;
+  o.floor = floor_.get();
+  return motion::BaseLegDuration(*checker_, base_limits_, qa, qb, o);
 }
 
 double PartAwareCost::ArmDetour(int u, int v) const {
@@ -342,16 +429,22 @@ int PartAwareCost::StraightArmMove(int u, int v) const {
   return it == arm_blocked_.end() ? -1 : (it->second ? 1 : 0);
 }
 
+std::vector<Eigen::VectorXd> PartAwareCost::ArmVia(int u, int v) const {
+  const int64_t n = static_cast<int64_t>(fold_s_.size());
+  if (u < 0 || v < 0 || u >= n || v >= n) return {};
+  const auto it = via_.find(static_cast<int64_t>(std::min(u, v)) * n + std::max(u, v));
+  if (it == via_.end()) return {};
+  std::vector<Eigen::VectorXd> via = it->second;  // stored from the smaller vertex
+  if (u > v) std::reverse(via.begin(), via.end());
+  return via;
+}
+
 const std::vector<Eigen::VectorXd>* PartAwareCost::FoldPath(int vertex) const {
   if (vertex < 0 || static_cast<size_t>(vertex) >= fold_paths_.size()) return nullptr;
   const std::vector<Eigen::VectorXd>& w = fold_paths_[static_cast<size_t>(vertex)];
   return w.empty() ? nullptr : &w;
 }
 
-PartAwareCostStats PartAwareCost::stats() const {
-  PartAwareCostStats s = stats_;
-  s.detoured_base_pairs = detoured_;
-  return s;
-}
+PartAwareCostStats PartAwareCost::stats() const { return stats_; }
 
 }  // namespace manitour::plan

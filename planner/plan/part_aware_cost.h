@@ -43,6 +43,10 @@ struct PartAwareCostOptions {
   /// Straight arm moves checked per vertex, to its nearest vertices of other tasks on the same
   /// base stop (by the metric), ≥ 0; 0: the metric's arm term everywhere. Default 24.
   int arm_neighbours = 24;
+  /// A blocked arm move is tried round through via configurations: its ends' midpoint, or each
+  /// end, drawn toward the fold pose by 1/k, 2/k, …, 1 of the way for k = this, ≥ 0 (0: no via,
+  /// only the roadmap). Default 4.
+  int arm_via_steps = 4;
   /// Largest motion (m) of a robot point between two checks of the cost's straight-move checks,
   /// > 0 (coarser than the tour motion's: these only estimate). Default 0.02.
   double sweep_step_m = 0.02;
@@ -63,7 +67,8 @@ struct PartAwareCostStats {
   int planned_folds = 0;        ///< ... of which a planned path was found
   int checked_arm_moves = 0;    ///< straight arm moves checked
   int blocked_arm_moves = 0;    ///< ... blocked
-  int detoured_base_pairs = 0;  ///< pairs of base stops whose straight drive is blocked (so far)
+  int via_arm_moves = 0;        ///< ... of which go round through a via configuration
+  int detoured_base_pairs = 0;  ///< pairs of base stops whose straight drive is blocked
   double folds_s = 0.0;         ///< time spent checking and planning the fold moves
   double arm_moves_s = 0.0;     ///< time spent checking the arm moves on each stop
 };
@@ -96,12 +101,17 @@ class PartAwareCost : public motion::FoldPathSource {
   /// the vertex's configuration to its folded one), null otherwise: the tour motion folds along it
   /// (MotionOptions::fold_paths), so that the motions are the moves the costs assumed.
   const std::vector<Eigen::VectorXd>* FoldPath(int vertex) const override;
+  /// The via configurations of a blocked arm move from u to v that the costs go round through
+  /// (u → via… → v free at the costs' resolution), empty when there are none.
+  std::vector<Eigen::VectorXd> ArmVia(int u, int v) const override;
   /// The floor paths (null when disabled or for a fixed base): the tour motion drives the same.
   const motion::FloorPaths* floor() const { return floor_.get(); }
 
  private:
   struct Roadmap;
   double ArmDetour(int u, int v) const;
+  /// The base term between stops a and b; `detoured`: the straight drive is blocked.
+  double StopsBaseTime(int a, int b, bool* detoured) const;
 
   const IndexedCspaceMetric* indexed_;
   /// The straight drive between two stops is checked as the tour motion checks it (the floor
@@ -110,14 +120,16 @@ class PartAwareCost : public motion::FoldPathSource {
   Eigen::VectorXd fold_;
   motion::MotionOptions motion_;
   std::unique_ptr<motion::FloorPaths> floor_;
+  motion::RobotLimits base_limits_;  ///< the joint limits, base x and y on the floor grid's area
   double k_config_ = 1.0;
   std::vector<double> fold_s_;
   std::vector<std::vector<Eigen::VectorXd>> fold_paths_;  ///< per vertex, empty: none
-  mutable std::vector<double> base_time_;                 ///< B × B, < 0: not computed
+  std::vector<double> base_time_;                         ///< B × B, upper triangle
   std::unordered_map<int64_t, bool> arm_blocked_;  ///< checked straight arm moves, key min·n + max
+  /// Blocked moves' via configurations (from the smaller vertex), key min·n + max.
+  std::unordered_map<int64_t, std::vector<Eigen::VectorXd>> via_;
   std::vector<std::unique_ptr<Roadmap>> roadmaps_;  ///< per base stop
   PartAwareCostStats stats_;
-  mutable int detoured_ = 0;
 };
 
 }  // namespace manitour::plan

@@ -86,6 +86,7 @@ MotionFeedbackOptions FeedbackOptionsFor(const PlannerOptions& options) {
   MotionFeedbackOptions f;
   f.max_rounds = options.motion_feedback_rounds;
   f.tolerance = options.motion_feedback_tolerance;
+  f.threads = options.configs.threads;
   f.resolve = options.gtsp;  // re-solves repair the tour: one LNS walk
   f.resolve.population_size = 1;
   f.resolve.stagnation_per_cluster = std::min(f.resolve.stagnation_per_cluster, 1.0);

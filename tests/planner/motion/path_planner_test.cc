@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <thread>
+#include <vector>
 
 #include "planner/motion/tour_motion.h"
 #include "tests/support/planar_world.h"
@@ -88,6 +90,39 @@ TEST(PathPlannerTest, SeededProblemGivesTheSamePathAfterOtherPlanning) {
               !std::equal(r.waypoints.begin(), r.waypoints.end(), first.waypoints.begin());
   }
   EXPECT_TRUE(differs) << "the seed has no effect";
+}
+
+TEST(PathPlannerTest, SeededProblemsPlannedConcurrentlyGiveTheSamePaths) {
+  // Each seeded problem has its own generators: planned from several threads at once, every
+  // problem gives the path it gives alone.
+  PlanarWorld world;
+  const auto l = Limits();
+  PathPlannerOptions opt;
+  opt.margin_m = 0.05;
+  opt.seed = 5;
+  std::vector<Eigen::VectorXd> starts, goals;
+  for (int k = 0; k < 8; ++k) {
+    starts.push_back(Q(0, 0, 0, -1, -0.3 + 0.1 * k));
+    goals.push_back(Q(0, 0, 0, 1, 0.2 - 0.05 * k));
+  }
+  std::vector<PathResult> alone;
+  for (size_t k = 0; k < starts.size(); ++k)
+    alone.push_back(PlanPath(world, starts[k], goals[k], {3, 4}, l.lower, l.upper, opt));
+  for (int round = 0; round < 3; ++round) {
+    std::vector<PathResult> together(starts.size());
+    std::vector<std::thread> threads;
+    for (size_t k = 0; k < starts.size(); ++k) {
+      threads.emplace_back([&, k] {
+        together[k] = PlanPath(world, starts[k], goals[k], {3, 4}, l.lower, l.upper, opt);
+      });
+    }
+    for (std::thread& t : threads) t.join();
+    for (size_t k = 0; k < starts.size(); ++k) {
+      ASSERT_EQ(together[k].status, PathStatus::kPlanned) << "problem " << k;
+      EXPECT_EQ(together[k].waypoints, alone[k].waypoints)
+          << "problem " << k << ", round " << round;
+    }
+  }
 }
 
 TEST(PathPlannerTest, GoalInCollisionIsReportedWithThePair) {

@@ -46,6 +46,31 @@ TEST(SweptCheckTest, JointStepAloneStepsOverAThinWallAndTheSweepStepDoesNot) {
   EXPECT_NEAR(where * 0.6, 0.31, 0.004);
 }
 
+TEST(SweptCheckTest, PathCheckAgreesWithItsSegmentsWhicheverSegmentIsBlocked) {
+  ThinWall wall;
+  SweepResolution r;
+  r.check_step = 0.02;
+  r.lever_arm_m = Eigen::VectorXd::Constant(1, 1.0);
+  r.sweep_step_m = 0.002;
+  const auto q = [](double x) { return Eigen::VectorXd::Constant(1, x); };
+  // The wall at 0.31 rad: a path that stays on one side is free, one that crosses it in its
+  // first, middle or last segment is not; a waypoint on the wall is not either.
+  const std::vector<std::vector<Eigen::VectorXd>> paths = {
+      {q(0.0), q(0.1), q(0.25)},        {q(0.0), q(0.2), q(-0.3), q(0.29)},
+      {q(0.6), q(0.35), q(1.0)},        {q(0.0), q(0.6), q(0.5), q(0.9)},
+      {q(0.0), q(0.1), q(0.2), q(0.5)}, {q(0.9), q(0.5), q(0.0), q(0.2)},
+      {q(0.0), q(0.31), q(0.0)}};
+  for (const auto& path : paths) {
+    bool segments = true;
+    for (size_t k = 1; k < path.size(); ++k)
+      segments = segments && SweptSegmentIsFree(wall, path[k - 1], path[k], r, 0.0);
+    EXPECT_EQ(SweptPathIsFree(wall, path, r, 0.0), segments)
+        << path.front()[0] << " ... " << path.back()[0];
+  }
+  EXPECT_TRUE(SweptPathIsFree(wall, paths[0], r, 0.0));
+  EXPECT_FALSE(SweptPathIsFree(wall, paths[3], r, 0.0));
+}
+
 TEST(SweptCheckTest, StepsFollowTheLongestLeverAndTheJointStep) {
   SweepResolution r;
   r.check_step = 0.1;
