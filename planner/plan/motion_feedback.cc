@@ -76,7 +76,14 @@ int MotionFeedback::PlanNewArcs(const gtsp::Tour& tour, ArcCosts* costs, int* lo
     const double estimate = costs->Metric(u, v);
     if (!arc.failures.empty()) {
       // No path found for one of its legs (kept as a straight move through the part): the GTSP
-      // must not take it while another way exists.
+      // must not take it while another way exists. A fold or unfold without a path is the
+      // vertex's, whatever the other stop: every base change at it is priced out at once (each
+      // would fail after the planner's whole budget).
+      for (const motion::LegFailure& f : arc.failures) {
+        if (f.status == motion::PathStatus::kNotClean) continue;
+        if (f.kind == LegKind::kFold && costs->RaiseFold(u, kNoPathPenaltyS)) ++raised;
+        if (f.kind == LegKind::kUnfold && costs->RaiseFold(v, kNoPathPenaltyS)) ++raised;
+      }
       costs->SetPlanned(u, v, arc.predicted_s + kNoPathPenaltyS);
       ++raised;
     } else if (arc.predicted_s > tol * estimate + 0.01) {

@@ -201,7 +201,14 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
         }
         const motion::PathResult path = motion::PlanPath(checker, qv, folded, joints, limits.lower,
                                                          limits.upper, fold_planning);
-        if (!path.ok()) continue;
+        if (!path.ok()) {
+          // No way to the fold pose found: a base change at this vertex is priced out (the
+          // stop is entered and left through its other configurations), as motion feedback
+          // prices it out when the tour motion finds none either.
+          ++st.unfolded_vertices;
+          fold_s_[v] += kNoFoldPathPenaltyS;
+          continue;
+        }
         ++st.planned_folds;
         fold_s_[v] = std::max(fold_s_[v], path_time(path.waypoints));
         fold_paths_[v] = path.waypoints;
@@ -219,6 +226,7 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
       stats_.blocked_folds += st.blocked_folds;
       stats_.anchored_folds += st.anchored_folds;
       stats_.planned_folds += st.planned_folds;
+      stats_.unfolded_vertices += st.unfolded_vertices;
     }
   }
   stats_.folds_s = since(t0);
@@ -235,6 +243,8 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
           static_cast<int>(v));
     // The pairs to check, once each: (u, w, metric), u < w.
     std::vector<std::tuple<int, int, double>> pairs;
+    std::unordered_map<int64_t, size_t> pair_index;  // key → index into pairs
+    std::vector<char> via_wanted;  // among the arm_via_neighbours nearest of either end
     for (int b = 0; b < stops; ++b) {
       const std::vector<int>& mine = members[static_cast<size_t>(b)];
       for (const int u : mine) {
@@ -251,8 +261,13 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
           const int w = near[t].second;
           const int64_t key =
               static_cast<int64_t>(std::min(u, w)) * static_cast<int64_t>(n) + std::max(u, w);
-          if (arm_blocked_.emplace(key, false).second)
+          const auto [it, fresh] = pair_index.emplace(key, pairs.size());
+          if (fresh) {
+            arm_blocked_.emplace(key, false);
             pairs.emplace_back(std::min(u, w), std::max(u, w), near[t].first);
+            via_wanted.push_back(0);
+          }
+          if (t < static_cast<size_t>(options.arm_via_neighbours)) via_wanted[it->second] = 1;
         }
       }
     }
@@ -284,7 +299,7 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
       };
       arena.execute([&] {
         tbb::parallel_for(size_t{0}, pairs.size(), [&](size_t i) {
-          if (!blocked[i]) return;
+          if (!blocked[i] || !via_wanted[i]) return;
           const auto& [u, w, t] = pairs[i];
           const Eigen::VectorXd mid = 0.5 * (q(u) + q(w));
           for (int family = 0; family < 2 && !std::isfinite(via_s[i]); ++family) {

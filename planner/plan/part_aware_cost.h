@@ -47,6 +47,10 @@ struct PartAwareCostOptions {
   /// end, drawn toward the fold pose by 1/k, 2/k, …, 1 of the way for k = this, ≥ 0 (0: no via,
   /// only the roadmap). Default 4.
   int arm_via_steps = 4;
+  /// Via configurations are sought for the blocked moves to each vertex's this many nearest
+  /// vertices (of its arm_neighbours), ≥ 0; farther blocked moves go round through the roadmap,
+  /// which holds the vias found. Default 8.
+  int arm_via_neighbours = 8;
   /// Largest motion (m) of a robot point between two checks of the cost's straight-move checks,
   /// > 0 (coarser than the tour motion's: these only estimate). Default 0.02.
   double sweep_step_m = 0.02;
@@ -60,11 +64,16 @@ struct PartAwareCostOptions {
 motion::SweepResolution EstimateResolution(const motion::MotionOptions& motion,
                                            double sweep_step_m = 0.02);
 
+/// What a fold move costs on top of its straight duration when no path to the fold pose is found
+/// (s): more than any tour, so that no base change is made at that configuration.
+constexpr double kNoFoldPathPenaltyS = 3600.0;
+
 /// What the part-aware cost found blocked.
 struct PartAwareCostStats {
   int blocked_folds = 0;        ///< vertices whose straight fold move is blocked
   int anchored_folds = 0;       ///< ... of which joined a path planned for another vertex
   int planned_folds = 0;        ///< ... of which a planned path was found
+  int unfolded_vertices = 0;    ///< ... of which none was: fold term + kNoFoldPathPenaltyS
   int checked_arm_moves = 0;    ///< straight arm moves checked
   int blocked_arm_moves = 0;    ///< ... blocked
   int via_arm_moves = 0;        ///< ... of which go round through a via configuration
