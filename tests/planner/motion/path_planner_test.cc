@@ -28,6 +28,14 @@ RobotLimits Limits() {
   return l;
 }
 
+// Seeded planning with a 5 cm margin around the planar world's square.
+PathPlannerOptions Seeded(uint64_t seed) {
+  PathPlannerOptions o;
+  o.margin_m = 0.05;
+  o.seed = seed;
+  return o;
+}
+
 Eigen::VectorXd Q(double x, double y, double yaw, double j1, double j2) {
   Eigen::VectorXd q(5);
   q << x, y, yaw, j1, j2;
@@ -65,9 +73,7 @@ TEST(PathPlannerTest, GoesAroundTheWallAndEverySegmentIsFree) {
 TEST(PathPlannerTest, SeededProblemGivesTheSamePathAfterOtherPlanning) {
   PlanarWorld world;
   const auto l = Limits();
-  PathPlannerOptions opt;
-  opt.margin_m = 0.05;
-  opt.seed = 11;
+  const PathPlannerOptions opt = Seeded(11);
   const Eigen::VectorXd a = Q(0, 0, 0, -1, 0), b = Q(0, 0, 0, 1, 0);
   const PathResult first = PlanPath(world, a, b, {3, 4}, l.lower, l.upper, opt);
   ASSERT_EQ(first.status, PathStatus::kPlanned);
@@ -97,9 +103,7 @@ TEST(PathPlannerTest, SeededProblemsPlannedConcurrentlyGiveTheSamePaths) {
   // problem gives the path it gives alone.
   PlanarWorld world;
   const auto l = Limits();
-  PathPlannerOptions opt;
-  opt.margin_m = 0.05;
-  opt.seed = 5;
+  const PathPlannerOptions opt = Seeded(5);
   std::vector<Eigen::VectorXd> starts, goals;
   for (int k = 0; k < 8; ++k) {
     starts.push_back(Q(0, 0, 0, -1, -0.3 + 0.1 * k));
