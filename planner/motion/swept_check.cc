@@ -45,41 +45,26 @@ int SweepResolution::Steps(const Eigen::Ref<const Eigen::VectorXd>& a,
 bool SweptSegmentIsFree(const CollisionChecker& checker, const Eigen::VectorXd& a,
                         const Eigen::VectorXd& b, const SweepResolution& resolution,
                         double margin_m, CollisionPair* pair, double* where) {
+  // Without `where`: the ends, then the midpoints coarse to fine (a blocked segment between two
+  // free ends, as most are, fails after a few checks instead of half of them on average).
+  if (!where) return SweptPathIsFree(checker, {a, b}, resolution, margin_m, pair);
+  // The first failure along the segment: in order.
   const int steps = resolution.Steps(a, b);
   Eigen::VectorXd q(a.size());
-  auto free_at = [&](int i) {
+  for (int i = 0; i <= steps; ++i) {
     q = a + (b - a) * (static_cast<double>(i) / steps);
-    return checker.IsFreeWithMargin(q, margin_m, pair);
-  };
-  if (where) {  // the first failure along the segment: in order
-    for (int i = 0; i <= steps; ++i) {
-      if (!free_at(i)) {
-        *where = static_cast<double>(i) / steps;
-        return false;
-      }
+    if (!checker.IsFreeWithMargin(q, margin_m, pair)) {
+      *where = static_cast<double>(i) / steps;
+      return false;
     }
-    return true;
-  }
-  // The ends, then the midpoints coarse to fine: a blocked segment (between two free ends, as
-  // most are) fails after a few checks instead of half of them on average. The same points.
-  if (!free_at(0) || !free_at(steps)) return false;
-  std::deque<std::pair<int, int>> open{{0, steps}};
-  while (!open.empty()) {
-    const auto [lo, hi] = open.front();
-    open.pop_front();
-    if (hi - lo < 2) continue;
-    const int mid = lo + (hi - lo) / 2;
-    if (!free_at(mid)) return false;
-    open.emplace_back(lo, mid);
-    open.emplace_back(mid, hi);
   }
   return true;
 }
 
 bool SweptPathIsFree(const CollisionChecker& checker, const std::vector<Eigen::VectorXd>& waypoints,
-                     const SweepResolution& resolution, double margin_m) {
+                     const SweepResolution& resolution, double margin_m, CollisionPair* pair) {
   for (const Eigen::VectorXd& w : waypoints) {
-    if (!checker.IsFreeWithMargin(w, margin_m)) return false;
+    if (!checker.IsFreeWithMargin(w, margin_m, pair)) return false;
   }
   struct Span {
     size_t segment;
@@ -100,7 +85,7 @@ bool SweptPathIsFree(const CollisionChecker& checker, const std::vector<Eigen::V
     const Eigen::VectorXd& a = waypoints[s.segment];
     const Eigen::VectorXd& b = waypoints[s.segment + 1];
     q = a + (b - a) * (static_cast<double>(mid) / steps[s.segment]);
-    if (!checker.IsFreeWithMargin(q, margin_m)) return false;
+    if (!checker.IsFreeWithMargin(q, margin_m, pair)) return false;
     open.push_back({s.segment, s.lo, mid});
     open.push_back({s.segment, mid, s.hi});
   }

@@ -52,9 +52,10 @@ bool SweptSegmentIsFree(const CollisionChecker& checker, const Eigen::VectorXd& 
 /// True if every straight segment of the path through `waypoints` passes SweptSegmentIsFree (the
 /// same points), checked all together: the waypoints first, then every segment's midpoints coarse
 /// to fine, level by level across the segments (a blocked path fails after a few checks, whichever
-/// segment is blocked).
+/// segment is blocked). On failure `pair` (if not null) receives a colliding pair.
 bool SweptPathIsFree(const CollisionChecker& checker, const std::vector<Eigen::VectorXd>& waypoints,
-                     const SweepResolution& resolution, double margin_m);
+                     const SweepResolution& resolution, double margin_m,
+                     CollisionPair* pair = nullptr);
 
 /// The verdict on one time-parametrised leg.
 struct TrajectoryCheck {

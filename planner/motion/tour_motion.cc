@@ -192,10 +192,9 @@ std::vector<Eigen::VectorXd> BaseWaypoints(const CollisionChecker& checker,
 
 double BaseLegDuration(const CollisionChecker& checker, const RobotLimits& limits,
                        const Eigen::VectorXd& from, const Eigen::VectorXd& to,
-                       const MotionOptions& options, bool* detoured) {
+                       const MotionOptions& options) {
   PathResult status;
   const std::vector<Eigen::VectorXd> w = BaseWaypoints(checker, limits, from, to, options, &status);
-  if (detoured) *detoured = status.status != PathStatus::kStraight;
   const std::vector<TrajectoryPoint> ref = BaseReference(w, options.base, options.timing.dt_s);
   return ref.empty() ? 0.0 : ref.back().t_s;
 }

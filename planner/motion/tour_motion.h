@@ -138,11 +138,11 @@ bool StraightBaseMoveIsFree(const CollisionChecker& checker, const Eigen::Vector
 
 /// The duration (s) of the base leg the tour motion drives from `from` to `to` (full
 /// configurations, arm folded) before its dense check: rotate–drive–rotate when free, else the
-/// floor path (options.floor) or the planned detour, as PlanTourMotion finds them; `detoured`
-/// (if not null): the straight move is blocked. `limits` bound the planned detour.
+/// floor path (options.floor) or the planned detour, as PlanTourMotion finds them. `limits`
+/// bound the planned detour.
 double BaseLegDuration(const CollisionChecker& checker, const RobotLimits& limits,
                        const Eigen::VectorXd& from, const Eigen::VectorXd& to,
-                       const MotionOptions& options, bool* detoured = nullptr);
+                       const MotionOptions& options);
 
 /// The dense check of one leg's reference (see MotionOptions::verify_margin_m).
 TrajectoryCheck VerifyLeg(const CollisionChecker& checker, const Leg& leg,

@@ -1,13 +1,11 @@
 #include "planner/plan/motion_feedback.h"
 
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
-
 #include <algorithm>
 #include <chrono>
 #include <limits>
 #include <utility>
 
+#include "planner/common/parallel.h"
 #include "planner/motion/swept_check.h"
 
 namespace manitour::plan {
@@ -61,13 +59,10 @@ int MotionFeedback::PlanNewArcs(const gtsp::Tour& tour, ArcCosts* costs, int* lo
     if (u != v && evaluated_.insert(costs->Key(u, v)).second) fresh.push_back(k);
   }
   std::vector<motion::TourMotion> planned(fresh.size());
-  tbb::task_arena arena(options_.threads > 0 ? options_.threads : tbb::task_arena::automatic);
-  arena.execute([&] {
-    tbb::parallel_for(size_t{0}, fresh.size(), [&](size_t i) {
-      const size_t k = fresh[i];
-      planned[i] =
-          motion::PlanTourMotion(checker_, limits_, fold_, {stops[k - 1], stops[k]}, unchecked);
-    });
+  ParallelFor(options_.threads, fresh.size(), [&](size_t i) {
+    const size_t k = fresh[i];
+    planned[i] =
+        motion::PlanTourMotion(checker_, limits_, fold_, {stops[k - 1], stops[k]}, unchecked);
   });
   int raised = 0;
   for (size_t i = 0; i < fresh.size(); ++i) {
@@ -135,30 +130,27 @@ motion::TourMotion MotionFeedback::TourMotionOf(const std::vector<motion::TourSt
   // all). Each problem is seeded by itself: the same legs on any number of threads.
   const size_t m = stops.size() - 1;
   std::vector<motion::TourMotion> pieces(m);
-  tbb::task_arena arena(options_.threads > 0 ? options_.threads : tbb::task_arena::automatic);
-  arena.execute([&] {
-    tbb::parallel_for(size_t{0}, m, [&](size_t i) {
-      const motion::TourStop& from = stops[i];
-      const motion::TourStop& to = stops[i + 1];
-      const auto it = arcs_.find({from.vertex, to.vertex});
-      if (it != arcs_.end() && !it->second.legs.empty() &&
-          SameQ(it->second.legs.front().waypoints.front(), from.q)) {
-        motion::TourMotion piece = it->second;
-        piece.legs.front().waypoints.front() = from.q;
-        bool clean = true;
-        for (Leg& leg : piece.legs) {
-          leg.points = motion::LegReference(leg, limits_, motion_);
-          if (clean && motion_.verify_margin_m >= 0 &&
-              !motion::VerifyLeg(checker_, leg, motion_).clean)
-            clean = false;
-        }
-        if (clean) {
-          pieces[i] = std::move(piece);
-          return;
-        }
+  ParallelFor(options_.threads, m, [&](size_t i) {
+    const motion::TourStop& from = stops[i];
+    const motion::TourStop& to = stops[i + 1];
+    const auto it = arcs_.find({from.vertex, to.vertex});
+    if (it != arcs_.end() && !it->second.legs.empty() &&
+        SameQ(it->second.legs.front().waypoints.front(), from.q)) {
+      motion::TourMotion piece = it->second;
+      piece.legs.front().waypoints.front() = from.q;
+      bool clean = true;
+      for (Leg& leg : piece.legs) {
+        leg.points = motion::LegReference(leg, limits_, motion_);
+        if (clean && motion_.verify_margin_m >= 0 &&
+            !motion::VerifyLeg(checker_, leg, motion_).clean)
+          clean = false;
       }
-      pieces[i] = motion::PlanTourMotion(checker_, limits_, fold_, {from, to}, motion_);
-    });
+      if (clean) {
+        pieces[i] = std::move(piece);
+        return;
+      }
+    }
+    pieces[i] = motion::PlanTourMotion(checker_, limits_, fold_, {from, to}, motion_);
   });
   // Joined in order; a piece that does not start where the robot is (a base kept within the
   // stop's tolerance, a leg that ended off its goal) is planned again from there.

@@ -1,9 +1,5 @@
 #include "planner/plan/part_aware_cost.h"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -14,6 +10,7 @@
 #include <utility>
 
 #include "planner/common/demand.h"
+#include "planner/common/parallel.h"
 #include "planner/motion/time_parametrization.h"
 
 namespace manitour::plan {
@@ -142,15 +139,10 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
     };
     // The straight fold moves, checked in parallel (independent checks: the same on every run).
     std::vector<char> straight_free(n, 0);
-    tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
-    arena.execute([&] {
-      tbb::parallel_for(tbb::blocked_range<size_t>(0, n), [&](const tbb::blocked_range<size_t>& r) {
-        for (size_t v = r.begin(); v != r.end(); ++v) {
-          Eigen::VectorXd folded = q(static_cast<int>(v));
-          folded.tail(dofs - nb) = fold.tail(dofs - nb);
-          straight_free[v] = free_move(q(static_cast<int>(v)), folded);
-        }
-      });
+    ParallelFor(options.threads, n, [&](size_t v) {
+      Eigen::VectorXd folded = q(static_cast<int>(v));
+      folded.tail(dofs - nb) = fold.tail(dofs - nb);
+      straight_free[v] = free_move(q(static_cast<int>(v)), folded);
     });
     // The blocked ones, stop by stop (in parallel: a stop's anchors are its own, and each
     // planning problem is seeded by itself), in vertex order within a stop.
@@ -221,7 +213,7 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
         planned.push_back(path.waypoints);
       }
     };
-    arena.execute([&] { tbb::parallel_for(size_t{0}, num_stops, fold_stop); });
+    ParallelFor(options.threads, num_stops, fold_stop);
     for (const PartAwareCostStats& st : per_stop) {
       stats_.blocked_folds += st.blocked_folds;
       stats_.anchored_folds += st.anchored_folds;
@@ -263,7 +255,6 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
               static_cast<int64_t>(std::min(u, w)) * static_cast<int64_t>(n) + std::max(u, w);
           const auto [it, fresh] = pair_index.emplace(key, pairs.size());
           if (fresh) {
-            arm_blocked_.emplace(key, false);
             pairs.emplace_back(std::min(u, w), std::max(u, w), near[t].first);
             via_wanted.push_back(0);
           }
@@ -272,15 +263,8 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
       }
     }
     std::vector<char> blocked(pairs.size(), 0);
-    tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
-    arena.execute([&] {
-      tbb::parallel_for(tbb::blocked_range<size_t>(0, pairs.size()),
-                        [&](const tbb::blocked_range<size_t>& r) {
-                          for (size_t i = r.begin(); i != r.end(); ++i) {
-                            const auto& [u, w, t] = pairs[i];
-                            blocked[i] = !free_move(q(u), q(w));
-                          }
-                        });
+    ParallelFor(options.threads, pairs.size(), [&](size_t i) {
+      blocked[i] = !free_move(q(std::get<0>(pairs[i])), q(std::get<1>(pairs[i])));
     });
     // A blocked move's way round, drawn toward the fold pose (away from the part) by the smallest
     // of 1/k, 2/k, …, 1 that makes the path free at the coarse resolution (k = arm_via_steps):
@@ -297,38 +281,36 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
         y.head(nb) = at.head(nb);
         return y;
       };
-      arena.execute([&] {
-        tbb::parallel_for(size_t{0}, pairs.size(), [&](size_t i) {
-          if (!blocked[i] || !via_wanted[i]) return;
-          const auto& [u, w, t] = pairs[i];
-          const Eigen::VectorXd mid = 0.5 * (q(u) + q(w));
-          for (int family = 0; family < 2 && !std::isfinite(via_s[i]); ++family) {
-            for (int s = 1; s <= options.arm_via_steps; ++s) {
-              const double f = static_cast<double>(s) / options.arm_via_steps;
-              std::vector<Eigen::VectorXd> path = {q(u)};
-              if (family == 0) {
-                path.push_back(toward_fold(mid, f, q(u)));
-              } else {
-                path.push_back(toward_fold(q(u), f, q(u)));
-                path.push_back(toward_fold(q(w), f, q(u)));
-              }
-              path.push_back(q(w));
-              if (!motion::SweptPathIsFree(checker, path, coarse, margin)) continue;
-              via_s[i] = path_time(path);
-              via_q[i].assign(path.begin() + 1, path.end() - 1);
-              break;
+      ParallelFor(options.threads, pairs.size(), [&](size_t i) {
+        if (!blocked[i] || !via_wanted[i]) return;
+        const auto& [u, w, t] = pairs[i];
+        const Eigen::VectorXd mid = 0.5 * (q(u) + q(w));
+        for (int family = 0; family < 2 && !std::isfinite(via_s[i]); ++family) {
+          for (int s = 1; s <= options.arm_via_steps; ++s) {
+            const double f = static_cast<double>(s) / options.arm_via_steps;
+            std::vector<Eigen::VectorXd> path = {q(u)};
+            if (family == 0) {
+              path.push_back(toward_fold(mid, f, q(u)));
+            } else {
+              path.push_back(toward_fold(q(u), f, q(u)));
+              path.push_back(toward_fold(q(w), f, q(u)));
             }
+            path.push_back(q(w));
+            if (!motion::SweptPathIsFree(checker, path, coarse, margin)) continue;
+            via_s[i] = path_time(path);
+            via_q[i].assign(path.begin() + 1, path.end() - 1);
+            break;
           }
-        });
+        }
       });
     }
     std::vector<bool> any_blocked(static_cast<size_t>(stops), false);
     for (size_t i = 0; i < pairs.size(); ++i) {
       const auto& [u, w, t] = pairs[i];
       ++stats_.checked_arm_moves;
-      if (!blocked[i]) continue;
       const int64_t key = static_cast<int64_t>(u) * static_cast<int64_t>(n) + w;
-      arm_blocked_[key] = true;
+      arm_blocked_[key] = blocked[i];
+      if (!blocked[i]) continue;
       ++stats_.blocked_arm_moves;
       any_blocked[static_cast<size_t>(indexed_->stop(u))] = true;
       if (std::isfinite(via_s[i])) {
@@ -373,15 +355,12 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
       for (size_t b = a + 1; b < num_stops; ++b)
         stop_pairs.emplace_back(static_cast<int>(a), static_cast<int>(b));
     std::vector<char> detoured(stop_pairs.size(), 0);
-    tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
-    arena.execute([&] {
-      tbb::parallel_for(size_t{0}, stop_pairs.size(), [&](size_t i) {
-        const auto [a, b] = stop_pairs[i];
-        bool d = false;
-        base_time_[static_cast<size_t>(a) * num_stops + static_cast<size_t>(b)] =
-            StopsBaseTime(a, b, &d);
-        detoured[i] = d;
-      });
+    ParallelFor(options.threads, stop_pairs.size(), [&](size_t i) {
+      const auto [a, b] = stop_pairs[i];
+      bool d = false;
+      base_time_[static_cast<size_t>(a) * num_stops + static_cast<size_t>(b)] =
+          StopsBaseTime(a, b, &d);
+      detoured[i] = d;
     });
     for (const char d : detoured) stats_.detoured_base_pairs += d;
   }
