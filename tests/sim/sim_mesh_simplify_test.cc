@@ -1,6 +1,7 @@
 // Vertex clustering of heavy visual meshes (sim/mesh_simplify.h) and their fast-frame copies in the
 // URDF → MJCF conversion.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstring>
@@ -43,7 +44,11 @@ std::string SphereObj(int rings, int segments) {
 }
 
 std::string SphereStl(int rings, int segments) {
-  const fs::path path = fs::temp_directory_path() / "manitour_simplify_sphere.obj";
+  // One file per process and shape: ctest runs this file's tests side by side, and a shared name
+  // let one test read the other's sphere.
+  const fs::path path =
+      fs::temp_directory_path() / ("manitour_simplify_sphere_" + std::to_string(::getpid()) + "_" +
+                                   std::to_string(rings) + "x" + std::to_string(segments) + ".obj");
   WriteFileAtomic(path, SphereObj(rings, segments));
   const std::string stl = MeshFileToBinaryStl(path.string());
   fs::remove(path);
