@@ -258,19 +258,23 @@ TourMotion PlanTourMotion(const CollisionChecker& checker, const RobotLimits& li
       if (kind == LegKind::kBase) {
         path.waypoints = BaseWaypoints(checker, limits, from, to, o, &path);
       } else {
-        path = PlanPath(checker, from, to, joints, limits.lower, limits.upper, o.path);
-        if (!path.ok()) path.waypoints = {from, to};
-        // A blocked fold, unfold or arm move: the path the costs assumed when it is the faster
-        // one (the dense check below decides whether it is clean).
-        std::vector<Eigen::VectorXd> assumed;
-        if (attempt == 0 && path.status != PathStatus::kStraight) {
-          assumed = kind == LegKind::kArm && target
-                        ? assumed_arm_path(from_vertex, target->vertex, from, to)
-                        : assumed_fold_path(kind, fold_vertex, from, to);
+        // A blocked fold or unfold move drives the fold path it was costed with (first attempt).
+        if (attempt == 0 && kind != LegKind::kArm && !SegmentIsFree(checker, from, to, o.path)) {
+          path.waypoints = assumed_fold_path(kind, fold_vertex, from, to);
+          if (!path.waypoints.empty()) path.status = PathStatus::kPlanned;
         }
-        if (!assumed.empty()) {
-          if (!path.ok() || PathDuration(assumed, v_joint, a_joint) <
-                                PathDuration(path.waypoints, v_joint, a_joint)) {
+        if (path.waypoints.empty()) {
+          path = PlanPath(checker, from, to, joints, limits.lower, limits.upper, o.path);
+          if (!path.ok()) path.waypoints = {from, to};
+          // A blocked arm move: the route the costs assumed when it is the faster one (the dense
+          // check below decides whether it is clean).
+          std::vector<Eigen::VectorXd> assumed;
+          if (attempt == 0 && kind == LegKind::kArm && target &&
+              path.status != PathStatus::kStraight)
+            assumed = assumed_arm_path(from_vertex, target->vertex, from, to);
+          if (!assumed.empty() &&
+              (!path.ok() || PathDuration(assumed, v_joint, a_joint) <
+                                 PathDuration(path.waypoints, v_joint, a_joint))) {
             path.status = PathStatus::kPlanned;
             path.waypoints = std::move(assumed);
           }

@@ -79,8 +79,11 @@ struct MotionOptions {
   /// When set (not owned), a base move whose straight drive is blocked first tries the floor
   /// path around the blocking geometry (the one the GTSP's costs assumed), then OMPL.
   const FloorPaths* floor = nullptr;
-  /// When set (not owned), a fold or unfold move first tries the fold path of its vertex (the one
-  /// the GTSP's costs assumed, at the leg's own base), then OMPL; the dense check decides.
+  /// When set (not owned), a fold or unfold move whose straight move is blocked drives the fold
+  /// path of its vertex (the one the GTSP's costs assumed, reversed to unfold, at the leg's own
+  /// base) without planning its own, so that it takes what it was costed; OMPL plans it only when
+  /// the vertex has none or the dense check fails. A blocked arm move drives the route the costs
+  /// assumed (ArmVia) when it is faster than the path OMPL plans.
   const FoldPathSource* fold_paths = nullptr;
 };
 

@@ -18,7 +18,8 @@ double ArcCosts::operator()(int u, int v) const {
     if (it != planned_.end()) return it->second;
   }
   if (indexed_.SameBase(u, v)) {
-    const double estimate = optimistic_ ? indexed_(u, v) : Metric(u, v);
+    const double estimate =
+        optimistic_ && !evaluated_.count(Key(u, v)) ? indexed_(u, v) : Metric(u, v);
     if (arm_excess_.empty() || optimistic_) return estimate;
     const auto it = arm_excess_.find(Key(u, v));
     return it == arm_excess_.end() ? estimate : estimate + it->second;

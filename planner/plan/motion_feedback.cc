@@ -38,7 +38,8 @@ MotionFeedback::MotionFeedback(
       stops_of_(std::move(stops_of)),
       options_(std::move(options)) {}
 
-int MotionFeedback::PlanNewArcs(const gtsp::Tour& tour, ArcCosts* costs, int* lowered) {
+int MotionFeedback::PlanNewArcs(const gtsp::Tour& tour, ArcCosts* costs, int* lowered,
+                                int* fresh_arcs) {
   const std::vector<motion::TourStop> stops = stops_of_(tour);
   const double tol = options_.tolerance;
   // Costs only: the dense check of each leg waits until the leg is in the tour kept
@@ -58,6 +59,7 @@ int MotionFeedback::PlanNewArcs(const gtsp::Tour& tour, ArcCosts* costs, int* lo
     const int u = stops[k - 1].vertex, v = stops[k].vertex;
     if (u != v && evaluated_.insert(costs->Key(u, v)).second) fresh.push_back(k);
   }
+  *fresh_arcs = static_cast<int>(fresh.size());
   std::vector<motion::TourMotion> planned(fresh.size());
   ParallelFor(options_.threads, fresh.size(), [&](size_t i) {
     const size_t k = fresh[i];
@@ -69,6 +71,7 @@ int MotionFeedback::PlanNewArcs(const gtsp::Tour& tour, ArcCosts* costs, int* lo
     const int u = stops[fresh[i] - 1].vertex, v = stops[fresh[i]].vertex;
     motion::TourMotion arc = std::move(planned[i]);
     const double estimate = costs->Metric(u, v);
+    costs->SetEvaluated(u, v);
     if (!arc.failures.empty()) {
       // No path found for one of its legs (kept as a straight move through the part): the GTSP
       // must not take it while another way exists. A fold or unfold without a path is the
@@ -189,8 +192,8 @@ MotionFeedbackResult MotionFeedback::Run(gtsp::Tour tour, bool tour_optimal, Arc
       break;
     }
     auto t0 = Clock::now();
-    int lowered = 0;
-    const int raised = PlanNewArcs(tour, costs, &lowered);
+    int lowered = 0, fresh = 0;
+    const int raised = PlanNewArcs(tour, costs, &lowered, &fresh);
     r.last_new_arcs = raised;
     r.motions_s += Since(t0);
     // Every arc of `tour` is planned now: its cost with the planned durations is its time.
@@ -202,7 +205,8 @@ MotionFeedbackResult MotionFeedback::Run(gtsp::Tour tour, bool tour_optimal, Arc
     if (round >= options_.max_rounds || (raised == 0 && lowered == 0 && !solver->exact_allowed()))
       break;
     t0 = Clock::now();
-    if (raised > 0 || lowered > 0) solver->Rebuild();
+    // (Optimistic costs also change for the arcs just planned at their estimate: SetEvaluated.)
+    if (raised > 0 || lowered > 0 || (optimistic && fresh > 0)) solver->Rebuild();
     const gtsp::Tour previous = r.tour;
     // The metric's proved optimum with no detour: only the exact solver can say more.
     const bool proved = round == 0 && raised == 0 && lowered == 0 && tour_optimal;

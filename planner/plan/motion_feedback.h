@@ -80,8 +80,9 @@ class MotionFeedback {
 
  private:
   /// Plans every arc of `tour` not planned before; returns how many costs it raised and adds to
-  /// `lowered` how many it lowered (an arc planned faster than its part-aware estimate).
-  int PlanNewArcs(const gtsp::Tour& tour, ArcCosts* costs, int* lowered);
+  /// `lowered` how many it lowered (an arc planned faster than its part-aware estimate);
+  /// `fresh_arcs` receives how many arcs it planned.
+  int PlanNewArcs(const gtsp::Tour& tour, ArcCosts* costs, int* lowered, int* fresh_arcs);
 
   const CollisionChecker& checker_;
   const motion::RobotLimits& limits_;

@@ -5,44 +5,93 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <mutex>
 #include <queue>
 #include <tuple>
 #include <utility>
 
 #include "planner/common/demand.h"
 #include "planner/common/parallel.h"
+#include "planner/common/random.h"
 #include "planner/motion/time_parametrization.h"
 
 namespace manitour::plan {
 
 // The configurations of one base stop and its fold pose (the last node), joined by the straight
-// arm moves found free and by every configuration's fold move.
+// arm moves found free, the blocked ones gone round through a via, and every configuration's fold
+// move. Its shortest routes are computed on demand (from any thread) and kept.
 struct PartAwareCost::Roadmap {
-  std::vector<int> vertices;                             // node → vertex
-  std::map<int, int> node_of;                            // vertex → node
-  std::vector<std::vector<std::pair<int, double>>> adj;  // node → (node, s)
-  mutable std::map<int, std::vector<double>> dist;       // source node → shortest times
+  struct Edge {
+    int to;
+    double s;
+    std::vector<Eigen::VectorXd> mid;  // configurations passed between the two nodes, in order
+  };
+  struct Tree {
+    std::vector<double> dist;  // node → shortest time from the source
+    std::vector<int> prev;     // node → (node, edge index) it is reached from, -1: none
+    std::vector<int> prev_edge;
+  };
+  std::vector<int> vertices;       // node → vertex
+  std::vector<Eigen::VectorXd> q;  // node → configuration (the last: the fold pose, if any)
+  std::map<int, int> node_of;      // vertex → node
+  std::vector<std::vector<Edge>> adj;
+  mutable std::mutex mutex;
+  mutable std::map<int, Tree> trees;  // source node → its tree (entries never change once made)
 
-  const std::vector<double>& From(int source) const {
-    auto it = dist.find(source);
-    if (it != dist.end()) return it->second;
-    std::vector<double> d(adj.size(), std::numeric_limits<double>::infinity());
+  void Join(int a, int b, double t, std::vector<Eigen::VectorXd> mid_ab) {
+    std::vector<Eigen::VectorXd> mid_ba(mid_ab.rbegin(), mid_ab.rend());
+    adj[static_cast<size_t>(a)].push_back({b, t, std::move(mid_ab)});
+    adj[static_cast<size_t>(b)].push_back({a, t, std::move(mid_ba)});
+  }
+
+  const Tree& From(int source) const {
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      auto it = trees.find(source);
+      if (it != trees.end()) return it->second;
+    }
+    Tree tree;
+    tree.dist.assign(adj.size(), std::numeric_limits<double>::infinity());
+    tree.prev.assign(adj.size(), -1);
+    tree.prev_edge.assign(adj.size(), -1);
     using Item = std::pair<double, int>;
     std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
-    d[static_cast<size_t>(source)] = 0;
+    tree.dist[static_cast<size_t>(source)] = 0;
     open.push({0, source});
     while (!open.empty()) {
       const auto [t, x] = open.top();
       open.pop();
-      if (t > d[static_cast<size_t>(x)]) continue;
-      for (const auto& [y, w] : adj[static_cast<size_t>(x)]) {
-        if (t + w < d[static_cast<size_t>(y)]) {
-          d[static_cast<size_t>(y)] = t + w;
-          open.push({t + w, y});
+      if (t > tree.dist[static_cast<size_t>(x)]) continue;
+      const std::vector<Edge>& out = adj[static_cast<size_t>(x)];
+      for (size_t e = 0; e < out.size(); ++e) {
+        const int y = out[e].to;
+        if (t + out[e].s < tree.dist[static_cast<size_t>(y)]) {
+          tree.dist[static_cast<size_t>(y)] = t + out[e].s;
+          tree.prev[static_cast<size_t>(y)] = x;
+          tree.prev_edge[static_cast<size_t>(y)] = static_cast<int>(e);
+          open.push({t + out[e].s, y});
         }
       }
     }
-    return dist.emplace(source, std::move(d)).first->second;
+    std::lock_guard<std::mutex> lock(mutex);
+    return trees.emplace(source, std::move(tree)).first->second;  // or the one made meanwhile
+  }
+
+  /// The configurations strictly between nodes a and b on the shortest route from a to b
+  /// (empty when b is unreachable or adjacent by a straight move).
+  std::vector<Eigen::VectorXd> Route(int a, int b) const {
+    const Tree& tree = From(a);
+    std::vector<Eigen::VectorXd> back;  // reversed
+    if (!std::isfinite(tree.dist[static_cast<size_t>(b)])) return back;
+    for (int y = b; y != a;) {
+      const int x = tree.prev[static_cast<size_t>(y)];
+      const Edge& e =
+          adj[static_cast<size_t>(x)][static_cast<size_t>(tree.prev_edge[static_cast<size_t>(y)])];
+      if (y != b) back.push_back(q[static_cast<size_t>(y)]);
+      back.insert(back.end(), e.mid.rbegin(), e.mid.rend());
+      y = x;
+    }
+    return {back.rbegin(), back.rend()};
   }
 };
 
@@ -129,6 +178,35 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
   const auto since = [](Clock::time_point t0) {
     return std::chrono::duration<double>(Clock::now() - t0).count();
   };
+  // A fold path made faster where the checks allow (the tour motion drives it as it is): waypoints
+  // skipped (from each, straight on to the farthest one reachable), then each inner waypoint
+  // pulled toward its neighbours' midpoint while that shortens the move.
+  const auto tighten = [&](std::vector<Eigen::VectorXd>* path) {
+    std::vector<Eigen::VectorXd>& w = *path;
+    std::vector<Eigen::VectorXd> shorter{w.front()};
+    for (size_t i = 0; i + 1 < w.size();) {
+      size_t j = w.size() - 1;
+      while (j > i + 1 && !free_move(w[i], w[j])) --j;
+      shorter.push_back(w[j]);
+      i = j;
+    }
+    w = std::move(shorter);
+    for (int pass = 0; pass < 3; ++pass) {
+      bool moved = false;
+      for (size_t k = 1; k + 1 < w.size(); ++k) {
+        const double now = path_time({w[k - 1], w[k], w[k + 1]});
+        for (const double f : {0.5, 0.25}) {
+          const Eigen::VectorXd c = w[k] + f * (0.5 * (w[k - 1] + w[k + 1]) - w[k]);
+          if (path_time({w[k - 1], c, w[k + 1]}) >= now - 1e-3) continue;
+          if (!free_move(w[k - 1], c) || !free_move(c, w[k + 1])) continue;
+          w[k] = c;
+          moved = true;
+          break;
+        }
+      }
+      if (!moved) break;
+    }
+  };
   auto t0 = Clock::now();
   if (options.fold_paths && nb == 3) {
     struct Anchor {
@@ -181,7 +259,6 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
         }
         if (best_anchor) {
           ++st.anchored_folds;
-          fold_s_[v] = std::max(fold_s_[v], best);
           std::vector<Eigen::VectorXd>& w = fold_paths_[v];
           w.push_back(qv);
           const std::vector<Eigen::VectorXd>& source = planned[best_anchor->path];
@@ -189,10 +266,21 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
             w.push_back(source[i]);
             w.back().head(nb) = qv.head(nb);
           }
+          tighten(&w);
+          best = path_time(w);
+          fold_s_[v] = std::max(fold_s_[v], best);
           continue;
         }
-        const motion::PathResult path = motion::PlanPath(checker, qv, folded, joints, limits.lower,
-                                                         limits.upper, fold_planning);
+        motion::PathResult path = motion::PlanPath(checker, qv, folded, joints, limits.lower,
+                                                   limits.upper, fold_planning);
+        if (options.fold_both_ways) {
+          motion::PathResult back = motion::PlanPath(checker, folded, qv, joints, limits.lower,
+                                                     limits.upper, fold_planning);
+          if (back.ok() && (!path.ok() || path_time(back.waypoints) < path_time(path.waypoints))) {
+            std::reverse(back.waypoints.begin(), back.waypoints.end());
+            path = std::move(back);
+          }
+        }
         if (!path.ok()) {
           // No way to the fold pose found: a base change at this vertex is priced out (the
           // stop is entered and left through its other configurations), as motion feedback
@@ -202,6 +290,7 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
           continue;
         }
         ++st.planned_folds;
+        tighten(&path.waypoints);
         fold_s_[v] = std::max(fold_s_[v], path_time(path.waypoints));
         fold_paths_[v] = path.waypoints;
         double rest = 0;
@@ -285,7 +374,33 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
         if (!blocked[i] || !via_wanted[i]) return;
         const auto& [u, w, t] = pairs[i];
         const Eigen::VectorXd mid = 0.5 * (q(u) + q(w));
-        for (int family = 0; family < 2 && !std::isfinite(via_s[i]); ++family) {
+        const int families = 2 + options.arm_via_random;
+        uint64_t state = DeriveSeed(motion.path.seed, static_cast<uint64_t>(u) * n + w);
+        for (int family = 0; family < families && !std::isfinite(via_s[i]); ++family) {
+          if (family >= 2) {
+            // A seeded random subset of the joints drawn toward the fold pose, at the midpoint.
+            state = DeriveSeed(state, static_cast<uint64_t>(family));
+            Eigen::VectorXd via = mid;
+            bool any = false;
+            for (Eigen::Index j = nb; j < dofs; ++j) {
+              if ((state >> (j % 60)) & 1u) {
+                via[j] = fold[j];
+                any = true;
+              }
+            }
+            if (!any) continue;
+            for (int s = 1; s <= options.arm_via_steps; ++s) {
+              const double f = static_cast<double>(s) / options.arm_via_steps;
+              Eigen::VectorXd c = mid + f * (via - mid);
+              c.head(nb) = q(u).head(nb);
+              const std::vector<Eigen::VectorXd> path = {q(u), c, q(w)};
+              if (!motion::SweptPathIsFree(checker, path, coarse, margin)) continue;
+              via_s[i] = path_time(path);
+              via_q[i] = {c};
+              break;
+            }
+            continue;
+          }
           for (int s = 1; s <= options.arm_via_steps; ++s) {
             const double f = static_cast<double>(s) / options.arm_via_steps;
             std::vector<Eigen::VectorXd> path = {q(u)};
@@ -313,24 +428,30 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
       if (!blocked[i]) continue;
       ++stats_.blocked_arm_moves;
       any_blocked[static_cast<size_t>(indexed_->stop(u))] = true;
-      if (std::isfinite(via_s[i])) {
-        ++stats_.via_arm_moves;
-        via_[key] = std::move(via_q[i]);
-      }
+      if (std::isfinite(via_s[i])) ++stats_.via_arm_moves;
     }
-    // Each stop with a blocked move gets its roadmap: the free checked moves and the fold moves.
+    // Each stop with a blocked move gets its roadmap: the free checked moves, the blocked ones
+    // through their vias, and the fold moves (along their fold paths).
     for (int b = 0; b < stops; ++b) {
       if (!any_blocked[static_cast<size_t>(b)]) continue;  // nothing to go around on this stop
       auto rm = std::make_unique<Roadmap>();
       rm->vertices = members[static_cast<size_t>(b)];
       const int m = static_cast<int>(rm->vertices.size());
-      for (int i = 0; i < m; ++i) rm->node_of[rm->vertices[static_cast<size_t>(i)]] = i;
+      for (int i = 0; i < m; ++i) {
+        rm->node_of[rm->vertices[static_cast<size_t>(i)]] = i;
+        rm->q.push_back(q(rm->vertices[static_cast<size_t>(i)]));
+      }
       rm->adj.resize(static_cast<size_t>(m) + (nb == 3 ? 1 : 0));
-      if (nb == 3) {  // the fold pose joins every configuration of the stop
+      if (nb == 3 && m > 0) {  // the fold pose joins every configuration of the stop
+        Eigen::VectorXd folded = rm->q.front();
+        folded.tail(dofs - nb) = fold.tail(dofs - nb);
+        rm->q.push_back(folded);
         for (int i = 0; i < m; ++i) {
-          const double f = fold_s_[static_cast<size_t>(rm->vertices[static_cast<size_t>(i)])];
-          rm->adj[static_cast<size_t>(i)].push_back({m, f});
-          rm->adj[static_cast<size_t>(m)].push_back({i, f});
+          const size_t v = static_cast<size_t>(rm->vertices[static_cast<size_t>(i)]);
+          std::vector<Eigen::VectorXd> mid;
+          if (fold_paths_[v].size() > 2)
+            mid.assign(fold_paths_[v].begin() + 1, fold_paths_[v].end() - 1);
+          rm->Join(i, m, fold_s_[v], std::move(mid));
         }
       }
       roadmaps_[static_cast<size_t>(b)] = std::move(rm);
@@ -339,10 +460,8 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
       const auto& [u, w, t] = pairs[i];
       Roadmap* rm = roadmaps_[static_cast<size_t>(indexed_->stop(u))].get();
       if (!rm || (blocked[i] && !std::isfinite(via_s[i]))) continue;
-      const double edge = blocked[i] ? via_s[i] : t;  // a blocked move through its via
-      const int iu = rm->node_of.at(u), iw = rm->node_of.at(w);
-      rm->adj[static_cast<size_t>(iu)].push_back({iw, edge});
-      rm->adj[static_cast<size_t>(iw)].push_back({iu, edge});
+      rm->Join(rm->node_of.at(u), rm->node_of.at(w), blocked[i] ? via_s[i] : t,
+               blocked[i] ? std::move(via_q[i]) : std::vector<Eigen::VectorXd>{});
     }
   }
   stats_.arm_moves_s = since(t0);
@@ -393,14 +512,22 @@ double PartAwareCost::StopsBaseTime(int a, int b, bool* detoured) const {
   return motion::BaseLegDuration(*checker_, base_limits_, qa, qb, o);
 }
 
-double PartAwareCost::ArmDetour(int u, int v) const {
+const PartAwareCost::Roadmap* PartAwareCost::RoadmapOf(int u, int v, int* iu, int* iv) const {
   const Roadmap* rm =
       roadmaps_.empty() ? nullptr : roadmaps_[static_cast<size_t>(indexed_->stop(u))].get();
+  if (!rm) return nullptr;
+  const auto a = rm->node_of.find(u), b = rm->node_of.find(v);
+  if (a == rm->node_of.end() || b == rm->node_of.end()) return nullptr;
+  *iu = a->second;
+  *iv = b->second;
+  return rm;
+}
+
+double PartAwareCost::ArmDetour(int u, int v) const {
+  int iu = 0, iv = 0;
+  const Roadmap* rm = RoadmapOf(u, v, &iu, &iv);
   if (!rm) return 0.0;
-  const auto iu = rm->node_of.find(u), iv = rm->node_of.find(v);
-  if (iu == rm->node_of.end() || iv == rm->node_of.end()) return 0.0;
-  const double d = rm->From(
-      std::min(iu->second, iv->second))[static_cast<size_t>(std::max(iu->second, iv->second))];
+  const double d = rm->From(std::min(iu, iv)).dist[static_cast<size_t>(std::max(iu, iv))];
   return std::isfinite(d) ? d : 0.0;
 }
 
@@ -425,11 +552,14 @@ int PartAwareCost::StraightArmMove(int u, int v) const {
 
 std::vector<Eigen::VectorXd> PartAwareCost::ArmVia(int u, int v) const {
   const int64_t n = static_cast<int64_t>(fold_s_.size());
-  if (u < 0 || v < 0 || u >= n || v >= n) return {};
-  const auto it = via_.find(static_cast<int64_t>(std::min(u, v)) * n + std::max(u, v));
-  if (it == via_.end()) return {};
-  std::vector<Eigen::VectorXd> via = it->second;  // stored from the smaller vertex
-  if (u > v) std::reverse(via.begin(), via.end());
+  if (u < 0 || v < 0 || u >= n || v >= n || u == v) return {};
+  if (StraightArmMove(u, v) != 1) return {};  // free, or not checked: no way round costed
+  // The route the cost went round (ArmDetour: from the smaller node), in the leg's direction.
+  int iu = 0, iv = 0;
+  const Roadmap* rm = RoadmapOf(u, v, &iu, &iv);
+  if (!rm) return {};
+  std::vector<Eigen::VectorXd> via = rm->Route(std::min(iu, iv), std::max(iu, iv));
+  if (iu > iv) std::reverse(via.begin(), via.end());
   return via;
 }
 

@@ -4,13 +4,16 @@
 /// before the solve. It is the C-space metric (cspace_metric.h) except where a straight move is
 /// blocked — checked in the CollisionChecker, the geometry the motions are planned in:
 ///  - fold and unfold moves: every vertex's move to the fold pose is checked; a blocked one costs
-///    the duration of its planned path (the same seeded problem the tour motion solves), so a base
-///    change costs fold(u) + k_config · base(u, v) + fold(v) with the folds the robot will make;
+///    the duration of its fold path (planned both ways, or joined onto a path planned for another
+///    configuration of its stop, then tightened), which the tour motion then drives both ways, so
+///    a base change costs fold(u) + k_config · base(u, v) + fold(v) with the folds the robot makes;
 ///  - base moves: a blocked straight drive costs the floor path around the blocking geometry
 ///    (planner/motion/floor_paths.h), which the tour motion then drives;
 ///  - arm moves on one base stop: the straight moves from every vertex to its nearest vertices on
-///    the same stop are checked; a blocked one costs the shortest path through the stop's roadmap
-///    (the stop's configurations and its fold pose, joined by the checked free moves).
+///    the same stop are checked; a blocked one goes round through a via configuration or costs the
+///    shortest route through the stop's roadmap (the stop's configurations and its fold pose,
+///    joined by the checked free moves and the vias), which the tour motion drives when it beats
+///    its own planned path.
 /// Where nothing is blocked the cost is the metric's, exactly (the pylon's optimality proof holds
 /// for the same costs). Motion feedback then corrects what is left.
 
@@ -34,6 +37,10 @@ struct PartAwareCostOptions {
   bool fold_paths = true;
   /// RRTConnect iterations per planned fold move, > 0. Default 2000.
   int fold_iterations = 2000;
+  /// A planned fold move is planned both ways (to the fold pose and from it, two seeded problems)
+  /// and the faster path kept: the tour motion folds along it and unfolds along it reversed, so
+  /// both legs cost what they take. Default true.
+  bool fold_both_ways = true;
   /// A blocked fold move first tries straight moves onto this many nearest waypoints of the fold
   /// paths already planned on its base stop, ≥ 0 (0: plan every blocked fold). Default 4.
   int fold_anchor_tries = 4;
@@ -47,6 +54,10 @@ struct PartAwareCostOptions {
   /// end, drawn toward the fold pose by 1/k, 2/k, …, 1 of the way for k = this, ≥ 0 (0: no via,
   /// only the roadmap). Default 4.
   int arm_via_steps = 4;
+  /// Where both via families fail, this many more vias are tried, ≥ 0: the midpoint with a seeded
+  /// random subset of the joints drawn toward the fold pose (by 1/k … 1 of the way, k =
+  /// arm_via_steps). Default 8.
+  int arm_via_random = 8;
   /// Via configurations are sought for the blocked moves to each vertex's this many nearest
   /// vertices (of its arm_neighbours), ≥ 0; farther blocked moves go round through the roadmap,
   /// which holds the vias found. Default 8.
@@ -110,14 +121,18 @@ class PartAwareCost : public motion::FoldPathSource {
   /// the vertex's configuration to its folded one), null otherwise: the tour motion folds along it
   /// (MotionOptions::fold_paths), so that the motions are the moves the costs assumed.
   const std::vector<Eigen::VectorXd>* FoldPath(int vertex) const override;
-  /// The via configurations of a blocked arm move from u to v that the costs go round through
-  /// (u → via… → v free at the costs' resolution), empty when there are none.
+  /// The configurations a blocked arm move from u to v goes round through as the costs price it
+  /// (its via, or its route through the stop's roadmap: other configurations, their vias, the
+  /// fold pose; every step free at the costs' resolution), empty when the move is not blocked or
+  /// no route was found.
   std::vector<Eigen::VectorXd> ArmVia(int u, int v) const override;
   /// The floor paths (null when disabled or for a fixed base): the tour motion drives the same.
   const motion::FloorPaths* floor() const { return floor_.get(); }
 
  private:
   struct Roadmap;
+  /// The roadmap of u's stop when u and v are both on it (their nodes in *iu, *iv), else null.
+  const Roadmap* RoadmapOf(int u, int v, int* iu, int* iv) const;
   double ArmDetour(int u, int v) const;
   /// The base term between stops a and b; `detoured`: the straight drive is blocked.
   double StopsBaseTime(int a, int b, bool* detoured) const;
@@ -135,8 +150,6 @@ class PartAwareCost : public motion::FoldPathSource {
   std::vector<std::vector<Eigen::VectorXd>> fold_paths_;  ///< per vertex, empty: none
   std::vector<double> base_time_;                         ///< B × B, upper triangle
   std::unordered_map<int64_t, bool> arm_blocked_;  ///< checked straight arm moves, key min·n + max
-  /// Blocked moves' via configurations (from the smaller vertex), key min·n + max.
-  std::unordered_map<int64_t, std::vector<Eigen::VectorXd>> via_;
   std::vector<std::unique_ptr<Roadmap>> roadmaps_;  ///< per base stop
   PartAwareCostStats stats_;
 };

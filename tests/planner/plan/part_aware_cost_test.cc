@@ -4,11 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <memory>
 #include <vector>
 
 #include "planner/motion/time_parametrization.h"
 #include "planner/motion/tour_motion.h"
+#include "planner/plan/arc_costs.h"
 #include "tests/support/planar_world.h"
 
 namespace manitour::plan {
@@ -143,6 +146,111 @@ TEST(PartAwareCostTest, BlockedArmMoveGoesRoundThroughAViaAndTheTourMotionDrives
   const motion::TourMotion planned =
       motion::PlanTourMotion(world, limits, fold, {{u, 0, ""}, {w, 1, "b"}}, motion);
   EXPECT_LE(tm.predicted_s, planned.predicted_s + 1e-6);
+}
+
+// The planar world of BlockedArmMoveGoesRoundThroughAViaAndTheTourMotionDrivesIt: joints (j1, j2)
+// around the square |j1|, |j2| < 0.5, fold pose (0, 1.5).
+struct ViaWorld {
+  ViaWorld() {
+    CspaceMetricOptions mo = Options();
+    mo.joint_velocity_limits = Eigen::Vector2d::Constant(1.0);
+    mo.joint_acceleration_limits = Eigen::Vector2d::Constant(2.0);
+    mo.fold = Eigen::Vector2d(0, 1.5);
+    metric = std::make_unique<CspaceMetric>(mo);
+    fold.resize(5);
+    fold << 0, 0, 0, 0, 1.5;
+    limits.num_base_dofs = 3;
+    limits.lower = Eigen::VectorXd::Constant(5, -5.0);
+    limits.upper = Eigen::VectorXd::Constant(5, 5.0);
+    limits.v_max = Eigen::VectorXd::Constant(5, 1.0);
+    limits.a_max = Eigen::VectorXd::Constant(5, 2.0);
+    motion.path.margin_m = 0.01;
+    motion.path.seed = 3;
+  }
+  double Duration(const std::vector<Eigen::VectorXd>& w) const {
+    Eigen::VectorXd v = limits.v_max, a = limits.a_max;
+    v.head(3).setOnes();
+    a.head(3).setOnes();
+    return motion::PathDuration(w, v, a);
+  }
+  testing::PlanarWorld world;
+  std::unique_ptr<CspaceMetric> metric;
+  Eigen::VectorXd fold;
+  motion::RobotLimits limits;
+  motion::MotionOptions motion;
+};
+
+TEST(PartAwareCostTest, WithoutAViaABlockedArmMoveGoesRoundThroughTheFoldPoseAndSaysSo) {
+  const ViaWorld f;
+  Eigen::VectorXd u(5), w(5);
+  u << 0, 0, 0, -1, 0;
+  w << 0, 0, 0, 1, 0;
+  const std::vector<Eigen::VectorXd> q = {u, w};
+  const IndexedCspaceMetric indexed(*f.metric, &q);
+  PartAwareCostOptions o;
+  o.arm_via_steps = 0;  // no via: only the roadmap, whose one way round is the fold pose
+  const PartAwareCost dut(indexed, Configs(q), f.world, f.fold, f.motion, f.limits, o);
+  EXPECT_EQ(dut.StraightArmMove(0, 1), 1);
+  EXPECT_EQ(dut.stats().via_arm_moves, 0);
+  const std::vector<Eigen::VectorXd> route = dut.ArmVia(0, 1);
+  ASSERT_EQ(route.size(), 1u);
+  EXPECT_NEAR(route[0][3], 0.0, 1e-12);
+  EXPECT_NEAR(route[0][4], 1.5, 1e-12);
+  EXPECT_NEAR(dut(0, 1), f.Duration({u, route[0], w}), 1e-9);
+  EXPECT_NEAR(dut(0, 1), dut.fold_s(0) + dut.fold_s(1), 1e-9);
+}
+
+TEST(PartAwareCostTest, ABlockedFoldIsDrivenAsCostedBothWays) {
+  const ViaWorld f;
+  // Two stops, each configuration's straight fold move through the square.
+  Eigen::VectorXd a(5), b(5);
+  a << 0, 0, 0, 0.1, -1;
+  b << 0, 4, 0, -0.1, -1;
+  const std::vector<Eigen::VectorXd> q = {a, b};
+  const IndexedCspaceMetric indexed(*f.metric, &q);
+  const PartAwareCost dut(indexed, Configs(q), f.world, f.fold, f.motion, f.limits);
+  EXPECT_EQ(dut.stats().blocked_folds, 2);
+  ASSERT_NE(dut.FoldPath(0), nullptr);
+  ASSERT_NE(dut.FoldPath(1), nullptr);
+  EXPECT_GT(dut.fold_s(0), indexed.fold_s(0) + 0.1);
+  EXPECT_NEAR(dut.fold_s(0), f.Duration(*dut.FoldPath(0)), 1e-9);
+  EXPECT_NEAR(dut(0, 1), dut.fold_s(0) + dut.BaseTime(0, 1) + dut.fold_s(1), 1e-9);
+  // The tour motion folds along vertex 0's path and unfolds along vertex 1's, reversed: each leg
+  // takes what the cost says.
+  motion::MotionOptions with = f.motion;
+  with.fold_paths = &dut;
+  const motion::TourMotion tm =
+      motion::PlanTourMotion(f.world, f.limits, f.fold, {{a, 0, ""}, {b, 1, "b"}}, with);
+  ASSERT_TRUE(tm.failures.empty());
+  ASSERT_EQ(tm.legs.size(), 3u);
+  EXPECT_EQ(tm.legs[0].kind, LegKind::kFold);
+  EXPECT_EQ(tm.legs[2].kind, LegKind::kUnfold);
+  EXPECT_NEAR(tm.legs[0].predicted_s, dut.fold_s(0), 1e-6);
+  EXPECT_NEAR(tm.legs[2].predicted_s, dut.fold_s(1), 1e-6);
+  std::vector<Eigen::VectorXd> unfold = *dut.FoldPath(1);
+  std::reverse(unfold.begin(), unfold.end());
+  ASSERT_EQ(tm.legs[2].waypoints.size(), unfold.size());
+  for (size_t k = 0; k < unfold.size(); ++k)
+    EXPECT_LT((tm.legs[2].waypoints[k].tail(2) - unfold[k].tail(2)).norm(), 1e-9);
+}
+
+TEST(PartAwareCostTest, OptimisticCostsKeepTheEstimateOfAnArcPlannedAtIt) {
+  const ViaWorld f;
+  Eigen::VectorXd u(5), w(5);
+  u << 0, 0, 0, -1, 0;
+  w << 0, 0, 0, 1, 0;
+  const std::vector<Eigen::VectorXd> q = {u, w};
+  ArcCosts costs(*f.metric, &q);
+  const PartAwareCost aware(costs.indexed(), Configs(q), f.world, f.fold, f.motion, f.limits);
+  costs.SetPartAware(&aware);
+  const double straight = costs.indexed()(0, 1), estimate = costs.Metric(0, 1);
+  ASSERT_GT(estimate, straight + 0.1);  // the way round
+  costs.SetOptimistic(true);
+  EXPECT_DOUBLE_EQ(costs(0, 1), straight);  // not planned: its lower bound
+  costs.SetEvaluated(1, 0);
+  EXPECT_DOUBLE_EQ(costs(0, 1), estimate);  // planned at its estimate: what it takes
+  costs.SetOptimistic(false);
+  EXPECT_DOUBLE_EQ(costs(0, 1), estimate);
 }
 
 }  // namespace
