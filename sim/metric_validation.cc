@@ -267,9 +267,8 @@ MetricValidation ValidateMetric(const SceneSetup& setup, const plan::Plan& plan,
   v.spearman_same_base = SpearmanOfKind(v.pairs, false);
   v.spearman_base_change = SpearmanOfKind(v.pairs, true);
   // v_lin ≤ 0 tells Features that the base term is rotate–drive–rotate (k_base unused).
-  const double v_lin = options.metric.base == plan::BaseMetric::kRotateDriveRotate
-                           ? 0.0
-                           : options.metric.base_linear_speed_mps;
+  const double v_lin =
+      options.metric.base == plan::BaseMetric::kRotateDriveRotate ? 0.0 : mo.base_limits.v_lin_mps;
   size_t best = 0;
   for (size_t i = 0; i < variants.size(); ++i) {
     v.fits.push_back(Fit(v, plan, i, v_lin));

@@ -39,7 +39,7 @@ RotateDriveRotateMove PlanRotateDriveRotate(double yaw1, double dx, double dy, d
                                             const DiffDriveLimits& limits, double min_drive_m) {
   auto wrap = [](double a) { return std::remainder(a, 2.0 * M_PI); };
   auto turn_time = [&](double angle) {
-    return RestToRestTime(std::abs(angle), limits.w, limits.alpha);
+    return RestToRestTime(std::abs(angle), limits.w_radps, limits.alpha_radps2);
   };
   RotateDriveRotateMove best;
   const double distance = std::hypot(dx, dy);
@@ -49,7 +49,7 @@ RotateDriveRotateMove PlanRotateDriveRotate(double yaw1, double dx, double dy, d
     best.time_s = turn_time(best.turn2);
     return best;
   }
-  const double drive_s = RestToRestTime(distance, limits.v_lin, limits.a_lin);
+  const double drive_s = RestToRestTime(distance, limits.v_lin_mps, limits.a_lin_mps2);
   const double forward = std::atan2(dy, dx);
   for (int k = 0; k < (limits.reverse ? 2 : 1); ++k) {
     RotateDriveRotateMove m;

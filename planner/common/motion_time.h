@@ -20,14 +20,18 @@ double RestToRestTime(double distance, double v_max, double a_max);
 double SynchronizedTime(const double* distance, const double* v_max, const double* a_max, long n,
                         double* t_acc = nullptr);
 
-/// Speed and acceleration limits of a differential-drive base (m/s, m/s², rad/s, rad/s²); an
-/// acceleration of +∞ gives velocity-only times.
+/// Speed and acceleration limits of a differential-drive base: the one description of them, used
+/// by the tour's motions (motion::MotionOptions::base, plan.json's `motion.base`), the C-space
+/// metric (CspaceMetricOptions::base_limits, which the planner fills from the motions') and the
+/// robot model's virtual base joints (robot::RobotModelOptions::base_limits). Defaults: PMB2's
+/// controller configuration (tiago_facts.md §5). An acceleration of +∞ gives velocity-only times.
 struct DiffDriveLimits {
-  double v_lin = 1.0;
-  double a_lin = 0.5;
-  double w = 1.05;
-  double alpha = 1.05;
-  /// The base may drive backwards (at v_lin) when turning towards the goal costs more.
+  double v_lin_mps = 1.0;      ///< linear speed (m/s), > 0
+  double a_lin_mps2 = 0.5;     ///< linear acceleration (m/s²), > 0 or +∞
+  double w_radps = 1.05;       ///< angular speed (rad/s), > 0
+  double alpha_radps2 = 1.05;  ///< angular acceleration (rad/s²), > 0 or +∞
+  /// The base drives backwards (at v_lin_mps) when turning to face the goal would take longer (a
+  /// differential drive can). Without it the rotate–drive–rotate time is not symmetric.
   bool reverse = true;
 };
 

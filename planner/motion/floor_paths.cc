@@ -112,8 +112,8 @@ double FloorPaths::Duration(const std::vector<Eigen::Vector3d>& w) const {
   for (size_t i = 1; i < w.size(); ++i) {
     const double lin = (w[i].head<2>() - w[i - 1].head<2>()).norm();
     const double rot = std::abs(w[i].z() - w[i - 1].z());
-    t += std::max(lin > 0 ? RestToRestTime(lin, limits_.v_lin, limits_.a_lin) : 0.0,
-                  rot > 0 ? RestToRestTime(rot, limits_.w, limits_.alpha) : 0.0);
+    t += std::max(lin > 0 ? RestToRestTime(lin, limits_.v_lin_mps, limits_.a_lin_mps2) : 0.0,
+                  rot > 0 ? RestToRestTime(rot, limits_.w_radps, limits_.alpha_radps2) : 0.0);
   }
   return t;
 }

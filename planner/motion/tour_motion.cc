@@ -42,16 +42,12 @@ bool SameBase(const Eigen::VectorXd& a, const Eigen::VectorXd& b, int num_base_d
          std::abs(WrapAngle(a[2] - b[2])) < options.base_tol_rad;
 }
 
-DiffDriveLimits BaseLimits::diff_drive() const {
-  return {v_lin_mps, a_lin_mps2, w_radps, alpha_radps2, reverse};
-}
-
 std::vector<Eigen::VectorXd> RotateDriveRotate(const Eigen::VectorXd& a, const Eigen::VectorXd& b,
-                                               const BaseLimits& limits) {
+                                               const DiffDriveLimits& limits) {
   // Turn towards the goal position (or away from it, driving backwards, when that is faster),
   // drive straight, turn to the goal yaw: the move whose time the C-space metric predicts.
   const RotateDriveRotateMove m =
-      PlanRotateDriveRotate(a[2], b[0] - a[0], b[1] - a[1], b[2], limits.diff_drive(), 1e-4);
+      PlanRotateDriveRotate(a[2], b[0] - a[0], b[1] - a[1], b[2], limits, 1e-4);
   std::vector<Eigen::VectorXd> w{a};
   Eigen::VectorXd q = a;
   if (m.distance > 0) {
@@ -68,7 +64,7 @@ std::vector<Eigen::VectorXd> RotateDriveRotate(const Eigen::VectorXd& a, const E
 }
 
 std::vector<TrajectoryPoint> BaseReference(const std::vector<Eigen::VectorXd>& waypoints,
-                                           const BaseLimits& limits, double dt_s) {
+                                           const DiffDriveLimits& limits, double dt_s) {
   MANITOUR_DEMAND(!waypoints.empty());
   const Eigen::Index n = waypoints.front().size();
   std::vector<TrajectoryPoint> out{{0.0, waypoints.front(), Eigen::VectorXd::Zero(n)}};
@@ -95,7 +91,8 @@ std::vector<TrajectoryPoint> BaseReference(const std::vector<Eigen::VectorXd>& w
   return out;
 }
 
-double BaseMoveTime(const Eigen::VectorXd& a, const Eigen::VectorXd& b, const BaseLimits& limits) {
+double BaseMoveTime(const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                    const DiffDriveLimits& limits) {
   const auto w = RotateDriveRotate(a, b, limits);
   const auto ref = BaseReference(w, limits, 0.1);
   return ref.back().t_s;

@@ -27,20 +27,6 @@ struct RobotLimits {
   Eigen::VectorXd a_max;  ///< joint acceleration limits (rad/s² or m/s²); base entries ignored
 };
 
-/// Differential-drive limits. Defaults: PMB2's controller configuration (tiago_facts.md §5): 1.0
-/// m/s and 0.5 m/s², 1.05 rad/s and 1.05 rad/s².
-struct BaseLimits {
-  double v_lin_mps = 1.0;
-  double a_lin_mps2 = 0.5;
-  double w_radps = 1.05;
-  double alpha_radps2 = 1.05;
-  /// The base drives backwards when turning to face the goal would take longer (a differential
-  /// drive can); the C-space metric assumes the same.
-  bool reverse = true;
-
-  DiffDriveLimits diff_drive() const;
-};
-
 /// Default arm acceleration limit (rad/s², m/s² for prismatic joints): no TIAGo source publishes
 /// one (tiago_facts.md §4); 2 rad/s² is what the MuJoCo position servos track within a few mm.
 inline constexpr double kDefaultArmAccel = 2.0;
@@ -62,7 +48,8 @@ class FoldPathSource {
 struct MotionOptions {
   PathPlannerOptions path;
   TimingOptions timing;
-  BaseLimits base;
+  /// The base's limits (planner/common/motion_time.h; default PMB2's).
+  DiffDriveLimits base;
   /// Two configurations share a base stop when their base positions differ by less than this (m)
   /// and their yaws by less than base_tol_rad.
   double base_tol_m = 1e-4;
@@ -122,12 +109,12 @@ TourMotion PlanTourMotion(const CollisionChecker& checker, const RobotLimits& li
 /// The time-parametrised rotate–drive–rotate reference of a base move from `a` to `b` (full
 /// configurations with equal joint parts), and its waypoints.
 std::vector<TrajectoryPoint> BaseReference(const std::vector<Eigen::VectorXd>& waypoints,
-                                           const BaseLimits& limits, double dt_s);
+                                           const DiffDriveLimits& limits, double dt_s);
 
 /// Rotate–drive–rotate waypoints between two full configurations (yaw of b unwrapped near a's):
 /// turn, drive (forwards, or backwards when `limits.reverse` and faster), turn.
 std::vector<Eigen::VectorXd> RotateDriveRotate(const Eigen::VectorXd& a, const Eigen::VectorXd& b,
-                                               const BaseLimits& limits);
+                                               const DiffDriveLimits& limits);
 
 /// True if the rotate–drive–rotate move from `from` to `to` (full configurations) passes the
 /// planning checks segment by segment (`blocking`, if not null, receives the first blocking pair):
@@ -154,6 +141,7 @@ std::vector<TrajectoryPoint> LegReference(const Leg& leg, const RobotLimits& lim
                                           const MotionOptions& options = {});
 
 /// Predicted duration (s) of the rotate–drive–rotate move a→b under `limits`.
-double BaseMoveTime(const Eigen::VectorXd& a, const Eigen::VectorXd& b, const BaseLimits& limits);
+double BaseMoveTime(const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                    const DiffDriveLimits& limits);
 
 }  // namespace manitour::motion

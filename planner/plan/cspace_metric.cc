@@ -51,8 +51,8 @@ void CspaceMetricOptions::Validate() const {
              std::to_string(a));
       }
     }
-    positive("metric.base_linear_accel_mps2", base_linear_accel_mps2);
-    positive("metric.base_angular_accel_radps2", base_angular_accel_radps2);
+    positive("metric.base_limits.a_lin_mps2", base_limits.a_lin_mps2);
+    positive("metric.base_limits.alpha_radps2", base_limits.alpha_radps2);
   }
   if (base_dofs == 3 && fold.size() != joint_velocity_limits.size()) {
     fail("metric.fold", std::to_string(joint_velocity_limits.size()) + " joint values",
@@ -62,8 +62,8 @@ void CspaceMetricOptions::Validate() const {
     fail("metric.fold", "finite joint values", "a non-finite value");
   non_negative("metric.k_config", k_config);
   non_negative("metric.k_base", k_base);
-  positive("metric.base_linear_speed_mps", base_linear_speed_mps);
-  positive("metric.base_angular_speed_radps", base_angular_speed_radps);
+  positive("metric.base_limits.v_lin_mps", base_limits.v_lin_mps);
+  positive("metric.base_limits.w_radps", base_limits.w_radps);
   non_negative("metric.base_tolerance_m", base_tolerance_m);
   non_negative("metric.base_tolerance_rad", base_tolerance_rad);
 }
@@ -109,17 +109,13 @@ double CspaceMetric::Base(const Eigen::Vector3d& b1, const Eigen::Vector3d& b2) 
   const double dy = b2.y() - b1.y();
   const double dyaw = WrapAngle(b2.z() - b1.z());
   if (options_.base == BaseMetric::kManhattan) {
-    return (std::abs(dx) + std::abs(dy)) / options_.base_linear_speed_mps *
+    return (std::abs(dx) + std::abs(dy)) / options_.base_limits.v_lin_mps *
            (1.0 + options_.k_base * std::abs(dyaw));
   }
-  const bool trapezoid = options_.profile == TimeProfile::kTrapezoid;
-  const double inf = std::numeric_limits<double>::infinity();
-  DiffDriveLimits limits;
-  limits.v_lin = options_.base_linear_speed_mps;
-  limits.a_lin = trapezoid ? options_.base_linear_accel_mps2 : inf;
-  limits.w = options_.base_angular_speed_radps;
-  limits.alpha = trapezoid ? options_.base_angular_accel_radps2 : inf;
-  limits.reverse = options_.base_reverse;
+  // Velocity only: the accelerations are +∞.
+  DiffDriveLimits limits = options_.base_limits;
+  if (options_.profile != TimeProfile::kTrapezoid)
+    limits.a_lin_mps2 = limits.alpha_radps2 = std::numeric_limits<double>::infinity();
   return PlanRotateDriveRotate(b1.z(), dx, dy, b2.z(), limits, options_.base_tolerance_m).time_s;
 }
 

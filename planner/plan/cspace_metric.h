@@ -24,13 +24,14 @@
 ///   d_config = arm(c1 → fold) + k_config · base(c1, c2) + arm(fold → c2)
 /// with the base term in seconds, chosen by BaseMetric:
 ///   kManhattan (eq. 9 over the speed limits):
-///       (|Δx| + |Δy|) / v_lin · (1 + k_base · |wrap(Δyaw)|)
+///       (|Δx| + |Δy|) / v_lin · (1 + k_base · |wrap(Δyaw)|)  (base_limits' speeds: v_lin, ω)
 ///   kRotateDriveRotate: turn on the spot to face the goal, drive straight, turn to the final yaw:
 ///       T(|wrap(h − yaw1)|, ω) + T(‖Δxy‖, v_lin) + T(|wrap(yaw2 − h)|, ω),  h = atan2(Δy, Δx)
 ///       with T the rest-to-rest time of the profile (kVelocity: distance / speed; kTrapezoid: with
-///       the base accelerations); a pure rotation when ‖Δxy‖ ≤ base_tolerance_m. With base_reverse,
-///       the base may also drive backwards (h + π), and the cheaper of the two counts, which keeps
-///       the metric symmetric (the GTSP instance is symmetric) and is what planner/motion executes.
+///       the base accelerations); a pure rotation when ‖Δxy‖ ≤ base_tolerance_m. With
+///       base_limits.reverse, the base may also drive backwards (h + π), and the cheaper of the two
+///       counts, which keeps the metric symmetric (the GTSP instance is symmetric) and is what
+///       planner/motion executes.
 ///   (kManhattan is eq. 9 and always velocity-only.)
 /// Yaw differences are wrapped to [−π, π]. The metric is symmetric and zero on (c, c).
 ///
@@ -41,6 +42,7 @@
 #include <vector>
 
 #include "planner/common/metric_kinds.h"
+#include "planner/common/motion_time.h"
 
 namespace manitour::plan {
 
@@ -73,17 +75,10 @@ struct CspaceMetricOptions {
   double k_base = 1.0;
   ArmMetric arm = ArmMetric::kMax;
   BaseMetric base = BaseMetric::kManhattan;
-  /// Base speed limits: linear (m/s) and angular (rad/s), > 0. TIAGo (PMB2): 1.0 m/s and 1.05
-  /// rad/s.
-  double base_linear_speed_mps = 1.0;
-  double base_angular_speed_radps = 1.05;
-  /// Base acceleration limits (m/s², rad/s²), > 0; used by kRotateDriveRotate with kTrapezoid.
-  /// TIAGo (PMB2): 0.5 m/s² and 1.05 rad/s².
-  double base_linear_accel_mps2 = 0.5;
-  double base_angular_accel_radps2 = 1.05;
-  /// kRotateDriveRotate: allow driving backwards (at base_linear_speed_mps). Without it the
-  /// metric is not symmetric.
-  bool base_reverse = true;
+  /// The base's limits (planner/common/motion_time.h; default PMB2's): the speeds (> 0) in both
+  /// base terms, the accelerations (> 0) in kRotateDriveRotate with kTrapezoid, `reverse` in
+  /// kRotateDriveRotate. The planner sets them to its motions' (ResolveMetricOptions).
+  DiffDriveLimits base_limits;
   /// Two bases closer than this are the same stop (m, rad), ≥ 0.
   double base_tolerance_m = 1e-6;
   double base_tolerance_rad = 1e-6;

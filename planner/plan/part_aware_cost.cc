@@ -103,8 +103,8 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
     if (options.floor_paths && num_stops > 1) {
       lo.array() -= options.workspace_pad_m;
       hi.array() += options.workspace_pad_m;
-      floor_ = std::make_unique<motion::FloorPaths>(checker, fold, lo, hi, motion.base.diff_drive(),
-                                                    options.floor);
+      floor_ =
+          std::make_unique<motion::FloorPaths>(checker, fold, lo, hi, motion.base, options.floor);
       // The planned base detours stay on the floor grid's area.
       base_limits_ = limits;
       base_limits_.lower.head<2>() = lo;

@@ -37,7 +37,7 @@ double EstimateLegDuration(const Leg& leg, const motion::RobotLimits& limits,
     const Eigen::VectorXd& b = leg.waypoints[k];
     double segment = 0;
     if (leg.kind == LegKind::kBase) {
-      const motion::BaseLimits& base = options.base;
+      const DiffDriveLimits& base = options.base;
       segment =
           std::max(Time(std::hypot(b[0] - a[0], b[1] - a[1]), base.v_lin_mps, base.a_lin_mps2),
                    Time(std::abs(b[2] - a[2]), base.w_radps, base.alpha_radps2));

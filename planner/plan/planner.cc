@@ -131,14 +131,9 @@ CspaceMetricOptions DefaultPlanMetric() {
   m.arm = ArmMetric::kMax;
   m.profile = TimeProfile::kTrapezoid;
   // The base moves as a differential drive (rotate, drive, rotate): the metric's base term is that
-  // move's time, which counts the turns that eq. 9's Manhattan term leaves out.
-  const motion::BaseLimits base;
+  // move's time, which counts the turns that eq. 9's Manhattan term leaves out. Its limits are the
+  // motions' (ResolveMetricOptions).
   m.base = BaseMetric::kRotateDriveRotate;
-  m.base_linear_speed_mps = base.v_lin_mps;
-  m.base_angular_speed_radps = base.w_radps;
-  m.base_linear_accel_mps2 = base.a_lin_mps2;
-  m.base_angular_accel_radps2 = base.alpha_radps2;
-  m.base_reverse = base.reverse;
   return m;
 }
 
@@ -165,6 +160,7 @@ CspaceMetricOptions ResolveMetricOptions(const robot::RobotModel& model,
   const int nb = model.num_base_joints();
   const int joints = model.num_q() - nb;
   mo.base_dofs = nb;
+  mo.base_limits = options.motion.base;  // the metric times the base moves the motions execute
   if (mo.joint_velocity_limits.size() == 0)
     mo.joint_velocity_limits = model.velocity_limits().tail(joints);
   if (mo.joint_acceleration_limits.size() == 0) {

@@ -35,7 +35,7 @@ struct PlannerOptions {
   ConfigGenOptions configs =
       DefaultConfigGenOptions();  ///< method, seed, threads, n_config, IK, ISODATA, projection
   /// The C-space metric; joint_velocity_limits, joint_acceleration_limits and fold are filled from
-  /// the model and `fold` when empty (ResolveMetricOptions).
+  /// the model and `fold` when empty, base_limits are always motion.base (ResolveMetricOptions).
   CspaceMetricOptions metric = DefaultPlanMetric();
   /// T-space metric of the two-stage baseline's task order.
   tasks::TaskMetricOptions task_metric = DefaultTaskMetric();
@@ -102,7 +102,8 @@ Plan MakePlan(const PlanInputs& inputs, const PlannerOptions& options,
 
 /// The C-space metric options of a plan: `options.metric` with what it leaves empty filled from
 /// the model (velocity limits, the acceleration limits of the motions) and from `fold` (a full
-/// configuration whose joint part is the tuck pose).
+/// configuration whose joint part is the tuck pose), and the base limits of the motions
+/// (`options.motion.base`).
 CspaceMetricOptions ResolveMetricOptions(const robot::RobotModel& model,
                                          const PlannerOptions& options,
                                          const Eigen::VectorXd& fold);

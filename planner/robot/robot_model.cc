@@ -82,7 +82,7 @@ RobotModel RobotModel::FromUrdfString(const std::string& urdf_xml, const RobotMo
   const auto fail = [&](const std::string& message) {
     throw InputError(source_name + ": " + message);
   };
-  if (!(options.base_linear_velocity_mps > 0.0) || !(options.base_angular_velocity_radps > 0.0)) {
+  if (!(options.base_limits.v_lin_mps > 0.0) || !(options.base_limits.w_radps > 0.0)) {
     fail("base velocity limits must be > 0");
   }
   CheckXmlNesting(urdf_xml, source_name);  // urdfdom's TinyXML recurses per nested element
@@ -127,11 +127,11 @@ RobotModel RobotModel::FromUrdfString(const std::string& urdf_xml, const RobotMo
   // Virtual planar base in front of the chain.
   if (!options.fixed_base) {
     model.joints_.push_back(VirtualJoint("base_x", JointType::kPrismatic, Eigen::Vector3d::UnitX(),
-                                         options.base_linear_velocity_mps));
+                                         options.base_limits.v_lin_mps));
     model.joints_.push_back(VirtualJoint("base_y", JointType::kPrismatic, Eigen::Vector3d::UnitY(),
-                                         options.base_linear_velocity_mps));
+                                         options.base_limits.v_lin_mps));
     model.joints_.push_back(VirtualJoint("base_yaw", JointType::kRevolute, Eigen::Vector3d::UnitZ(),
-                                         options.base_angular_velocity_radps));
+                                         options.base_limits.w_radps));
     model.num_base_ = 3;
   }
 

@@ -17,6 +17,8 @@
 #include <string>
 #include <vector>
 
+#include "planner/common/motion_time.h"
+
 namespace manitour::robot {
 
 /// Largest number of chain joints (virtual base joints included) a RobotModel accepts. Fixed-size
@@ -66,10 +68,9 @@ struct RobotModelOptions {
   std::string tool_frame = "tool_tip";
   /// No virtual base joints: the URDF root is fixed at the world origin. Default false.
   bool fixed_base = false;
-  /// Velocity limits of the virtual base joints: base_x and base_y in m/s (default 1.0, PMB2 linear
-  /// max), base_yaw in rad/s (default 1.05, PMB2 angular max; tiago_facts.md §5).
-  double base_linear_velocity_mps = 1.0;
-  double base_angular_velocity_radps = 1.05;
+  /// The base whose speeds are the velocity limits of the virtual base joints: base_x and base_y
+  /// at v_lin_mps, base_yaw at w_radps (default PMB2's, planner/common/motion_time.h).
+  DiffDriveLimits base_limits;
 };
 
 class RobotModel {

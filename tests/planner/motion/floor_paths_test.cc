@@ -81,7 +81,7 @@ TEST(FloorPathsTest, TourMotionDrivesTheFloorPath) {
   FloorPathOptions o;
   o.margin_m = 0.05;
   MotionOptions mo;
-  const FloorPaths floor(world, Fold(), {-1, -3}, {6, 3}, mo.base.diff_drive(), o);
+  const FloorPaths floor(world, Fold(), {-1, -3}, {6, 3}, mo.base, o);
   mo.floor = &floor;
   RobotLimits l;
   l.lower = Eigen::Vector4d(-1, -3, -4 * M_PI, -1);

@@ -203,22 +203,22 @@ TEST(TourMotionTest, BlockedBaseDriveDetours) {
 }
 
 TEST(TourMotionTest, RotateDriveRotateUnwrapsYaw) {
-  auto w = RotateDriveRotate(Q(0, 0, 3.0, 0, 0), Q(0, 0, -3.0, 0, 0), BaseLimits{});
+  auto w = RotateDriveRotate(Q(0, 0, 3.0, 0, 0), Q(0, 0, -3.0, 0, 0), DiffDriveLimits{});
   ASSERT_EQ(w.size(), 2u);
   EXPECT_NEAR(w.back()[2], 3.0 + (2 * M_PI - 6.0), 1e-12);  // the short way round
-  EXPECT_GT(BaseMoveTime(Q(0, 0, 0, 0, 0), Q(2, 0, 0, 0, 0), BaseLimits{}), 2.0);
+  EXPECT_GT(BaseMoveTime(Q(0, 0, 0, 0, 0), Q(2, 0, 0, 0, 0), DiffDriveLimits{}), 2.0);
 }
 
 TEST(TourMotionTest, RotateDriveRotateDrivesBackwardsWhenFaster) {
   // The goal is 2 m behind: backing up needs no turn; facing it needs two half turns.
-  const BaseLimits limits;  // 1 m/s, 0.5 m/s², 1.05 rad/s, 1.05 rad/s²
+  const DiffDriveLimits limits;  // 1 m/s, 0.5 m/s², 1.05 rad/s, 1.05 rad/s²
   auto w = RotateDriveRotate(Q(0, 0, 0, 0, 0), Q(-2, 0, 0, 0, 0), limits);
   ASSERT_EQ(w.size(), 2u);
   EXPECT_NEAR(w.back()[0], -2.0, 1e-12);
   EXPECT_NEAR(w.back()[2], 0.0, 1e-12);
   EXPECT_NEAR(BaseMoveTime(Q(0, 0, 0, 0, 0), Q(-2, 0, 0, 0, 0), limits), 2.0 / 1.0 + 1.0 / 0.5,
               1e-9);
-  BaseLimits forward_only = limits;
+  DiffDriveLimits forward_only = limits;
   forward_only.reverse = false;
   w = RotateDriveRotate(Q(0, 0, 0, 0, 0), Q(-2, 0, 0, 0, 0), forward_only);
   ASSERT_EQ(w.size(), 4u);

@@ -111,7 +111,7 @@ TEST(CspaceMetricTest, YawDifferencesAreWrapped) {
 TEST(CspaceMetricTest, RotateDriveRotateTimes) {
   CspaceMetricOptions opt = TiagoOptions();
   opt.base = BaseMetric::kRotateDriveRotate;
-  opt.base_angular_speed_radps = 1.0;
+  opt.base_limits.w_radps = 1.0;
   const CspaceMetric dut(opt);
   // Facing the goal: straight drive.
   EXPECT_NEAR(dut.Base({0, 0, 0}, {2, 0, 0}), 2.0, 1e-12);
@@ -121,7 +121,7 @@ TEST(CspaceMetricTest, RotateDriveRotateTimes) {
   EXPECT_NEAR(dut.Base({0, 0, 0}, {-2, 0, 0}), 2.0, 1e-12);
   // Pure rotation.
   EXPECT_NEAR(dut.Base({1, 1, 0}, {1, 1, 1.0}), 1.0, 1e-12);
-  opt.base_reverse = false;
+  opt.base_limits.reverse = false;
   EXPECT_NEAR(CspaceMetric(opt).Base({0, 0, 0}, {-2, 0, 0}), 2 * M_PI + 2.0, 1e-12);
 }
 
@@ -172,14 +172,14 @@ TEST(CspaceMetricTest, TrapezoidMetricIsTheTimeOfTheStraightMotion) {
   Eigen::VectorXd v(11), acc(11);
   v << 1, 1, 1, o.joint_velocity_limits;
   acc << 1, 1, 1, o.joint_acceleration_limits;
-  motion::BaseLimits base;  // PMB2 defaults, as in the metric's defaults
   std::mt19937_64 rng(9);
   for (int i = 0; i < 100; ++i) {
     Eigen::VectorXd c1 = RandomConfig(rng, 11), c2 = RandomConfig(rng, 11);
     c2.head<3>() = c1.head<3>();
     EXPECT_NEAR(dut(c1, c2), motion::SegmentDuration(c1, c2, v, acc), 1e-12);
     c2.head<3>() = RandomConfig(rng, 3);
-    EXPECT_NEAR(dut.Base(c1.head<3>(), c2.head<3>()), motion::BaseMoveTime(c1, c2, base), 1e-9);
+    EXPECT_NEAR(dut.Base(c1.head<3>(), c2.head<3>()), motion::BaseMoveTime(c1, c2, o.base_limits),
+                1e-9);
   }
 }
 
@@ -241,8 +241,8 @@ TEST(CspaceMetricTest, OptionsAreValidatedByName) {
   opt.k_config = -1;
   expect_field(opt, "metric.k_config");
   opt = TiagoOptions();
-  opt.base_linear_speed_mps = 0;
-  expect_field(opt, "metric.base_linear_speed_mps");
+  opt.base_limits.v_lin_mps = 0;
+  expect_field(opt, "metric.base_limits.v_lin_mps");
   opt = TrapezoidOptions();
   opt.joint_acceleration_limits.resize(0);
   expect_field(opt, "metric.joint_acceleration_limits");
@@ -250,8 +250,8 @@ TEST(CspaceMetricTest, OptionsAreValidatedByName) {
   opt.joint_acceleration_limits[2] = -1;
   expect_field(opt, "metric.joint_acceleration_limits[2]");
   opt = TrapezoidOptions();
-  opt.base_angular_accel_radps2 = 0;
-  expect_field(opt, "metric.base_angular_accel_radps2");
+  opt.base_limits.alpha_radps2 = 0;
+  expect_field(opt, "metric.base_limits.alpha_radps2");
   EXPECT_EQ(TimeProfileFromString("trapezoid"), TimeProfile::kTrapezoid);
   EXPECT_THROW(TimeProfileFromString("jerk"), InputError);
   EXPECT_EQ(ArmMetricFromString("l2"), ArmMetric::kL2);

@@ -54,7 +54,7 @@ Plan SmallPlan() {
   Leg base;
   base.kind = LegKind::kBase;
   base.waypoints =
-      motion::RotateDriveRotate(Q({0, 0, 0, 0.1}), Q({1, 0, 0.5, 0.1}), motion::BaseLimits{});
+      motion::RotateDriveRotate(Q({0, 0, 0, 0.1}), Q({1, 0, 0.5, 0.1}), DiffDriveLimits{});
   base.points = motion::LegReference(base, p.limits, p.motion);
   base.predicted_s = base.points.back().t_s;
   p.legs = {base, arm};

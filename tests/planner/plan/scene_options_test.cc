@@ -3,6 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
+#include <string>
+
+#include "planner/plan/planner.h"
+#include "planner/robot/robot_model.h"
 
 namespace manitour::plan {
 namespace {
@@ -24,8 +28,6 @@ TEST(SceneOptionsTest, ASceneThatSetsNothingGivesTheLibraryDefaults) {
   EXPECT_EQ(dut.configs.isodata.metric.k_tasks, defaults.configs.isodata.metric.k_tasks);
   EXPECT_EQ(dut.configs.isodata.sigma_max, defaults.configs.isodata.sigma_max);
   EXPECT_EQ(dut.metric.base, defaults.metric.base);
-  EXPECT_EQ(dut.metric.base_linear_speed_mps, defaults.motion.base.v_lin_mps);
-  EXPECT_EQ(dut.metric.base_angular_accel_radps2, defaults.motion.base.alpha_radps2);
   EXPECT_EQ(dut.gtsp.time_limit_s, defaults.gtsp.time_limit_s);
   EXPECT_EQ(dut.gtsp.stagnation_per_cluster, defaults.gtsp.stagnation_per_cluster);
   EXPECT_EQ(dut.motion_feedback_rounds, defaults.motion_feedback_rounds);
@@ -39,6 +41,27 @@ TEST(SceneOptionsTest, ASceneThatSetsNothingGivesTheLibraryDefaults) {
   EXPECT_EQ(defaults.metric.k_base, file_defaults.metric.k_base);
   EXPECT_EQ(defaults.metric.profile, file_defaults.metric.profile);
   EXPECT_EQ(defaults.configs.n_config, file_defaults.n_config);
+}
+
+// The base limits are set once, in the motion options: the metric the GTSP's costs come from
+// times the base moves with the limits the motions execute.
+TEST(SceneOptionsTest, TheMetricTakesTheMotionsBaseLimits) {
+  const robot::RobotModel model = robot::RobotModel::FromUrdfFile(std::string(MANITOUR_SOURCE_DIR) +
+                                                                  "/models/tiago/tiago.urdf");
+  PlannerOptions o = PlannerOptionsFromScene(scene::ParseScene(kMinimal, "/tmp/scene.yaml"));
+  o.motion.base.v_lin_mps = 0.6;
+  o.motion.base.a_lin_mps2 = 0.3;
+  o.motion.base.w_radps = 0.7;
+  o.motion.base.alpha_radps2 = 0.8;
+  o.motion.base.reverse = false;
+  const CspaceMetricOptions dut = ResolveMetricOptions(model, o, model.Neutral());
+  EXPECT_EQ(dut.base_limits.v_lin_mps, 0.6);
+  EXPECT_EQ(dut.base_limits.a_lin_mps2, 0.3);
+  EXPECT_EQ(dut.base_limits.w_radps, 0.7);
+  EXPECT_EQ(dut.base_limits.alpha_radps2, 0.8);
+  EXPECT_FALSE(dut.base_limits.reverse);
+  // A base move of 2 m straight ahead at 0.6 m/s and 0.3 m/s²: 2 s cruising + 2 s accelerating.
+  EXPECT_NEAR(CspaceMetric(dut).Base({0, 0, 0}, {2, 0, 0}), 2.0 / 0.6 + 0.6 / 0.3, 1e-12);
 }
 
 TEST(SceneOptionsTest, EverySceneKeyReachesItsOption) {
