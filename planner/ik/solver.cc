@@ -1,8 +1,6 @@
 #include "planner/ik/solver.h"
 
 #include <tbb/enumerable_thread_specific.h>
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <chrono>
@@ -10,6 +8,7 @@
 #include <limits>
 
 #include "planner/common/demand.h"
+#include "planner/common/parallel.h"
 #include "planner/common/random.h"
 
 namespace manitour::ik {
@@ -390,27 +389,21 @@ std::vector<std::vector<IkResult>> SolveBatch(const robot::RobotModel& model,
   options.Validate();
   std::vector<std::vector<IkResult>> results(queries.size());
   tbb::enumerable_thread_specific<Solver> solvers([&] { return Solver(model, options); });
-  tbb::task_arena arena(num_threads > 0 ? num_threads : tbb::task_arena::automatic);
-  arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, queries.size()),
-                      [&](const tbb::blocked_range<std::size_t>& range) {
-                        Solver& solver = solvers.local();
-                        for (std::size_t i = range.begin(); i != range.end(); ++i) {
-                          const IkQuery& query = queries[i];
-                          std::mt19937_64 rng(DeriveSeed(seed, static_cast<uint64_t>(i)));
-                          const BaseRegion* region = query.whole_body ? &query.region : nullptr;
-                          if (query.num_solutions > 1) {
-                            IkResult failure;
-                            results[i] = solver.SolveMany(query.target, query.base, region,
-                                                          query.num_solutions, rng, &failure);
-                            if (results[i].empty()) results[i].push_back(std::move(failure));
-                          } else if (region != nullptr) {
-                            results[i] = {solver.SolveWholeBody(query.target, *region, rng)};
-                          } else {
-                            results[i] = {solver.SolveFixedBase(query.base, query.target, rng)};
-                          }
-                        }
-                      });
+  ParallelFor(num_threads, queries.size(), [&](std::size_t i) {
+    Solver& solver = solvers.local();
+    const IkQuery& query = queries[i];
+    std::mt19937_64 rng(DeriveSeed(seed, static_cast<uint64_t>(i)));
+    const BaseRegion* region = query.whole_body ? &query.region : nullptr;
+    if (query.num_solutions > 1) {
+      IkResult failure;
+      results[i] =
+          solver.SolveMany(query.target, query.base, region, query.num_solutions, rng, &failure);
+      if (results[i].empty()) results[i].push_back(std::move(failure));
+    } else if (region != nullptr) {
+      results[i] = {solver.SolveWholeBody(query.target, *region, rng)};
+    } else {
+      results[i] = {solver.SolveFixedBase(query.base, query.target, rng)};
+    }
   });
   return results;
 }
