@@ -51,7 +51,10 @@ nlohmann::json ReplayAndReport(const SceneSetup& setup, const plan::Plan& plan,
     in.title = "manitour: " + plan.scene_file;
     in.plan = plan;
     in.replay = ReplayFactsOf(replay.result);
-    for (const auto& r : compare) in.compare.push_back(report::MethodRowFromJson(r));
+    for (size_t i = 0; i < compare.size(); ++i) {
+      in.compare.push_back(
+          report::MethodRowFromJson(compare[i], "compare.json", "[" + std::to_string(i) + "]"));
+    }
     in.metric_validation = out.metric_validation;
     in.geometry = replay.geometry;
     in.animation = replay.poses;

@@ -79,6 +79,16 @@ std::string JsonParserError(const json::exception& error) {
   return what;
 }
 
+json ParseJson(const std::string& text, const std::string& source) {
+  try {
+    return json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw InputError(source + ": not valid JSON: " + JsonSyntaxError(e, text));
+  } catch (const json::exception& e) {  // a number beyond a double (out_of_range 406)
+    throw InputError(source + ": not valid JSON: " + JsonParserError(e));
+  }
+}
+
 void Field::Fail(const std::string& message) const {
   if (path_.empty()) throw InputError(source_ + ": " + message);
   throw InputError(source_ + ": field '" + path_ + "': " + message);

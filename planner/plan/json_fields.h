@@ -23,6 +23,10 @@ std::string JsonSyntaxError(const nlohmann::json::parse_error& error, const std:
 /// words: its message without the `[json.exception…]` prefix.
 std::string JsonParserError(const nlohmann::json::exception& error);
 
+/// The JSON document `text` read from `source`. @throws InputError "SOURCE: not valid JSON: …" (in
+/// the words of JsonSyntaxError or JsonParserError) when it is not.
+nlohmann::json ParseJson(const std::string& text, const std::string& source);
+
 /// A JSON value with the file it came from and its path in it.
 class Field {
  public:

@@ -393,16 +393,7 @@ void WritePlan(const std::filesystem::path& path, const Plan& plan) {
 }
 
 Plan ReadPlan(const std::filesystem::path& path) {
-  const std::string text = ReadFile(path);
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw InputError(path.string() + ": not valid JSON: " + internal::JsonSyntaxError(e, text));
-  } catch (const json::exception& e) {  // a number beyond a double (out_of_range 406)
-    throw InputError(path.string() + ": not valid JSON: " + internal::JsonParserError(e));
-  }
-  return PlanFromJson(j, path.string());
+  return PlanFromJson(internal::ParseJson(ReadFile(path), path.string()), path.string());
 }
 
 }  // namespace manitour::plan

@@ -6,103 +6,68 @@
 
 #include "planner/common/atomic_file.h"
 #include "planner/common/error.h"
+#include "planner/plan/json_fields.h"
 
 namespace manitour::report {
 
 using nlohmann::json;
+using plan::internal::Field;
 
 namespace {
 
-// The field `key` of `obj` as T; InputError "source: where.key: missing" or "…: expected …".
-template <typename T>
-T Field(const json& obj, const char* key, const std::string& where) {
-  if (!obj.is_object()) throw InputError(where + ": expected an object");
-  const auto it = obj.find(key);
-  if (it == obj.end()) throw InputError(where + "." + key + ": missing");
-  try {
-    if constexpr (std::is_same_v<T, bool>) {
-      if (!it->is_boolean()) throw InputError("");
-    } else if constexpr (std::is_arithmetic_v<T>) {
-      if (!it->is_number()) throw InputError("");
-    } else {
-      if (!it->is_string()) throw InputError("");
-    }
-    return it->get<T>();
-  } catch (const std::exception&) {
-    throw InputError(where + "." + key + ": expected " +
-                     (std::is_same_v<T, bool>   ? "true or false"
-                      : std::is_arithmetic_v<T> ? "a number"
-                                                : "a string") +
-                     ", found " + it->dump());
-  }
-}
+constexpr int64_t kMaxCount = std::numeric_limits<int>::max();
 
-const json& Array(const json& obj, const char* key, const std::string& where) {
-  if (!obj.is_object()) throw InputError(where + ": expected an object");
-  const auto it = obj.find(key);
-  if (it == obj.end()) throw InputError(where + "." + key + ": missing");
-  if (!it->is_array()) throw InputError(where + "." + key + ": expected an array");
-  return *it;
-}
+int Count(const Field& f) { return static_cast<int>(f.Int(0, kMaxCount)); }
 
 }  // namespace
 
 ReplayFacts ReplayFactsFromJson(const json& j, const std::string& source) {
+  const Field root(j, source, "");
   ReplayFacts r;
-  const std::string& w = source;
-  r.collisions = Field<int>(j, "collisions", w);
-  r.tasks = Field<int>(j, "tasks", w);
-  r.tasks_reached = Field<int>(j, "tasks_reached", w);
-  r.max_pose_error_m = Field<double>(j, "max_pose_error_m", w);
-  r.max_pose_error_rad = Field<double>(j, "max_pose_error_rad", w);
-  r.predicted_time_s = Field<double>(j, "predicted_time_s", w);
-  r.measured_time_s = Field<double>(j, "measured_time_s", w);
-  r.simulated_s = Field<double>(j, "simulated_s", w);
-  const json& legs = Array(j, "legs", w);
-  for (size_t i = 0; i < legs.size(); ++i) {
-    const std::string at = w + ": legs[" + std::to_string(i) + "]";
-    const json& l = legs[i];
+  r.collisions = Count(root.At("collisions"));
+  r.tasks = Count(root.At("tasks"));
+  r.tasks_reached = Count(root.At("tasks_reached"));
+  r.max_pose_error_m = root.At("max_pose_error_m").Number();
+  r.max_pose_error_rad = root.At("max_pose_error_rad").Number();
+  r.predicted_time_s = root.At("predicted_time_s").Number();
+  r.measured_time_s = root.At("measured_time_s").Number();
+  r.simulated_s = root.At("simulated_s").Number();
+  const Field legs = root.At("legs");
+  const size_t num_legs = legs.ListSize();
+  for (size_t i = 0; i < num_legs; ++i) {
+    const Field l = legs.Item(i);
     LegFacts f;
-    f.kind = Field<std::string>(l, "kind", at);
-    f.task = Field<std::string>(l, "task", at);
-    f.predicted_s = Field<double>(l, "predicted_s", at);
-    f.measured_s = Field<double>(l, "measured_s", at);
-    f.settled = Field<bool>(l, "settled", at);
-    f.pose_error_m = Field<double>(l, "pose_error_m", at);
-    f.pose_error_rad = Field<double>(l, "pose_error_rad", at);
-    f.reached = Field<bool>(l, "reached", at);
+    f.kind = l.At("kind").String();
+    f.task = l.At("task").String();
+    f.predicted_s = l.At("predicted_s").Number();
+    f.measured_s = l.At("measured_s").Number();
+    f.settled = l.At("settled").Bool();
+    f.pose_error_m = l.At("pose_error_m").Number();
+    f.pose_error_rad = l.At("pose_error_rad").Number();
+    f.reached = l.At("reached").Bool();
     f.has_target = !f.task.empty();
-    f.contacts = static_cast<int>(Array(l, "contacts", at).size());
+    f.contacts = static_cast<int>(l.At("contacts").ListSize());
     r.legs.push_back(f);
   }
-  const json& contacts = Array(j, "contacts", w);
-  for (size_t i = 0; i < contacts.size(); ++i) {
-    const std::string at = w + ": contacts[" + std::to_string(i) + "]";
-    const json& c = contacts[i];
+  const Field contacts = root.At("contacts");
+  const size_t num_contacts = contacts.ListSize();
+  for (size_t i = 0; i < num_contacts; ++i) {
+    const Field c = contacts.Item(i);
     ContactFacts f;
-    f.leg = Field<int>(c, "leg", at);
-    f.time_s = Field<double>(c, "time_s", at);
-    f.body_a = Field<std::string>(c, "body_a", at);
-    f.body_b = Field<std::string>(c, "body_b", at);
-    f.depth_m = Field<double>(c, "depth_m", at);
-    if (f.leg < 0 || f.leg >= static_cast<int>(r.legs.size())) {
-      throw InputError(at + ".leg: " + std::to_string(f.leg) + " is not a leg");
-    }
+    f.leg = static_cast<int>(c.At("leg").Int(0, static_cast<int64_t>(num_legs) - 1));
+    f.time_s = c.At("time_s").Number();
+    f.body_a = c.At("body_a").String();
+    f.body_b = c.At("body_b").String();
+    f.depth_m = c.At("depth_m").Number();
     r.contacts.push_back(f);
   }
-  const auto warnings = j.find("mujoco_warnings");
-  if (warnings == j.end()) throw InputError(w + ".mujoco_warnings: missing");
-  if (!warnings->is_object()) {
-    throw InputError(w + ".mujoco_warnings: expected an object of counts by kind, found " +
-                     warnings->dump());
+  const Field warnings = root.At("mujoco_warnings");
+  if (!warnings.value().is_object()) {
+    warnings.Fail("expected an object of counts by kind, found " +
+                  plan::internal::DescribeJson(warnings.value()));
   }
-  for (const auto& [kind, count] : warnings->items()) {
-    if (!count.is_number_integer() || count.get<int64_t>() < 0 ||
-        count.get<int64_t>() > std::numeric_limits<int>::max()) {
-      throw InputError(w + ".mujoco_warnings." + kind + ": expected a count, found " +
-                       count.dump());
-    }
-    r.mujoco_warnings[kind] = count.get<int>();
+  for (const auto& item : warnings.value().items()) {
+    r.mujoco_warnings[item.key()] = Count(warnings.At(item.key()));
   }
   return r;
 }
@@ -121,43 +86,40 @@ std::string MujocoWarningLabel(const std::string& kind) {
   return it == kLabels.end() ? kind : it->second;
 }
 
-MethodRow MethodRowFromJson(const json& j, const std::string& source) {
+MethodRow MethodRowFromJson(const json& j, const std::string& source, const std::string& path) {
+  const Field row(j, source, path);
   MethodRow r;
-  r.method = Field<std::string>(j, "method", source);
-  const std::string w = source + " (" + r.method + ")";
-  r.configurations = Field<int>(j, "configurations", w);
-  r.base_candidates = Field<int>(j, "base_candidates", w);
-  r.base_stops = Field<int>(j, "base_stops", w);
-  r.unreached_tasks = Field<int>(j, "unreached_tasks", w);
-  r.planning_s = Field<double>(j, "time_s", w);
-  r.tour_cost_s = Field<double>(j, "tour_cost_s", w);
-  r.motion_time_s = Field<double>(j, "motion_time_s", w);
-  r.measured_time_s = Field<double>(j, "measured_time_s", w);
-  r.collisions = Field<int>(j, "collisions", w);
+  r.method = row.At("method").String();
+  r.configurations = Count(row.At("configurations"));
+  r.base_candidates = Count(row.At("base_candidates"));
+  r.base_stops = Count(row.At("base_stops"));
+  r.unreached_tasks = Count(row.At("unreached_tasks"));
+  r.planning_s = row.At("time_s").Number();
+  r.tour_cost_s = row.At("tour_cost_s").Number();
+  r.motion_time_s = row.At("motion_time_s").Number();
+  r.measured_time_s = row.At("measured_time_s").Number();
+  r.collisions = Count(row.At("collisions"));
   return r;
 }
 
 MetricValidationFacts MetricValidationFromJson(const json& j, const std::string& source) {
+  const Field root(j, source, "");
   MetricValidationFacts v;
-  const std::string& w = source;
-  v.scene = Field<std::string>(j, "scene", w);
-  v.sampling = Field<std::string>(j, "sampling", w);
-  v.skipped = Field<int>(j, "skipped", w);
-  v.spearman = Field<double>(j, "spearman", w);
-  v.spearman_same_base = Field<double>(j, "spearman_same_base", w);
-  v.spearman_base_change = Field<double>(j, "spearman_base_change", w);
-  if (!j.contains("fitted")) throw InputError(w + ".fitted: missing");
-  v.fitted_spearman = Field<double>(j["fitted"], "spearman", w + ".fitted");
-  const json& pairs = Array(j, "pair_detail", w);
-  for (size_t i = 0; i < pairs.size(); ++i) {
-    const std::string at = w + ": pair_detail[" + std::to_string(i) + "]";
+  v.scene = root.At("scene").String();
+  v.sampling = root.At("sampling").String();
+  v.skipped = Count(root.At("skipped"));
+  v.spearman = root.At("spearman").Number();
+  v.spearman_same_base = root.At("spearman_same_base").Number();
+  v.spearman_base_change = root.At("spearman_base_change").Number();
+  v.fitted_spearman = root.At("fitted").At("spearman").Number();
+  const Field pairs = root.At("pair_detail");
+  const size_t n = pairs.ListSize();
+  for (size_t i = 0; i < n; ++i) {
+    const Field pair = pairs.Item(i);
     MetricPairFacts p;
-    p.base_change = Field<bool>(pairs[i], "base_change", at);
-    p.predicted_s = Field<double>(pairs[i], "predicted_s", at);
-    p.measured_s = Field<double>(pairs[i], "measured_s", at);
-    if (!std::isfinite(p.predicted_s) || !std::isfinite(p.measured_s)) {
-      throw InputError(at + ": times must be finite");
-    }
+    p.base_change = pair.At("base_change").Bool();
+    p.predicted_s = pair.At("predicted_s").Number();
+    p.measured_s = pair.At("measured_s").Number();
     v.pairs.push_back(p);
   }
   return v;
@@ -171,13 +133,8 @@ std::optional<MetricValidationFacts> FindMetricValidation(const std::string& sce
     const fs::path path = fs::path(dir.empty() ? "." : dir) / "metric_validation.json";
     std::error_code ec;
     if (!fs::is_regular_file(path, ec)) continue;
-    json j;
-    try {
-      j = json::parse(ReadFile(path));
-    } catch (const json::exception& e) {
-      throw InputError(path.string() + ": not JSON (" + e.what() + ")");
-    }
-    MetricValidationFacts v = MetricValidationFromJson(j, path.string());
+    MetricValidationFacts v = MetricValidationFromJson(
+        plan::internal::ParseJson(ReadFile(path), path.string()), path.string());
     const fs::path a = fs::weakly_canonical(v.scene, ec), b = fs::weakly_canonical(scene_file, ec);
     if (a != b) {
       if (note) {

@@ -3,7 +3,9 @@
 /// Typed inputs of report.html (issues 12, 14): the plan, the replay's facts, the comparison rows,
 /// the scene's geometry for the 3D view and the robot's link poses sampled from the simulation.
 /// Nothing in here has a default the report would print as a fact: a replay that is absent is
-/// `std::nullopt`, and the JSON readers throw InputError naming the field that is missing.
+/// `std::nullopt`, and the JSON readers fail closed with the checked readers of plan.json
+/// (planner/plan/json_fields.h): one line, InputError "SOURCE: missing field 'PATH'" or
+/// "SOURCE: field 'PATH': expected …, found …", PATH the field's path (`legs[3].measured_s`).
 
 #include <Eigen/Geometry>
 #include <array>
@@ -54,7 +56,8 @@ struct ReplayFacts {
 /// accelerations"); an unknown kind is returned as it is.
 std::string MujocoWarningLabel(const std::string& kind);
 
-/// @throws InputError naming `source` and the field when a field is missing or of the wrong type.
+/// @throws InputError naming `source` and the field's path when a field is missing, of the wrong
+/// type or out of range (a count < 0, a contact's leg that is not one of `legs`).
 ReplayFacts ReplayFactsFromJson(const nlohmann::json& replay,
                                 const std::string& source = "replay.json");
 
@@ -69,8 +72,11 @@ struct MethodRow {
   int collisions = 0;
 };
 
-/// @throws InputError naming `source` and the field when a field is missing or of the wrong type.
-MethodRow MethodRowFromJson(const nlohmann::json& row, const std::string& source = "compare.json");
+/// `row` at `path` in `source` (e.g. "[1]" of compare.json's list).
+/// @throws InputError naming `source` and the field's path when a field is missing or of the wrong
+/// type.
+MethodRow MethodRowFromJson(const nlohmann::json& row, const std::string& source = "compare.json",
+                            const std::string& path = "");
 
 /// One pair of the metric validation: the planner's predicted time against the measured one.
 struct MetricPairFacts {
@@ -92,14 +98,15 @@ struct MetricValidationFacts {
   std::vector<MetricPairFacts> pairs;
 };
 
-/// @throws InputError naming `source` and the field when a field is missing or of the wrong type.
+/// @throws InputError naming `source` and the field's path when a field is missing or of the wrong
+/// type.
 MetricValidationFacts MetricValidationFromJson(
     const nlohmann::json& validation, const std::string& source = "metric_validation.json");
 
 /// The metric validation a report of `scene_file` shows: the first `dirs`/metric_validation.json
 /// that exists, when it names the same scene file (compared as canonical paths); nullopt when none
 /// exists, or when the first names another scene (then `*note`, when not null, says so).
-/// @throws InputError naming the file when it cannot be read, is not JSON or lacks a field.
+/// @throws InputError naming the file when it cannot be read, is not valid JSON or lacks a field.
 std::optional<MetricValidationFacts> FindMetricValidation(const std::string& scene_file,
                                                           const std::vector<std::string>& dirs,
                                                           std::string* note = nullptr);

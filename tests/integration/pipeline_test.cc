@@ -152,8 +152,8 @@ TEST(PipelineTest, ReportWithABrokenMetricValidationIsAnErrorNamingItBeforeTheRe
   const auto r = RunManitour("replay " + (dir / "plan.json").string() + " --report " +
                              (dir / "report").string() + " --out " + (dir / "r").string());
   EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_EQ(r.output,
-            "manitour: error: " + (dir / "metric_validation.json").string() + ".scene: missing\n");
+  EXPECT_EQ(r.output, "manitour: error: " + (dir / "metric_validation.json").string() +
+                          ": missing field 'scene'\n");
   EXPECT_FALSE(fs::exists(dir / "r" / "replay.json"));
   EXPECT_FALSE(fs::exists(dir / "report" / "report.html"));
   fs::remove_all(dir);

@@ -17,6 +17,17 @@ namespace {
 
 using nlohmann::json;
 
+// The message of the InputError `f` throws, "no error" when it throws none.
+template <typename F>
+std::string ErrorOf(F&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
 TEST(ReportTest, Base64MatchesRfc4648Vectors) {
   EXPECT_EQ(Base64(""), "");
   EXPECT_EQ(Base64("f"), "Zg==");
@@ -218,22 +229,35 @@ TEST(ReportTest, ReplayJsonWithAMissingFieldIsAnErrorNamingIt) {
                {"reached", true},
                {"contacts", json::array()}}}}};
   EXPECT_EQ(ReplayFactsFromJson(j).legs.size(), 1u);
+  // One line naming the file and the field's path (the words of plan/json_fields.h).
   json renamed = j;
   renamed.erase("collisions");
   renamed["collision_count"] = 0;
-  try {
-    ReplayFactsFromJson(renamed, "r.json");
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("r.json.collisions: missing"), std::string::npos)
-        << e.what();
-  }
+  EXPECT_EQ(ErrorOf([&] { ReplayFactsFromJson(renamed, "r.json"); }),
+            "r.json: missing field 'collisions'");
   json bad_leg = j;
   bad_leg["legs"][0].erase("measured_s");
-  EXPECT_THROW(ReplayFactsFromJson(bad_leg), InputError);
+  EXPECT_EQ(ErrorOf([&] { ReplayFactsFromJson(bad_leg, "r.json"); }),
+            "r.json: missing field 'legs[0].measured_s'");
   json wrong_type = j;
   wrong_type["tasks_reached"] = "all";
-  EXPECT_THROW(ReplayFactsFromJson(wrong_type), InputError);
+  EXPECT_EQ(ErrorOf([&] { ReplayFactsFromJson(wrong_type, "r.json"); }),
+            "r.json: field 'tasks_reached': expected an integer, found the string \"all\"");
+  json not_bool = j;
+  not_bool["legs"][0]["reached"] = 1;
+  EXPECT_EQ(ErrorOf([&] { ReplayFactsFromJson(not_bool, "r.json"); }),
+            "r.json: field 'legs[0].reached': expected true or false, found 1");
+  json negative = j;
+  negative["collisions"] = -2;
+  EXPECT_EQ(ErrorOf([&] { ReplayFactsFromJson(negative, "r.json"); }),
+            "r.json: field 'collisions': expected an integer in [0, 2147483647], found -2");
+  json no_such_leg = j;
+  no_such_leg["contacts"] = {
+      {{"leg", 1}, {"time_s", 0.5}, {"body_a", "a"}, {"body_b", "b"}, {"depth_m", 0.001}}};
+  EXPECT_EQ(ErrorOf([&] { ReplayFactsFromJson(no_such_leg, "r.json"); }),
+            "r.json: field 'contacts[0].leg': expected an integer in [0, 0], found 1");
+  no_such_leg["contacts"][0]["leg"] = 0;
+  EXPECT_EQ(ReplayFactsFromJson(no_such_leg, "r.json").contacts.at(0).body_b, "b");
 }
 
 TEST(ReportTest, ReplayJsonMujocoWarningsAreTypedCounts) {
@@ -260,18 +284,17 @@ TEST(ReportTest, ReplayJsonMujocoWarningsAreTypedCounts) {
   };
   json missing = j;
   missing.erase("mujoco_warnings");
-  EXPECT_NE(message(missing).find("r.json.mujoco_warnings: missing"), std::string::npos)
-      << message(missing);
+  EXPECT_EQ(message(missing), "r.json: missing field 'mujoco_warnings'");
   json not_object = j;
   not_object["mujoco_warnings"] = json::array({1});
-  EXPECT_NE(message(not_object).find("r.json.mujoco_warnings: expected an object"),
-            std::string::npos)
-      << message(not_object);
+  EXPECT_EQ(message(not_object),
+            "r.json: field 'mujoco_warnings': expected an object of counts by kind, found a list "
+            "of 1");
   for (const json& count : {json("3"), json(-1), json(1.5)}) {
     json bad = j;
     bad["mujoco_warnings"]["bad_qacc"] = count;
-    EXPECT_NE(message(bad).find("r.json.mujoco_warnings.bad_qacc: expected a count"),
-              std::string::npos)
+    EXPECT_EQ(
+        message(bad).rfind("r.json: field 'mujoco_warnings.bad_qacc': expected an integer", 0), 0u)
         << message(bad);
   }
 }
@@ -319,8 +342,13 @@ TEST(ReportTest, CompareRowWithAMissingFieldIsAnError) {
               {"tour_cost_s", 2.0}, {"motion_time_s", 3.0}, {"measured_time_s", 3.5},
               {"collisions", 0}};
   EXPECT_DOUBLE_EQ(MethodRowFromJson(row).measured_time_s, 3.5);
-  row.erase("collisions");
-  EXPECT_THROW(MethodRowFromJson(row), InputError);
+  json renamed = row;
+  renamed.erase("collisions");
+  EXPECT_EQ(ErrorOf([&] { MethodRowFromJson(renamed, "compare.json", "[1]"); }),
+            "compare.json: missing field '[1].collisions'");
+  row["tour_cost_s"] = nullptr;
+  EXPECT_EQ(ErrorOf([&] { MethodRowFromJson(row); }),
+            "compare.json: field 'tour_cost_s': expected a number, found null");
 }
 
 TEST(ReportTest, ViewerHoldsEveryTaskAndTheSampledPoses) {
@@ -391,25 +419,17 @@ TEST(ReportTest, MetricValidationJsonWithAMissingFieldIsAnErrorNamingIt) {
   for (const char* key : {"scene", "spearman_same_base", "pair_detail", "fitted"}) {
     json j = MetricValidationJson("s.yaml");
     j.erase(key);
-    try {
-      MetricValidationFromJson(j, "mv.json");
-      ADD_FAILURE() << key << ": no error";
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(std::string("mv.json.") + key + ": missing"),
-                std::string::npos)
-          << e.what();
-    }
+    EXPECT_EQ(ErrorOf([&] { MetricValidationFromJson(j, "mv.json"); }),
+              std::string("mv.json: missing field '") + key + "'");
   }
   json bad = MetricValidationJson("s.yaml");
   bad["pair_detail"][2].erase("measured_s");
-  try {
-    MetricValidationFromJson(bad, "mv.json");
-    ADD_FAILURE() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("mv.json: pair_detail[2].measured_s: missing"),
-              std::string::npos)
-        << e.what();
-  }
+  EXPECT_EQ(ErrorOf([&] { MetricValidationFromJson(bad, "mv.json"); }),
+            "mv.json: missing field 'pair_detail[2].measured_s'");
+  json no_fit = MetricValidationJson("s.yaml");
+  no_fit["fitted"].erase("spearman");
+  EXPECT_EQ(ErrorOf([&] { MetricValidationFromJson(no_fit, "mv.json"); }),
+            "mv.json: missing field 'fitted.spearman'");
 }
 
 TEST(ReportTest, FindMetricValidationTakesTheFirstFileAndOnlyOfTheSameScene) {
@@ -440,15 +460,11 @@ TEST(ReportTest, FindMetricValidationTakesTheFirstFileAndOnlyOfTheSameScene) {
   EXPECT_NE(note.find("not " + (root / "other.yaml").string()), std::string::npos) << note;
   // A broken file is an error naming it.
   write(root / "a" / "metric_validation.json", "{\"scene\": ");
-  try {
-    FindMetricValidation(scene, {(root / "a").string()});
-    ADD_FAILURE() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(
-        std::string(e.what()).find((root / "a" / "metric_validation.json").string() + ": not JSON"),
-        std::string::npos)
-        << e.what();
-  }
+  EXPECT_EQ(ErrorOf([&] { FindMetricValidation(scene, {(root / "a").string()}); })
+                .rfind((root / "a" / "metric_validation.json").string() +
+                           ": not valid JSON: the file ends early",
+                       0),
+            0u);
   fs::remove_all(root);
 }
 
