@@ -56,8 +56,8 @@ struct PartAwareCostOptions {
   int arm_via_steps = 4;
   /// Where both via families fail, this many more vias are tried, ≥ 0: the midpoint with a seeded
   /// random subset of the joints drawn toward the fold pose (by 1/k … 1 of the way, k =
-  /// arm_via_steps). Default 8.
-  int arm_via_random = 8;
+  /// arm_via_steps). Default 24.
+  int arm_via_random = 24;
   /// Via configurations are sought for the blocked moves to each vertex's this many nearest
   /// vertices (of its arm_neighbours), ≥ 0; farther blocked moves go round through the roadmap,
   /// which holds the vias found. Default 8.
