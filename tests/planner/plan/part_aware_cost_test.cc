@@ -166,6 +166,10 @@ struct ViaWorld {
     limits.a_max = Eigen::VectorXd::Constant(5, 2.0);
     motion.path.margin_m = 0.01;
     motion.path.seed = 3;
+    Eigen::VectorXd u(5), w(5);
+    u << 0, 0, 0, -1, 0;
+    w << 0, 0, 0, 1, 0;
+    across = {u, w};
   }
   double Duration(const std::vector<Eigen::VectorXd>& w) const {
     Eigen::VectorXd v = limits.v_max, a = limits.a_max;
@@ -178,14 +182,14 @@ struct ViaWorld {
   Eigen::VectorXd fold;
   motion::RobotLimits limits;
   motion::MotionOptions motion;
+  /// Two configurations on one base, either side of the square: the straight move is blocked.
+  std::vector<Eigen::VectorXd> across;
 };
 
 TEST(PartAwareCostTest, WithoutAViaABlockedArmMoveGoesRoundThroughTheFoldPoseAndSaysSo) {
   const ViaWorld f;
-  Eigen::VectorXd u(5), w(5);
-  u << 0, 0, 0, -1, 0;
-  w << 0, 0, 0, 1, 0;
-  const std::vector<Eigen::VectorXd> q = {u, w};
+  const std::vector<Eigen::VectorXd>& q = f.across;
+  const Eigen::VectorXd &u = q[0], &w = q[1];
   const IndexedCspaceMetric indexed(*f.metric, &q);
   PartAwareCostOptions o;
   o.arm_via_steps = 0;  // no via: only the roadmap, whose one way round is the fold pose
@@ -236,10 +240,7 @@ TEST(PartAwareCostTest, ABlockedFoldIsDrivenAsCostedBothWays) {
 
 TEST(PartAwareCostTest, OptimisticCostsKeepTheEstimateOfAnArcPlannedAtIt) {
   const ViaWorld f;
-  Eigen::VectorXd u(5), w(5);
-  u << 0, 0, 0, -1, 0;
-  w << 0, 0, 0, 1, 0;
-  const std::vector<Eigen::VectorXd> q = {u, w};
+  const std::vector<Eigen::VectorXd>& q = f.across;
   ArcCosts costs(*f.metric, &q);
   const PartAwareCost aware(costs.indexed(), Configs(q), f.world, f.fold, f.motion, f.limits);
   costs.SetPartAware(&aware);
