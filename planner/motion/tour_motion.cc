@@ -255,10 +255,14 @@ TourMotion PlanTourMotion(const CollisionChecker& checker, const RobotLimits& li
       if (kind == LegKind::kBase) {
         path.waypoints = BaseWaypoints(checker, limits, from, to, o, &path);
       } else {
-        // A blocked fold or unfold move drives the fold path it was costed with (first attempt).
-        if (attempt == 0 && kind != LegKind::kArm && !SegmentIsFree(checker, from, to, o.path)) {
-          path.waypoints = assumed_fold_path(kind, fold_vertex, from, to);
-          if (!path.waypoints.empty()) path.status = PathStatus::kPlanned;
+        // A blocked fold or unfold move drives the fold path it was costed with (first attempt;
+        // without one, PlanPath below checks the straight move itself).
+        if (attempt == 0 && kind != LegKind::kArm) {
+          std::vector<Eigen::VectorXd> costed = assumed_fold_path(kind, fold_vertex, from, to);
+          if (!costed.empty() && !SegmentIsFree(checker, from, to, o.path)) {
+            path.status = PathStatus::kPlanned;
+            path.waypoints = std::move(costed);
+          }
         }
         if (path.waypoints.empty()) {
           path = PlanPath(checker, from, to, joints, limits.lower, limits.upper, o.path);

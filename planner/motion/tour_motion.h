@@ -40,8 +40,9 @@ class FoldPathSource {
   virtual ~FoldPathSource() = default;
   /// Null when the vertex has none (its straight fold move is free, or no path was found).
   virtual const std::vector<Eigen::VectorXd>* FoldPath(int vertex) const = 0;
-  /// The via configurations of the arm move from vertex u to vertex v, in order: the move
-  /// u → via… → v was found free where u → v is blocked. Empty when there are none.
+  /// The configurations the arm move from vertex u to vertex v goes through as costed, in order
+  /// (a via, or a route through the stop's other configurations and its fold pose): the move
+  /// u → … → v was found free where u → v is blocked. Empty when there are none.
   virtual std::vector<Eigen::VectorXd> ArmVia(int /*u*/, int /*v*/) const { return {}; }
 };
 

@@ -48,10 +48,10 @@ class ArcCosts {
   void SetOptimistic(bool optimistic) { optimistic_ = optimistic; }
   /// Records the planned duration of arc (u, v) (s); it replaces the metric from then on.
   void SetPlanned(int u, int v, double duration_s);
-  /// Arc (u, v) was planned and took its estimate (within motion feedback's tolerance): the
-  /// optimistic costs keep the estimate for it, not the lower bound (a proof counts planned arcs at
-  /// what they take).
-  void SetEvaluated(int u, int v) { evaluated_.insert(Key(u, v)); }
+  /// Arc (u, v) was planned (motion feedback): unless SetPlanned gives it a duration, it took its
+  /// estimate, which the optimistic costs keep for it instead of the lower bound (a proof counts
+  /// planned arcs at what they take). Returns false if it was marked before.
+  bool SetEvaluated(int u, int v) { return evaluated_.insert(Key(u, v)).second; }
   /// Raises every base-change arc at v by `excess_s` when that is more than its current excess;
   /// returns true if it did.
   bool RaiseFold(int v, double excess_s);
@@ -85,7 +85,7 @@ class ArcCosts {
   const PartAwareCost* part_aware_ = nullptr;
   int64_t num_vertices_;
   std::unordered_map<int64_t, double> planned_;
-  std::unordered_set<int64_t> evaluated_;  ///< arcs planned at their estimate (SetEvaluated)
+  std::unordered_set<int64_t> evaluated_;  ///< arcs planned (SetEvaluated)
   std::vector<double> fold_excess_;        ///< empty until a fold is raised
   /// Base-term excess (s) by stop pair (min · stops + max).
   std::unordered_map<int64_t, double> base_excess_;

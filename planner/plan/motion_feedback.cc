@@ -57,7 +57,7 @@ int MotionFeedback::PlanNewArcs(const gtsp::Tour& tour, ArcCosts* costs, int* lo
   std::vector<size_t> fresh;  // k: the arc stops[k - 1] → stops[k]
   for (size_t k = 1; k < stops.size(); ++k) {
     const int u = stops[k - 1].vertex, v = stops[k].vertex;
-    if (u != v && evaluated_.insert(costs->Key(u, v)).second) fresh.push_back(k);
+    if (u != v && costs->SetEvaluated(u, v)) fresh.push_back(k);
   }
   *fresh_arcs = static_cast<int>(fresh.size());
   std::vector<motion::TourMotion> planned(fresh.size());
@@ -71,7 +71,6 @@ int MotionFeedback::PlanNewArcs(const gtsp::Tour& tour, ArcCosts* costs, int* lo
     const int u = stops[fresh[i] - 1].vertex, v = stops[fresh[i]].vertex;
     motion::TourMotion arc = std::move(planned[i]);
     const double estimate = costs->Metric(u, v);
-    costs->SetEvaluated(u, v);
     if (!arc.failures.empty()) {
       // No path found for one of its legs (kept as a straight move through the part): the GTSP
       // must not take it while another way exists. A fold or unfold without a path is the

@@ -14,7 +14,6 @@
 #include <Eigen/Core>
 #include <functional>
 #include <map>
-#include <unordered_set>
 #include <vector>
 
 #include "planner/common/collision_checker.h"
@@ -90,7 +89,6 @@ class MotionFeedback {
   const motion::MotionOptions& motion_;
   std::function<std::vector<motion::TourStop>(const gtsp::Tour&)> stops_of_;
   MotionFeedbackOptions options_;
-  std::unordered_set<int64_t> evaluated_;
   /// The arcs planned, by (from vertex, to vertex): legs without their dense reference points
   /// (recomputed from the waypoints on reuse), so that memory stays small.
   std::map<std::pair<int, int>, motion::TourMotion> arcs_;

@@ -27,9 +27,9 @@ struct PartAwareCost::Roadmap {
     std::vector<Eigen::VectorXd> mid;  // configurations passed between the two nodes, in order
   };
   struct Tree {
-    std::vector<double> dist;  // node → shortest time from the source
-    std::vector<int> prev;     // node → (node, edge index) it is reached from, -1: none
-    std::vector<int> prev_edge;
+    std::vector<double> dist;    // node → shortest time from the source
+    std::vector<int> prev;       // node → the node it is reached from, -1: none
+    std::vector<int> prev_edge;  // node → the index of that edge in adj[prev]
   };
   std::vector<int> vertices;       // node → vertex
   std::vector<Eigen::VectorXd> q;  // node → configuration (the last: the fold pose, if any)
@@ -357,16 +357,22 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
     });
     // A blocked move's way round, drawn toward the fold pose (away from the part) by the smallest
     // of 1/k, 2/k, …, 1 that makes the path free at the coarse resolution (k = arm_via_steps):
-    // first through the ends' midpoint so drawn, else back-across-in (each end so drawn). The
+    // first through the ends' midpoint so drawn, else back-across-in (each end so drawn), else
+    // the midpoint with seeded random subsets of its joints so drawn (arm_via_random). The
     // planner's simplified detours are mostly two- or three-segment moves like these, found at
     // the price of a plan each; the tour motion drives this one when it beats the planned path
     // (ArmVia).
     std::vector<double> via_s(pairs.size(), std::numeric_limits<double>::infinity());
     std::vector<std::vector<Eigen::VectorXd>> via_q(pairs.size());
     if (options.arm_via_steps > 0) {
-      const auto toward_fold = [&](const Eigen::VectorXd& x, double f, const Eigen::VectorXd& at) {
+      // x with its joints (those set in `mask`, all when null) drawn toward the fold pose by f,
+      // at the base of `at`.
+      const auto toward_fold = [&](const Eigen::VectorXd& x, double f, const Eigen::VectorXd& at,
+                                   const std::vector<char>* mask = nullptr) {
         Eigen::VectorXd y = x;
-        y.tail(dofs - nb) += f * (fold.tail(dofs - nb) - x.tail(dofs - nb));
+        for (Eigen::Index j = nb; j < dofs; ++j) {
+          if (!mask || (*mask)[static_cast<size_t>(j)]) y[j] += f * (fold[j] - x[j]);
+        }
         y.head(nb) = at.head(nb);
         return y;
       };
@@ -376,39 +382,28 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
         const Eigen::VectorXd mid = 0.5 * (q(u) + q(w));
         const int families = 2 + options.arm_via_random;
         uint64_t state = DeriveSeed(motion.path.seed, static_cast<uint64_t>(u) * n + w);
+        std::vector<char> mask(static_cast<size_t>(dofs), 0);
         for (int family = 0; family < families && !std::isfinite(via_s[i]); ++family) {
           if (family >= 2) {
-            // A seeded random subset of the joints drawn toward the fold pose, at the midpoint.
+            // The midpoint with a seeded random subset of the joints drawn toward the fold pose.
             state = DeriveSeed(state, static_cast<uint64_t>(family));
-            Eigen::VectorXd via = mid;
             bool any = false;
             for (Eigen::Index j = nb; j < dofs; ++j) {
-              if ((state >> (j % 60)) & 1u) {
-                via[j] = fold[j];
-                any = true;
-              }
+              mask[static_cast<size_t>(j)] = (state >> (j % 60)) & 1u;
+              any = any || mask[static_cast<size_t>(j)];
             }
             if (!any) continue;
-            for (int s = 1; s <= options.arm_via_steps; ++s) {
-              const double f = static_cast<double>(s) / options.arm_via_steps;
-              Eigen::VectorXd c = mid + f * (via - mid);
-              c.head(nb) = q(u).head(nb);
-              const std::vector<Eigen::VectorXd> path = {q(u), c, q(w)};
-              if (!motion::SweptPathIsFree(checker, path, coarse, margin)) continue;
-              via_s[i] = path_time(path);
-              via_q[i] = {c};
-              break;
-            }
-            continue;
           }
           for (int s = 1; s <= options.arm_via_steps; ++s) {
             const double f = static_cast<double>(s) / options.arm_via_steps;
             std::vector<Eigen::VectorXd> path = {q(u)};
             if (family == 0) {
               path.push_back(toward_fold(mid, f, q(u)));
-            } else {
+            } else if (family == 1) {
               path.push_back(toward_fold(q(u), f, q(u)));
               path.push_back(toward_fold(q(w), f, q(u)));
+            } else {
+              path.push_back(toward_fold(mid, f, q(u), &mask));
             }
             path.push_back(q(w));
             if (!motion::SweptPathIsFree(checker, path, coarse, margin)) continue;

@@ -93,63 +93,8 @@ TEST(PartAwareCostTest, DisabledFloorPathsGiveTheMetric) {
   EXPECT_EQ(dut(0, 1), indexed(0, 1));
 }
 
-// A blocked arm move goes round through a via configuration: configurations [x, y, yaw, j1, j2]
-// on one base, the point (j1, j2) kept out of the square |j| < 0.5 (testing::PlanarWorld), the
-// fold pose above it at (0, 1.5).
-TEST(PartAwareCostTest, BlockedArmMoveGoesRoundThroughAViaAndTheTourMotionDrivesIt) {
-  testing::PlanarWorld world;
-  CspaceMetricOptions mo = Options();
-  mo.joint_velocity_limits = Eigen::Vector2d::Constant(1.0);
-  mo.joint_acceleration_limits = Eigen::Vector2d::Constant(2.0);
-  mo.fold = Eigen::Vector2d(0, 1.5);
-  const CspaceMetric metric(mo);
-  Eigen::VectorXd fold(5), u(5), w(5);
-  fold << 0, 0, 0, 0, 1.5;
-  u << 0, 0, 0, -1, 0;
-  w << 0, 0, 0, 1, 0;
-  const std::vector<Eigen::VectorXd> q = {u, w};
-  const IndexedCspaceMetric indexed(metric, &q);
-  motion::RobotLimits limits;
-  limits.num_base_dofs = 3;
-  limits.lower = Eigen::VectorXd::Constant(5, -5.0);
-  limits.upper = Eigen::VectorXd::Constant(5, 5.0);
-  limits.v_max = Eigen::VectorXd::Constant(5, 1.0);
-  limits.a_max = Eigen::VectorXd::Constant(5, 2.0);
-  motion::MotionOptions motion;
-  motion.path.margin_m = 0.01;
-  motion.path.seed = 3;
-  const PartAwareCost dut(indexed, Configs(q), world, fold, motion, limits);
-  EXPECT_EQ(dut.StraightArmMove(0, 1), 1);
-  EXPECT_EQ(dut.stats().via_arm_moves, 1);
-  // The midpoint (0, 0) drawn toward the fold pose: 1/4 and 1/2 of the way leave the path through
-  // the square, 3/4 clears it.
-  const std::vector<Eigen::VectorXd> via = dut.ArmVia(0, 1);
-  ASSERT_EQ(via.size(), 1u);
-  EXPECT_NEAR(via[0][3], 0.0, 1e-12);
-  EXPECT_NEAR(via[0][4], 1.125, 1e-12);
-  EXPECT_EQ(dut.ArmVia(1, 0), via);  // one via: the same either way round
-  EXPECT_TRUE(dut.ArmVia(0, 0).empty());
-  Eigen::VectorXd v_joint = limits.v_max, a_joint = limits.a_max;
-  v_joint.head(3).setOnes();
-  a_joint.head(3).setOnes();
-  const double via_s = motion::PathDuration({u, via[0], w}, v_joint, a_joint);
-  EXPECT_NEAR(dut(0, 1), via_s, 1e-9);
-  EXPECT_GT(dut(0, 1), indexed(0, 1) + 0.1);
-  // The tour motion drives it where it beats the planned detour, and never takes longer.
-  motion::MotionOptions with = motion;
-  with.fold_paths = &dut;
-  const motion::TourMotion tm =
-      motion::PlanTourMotion(world, limits, fold, {{u, 0, ""}, {w, 1, "b"}}, with);
-  ASSERT_TRUE(tm.failures.empty());
-  ASSERT_EQ(tm.legs.size(), 1u);
-  EXPECT_LE(tm.predicted_s, via_s + 1e-6);
-  const motion::TourMotion planned =
-      motion::PlanTourMotion(world, limits, fold, {{u, 0, ""}, {w, 1, "b"}}, motion);
-  EXPECT_LE(tm.predicted_s, planned.predicted_s + 1e-6);
-}
-
-// The planar world of BlockedArmMoveGoesRoundThroughAViaAndTheTourMotionDrivesIt: joints (j1, j2)
-// around the square |j1|, |j2| < 0.5, fold pose (0, 1.5).
+// Configurations [x, y, yaw, j1, j2], the point (j1, j2) kept out of the square |j| < 0.5
+// (testing::PlanarWorld), the fold pose above it at (0, 1.5).
 struct ViaWorld {
   ViaWorld() {
     CspaceMetricOptions mo = Options();
@@ -185,6 +130,43 @@ struct ViaWorld {
   /// Two configurations on one base, either side of the square: the straight move is blocked.
   std::vector<Eigen::VectorXd> across;
 };
+
+// A blocked arm move goes round through a via configuration (ViaWorld).
+TEST(PartAwareCostTest, BlockedArmMoveGoesRoundThroughAViaAndTheTourMotionDrivesIt) {
+  const ViaWorld f;
+  const std::vector<Eigen::VectorXd>& q = f.across;
+  const Eigen::VectorXd &u = q[0], &w = q[1];
+  const IndexedCspaceMetric indexed(*f.metric, &q);
+  const testing::PlanarWorld& world = f.world;
+  const Eigen::VectorXd& fold = f.fold;
+  const motion::RobotLimits& limits = f.limits;
+  const motion::MotionOptions& motion = f.motion;
+  const PartAwareCost dut(indexed, Configs(q), world, fold, motion, limits);
+  EXPECT_EQ(dut.StraightArmMove(0, 1), 1);
+  EXPECT_EQ(dut.stats().via_arm_moves, 1);
+  // The midpoint (0, 0) drawn toward the fold pose: 1/4 and 1/2 of the way leave the path through
+  // the square, 3/4 clears it.
+  const std::vector<Eigen::VectorXd> via = dut.ArmVia(0, 1);
+  ASSERT_EQ(via.size(), 1u);
+  EXPECT_NEAR(via[0][3], 0.0, 1e-12);
+  EXPECT_NEAR(via[0][4], 1.125, 1e-12);
+  EXPECT_EQ(dut.ArmVia(1, 0), via);  // one via: the same either way round
+  EXPECT_TRUE(dut.ArmVia(0, 0).empty());
+  const double via_s = f.Duration({u, via[0], w});
+  EXPECT_NEAR(dut(0, 1), via_s, 1e-9);
+  EXPECT_GT(dut(0, 1), indexed(0, 1) + 0.1);
+  // The tour motion drives it where it beats the planned detour, and never takes longer.
+  motion::MotionOptions with = motion;
+  with.fold_paths = &dut;
+  const motion::TourMotion tm =
+      motion::PlanTourMotion(world, limits, fold, {{u, 0, ""}, {w, 1, "b"}}, with);
+  ASSERT_TRUE(tm.failures.empty());
+  ASSERT_EQ(tm.legs.size(), 1u);
+  EXPECT_LE(tm.predicted_s, via_s + 1e-6);
+  const motion::TourMotion planned =
+      motion::PlanTourMotion(world, limits, fold, {{u, 0, ""}, {w, 1, "b"}}, motion);
+  EXPECT_LE(tm.predicted_s, planned.predicted_s + 1e-6);
+}
 
 TEST(PartAwareCostTest, WithoutAViaABlockedArmMoveGoesRoundThroughTheFoldPoseAndSaysSo) {
   const ViaWorld f;
