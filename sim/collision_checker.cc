@@ -1,5 +1,6 @@
 #include "sim/collision_checker.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "planner/common/demand.h"
@@ -12,6 +13,43 @@ MujocoCollisionChecker::MujocoCollisionChecker(std::shared_ptr<const Scene> scen
     : scene_(std::move(scene)), joint_names_(std::move(joint_names)) {
   MANITOUR_DEMAND(scene_ != nullptr);
   qpos_address_ = scene_->QposAddresses(joint_names_);
+  ListGeomPairs();
+}
+
+void MujocoCollisionChecker::ListGeomPairs() {
+  const mjModel& m = scene_->model();
+  // What the list does not follow: predefined pairs (their own margins), height fields (their
+  // narrow phase needs mj_collision's), overridden or disabled contacts.
+  pair_list_ = m.npair == 0 && !(m.opt.enableflags & mjENBL_OVERRIDE) &&
+               !(m.opt.disableflags & (mjDSBL_CONSTRAINT | mjDSBL_CONTACT)) && m.nbody >= 2;
+  for (int g = 0; g < m.ngeom; ++g) pair_list_ = pair_list_ && m.geom_type[g] != mjGEOM_HFIELD;
+  if (!pair_list_) return;
+  const bool filter_parent = !(m.opt.disableflags & mjDSBL_FILTERPARENT);
+  const auto excluded = [&m](int b1, int b2) {
+    for (int i = 0; i < m.nexclude; ++i) {
+      const int s = m.exclude_signature[i];
+      if (s == ((b1 + 1) << 16) + b2 + 1 || s == ((b2 + 1) << 16) + b1 + 1) return true;
+    }
+    return false;
+  };
+  for (int g1 = 0; g1 < m.ngeom; ++g1) {
+    for (int g2 = g1 + 1; g2 < m.ngeom; ++g2) {
+      if (!((m.geom_contype[g1] & m.geom_conaffinity[g2]) ||
+            (m.geom_contype[g2] & m.geom_conaffinity[g1])))
+        continue;
+      const int b1 = m.geom_bodyid[g1], b2 = m.geom_bodyid[g2];
+      const int w1 = m.body_weldid[b1], w2 = m.body_weldid[b2];
+      if (w1 == w2) continue;  // welded together (static bodies with the world)
+      if (filter_parent && w1 != 0 && w2 != 0 &&
+          (w1 == m.body_weldid[m.body_parentid[w2]] || w2 == m.body_weldid[m.body_parentid[w1]]))
+        continue;
+      if (excluded(b1, b2)) continue;
+      GeomPair p{g1, g2, g1 == scene_->floor_geom() || g2 == scene_->floor_geom()};
+      if (m.geom_type[p.g1] > m.geom_type[p.g2]) std::swap(p.g1, p.g2);
+      if (!mjCOLLISIONFUNC[m.geom_type[p.g1]][m.geom_type[p.g2]]) continue;
+      pairs_.push_back(p);
+    }
+  }
 }
 
 DataPtr MujocoCollisionChecker::Borrow() const {
@@ -63,8 +101,12 @@ bool MujocoCollisionChecker::Counts(const mjContact& c, bool with_margin) const 
   return (c.geom1 != floor && c.geom2 != floor) || c.dist < 0;
 }
 
-bool MujocoCollisionChecker::IsFreeWithMargin(const Eigen::Ref<const Eigen::VectorXd>& q,
-                                              double margin_m, CollisionPair* pair) const {
+void MujocoCollisionChecker::Report(const mjModel& m, int g1, int g2, CollisionPair* pair) const {
+  if (pair) *pair = {scene_->BodyName(m.geom_bodyid[g1]), scene_->BodyName(m.geom_bodyid[g2])};
+}
+
+bool MujocoCollisionChecker::IsFreeByMjCollision(const Eigen::Ref<const Eigen::VectorXd>& q,
+                                                 double margin_m, CollisionPair* pair) const {
   if (!q.allFinite()) {
     if (pair) *pair = {"(non-finite configuration)", ""};
     return false;
@@ -76,9 +118,48 @@ bool MujocoCollisionChecker::IsFreeWithMargin(const Eigen::Ref<const Eigen::Vect
     const mjContact& c = d->contact[i];
     if (!Counts(c, margin_m > 0)) continue;
     free = false;
-    if (pair) {
-      *pair = {scene_->BodyName(m.geom_bodyid[c.geom1]), scene_->BodyName(m.geom_bodyid[c.geom2])};
+    Report(m, c.geom1, c.geom2, pair);
+  }
+  Return(std::move(d));
+  return free;
+}
+
+bool MujocoCollisionChecker::IsFreeWithMargin(const Eigen::Ref<const Eigen::VectorXd>& q,
+                                              double margin_m, CollisionPair* pair) const {
+  if (!pair_list_ || !q.allFinite()) return IsFreeByMjCollision(q, margin_m, pair);
+  const mjModel& m = ModelForMargin(margin_m);
+  MANITOUR_DEMAND(q.size() == static_cast<Eigen::Index>(qpos_address_.size()));
+  DataPtr d = Borrow();
+  for (size_t i = 0; i < qpos_address_.size(); ++i) d->qpos[qpos_address_[i]] = q[i];
+  mj_kinematics(&m, d.get());
+  // mj_collideGeoms's tests, pair by pair: the bounding spheres (a plane: the other's sphere
+  // above it), then the narrow phase at the larger of the two margins. The culls only skip pairs
+  // whose narrow phase finds nothing.
+  mjContact con[mjMAXCONPAIR];
+  bool free = true;
+  for (const GeomPair& p : pairs_) {
+    const mjtNum margin = std::max(m.geom_margin[p.g1], m.geom_margin[p.g2]);
+    const mjtNum r1 = m.geom_rbound[p.g1], r2 = m.geom_rbound[p.g2];
+    if (r1 > 0 && r2 > 0 &&
+        mju_dist3(d->geom_xpos + 3 * p.g1, d->geom_xpos + 3 * p.g2) > r1 + r2 + margin)
+      continue;
+    if (m.geom_type[p.g1] == mjGEOM_PLANE && r2 > 0) {
+      // An infinite plane (its normal: the frame's z axis) below the other's bounding sphere.
+      const mjtNum* n = d->geom_xmat + 9 * p.g1;
+      const mjtNum* a = d->geom_xpos + 3 * p.g1;
+      const mjtNum* b = d->geom_xpos + 3 * p.g2;
+      const mjtNum above = (b[0] - a[0]) * n[2] + (b[1] - a[1]) * n[5] + (b[2] - a[2]) * n[8];
+      if (above > r2 + margin) continue;
     }
+    const int num =
+        mjCOLLISIONFUNC[m.geom_type[p.g1]][m.geom_type[p.g2]](&m, d.get(), con, p.g1, p.g2, margin);
+    for (int i = 0; i < num && free; ++i) {
+      // With a margin, the robot's floor contacts count only on penetration (Counts).
+      if (p.floor && margin_m > 0 && !(con[i].dist < 0)) continue;
+      free = false;
+      Report(m, p.g1, p.g2, pair);
+    }
+    if (!free) break;
   }
   Return(std::move(d));
   return free;

@@ -1,8 +1,13 @@
 #pragma once
 /// @file
 /// The planner's CollisionChecker (planner/common/collision_checker.h) on the compiled MuJoCo scene
-/// (sim/scene.h): one check is mj_kinematics + mj_collision on a pooled mjData. Self-collision
-/// honours the disabled pairs (MJCF excludes) and MuJoCo's parent–child filter; wheels and casters
+/// (sim/scene.h): one check is mj_kinematics on a pooled mjData, then MuJoCo's own narrow phase
+/// (mjCOLLISIONFUNC) on the geom pairs mj_collision would test, listed once when the checker is
+/// made (contype/conaffinity, weld and parent–child filters, MJCF excludes), each first culled by
+/// its bounding spheres, stopping at the first contact that counts: the answer of mj_collision
+/// without its broad phase and without the contacts after the first. A model this cannot follow
+/// (predefined <pair>s, height fields, overridden contact parameters) is checked by mj_collision.
+/// Self-collision honours the disabled pairs and the parent–child filter; wheels and casters
 /// resting on the floor never collide with it (sim/urdf_to_mjcf.h). Thread-safe: each call borrows
 /// an mjData from a mutex-protected free list, so concurrent calls never share scratch.
 
@@ -44,6 +49,16 @@ class MujocoCollisionChecker : public CollisionChecker {
   bool IsFreeWithMargin(const Eigen::Ref<const Eigen::VectorXd>& q, double margin_m,
                         CollisionPair* pair = nullptr) const override;
 
+  /// IsFreeWithMargin by a whole mj_collision pass (broad phase, every contact): the reference the
+  /// pair list is measured and tested against (`manitour bench collision`).
+  bool IsFreeByMjCollision(const Eigen::Ref<const Eigen::VectorXd>& q, double margin_m,
+                           CollisionPair* pair = nullptr) const;
+
+  /// Whether the checks run on the pair list (false: the model needs mj_collision).
+  bool uses_pair_list() const { return pair_list_; }
+  /// The geom pairs the pair list tests.
+  size_t num_geom_pairs() const { return pairs_.size(); }
+
   /// Every contact at q (with margin_m as above), for diagnostics.
   std::vector<SceneContact> Contacts(const Eigen::Ref<const Eigen::VectorXd>& q,
                                      double margin_m = 0.0) const;
@@ -58,10 +73,20 @@ class MujocoCollisionChecker : public CollisionChecker {
   // Runs kinematics + collision at q; returns the data (to be returned to the pool).
   DataPtr Collide(const mjModel& m, const Eigen::Ref<const Eigen::VectorXd>& q) const;
   bool Counts(const mjContact& c, bool with_margin) const;
+  // The geom pairs mj_collision would test, and whether the model allows checking only them.
+  void ListGeomPairs();
+  void Report(const mjModel& m, int g1, int g2, CollisionPair* pair) const;
+
+  struct GeomPair {
+    int g1, g2;  // geom_type[g1] <= geom_type[g2] (the order of mjCOLLISIONFUNC's table)
+    bool floor;  // one of them is the floor
+  };
 
   std::shared_ptr<const Scene> scene_;
   std::vector<std::string> joint_names_;
   std::vector<int> qpos_address_;
+  bool pair_list_ = false;
+  std::vector<GeomPair> pairs_;
   mutable std::mutex mutex_;
   mutable std::vector<DataPtr> pool_;
   mutable std::map<long long, ModelPtr> margin_models_;  // key: margin in µm

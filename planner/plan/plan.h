@@ -102,6 +102,9 @@ struct PlanStats {
   /// 0 when feedback did not run.
   int motion_feedback_last_new_arcs = 0;
   std::map<std::string, double> time_s;  ///< per stage ("clustering", "bases", …) and "total"
+  /// What the part-aware cost found (PartAwareCostStats's counts: "blocked_folds",
+  /// "planned_folds", "checked_arm_moves", "blocked_arm_moves", "via_arm_moves", …).
+  std::map<std::string, int> part_aware;
   /// A GTSP solve stopped on its time cap (PlannerOptions::gtsp.time_limit_s) instead of its
   /// iteration budget: the tour then depends on the machine's speed.
   bool gtsp_hit_time_limit = false;

@@ -108,7 +108,8 @@ json PlanSummaryJson(const Plan& plan) {
             {"motion_feedback_arcs", plan.stats.motion_feedback_arcs},
             {"motion_failures", plan.motion_failures.size()},
             {"gtsp_hit_time_limit", plan.stats.gtsp_hit_time_limit},
-            {"time_s", plan.stats.time_s}};
+            {"time_s", plan.stats.time_s},
+            {"part_aware", plan.stats.part_aware}};
   // Only a plan stopped early by its caller (PlanControl::stop) carries these.
   if (plan.stats.interrupted) {
     j["interrupted"] = true;
@@ -382,6 +383,14 @@ Plan PlanFromJson(const json& j, const std::string& source) {
         t.Fail("expected an object of stage times, found " + internal::DescribeJson(t.value()));
       for (auto it = t.value().begin(); it != t.value().end(); ++it) {
         p.stats.time_s[it.key()] = t.At(it.key()).Number();
+      }
+    }
+    if (s.Has("part_aware")) {
+      const internal::Field t = s.At("part_aware");
+      if (!t.value().is_object())
+        t.Fail("expected an object of counts, found " + internal::DescribeJson(t.value()));
+      for (auto it = t.value().begin(); it != t.value().end(); ++it) {
+        p.stats.part_aware[it.key()] = static_cast<int>(t.At(it.key()).Int(0, INT32_MAX));
       }
     }
   }

@@ -139,5 +139,50 @@ TEST(TiagoCollisionTest, ConcurrentChecksAgreeWithSequentialOnes) {
   EXPECT_LT(n_free, static_cast<long>(qs.size()));
 }
 
+// The pair list (the checks' geom pairs listed once, each culled by its bounding spheres, stopping
+// at the first contact) answers what a whole mj_collision pass answers: self-collisions with the
+// excludes and the parent filter, the part's convex pieces, the floor with and without a margin.
+TEST(TiagoCollisionTest, ThePairListAnswersAsMjCollisionDoes) {
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("manitour_pair_list_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const surface::TriangleMesh shell =
+      manitour::testing::ShellMesh(1.0, 1.04, 1.4, -2 * M_PI / 3, 4 * M_PI / 3, 48);
+  WriteFileAtomic(dir / "barrel.stl", surface::FormatStlBinary(shell));
+  SceneSpec spec = testing::TiagoSpec();
+  spec.part.mesh_path = (dir / "barrel.stl").string();
+  const MujocoCollisionChecker dut(Scene::Build(spec), TiagoModel().joint_names());
+  ASSERT_TRUE(dut.uses_pair_list());
+  EXPECT_GT(dut.num_geom_pairs(), 0u);
+  const robot::RobotModel& model = TiagoModel();
+  std::mt19937_64 rng(DeriveSeed(5, "pair list"));
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (const double margin : {0.0, 0.02}) {
+    int free = 0, blocked = 0, self = 0;
+    for (int k = 0; k < 1500; ++k) {
+      Eigen::VectorXd q = TiagoHome();
+      q[0] = -0.5 + unit(rng);  // from the middle to an arm's reach of the wall ahead (x ≈ 1)
+      q[1] = -0.4 + 0.8 * unit(rng);
+      q[2] = -M_PI + 2 * M_PI * unit(rng);
+      for (int i = 3; i < model.num_q(); ++i) {
+        q[i] = model.lower_limits()[i] +
+               unit(rng) * (model.upper_limits()[i] - model.lower_limits()[i]);
+      }
+      CollisionPair a, b;
+      const bool listed = dut.IsFreeWithMargin(q, margin, &a);
+      ASSERT_EQ(listed, dut.IsFreeByMjCollision(q, margin, &b))
+          << "margin " << margin << ", sample " << k << ": " << a.body_a << " - " << a.body_b
+          << " / " << b.body_a << " - " << b.body_b;
+      (listed ? free : blocked) += 1;
+      if (!listed && a.body_a != "part" && a.body_b != "part") ++self;
+    }
+    // Both outcomes, and self-collisions among the blocked: the comparison means something.
+    EXPECT_GT(free, 100) << "margin " << margin;
+    EXPECT_GT(blocked, 100) << "margin " << margin;
+    EXPECT_GT(self, 10) << "margin " << margin;
+  }
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace manitour::sim
