@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 
 #include "planner/common/demand.h"
 #include "planner/common/error.h"
@@ -25,6 +26,41 @@ void MujocoCollisionChecker::ListGeomPairs() {
   for (int g = 0; g < m.ngeom; ++g) pair_list_ = pair_list_ && m.geom_type[g] != mjGEOM_HFIELD;
   if (!pair_list_) return;
   const bool filter_parent = !(m.opt.disableflags & mjDSBL_FILTERPARENT);
+  // Which pairs keep their distance in every configuration: no planned joint (those q sets)
+  // moves one body of the pair and not the other or, for the floor, those that do slide
+  // horizontally or turn about the vertical (a mobile base under the whole robot; axes at qpos0).
+  std::vector<char> planned(static_cast<size_t>(m.njnt), 0), planar(static_cast<size_t>(m.njnt), 0);
+  {
+    DataPtr d = MakeData(m);
+    mj_kinematics(&m, d.get());
+    for (int j = 0; j < m.njnt; ++j) {
+      planned[static_cast<size_t>(j)] = std::find(qpos_address_.begin(), qpos_address_.end(),
+                                                  m.jnt_qposadr[j]) != qpos_address_.end();
+      const double z = d->xaxis[3 * j + 2];
+      planar[static_cast<size_t>(j)] =
+          (m.jnt_type[j] == mjJNT_SLIDE && std::abs(z) < 1e-9) ||
+          (m.jnt_type[j] == mjJNT_HINGE && std::abs(std::abs(z) - 1) < 1e-9);
+    }
+  }
+  // body → its planned joints and its ancestors' (sorted joint ids)
+  std::vector<std::vector<int>> moved_by(static_cast<size_t>(m.nbody));
+  for (int b = 1; b < m.nbody; ++b) {
+    std::vector<int>& mine = moved_by[static_cast<size_t>(b)];
+    mine = moved_by[static_cast<size_t>(m.body_parentid[b])];
+    for (int j = m.body_jntadr[b]; j >= 0 && j < m.body_jntadr[b] + m.body_jntnum[b]; ++j)
+      if (planned[static_cast<size_t>(j)]) mine.push_back(j);
+    std::sort(mine.begin(), mine.end());
+  }
+  const auto keeps_distance = [&](int b1, int b2, bool floor) {
+    std::vector<int> apart;  // the planned joints that move one of the two bodies only
+    const std::vector<int>&x = moved_by[static_cast<size_t>(b1)],
+          &y = moved_by[static_cast<size_t>(b2)];
+    std::set_symmetric_difference(x.begin(), x.end(), y.begin(), y.end(),
+                                  std::back_inserter(apart));
+    for (const int j : apart)
+      if (!floor || !planar[static_cast<size_t>(j)]) return false;
+    return true;
+  };
   const auto excluded = [&m](int b1, int b2) {
     for (int i = 0; i < m.nexclude; ++i) {
       const int s = m.exclude_signature[i];
@@ -44,7 +80,8 @@ void MujocoCollisionChecker::ListGeomPairs() {
           (w1 == m.body_weldid[m.body_parentid[w2]] || w2 == m.body_weldid[m.body_parentid[w1]]))
         continue;
       if (excluded(b1, b2)) continue;
-      GeomPair p{g1, g2, g1 == scene_->floor_geom() || g2 == scene_->floor_geom()};
+      const bool floor = g1 == scene_->floor_geom() || g2 == scene_->floor_geom();
+      GeomPair p{g1, g2, floor, keeps_distance(b1, b2, floor)};
       if (m.geom_type[p.g1] > m.geom_type[p.g2]) std::swap(p.g1, p.g2);
       if (!mjCOLLISIONFUNC[m.geom_type[p.g1]][m.geom_type[p.g2]]) continue;
       pairs_.push_back(p);
@@ -127,18 +164,37 @@ bool MujocoCollisionChecker::IsFreeByMjCollision(const Eigen::Ref<const Eigen::V
 bool MujocoCollisionChecker::IsFreeWithMargin(const Eigen::Ref<const Eigen::VectorXd>& q,
                                               double margin_m, CollisionPair* pair) const {
   if (!pair_list_ || !q.allFinite()) return IsFreeByMjCollision(q, margin_m, pair);
+  return PairListFree(q, margin_m, 0.0, pair);
+}
+
+bool MujocoCollisionChecker::IsClearWithin(const Eigen::Ref<const Eigen::VectorXd>& q,
+                                           double margin_m, double extra_m) const {
+  MANITOUR_DEMAND(extra_m >= 0);
+  if (!pair_list_ || !q.allFinite()) return false;
+  return PairListFree(q, margin_m, extra_m, nullptr);
+}
+
+bool MujocoCollisionChecker::PairListFree(const Eigen::Ref<const Eigen::VectorXd>& q,
+                                          double margin_m, double extra_m,
+                                          CollisionPair* pair) const {
   const mjModel& m = ModelForMargin(margin_m);
   MANITOUR_DEMAND(q.size() == static_cast<Eigen::Index>(qpos_address_.size()));
   DataPtr d = Borrow();
   for (size_t i = 0; i < qpos_address_.size(); ++i) d->qpos[qpos_address_[i]] = q[i];
   mj_kinematics(&m, d.get());
   // mj_collideGeoms's tests, pair by pair: the bounding spheres (a plane: the other's sphere
-  // above it), then the narrow phase at the larger of the two margins. The culls only skip pairs
-  // whose narrow phase finds nothing.
+  // above it), then the narrow phase at the larger of the two margins (plus extra_m). The culls
+  // only skip pairs whose narrow phase finds nothing.
   mjContact con[mjMAXCONPAIR];
   bool free = true;
   for (const GeomPair& p : pairs_) {
-    const mjtNum margin = std::max(m.geom_margin[p.g1], m.geom_margin[p.g2]);
+    // With a margin, the robot's floor contacts count only on penetration (Counts); the cover
+    // (extra_m > 0) wants the robot extra_m above the floor where a joint can lower it.
+    const bool floor_depth = p.floor && (margin_m > 0 || extra_m > 0);
+    // A pair that keeps its distance needs no more than its margin.
+    const mjtNum extra = p.keeps_distance ? 0.0 : extra_m;
+    const mjtNum limit = p.floor ? extra : 0.0;  // the floor: count dist < limit
+    const mjtNum margin = std::max(m.geom_margin[p.g1], m.geom_margin[p.g2]) + extra;
     const mjtNum r1 = m.geom_rbound[p.g1], r2 = m.geom_rbound[p.g2];
     if (r1 > 0 && r2 > 0 &&
         mju_dist3(d->geom_xpos + 3 * p.g1, d->geom_xpos + 3 * p.g2) > r1 + r2 + margin)
@@ -154,8 +210,7 @@ bool MujocoCollisionChecker::IsFreeWithMargin(const Eigen::Ref<const Eigen::Vect
     const int num =
         mjCOLLISIONFUNC[m.geom_type[p.g1]][m.geom_type[p.g2]](&m, d.get(), con, p.g1, p.g2, margin);
     for (int i = 0; i < num && free; ++i) {
-      // With a margin, the robot's floor contacts count only on penetration (Counts).
-      if (p.floor && margin_m > 0 && !(con[i].dist < 0)) continue;
+      if (floor_depth && !(con[i].dist < limit)) continue;
       free = false;
       Report(m, p.g1, p.g2, pair);
     }

@@ -49,6 +49,14 @@ class MujocoCollisionChecker : public CollisionChecker {
   bool IsFreeWithMargin(const Eigen::Ref<const Eigen::VectorXd>& q, double margin_m,
                         CollisionPair* pair = nullptr) const override;
 
+  /// @copydoc CollisionChecker::IsClearWithin
+  /// On the pair list (else false): every pair at least margin_m + extra_m apart and the robot at
+  /// least extra_m above the floor (whose margin is 0: the base stands on it), except the pairs
+  /// whose distance no joint of q changes (the base's height, the head against the torso), which
+  /// need only what IsFreeWithMargin asks.
+  bool IsClearWithin(const Eigen::Ref<const Eigen::VectorXd>& q, double margin_m,
+                     double extra_m) const override;
+
   /// IsFreeWithMargin by a whole mj_collision pass (broad phase, every contact): the reference the
   /// pair list is measured and tested against (`manitour bench collision`).
   bool IsFreeByMjCollision(const Eigen::Ref<const Eigen::VectorXd>& q, double margin_m,
@@ -76,10 +84,14 @@ class MujocoCollisionChecker : public CollisionChecker {
   // The geom pairs mj_collision would test, and whether the model allows checking only them.
   void ListGeomPairs();
   void Report(const mjModel& m, int g1, int g2, CollisionPair* pair) const;
+  // The pair list at q (kinematics included) with every pair's margin grown by extra_m.
+  bool PairListFree(const Eigen::Ref<const Eigen::VectorXd>& q, double margin_m, double extra_m,
+                    CollisionPair* pair) const;
 
   struct GeomPair {
-    int g1, g2;  // geom_type[g1] <= geom_type[g2] (the order of mjCOLLISIONFUNC's table)
-    bool floor;  // one of them is the floor
+    int g1, g2;           // geom_type[g1] <= geom_type[g2] (the order of mjCOLLISIONFUNC's table)
+    bool floor;           // one of them is the floor
+    bool keeps_distance;  // the same in every configuration (no planned joint moves them apart)
   };
 
   std::shared_ptr<const Scene> scene_;

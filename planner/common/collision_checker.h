@@ -34,6 +34,17 @@ class CollisionChecker {
     (void)margin_m;
     return IsFree(q, pair);
   }
+
+  /// A cover of q's neighbourhood: true only if every configuration in which each point of the
+  /// robot lies within `extra_m` (≥ 0) of where it is at q is free with `margin_m`
+  /// (IsFreeWithMargin). The swept checks use it to pass over the configurations of a motion that
+  /// stay that close (planner/motion/swept_check.h). False says nothing (check each
+  /// configuration); the default, a checker that cannot tell, always answers false.
+  virtual bool IsClearWithin(const Eigen::Ref<const Eigen::VectorXd>& q, double margin_m,
+                             double extra_m) const {
+    (void)q, (void)margin_m, (void)extra_m;
+    return false;
+  }
 };
 
 }  // namespace manitour

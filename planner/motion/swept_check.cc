@@ -42,6 +42,43 @@ int SweepResolution::Steps(const Eigen::Ref<const Eigen::VectorXd>& a,
   return std::max(1, static_cast<int>(std::min(steps, 1e7)));
 }
 
+namespace {
+
+// Checks configurations 0..count-1 of a motion in order, `at(k)` giving configuration k and
+// `s[k]` an upper bound on how far (m) any robot point moves from configuration 0 to k (non-
+// decreasing; empty: no bound, every configuration is checked). Where the bound is known, a
+// configuration ahead that is clear of everything by the motion to the configurations around it
+// (CollisionChecker::IsClearWithin) passes over all of them, its reach doubled after each success
+// and halved after each failure. Returns the first configuration found not free, or -1.
+template <typename At>
+long FirstBlocked(const CollisionChecker& checker, long count, const At& at,
+                  const std::vector<double>& s, double margin_m, CollisionPair* pair, int* checks) {
+  long reach = 8;  // configurations ahead of the first unchecked one
+  for (long i = 0; i < count;) {
+    if (!s.empty() && reach >= 2 && i + 2 < count) {
+      const long c = std::min(i + reach, count - 1);
+      const double extra = s[static_cast<size_t>(c)] - s[static_cast<size_t>(i)];
+      long past = c;  // the last configuration within `extra` of c beyond it
+      while (past + 1 < count &&
+             s[static_cast<size_t>(past + 1)] - s[static_cast<size_t>(c)] <= extra)
+        ++past;
+      if (checks) ++*checks;
+      if (checker.IsClearWithin(at(c), margin_m, extra)) {
+        i = past + 1;
+        reach *= 2;
+        continue;
+      }
+      reach /= 2;
+    }
+    if (checks) ++*checks;
+    if (!checker.IsFreeWithMargin(at(i), margin_m, pair)) return i;
+    ++i;
+  }
+  return -1;
+}
+
+}  // namespace
+
 bool SweptSegmentIsFree(const CollisionChecker& checker, const Eigen::VectorXd& a,
                         const Eigen::VectorXd& b, const SweepResolution& resolution,
                         double margin_m, CollisionPair* pair, double* where) {
@@ -50,15 +87,22 @@ bool SweptSegmentIsFree(const CollisionChecker& checker, const Eigen::VectorXd& 
   if (!where) return SweptPathIsFree(checker, {a, b}, resolution, margin_m, pair);
   // The first failure along the segment: in order.
   const int steps = resolution.Steps(a, b);
-  Eigen::VectorXd q(a.size());
-  for (int i = 0; i <= steps; ++i) {
-    q = a + (b - a) * (static_cast<double>(i) / steps);
-    if (!checker.IsFreeWithMargin(q, margin_m, pair)) {
-      *where = static_cast<double>(i) / steps;
-      return false;
-    }
+  std::vector<double> s;
+  if (resolution.lever_arm_m.size() == a.size()) {
+    const double step = SweepLength(a, b, resolution.lever_arm_m) / steps;
+    for (int i = 0; i <= steps; ++i) s.push_back(step * i);
   }
-  return true;
+  Eigen::VectorXd q(a.size());
+  const long k = FirstBlocked(
+      checker, steps + 1,
+      [&](long i) -> const Eigen::VectorXd& {
+        q = a + (b - a) * (static_cast<double>(i) / steps);
+        return q;
+      },
+      s, margin_m, pair, nullptr);
+  if (k < 0) return true;
+  *where = static_cast<double>(k) / steps;
+  return false;
 }
 
 bool SweptPathIsFree(const CollisionChecker& checker, const std::vector<Eigen::VectorXd>& waypoints,
@@ -97,24 +141,33 @@ TrajectoryCheck CheckTrajectory(const CollisionChecker& checker,
                                 const SweepResolution& resolution, double margin_m) {
   TrajectoryCheck out;
   if (points.empty()) return out;
-  Eigen::VectorXd q(points.front().q.size());
-  auto check = [&](const Eigen::VectorXd& c, double t) {
-    ++out.checks;
-    if (checker.IsFreeWithMargin(c, margin_m, &out.pair)) return true;
-    out.clean = false;
-    out.t_s = t;
-    return false;
-  };
-  if (!check(points.front().q, points.front().t_s)) return out;
+  // Every checked configuration: (sample, fraction toward the next), and the motion bound up to it.
+  std::vector<std::pair<size_t, double>> where{{0, 0.0}};
+  std::vector<double> s{0.0};
+  const bool bounded = resolution.lever_arm_m.size() == points.front().q.size();
   for (size_t k = 1; k < points.size(); ++k) {
-    const TrajectoryPoint& p0 = points[k - 1];
-    const TrajectoryPoint& p1 = points[k];
-    const int steps = resolution.Steps(p0.q, p1.q);
+    const int steps = resolution.Steps(points[k - 1].q, points[k].q);
+    const double step =
+        bounded ? SweepLength(points[k - 1].q, points[k].q, resolution.lever_arm_m) / steps : 0.0;
     for (int i = 1; i <= steps; ++i) {
-      const double s = static_cast<double>(i) / steps;
-      q = p0.q + (p1.q - p0.q) * s;
-      if (!check(q, p0.t_s + s * (p1.t_s - p0.t_s))) return out;
+      where.emplace_back(k - 1, static_cast<double>(i) / steps);
+      s.push_back(s.back() + step);
     }
+  }
+  if (!bounded) s.clear();
+  Eigen::VectorXd q(points.front().q.size());
+  const long first = FirstBlocked(
+      checker, static_cast<long>(where.size()),
+      [&](long i) -> const Eigen::VectorXd& {
+        const auto [k, f] = where[static_cast<size_t>(i)];
+        q = f == 0.0 ? points[k].q : points[k].q + (points[k + 1].q - points[k].q) * f;
+        return q;
+      },
+      s, margin_m, &out.pair, &out.checks);
+  if (first >= 0) {
+    const auto [k, f] = where[static_cast<size_t>(first)];
+    out.clean = false;
+    out.t_s = f == 0.0 ? points[k].t_s : points[k].t_s + f * (points[k + 1].t_s - points[k].t_s);
   }
   return out;
 }

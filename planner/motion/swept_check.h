@@ -44,7 +44,8 @@ struct SweepResolution {
 /// True if every checked configuration of the straight segment a→b (both ends included) is free
 /// with `margin_m`. On failure `pair` (if not null) receives a colliding pair and `where` (if not
 /// null) the fraction of the segment at the first failure. Without `where` the points are checked
-/// ends first, then coarse to fine (a blocked segment fails sooner), with it in order along a→b.
+/// ends first, then coarse to fine (a blocked segment fails sooner), with it in order along a→b
+/// (passing over the configurations a clear one covers, as CheckTrajectory does).
 bool SweptSegmentIsFree(const CollisionChecker& checker, const Eigen::VectorXd& a,
                         const Eigen::VectorXd& b, const SweepResolution& resolution,
                         double margin_m, CollisionPair* pair = nullptr, double* where = nullptr);
@@ -67,7 +68,10 @@ struct TrajectoryCheck {
 
 /// Checks the time-parametrised reference `points` densely: every sample and, between consecutive
 /// samples, the straight segment at `resolution` (the reference is piecewise straight between
-/// samples up to the profile's curvature, which the sweep step bounds), with `margin_m`.
+/// samples up to the profile's curvature, which the sweep step bounds), with `margin_m`. In order
+/// along the leg; with lever arms, a configuration clear of everything by the motion to the
+/// configurations around it (CollisionChecker::IsClearWithin) passes over them: the same verdict,
+/// fewer checks where the leg keeps its distance.
 TrajectoryCheck CheckTrajectory(const CollisionChecker& checker,
                                 const std::vector<TrajectoryPoint>& points,
                                 const SweepResolution& resolution, double margin_m);

@@ -33,6 +33,10 @@ class ClearanceChecker : public CollisionChecker {
                         CollisionPair* pair) const override {
     return inner_.IsFreeWithMargin(q, std::max(margin, margin_), pair);
   }
+  bool IsClearWithin(const Eigen::Ref<const Eigen::VectorXd>& q, double margin,
+                     double extra) const override {
+    return inner_.IsClearWithin(q, std::max(margin, margin_), extra);
+  }
 
  private:
   const CollisionChecker& inner_;

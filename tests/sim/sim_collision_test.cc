@@ -8,6 +8,7 @@
 
 #include "planner/common/atomic_file.h"
 #include "planner/common/random.h"
+#include "planner/motion/swept_check.h"
 #include "planner/surface/stl_io.h"
 #include "sim/collision_checker.h"
 #include "tests/sim/tiago_fixture.h"
@@ -182,6 +183,115 @@ TEST(TiagoCollisionTest, ThePairListAnswersAsMjCollisionDoes) {
     EXPECT_GT(self, 10) << "margin " << margin;
   }
   std::filesystem::remove_all(dir);
+}
+
+// The barrel part of the pair-list test, and a random configuration with the base inside it.
+struct BarrelWorld {
+  std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("manitour_cover_" + std::to_string(::getpid()));
+  std::unique_ptr<MujocoCollisionChecker> checker;
+  std::mt19937_64 rng{DeriveSeed(7, "cover")};
+  std::uniform_real_distribution<double> unit{0.0, 1.0};
+  BarrelWorld() {
+    std::filesystem::create_directories(dir);
+    const surface::TriangleMesh shell =
+        manitour::testing::ShellMesh(1.0, 1.04, 1.4, -2 * M_PI / 3, 4 * M_PI / 3, 48);
+    WriteFileAtomic(dir / "barrel.stl", surface::FormatStlBinary(shell));
+    SceneSpec spec = testing::TiagoSpec();
+    spec.part.mesh_path = (dir / "barrel.stl").string();
+    checker =
+        std::make_unique<MujocoCollisionChecker>(Scene::Build(spec), TiagoModel().joint_names());
+  }
+  ~BarrelWorld() { std::filesystem::remove_all(dir); }
+  Eigen::VectorXd Random() {
+    const robot::RobotModel& model = TiagoModel();
+    Eigen::VectorXd q = TiagoHome();
+    q[0] = -0.5 + unit(rng);
+    q[1] = -0.4 + 0.8 * unit(rng);
+    q[2] = -M_PI + 2 * M_PI * unit(rng);
+    for (int i = 3; i < model.num_q(); ++i) {
+      q[i] =
+          model.lower_limits()[i] + unit(rng) * (model.upper_limits()[i] - model.lower_limits()[i]);
+    }
+    return q;
+  }
+};
+
+// A configuration clear by `extra` covers every configuration whose robot points move less than
+// that (bounded by the lever arms): each such neighbour is free with the margin.
+TEST(TiagoCollisionTest, AClearConfigurationCoversItsNeighbourhood) {
+  BarrelWorld world;
+  const Eigen::VectorXd lever = motion::LeverArms(TiagoModel());
+  const double margin = 0.01, extra = 0.06;
+  int clear = 0, free_not_clear = 0;
+  for (int k = 0; k < 600; ++k) {
+    const Eigen::VectorXd q = world.Random();
+    if (!world.checker->IsClearWithin(q, margin, extra)) {
+      free_not_clear += world.checker->IsFreeWithMargin(q, margin);
+      continue;
+    }
+    ++clear;
+    EXPECT_TRUE(world.checker->IsFreeWithMargin(q, margin)) << "sample " << k;
+    for (int t = 0; t < 20; ++t) {
+      Eigen::VectorXd dq =
+          Eigen::VectorXd::NullaryExpr(q.size(), [&] { return world.unit(world.rng) - 0.5; });
+      dq *= extra / motion::SweepLength(q, q + dq, lever);  // every point moves at most extra
+      CollisionPair pair;
+      EXPECT_TRUE(world.checker->IsFreeWithMargin(q + dq, margin, &pair))
+          << "sample " << k << ", neighbour " << t << ": " << pair.body_a << " - " << pair.body_b;
+    }
+  }
+  // Both kinds among the free configurations: the cover is neither always nor never given.
+  EXPECT_GT(clear, 20);
+  EXPECT_GT(free_not_clear, 20);
+}
+
+// The checker without its cover (IsClearWithin's default: never clear).
+class Uncovered : public CollisionChecker {
+ public:
+  explicit Uncovered(const CollisionChecker& inner) : inner_(inner) {}
+  bool IsFree(const Eigen::Ref<const Eigen::VectorXd>& q, CollisionPair* pair) const override {
+    return inner_.IsFree(q, pair);
+  }
+  bool IsFreeWithMargin(const Eigen::Ref<const Eigen::VectorXd>& q, double margin,
+                        CollisionPair* pair) const override {
+    return inner_.IsFreeWithMargin(q, margin, pair);
+  }
+
+ private:
+  const CollisionChecker& inner_;
+};
+
+// Passing over covered configurations gives the dense check's verdict and first failure, with
+// fewer checks.
+TEST(TiagoCollisionTest, CoveredTrajectoryChecksGiveTheUncoveredVerdict) {
+  BarrelWorld world;
+  const Uncovered uncovered(*world.checker);
+  motion::SweepResolution resolution;
+  resolution.lever_arm_m = motion::LeverArms(TiagoModel());
+  resolution.sweep_step_m = 0.005;
+  int clean = 0, blocked = 0;
+  long covered_checks = 0, dense_checks = 0;
+  for (int k = 0; k < 60; ++k) {
+    Eigen::VectorXd a = world.Random();
+    while (!world.checker->IsFreeWithMargin(a, 0.01)) a = world.Random();
+    Eigen::VectorXd b = a;  // an arm move on one base, of up to 0.6 rad per joint
+    for (int i = 3; i < b.size(); ++i) b[i] += 1.2 * (world.unit(world.rng) - 0.5);
+    std::vector<TrajectoryPoint> points;
+    for (int i = 0; i <= 10; ++i) points.push_back({0.1 * i, a + (b - a) * (0.1 * i), {}});
+    const motion::TrajectoryCheck fast =
+        motion::CheckTrajectory(*world.checker, points, resolution, 0.01);
+    const motion::TrajectoryCheck dense =
+        motion::CheckTrajectory(uncovered, points, resolution, 0.01);
+    ASSERT_EQ(fast.clean, dense.clean) << "leg " << k;
+    EXPECT_EQ(fast.t_s, dense.t_s) << "leg " << k;
+    (fast.clean ? clean : blocked) += 1;
+    covered_checks += fast.checks;
+    dense_checks += dense.checks;
+  }
+  EXPECT_GT(clean, 3);
+  EXPECT_GT(blocked, 3);
+  EXPECT_LT(covered_checks, dense_checks);
 }
 
 }  // namespace
