@@ -106,9 +106,11 @@ bool SweptSegmentIsFree(const CollisionChecker& checker, const Eigen::VectorXd& 
 }
 
 bool SweptPathIsFree(const CollisionChecker& checker, const std::vector<Eigen::VectorXd>& waypoints,
-                     const SweepResolution& resolution, double margin_m, CollisionPair* pair) {
-  for (const Eigen::VectorXd& w : waypoints) {
-    if (!checker.IsFreeWithMargin(w, margin_m, pair)) return false;
+                     const SweepResolution& resolution, double margin_m, CollisionPair* pair,
+                     bool ends_known_free) {
+  for (size_t k = 0; k < waypoints.size(); ++k) {
+    if (ends_known_free && (k == 0 || k + 1 == waypoints.size())) continue;
+    if (!checker.IsFreeWithMargin(waypoints[k], margin_m, pair)) return false;
   }
   struct Span {
     size_t segment;

@@ -53,10 +53,12 @@ bool SweptSegmentIsFree(const CollisionChecker& checker, const Eigen::VectorXd& 
 /// True if every straight segment of the path through `waypoints` passes SweptSegmentIsFree (the
 /// same points), checked all together: the waypoints first, then every segment's midpoints coarse
 /// to fine, level by level across the segments (a blocked path fails after a few checks, whichever
-/// segment is blocked). On failure `pair` (if not null) receives a colliding pair.
+/// segment is blocked). On failure `pair` (if not null) receives a colliding pair. With
+/// `ends_known_free` the first and last waypoints are taken as free (the caller checked them):
+/// the same verdict when they are, two checks fewer.
 bool SweptPathIsFree(const CollisionChecker& checker, const std::vector<Eigen::VectorXd>& waypoints,
                      const SweepResolution& resolution, double margin_m,
-                     CollisionPair* pair = nullptr);
+                     CollisionPair* pair = nullptr, bool ends_known_free = false);
 
 /// The verdict on one time-parametrised leg.
 struct TrajectoryCheck {

@@ -138,6 +138,17 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
   auto q = [&](int v) -> const Eigen::VectorXd& {
     return configurations[static_cast<size_t>(v)].q;
   };
+  // Whether each configuration is free with the margin, checked once: the moves between them check
+  // only what lies between (the same verdicts).
+  std::vector<char> vertex_free(n, 0);
+  ParallelFor(options.threads, n, [&](size_t v) {
+    vertex_free[v] = checker.IsFreeWithMargin(q(static_cast<int>(v)), margin);
+  });
+  // The path through `w` (its ends: configurations u and v) passes the swept checks.
+  auto free_between = [&](int u, int v, const std::vector<Eigen::VectorXd>& w) {
+    return vertex_free[static_cast<size_t>(u)] && vertex_free[static_cast<size_t>(v)] &&
+           motion::SweptPathIsFree(checker, w, coarse, margin, nullptr, true);
+  };
 
   // Base stops (IndexedCspaceMetric::stop): the floor paths cover the area around them.
   const size_t num_stops = static_cast<size_t>(indexed.num_stops());
@@ -220,7 +231,9 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
     ParallelFor(options.threads, n, [&](size_t v) {
       Eigen::VectorXd folded = q(static_cast<int>(v));
       folded.tail(dofs - nb) = fold.tail(dofs - nb);
-      straight_free[v] = free_move(q(static_cast<int>(v)), folded);
+      straight_free[v] = vertex_free[v] && checker.IsFreeWithMargin(folded, margin) &&
+                         motion::SweptPathIsFree(checker, {q(static_cast<int>(v)), folded}, coarse,
+                                                 margin, nullptr, true);
     });
     // The blocked ones, stop by stop (in parallel: a stop's anchors are its own, and each
     // planning problem is seeded by itself), in vertex order within a stop.
@@ -353,7 +366,8 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
     }
     std::vector<char> blocked(pairs.size(), 0);
     ParallelFor(options.threads, pairs.size(), [&](size_t i) {
-      blocked[i] = !free_move(q(std::get<0>(pairs[i])), q(std::get<1>(pairs[i])));
+      const int u = std::get<0>(pairs[i]), w = std::get<1>(pairs[i]);
+      blocked[i] = !free_between(u, w, {q(u), q(w)});
     });
     // A blocked move's way round, drawn toward the fold pose (away from the part) by the smallest
     // of 1/k, 2/k, …, 1 that makes the path free at the coarse resolution (k = arm_via_steps):
@@ -406,7 +420,7 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
               path.push_back(toward_fold(mid, f, q(u), &mask));
             }
             path.push_back(q(w));
-            if (!motion::SweptPathIsFree(checker, path, coarse, margin)) continue;
+            if (!free_between(u, w, path)) continue;
             via_s[i] = path_time(path);
             via_q[i].assign(path.begin() + 1, path.end() - 1);
             break;
