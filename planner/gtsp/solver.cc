@@ -217,7 +217,8 @@ SolveResult Solve(const Instance& instance, const SolverOptions& options, const 
   setup.start = start;
   setup.cpu_start_s = cpu_start_s;
   setup.time_limit_s =
-      options.time_limit_s > 0.0 ? options.time_limit_s : options.time_per_cluster_s * m;
+      std::max(options.time_limit_s > 0.0 ? options.time_limit_s : options.time_per_cluster_s * m,
+               options.min_time_per_cluster_s * m);
   setup.iteration_limit =
       options.max_iterations > 0
           ? options.max_iterations

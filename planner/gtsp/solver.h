@@ -24,6 +24,9 @@ struct SolverOptions {
   double time_limit_s = 0.0;
   /// Used when time_limit_s == 0: seconds per cluster, > 0. Default 0.02 (fast 0.004, slow 0.1).
   double time_per_cluster_s = 0.02;
+  /// The time limit is at least this × clusters, ≥ 0: a safety cap that grows with the instance,
+  /// so that iteration and stagnation limits, not the clock, stop large solves. Default 0.
+  double min_time_per_cluster_s = 0.0;
   /// The time limit (and the clock-driven acceptance schedule) counts the CPU time of each search
   /// thread instead of the wall clock (like LKH's TIME_LIMIT): for benchmarks on a shared
   /// machine. Default false.

@@ -47,6 +47,9 @@ void SolverOptions::Validate() const {
   if (!(time_per_cluster_s > 0.0) || !std::isfinite(time_per_cluster_s)) {
     fail("time_per_cluster_s", "a finite value > 0", time_per_cluster_s);
   }
+  if (!(min_time_per_cluster_s >= 0.0) || !std::isfinite(min_time_per_cluster_s)) {
+    fail("min_time_per_cluster_s", "a finite value >= 0", min_time_per_cluster_s);
+  }
   if (max_iterations < 0) fail("max_iterations", ">= 0", static_cast<double>(max_iterations));
   if (!(iterations_per_cluster >= 0.0) || !std::isfinite(iterations_per_cluster)) {
     fail("iterations_per_cluster", "a finite value >= 0", iterations_per_cluster);

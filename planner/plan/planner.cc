@@ -144,7 +144,10 @@ gtsp::SolverOptions DefaultPlanGtsp() {
   // up to ~3,000 clusters (20,000 fixed iterations stopped on the 10 s cap from ~1,000 clusters).
   // The time limit is only a safety cap, counted in the search thread's CPU time so that a busy
   // machine does not cut the search short; a solve that hits it says so (gtsp_hit_time_limit).
+  // It grows to 0.05 s per cluster on large instances (the 10 s cap was hit from ~1,000 clusters,
+  // and the plan then depended on the machine's speed).
   g.time_limit_s = 10.0;
+  g.min_time_per_cluster_s = 0.05;
   g.cpu_time = true;
   g.stagnation_per_cluster = 3;
   g.max_iterations = 0;

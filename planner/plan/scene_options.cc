@@ -67,6 +67,7 @@ std::string OptionsJson(const PlannerOptions& o, const std::string& robot) {
                       {"gtsp",
                        {{"time_limit_s", o.gtsp.time_limit_s},
                         {"time_limit_cpu", o.gtsp.cpu_time},
+                        {"min_time_per_cluster_s", o.gtsp.min_time_per_cluster_s},
                         {"max_iterations", o.gtsp.max_iterations},
                         {"iterations_per_cluster", o.gtsp.iterations_per_cluster},
                         {"min_iterations", o.gtsp.min_iterations},

@@ -106,9 +106,10 @@ struct IsodataSpec {
 
 /// Extra planner settings.
 struct PlannerSpec {
-  int ik_branches = 1;         ///< IK solutions kept per (base candidate, task), ≥ 1
-  double time_limit_s = 10.0;  ///< GTSP solver time limit, > 0
-  int threads = 0;             ///< worker threads, ≥ 0; 0 means all cores
+  int ik_branches = 1;  ///< IK solutions kept per (base candidate, task), ≥ 1
+  /// GTSP safety cap (CPU s per solve), > 0; at least 0.05 s per cluster (PlannerOptions::gtsp).
+  double time_limit_s = 10.0;
+  int threads = 0;  ///< worker threads, ≥ 0; 0 means all cores
   /// GTSP re-solves with the planned durations of the tour's arcs, ≥ 0 (0: none)
   int motion_feedback = 8;
 };

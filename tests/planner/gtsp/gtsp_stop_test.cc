@@ -91,6 +91,27 @@ TEST(GtspStopTest, TimeCapIsReportedAsHit) {
   EXPECT_TRUE(dut.hit_time_limit);
 }
 
+// A cap grown with the instance (min_time_per_cluster_s) lets the iteration limit end a solve that
+// the nominal cap would cut short.
+TEST(GtspStopTest, TheCapGrowsWithTheClusters) {
+  const Instance inst = ReadGtspLib(testing::GtspLibPath("40d198"));
+  SolverOptions o;
+  o.time_limit_s = 0.01;
+  o.max_iterations = 5000;
+  o.num_threads = 1;
+  const SolveResult capped = Solve(inst, o);
+  EXPECT_TRUE(capped.hit_time_limit);
+  EXPECT_LT(capped.iterations, 5000);
+  o.min_time_per_cluster_s = 0.1;  // 40 clusters: 4 s
+  const SolveResult grown = Solve(inst, o);
+  ASSERT_EQ(TourProblem(inst, grown.tour), "");
+  EXPECT_EQ(grown.stop, StopReason::kIterationLimit);
+  EXPECT_FALSE(grown.hit_time_limit);
+  EXPECT_EQ(grown.iterations, 5000);
+  o.min_time_per_cluster_s = -1;
+  EXPECT_THROW(o.Validate(), InputError);
+}
+
 TEST(GtspStopTest, CpuTimeCapIsReportedAsHit) {
   const Instance inst = ReadGtspLib(testing::GtspLibPath("40d198"));
   SolverOptions o;
