@@ -75,20 +75,45 @@ TEST(TiagoCollisionTest, PartPlacedOnTheRobotCollides) {
   std::filesystem::remove_all(dir);
 }
 
+// 240° of wall, radius 1.0–1.04 m, 1.4 m tall, open behind the robot (−x), around the TIAGo at
+// the origin; and a random configuration with the base inside it and the arm anywhere.
+struct BarrelWorld {
+  std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("manitour_barrel_" + std::to_string(::getpid()));
+  std::unique_ptr<MujocoCollisionChecker> checker;
+  std::mt19937_64 rng{DeriveSeed(7, "barrel")};
+  std::uniform_real_distribution<double> unit{0.0, 1.0};
+  BarrelWorld() {
+    std::filesystem::create_directories(dir);
+    const surface::TriangleMesh shell =
+        manitour::testing::ShellMesh(1.0, 1.04, 1.4, -2 * M_PI / 3, 4 * M_PI / 3, 48);
+    WriteFileAtomic(dir / "barrel.stl", surface::FormatStlBinary(shell));
+    SceneSpec spec = testing::TiagoSpec();
+    spec.part.mesh_path = (dir / "barrel.stl").string();
+    checker =
+        std::make_unique<MujocoCollisionChecker>(Scene::Build(spec), TiagoModel().joint_names());
+  }
+  ~BarrelWorld() { std::filesystem::remove_all(dir); }
+  Eigen::VectorXd Random() {
+    const robot::RobotModel& model = TiagoModel();
+    Eigen::VectorXd q = TiagoHome();
+    q[0] = -0.5 + unit(rng);
+    q[1] = -0.4 + 0.8 * unit(rng);
+    q[2] = -M_PI + 2 * M_PI * unit(rng);
+    for (int i = 3; i < model.num_q(); ++i) {
+      q[i] =
+          model.lower_limits()[i] + unit(rng) * (model.upper_limits()[i] - model.lower_limits()[i]);
+    }
+    return q;
+  }
+};
+
 // MuJoCo collides a mesh as its convex hull: a barrel around the robot would fill its inside. The
 // scene collides a concave part through its convex pieces, so the robot standing inside is free
 // and the wall itself still collides.
 TEST(TiagoCollisionTest, TheRobotStandsFreeInsideAConcavePart) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("manitour_concave_part_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  // 240° of wall, radius 1.0–1.04 m, 1.4 m tall, open behind the robot (−x).
-  const surface::TriangleMesh shell =
-      manitour::testing::ShellMesh(1.0, 1.04, 1.4, -2 * M_PI / 3, 4 * M_PI / 3, 48);
-  WriteFileAtomic(dir / "barrel.stl", surface::FormatStlBinary(shell));
-  SceneSpec spec = testing::TiagoSpec();
-  spec.part.mesh_path = (dir / "barrel.stl").string();
-  const MujocoCollisionChecker dut(Scene::Build(spec), TiagoModel().joint_names());
+  const BarrelWorld world;
+  const MujocoCollisionChecker& dut = *world.checker;
   CollisionPair pair;
   EXPECT_TRUE(dut.IsFree(TiagoHome(), &pair)) << pair.body_a << " - " << pair.body_b;
   EXPECT_TRUE(dut.IsFreeWithMargin(TiagoHome(), 0.01, &pair))
@@ -107,7 +132,6 @@ TEST(TiagoCollisionTest, TheRobotStandsFreeInsideAConcavePart) {
   }
   EXPECT_EQ(drawn, 1);
   EXPECT_GE(pieces, 10);
-  std::filesystem::remove_all(dir);
 }
 
 TEST(TiagoCollisionTest, ConcurrentChecksAgreeWithSequentialOnes) {
@@ -144,31 +168,14 @@ TEST(TiagoCollisionTest, ConcurrentChecksAgreeWithSequentialOnes) {
 // at the first contact) answers what a whole mj_collision pass answers: self-collisions with the
 // excludes and the parent filter, the part's convex pieces, the floor with and without a margin.
 TEST(TiagoCollisionTest, ThePairListAnswersAsMjCollisionDoes) {
-  const auto dir =
-      std::filesystem::temp_directory_path() / ("manitour_pair_list_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  const surface::TriangleMesh shell =
-      manitour::testing::ShellMesh(1.0, 1.04, 1.4, -2 * M_PI / 3, 4 * M_PI / 3, 48);
-  WriteFileAtomic(dir / "barrel.stl", surface::FormatStlBinary(shell));
-  SceneSpec spec = testing::TiagoSpec();
-  spec.part.mesh_path = (dir / "barrel.stl").string();
-  const MujocoCollisionChecker dut(Scene::Build(spec), TiagoModel().joint_names());
+  BarrelWorld world;
+  const MujocoCollisionChecker& dut = *world.checker;
   ASSERT_TRUE(dut.uses_pair_list());
   EXPECT_GT(dut.num_geom_pairs(), 0u);
-  const robot::RobotModel& model = TiagoModel();
-  std::mt19937_64 rng(DeriveSeed(5, "pair list"));
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (const double margin : {0.0, 0.02}) {
     int free = 0, blocked = 0, self = 0;
     for (int k = 0; k < 1500; ++k) {
-      Eigen::VectorXd q = TiagoHome();
-      q[0] = -0.5 + unit(rng);  // from the middle to an arm's reach of the wall ahead (x ≈ 1)
-      q[1] = -0.4 + 0.8 * unit(rng);
-      q[2] = -M_PI + 2 * M_PI * unit(rng);
-      for (int i = 3; i < model.num_q(); ++i) {
-        q[i] = model.lower_limits()[i] +
-               unit(rng) * (model.upper_limits()[i] - model.lower_limits()[i]);
-      }
+      const Eigen::VectorXd q = world.Random();
       CollisionPair a, b;
       const bool listed = dut.IsFreeWithMargin(q, margin, &a);
       ASSERT_EQ(listed, dut.IsFreeByMjCollision(q, margin, &b))
@@ -182,40 +189,7 @@ TEST(TiagoCollisionTest, ThePairListAnswersAsMjCollisionDoes) {
     EXPECT_GT(blocked, 100) << "margin " << margin;
     EXPECT_GT(self, 10) << "margin " << margin;
   }
-  std::filesystem::remove_all(dir);
 }
-
-// The barrel part of the pair-list test, and a random configuration with the base inside it.
-struct BarrelWorld {
-  std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("manitour_cover_" + std::to_string(::getpid()));
-  std::unique_ptr<MujocoCollisionChecker> checker;
-  std::mt19937_64 rng{DeriveSeed(7, "cover")};
-  std::uniform_real_distribution<double> unit{0.0, 1.0};
-  BarrelWorld() {
-    std::filesystem::create_directories(dir);
-    const surface::TriangleMesh shell =
-        manitour::testing::ShellMesh(1.0, 1.04, 1.4, -2 * M_PI / 3, 4 * M_PI / 3, 48);
-    WriteFileAtomic(dir / "barrel.stl", surface::FormatStlBinary(shell));
-    SceneSpec spec = testing::TiagoSpec();
-    spec.part.mesh_path = (dir / "barrel.stl").string();
-    checker =
-        std::make_unique<MujocoCollisionChecker>(Scene::Build(spec), TiagoModel().joint_names());
-  }
-  ~BarrelWorld() { std::filesystem::remove_all(dir); }
-  Eigen::VectorXd Random() {
-    const robot::RobotModel& model = TiagoModel();
-    Eigen::VectorXd q = TiagoHome();
-    q[0] = -0.5 + unit(rng);
-    q[1] = -0.4 + 0.8 * unit(rng);
-    q[2] = -M_PI + 2 * M_PI * unit(rng);
-    for (int i = 3; i < model.num_q(); ++i) {
-      q[i] =
-          model.lower_limits()[i] + unit(rng) * (model.upper_limits()[i] - model.lower_limits()[i]);
-    }
-    return q;
-  }
-};
 
 // A configuration clear by `extra` covers every configuration whose robot points move less than
 // that (bounded by the lever arms): each such neighbour is free with the margin.
