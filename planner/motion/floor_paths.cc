@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "planner/common/demand.h"
+#include "planner/motion/shortcut.h"
 
 namespace manitour::motion {
 
@@ -185,13 +186,8 @@ FloorPath FloorPaths::Path(const Eigen::Vector3d& a, const Eigen::Vector3d& b) c
   cells.front() = a.head<2>();
   cells.back() = b.head<2>();
   // Pull tight: from each corner, the farthest cell centre in sight.
-  std::vector<Eigen::Vector2d> corners{cells.front()};
-  for (size_t i = 0; i + 1 < cells.size();) {
-    size_t j = cells.size() - 1;
-    while (j > i + 1 && !SegmentFree(cells[i], cells[j])) --j;
-    corners.push_back(cells[j]);
-    i = j;
-  }
+  const std::vector<Eigen::Vector2d> corners = FarthestInSight(
+      cells, [&](const Eigen::Vector2d& p, const Eigen::Vector2d& q) { return SegmentFree(p, q); });
   // Rotate–drive–rotate along the corners, forwards or backwards, whichever turns less.
   std::vector<Eigen::Vector3d> w{a};
   double yaw = a.z();

@@ -13,6 +13,7 @@
 #include "planner/common/demand.h"
 #include "planner/common/parallel.h"
 #include "planner/common/random.h"
+#include "planner/motion/shortcut.h"
 #include "planner/motion/time_parametrization.h"
 
 namespace manitour::plan {
@@ -194,14 +195,7 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
   // pulled toward its neighbours' midpoint while that shortens the move.
   const auto tighten = [&](std::vector<Eigen::VectorXd>* path) {
     std::vector<Eigen::VectorXd>& w = *path;
-    std::vector<Eigen::VectorXd> shorter{w.front()};
-    for (size_t i = 0; i + 1 < w.size();) {
-      size_t j = w.size() - 1;
-      while (j > i + 1 && !free_move(w[i], w[j])) --j;
-      shorter.push_back(w[j]);
-      i = j;
-    }
-    w = std::move(shorter);
+    w = motion::FarthestInSight(w, free_move);
     for (int pass = 0; pass < 3; ++pass) {
       bool moved = false;
       for (size_t k = 1; k + 1 < w.size(); ++k) {
@@ -353,9 +347,7 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
         std::partial_sort(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(k), near.end());
         for (size_t t = 0; t < k; ++t) {
           const int w = near[t].second;
-          const int64_t key =
-              static_cast<int64_t>(std::min(u, w)) * static_cast<int64_t>(n) + std::max(u, w);
-          const auto [it, fresh] = pair_index.emplace(key, pairs.size());
+          const auto [it, fresh] = pair_index.emplace(PairKey(u, w), pairs.size());
           if (fresh) {
             pairs.emplace_back(std::min(u, w), std::max(u, w), near[t].first);
             via_wanted.push_back(0);
@@ -395,7 +387,7 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
         const auto& [u, w, t] = pairs[i];
         const Eigen::VectorXd mid = 0.5 * (q(u) + q(w));
         const int families = 2 + options.arm_via_random;
-        uint64_t state = DeriveSeed(motion.path.seed, static_cast<uint64_t>(u) * n + w);
+        uint64_t state = DeriveSeed(motion.path.seed, static_cast<uint64_t>(PairKey(u, w)));
         std::vector<char> mask(static_cast<size_t>(dofs), 0);
         for (int family = 0; family < families && !std::isfinite(via_s[i]); ++family) {
           if (family >= 2) {
@@ -432,8 +424,7 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
     for (size_t i = 0; i < pairs.size(); ++i) {
       const auto& [u, w, t] = pairs[i];
       ++stats_.checked_arm_moves;
-      const int64_t key = static_cast<int64_t>(u) * static_cast<int64_t>(n) + w;
-      arm_blocked_[key] = blocked[i];
+      arm_blocked_[PairKey(u, w)] = blocked[i];
       if (!blocked[i]) continue;
       ++stats_.blocked_arm_moves;
       any_blocked[static_cast<size_t>(indexed_->stop(u))] = true;
@@ -553,9 +544,13 @@ double PartAwareCost::operator()(int u, int v) const {
   return detour > metric + 1e-9 ? detour : metric;
 }
 
+int64_t PartAwareCost::PairKey(int u, int v) const {
+  return static_cast<int64_t>(std::min(u, v)) * static_cast<int64_t>(fold_s_.size()) +
+         std::max(u, v);
+}
+
 int PartAwareCost::StraightArmMove(int u, int v) const {
-  const int64_t n = static_cast<int64_t>(fold_s_.size());
-  const auto it = arm_blocked_.find(static_cast<int64_t>(std::min(u, v)) * n + std::max(u, v));
+  const auto it = arm_blocked_.find(PairKey(u, v));
   return it == arm_blocked_.end() ? -1 : (it->second ? 1 : 0);
 }
 

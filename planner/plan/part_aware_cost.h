@@ -117,6 +117,8 @@ class PartAwareCost : public motion::FoldPathSource {
   /// The straight arm move between u and v (on one stop) as checked: 1 blocked, 0 free, -1 not
   /// checked (not among either vertex's arm_neighbours).
   int StraightArmMove(int u, int v) const;
+  /// The key of the vertex pair {u, v} in arm_blocked_: min · n + max.
+  int64_t PairKey(int u, int v) const;
   /// The fold path whose duration is fold_s(vertex) when its straight fold move is blocked (from
   /// the vertex's configuration to its folded one), null otherwise: the tour motion folds along it
   /// (MotionOptions::fold_paths), so that the motions are the moves the costs assumed.
@@ -149,8 +151,8 @@ class PartAwareCost : public motion::FoldPathSource {
   std::vector<double> fold_s_;
   std::vector<std::vector<Eigen::VectorXd>> fold_paths_;  ///< per vertex, empty: none
   std::vector<double> base_time_;                         ///< B × B, upper triangle
-  std::unordered_map<int64_t, bool> arm_blocked_;  ///< checked straight arm moves, key min·n + max
-  std::vector<std::unique_ptr<Roadmap>> roadmaps_;  ///< per base stop
+  std::unordered_map<int64_t, bool> arm_blocked_;         ///< checked straight arm moves (PairKey)
+  std::vector<std::unique_ptr<Roadmap>> roadmaps_;        ///< per base stop
   PartAwareCostStats stats_;
 };
 

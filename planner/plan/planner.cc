@@ -267,19 +267,14 @@ Plan MakePlan(const PlanInputs& in, const PlannerOptions& options, const PlanCon
       plan.configurations, [&costs](int u, int v) { return costs(u, v); }, in.tasks,
       StartTask(model, in.start), tso);
   plan.stats.time_s["gtsp_model"] = Since(t0);
-  plan.stats.time_s["gtsp_model_folds"] = part_aware.stats().folds_s;
-  plan.stats.time_s["gtsp_model_arm_moves"] = part_aware.stats().arm_moves_s;
-  {
-    const PartAwareCostStats pa = part_aware.stats();
-    plan.stats.part_aware = {{"blocked_folds", pa.blocked_folds},
-                             {"anchored_folds", pa.anchored_folds},
-                             {"planned_folds", pa.planned_folds},
-                             {"unfolded_vertices", pa.unfolded_vertices},
-                             {"checked_arm_moves", pa.checked_arm_moves},
-                             {"blocked_arm_moves", pa.blocked_arm_moves},
-                             {"via_arm_moves", pa.via_arm_moves},
-                             {"detoured_base_pairs", pa.detoured_base_pairs}};
-  }
+  const PartAwareCostStats pa = part_aware.stats();
+  plan.stats.time_s["gtsp_model_folds"] = pa.folds_s;
+  plan.stats.time_s["gtsp_model_arm_moves"] = pa.arm_moves_s;
+  plan.stats.part_aware = {
+      {"blocked_folds", pa.blocked_folds},         {"anchored_folds", pa.anchored_folds},
+      {"planned_folds", pa.planned_folds},         {"unfolded_vertices", pa.unfolded_vertices},
+      {"checked_arm_moves", pa.checked_arm_moves}, {"blocked_arm_moves", pa.blocked_arm_moves},
+      {"via_arm_moves", pa.via_arm_moves},         {"detoured_base_pairs", pa.detoured_base_pairs}};
   if (!options.export_gtsp_path.empty())
     WriteGtspMilliseconds(solver.instance(), options.export_gtsp_path);
 
