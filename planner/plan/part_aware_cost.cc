@@ -104,6 +104,97 @@ motion::SweepResolution EstimateResolution(const motion::MotionOptions& motion,
   return coarse;
 }
 
+// What the stages of the constructor share: the inputs, the joint moves' limits and the costs'
+// checks.
+struct PartAwareCost::Build {
+  const std::vector<Configuration>& configurations;
+  const CollisionChecker& checker;
+  const Eigen::VectorXd& fold;
+  const motion::MotionOptions& motion;
+  const motion::RobotLimits& limits;
+  const PartAwareCostOptions& options;
+  int nb;                            // base coordinates
+  Eigen::Index dofs;                 // coordinates
+  size_t n;                          // vertices
+  size_t num_stops;                  // base stops (IndexedCspaceMetric::stop)
+  std::vector<int> joints;           // what a fold or arm move moves
+  Eigen::VectorXd v_joint, a_joint;  // joint moves' limits: the base entries never move in them
+  motion::SweepResolution coarse;
+  double margin;
+  std::vector<char> vertex_free;  // each configuration free with the margin, checked once
+
+  Build(const IndexedCspaceMetric& indexed, const std::vector<Configuration>& configurations_in,
+        const CollisionChecker& checker_in, const Eigen::VectorXd& fold_in,
+        const motion::MotionOptions& motion_in, const motion::RobotLimits& limits_in,
+        const PartAwareCostOptions& options_in)
+      : configurations(configurations_in),
+        checker(checker_in),
+        fold(fold_in),
+        motion(motion_in),
+        limits(limits_in),
+        options(options_in),
+        nb(indexed.metric().options().base_dofs),
+        dofs(indexed.metric().size()),
+        n(configurations_in.size()),
+        num_stops(static_cast<size_t>(indexed.num_stops())),
+        v_joint(limits_in.v_max),
+        a_joint(limits_in.a_max),
+        coarse(EstimateResolution(motion_in, options_in.sweep_step_m)),
+        margin(motion_in.path.margin_m),
+        vertex_free(n, 0) {
+    for (int j = nb; j < dofs; ++j) joints.push_back(j);
+    v_joint.head(nb).setOnes();
+    a_joint.head(nb).setOnes();
+    // The moves between configurations then check only what lies between (the same verdicts).
+    ParallelFor(options.threads, n, [&](size_t v) {
+      vertex_free[v] = checker.IsFreeWithMargin(q(static_cast<int>(v)), margin);
+    });
+  }
+  const Eigen::VectorXd& q(int v) const { return configurations[static_cast<size_t>(v)].q; }
+  // x with its joints at the fold pose.
+  Eigen::VectorXd Folded(const Eigen::VectorXd& x) const {
+    Eigen::VectorXd y = x;
+    y.tail(dofs - nb) = fold.tail(dofs - nb);
+    return y;
+  }
+  double PathTime(const std::vector<Eigen::VectorXd>& w) const {
+    return motion::PathDuration(w, v_joint, a_joint);
+  }
+  bool FreeMove(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const {
+    return motion::SweptSegmentIsFree(checker, a, b, coarse, margin);
+  }
+  // The path through `w` (its ends: configurations u and v) passes the swept checks.
+  bool FreeBetween(int u, int v, const std::vector<Eigen::VectorXd>& w) const {
+    return vertex_free[static_cast<size_t>(u)] && vertex_free[static_cast<size_t>(v)] &&
+           motion::SweptPathIsFree(checker, w, coarse, margin, nullptr, true);
+  }
+  void Tighten(std::vector<Eigen::VectorXd>* path) const;
+};
+
+// A fold path made faster where the checks allow (the tour motion drives it as it is): waypoints
+// skipped (from each, straight on to the farthest one reachable), then each inner waypoint
+// pulled toward its neighbours' midpoint while that shortens the move.
+void PartAwareCost::Build::Tighten(std::vector<Eigen::VectorXd>* path) const {
+  std::vector<Eigen::VectorXd>& w = *path;
+  w = motion::FarthestInSight(
+      w, [this](const Eigen::VectorXd& a, const Eigen::VectorXd& b) { return FreeMove(a, b); });
+  for (int pass = 0; pass < 3; ++pass) {
+    bool moved = false;
+    for (size_t k = 1; k + 1 < w.size(); ++k) {
+      const double now = PathTime({w[k - 1], w[k], w[k + 1]});
+      for (const double f : {0.5, 0.25}) {
+        const Eigen::VectorXd c = w[k] + f * (0.5 * (w[k - 1] + w[k + 1]) - w[k]);
+        if (PathTime({w[k - 1], c, w[k + 1]}) >= now - 1e-3) continue;
+        if (!FreeMove(w[k - 1], c) || !FreeMove(c, w[k + 1])) continue;
+        w[k] = c;
+        moved = true;
+        break;
+      }
+    }
+    if (!moved) break;
+  }
+}
+
 PartAwareCost::~PartAwareCost() = default;
 
 PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
@@ -114,49 +205,40 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
     : indexed_(&indexed), checker_(&checker), fold_(fold), motion_(motion) {
   MANITOUR_DEMAND(options.sweep_step_m > 0 && options.arm_neighbours >= 0 &&
                   options.fold_anchor_tries >= 0 && options.arm_via_steps >= 0);
-  const CspaceMetric& metric = indexed.metric();
-  k_config_ = metric.options().k_config;
-  const int nb = metric.options().base_dofs;
-  const size_t n = configurations.size();
-  for (size_t v = 0; v < n; ++v) fold_s_.push_back(indexed.fold_s(static_cast<int>(v)));
-  fold_paths_.resize(n);
-  const Eigen::Index dofs = metric.size();
-  MANITOUR_DEMAND(fold.size() == dofs && limits.lower.size() == dofs);
-  std::vector<int> joints;
-  for (int j = nb; j < dofs; ++j) joints.push_back(j);
-  // Joint moves' limits: the base entries never move in them.
-  Eigen::VectorXd v_joint = limits.v_max, a_joint = limits.a_max;
-  v_joint.head(nb).setOnes();
-  a_joint.head(nb).setOnes();
-  auto path_time = [&](const std::vector<Eigen::VectorXd>& w) {
-    return motion::PathDuration(w, v_joint, a_joint);
+  k_config_ = indexed.metric().options().k_config;
+  for (size_t v = 0; v < configurations.size(); ++v)
+    fold_s_.push_back(indexed.fold_s(static_cast<int>(v)));
+  fold_paths_.resize(configurations.size());
+  MANITOUR_DEMAND(fold.size() == indexed.metric().size() &&
+                  limits.lower.size() == indexed.metric().size());
+  const Build in(indexed, configurations, checker, fold, motion, limits, options);
+  SetUpFloor(in);
+  using Clock = std::chrono::steady_clock;
+  const auto since = [](Clock::time_point t0) {
+    return std::chrono::duration<double>(Clock::now() - t0).count();
   };
-  const motion::SweepResolution coarse = EstimateResolution(motion, options.sweep_step_m);
-  const double margin = motion.path.margin_m;
-  auto free_move = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
-    return motion::SweptSegmentIsFree(checker, a, b, coarse, margin);
-  };
-  auto q = [&](int v) -> const Eigen::VectorXd& {
-    return configurations[static_cast<size_t>(v)].q;
-  };
-  // Whether each configuration is free with the margin, checked once: the moves between them check
-  // only what lies between (the same verdicts).
-  std::vector<char> vertex_free(n, 0);
-  ParallelFor(options.threads, n, [&](size_t v) {
-    vertex_free[v] = checker.IsFreeWithMargin(q(static_cast<int>(v)), margin);
-  });
-  // The path through `w` (its ends: configurations u and v) passes the swept checks.
-  auto free_between = [&](int u, int v, const std::vector<Eigen::VectorXd>& w) {
-    return vertex_free[static_cast<size_t>(u)] && vertex_free[static_cast<size_t>(v)] &&
-           motion::SweptPathIsFree(checker, w, coarse, margin, nullptr, true);
-  };
+  auto t0 = Clock::now();
+  if (options.fold_paths && in.nb == 3) CostFolds(in);
+  stats_.folds_s = since(t0);
+  t0 = Clock::now();
+  if (options.arm_neighbours > 0) CostArmMoves(in);
+  stats_.arm_moves_s = since(t0);
+  if (!base_time_.empty()) CostBaseMoves(in);
+}
 
-  // Base stops (IndexedCspaceMetric::stop): the floor paths cover the area around them.
-  const size_t num_stops = static_cast<size_t>(indexed.num_stops());
+void PartAwareCost::SetUpFloor(const Build& in) {
+  const int nb = in.nb;
+  const size_t n = in.n, num_stops = in.num_stops;
+  const PartAwareCostOptions& options = in.options;
+  const CollisionChecker& checker = in.checker;
+  const Eigen::VectorXd& fold = in.fold;
+  const motion::MotionOptions& motion = in.motion;
+  const motion::RobotLimits& limits = in.limits;
+  // The floor paths cover the area around the base stops.
   if (nb == 3) {
     Eigen::Vector2d lo = Eigen::Vector2d::Constant(1e300), hi = -lo;
     for (size_t v = 0; v < n; ++v) {
-      const Eigen::VectorXd& qv = q(static_cast<int>(v));
+      const Eigen::VectorXd& qv = in.q(static_cast<int>(v));
       lo = lo.cwiseMin(qv.head<2>());
       hi = hi.cwiseMax(qv.head<2>());
     }
@@ -172,7 +254,16 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
       base_limits_.upper.head<2>() = hi;
     }
   }
+}
 
+void PartAwareCost::CostFolds(const Build& in) {
+  const int nb = in.nb;
+  const Eigen::Index dofs = in.dofs;
+  const size_t n = in.n, num_stops = in.num_stops;
+  const PartAwareCostOptions& options = in.options;
+  const CollisionChecker& checker = in.checker;
+  const motion::MotionOptions& motion = in.motion;
+  const motion::RobotLimits& limits = in.limits;
   // Fold moves: a blocked straight one costs its planned path (the tour motion's problem, planned
   // here at the coarser resolution and with a smaller budget: an estimate). The planned paths of
   // one base stop are shared: a blocked vertex first tries a straight move onto the nearest
@@ -180,292 +271,267 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
   // the path), and is planned only when none is free. Configurations of one stop are alike, so
   // most fold moves are a check, not a plan.
   motion::PathPlannerOptions fold_planning = motion.path;
-  fold_planning.sweep_step_m = coarse.sweep_step_m;
-  fold_planning.check_step = coarse.check_step;
+  fold_planning.sweep_step_m = in.coarse.sweep_step_m;
+  fold_planning.check_step = in.coarse.check_step;
   fold_planning.max_iterations = std::min(fold_planning.max_iterations, options.fold_iterations);
   fold_planning.simplify_steps = std::min(fold_planning.simplify_steps, 100);
   fold_planning.max_time_s =
       std::min(fold_planning.max_time_s, 2.0);  // a safety net: iterations bound it
-  using Clock = std::chrono::steady_clock;
-  const auto since = [](Clock::time_point t0) {
-    return std::chrono::duration<double>(Clock::now() - t0).count();
+  struct Anchor {
+    Eigen::VectorXd q;  // a waypoint of a planned fold path
+    double rest_s;      // from it to the fold pose along the path
+    size_t path;        // that path (index into `planned`)
+    size_t index;       // the waypoint's index in it
   };
-  // A fold path made faster where the checks allow (the tour motion drives it as it is): waypoints
-  // skipped (from each, straight on to the farthest one reachable), then each inner waypoint
-  // pulled toward its neighbours' midpoint while that shortens the move.
-  const auto tighten = [&](std::vector<Eigen::VectorXd>* path) {
-    std::vector<Eigen::VectorXd>& w = *path;
-    w = motion::FarthestInSight(w, free_move);
-    for (int pass = 0; pass < 3; ++pass) {
-      bool moved = false;
-      for (size_t k = 1; k + 1 < w.size(); ++k) {
-        const double now = path_time({w[k - 1], w[k], w[k + 1]});
-        for (const double f : {0.5, 0.25}) {
-          const Eigen::VectorXd c = w[k] + f * (0.5 * (w[k - 1] + w[k + 1]) - w[k]);
-          if (path_time({w[k - 1], c, w[k + 1]}) >= now - 1e-3) continue;
-          if (!free_move(w[k - 1], c) || !free_move(c, w[k + 1])) continue;
-          w[k] = c;
-          moved = true;
+  // The straight fold moves, checked in parallel (independent checks: the same on every run).
+  std::vector<char> straight_free(n, 0);
+  ParallelFor(options.threads, n, [&](size_t v) {
+    const Eigen::VectorXd folded = in.Folded(in.q(static_cast<int>(v)));
+    straight_free[v] = in.vertex_free[v] && checker.IsFreeWithMargin(folded, in.margin) &&
+                       motion::SweptPathIsFree(checker, {in.q(static_cast<int>(v)), folded},
+                                               in.coarse, in.margin, nullptr, true);
+  });
+  // The blocked ones, stop by stop (in parallel: a stop's anchors are its own, and each
+  // planning problem is seeded by itself), in vertex order within a stop.
+  std::vector<std::vector<int>> blocked_of(num_stops);
+  for (size_t v = 0; v < n; ++v) {
+    if (!straight_free[v])
+      blocked_of[static_cast<size_t>(indexed_->stop(static_cast<int>(v)))].push_back(
+          static_cast<int>(v));
+  }
+  std::vector<PartAwareCostStats> per_stop(num_stops);
+  const auto fold_stop = [&](size_t stop) {
+    PartAwareCostStats& st = per_stop[stop];
+    std::vector<std::vector<Eigen::VectorXd>> planned;  // the fold paths planned on this stop
+    std::vector<Anchor> mine;
+    for (const int vi : blocked_of[stop]) {
+      const size_t v = static_cast<size_t>(vi);
+      const Eigen::VectorXd& qv = in.q(vi);
+      const Eigen::VectorXd folded = in.Folded(qv);
+      ++st.blocked_folds;
+      std::vector<std::pair<double, size_t>> near;
+      for (size_t a = 0; a < mine.size(); ++a) {
+        near.emplace_back((mine[a].q.tail(dofs - nb) - qv.tail(dofs - nb)).norm(), a);
+      }
+      const size_t k = std::min(near.size(), static_cast<size_t>(options.fold_anchor_tries));
+      std::partial_sort(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(k), near.end());
+      double best = std::numeric_limits<double>::infinity();
+      const Anchor* best_anchor = nullptr;
+      for (size_t i = 0; i < k; ++i) {
+        const Anchor& anchor = mine[near[i].second];
+        Eigen::VectorXd qa = anchor.q;
+        qa.head(nb) = qv.head(nb);
+        if (!in.FreeMove(qv, qa)) continue;
+        const double t = in.PathTime({qv, qa}) + anchor.rest_s;
+        if (t < best) best = t, best_anchor = &anchor;
+      }
+      if (best_anchor) {
+        ++st.anchored_folds;
+        std::vector<Eigen::VectorXd>& w = fold_paths_[v];
+        w.push_back(qv);
+        const std::vector<Eigen::VectorXd>& source = planned[best_anchor->path];
+        for (size_t i = best_anchor->index; i < source.size(); ++i) {
+          w.push_back(source[i]);
+          w.back().head(nb) = qv.head(nb);
+        }
+        in.Tighten(&w);
+        best = in.PathTime(w);
+        fold_s_[v] = std::max(fold_s_[v], best);
+        continue;
+      }
+      motion::PathResult path = motion::PlanPath(checker, qv, folded, in.joints, limits.lower,
+                                                 limits.upper, fold_planning);
+      if (options.fold_both_ways) {
+        motion::PathResult back = motion::PlanPath(checker, folded, qv, in.joints, limits.lower,
+                                                   limits.upper, fold_planning);
+        if (back.ok() &&
+            (!path.ok() || in.PathTime(back.waypoints) < in.PathTime(path.waypoints))) {
+          std::reverse(back.waypoints.begin(), back.waypoints.end());
+          path = std::move(back);
+        }
+      }
+      if (!path.ok()) {
+        // No way to the fold pose found: a base change at this vertex is priced out (the
+        // stop is entered and left through its other configurations), as motion feedback
+        // prices it out when the tour motion finds none either.
+        ++st.unfolded_vertices;
+        fold_s_[v] += kNoFoldPathPenaltyS;
+        continue;
+      }
+      ++st.planned_folds;
+      in.Tighten(&path.waypoints);
+      fold_s_[v] = std::max(fold_s_[v], in.PathTime(path.waypoints));
+      fold_paths_[v] = path.waypoints;
+      double rest = 0;
+      for (size_t w = path.waypoints.size() - 1; w-- > 1;) {
+        rest += motion::SegmentDuration(path.waypoints[w], path.waypoints[w + 1], in.v_joint,
+                                        in.a_joint);
+        mine.push_back({path.waypoints[w], rest, planned.size(), w});
+      }
+      planned.push_back(path.waypoints);
+    }
+  };
+  ParallelFor(options.threads, num_stops, fold_stop);
+  for (const PartAwareCostStats& st : per_stop) {
+    stats_.blocked_folds += st.blocked_folds;
+    stats_.anchored_folds += st.anchored_folds;
+    stats_.planned_folds += st.planned_folds;
+    stats_.unfolded_vertices += st.unfolded_vertices;
+  }
+}
+
+void PartAwareCost::CostArmMoves(const Build& in) {
+  const int nb = in.nb;
+  const Eigen::Index dofs = in.dofs;
+  const size_t n = in.n;
+  const PartAwareCostOptions& options = in.options;
+  const Eigen::VectorXd& fold = in.fold;
+  const std::vector<Configuration>& configurations = in.configurations;
+  // Arm moves on one stop: each vertex's nearest vertices of other tasks, checked straight (in
+  // parallel: independent checks, the same on every run).
+  const int stops = indexed_->num_stops();  // 1 for a fixed base
+  roadmaps_.resize(static_cast<size_t>(stops));
+  std::vector<std::vector<int>> members(static_cast<size_t>(stops));
+  for (size_t v = 0; v < n; ++v)
+    members[static_cast<size_t>(indexed_->stop(static_cast<int>(v)))].push_back(
+        static_cast<int>(v));
+  // The pairs to check, once each: (u, w, metric), u < w.
+  std::vector<std::tuple<int, int, double>> pairs;
+  std::unordered_map<int64_t, size_t> pair_index;  // key → index into pairs
+  std::vector<char> via_wanted;  // among the arm_via_neighbours nearest of either end
+  for (int b = 0; b < stops; ++b) {
+    const std::vector<int>& mine = members[static_cast<size_t>(b)];
+    for (const int u : mine) {
+      std::vector<std::pair<double, int>> near;
+      for (const int w : mine) {
+        if (configurations[static_cast<size_t>(w)].task ==
+            configurations[static_cast<size_t>(u)].task)
+          continue;
+        near.emplace_back((*indexed_)(u, w), w);
+      }
+      const size_t k = std::min(near.size(), static_cast<size_t>(options.arm_neighbours));
+      std::partial_sort(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(k), near.end());
+      for (size_t t = 0; t < k; ++t) {
+        const int w = near[t].second;
+        const auto [it, fresh] = pair_index.emplace(PairKey(u, w), pairs.size());
+        if (fresh) {
+          pairs.emplace_back(std::min(u, w), std::max(u, w), near[t].first);
+          via_wanted.push_back(0);
+        }
+        if (t < static_cast<size_t>(options.arm_via_neighbours)) via_wanted[it->second] = 1;
+      }
+    }
+  }
+  std::vector<char> blocked(pairs.size(), 0);
+  ParallelFor(options.threads, pairs.size(), [&](size_t i) {
+    const int u = std::get<0>(pairs[i]), w = std::get<1>(pairs[i]);
+    blocked[i] = !in.FreeBetween(u, w, {in.q(u), in.q(w)});
+  });
+  // A blocked move's way round, drawn toward the fold pose (away from the part) by the smallest
+  // of 1/k, 2/k, …, 1 that makes the path free at the coarse resolution (k = arm_via_steps):
+  // first through the ends' midpoint so drawn, else back-across-in (each end so drawn), else
+  // the midpoint with seeded random subsets of its joints so drawn (arm_via_random). The
+  // planner's simplified detours are mostly two- or three-segment moves like these, found at
+  // the price of a plan each; the tour motion drives this one when it beats the planned path
+  // (ArmVia).
+  std::vector<double> via_s(pairs.size(), std::numeric_limits<double>::infinity());
+  std::vector<std::vector<Eigen::VectorXd>> via_q(pairs.size());
+  if (options.arm_via_steps > 0) {
+    // x with its joints (those set in `mask`, all when null) drawn toward the fold pose by f,
+    // at the base of `at`.
+    const auto toward_fold = [&](const Eigen::VectorXd& x, double f, const Eigen::VectorXd& at,
+                                 const std::vector<char>* mask = nullptr) {
+      Eigen::VectorXd y = x;
+      for (Eigen::Index j = nb; j < dofs; ++j) {
+        if (!mask || (*mask)[static_cast<size_t>(j)]) y[j] += f * (fold[j] - x[j]);
+      }
+      y.head(nb) = at.head(nb);
+      return y;
+    };
+    ParallelFor(options.threads, pairs.size(), [&](size_t i) {
+      if (!blocked[i] || !via_wanted[i]) return;
+      const auto& [u, w, t] = pairs[i];
+      const Eigen::VectorXd mid = 0.5 * (in.q(u) + in.q(w));
+      const int families = 2 + options.arm_via_random;
+      uint64_t state = DeriveSeed(in.motion.path.seed, static_cast<uint64_t>(PairKey(u, w)));
+      std::vector<char> mask(static_cast<size_t>(dofs), 0);
+      for (int family = 0; family < families && !std::isfinite(via_s[i]); ++family) {
+        if (family >= 2) {
+          // The midpoint with a seeded random subset of the joints drawn toward the fold pose.
+          state = DeriveSeed(state, static_cast<uint64_t>(family));
+          bool any = false;
+          for (Eigen::Index j = nb; j < dofs; ++j) {
+            mask[static_cast<size_t>(j)] = (state >> (j % 60)) & 1u;
+            any = any || mask[static_cast<size_t>(j)];
+          }
+          if (!any) continue;
+        }
+        for (int s = 1; s <= options.arm_via_steps; ++s) {
+          const double f = static_cast<double>(s) / options.arm_via_steps;
+          std::vector<Eigen::VectorXd> path = {in.q(u)};
+          if (family == 0) {
+            path.push_back(toward_fold(mid, f, in.q(u)));
+          } else if (family == 1) {
+            path.push_back(toward_fold(in.q(u), f, in.q(u)));
+            path.push_back(toward_fold(in.q(w), f, in.q(u)));
+          } else {
+            path.push_back(toward_fold(mid, f, in.q(u), &mask));
+          }
+          path.push_back(in.q(w));
+          if (!in.FreeBetween(u, w, path)) continue;
+          via_s[i] = in.PathTime(path);
+          via_q[i].assign(path.begin() + 1, path.end() - 1);
           break;
         }
       }
-      if (!moved) break;
-    }
-  };
-  auto t0 = Clock::now();
-  if (options.fold_paths && nb == 3) {
-    struct Anchor {
-      Eigen::VectorXd q;  // a waypoint of a planned fold path
-      double rest_s;      // from it to the fold pose along the path
-      size_t path;        // that path (index into `planned`)
-      size_t index;       // the waypoint's index in it
-    };
-    // The straight fold moves, checked in parallel (independent checks: the same on every run).
-    std::vector<char> straight_free(n, 0);
-    ParallelFor(options.threads, n, [&](size_t v) {
-      Eigen::VectorXd folded = q(static_cast<int>(v));
-      folded.tail(dofs - nb) = fold.tail(dofs - nb);
-      straight_free[v] = vertex_free[v] && checker.IsFreeWithMargin(folded, margin) &&
-                         motion::SweptPathIsFree(checker, {q(static_cast<int>(v)), folded}, coarse,
-                                                 margin, nullptr, true);
     });
-    // The blocked ones, stop by stop (in parallel: a stop's anchors are its own, and each
-    // planning problem is seeded by itself), in vertex order within a stop.
-    std::vector<std::vector<int>> blocked_of(num_stops);
-    for (size_t v = 0; v < n; ++v) {
-      if (!straight_free[v])
-        blocked_of[static_cast<size_t>(indexed.stop(static_cast<int>(v)))].push_back(
-            static_cast<int>(v));
-    }
-    std::vector<PartAwareCostStats> per_stop(num_stops);
-    const auto fold_stop = [&](size_t stop) {
-      PartAwareCostStats& st = per_stop[stop];
-      std::vector<std::vector<Eigen::VectorXd>> planned;  // the fold paths planned on this stop
-      std::vector<Anchor> mine;
-      for (const int vi : blocked_of[stop]) {
-        const size_t v = static_cast<size_t>(vi);
-        const Eigen::VectorXd& qv = q(vi);
-        Eigen::VectorXd folded = qv;
-        folded.tail(dofs - nb) = fold.tail(dofs - nb);
-        ++st.blocked_folds;
-        std::vector<std::pair<double, size_t>> near;
-        for (size_t a = 0; a < mine.size(); ++a) {
-          near.emplace_back((mine[a].q.tail(dofs - nb) - qv.tail(dofs - nb)).norm(), a);
-        }
-        const size_t k = std::min(near.size(), static_cast<size_t>(options.fold_anchor_tries));
-        std::partial_sort(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(k), near.end());
-        double best = std::numeric_limits<double>::infinity();
-        const Anchor* best_anchor = nullptr;
-        for (size_t i = 0; i < k; ++i) {
-          const Anchor& anchor = mine[near[i].second];
-          Eigen::VectorXd qa = anchor.q;
-          qa.head(nb) = qv.head(nb);
-          if (!free_move(qv, qa)) continue;
-          const double t = path_time({qv, qa}) + anchor.rest_s;
-          if (t < best) best = t, best_anchor = &anchor;
-        }
-        if (best_anchor) {
-          ++st.anchored_folds;
-          std::vector<Eigen::VectorXd>& w = fold_paths_[v];
-          w.push_back(qv);
-          const std::vector<Eigen::VectorXd>& source = planned[best_anchor->path];
-          for (size_t i = best_anchor->index; i < source.size(); ++i) {
-            w.push_back(source[i]);
-            w.back().head(nb) = qv.head(nb);
-          }
-          tighten(&w);
-          best = path_time(w);
-          fold_s_[v] = std::max(fold_s_[v], best);
-          continue;
-        }
-        motion::PathResult path = motion::PlanPath(checker, qv, folded, joints, limits.lower,
-                                                   limits.upper, fold_planning);
-        if (options.fold_both_ways) {
-          motion::PathResult back = motion::PlanPath(checker, folded, qv, joints, limits.lower,
-                                                     limits.upper, fold_planning);
-          if (back.ok() && (!path.ok() || path_time(back.waypoints) < path_time(path.waypoints))) {
-            std::reverse(back.waypoints.begin(), back.waypoints.end());
-            path = std::move(back);
-          }
-        }
-        if (!path.ok()) {
-          // No way to the fold pose found: a base change at this vertex is priced out (the
-          // stop is entered and left through its other configurations), as motion feedback
-          // prices it out when the tour motion finds none either.
-          ++st.unfolded_vertices;
-          fold_s_[v] += kNoFoldPathPenaltyS;
-          continue;
-        }
-        ++st.planned_folds;
-        tighten(&path.waypoints);
-        fold_s_[v] = std::max(fold_s_[v], path_time(path.waypoints));
-        fold_paths_[v] = path.waypoints;
-        double rest = 0;
-        for (size_t w = path.waypoints.size() - 1; w-- > 1;) {
-          rest +=
-              motion::SegmentDuration(path.waypoints[w], path.waypoints[w + 1], v_joint, a_joint);
-          mine.push_back({path.waypoints[w], rest, planned.size(), w});
-        }
-        planned.push_back(path.waypoints);
-      }
-    };
-    ParallelFor(options.threads, num_stops, fold_stop);
-    for (const PartAwareCostStats& st : per_stop) {
-      stats_.blocked_folds += st.blocked_folds;
-      stats_.anchored_folds += st.anchored_folds;
-      stats_.planned_folds += st.planned_folds;
-      stats_.unfolded_vertices += st.unfolded_vertices;
-    }
   }
-  stats_.folds_s = since(t0);
-
-  // Arm moves on one stop: each vertex's nearest vertices of other tasks, checked straight (in
-  // parallel: independent checks, the same on every run).
-  t0 = Clock::now();
-  if (options.arm_neighbours > 0) {
-    const int stops = indexed.num_stops();  // 1 for a fixed base
-    roadmaps_.resize(static_cast<size_t>(stops));
-    std::vector<std::vector<int>> members(static_cast<size_t>(stops));
-    for (size_t v = 0; v < n; ++v)
-      members[static_cast<size_t>(indexed.stop(static_cast<int>(v)))].push_back(
-          static_cast<int>(v));
-    // The pairs to check, once each: (u, w, metric), u < w.
-    std::vector<std::tuple<int, int, double>> pairs;
-    std::unordered_map<int64_t, size_t> pair_index;  // key → index into pairs
-    std::vector<char> via_wanted;  // among the arm_via_neighbours nearest of either end
-    for (int b = 0; b < stops; ++b) {
-      const std::vector<int>& mine = members[static_cast<size_t>(b)];
-      for (const int u : mine) {
-        std::vector<std::pair<double, int>> near;
-        for (const int w : mine) {
-          if (configurations[static_cast<size_t>(w)].task ==
-              configurations[static_cast<size_t>(u)].task)
-            continue;
-          near.emplace_back(indexed(u, w), w);
-        }
-        const size_t k = std::min(near.size(), static_cast<size_t>(options.arm_neighbours));
-        std::partial_sort(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(k), near.end());
-        for (size_t t = 0; t < k; ++t) {
-          const int w = near[t].second;
-          const auto [it, fresh] = pair_index.emplace(PairKey(u, w), pairs.size());
-          if (fresh) {
-            pairs.emplace_back(std::min(u, w), std::max(u, w), near[t].first);
-            via_wanted.push_back(0);
-          }
-          if (t < static_cast<size_t>(options.arm_via_neighbours)) via_wanted[it->second] = 1;
-        }
-      }
+  std::vector<bool> any_blocked(static_cast<size_t>(stops), false);
+  for (size_t i = 0; i < pairs.size(); ++i) {
+    const auto& [u, w, t] = pairs[i];
+    ++stats_.checked_arm_moves;
+    arm_blocked_[PairKey(u, w)] = blocked[i];
+    if (!blocked[i]) continue;
+    ++stats_.blocked_arm_moves;
+    any_blocked[static_cast<size_t>(indexed_->stop(u))] = true;
+    if (std::isfinite(via_s[i])) ++stats_.via_arm_moves;
+  }
+  // Each stop with a blocked move gets its roadmap: the free checked moves, the blocked ones
+  // through their vias, and the fold moves (along their fold paths).
+  for (int b = 0; b < stops; ++b) {
+    if (!any_blocked[static_cast<size_t>(b)]) continue;  // nothing to go around on this stop
+    auto rm = std::make_unique<Roadmap>();
+    rm->vertices = members[static_cast<size_t>(b)];
+    const int m = static_cast<int>(rm->vertices.size());
+    for (int i = 0; i < m; ++i) {
+      rm->node_of[rm->vertices[static_cast<size_t>(i)]] = i;
+      rm->q.push_back(in.q(rm->vertices[static_cast<size_t>(i)]));
     }
-    std::vector<char> blocked(pairs.size(), 0);
-    ParallelFor(options.threads, pairs.size(), [&](size_t i) {
-      const int u = std::get<0>(pairs[i]), w = std::get<1>(pairs[i]);
-      blocked[i] = !free_between(u, w, {q(u), q(w)});
-    });
-    // A blocked move's way round, drawn toward the fold pose (away from the part) by the smallest
-    // of 1/k, 2/k, …, 1 that makes the path free at the coarse resolution (k = arm_via_steps):
-    // first through the ends' midpoint so drawn, else back-across-in (each end so drawn), else
-    // the midpoint with seeded random subsets of its joints so drawn (arm_via_random). The
-    // planner's simplified detours are mostly two- or three-segment moves like these, found at
-    // the price of a plan each; the tour motion drives this one when it beats the planned path
-    // (ArmVia).
-    std::vector<double> via_s(pairs.size(), std::numeric_limits<double>::infinity());
-    std::vector<std::vector<Eigen::VectorXd>> via_q(pairs.size());
-    if (options.arm_via_steps > 0) {
-      // x with its joints (those set in `mask`, all when null) drawn toward the fold pose by f,
-      // at the base of `at`.
-      const auto toward_fold = [&](const Eigen::VectorXd& x, double f, const Eigen::VectorXd& at,
-                                   const std::vector<char>* mask = nullptr) {
-        Eigen::VectorXd y = x;
-        for (Eigen::Index j = nb; j < dofs; ++j) {
-          if (!mask || (*mask)[static_cast<size_t>(j)]) y[j] += f * (fold[j] - x[j]);
-        }
-        y.head(nb) = at.head(nb);
-        return y;
-      };
-      ParallelFor(options.threads, pairs.size(), [&](size_t i) {
-        if (!blocked[i] || !via_wanted[i]) return;
-        const auto& [u, w, t] = pairs[i];
-        const Eigen::VectorXd mid = 0.5 * (q(u) + q(w));
-        const int families = 2 + options.arm_via_random;
-        uint64_t state = DeriveSeed(motion.path.seed, static_cast<uint64_t>(PairKey(u, w)));
-        std::vector<char> mask(static_cast<size_t>(dofs), 0);
-        for (int family = 0; family < families && !std::isfinite(via_s[i]); ++family) {
-          if (family >= 2) {
-            // The midpoint with a seeded random subset of the joints drawn toward the fold pose.
-            state = DeriveSeed(state, static_cast<uint64_t>(family));
-            bool any = false;
-            for (Eigen::Index j = nb; j < dofs; ++j) {
-              mask[static_cast<size_t>(j)] = (state >> (j % 60)) & 1u;
-              any = any || mask[static_cast<size_t>(j)];
-            }
-            if (!any) continue;
-          }
-          for (int s = 1; s <= options.arm_via_steps; ++s) {
-            const double f = static_cast<double>(s) / options.arm_via_steps;
-            std::vector<Eigen::VectorXd> path = {q(u)};
-            if (family == 0) {
-              path.push_back(toward_fold(mid, f, q(u)));
-            } else if (family == 1) {
-              path.push_back(toward_fold(q(u), f, q(u)));
-              path.push_back(toward_fold(q(w), f, q(u)));
-            } else {
-              path.push_back(toward_fold(mid, f, q(u), &mask));
-            }
-            path.push_back(q(w));
-            if (!free_between(u, w, path)) continue;
-            via_s[i] = path_time(path);
-            via_q[i].assign(path.begin() + 1, path.end() - 1);
-            break;
-          }
-        }
-      });
-    }
-    std::vector<bool> any_blocked(static_cast<size_t>(stops), false);
-    for (size_t i = 0; i < pairs.size(); ++i) {
-      const auto& [u, w, t] = pairs[i];
-      ++stats_.checked_arm_moves;
-      arm_blocked_[PairKey(u, w)] = blocked[i];
-      if (!blocked[i]) continue;
-      ++stats_.blocked_arm_moves;
-      any_blocked[static_cast<size_t>(indexed_->stop(u))] = true;
-      if (std::isfinite(via_s[i])) ++stats_.via_arm_moves;
-    }
-    // Each stop with a blocked move gets its roadmap: the free checked moves, the blocked ones
-    // through their vias, and the fold moves (along their fold paths).
-    for (int b = 0; b < stops; ++b) {
-      if (!any_blocked[static_cast<size_t>(b)]) continue;  // nothing to go around on this stop
-      auto rm = std::make_unique<Roadmap>();
-      rm->vertices = members[static_cast<size_t>(b)];
-      const int m = static_cast<int>(rm->vertices.size());
+    rm->adj.resize(static_cast<size_t>(m) + (nb == 3 ? 1 : 0));
+    if (nb == 3 && m > 0) {  // the fold pose joins every configuration of the stop
+      rm->q.push_back(in.Folded(rm->q.front()));
       for (int i = 0; i < m; ++i) {
-        rm->node_of[rm->vertices[static_cast<size_t>(i)]] = i;
-        rm->q.push_back(q(rm->vertices[static_cast<size_t>(i)]));
+        const size_t v = static_cast<size_t>(rm->vertices[static_cast<size_t>(i)]);
+        std::vector<Eigen::VectorXd> mid;
+        if (fold_paths_[v].size() > 2)
+          mid.assign(fold_paths_[v].begin() + 1, fold_paths_[v].end() - 1);
+        rm->Join(i, m, fold_s_[v], std::move(mid));
       }
-      rm->adj.resize(static_cast<size_t>(m) + (nb == 3 ? 1 : 0));
-      if (nb == 3 && m > 0) {  // the fold pose joins every configuration of the stop
-        Eigen::VectorXd folded = rm->q.front();
-        folded.tail(dofs - nb) = fold.tail(dofs - nb);
-        rm->q.push_back(folded);
-        for (int i = 0; i < m; ++i) {
-          const size_t v = static_cast<size_t>(rm->vertices[static_cast<size_t>(i)]);
-          std::vector<Eigen::VectorXd> mid;
-          if (fold_paths_[v].size() > 2)
-            mid.assign(fold_paths_[v].begin() + 1, fold_paths_[v].end() - 1);
-          rm->Join(i, m, fold_s_[v], std::move(mid));
-        }
-      }
-      roadmaps_[static_cast<size_t>(b)] = std::move(rm);
     }
-    for (size_t i = 0; i < pairs.size(); ++i) {
-      const auto& [u, w, t] = pairs[i];
-      Roadmap* rm = roadmaps_[static_cast<size_t>(indexed_->stop(u))].get();
-      if (!rm || (blocked[i] && !std::isfinite(via_s[i]))) continue;
-      rm->Join(rm->node_of.at(u), rm->node_of.at(w), blocked[i] ? via_s[i] : t,
-               blocked[i] ? std::move(via_q[i]) : std::vector<Eigen::VectorXd>{});
-    }
+    roadmaps_[static_cast<size_t>(b)] = std::move(rm);
   }
-  stats_.arm_moves_s = since(t0);
+  for (size_t i = 0; i < pairs.size(); ++i) {
+    const auto& [u, w, t] = pairs[i];
+    Roadmap* rm = roadmaps_[static_cast<size_t>(indexed_->stop(u))].get();
+    if (!rm || (blocked[i] && !std::isfinite(via_s[i]))) continue;
+    rm->Join(rm->node_of.at(u), rm->node_of.at(w), blocked[i] ? via_s[i] : t,
+             blocked[i] ? std::move(via_q[i]) : std::vector<Eigen::VectorXd>{});
+  }
+}
 
+void PartAwareCost::CostBaseMoves(const Build& in) {
+  const size_t num_stops = in.num_stops;
+  const PartAwareCostOptions& options = in.options;
   // The base term of every pair of stops (a floor path where the straight drive is blocked), in
   // parallel: independent checks and searches, the same on every run.
   if (!base_time_.empty()) {

@@ -133,6 +133,13 @@ class PartAwareCost : public motion::FoldPathSource {
 
  private:
   struct Roadmap;
+  struct Build;
+  // The constructor's stages: the floor grid, the fold moves, the arm moves on each stop, the base
+  // term of each pair of stops.
+  void SetUpFloor(const Build& in);
+  void CostFolds(const Build& in);
+  void CostArmMoves(const Build& in);
+  void CostBaseMoves(const Build& in);
   /// The roadmap of u's stop when u and v are both on it (their nodes in *iu, *iv), else null.
   const Roadmap* RoadmapOf(int u, int v, int* iu, int* iv) const;
   double ArmDetour(int u, int v) const;
