@@ -192,8 +192,7 @@ bool MujocoCollisionChecker::PairListFree(const Eigen::Ref<const Eigen::VectorXd
     // (extra_m > 0) wants the robot extra_m above the floor where a joint can lower it.
     const bool floor_depth = p.floor && (margin_m > 0 || extra_m > 0);
     // A pair that keeps its distance needs no more than its margin.
-    const mjtNum extra = p.keeps_distance ? 0.0 : extra_m;
-    const mjtNum limit = p.floor ? extra : 0.0;  // the floor: count dist < limit
+    const mjtNum extra = p.keeps_distance ? 0.0 : extra_m;  // the floor: count dist < extra
     const mjtNum margin = std::max(m.geom_margin[p.g1], m.geom_margin[p.g2]) + extra;
     const mjtNum r1 = m.geom_rbound[p.g1], r2 = m.geom_rbound[p.g2];
     if (r1 > 0 && r2 > 0 &&
@@ -210,7 +209,7 @@ bool MujocoCollisionChecker::PairListFree(const Eigen::Ref<const Eigen::VectorXd
     const int num =
         mjCOLLISIONFUNC[m.geom_type[p.g1]][m.geom_type[p.g2]](&m, d.get(), con, p.g1, p.g2, margin);
     for (int i = 0; i < num && free; ++i) {
-      if (floor_depth && !(con[i].dist < limit)) continue;
+      if (floor_depth && !(con[i].dist < extra)) continue;
       free = false;
       Report(m, p.g1, p.g2, pair);
     }
