@@ -40,6 +40,19 @@ bool ParseCount(const std::string& token, unsigned long long* value) {
                    ", more than the file's " + std::to_string(file_size) + " bytes can hold");
 }
 
+// assimp's PLY reader takes a .ply file whose first three letters are "ply" in any case
+// ("PLY\r", "plyJfo…"), and never returns on such a header without its end_header (mesh_fuzz).
+std::string Lower(std::string text) {
+  std::transform(text.begin(), text.end(), text.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return text;
+}
+
+bool IsPlyByName(const std::string& head, const std::string& name) {
+  return Lower(std::filesystem::path(name).extension().string()) == ".ply" &&
+         Lower(head.substr(0, 3)) == "ply";
+}
+
 void CheckPly(const std::string& head, size_t file_size, const std::string& name) {
   std::istringstream in(head);
   std::string line;
@@ -75,11 +88,14 @@ void CheckPly(const std::string& head, size_t file_size, const std::string& name
 }
 
 void CheckOff(const std::string& head, size_t file_size, const std::string& name) {
-  // "OFF" (or COFF, NOFF, …) then "vertices faces edges", comments starting with '#'.
+  // "OFF" (or COFF, NOFF, nOFF with its dimension, …) then "vertices faces edges", comments
+  // starting with '#'. assimp reads the counts right after the letters "OFF", so "OFF99999999999"
+  // declares 99,999,999,999 vertices (mesh_fuzz).
   std::istringstream in(head);
-  std::string line, first;
+  std::string line;
   std::vector<std::string> tokens;
   bool keyword = true;
+  int skip = 0;  // nOFF's dimension
   while (tokens.size() < 2 && std::getline(in, line)) {
     line = line.substr(0, line.find('#'));
     std::istringstream words(line);
@@ -87,6 +103,14 @@ void CheckOff(const std::string& head, size_t file_size, const std::string& name
     while (words >> w) {
       if (keyword) {
         keyword = false;
+        const size_t off = w.find("OFF");
+        if (off == std::string::npos) return;  // assimp reports the header itself
+        skip = w.substr(0, off).find('n') != std::string::npos ? 1 : 0;
+        w = w.substr(off + 3);
+        if (w.empty()) continue;
+      }
+      if (skip > 0) {
+        --skip;
         continue;
       }
       tokens.push_back(w);
@@ -95,7 +119,12 @@ void CheckOff(const std::string& head, size_t file_size, const std::string& name
   unsigned long long total = 0;
   for (size_t i = 0; i < tokens.size() && i < 2; ++i) {
     unsigned long long count = 0;
-    if (!ParseCount(tokens[i], &count)) return;  // assimp reports a malformed header itself
+    // assimp reads the leading digits of a token as the count (and wraps it to 32 bits), so a
+    // token such as "0666666666661`" would become 946,735,781 faces: refuse it here (mesh_fuzz).
+    if (!ParseCount(tokens[i], &count)) {
+      throw InputError(name + ": OFF header: expected the number of " +
+                       (i == 0 ? "vertices" : "faces") + ", found '" + tokens[i] + "'");
+    }
     if (count > file_size || total + count > file_size) {
       TooMany(name, i == 0 ? "vertices" : "faces", count, file_size);
     }
@@ -113,12 +142,13 @@ void CheckMeshHeader(const std::string& head, size_t file_size, const std::strin
       head.find("ply") < ascii) {
     throw InputError(name + ": ASCII PLY contains a NUL byte (a binary or damaged file?)");
   }
-  if (StartsWithWord(head, "ply")) {
+  if (StartsWithWord(head, "ply") || IsPlyByName(head, name)) {
     CheckPly(head, file_size, name);
     return;
   }
+  const bool off_name = Lower(std::filesystem::path(name).extension().string()) == ".off";
   for (const char* off : {"OFF", "COFF", "NOFF", "CNOFF", "STOFF", "4OFF", "nOFF"}) {
-    if (StartsWithWord(head, off)) {
+    if (off_name || head.compare(0, std::strlen(off), off) == 0) {
       CheckOff(head, file_size, name);
       return;
     }

@@ -51,6 +51,17 @@ TEST(MeshHeaderTest, AbsurdPlyAndOffCountsAreRefused) {
                    "^o\\.off: header declares 1000000 vertices");
   ExpectInputError([] { CheckMeshHeader("OFF 3 99999999999 0\n", 20, "f.off"); },
                    "^f\\.off: header declares 99999999999 faces");
+  // Found by mesh_fuzz (CI's make fuzz-smoke): assimp reads the digits before the backquote.
+  ExpectInputError([] { CheckMeshHeader("OFF\n 4 0666666666661`\n t\n", 24, "g.off"); },
+                   "^g\\.off: OFF header: expected the number of faces, found "
+                   "'0666666666661`'$");
+  ExpectInputError([] { CheckMeshHeader("OFF99999999999\n4 4 0\n", 21, "n.off"); },
+                   "^n\\.off: header declares 99999999999 vertices");
+  EXPECT_NO_THROW(CheckMeshHeader("nOFF\n3\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", 40, "d.off"));
+  ExpectInputError([] { CheckMeshHeader("nOFF 3 3 99999 0\n", 17, "e.off"); },
+                   "^e\\.off: header declares 99999 faces");
+  ExpectInputError([] { CheckMeshHeader("OFF\n-4 1 0\n", 12, "v.off"); },
+                   "^v\\.off: OFF header: expected the number of vertices, found '-4'$");
 }
 
 TEST(MeshHeaderTest, LoadMeshRefusesAbsurdHeaderBeforeAssimp) {
@@ -76,6 +87,17 @@ TEST(MeshHeaderTest, PlyWithoutEndHeaderIsRefusedBeforeAssimpHangs) {
   std::ofstream(path) << ply;
   ExpectInputError([&] { LoadMesh(path); }, "no 'end_header' line");
   std::filesystem::remove(path);
+}
+
+TEST(MeshHeaderTest, PlyWhoseMagicWordIsDamagedIsStillCheckedByItsName) {
+  // Found by mesh_fuzz: assimp reads a .ply file whose first three letters are "ply" in any case,
+  // and hangs on one without end_header ("plyJfo…", "PLY\r").
+  ExpectInputError(
+      [] { CheckMeshHeader("plyJfo\nformat ascii 1.0\nelement vertex 3\n", 40, "d.ply"); },
+      "^d\\.ply: PLY header: no 'end_header' line");
+  ExpectInputError([] { CheckMeshHeader("PLY\r\nformat ascii 1.0\n", 40, "u.PLY"); },
+                   "^u\\.PLY: PLY header: no 'end_header' line");
+  EXPECT_NO_THROW(CheckMeshHeader("plywood\n", 8, "a.obj"));  // an OBJ is not read as PLY
 }
 
 TEST(MeshHeaderTest, OffWithInconsistentFacesIsAnInputErrorNotAnAssimpAbort) {
