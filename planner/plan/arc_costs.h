@@ -38,7 +38,16 @@ class ArcCosts {
   const IndexedCspaceMetric& indexed() const { return indexed_; }
   /// From now on the costs start from `part_aware` (part_aware_cost.h: the ways around the part and
   /// the obstacles) instead of the metric; it must outlive this object.
-  void SetPartAware(const PartAwareCost* part_aware) { part_aware_ = part_aware; }
+  void SetPartAware(PartAwareCost* part_aware) { part_aware_ = part_aware; }
+  /// The part-aware cost's straight arm move between u and v (PartAwareCost::StraightArmMove):
+  /// 1 blocked, 0 free, -1 not checked or no part-aware cost.
+  int StraightArmMove(int u, int v) const {
+    return part_aware_ ? part_aware_->StraightArmMove(u, v) : -1;
+  }
+  /// PartAwareCost::CheckArmMovesOf(u) (0 without a part-aware cost).
+  int CheckArmMovesOf(int u) { return part_aware_ ? part_aware_->CheckArmMovesOf(u) : 0; }
+  /// PartAwareCost::CheckArmMove(u, v) (-1 without a part-aware cost).
+  int CheckArmMove(int u, int v) { return part_aware_ ? part_aware_->CheckArmMove(u, v) : -1; }
   bool SameBase(int u, int v) const { return indexed_.SameBase(u, v); }
 
   /// Optimistic costs: every arm move on one stop not planned yet costs the C-space metric (its
@@ -82,7 +91,7 @@ class ArcCosts {
   int64_t StopKey(int u, int v) const;
 
   IndexedCspaceMetric indexed_;
-  const PartAwareCost* part_aware_ = nullptr;
+  PartAwareCost* part_aware_ = nullptr;
   int64_t num_vertices_;
   std::unordered_map<int64_t, double> planned_;
   std::unordered_set<int64_t> evaluated_;  ///< arcs planned (SetEvaluated)

@@ -38,6 +38,19 @@ MotionFeedback::MotionFeedback(
       stops_of_(std::move(stops_of)),
       options_(std::move(options)) {}
 
+int MotionFeedback::CheckTourArmMoves(const gtsp::Tour& tour, ArcCosts* costs) const {
+  const std::vector<motion::TourStop> stops = stops_of_(tour);
+  std::vector<int> ends;
+  for (size_t k = 1; k < stops.size(); ++k) {
+    const int u = stops[k - 1].vertex, v = stops[k].vertex;
+    if (u == v || !costs->SameBase(u, v) || costs->StraightArmMove(u, v) >= 0) continue;
+    if (costs->CheckArmMove(u, v) == 1) ends.insert(ends.end(), {u, v});
+  }
+  int raised = 0;
+  for (const int u : ends) raised += costs->CheckArmMovesOf(u);
+  return raised;
+}
+
 int MotionFeedback::PlanNewArcs(const gtsp::Tour& tour, ArcCosts* costs, int* lowered,
                                 int* fresh_arcs) {
   const std::vector<motion::TourStop> stops = stops_of_(tour);
@@ -191,6 +204,20 @@ MotionFeedbackResult MotionFeedback::Run(gtsp::Tour tour, bool tour_optimal, Arc
       break;
     }
     auto t0 = Clock::now();
+    // Lazy checks first: re-solved while the tour holds a blocked arm move the costs did not know
+    // (not for the lower bounds, which price every unplanned arm move straight).
+    for (int lazy = 0; lazy < options_.max_lazy_resolves && !optimistic; ++lazy) {
+      if (CheckTourArmMoves(tour, costs) == 0) break;
+      tour_optimal = false;
+      r.motions_s += Since(t0);
+      t0 = Clock::now();
+      solver->Rebuild();
+      tour = solver->Solve(&tour, options_.resolve);
+      ++r.resolves;
+      ++r.lazy_resolves;
+      r.solve_s += Since(t0);
+      t0 = Clock::now();
+    }
     int lowered = 0, fresh = 0;
     const int raised = PlanNewArcs(tour, costs, &lowered, &fresh);
     r.last_new_arcs = raised;

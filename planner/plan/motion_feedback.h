@@ -7,6 +7,11 @@
 /// planned fold or unfold longer than the fold term raises every base-change arc of its vertex, a
 /// planned base move longer than the base term every arc between its two stops, an arm detour the
 /// blocked arm moves between the vertices near its ends; an arc with no path costs an hour more.
+/// Before a tour's arcs are planned, its arm moves that the part-aware cost never checked (beyond
+/// each vertex's checked neighbours) are checked straight; when one is blocked, every arm move of
+/// its two ends is checked and priced round the stop's roadmap, and the GTSP re-solved, until the
+/// tour holds no unchecked blocked move (lazy checking: without it each round found a few such
+/// moves, and the barrel seen from inside never converged).
 /// The GTSP is re-solved from the best tour. The tour kept is the one whose arcs, all planned, take
 /// the least time; on small instances the exact solver proves it optimal for lower bounds (every
 /// arm move not planned at its straight-line cost).
@@ -39,12 +44,19 @@ struct MotionFeedbackOptions {
   int threads = 0;
   /// The re-solves' GTSP options (the planner passes a single LNS walk).
   gtsp::SolverOptions resolve;
+  /// Before a tour's arcs are planned: while it holds an arm move outside the part-aware cost's
+  /// checked neighbours whose straight move is blocked, its ends' moves are checked and the GTSP
+  /// re-solved, at most this many times per round, ≥ 0 (lazy checking: a few straight checks and
+  /// a re-solve instead of a round of planning per vertex found). Default 16.
+  int max_lazy_resolves = 16;
 };
 
 struct MotionFeedbackResult {
   gtsp::Tour tour;      ///< the best tour, every arc planned
   bool proven = false;  ///< optimal for the metric with the planned durations
   int resolves = 0;     ///< GTSP re-solves made
+  int lazy_resolves =
+      0;  ///< ... of which after lazy checks (MotionFeedbackOptions::max_lazy_resolves)
   /// Costs raised in the last round; 0: converged (the last tour evaluated showed nothing new, or
   /// the re-solve on the raised costs found nothing better than the kept tour, all of whose arcs
   /// are planned).
@@ -82,6 +94,10 @@ class MotionFeedback {
   /// `lowered` how many it lowered (an arc planned faster than its part-aware estimate);
   /// `fresh_arcs` receives how many arcs it planned.
   int PlanNewArcs(const gtsp::Tour& tour, ArcCosts* costs, int* lowered, int* fresh_arcs);
+  /// Checks the straight arm moves of `tour` that the part-aware cost did not check; for each
+  /// blocked one, every arm move of its two ends (PartAwareCost::CheckArmMovesOf). Returns how
+  /// many costs rose.
+  int CheckTourArmMoves(const gtsp::Tour& tour, ArcCosts* costs) const;
 
   const CollisionChecker& checker_;
   const motion::RobotLimits& limits_;

@@ -224,6 +224,75 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
   if (options.arm_neighbours > 0) CostArmMoves(in);
   stats_.arm_moves_s = since(t0);
   if (!base_time_.empty()) CostBaseMoves(in);
+  for (const Configuration& c : configurations) task_.push_back(c.task);
+  vertex_free_ = in.vertex_free;
+  coarse_ = in.coarse;
+  threads_ = options.threads;
+  expanded_.assign(configurations.size(), 0);
+}
+
+bool PartAwareCost::StraightMoveIsFree(int u, int w) const {
+  return vertex_free_[static_cast<size_t>(u)] && vertex_free_[static_cast<size_t>(w)] &&
+         motion::SweptPathIsFree(*checker_, {indexed_->q(u), indexed_->q(w)}, coarse_,
+                                 motion_.path.margin_m, nullptr, true);
+}
+
+int PartAwareCost::CheckArmMove(int u, int v) {
+  if (u == v || !indexed_->SameBase(u, v)) return -1;
+  const int known = StraightArmMove(u, v);
+  if (known >= 0) return known;
+  const bool blocked = !StraightMoveIsFree(u, v);
+  arm_blocked_[PairKey(u, v)] = blocked;
+  ++stats_.expanded_arm_moves;
+  stats_.expanded_blocked += blocked;
+  return blocked ? 1 : 0;
+}
+
+int PartAwareCost::CheckArmMovesOf(int u) {
+  if (u < 0 || static_cast<size_t>(u) >= expanded_.size() || expanded_[static_cast<size_t>(u)])
+    return 0;
+  expanded_[static_cast<size_t>(u)] = 1;
+  const int b = indexed_->stop(u);
+  if (roadmaps_.empty()) return 0;  // no arm moves costed (arm_neighbours 0)
+  ++stats_.expanded_vertices;
+  std::vector<int> members, others;
+  for (int w = 0; w < static_cast<int>(task_.size()); ++w) {
+    if (indexed_->stop(w) != b) continue;
+    members.push_back(w);
+    if (task_[static_cast<size_t>(w)] != task_[static_cast<size_t>(u)] && StraightArmMove(u, w) < 0)
+      others.push_back(w);
+  }
+  if (!roadmaps_[static_cast<size_t>(b)]) {
+    // A stop whose checked moves were all free: its roadmap now, with those moves.
+    roadmaps_[static_cast<size_t>(b)] = NewRoadmap(members);
+    Roadmap& rm = *roadmaps_[static_cast<size_t>(b)];
+    for (const int x : members) {
+      for (const int y : members) {
+        if (x < y && StraightArmMove(x, y) == 0)
+          rm.Join(rm.node_of.at(x), rm.node_of.at(y), (*indexed_)(x, y), {});
+      }
+    }
+  }
+  std::vector<char> blocked(others.size(), 0);
+  ParallelFor(threads_, others.size(),
+              [&](size_t i) { blocked[i] = !StraightMoveIsFree(u, others[i]); });
+  // The free moves join the roadmap (shorter ways round for every blocked move of the stop).
+  Roadmap& rm = *roadmaps_[static_cast<size_t>(b)];
+  for (size_t i = 0; i < others.size(); ++i) {
+    if (!blocked[i])
+      rm.Join(rm.node_of.at(u), rm.node_of.at(others[i]), (*indexed_)(u, others[i]), {});
+  }
+  rm.trees.clear();
+  int found = 0;  // blocked moves that now cost more than the metric (their way round)
+  for (size_t i = 0; i < others.size(); ++i) {
+    arm_blocked_[PairKey(u, others[i])] = blocked[i];
+    if (blocked[i]) {
+      ++stats_.expanded_blocked;
+      if ((*this)(u, others[i]) > (*indexed_)(u, others[i]) + 1e-9) ++found;
+    }
+  }
+  stats_.expanded_arm_moves += static_cast<int>(others.size());
+  return found;
 }
 
 void PartAwareCost::SetUpFloor(const Build& in) {
@@ -500,25 +569,7 @@ void PartAwareCost::CostArmMoves(const Build& in) {
   // through their vias, and the fold moves (along their fold paths).
   for (int b = 0; b < stops; ++b) {
     if (!any_blocked[static_cast<size_t>(b)]) continue;  // nothing to go around on this stop
-    auto rm = std::make_unique<Roadmap>();
-    rm->vertices = members[static_cast<size_t>(b)];
-    const int m = static_cast<int>(rm->vertices.size());
-    for (int i = 0; i < m; ++i) {
-      rm->node_of[rm->vertices[static_cast<size_t>(i)]] = i;
-      rm->q.push_back(in.q(rm->vertices[static_cast<size_t>(i)]));
-    }
-    rm->adj.resize(static_cast<size_t>(m) + (nb == 3 ? 1 : 0));
-    if (nb == 3 && m > 0) {  // the fold pose joins every configuration of the stop
-      rm->q.push_back(in.Folded(rm->q.front()));
-      for (int i = 0; i < m; ++i) {
-        const size_t v = static_cast<size_t>(rm->vertices[static_cast<size_t>(i)]);
-        std::vector<Eigen::VectorXd> mid;
-        if (fold_paths_[v].size() > 2)
-          mid.assign(fold_paths_[v].begin() + 1, fold_paths_[v].end() - 1);
-        rm->Join(i, m, fold_s_[v], std::move(mid));
-      }
-    }
-    roadmaps_[static_cast<size_t>(b)] = std::move(rm);
+    roadmaps_[static_cast<size_t>(b)] = NewRoadmap(members[static_cast<size_t>(b)]);
   }
   for (size_t i = 0; i < pairs.size(); ++i) {
     const auto& [u, w, t] = pairs[i];
@@ -527,6 +578,32 @@ void PartAwareCost::CostArmMoves(const Build& in) {
     rm->Join(rm->node_of.at(u), rm->node_of.at(w), blocked[i] ? via_s[i] : t,
              blocked[i] ? std::move(via_q[i]) : std::vector<Eigen::VectorXd>{});
   }
+}
+
+std::unique_ptr<PartAwareCost::Roadmap> PartAwareCost::NewRoadmap(
+    const std::vector<int>& members) const {
+  auto rm = std::make_unique<Roadmap>();
+  rm->vertices = members;
+  const int m = static_cast<int>(members.size());
+  for (int i = 0; i < m; ++i) {
+    rm->node_of[members[static_cast<size_t>(i)]] = i;
+    rm->q.push_back(indexed_->q(members[static_cast<size_t>(i)]));
+  }
+  const int nb = indexed_->metric().options().base_dofs;
+  rm->adj.resize(static_cast<size_t>(m) + (nb == 3 ? 1 : 0));
+  if (nb == 3 && m > 0) {  // the fold pose joins every configuration of the stop
+    Eigen::VectorXd folded = rm->q.front();
+    folded.tail(folded.size() - nb) = fold_.tail(folded.size() - nb);
+    rm->q.push_back(folded);
+    for (int i = 0; i < m; ++i) {
+      const size_t v = static_cast<size_t>(members[static_cast<size_t>(i)]);
+      std::vector<Eigen::VectorXd> mid;
+      if (fold_paths_[v].size() > 2)
+        mid.assign(fold_paths_[v].begin() + 1, fold_paths_[v].end() - 1);
+      rm->Join(i, m, fold_s_[v], std::move(mid));
+    }
+  }
+  return rm;
 }
 
 void PartAwareCost::CostBaseMoves(const Build& in) {

@@ -81,13 +81,16 @@ constexpr double kNoFoldPathPenaltyS = 3600.0;
 
 /// What the part-aware cost found blocked.
 struct PartAwareCostStats {
-  int blocked_folds = 0;        ///< vertices whose straight fold move is blocked
-  int anchored_folds = 0;       ///< ... of which joined a path planned for another vertex
-  int planned_folds = 0;        ///< ... of which a planned path was found
-  int unfolded_vertices = 0;    ///< ... of which none was: fold term + kNoFoldPathPenaltyS
-  int checked_arm_moves = 0;    ///< straight arm moves checked
-  int blocked_arm_moves = 0;    ///< ... blocked
-  int via_arm_moves = 0;        ///< ... of which go round through a via configuration
+  int blocked_folds = 0;      ///< vertices whose straight fold move is blocked
+  int anchored_folds = 0;     ///< ... of which joined a path planned for another vertex
+  int planned_folds = 0;      ///< ... of which a planned path was found
+  int unfolded_vertices = 0;  ///< ... of which none was: fold term + kNoFoldPathPenaltyS
+  int checked_arm_moves = 0;  ///< straight arm moves checked
+  int blocked_arm_moves = 0;  ///< ... blocked
+  int via_arm_moves = 0;      ///< ... of which go round through a via configuration
+  int expanded_vertices = 0;  ///< vertices whose every arm move was checked later (motion feedback)
+  int expanded_arm_moves = 0;  ///< straight arm moves checked later (CheckArmMove, CheckArmMovesOf)
+  int expanded_blocked = 0;    ///< ... blocked
   int detoured_base_pairs = 0;  ///< pairs of base stops whose straight drive is blocked
   double folds_s = 0.0;         ///< time spent checking and planning the fold moves
   double arm_moves_s = 0.0;     ///< time spent checking the arm moves on each stop
@@ -117,6 +120,19 @@ class PartAwareCost : public motion::FoldPathSource {
   /// The straight arm move between u and v (on one stop) as checked: 1 blocked, 0 free, -1 not
   /// checked (not among either vertex's arm_neighbours).
   int StraightArmMove(int u, int v) const;
+  /// Checks the straight arm moves from vertex u to every vertex of another task on its stop that
+  /// the constructor did not check (beyond u's arm_neighbours nearest), at the same resolution:
+  /// those blocked then cost their way round the stop's roadmap, as the checked ones do, and
+  /// ArmVia gives that way. For motion feedback, when a tour arm move outside the checked
+  /// neighbours turns out blocked: the costs of u's other moves are then known before the next
+  /// solve, not found one round at a time. Returns the number of moves whose cost rose (blocked,
+  /// and their way round takes longer than the metric; 0 when u was expanded before or no arm
+  /// moves are costed). Not safe to call while another thread reads the costs.
+  int CheckArmMovesOf(int u);
+  /// The straight arm move between u and v (on one stop) checked now if it was not (at the same
+  /// resolution, recorded): 1 blocked, 0 free, -1 not on one stop. Not safe to call while another
+  /// thread reads the costs.
+  int CheckArmMove(int u, int v);
   /// The key of the vertex pair {u, v} in arm_blocked_: min · n + max.
   int64_t PairKey(int u, int v) const;
   /// The fold path whose duration is fold_s(vertex) when its straight fold move is blocked (from
@@ -140,9 +156,14 @@ class PartAwareCost : public motion::FoldPathSource {
   void CostFolds(const Build& in);
   void CostArmMoves(const Build& in);
   void CostBaseMoves(const Build& in);
+  /// A roadmap over `members` (one stop's vertices) joined to the fold pose along their fold
+  /// moves (for a mobile base), without arm moves yet.
+  std::unique_ptr<Roadmap> NewRoadmap(const std::vector<int>& members) const;
   /// The roadmap of u's stop when u and v are both on it (their nodes in *iu, *iv), else null.
   const Roadmap* RoadmapOf(int u, int v, int* iu, int* iv) const;
   double ArmDetour(int u, int v) const;
+  /// The straight arm move from u to w passes the costs' check (both ends free with the margin).
+  bool StraightMoveIsFree(int u, int w) const;
   /// The base term between stops a and b; `detoured`: the straight drive is blocked.
   double StopsBaseTime(int a, int b, bool* detoured) const;
 
@@ -160,6 +181,13 @@ class PartAwareCost : public motion::FoldPathSource {
   std::vector<double> base_time_;                         ///< B × B, upper triangle
   std::unordered_map<int64_t, bool> arm_blocked_;         ///< checked straight arm moves (PairKey)
   std::vector<std::unique_ptr<Roadmap>> roadmaps_;        ///< per base stop
+  // For CheckArmMovesOf: each vertex's task, whether its configuration is free with the margin,
+  // the straight-move checks' resolution, the threads, and the vertices already expanded.
+  std::vector<int> task_;
+  std::vector<char> vertex_free_;
+  motion::SweepResolution coarse_;
+  int threads_ = 1;
+  std::vector<char> expanded_;
   PartAwareCostStats stats_;
 };
 

@@ -253,11 +253,11 @@ Plan MakePlan(const PlanInputs& in, const PlannerOptions& options, const PlanCon
   // The ways around the part and the obstacles, before the solve (part_aware_cost.h).
   PartAwareCostOptions part_aware_options;
   part_aware_options.threads = options.configs.threads;
-  const PartAwareCost part_aware(
-      costs.indexed(), plan.configurations, *in.checker, in.fold, motion_options,
-      MotionLimits(model, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(), options.arm_accel,
-                   options.prismatic_accel),
-      part_aware_options);
+  PartAwareCost part_aware(costs.indexed(), plan.configurations, *in.checker, in.fold,
+                           motion_options,
+                           MotionLimits(model, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(),
+                                        options.arm_accel, options.prismatic_accel),
+                           part_aware_options);
   motion_options.floor = part_aware.floor();
   motion_options.fold_paths = &part_aware;
   costs.SetPartAware(&part_aware);
@@ -270,11 +270,6 @@ Plan MakePlan(const PlanInputs& in, const PlannerOptions& options, const PlanCon
   const PartAwareCostStats pa = part_aware.stats();
   plan.stats.time_s["gtsp_model_folds"] = pa.folds_s;
   plan.stats.time_s["gtsp_model_arm_moves"] = pa.arm_moves_s;
-  plan.stats.part_aware = {
-      {"blocked_folds", pa.blocked_folds},         {"anchored_folds", pa.anchored_folds},
-      {"planned_folds", pa.planned_folds},         {"unfolded_vertices", pa.unfolded_vertices},
-      {"checked_arm_moves", pa.checked_arm_moves}, {"blocked_arm_moves", pa.blocked_arm_moves},
-      {"via_arm_moves", pa.via_arm_moves},         {"detoured_base_pairs", pa.detoured_base_pairs}};
   if (!options.export_gtsp_path.empty())
     WriteGtspMilliseconds(solver.instance(), options.export_gtsp_path);
 
@@ -308,6 +303,7 @@ Plan MakePlan(const PlanInputs& in, const PlannerOptions& options, const PlanCon
     return stops;
   };
   double motions_s = 0.0;
+  int lazy_resolves = 0;
   std::optional<MotionFeedback> feedback;
   if (options.plan_motions && tso.joint && options.motion_feedback_rounds > 0 &&
       solver.instance().num_clusters() > 1 && !stopped("gtsp", &plan)) {
@@ -326,6 +322,7 @@ Plan MakePlan(const PlanInputs& in, const PlannerOptions& options, const PlanCon
     plan.stats.motion_feedback_rounds = fr.resolves;
     plan.stats.motion_feedback_arcs = costs.planned_arcs();
     plan.stats.motion_feedback_last_new_arcs = fr.last_new_arcs;
+    lazy_resolves = fr.lazy_resolves;
     motions_s += fr.motions_s;
     solve_s += fr.solve_s;
     if (fr.stopped) {
@@ -333,6 +330,20 @@ Plan MakePlan(const PlanInputs& in, const PlannerOptions& options, const PlanCon
       plan.stats.interrupted_in = "motion feedback";
     }
   }
+  // What the part-aware cost found, with the arm moves motion feedback checked later.
+  const PartAwareCostStats pa_end = part_aware.stats();
+  plan.stats.part_aware = {{"blocked_folds", pa_end.blocked_folds},
+                           {"anchored_folds", pa_end.anchored_folds},
+                           {"planned_folds", pa_end.planned_folds},
+                           {"unfolded_vertices", pa_end.unfolded_vertices},
+                           {"checked_arm_moves", pa_end.checked_arm_moves},
+                           {"blocked_arm_moves", pa_end.blocked_arm_moves},
+                           {"via_arm_moves", pa_end.via_arm_moves},
+                           {"detoured_base_pairs", pa_end.detoured_base_pairs},
+                           {"expanded_vertices", pa_end.expanded_vertices},
+                           {"expanded_arm_moves", pa_end.expanded_arm_moves},
+                           {"expanded_blocked", pa_end.expanded_blocked},
+                           {"lazy_resolves", lazy_resolves}};
   plan.tour = steps_of(tour);
   if (!plan.stats.interrupted) stopped("gtsp", &plan);
   if (options.plan_motions && (control.motions_after_stop || !plan.stats.interrupted)) {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "planner/plan/gtsp_model.h"
+#include "planner/plan/part_aware_cost.h"
 #include "tests/support/planar_world.h"
 
 namespace manitour::plan {
@@ -156,6 +157,42 @@ TEST(MotionFeedbackTest, AFiredStopConditionEndsBeforeAnyArcIsPlanned) {
   EXPECT_TRUE(r.stopped);
   EXPECT_EQ(r.tour, tour);
   EXPECT_EQ(costs.planned_arcs(), 0);
+}
+
+// Lazy checks: a tour arm move the part-aware cost did not check (beyond each end's one checked
+// neighbour) is found blocked before the tour's arcs are planned; its ends' moves are checked and
+// the GTSP re-solved until the tour holds no unchecked blocked move.
+TEST(MotionFeedbackTest, ATourMoveNobodyCheckedIsCheckedAndRepricedBeforeItIsPlanned) {
+  Problem p;
+  ArcCosts costs(*p.metric, &p.q);
+  PartAwareCostOptions po;
+  po.arm_neighbours = 1;
+  PartAwareCost aware(costs.indexed(), p.configurations, p.world, p.fold, p.motion, p.limits, po);
+  costs.SetPartAware(&aware);
+  // (1, 1) → (−1, −1) crosses the square and neither end checked it: each end's nearest vertex of
+  // another task is at (0, ±1.2).
+  ASSERT_EQ(aware.StraightArmMove(1, 3), -1);
+  ASSERT_EQ(aware.stats().blocked_arm_moves, 0);  // every move checked up front is free
+  TourSolverOptions so;
+  so.gtsp.max_iterations = 200;
+  TourSolver solver(
+      p.configurations, [&costs](int u, int v) { return costs(u, v); }, p.tasks, tasks::Task{}, so);
+  const auto stops_of = [&](const gtsp::Tour& t) { return StopsOf(solver, p, t); };
+  MotionFeedbackOptions fo;
+  fo.max_rounds = 0;  // the lazy checks, then one round of planning
+  fo.resolve.max_iterations = 200;
+  MotionFeedback dut(p.world, p.limits, p.fold, p.motion, stops_of, fo);
+  const double before = costs(1, 3);
+  const MotionFeedbackResult r = dut.Run({0, 1, 3, 4}, false, &costs, &solver, StopCondition{}, {});
+  EXPECT_GE(r.lazy_resolves, 1);
+  EXPECT_EQ(aware.StraightArmMove(1, 3), 1);
+  EXPECT_GT(costs(1, 3), before + 0.1);  // its way round
+  EXPECT_GE(aware.stats().expanded_vertices, 2);
+  // The tour kept holds no arm move left unchecked that is blocked.
+  for (size_t i = 0; i < r.tour.size(); ++i) {
+    const int u = r.tour[i], v = r.tour[(i + 1) % r.tour.size()];
+    EXPECT_NE(aware.StraightArmMove(u, v), -1) << "arc " << u << "-" << v;
+  }
 }
 
 TEST(MotionFeedbackTest, CycleCostClosesTheTour) {

@@ -9,6 +9,7 @@
 #include <memory>
 #include <vector>
 
+#include "planner/motion/swept_check.h"
 #include "planner/motion/time_parametrization.h"
 #include "planner/motion/tour_motion.h"
 #include "planner/plan/arc_costs.h"
@@ -224,7 +225,7 @@ TEST(PartAwareCostTest, OptimisticCostsKeepTheEstimateOfAnArcPlannedAtIt) {
   const ViaWorld f;
   const std::vector<Eigen::VectorXd>& q = f.across;
   ArcCosts costs(*f.metric, &q);
-  const PartAwareCost aware(costs.indexed(), Configs(q), f.world, f.fold, f.motion, f.limits);
+  PartAwareCost aware(costs.indexed(), Configs(q), f.world, f.fold, f.motion, f.limits);
   costs.SetPartAware(&aware);
   const double straight = costs.indexed()(0, 1), estimate = costs.Metric(0, 1);
   ASSERT_GT(estimate, straight + 0.1);  // the way round
@@ -234,6 +235,52 @@ TEST(PartAwareCostTest, OptimisticCostsKeepTheEstimateOfAnArcPlannedAtIt) {
   EXPECT_DOUBLE_EQ(costs(0, 1), estimate);  // planned at its estimate: what it takes
   costs.SetOptimistic(false);
   EXPECT_DOUBLE_EQ(costs(0, 1), estimate);
+}
+
+// Motion feedback's lazy checks (CheckArmMove, CheckArmMovesOf): the moves beyond a vertex's
+// checked neighbours are checked on request, and a blocked one then goes round like the others.
+TEST(PartAwareCostTest, MovesBeyondTheCheckedNeighboursAreCheckedOnRequestAndGoRound) {
+  const ViaWorld f;
+  const auto at = [](double j1, double j2) {
+    Eigen::VectorXd x(5);
+    x << 0, 0, 0, j1, j2;
+    return x;
+  };
+  // a and w either side of the square (each other's nearest: checked, blocked, a via over it); c
+  // and d above them (each other's nearest: checked, free). a–c and w–d are free, a–d and w–c
+  // cross the square's corner.
+  const int a = 0, w = 1, c = 2, d = 3;
+  const std::vector<Eigen::VectorXd> q = {at(-0.6, 0), at(0.6, 0), at(-0.6, 1.6), at(0.6, 1.6)};
+  const IndexedCspaceMetric indexed(*f.metric, &q);
+  PartAwareCostOptions o;
+  o.arm_neighbours = 1;
+  PartAwareCost dut(indexed, Configs(q), f.world, f.fold, f.motion, f.limits, o);
+  ASSERT_EQ(dut.StraightArmMove(a, w), 1);
+  ASSERT_EQ(dut.StraightArmMove(c, d), 0);
+  EXPECT_EQ(dut.StraightArmMove(a, c), -1);
+  EXPECT_EQ(dut.StraightArmMove(a, d), -1);
+  EXPECT_EQ(dut(a, d), indexed(a, d));   // not checked: the straight move's time
+  EXPECT_EQ(dut.CheckArmMovesOf(a), 1);  // a–d found blocked, and its way round takes longer
+  EXPECT_EQ(dut.StraightArmMove(a, c), 0);
+  EXPECT_EQ(dut.StraightArmMove(a, d), 1);
+  EXPECT_EQ(dut(a, c), indexed(a, c));
+  EXPECT_GT(dut(a, d), indexed(a, d) + 0.1);
+  const std::vector<Eigen::VectorXd> via = dut.ArmVia(a, d);
+  ASSERT_FALSE(via.empty());
+  std::vector<Eigen::VectorXd> path = {q[a]};
+  path.insert(path.end(), via.begin(), via.end());
+  path.push_back(q[d]);
+  EXPECT_TRUE(
+      motion::SweptPathIsFree(f.world, path, EstimateResolution(f.motion), f.motion.path.margin_m));
+  EXPECT_NEAR(dut(a, d), f.Duration(path), 1e-6);  // the cost is the way the tour motion drives
+  EXPECT_EQ(dut.CheckArmMovesOf(a), 0);            // once per vertex
+  EXPECT_EQ(dut.CheckArmMove(w, c), 1);            // one move, checked and recorded
+  EXPECT_EQ(dut.StraightArmMove(c, w), 1);
+  EXPECT_EQ(dut.CheckArmMove(w, d), 0);
+  const PartAwareCostStats st = dut.stats();
+  EXPECT_EQ(st.expanded_vertices, 1);
+  EXPECT_EQ(st.expanded_arm_moves, 4);
+  EXPECT_EQ(st.expanded_blocked, 2);
 }
 
 }  // namespace
