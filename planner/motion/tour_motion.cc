@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
+#include <random>
 
 #include "planner/common/demand.h"
+#include "planner/common/random.h"
 
 namespace manitour::motion {
 
@@ -136,6 +139,130 @@ bool StraightBaseMoveIsFree(const CollisionChecker& checker, const Eigen::Vector
 
 namespace {
 
+// Halvings of a planned base segment DiffDriveAlong tries (up to 16 rotate–drive–rotate moves).
+constexpr int kDiffDriveHalvings = 4;
+// Intermediate poses DiffDriveVia draws.
+constexpr int kDiffDriveDraws = 64;
+
+// A diff-drive way along the planned base segment a → b (its ends and the straight (x, y, yaw)
+// interpolation between them pass the planning checks, but a diff-drive base cannot drive it when
+// it turns while translating or translates sideways): rotate–drive–rotate, forward or backward
+// (the faster first), every part passing the planning checks; else the same to the segment's
+// midpoint (a pose on the checked segment) and on from there, down to `halvings` halvings. Empty
+// when none is free.
+std::vector<Eigen::VectorXd> DiffDriveAlong(const CollisionChecker& checker,
+                                            const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                                            const MotionOptions& options, int halvings) {
+  const auto wrap = [](double x) { return std::remainder(x, 2.0 * M_PI); };
+  const auto turn_s = [&](double angle) {
+    return RestToRestTime(std::abs(angle), options.base.w_radps, options.base.alpha_radps2);
+  };
+  std::vector<double> headings;
+  const double dx = b[0] - a[0], dy = b[1] - a[1];
+  if (std::hypot(dx, dy) > 1e-4) {
+    const double forward = std::atan2(dy, dx);
+    headings.push_back(forward);
+    if (options.base.reverse) headings.push_back(forward + M_PI);
+    const auto time = [&](double h) { return turn_s(wrap(h - a[2])) + turn_s(wrap(b[2] - h)); };
+    std::stable_sort(headings.begin(), headings.end(),
+                     [&](double x, double y) { return time(x) < time(y); });
+  }
+  for (size_t k = 0; k < std::max<size_t>(headings.size(), 1); ++k) {
+    std::vector<Eigen::VectorXd> w{a};
+    Eigen::VectorXd q = a;
+    if (!headings.empty()) {
+      const double turn = wrap(headings[k] - a[2]);
+      q[2] = a[2] + turn;
+      if (std::abs(turn) > 1e-9) w.push_back(q);
+      q[0] = b[0];
+      q[1] = b[1];
+      w.push_back(q);
+    }
+    const double last = wrap(b[2] - q[2]);
+    q[2] += last;
+    if (std::abs(last) > 1e-9 || w.size() == 1) w.push_back(q);
+    bool free = true;
+    for (size_t i = 1; i < w.size() && free; ++i)
+      free = SegmentIsFree(checker, w[i - 1], w[i], options.path);
+    if (free) return w;
+  }
+  if (halvings <= 0) return {};
+  const Eigen::VectorXd mid = 0.5 * (a + b);
+  std::vector<Eigen::VectorXd> first = DiffDriveAlong(checker, a, mid, options, halvings - 1);
+  if (first.empty()) return {};
+  const std::vector<Eigen::VectorXd> second =
+      DiffDriveAlong(checker, first.back(), b, options, halvings - 1);
+  if (second.empty()) return {};
+  first.insert(first.end(), second.begin() + 1, second.end());
+  return first;
+}
+
+// The duration of the base waypoints `w` driven as BaseReference drives them (s).
+double BaseWaypointsDuration(const std::vector<Eigen::VectorXd>& w, const DiffDriveLimits& base) {
+  double t = 0;
+  for (size_t k = 1; k < w.size(); ++k) {
+    const double lin = std::hypot(w[k][0] - w[k - 1][0], w[k][1] - w[k - 1][1]);
+    const double rot = std::abs(w[k][2] - w[k - 1][2]);
+    t += std::max(lin > 0 ? RestToRestTime(lin, base.v_lin_mps, base.a_lin_mps2) : 0.0,
+                  rot > 0 ? RestToRestTime(rot, base.w_radps, base.alpha_radps2) : 0.0);
+  }
+  return t;
+}
+
+// When no diff-drive way along the planned segment a → b is free (DiffDriveAlong): rotate–drive–
+// rotate moves through one intermediate pose, drawn (seeded by the planner's seed and the segment)
+// in the box of the two ends grown by 0.5 m (within the joint limits), at any yaw; the fastest way
+// of those found in kDiffDriveDraws draws. Empty when none is.
+std::vector<Eigen::VectorXd> DiffDriveVia(const CollisionChecker& checker,
+                                          const RobotLimits& limits, const Eigen::VectorXd& a,
+                                          const Eigen::VectorXd& b, const MotionOptions& options) {
+  uint64_t seed = DeriveSeed(options.path.seed, "diff-drive via");
+  for (int i = 0; i < 3; ++i) {
+    seed = DeriveSeed(seed, static_cast<uint64_t>(std::llround(a[i] * 1e6)));
+    seed = DeriveSeed(seed, static_cast<uint64_t>(std::llround(b[i] * 1e6)));
+  }
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<Eigen::VectorXd> best;
+  double best_s = std::numeric_limits<double>::infinity();
+  for (int draw = 0; draw < kDiffDriveDraws; ++draw) {
+    Eigen::VectorXd m = a;
+    for (int i = 0; i < 2; ++i) {
+      const double lo = std::max(std::min(a[i], b[i]) - 0.5, limits.lower[i]);
+      const double hi = std::min(std::max(a[i], b[i]) + 0.5, limits.upper[i]);
+      m[i] = lo + (hi - lo) * unit(rng);
+    }
+    m[2] = a[2] + M_PI * (2.0 * unit(rng) - 1.0);
+    // No faster than the best so far even if free, or not free where it stands: the next draw.
+    if (BaseMoveTime(a, m, options.base) + BaseMoveTime(m, b, options.base) >= best_s ||
+        !checker.IsFreeWithMargin(m, options.path.margin_m))
+      continue;
+    std::vector<Eigen::VectorXd> w = DiffDriveAlong(checker, a, m, options, 1);
+    if (w.empty()) continue;
+    const std::vector<Eigen::VectorXd> rest = DiffDriveAlong(checker, w.back(), b, options, 1);
+    if (rest.empty()) continue;
+    w.insert(w.end(), rest.begin() + 1, rest.end());
+    const double t = BaseWaypointsDuration(w, options.base);
+    if (t < best_s) {
+      best_s = t;
+      best = std::move(w);
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+std::vector<Eigen::VectorXd> DiffDriveWaypoints(const CollisionChecker& checker,
+                                                const RobotLimits& limits, const Eigen::VectorXd& a,
+                                                const Eigen::VectorXd& b,
+                                                const MotionOptions& options) {
+  std::vector<Eigen::VectorXd> w = DiffDriveAlong(checker, a, b, options, kDiffDriveHalvings);
+  return w.empty() ? DiffDriveVia(checker, limits, a, b, options) : w;
+}
+
+namespace {
+
 // The base leg from `from` to `to` (arm folded): rotate–drive–rotate when its segments are free,
 // else a planned detour in (x, y, yaw) driven segment by segment as rotate–drive–rotate.
 std::vector<Eigen::VectorXd> BaseWaypoints(const CollisionChecker& checker,
@@ -172,15 +299,15 @@ std::vector<Eigen::VectorXd> BaseWaypoints(const CollisionChecker& checker,
   status->status = path.status;
   status->blocking = path.ok() ? blocking : path.blocking;
   if (!path.ok()) return waypoints;
+  // Each planned segment driven as a diff-drive base drives (DiffDriveAlong: rotate–drive–rotate
+  // moves, through points of the segment where the direct one is blocked). Where none is free the
+  // planned path itself is kept (turning while driving, which only a holonomic base can do).
   std::vector<Eigen::VectorXd> rdr{path.waypoints.front()};
   for (size_t i = 1; i < path.waypoints.size(); ++i) {
-    auto seg = RotateDriveRotate(rdr.back(), path.waypoints[i], options.base);
+    const std::vector<Eigen::VectorXd> seg =
+        DiffDriveWaypoints(checker, limits, rdr.back(), path.waypoints[i], options);
+    if (seg.empty()) return path.waypoints;
     rdr.insert(rdr.end(), seg.begin() + 1, seg.end());
-  }
-  // The rotate–drive–rotate segments leave the planned straight lines (which were checked): where
-  // they are not free, the planned segments themselves are driven (turning while driving).
-  for (size_t i = 1; i < rdr.size(); ++i) {
-    if (!SegmentIsFree(checker, rdr[i - 1], rdr[i], options.path)) return path.waypoints;
   }
   return rdr;
 }

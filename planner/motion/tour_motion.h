@@ -120,6 +120,17 @@ std::vector<TrajectoryPoint> BaseReference(const std::vector<Eigen::VectorXd>& w
 std::vector<Eigen::VectorXd> RotateDriveRotate(const Eigen::VectorXd& a, const Eigen::VectorXd& b,
                                                const DiffDriveLimits& limits);
 
+/// A diff-drive way along the base segment a → b (full configurations; a segment of a planned
+/// detour, which may turn while it drives or drive sideways): rotate–drive–rotate moves, forward or
+/// backward, every part passing the planning checks; where the direct one is blocked, through
+/// points of the segment (down to 16 pieces), else through one intermediate pose drawn (seeded by
+/// the planner's seed and the segment) in the box of the ends grown by 0.5 m, the fastest of 64
+/// draws. Empty when none is found (the tour motion then drives the segment as planned).
+std::vector<Eigen::VectorXd> DiffDriveWaypoints(const CollisionChecker& checker,
+                                                const RobotLimits& limits, const Eigen::VectorXd& a,
+                                                const Eigen::VectorXd& b,
+                                                const MotionOptions& options);
+
 /// True if the rotate–drive–rotate move from `from` to `to` (full configurations) passes the
 /// planning checks segment by segment (`blocking`, if not null, receives the first blocking pair):
 /// then the tour motion drives it as it is.

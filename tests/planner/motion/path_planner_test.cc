@@ -202,6 +202,51 @@ TEST(TourMotionTest, BlockedBaseDriveDetours) {
   EXPECT_NEAR(base->points.back().q[0], 4.0, 1e-9);
 }
 
+// A base that cannot turn in a tight spot (x < 0.5: it must point along x there, forward or
+// backward) and is free elsewhere.
+class TightSpotWorld : public CollisionChecker {
+ public:
+  bool IsFree(const Eigen::Ref<const Eigen::VectorXd>& q, CollisionPair* pair) const override {
+    return IsFreeWithMargin(q, 0.0, pair);
+  }
+  bool IsFreeWithMargin(const Eigen::Ref<const Eigen::VectorXd>& q, double margin,
+                        CollisionPair* pair) const override {
+    const bool free = q[0] >= 0.5 + margin || std::abs(std::sin(q[2])) < 0.05;
+    if (!free && pair) *pair = {"base", "tight spot"};
+    return free;
+  }
+};
+
+// A planned segment out of the tight spot that turns while it drives: rotate–drive–rotate cannot
+// leave the spot (it would turn there), the diff-drive way drives straight out, then turns.
+TEST(TourMotionTest, ADiffDriveWayLeavesATightSpotWhereTurningIsBlocked) {
+  TightSpotWorld world;
+  const RobotLimits l = Limits();
+  MotionOptions opt;
+  opt.path.margin_m = 0.01;
+  opt.path.seed = 5;
+  const Eigen::VectorXd a = Q(0, 0, 0, 1, 1), b = Q(2, 1, M_PI / 2, 1, 1);
+  ASSERT_FALSE(StraightBaseMoveIsFree(world, a, b, opt));
+  const std::vector<Eigen::VectorXd> w = DiffDriveWaypoints(world, l, a, b, opt);
+  ASSERT_GE(w.size(), 3u);
+  EXPECT_TRUE(w.front().isApprox(a));
+  EXPECT_NEAR(w.back()[0], 2.0, 1e-9);
+  EXPECT_NEAR(w.back()[1], 1.0, 1e-9);
+  EXPECT_NEAR(std::remainder(w.back()[2] - M_PI / 2, 2 * M_PI), 0.0, 1e-9);
+  for (size_t k = 1; k < w.size(); ++k) {
+    const double dx = w[k][0] - w[k - 1][0], dy = w[k][1] - w[k - 1][1];
+    EXPECT_TRUE(SegmentIsFree(world, w[k - 1], w[k], opt.path)) << "segment " << k;
+    if (std::hypot(dx, dy) < 1e-12) continue;  // a turn on the spot
+    EXPECT_NEAR(w[k][2], w[k - 1][2], 1e-12) << "segment " << k << " turns while it drives";
+    EXPECT_NEAR(std::sin(w[k][2]) * dx - std::cos(w[k][2]) * dy, 0.0, 1e-9)
+        << "segment " << k << " drives off its heading";
+  }
+  // The same draws on every call.
+  const std::vector<Eigen::VectorXd> again = DiffDriveWaypoints(world, l, a, b, opt);
+  ASSERT_EQ(again.size(), w.size());
+  for (size_t k = 0; k < w.size(); ++k) EXPECT_EQ(again[k], w[k]);
+}
+
 TEST(TourMotionTest, RotateDriveRotateUnwrapsYaw) {
   auto w = RotateDriveRotate(Q(0, 0, 3.0, 0, 0), Q(0, 0, -3.0, 0, 0), DiffDriveLimits{});
   ASSERT_EQ(w.size(), 2u);
