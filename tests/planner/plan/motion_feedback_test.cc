@@ -195,6 +195,55 @@ TEST(MotionFeedbackTest, ATourMoveNobodyCheckedIsCheckedAndRepricedBeforeItIsPla
   }
 }
 
+// The fold pose (−1, −1) walled in: the point (j1, j2) must stay out of the ring 0.3 < |j − fold|
+// < 0.6, so no fold move reaches it; the base moves freely.
+class WalledFoldWorld : public CollisionChecker {
+ public:
+  bool IsFree(const Eigen::Ref<const Eigen::VectorXd>& q, CollisionPair* pair) const override {
+    return IsFreeWithMargin(q, 0.0, pair);
+  }
+  bool IsFreeWithMargin(const Eigen::Ref<const Eigen::VectorXd>& q, double margin,
+                        CollisionPair* pair) const override {
+    const double r = std::hypot(q[3] + 1, q[4] + 1);
+    const bool free = r <= 0.3 - margin || r >= 0.6 + margin;
+    if (!free && pair) *pair = {"point", "ring"};
+    return free;
+  }
+};
+
+// A fold with no path prices out every base change at its vertex (an hour more), not only the arc
+// planned, while the arm moves on one base keep their cost.
+TEST(MotionFeedbackTest, AFoldWithNoPathPricesOutEveryBaseChangeAtItsVertex) {
+  Problem p;
+  WalledFoldWorld world;
+  p.motion.path.max_iterations = 300;  // the fold's search gives up quickly
+  // Start and task 0 on the base at the origin, task 1 (two configurations) on a base 1 m away.
+  Eigen::VectorXd b1 = Q(1, 1), b2 = Q(1, 0.9);
+  b1[0] = b2[0] = 1.0;
+  p.configurations = {{Q(-1, 1), -1, -1}, {Q(1, 1), 0, 0}, {b1, 1, 1}, {b2, 1, 1}};
+  p.q.clear();
+  for (const auto& c : p.configurations) p.q.push_back(c.q);
+  p.tasks.resize(2);
+  ArcCosts costs(*p.metric, &p.q);
+  TourSolverOptions so;
+  so.gtsp.max_iterations = 200;
+  TourSolver solver(
+      p.configurations, [&costs](int u, int v) { return costs(u, v); }, p.tasks, tasks::Task{}, so);
+  const auto stops_of = [&](const gtsp::Tour& t) { return StopsOf(solver, p, t); };
+  MotionFeedbackOptions fo;
+  fo.max_rounds = 0;  // plan the tour's arcs once
+  MotionFeedback dut(world, p.limits, p.fold, p.motion, stops_of, fo);
+  const double arm = costs(0, 1), change_13 = costs(1, 3);
+  ASSERT_LT(change_13, 100.0);
+  dut.Run({0, 1, 2}, false, &costs, &solver, StopCondition{}, {});
+  // 1 → 2 was planned: its fold (at 1) and unfold (into 2) found no path. Every base change at 1
+  // or 2 now costs an hour more, planned or not (1 → 3 was not); the arm move 0 → 1 is unchanged.
+  EXPECT_GE(costs(1, 2), 3600.0);
+  EXPECT_GE(costs(1, 3), change_13 + 3600.0 - 1e-6);
+  EXPECT_GE(costs(0, 2), 3600.0);
+  EXPECT_DOUBLE_EQ(costs(0, 1), arm);
+}
+
 TEST(MotionFeedbackTest, CycleCostClosesTheTour) {
   const auto cost = [](int u, int v) { return 10.0 * u + v; };
   EXPECT_EQ(CycleCost({}, cost), 0.0);
