@@ -8,15 +8,13 @@
 #include <cmath>
 
 #include "planner/motion/tour_motion.h"
+#include "tests/support/planar_world.h"
 
 namespace manitour::motion {
 namespace {
 
-class Square : public CollisionChecker {
+class Square : public testing::MarginWorld {
  public:
-  bool IsFree(const Eigen::Ref<const Eigen::VectorXd>& q, CollisionPair* pair) const override {
-    return IsFreeWithMargin(q, 0.0, pair);
-  }
   bool IsFreeWithMargin(const Eigen::Ref<const Eigen::VectorXd>& q, double margin,
                         CollisionPair* pair) const override {
     const double h = 0.5 + margin;

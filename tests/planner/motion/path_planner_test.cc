@@ -204,11 +204,8 @@ TEST(TourMotionTest, BlockedBaseDriveDetours) {
 
 // A base that cannot turn in a tight spot (x < 0.5: it must point along x there, forward or
 // backward) and is free elsewhere.
-class TightSpotWorld : public CollisionChecker {
+class TightSpotWorld : public testing::MarginWorld {
  public:
-  bool IsFree(const Eigen::Ref<const Eigen::VectorXd>& q, CollisionPair* pair) const override {
-    return IsFreeWithMargin(q, 0.0, pair);
-  }
   bool IsFreeWithMargin(const Eigen::Ref<const Eigen::VectorXd>& q, double margin,
                         CollisionPair* pair) const override {
     const bool free = q[0] >= 0.5 + margin || std::abs(std::sin(q[2])) < 0.05;

@@ -10,15 +10,13 @@
 #include "planner/motion/path_planner.h"
 #include "planner/motion/tour_motion.h"
 #include "planner/robot/robot_model.h"
+#include "tests/support/planar_world.h"
 
 namespace manitour::motion {
 namespace {
 
-class ThinWall : public CollisionChecker {
+class ThinWall : public testing::MarginWorld {
  public:
-  bool IsFree(const Eigen::Ref<const Eigen::VectorXd>& q, CollisionPair* pair) const override {
-    return IsFreeWithMargin(q, 0.0, pair);
-  }
   bool IsFreeWithMargin(const Eigen::Ref<const Eigen::VectorXd>& q, double margin,
                         CollisionPair* pair) const override {
     // Distance (m) of the point at angle q[0] on the unit circle from the wall's mid-line.

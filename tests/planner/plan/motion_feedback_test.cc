@@ -197,11 +197,8 @@ TEST(MotionFeedbackTest, ATourMoveNobodyCheckedIsCheckedAndRepricedBeforeItIsPla
 
 // The fold pose (−1, −1) walled in: the point (j1, j2) must stay out of the ring 0.3 < |j − fold|
 // < 0.6, so no fold move reaches it; the base moves freely.
-class WalledFoldWorld : public CollisionChecker {
+class WalledFoldWorld : public testing::MarginWorld {
  public:
-  bool IsFree(const Eigen::Ref<const Eigen::VectorXd>& q, CollisionPair* pair) const override {
-    return IsFreeWithMargin(q, 0.0, pair);
-  }
   bool IsFreeWithMargin(const Eigen::Ref<const Eigen::VectorXd>& q, double margin,
                         CollisionPair* pair) const override {
     const double r = std::hypot(q[3] + 1, q[4] + 1);

@@ -18,11 +18,8 @@
 namespace manitour::plan {
 namespace {
 
-class Square : public CollisionChecker {
+class Square : public testing::MarginWorld {
  public:
-  bool IsFree(const Eigen::Ref<const Eigen::VectorXd>& q, CollisionPair* pair) const override {
-    return IsFreeWithMargin(q, 0.0, pair);
-  }
   bool IsFreeWithMargin(const Eigen::Ref<const Eigen::VectorXd>& q, double margin,
                         CollisionPair*) const override {
     const double h = 0.5 + margin;
