@@ -1,7 +1,10 @@
 // Local search of the heuristic solver: re-insertion, 2-opt, or-opt and cluster optimisation.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <utility>
 
+#include "planner/common/demand.h"
 #include "planner/gtsp/search_internal.h"
 #include "planner/gtsp/solver.h"
 
@@ -13,10 +16,23 @@ LocalSearch::LocalSearch(const Instance& instance, const ClusterNeighbors& neigh
       m_(instance.num_clusters()),
       pos_(instance.num_clusters()),
       dirty_(instance.num_clusters(), 0),
-      touched_flag_(instance.num_clusters(), 0) {}
+      touched_flag_(instance.num_clusters(), 0),
+      seen_(instance.num_clusters(), 0) {}
+
+void LocalSearch::NewStamp() {
+  if (++stamp_ == 0) {
+    std::fill(seen_.begin(), seen_.end(), 0);
+    stamp_ = 1;
+  }
+}
 
 void LocalSearch::Reindex() {
   for (int i = 0; i < m_; ++i) pos_[instance_.cluster_of(t_[i])] = i;
+  prefix_valid_ = false;
+}
+
+void LocalSearch::ReindexRange(int from, int to) {
+  for (int i = from; i <= to; ++i) pos_[instance_.cluster_of(t_[i])] = i;
   prefix_valid_ = false;
 }
 
@@ -91,7 +107,9 @@ void LocalSearch::Run(Tour& tour, const std::vector<int>& dirty, const Deadline&
   } else {
     for (int c : dirty) Mark(instance_.cluster(c)[0]);
   }
+  const bool segment_moves = m_ > kWindowedClusters && instance_.symmetric() && !nb_.empty();
   int steps = 0;
+  int64_t moves = 0, moves_at_pass = dirty.empty() ? 0 : -1;  // the first pass is over all
   for (;;) {
     while (!queue_.empty()) {
       if ((++steps & 31) == 0 && deadline.Expired()) break;
@@ -99,12 +117,29 @@ void LocalSearch::Run(Tour& tour, const std::vector<int>& dirty, const Deadline&
       queue_.pop_back();
       dirty_[c] = 0;
       const int p = pos_[c];
-      if (TryReinsert(p) || TryTwoOpt(p) || TryOrOpt(p, 2) || TryOrOpt(p, 3)) Mark(t_[pos_[c]]);
+      if (TryReinsert(p) || TryTwoOpt(p) || TryOrOpt(p, 2) || TryOrOpt(p, 3) ||
+          (segment_moves && TrySegmentInsertion(p))) {
+        Mark(t_[pos_[c]]);
+        ++moves;
+      }
     }
     if (!queue_.empty()) break;  // deadline
     if (m_ > kWindowedClusters) {
-      if (!OptimizeTouchedWindows()) break;
-      if (deadline.Expired()) break;
+      if (OptimizeTouchedWindows()) {
+        ++moves;
+        if (deadline.Expired()) break;
+        continue;
+      }
+      // The don't-look bits miss moves into edges made elsewhere (a cluster is re-examined when
+      // its own edges change, not when a better place appears), and, with asymmetric costs, 2-opt
+      // moves whose reversed path changed inside. A search of the whole tour ends with passes
+      // over every cluster until one changes nothing: then no move of the candidate lists
+      // improves the tour.
+      if (!dirty.empty() || moves == moves_at_pass || deadline.Expired()) break;
+      moves_at_pass = moves;
+      for (int i = m_ - 1; i >= 0; --i) Mark(t_[i]);
+      for (int c : touched_) touched_flag_[c] = 0;
+      touched_.clear();
       continue;
     }
     scratch_ = t_;
@@ -148,23 +183,31 @@ bool LocalSearch::TryReinsert(int p) {
   if (nb_.empty()) {
     for (int q = 0; q < m_; ++q) try_edge(q);
   } else {
+    // Nearby clusters are often consecutive in the tour: each edge is tried once.
+    NewStamp();
     const int* near = nb_.of(instance_.cluster_of(v));
     for (int i = 0; i < nb_.k; ++i) {
       const int q = pos_[near[i]];
-      try_edge((q + m_ - 1) % m_);
-      try_edge(q);
+      const int before = q == 0 ? m_ - 1 : q - 1;
+      if (!Seen(before)) try_edge(before);
+      if (!Seen(q)) try_edge(q);
     }
   }
   if (best_w < 0) return false;
   const int x = t_[best_q], y = t_[(best_q + 1) % m_];
-  t_.erase(t_.begin() + p);
+  // As erasing position p and inserting best_w after best_q: a rotation of the positions between.
   if (best_q == (p + m_ - 1) % m_) {
-    t_.insert(t_.begin() + p, best_w);
+    t_[p] = best_w;
+    prefix_valid_ = false;
+  } else if (best_q > p) {
+    std::rotate(t_.begin() + p, t_.begin() + p + 1, t_.begin() + best_q + 1);
+    t_[best_q] = best_w;
+    ReindexRange(p, best_q);
   } else {
-    const int q = best_q < p ? best_q : best_q - 1;
-    t_.insert(t_.begin() + q + 1, best_w);
+    std::rotate(t_.begin() + best_q + 1, t_.begin() + p, t_.begin() + p + 1);
+    t_[best_q + 1] = best_w;
+    ReindexRange(best_q + 1, p);
   }
-  Reindex();
   Mark(a), Mark(b), Mark(x), Mark(y);
   return true;
 }
@@ -198,7 +241,7 @@ bool LocalSearch::TryTwoOpt(int p) {
   if (best_e1 < 0) return false;
   Mark(t_[best_e1]), Mark(t_[best_e1 + 1]), Mark(t_[best_e2]), Mark(t_[(best_e2 + 1) % m_]);
   std::reverse(t_.begin() + best_e1 + 1, t_.begin() + best_e2 + 1);
-  Reindex();
+  ReindexRange(best_e1 + 1, best_e2);
   return true;
 }
 
@@ -228,19 +271,27 @@ bool LocalSearch::TryOrOpt(int p, int length) {
   if (nb_.empty()) {
     for (int k = 0; k < m_ - length - 1; ++k) try_edge(p + length + k);
   } else {
+    // The two ends' nearby clusters overlap, and are often consecutive: each edge is tried once.
+    NewStamp();
     for (int end : {s0, sl}) {
       const int* near = nb_.of(instance_.cluster_of(end));
       for (int i = 0; i < nb_.k; ++i) {
         const int j = pos_[near[i]];
         for (int e : {j - 1, j}) {
           const int off = ((e - p) % m_ + m_) % m_;  // edge e as p + off
-          if (off >= length && off <= m_ - 2) try_edge(p + off);
+          if (off >= length && off <= m_ - 2 && !Seen(off)) try_edge(p + off);
         }
       }
     }
   }
   if (best_q < 0) return false;
   const int x = at(best_q), y = at(best_q + 1);
+  Mark(a), Mark(b), Mark(x), Mark(y), Mark(s0), Mark(sl);
+  if (m_ > kWindowedClusters) {
+    const std::pair<int, int> range = MoveSegment(t_, p, length, best_q, best_rev);
+    ReindexRange(range.first, range.second);
+    return true;
+  }
   // Rebuild: the rest of the tour from b, with the segment after x.
   scratch_.clear();
   for (int k = 0; k < m_ - length; ++k) {
@@ -254,8 +305,101 @@ bool LocalSearch::TryOrOpt(int p, int length) {
   }
   t_.swap(scratch_);
   Reindex();
-  Mark(a), Mark(b), Mark(x), Mark(y), Mark(s0), Mark(sl);
   return true;
+}
+
+// The segment s … e that starts at s = t[p] and runs in direction dir (+1: forward) goes between x
+// and y, s next to x: arcs (a, s), (e, b) and (x, y) out, (x, s), (e, y) and (a, b) in, where a is
+// before s and b after e (in direction dir), x is a candidate of s, y a tour neighbour of x and e a
+// candidate of y. Searched sequentially with positive partial gains (as Lin–Kernighan):
+// g1 = d(a, s) − d(s, x) > 0, then g1 + d(x, y) − d(y, e) > 0. An improving segment insertion has a
+// rotation of its three arc exchanges whose partial gains are positive, so with complete
+// candidate lists, once every cluster has been examined without a move, none improves the tour.
+// Symmetric costs (the segment may be reversed).
+bool LocalSearch::TrySegmentInsertion(int p) {
+  auto at = [&](int i) { return t_[((i % m_) + m_) % m_]; };
+  const int s = t_[p];
+  const int* near_s = nb_.of(instance_.cluster_of(s));
+  double best = eps_;
+  int best_dir = 0, best_x = -1, best_y = -1, best_len = 0;
+  for (int dir : {1, -1}) {
+    const int a = at(p - dir);
+    const double das = D(a, s);
+    // Offsets in direction dir from p, in [0, m).
+    auto offset = [&](int i) { return ((dir * (i - p)) % m_ + m_) % m_; };
+    for (int i = 0; i < nb_.k; ++i) {
+      const int px = pos_[near_s[i]];
+      const int off_x = offset(px);
+      if (off_x == m_ - 1) continue;  // x == a
+      const int x = t_[px];
+      const double g1 = das - D(s, x);
+      if (!(g1 > eps_)) continue;
+      for (int py : {px + 1 == m_ ? 0 : px + 1, px == 0 ? m_ - 1 : px - 1}) {
+        const int off_y = offset(py);
+        if (off_y == 0) continue;  // y == s
+        const int y = t_[py];
+        const double g2 = g1 + D(x, y);
+        const int limit = std::min(off_x, off_y);  // the segment ends before x and y
+        const int* near_y = nb_.of(instance_.cluster_of(y));
+        for (int j = 0; j < nb_.k; ++j) {
+          const int off_e = offset(pos_[near_y[j]]);
+          if (off_e >= limit) continue;
+          const int e = at(p + dir * off_e);
+          const double g = g2 - D(y, e);
+          if (!(g > eps_)) continue;
+          const int b = at(p + dir * (off_e + 1));
+          const double gain = g + D(e, b) - D(a, b);
+          if (gain > best)
+            best = gain, best_dir = dir, best_x = px, best_y = py, best_len = off_e + 1;
+        }
+      }
+    }
+  }
+  if (best_dir == 0) return false;
+  // As positions: the segment from `start`, forward, and the edge after q.
+  const int start = best_dir > 0 ? p : ((p - best_len + 1) % m_ + m_) % m_;
+  const bool y_after_x = best_y == (best_x + 1) % m_;
+  const int q = y_after_x ? best_x : best_y;
+  // s next to x: forward order x, s … e, y (y after x) or y, e … s, x (y before x).
+  const bool reversed = (best_dir > 0) != y_after_x;
+  const int off_q = ((q - start) % m_ + m_) % m_;
+  if (off_q < best_len || off_q > m_ - 2) return false;  // not a segment move (cannot happen)
+  const int a = at(p - best_dir), e = at(p + best_dir * (best_len - 1));
+  const int b = at(p + best_dir * best_len), x = t_[best_x], y = t_[best_y];
+  const std::pair<int, int> range = MoveSegment(t_, start, best_len, q, reversed);
+  ReindexRange(range.first, range.second);
+  Mark(a), Mark(b), Mark(x), Mark(y), Mark(s), Mark(e);
+  return true;
+}
+
+std::pair<int, int> MoveSegment(Tour& t, int p, int length, int q, bool reversed) {
+  const int m = static_cast<int>(t.size());
+  p = (p % m + m) % m;
+  q = (q % m + m) % m;
+  const int off = ((q - p) % m + m) % m;  // q as p + off, length <= off <= m - 2
+  MANITOUR_DEMAND(length >= 1 && off >= length && off <= m - 2);
+  // Either the clusters after the segment up to q move back (fwd of them), or those from q + 1
+  // up to the segment move forward (back of them): the fewer.
+  const int fwd = off - length + 1, back = m - off - 1;
+  std::pair<int, int> range;
+  if (p + length > m || (fwd <= back ? p + off >= m : p < back)) {
+    // That stretch wraps around the end of the array: rotate the whole array once.
+    const int shift = fwd <= back ? p : (q + 1) % m;
+    std::rotate(t.begin(), t.begin() + shift, t.end());
+    p = ((p - shift) % m + m) % m;
+    range = {0, m - 1};
+  }
+  if (fwd <= back) {
+    std::rotate(t.begin() + p, t.begin() + p + length, t.begin() + p + off + 1);
+    if (reversed) std::reverse(t.begin() + p + off + 1 - length, t.begin() + p + off + 1);
+    if (range.second == 0) range = {p, p + off};
+  } else {
+    const int from = p - back;
+    std::rotate(t.begin() + from, t.begin() + p, t.begin() + p + length);
+    if (reversed) std::reverse(t.begin() + from, t.begin() + from + length);
+    if (range.second == 0) range = {from, p + length - 1};
+  }
+  return range;
 }
 
 }  // namespace manitour::gtsp::internal

@@ -29,10 +29,44 @@ ClusterCentroids ComputeClusterCentroids(const Instance& inst) {
 
 namespace {
 
+// From this many clusters on (where the solver runs a single LNS walk), quadrant candidate lists;
+// below, the k nearest (the small instances' results stay as they were).
+constexpr int kQuadrantClusters = 220;
+
+// The k clusters of `order` (all clusters but `a`, nearest first) kept for `a`: the k/2 nearest,
+// then, round robin over the four quadrants around a's centroid, the nearest of each quadrant not
+// yet kept (LKH's quadrant candidates). On clumped points (759fl3795) the nearest clusters all lie
+// in the clump, and the moves between clumps would never be tried.
+void QuadrantSelection(int a, const std::vector<int>& order, const ClusterCentroids& centroids,
+                       int k, std::vector<char>& taken, int* out) {
+  const int size = static_cast<int>(order.size());
+  int count = 0;
+  for (; count < k / 2; ++count) out[count] = order[count], taken[order[count]] = 1;
+  auto quadrant = [&](int b) {
+    return (centroids.x[b] >= centroids.x[a] ? 1 : 0) + (centroids.y[b] >= centroids.y[a] ? 2 : 0);
+  };
+  int cursor[4] = {k / 2, k / 2, k / 2, k / 2};
+  while (count < k) {
+    bool any = false;
+    for (int q = 0; q < 4 && count < k; ++q) {
+      int& i = cursor[q];
+      while (i < size && (taken[order[i]] || quadrant(order[i]) != q)) ++i;
+      if (i == size) continue;
+      any = true;
+      out[count++] = order[i];
+      taken[order[i]] = 1;
+    }
+    if (!any) break;
+  }
+  for (int i = 0; i < count; ++i) taken[out[i]] = 0;
+  MANITOUR_DEMAND(count == k);
+}
+
 // The k nearest clusters of every cluster by the planar distance between cluster centroids, from
 // a uniform grid of about two centroids per cell searched in growing rings: O(m·k) for spread
 // points.
 ClusterNeighbors GridNeighbors(const Instance& inst, int k, const Deadline& deadline) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
   ClusterNeighbors out;
   const int m = inst.num_clusters();
   const ClusterCentroids centroids = ComputeClusterCentroids(inst);
@@ -58,10 +92,21 @@ ClusterNeighbors GridNeighbors(const Instance& inst, int k, const Deadline& dead
 
   std::vector<int> list(static_cast<std::size_t>(m) * k);
   std::vector<std::pair<double, int>> found;
+  // With quadrant lists, the rings grow until each quadrant has two centroids within reach (or all
+  // rings are seen): the quadrants' nearest are then among those seen. An empty quadrant (a
+  // cluster on the border) costs a scan of the grid: O(m²) in the worst case, as the exact lists.
+  const bool quadrants = m > kQuadrantClusters && k >= 4;
+  std::vector<char> taken(quadrants ? m : 0, 0);
+  std::vector<int> order;
   for (int a = 0; a < m; ++a) {
     if ((a & 255) == 255 && deadline.Expired()) return out;
     const int gx = home[a] % side, gy = home[a] / side;
     found.clear();
+    // The two nearest squared distances seen in each quadrant around a.
+    double near1[4], near2[4];
+    std::fill(near1, near1 + 4, kInf);
+    std::fill(near2, near2 + 4, kInf);
+    bool nearest_known = false;
     // Ring r holds the cells at Chebyshev distance r; after ring r every centroid closer than
     // r·cell has been seen.
     for (int r = 0; r < 2 * side; ++r) {
@@ -75,17 +120,37 @@ ClusterNeighbors GridNeighbors(const Instance& inst, int k, const Deadline& dead
               const int b = items[i];
               if (b == a) continue;
               const double dx = cx[b] - cx[a], dy = cy[b] - cy[a];
-              found.emplace_back(dx * dx + dy * dy, b);
+              const double d2 = dx * dx + dy * dy;
+              found.emplace_back(d2, b);
+              if (quadrants) {
+                const int q = (dx >= 0.0 ? 1 : 0) + (dy >= 0.0 ? 2 : 0);
+                if (d2 < near1[q]) {
+                  near2[q] = near1[q], near1[q] = d2;
+                } else if (d2 < near2[q]) {
+                  near2[q] = d2;
+                }
+              }
             }
           }
           if (r == 0) break;
         }
       }
-      if (static_cast<int>(found.size()) >= k) {
+      const double r2 = (r * cell) * (r * cell);
+      if (!nearest_known && static_cast<int>(found.size()) >= k) {
         std::nth_element(found.begin(), found.begin() + (k - 1), found.end());
-        const double reach = r * cell;
-        if (found[k - 1].first <= reach * reach) break;
+        nearest_known = found[k - 1].first <= r2;  // stays true on the next rings
       }
+      if (nearest_known &&
+          (!quadrants || (near2[0] <= r2 && near2[1] <= r2 && near2[2] <= r2 && near2[3] <= r2))) {
+        break;
+      }
+    }
+    if (quadrants) {
+      std::sort(found.begin(), found.end());
+      order.clear();
+      for (const auto& f : found) order.push_back(f.second);
+      QuadrantSelection(a, order, centroids, k, taken, &list[static_cast<std::size_t>(a) * k]);
+      continue;
     }
     std::partial_sort(found.begin(), found.begin() + k, found.end());
     for (int i = 0; i < k; ++i) list[static_cast<std::size_t>(a) * k + i] = found[i].second;
@@ -114,6 +179,10 @@ ClusterNeighbors ComputeNeighbors(const Instance& inst, int k, const Deadline& d
   std::vector<int> list(static_cast<std::size_t>(m) * k);
   std::vector<double> row(m);
   std::vector<int> idx(m);
+  // Above kQuadrantClusters clusters with points, half of the lists come from the quadrants.
+  const bool quadrants = m > kQuadrantClusters && !inst.points().empty() && k >= 4;
+  const ClusterCentroids centroids = quadrants ? ComputeClusterCentroids(inst) : ClusterCentroids{};
+  std::vector<char> taken(quadrants ? m : 0, 0);
   for (int a = 0; a < m; ++a) {
     if ((a & 63) == 63 && deadline.Expired()) return out;
     std::fill(row.begin(), row.end(), kInf);
@@ -135,8 +204,16 @@ ClusterNeighbors ComputeNeighbors(const Instance& inst, int k, const Deadline& d
     }
     row[a] = kInf;
     for (int b = 0; b < m; ++b) idx[b] = b;
-    std::partial_sort(idx.begin(), idx.begin() + k, idx.end(),
-                      [&](int x, int y) { return row[x] < row[y] || (row[x] == row[y] && x < y); });
+    auto nearer = [&](int x, int y) { return row[x] < row[y] || (row[x] == row[y] && x < y); };
+    if (quadrants) {
+      std::swap(idx[a], idx[m - 1]);  // a itself (row[a] = ∞) is not a candidate
+      idx.pop_back();
+      std::sort(idx.begin(), idx.end(), nearer);
+      QuadrantSelection(a, idx, centroids, k, taken, &list[static_cast<std::size_t>(a) * k]);
+      idx.push_back(0);
+      continue;
+    }
+    std::partial_sort(idx.begin(), idx.begin() + k, idx.end(), nearer);
     std::copy(idx.begin(), idx.begin() + k, list.begin() + static_cast<std::size_t>(a) * k);
   }
   out.k = k;

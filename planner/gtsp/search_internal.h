@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdint>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "planner/common/stop_condition.h"
@@ -79,8 +80,10 @@ ClusterNeighbors ComputeNeighbors(const Instance& instance, int k, const Deadlin
 
 /// Local search over a tour: cluster re-insertion with the best vertex (GLNS "move"), 2-opt (with
 /// prefix sums, so asymmetric costs are exact), or-opt of 2–3 clusters in both orientations, and
-/// the exact cluster optimisation (over the whole tour, or above 1000 clusters in windows around
-/// the changed clusters), driven by a queue of "dirty" clusters (don't-look bits).
+/// the exact cluster optimisation (over the whole tour, or above 220 clusters in windows around
+/// the changed clusters), driven by a queue of "dirty" clusters (don't-look bits). Above 220
+/// clusters with symmetric costs also the or-opt of segments of any length, found through the
+/// candidate lists (a sequential 3-opt move).
 class LocalSearch {
  public:
   LocalSearch(const Instance& instance, const ClusterNeighbors& neighbors);
@@ -92,10 +95,15 @@ class LocalSearch {
   bool TryReinsert(int p);
   bool TryTwoOpt(int p);
   bool TryOrOpt(int p, int length);
+  // Or-opt of a segment of any length (symmetric costs, above kWindowedClusters clusters): see
+  // local_search.cc.
+  bool TrySegmentInsertion(int p);
   void Mark(int vertex);
   // The cluster optimisation of large tours: OptimizeWindow() around the touched clusters.
   bool OptimizeTouchedWindows();
   void Reindex();
+  // pos_ of the clusters at positions from..to of t_.
+  void ReindexRange(int from, int to);
   void UpdatePrefix();
   double D(int u, int v) const { return instance_.Cost(u, v); }
 
@@ -110,12 +118,29 @@ class LocalSearch {
   std::vector<int> touched_;        // clusters marked since the last cluster optimisation
   std::vector<char> touched_flag_;  // per cluster
   // Above this many clusters the cluster optimisation is windowed, not over the whole tour.
-  static constexpr int kWindowedClusters = 1000;
+  static constexpr int kWindowedClusters = 220;
   static constexpr int kWindowMargin = 4;
+  // Edges tried by the current move: seen_[i] == stamp_ (i: a position, or an offset from it).
+  void NewStamp();
+  bool Seen(int i) {
+    if (seen_[i] == stamp_) return true;
+    seen_[i] = stamp_;
+    return false;
+  }
+  std::vector<uint32_t> seen_;
+  uint32_t stamp_ = 0;
   std::vector<double> pf_, pb_;  // prefix sums of forward / backward arc costs
   bool prefix_valid_ = false;
   Tour scratch_;
 };
+
+/// Or-opt's move in place: the `length` entries of `t` at p, p+1, … (cyclic) go between positions q
+/// and q + 1 (cyclic, outside the segment: q = p + off with length ≤ off ≤ m − 2), reversed or
+/// not. The result is the cycle b…x, segment, y…a (x = t[q], y = t[q + 1], a and b around the
+/// segment) in some rotation: only the entries between the segment and the edge on the shorter
+/// side are rewritten, unless that stretch wraps around the array's end (then the whole array is
+/// rotated first). Returns the first and last index rewritten.
+std::pair<int, int> MoveSegment(Tour& t, int p, int length, int q, bool reversed);
 
 /// The exact vertex choice of the `len` consecutive positions from..from+len-1 (cyclic) of `tour`,
 /// the vertices before and after them fixed: a shortest path through their layers. 1 ≤ len ≤
