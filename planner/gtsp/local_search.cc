@@ -17,6 +17,7 @@ LocalSearch::LocalSearch(const Instance& instance, const ClusterNeighbors& neigh
       pos_(instance.num_clusters()),
       dirty_(instance.num_clusters(), 0),
       touched_flag_(instance.num_clusters(), 0),
+      geometric_(instance.num_clusters() > kInPlaceClusters && !instance.points().empty()),
       seen_(instance.num_clusters(), 0) {}
 
 void LocalSearch::NewStamp() {
@@ -57,6 +58,23 @@ void LocalSearch::Mark(int vertex) {
     touched_flag_[c] = 1;
     touched_.push_back(c);
   }
+}
+
+bool LocalSearch::OptimizeWholeTour() {
+  scratch_ = t_;
+  const double before = TourCost(instance_, t_);
+  const double after = OptimizeVertices(instance_, scratch_);
+  if (!(after < before - eps_)) return false;
+  for (int i = 0; i < m_; ++i) {
+    if (scratch_[i] != t_[i]) {
+      Mark(scratch_[(i + m_ - 1) % m_]);
+      Mark(scratch_[i]);
+      Mark(scratch_[(i + 1) % m_]);
+    }
+  }
+  t_.swap(scratch_);
+  Reindex();
+  return true;
 }
 
 bool LocalSearch::OptimizeTouchedWindows() {
@@ -107,7 +125,7 @@ void LocalSearch::Run(Tour& tour, const std::vector<int>& dirty, const Deadline&
   } else {
     for (int c : dirty) Mark(instance_.cluster(c)[0]);
   }
-  const bool segment_moves = m_ > kWindowedClusters && instance_.symmetric() && !nb_.empty();
+  const bool segment_moves = geometric_ && instance_.symmetric() && !nb_.empty();
   int steps = 0;
   int64_t moves = 0, moves_at_pass = dirty.empty() ? 0 : -1;  // the first pass is over all
   for (;;) {
@@ -124,38 +142,23 @@ void LocalSearch::Run(Tour& tour, const std::vector<int>& dirty, const Deadline&
       }
     }
     if (!queue_.empty()) break;  // deadline
-    if (m_ > kWindowedClusters) {
-      if (OptimizeTouchedWindows()) {
-        ++moves;
-        if (deadline.Expired()) break;
-        continue;
-      }
-      // The don't-look bits miss moves into edges made elsewhere (a cluster is re-examined when
-      // its own edges change, not when a better place appears), and, with asymmetric costs, 2-opt
-      // moves whose reversed path changed inside. A search of the whole tour ends with passes
-      // over every cluster until one changes nothing: then no move of the candidate lists
-      // improves the tour.
-      if (!dirty.empty() || moves == moves_at_pass || deadline.Expired()) break;
-      moves_at_pass = moves;
-      for (int i = m_ - 1; i >= 0; --i) Mark(t_[i]);
-      for (int c : touched_) touched_flag_[c] = 0;
-      touched_.clear();
+    if ((m_ > kWindowedClusters || geometric_) ? OptimizeTouchedWindows() : OptimizeWholeTour()) {
+      ++moves;
+      if (deadline.Expired()) break;
       continue;
     }
-    scratch_ = t_;
-    const double before = TourCost(instance_, t_);
-    const double after = OptimizeVertices(instance_, scratch_);
-    if (!(after < before - eps_)) break;
-    for (int i = 0; i < m_; ++i) {
-      if (scratch_[i] != t_[i]) {
-        Mark(scratch_[(i + m_ - 1) % m_]);
-        Mark(scratch_[i]);
-        Mark(scratch_[(i + 1) % m_]);
-      }
+    // The don't-look bits miss moves into edges made elsewhere (a cluster is re-examined when its
+    // own edges change, not when a better place appears), and, with asymmetric costs, 2-opt moves
+    // whose reversed path changed inside. On large geometric instances, a search of the whole tour
+    // ends with passes over every cluster until one changes nothing: then no move of the
+    // candidate lists improves the tour.
+    if (!geometric_ || !dirty.empty() || moves == moves_at_pass || deadline.Expired()) {
+      break;
     }
-    t_.swap(scratch_);
-    Reindex();
-    if (deadline.Expired()) break;
+    moves_at_pass = moves;
+    for (int i = m_ - 1; i >= 0; --i) Mark(t_[i]);
+    for (int c : touched_) touched_flag_[c] = 0;
+    touched_.clear();
   }
   // The tour only ever improved; keep it.
   tour = t_;
@@ -287,7 +290,7 @@ bool LocalSearch::TryOrOpt(int p, int length) {
   if (best_q < 0) return false;
   const int x = at(best_q), y = at(best_q + 1);
   Mark(a), Mark(b), Mark(x), Mark(y), Mark(s0), Mark(sl);
-  if (m_ > kWindowedClusters) {
+  if (geometric_) {
     const std::pair<int, int> range = MoveSegment(t_, p, length, best_q, best_rev);
     ReindexRange(range.first, range.second);
     return true;

@@ -80,10 +80,11 @@ ClusterNeighbors ComputeNeighbors(const Instance& instance, int k, const Deadlin
 
 /// Local search over a tour: cluster re-insertion with the best vertex (GLNS "move"), 2-opt (with
 /// prefix sums, so asymmetric costs are exact), or-opt of 2–3 clusters in both orientations, and
-/// the exact cluster optimisation (over the whole tour, or above 220 clusters in windows around
-/// the changed clusters), driven by a queue of "dirty" clusters (don't-look bits). Above 220
-/// clusters with symmetric costs also the or-opt of segments of any length, found through the
-/// candidate lists (a sequential 3-opt move).
+/// the exact cluster optimisation (over the whole tour, or above 1000 clusters in windows around
+/// the changed clusters), driven by a queue of "dirty" clusters (don't-look bits). On instances
+/// with points above 220 clusters, with symmetric costs, also the or-opt of segments of any
+/// length, found through the candidate lists (a sequential 3-opt move), and the cluster
+/// optimisation in windows from 220 clusters on.
 class LocalSearch {
  public:
   LocalSearch(const Instance& instance, const ClusterNeighbors& neighbors);
@@ -95,12 +96,14 @@ class LocalSearch {
   bool TryReinsert(int p);
   bool TryTwoOpt(int p);
   bool TryOrOpt(int p, int length);
-  // Or-opt of a segment of any length (symmetric costs, above kWindowedClusters clusters): see
+  // Or-opt of a segment of any length (symmetric costs, geometric instances): see
   // local_search.cc.
   bool TrySegmentInsertion(int p);
   void Mark(int vertex);
   // The cluster optimisation of large tours: OptimizeWindow() around the touched clusters.
   bool OptimizeTouchedWindows();
+  // OptimizeVertices() on the whole tour; true (and the changed clusters marked) if it improved.
+  bool OptimizeWholeTour();
   void Reindex();
   // pos_ of the clusters at positions from..to of t_.
   void ReindexRange(int from, int to);
@@ -118,7 +121,15 @@ class LocalSearch {
   std::vector<int> touched_;        // clusters marked since the last cluster optimisation
   std::vector<char> touched_flag_;  // per cluster
   // Above this many clusters the cluster optimisation is windowed, not over the whole tour.
-  static constexpr int kWindowedClusters = 220;
+  static constexpr int kWindowedClusters = 1000;
+  // Instances with points (Instance::points(), GTSP-LIB) above this many clusters (where the
+  // solver runs a single LNS walk) are "geometric": their clusters are compact, and the search adds
+  // the segment insertion, the cluster optimisation windowed from here on (not from
+  // kWindowedClusters), or-opt in place and the final passes over every cluster. Plans (no points)
+  // keep the search as it was: on the airfoil plan's instance (337 clusters of up to 30
+  // configurations) the windowed cluster optimisation and the segment insertion gave worse tours.
+  static constexpr int kInPlaceClusters = 220;
+  bool geometric_ = false;
   static constexpr int kWindowMargin = 4;
   // Edges tried by the current move: seen_[i] == stamp_ (i: a position, or an offset from it).
   void NewStamp();

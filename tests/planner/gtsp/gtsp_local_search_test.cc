@@ -30,6 +30,16 @@ Tour RandomTour(const Instance& inst, std::mt19937_64& rng) {
   return t;
 }
 
+// Random planar points for the vertices of `inst`: above 220 clusters, instances with points get
+// the geometric search (segment insertion, windowed cluster optimisation, or-opt in place).
+void AddPoints(Instance& inst, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 100.0);
+  std::vector<double> xy(2 * static_cast<std::size_t>(inst.num_vertices()));
+  for (double& v : xy) v = u(rng);
+  inst.SetPoints(xy);
+}
+
 // `t` read cyclically from the position of `first`.
 std::vector<int> FromEntry(const std::vector<int>& t, int first) {
   const int m = static_cast<int>(t.size());
@@ -130,13 +140,15 @@ double BestNeighbourCost(const Instance& inst, const Tour& t) {
 }
 
 TEST(GtspLocalSearchTest, ReachesABruteForceLocalOptimumWithCompleteCandidateLists) {
-  // With candidate lists of all clusters, a search of the whole tour above 220 clusters (windowed
-  // cluster optimisation, or-opt in place) ends when a pass over every cluster changes nothing:
+  // With candidate lists of all clusters, a search of the whole tour of a geometric instance
+  // (points, above 220 clusters: windowed cluster optimisation, or-opt in place) ends when a pass
+  // over every cluster changes nothing:
   // the tour is then a local optimum of 2-opt, or-opt and re-insertion, no neighbour tour is
   // cheaper, although the don't-look bits alone miss moves. Symmetric and asymmetric costs.
   for (int m : {240, 260}) {
     for (bool symmetric : {true, false}) {
-      const Instance inst = testing::RandomInstance(2 * m, m, symmetric, 11 + m);
+      Instance inst = testing::RandomInstance(2 * m, m, symmetric, 11 + m);
+      AddPoints(inst, m);
       const internal::ClusterNeighbors nb = internal::ComputeNeighbors(inst, m - 1, Far());
       ASSERT_EQ(nb.k, m - 1);
       internal::LocalSearch ls(inst, nb);
@@ -177,11 +189,14 @@ Instance Scattered(int m, uint64_t seed) {
           std::round(std::hypot(xy[2 * a] - xy[2 * b], xy[2 * a + 1] - xy[2 * b + 1]));
     }
   }
-  return Instance::Dense(n, cluster, w);
+  Instance inst = Instance::Dense(n, cluster, w);
+  inst.SetPoints(xy);
+  return inst;
 }
 
 TEST(GtspLocalSearchTest, NoSegmentInsertionOfAnyLengthImprovesTheResult) {
-  // Above 220 clusters with symmetric costs, or-opt of any length through the candidate lists
+  // Geometric instances above 220 clusters with symmetric costs: or-opt of any length through the
+  // candidate lists
   // (the sequential 3-opt move): with complete lists, no segment of 1 … m − 3 clusters (vertices
   // kept) moved between two other clusters, in either orientation, makes the tour cheaper. The
   // gains by formula, checked against the built tours on a sample.
@@ -226,9 +241,10 @@ TEST(GtspLocalSearchTest, AMovedClusterIsPutBackByTheReinsertion) {
   // search started from that cluster (examined first) and its old and new neighbours, as after an
   // LNS step, re-inserts it at least as well as it was, so the tour is not worse than the local
   // optimum. Complete candidate lists (random costs are not metric: the old neighbours need not
-  // be among the nearest); the tour rebuilt (60 clusters) or rotated in place (300).
+  // be among the nearest); the tour rebuilt (60 clusters) or rotated in place (300, with points).
   for (int m : {60, 300}) {
-    const Instance inst = testing::RandomInstance(3 * m, m, true, 5 + m);
+    Instance inst = testing::RandomInstance(3 * m, m, true, 5 + m);
+    if (m > 220) AddPoints(inst, m);
     const internal::ClusterNeighbors nb = internal::ComputeNeighbors(inst, m - 1, Far());
     internal::LocalSearch ls(inst, nb);
     std::mt19937_64 rng(m);
