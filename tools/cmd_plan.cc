@@ -46,6 +46,13 @@ void PrintSummary(const plan::Plan& p, const std::string& out) {
                 u.reason.c_str());
   }
   for (const auto& f : p.motion_failures) {
+    if (f.status == motion::PathStatus::kNotDrivable) {
+      std::printf(
+          "  leg %d (%s): not drivable: no way a diff-drive base can drive was found (the "
+          "planned path turns while it drives)\n",
+          f.leg, ToString(f.kind));
+      continue;
+    }
     std::printf("  no path for leg %d (%s): %s (%s with %s)\n", f.leg, ToString(f.kind),
                 motion::ToString(f.status), f.blocking.body_a.c_str(), f.blocking.body_b.c_str());
   }

@@ -37,6 +37,8 @@ const char* ToString(PathStatus status) {
       return "no_path";
     case PathStatus::kNotClean:
       return "not_clean";
+    case PathStatus::kNotDrivable:
+      return "not_drivable";
   }
   return "no_path";
 }

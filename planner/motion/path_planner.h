@@ -53,6 +53,7 @@ enum class PathStatus {
   kGoalInCollision,   ///< the goal configuration is not free
   kNoPath,            ///< no path within the iteration budget
   kNotClean,          ///< a path, but its time-parametrised reference fails the dense check
+  kNotDrivable,       ///< a base path a diff-drive base cannot drive (it turns while driving)
 };
 const char* ToString(PathStatus status);
 

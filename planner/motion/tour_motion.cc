@@ -301,12 +301,16 @@ std::vector<Eigen::VectorXd> BaseWaypoints(const CollisionChecker& checker,
   if (!path.ok()) return waypoints;
   // Each planned segment driven as a diff-drive base drives (DiffDriveAlong: rotate–drive–rotate
   // moves, through points of the segment where the direct one is blocked). Where none is free the
-  // planned path itself is kept (turning while driving, which only a holonomic base can do).
+  // planned path itself is kept (turning while driving, which only a holonomic base can do) and
+  // reported (kNotDrivable).
   std::vector<Eigen::VectorXd> rdr{path.waypoints.front()};
   for (size_t i = 1; i < path.waypoints.size(); ++i) {
     const std::vector<Eigen::VectorXd> seg =
         DiffDriveWaypoints(checker, limits, rdr.back(), path.waypoints[i], options);
-    if (seg.empty()) return path.waypoints;
+    if (seg.empty()) {
+      status->status = PathStatus::kNotDrivable;
+      return path.waypoints;
+    }
     rdr.insert(rdr.end(), seg.begin() + 1, seg.end());
   }
   return rdr;
@@ -413,7 +417,9 @@ TourMotion PlanTourMotion(const CollisionChecker& checker, const RobotLimits& li
                         : TimeParametrize(path.waypoints, v_joint, a_joint, o.timing);
       Leg leg = MakeLeg(kind, std::move(path.waypoints), std::move(points), target, from_vertex);
       const int index = static_cast<int>(tour.legs.size());
-      if (!path.ok()) {
+      // A base path a diff-drive base cannot drive is checked like the others, then reported.
+      const bool not_drivable = path.status == PathStatus::kNotDrivable;
+      if (!path.ok() && !not_drivable) {
         if (attempt == 0) {
           tour.failures.push_back({index, kind, from, to, path.status, path.blocking});
           tour.legs.push_back(std::move(leg));
@@ -427,6 +433,8 @@ TourMotion PlanTourMotion(const CollisionChecker& checker, const RobotLimits& li
       if (check.clean || attempt >= options.replan_attempts) {
         if (!check.clean)
           tour.failures.push_back({index, kind, from, to, PathStatus::kNotClean, check.pair});
+        else if (not_drivable)
+          tour.failures.push_back({index, kind, from, to, PathStatus::kNotDrivable, {}});
         tour.replanned_legs += attempt > 0;
         tour.legs.push_back(std::move(leg));
         return;

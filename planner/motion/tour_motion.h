@@ -92,8 +92,9 @@ struct LegFailure {
 
 struct TourMotion {
   std::vector<Leg> legs;
-  /// Legs with no collision-free path (kept as straight moves) or whose reference failed the
-  /// dense check after every re-plan (kNotClean).
+  /// Legs with no collision-free path (kept as straight moves), whose reference failed the dense
+  /// check after every re-plan (kNotClean), or base legs only a holonomic base can drive
+  /// (kNotDrivable: no diff-drive way along a planned segment, DiffDriveWaypoints).
   std::vector<LegFailure> failures;
   double predicted_s = 0.0;  ///< sum of the legs' durations
   int replanned_legs = 0;    ///< legs planned again with a larger margin after the check
@@ -125,7 +126,8 @@ std::vector<Eigen::VectorXd> RotateDriveRotate(const Eigen::VectorXd& a, const E
 /// backward, every part passing the planning checks; where the direct one is blocked, through
 /// points of the segment (down to 16 pieces), else through one intermediate pose drawn (seeded by
 /// the planner's seed and the segment) in the box of the ends grown by 0.5 m, the fastest of 64
-/// draws. Empty when none is found (the tour motion then drives the segment as planned).
+/// draws. Empty when none is found (the tour motion then drives the segment as planned and
+/// reports the leg: PathStatus::kNotDrivable).
 std::vector<Eigen::VectorXd> DiffDriveWaypoints(const CollisionChecker& checker,
                                                 const RobotLimits& limits, const Eigen::VectorXd& a,
                                                 const Eigen::VectorXd& b,

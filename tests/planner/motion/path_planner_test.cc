@@ -244,6 +244,31 @@ TEST(TourMotionTest, ADiffDriveWayLeavesATightSpotWhereTurningIsBlocked) {
   for (size_t k = 0; k < w.size(); ++k) EXPECT_EQ(again[k], w[k]);
 }
 
+// A base that can turn nowhere, sent sideways: no diff-drive way exists, so the leg drives the
+// planned path and says it is not drivable.
+TEST(TourMotionTest, ABaseLegNoDiffDriveBaseCanDriveIsReported) {
+  struct NoTurning : testing::MarginWorld {
+    bool IsFreeWithMargin(const Eigen::Ref<const Eigen::VectorXd>& q, double,
+                          CollisionPair* pair) const override {
+      const bool free = std::abs(std::sin(q[2])) < 0.05;
+      if (!free && pair) *pair = {"base", "everywhere"};
+      return free;
+    }
+  } world;
+  MotionOptions opt;
+  opt.path.seed = 5;
+  const Eigen::VectorXd a = Q(0, 0, 0, 1, 1), b = Q(0, 1, 0, 1, 1);
+  EXPECT_TRUE(DiffDriveWaypoints(world, Limits(), a, b, opt).empty());
+  const TourMotion tour = PlanTourMotion(world, Limits(), a, {{a, -1, ""}, {b, 0, "t0"}}, opt);
+  ASSERT_EQ(tour.failures.size(), 1u);
+  EXPECT_EQ(tour.failures[0].status, PathStatus::kNotDrivable);
+  EXPECT_EQ(tour.failures[0].kind, LegKind::kBase);
+  const Leg& base = tour.legs[static_cast<size_t>(tour.failures[0].leg)];
+  EXPECT_EQ(base.kind, LegKind::kBase);
+  EXPECT_NEAR(base.waypoints.back()[1], 1.0, 1e-9);
+  EXPECT_STREQ(ToString(PathStatus::kNotDrivable), "not_drivable");
+}
+
 TEST(TourMotionTest, RotateDriveRotateUnwrapsYaw) {
   auto w = RotateDriveRotate(Q(0, 0, 3.0, 0, 0), Q(0, 0, -3.0, 0, 0), DiffDriveLimits{});
   ASSERT_EQ(w.size(), 2u);
