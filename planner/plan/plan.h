@@ -93,8 +93,9 @@ struct PlanStats {
   double tour_cost_s = 0;     ///< GTSP tour cost (C-space metric)
   bool tour_optimal = false;  ///< proved optimal by the exact GTSP solver
   double motion_time_s = 0;   ///< predicted duration of the time-parametrised motions
-  /// GTSP re-solves with planned motion durations (PlannerOptions::motion_feedback_rounds), and
-  /// the arcs whose cost became their planned duration.
+  /// GTSP re-solves in motion feedback (PlannerOptions::motion_feedback_rounds; the lazy ones
+  /// after unchecked blocked arm moves included, counted in part_aware["lazy_resolves"]), and the
+  /// arcs whose cost became their planned duration.
   int motion_feedback_rounds = 0;
   int motion_feedback_arcs = 0;
   /// Arcs (and fold moves) re-costed in the last feedback round; 0 = converged (nothing new was
