@@ -15,20 +15,9 @@ namespace manitour::gtsp {
 namespace {
 
 using internal::Deadline;
+using testing::RandomTour;
 
 Deadline Far() { return Deadline(Deadline::Clock::now() + std::chrono::hours(1), nullptr); }
-
-Tour RandomTour(const Instance& inst, std::mt19937_64& rng) {
-  std::vector<int> order(inst.num_clusters());
-  for (int c = 0; c < inst.num_clusters(); ++c) order[c] = c;
-  std::shuffle(order.begin(), order.end(), rng);
-  Tour t;
-  for (int c : order) {
-    const std::vector<int>& v = inst.cluster(c);
-    t.push_back(v[std::uniform_int_distribution<std::size_t>(0, v.size() - 1)(rng)]);
-  }
-  return t;
-}
 
 // Random planar points for the vertices of `inst`: above 220 clusters, instances with points get
 // the geometric search (segment insertion, windowed cluster optimisation, or-opt in place).

@@ -1,5 +1,6 @@
 #pragma once
 // Small random GTSP instances and GTSP-LIB paths for the gtsp tests.
+#include <algorithm>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -9,6 +10,19 @@
 #include "planner/gtsp/instance.h"
 
 namespace manitour::gtsp::testing {
+
+/// A random valid tour of `inst`: the clusters in random order, a random vertex of each.
+inline Tour RandomTour(const Instance& inst, std::mt19937_64& rng) {
+  std::vector<int> order(inst.num_clusters());
+  for (int c = 0; c < inst.num_clusters(); ++c) order[c] = c;
+  std::shuffle(order.begin(), order.end(), rng);
+  Tour t;
+  for (int c : order) {
+    const std::vector<int>& v = inst.cluster(c);
+    t.push_back(v[std::uniform_int_distribution<std::size_t>(0, v.size() - 1)(rng)]);
+  }
+  return t;
+}
 
 /// Random instance: n vertices in m non-empty clusters, integer costs in [1, 100]; symmetric or
 /// not.
