@@ -66,6 +66,21 @@ std::vector<Eigen::VectorXd> RotateDriveRotate(const Eigen::VectorXd& a, const E
   return w;
 }
 
+namespace {
+// The duration of the base segment a → b as BaseReference drives it (s), and in *t_lin, *t_rot
+// its translation's and rotation's rest-to-rest times. A segment is a pure translation or a pure
+// rotation (rotate–drive–rotate); a mixed one (from a planner) is timed by the slower of the two
+// so that neither limit is exceeded.
+double BaseSegmentDuration(const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                           const DiffDriveLimits& limits, double* t_lin, double* t_rot) {
+  const double lin = std::hypot(b[0] - a[0], b[1] - a[1]);
+  const double rot = std::abs(b[2] - a[2]);
+  *t_lin = lin > 0 ? RestToRestTime(lin, limits.v_lin_mps, limits.a_lin_mps2) : 0;
+  *t_rot = rot > 0 ? RestToRestTime(rot, limits.w_radps, limits.alpha_radps2) : 0;
+  return std::max(*t_lin, *t_rot);
+}
+}  // namespace
+
 std::vector<TrajectoryPoint> BaseReference(const std::vector<Eigen::VectorXd>& waypoints,
                                            const DiffDriveLimits& limits, double dt_s) {
   MANITOUR_DEMAND(!waypoints.empty());
@@ -75,16 +90,11 @@ std::vector<TrajectoryPoint> BaseReference(const std::vector<Eigen::VectorXd>& w
   for (size_t k = 1; k < waypoints.size(); ++k) {
     const Eigen::VectorXd& a = waypoints[k - 1];
     const Eigen::VectorXd& b = waypoints[k];
-    const double lin = std::hypot(b[0] - a[0], b[1] - a[1]);
-    const double rot = std::abs(b[2] - a[2]);
-    // A segment is a pure translation or a pure rotation (rotate–drive–rotate); a mixed one (from a
-    // planner) is timed by the slower of the two so that neither limit is exceeded.
-    const double t_lin = lin > 0 ? RestToRestTime(lin, limits.v_lin_mps, limits.a_lin_mps2) : 0;
-    const double t_rot = rot > 0 ? RestToRestTime(rot, limits.w_radps, limits.alpha_radps2) : 0;
-    const double duration = std::max(t_lin, t_rot);
+    double t_lin = 0, t_rot = 0;
+    const double duration = BaseSegmentDuration(a, b, limits, &t_lin, &t_rot);
     if (duration <= 0) continue;
     const bool lin_sets = t_lin >= t_rot;
-    const double d = lin_sets ? lin : rot;
+    const double d = lin_sets ? std::hypot(b[0] - a[0], b[1] - a[1]) : std::abs(b[2] - a[2]);
     const double v = lin_sets ? limits.v_lin_mps : limits.w_radps;
     const double acc = lin_sets ? limits.a_lin_mps2 : limits.alpha_radps2;
     const double t_acc = (d >= v * v / acc) ? v / acc : duration / 2;
@@ -197,15 +207,12 @@ std::vector<Eigen::VectorXd> DiffDriveAlong(const CollisionChecker& checker,
   return first;
 }
 
-// The duration of the base waypoints `w` driven as BaseReference drives them (s).
+// The duration of the base waypoints `w` driven as BaseReference drives them (s): the sum of its
+// segments' (BaseSegmentDuration).
 double BaseWaypointsDuration(const std::vector<Eigen::VectorXd>& w, const DiffDriveLimits& base) {
-  double t = 0;
-  for (size_t k = 1; k < w.size(); ++k) {
-    const double lin = std::hypot(w[k][0] - w[k - 1][0], w[k][1] - w[k - 1][1]);
-    const double rot = std::abs(w[k][2] - w[k - 1][2]);
-    t += std::max(lin > 0 ? RestToRestTime(lin, base.v_lin_mps, base.a_lin_mps2) : 0.0,
-                  rot > 0 ? RestToRestTime(rot, base.w_radps, base.alpha_radps2) : 0.0);
-  }
+  double t = 0, t_lin = 0, t_rot = 0;
+  for (size_t k = 1; k < w.size(); ++k)
+    t += BaseSegmentDuration(w[k - 1], w[k], base, &t_lin, &t_rot);
   return t;
 }
 
