@@ -29,10 +29,9 @@ void Adaptive::EndSegment() {
 namespace {
 // Removals beyond this many clusters only rebuild a poor tour on large instances.
 constexpr int kMaxRemoved = 100;
-// Above kLargeWalkClusters clusters (where the solver runs a single walk, not a population),
+// Above kSingleWalkClusters clusters (where the solver runs a single walk, not a population),
 // removals of at most kMaxRemovedLarge clusters: cheaper steps, more of them in the same time
 // (479pr2392 at 0.02 CPU s per cluster: 1.34 % above the best known with 100, 0.97 % with 30).
-constexpr int kLargeWalkClusters = 220;
 constexpr int kMaxRemovedLarge = 30;
 }  // namespace
 
@@ -49,7 +48,7 @@ LnsWalk::LnsWalk(const Instance& instance, const ClusterNeighbors& neighbors, Lo
       pos_(instance.num_clusters()) {
   // Small instances need relatively larger removals to leave a local optimum.
   const int kmax = std::max(std::min(m_ - 1, 6),
-                            std::min(m_ > kLargeWalkClusters ? kMaxRemovedLarge : kMaxRemoved,
+                            std::min(m_ > kSingleWalkClusters ? kMaxRemovedLarge : kMaxRemoved,
                                      static_cast<int>(std::lround(max_removal_fraction * m_))));
   size_limits_[0] = std::max(1, std::min(kmax, m_ / 20));
   size_limits_[1] = std::max(1, std::min(kmax, m_ / 7));

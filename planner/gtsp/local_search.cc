@@ -17,7 +17,7 @@ LocalSearch::LocalSearch(const Instance& instance, const ClusterNeighbors& neigh
       pos_(instance.num_clusters()),
       dirty_(instance.num_clusters(), 0),
       touched_flag_(instance.num_clusters(), 0),
-      geometric_(instance.num_clusters() > kInPlaceClusters && !instance.points().empty()),
+      geometric_(instance.num_clusters() > kSingleWalkClusters && !instance.points().empty()),
       seen_(instance.num_clusters(), 0) {}
 
 void LocalSearch::NewStamp() {

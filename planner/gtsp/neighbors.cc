@@ -29,10 +29,6 @@ ClusterCentroids ComputeClusterCentroids(const Instance& inst) {
 
 namespace {
 
-// From this many clusters on (where the solver runs a single LNS walk), quadrant candidate lists;
-// below, the k nearest (the small instances' results stay as they were).
-constexpr int kQuadrantClusters = 220;
-
 // The k clusters of `order` (all clusters but `a`, nearest first) kept for `a`: the k/2 nearest,
 // then, round robin over the four quadrants around a's centroid, the nearest of each quadrant not
 // yet kept (LKH's quadrant candidates). On clumped points (759fl3795) the nearest clusters all lie
@@ -95,7 +91,7 @@ ClusterNeighbors GridNeighbors(const Instance& inst, int k, const Deadline& dead
   // With quadrant lists, the rings grow until each quadrant has two centroids within reach (or all
   // rings are seen): the quadrants' nearest are then among those seen. An empty quadrant (a
   // cluster on the border) costs a scan of the grid: O(m²) in the worst case, as the exact lists.
-  const bool quadrants = m > kQuadrantClusters && k >= 4;
+  const bool quadrants = m > kSingleWalkClusters && k >= 4;
   std::vector<char> taken(quadrants ? m : 0, 0);
   std::vector<int> order;
   for (int a = 0; a < m; ++a) {
@@ -179,8 +175,8 @@ ClusterNeighbors ComputeNeighbors(const Instance& inst, int k, const Deadline& d
   std::vector<int> list(static_cast<std::size_t>(m) * k);
   std::vector<double> row(m);
   std::vector<int> idx(m);
-  // Above kQuadrantClusters clusters with points, half of the lists come from the quadrants.
-  const bool quadrants = m > kQuadrantClusters && !inst.points().empty() && k >= 4;
+  // Above kSingleWalkClusters clusters with points, half of the lists come from the quadrants.
+  const bool quadrants = m > kSingleWalkClusters && !inst.points().empty() && k >= 4;
   const ClusterCentroids centroids = quadrants ? ComputeClusterCentroids(inst) : ClusterCentroids{};
   std::vector<char> taken(quadrants ? m : 0, 0);
   for (int a = 0; a < m; ++a) {

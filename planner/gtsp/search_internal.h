@@ -14,6 +14,13 @@
 
 namespace manitour::gtsp::internal {
 
+/// Above this many clusters the solver runs a single LNS walk, not a population of 12 (Solve's
+/// automatic population size: the population's first members alone take 6 × clusters iterations,
+/// most of a 0.02 s × clusters budget on the 235–1183-cluster GTSP-LIB instances), and the search
+/// changes with it: larger removals are capped (LnsWalk), and on
+/// instances with points the candidate lists take quadrants and the local search moves in place.
+constexpr int kSingleWalkClusters = 220;
+
 /// Why the threads of one Solve() stop, shared by them.
 struct StopState {
   std::atomic<bool> stop{false};         ///< every thread: return now with the best tour
@@ -122,13 +129,12 @@ class LocalSearch {
   std::vector<char> touched_flag_;  // per cluster
   // Above this many clusters the cluster optimisation is windowed, not over the whole tour.
   static constexpr int kWindowedClusters = 1000;
-  // Instances with points (Instance::points(), GTSP-LIB) above this many clusters (where the
+  // Instances with points (Instance::points(), GTSP-LIB) above kSingleWalkClusters (where the
   // solver runs a single LNS walk) are "geometric": their clusters are compact, and the search adds
   // the segment insertion, the cluster optimisation windowed from here on (not from
   // kWindowedClusters), or-opt in place and the final passes over every cluster. Plans (no points)
   // keep the search as it was: on the airfoil plan's instance (337 clusters of up to 30
   // configurations) the windowed cluster optimisation and the segment insertion gave worse tours.
-  static constexpr int kInPlaceClusters = 220;
   bool geometric_ = false;
   static constexpr int kWindowMargin = 4;
   // Edges tried by the current move: seen_[i] == stamp_ (i: a position, or an offset from it).

@@ -53,10 +53,6 @@ struct ChainSetup {
 // From this many clusters on, the first tour follows a space-filling curve (near-linear) instead
 // of the randomised cheapest insertion.
 constexpr int kLargeClusters = 1500;
-// Up to this many clusters the automatic population size is 12; above, a single LNS walk (the
-// population's first members alone take 6 × clusters iterations, most of a 0.02 s × clusters
-// budget on the 235–1183-cluster GTSP-LIB instances).
-constexpr int kAutoPopulationClusters = 220;
 
 ChainResult RunChain(const ChainSetup& s, uint64_t seed, bool caller_thread) {
   const Instance& inst = *s.instance;
@@ -234,7 +230,7 @@ SolveResult Solve(const Instance& instance, const SolverOptions& options, const 
                  : 0);
   setup.restart_limit = options.restart_iterations > 0 ? options.restart_iterations : 20 + m / 2;
   setup.population = options.population_size > 0 ? options.population_size
-                                                 : (m <= kAutoPopulationClusters ? 12 : 1);
+                                                 : (m <= internal::kSingleWalkClusters ? 12 : 1);
   setup.child_iterations =
       options.child_iterations > 0 ? options.child_iterations : std::max<int64_t>(20, m / 2);
   internal::StopState state;
