@@ -85,6 +85,16 @@ Instance Instance::Dense(int n, std::vector<int> cluster_of_vertex, std::vector<
   return inst;
 }
 
+void Instance::SetCost(int u, int v, double cost) {
+  MANITOUR_DEMAND(dense() && u >= 0 && v >= 0 && u < n_ && v < n_ && u != v);
+  if (!std::isfinite(cost)) {
+    throw InputError("GTSP instance: cost " + std::to_string(u) + " -> " + std::to_string(v) +
+                     " is not finite");
+  }
+  matrix_[static_cast<std::size_t>(u) * n_ + v] = cost;
+  if (symmetric_) matrix_[static_cast<std::size_t>(v) * n_ + u] = cost;
+}
+
 Instance Instance::FromCallback(int n, std::vector<int> cluster_of_vertex, CostFn cost,
                                 bool symmetric, std::size_t cache_entries) {
   if (!cost) throw InputError("GTSP instance: the cost callback is empty");

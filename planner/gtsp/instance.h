@@ -59,6 +59,12 @@ class Instance {
     return u == v ? 0.0 : CallbackCost(u, v);
   }
 
+  /// Changes the cost of the arc u → v of a dense instance (u ≠ v), and of v → u too when the
+  /// instance is symmetric (it stays so). For a caller whose costs changed at a few vertices
+  /// (motion feedback's lazy checks): cheaper than building the instance again. Not while a
+  /// solver reads the instance; calls for distinct arcs may run concurrently.
+  /// @throws InputError on a non-finite cost.
+  void SetCost(int u, int v, double cost);
   /// Optional name (e.g. the GTSP-LIB NAME), for reports.
   std::string name;
 

@@ -48,6 +48,10 @@ class ArcCosts {
   int CheckArmMovesOf(int u) { return part_aware_ ? part_aware_->CheckArmMovesOf(u) : 0; }
   /// PartAwareCost::CheckArmMove(u, v) (-1 without a part-aware cost).
   int CheckArmMove(int u, int v) { return part_aware_ ? part_aware_->CheckArmMove(u, v) : -1; }
+  /// PartAwareCost::TakeRecosted() (empty without a part-aware cost).
+  std::vector<int> TakeRecosted() {
+    return part_aware_ ? part_aware_->TakeRecosted() : std::vector<int>{};
+  }
   bool SameBase(int u, int v) const { return indexed_.SameBase(u, v); }
 
   /// Optimistic costs: every arm move on one stop not planned yet costs the C-space metric (its

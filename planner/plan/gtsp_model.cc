@@ -6,6 +6,7 @@
 #include <set>
 
 #include "planner/common/demand.h"
+#include "planner/common/parallel.h"
 
 namespace manitour::plan {
 
@@ -40,14 +41,16 @@ gtsp::Instance BuildGtspInstance(const std::vector<Configuration>& configuration
 
   if (n <= options.dense_limit) {
     std::vector<double> costs(static_cast<size_t>(n) * n, 0.0);
-    for (int u = 0; u < n; ++u) {
+    // Row u writes its entries u → v (and, symmetric, v → u for v > u): distinct entries per row.
+    ParallelFor(options.threads, static_cast<size_t>(n), [&](size_t row) {
+      const int u = static_cast<int>(row);
       for (int v = options.symmetric ? u + 1 : 0; v < n; ++v) {
         if (u == v) continue;
         const double c = metric(u, v);
         costs[static_cast<size_t>(u) * n + v] = c;
         if (options.symmetric) costs[static_cast<size_t>(v) * n + u] = c;
       }
-    }
+    });
     return gtsp::Instance::Dense(n, std::move(cluster_of_vertex), std::move(costs));
   }
   return gtsp::Instance::FromCallback(n, std::move(cluster_of_vertex), metric, options.symmetric,

@@ -27,6 +27,9 @@ struct GtspModelOptions {
   /// The metric is symmetric (the C-space metric is): half of the dense matrix is evaluated and
   /// the instance is marked symmetric. Default true.
   bool symmetric = true;
+  /// Worker threads filling a dense matrix (0 = all cores); the metric must then be thread-safe.
+  /// The instance does not depend on it. Default 1.
+  int threads = 1;
 };
 
 /// Builds the instance over `configurations` (vertex i = configurations[i]; configurations[0] is

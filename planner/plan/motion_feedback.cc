@@ -197,6 +197,10 @@ MotionFeedbackResult MotionFeedback::Run(gtsp::Tour tour, bool tour_optimal, Arc
   double best_cost = std::numeric_limits<double>::infinity();
   bool optimistic = false;
   const auto cost = [costs](int u, int v) { return (*costs)(u, v); };
+  const auto rebuild = [costs, solver] {
+    costs->TakeRecosted();  // the whole instance is computed again
+    solver->Rebuild();
+  };
   for (int round = 0;; ++round) {
     if (on_round) on_round(round);
     if (stop()) {
@@ -211,7 +215,7 @@ MotionFeedbackResult MotionFeedback::Run(gtsp::Tour tour, bool tour_optimal, Arc
       tour_optimal = false;
       r.motions_s += Since(t0);
       t0 = Clock::now();
-      solver->Rebuild();
+      solver->Recost(costs->TakeRecosted());  // only the arcs at the vertices checked changed
       tour = solver->Solve(&tour, options_.resolve);
       ++r.resolves;
       ++r.lazy_resolves;
@@ -232,7 +236,7 @@ MotionFeedbackResult MotionFeedback::Run(gtsp::Tour tour, bool tour_optimal, Arc
       break;
     t0 = Clock::now();
     // (Optimistic costs also change for the arcs just planned at their estimate: SetEvaluated.)
-    if (raised > 0 || lowered > 0 || (optimistic && fresh > 0)) solver->Rebuild();
+    if (raised > 0 || lowered > 0 || (optimistic && fresh > 0)) rebuild();
     const gtsp::Tour previous = r.tour;
     // The metric's proved optimum with no detour: only the exact solver can say more.
     const bool proved = round == 0 && raised == 0 && lowered == 0 && tour_optimal;
@@ -251,7 +255,7 @@ MotionFeedbackResult MotionFeedback::Run(gtsp::Tour tour, bool tour_optimal, Arc
           // same with every unplanned arm move at its straight-line cost (evaluated lazily).
           optimistic = true;
           costs->SetOptimistic(true);
-          solver->Rebuild();
+          rebuild();
           best_cost = CycleCost(r.tour, cost);
           exact = solver->SolveExact();
         }

@@ -229,6 +229,16 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
   coarse_ = in.coarse;
   threads_ = options.threads;
   expanded_.assign(configurations.size(), 0);
+  recosted_.assign(configurations.size(), 0);
+}
+
+std::vector<int> PartAwareCost::TakeRecosted() {
+  std::vector<int> out;
+  for (size_t v = 0; v < recosted_.size(); ++v) {
+    if (recosted_[v]) out.push_back(static_cast<int>(v));
+    recosted_[v] = 0;
+  }
+  return out;
 }
 
 bool PartAwareCost::StraightMoveIsFree(int u, int w) const {
@@ -243,6 +253,7 @@ int PartAwareCost::CheckArmMove(int u, int v) {
   if (known >= 0) return known;
   const bool blocked = !StraightMoveIsFree(u, v);
   arm_blocked_[PairKey(u, v)] = blocked;
+  if (blocked) recosted_[static_cast<size_t>(u)] = recosted_[static_cast<size_t>(v)] = 1;
   ++stats_.expanded_arm_moves;
   stats_.expanded_blocked += blocked;
   return blocked ? 1 : 0;
@@ -283,6 +294,7 @@ int PartAwareCost::CheckArmMovesOf(int u) {
       rm.Join(rm.node_of.at(u), rm.node_of.at(others[i]), (*indexed_)(u, others[i]), {});
   }
   rm.trees.clear();
+  for (const int w : members) recosted_[static_cast<size_t>(w)] = 1;  // their ways round changed
   int found = 0;  // blocked moves that now cost more than the metric (their way round)
   for (size_t i = 0; i < others.size(); ++i) {
     arm_blocked_[PairKey(u, others[i])] = blocked[i];

@@ -133,6 +133,10 @@ class PartAwareCost : public motion::FoldPathSource {
   /// resolution, recorded): 1 blocked, 0 free, -1 not on one stop. Not safe to call while another
   /// thread reads the costs.
   int CheckArmMove(int u, int v);
+  /// The vertices whose arcs CheckArmMove and CheckArmMovesOf may have changed since the last
+  /// call (every vertex of a stop whose roadmap changed), ascending; the list is then cleared. A
+  /// GTSP instance built from these costs before is brought up to date by recosting them.
+  std::vector<int> TakeRecosted();
   /// The key of the vertex pair {u, v} in arm_blocked_: min · n + max.
   int64_t PairKey(int u, int v) const;
   /// The fold path whose duration is fold_s(vertex) when its straight fold move is blocked (from
@@ -188,6 +192,7 @@ class PartAwareCost : public motion::FoldPathSource {
   motion::SweepResolution coarse_;
   int threads_ = 1;
   std::vector<char> expanded_;
+  std::vector<char> recosted_;  ///< per vertex: its arcs changed since TakeRecosted
   PartAwareCostStats stats_;
 };
 

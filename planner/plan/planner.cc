@@ -79,6 +79,7 @@ TourSolverOptions TourOptionsFor(const PlannerOptions& options) {
   t.exact_max_clusters = options.exact_max_clusters;
   t.exact_max_work = options.exact_max_work;
   t.task_metric = options.task_metric;
+  t.threads = options.configs.threads;
   return t;
 }
 

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <utility>
 
+#include "planner/common/parallel.h"
 #include "planner/common/random.h"
 
 namespace manitour::plan {
@@ -16,7 +17,7 @@ TourSolver::TourSolver(const std::vector<Configuration>& configurations, VertexM
       start_task_(start_task),
       options_(std::move(options)) {
   instance_ = std::make_unique<gtsp::Instance>(
-      BuildGtspInstance(configurations_, cost_, GtspModelOptions{}, &cluster_task_));
+      BuildGtspInstance(configurations_, cost_, ModelOptions(), &cluster_task_));
   const double n = instance_->num_vertices();
   const double work = std::ldexp(1.0, std::max(0, instance_->num_clusters() - 1)) * n * n;
   exact_allowed_ = options_.joint && options_.exact_max_clusters > 0 &&
@@ -24,9 +25,46 @@ TourSolver::TourSolver(const std::vector<Configuration>& configurations, VertexM
                    work <= options_.exact_max_work;
 }
 
+GtspModelOptions TourSolver::ModelOptions() const {
+  GtspModelOptions o;
+  o.threads = options_.threads;
+  return o;
+}
+
 void TourSolver::Rebuild() {
   instance_ = std::make_unique<gtsp::Instance>(
-      BuildGtspInstance(configurations_, cost_, GtspModelOptions{}, nullptr));
+      BuildGtspInstance(configurations_, cost_, ModelOptions(), nullptr));
+}
+
+void TourSolver::Recost(const std::vector<int>& vertices) {
+  if (vertices.empty()) return;
+  if (!instance_->dense()) {
+    Rebuild();
+    return;
+  }
+  const int n = instance_->num_vertices();
+  std::vector<char> changed(static_cast<size_t>(n), 0);
+  for (const int v : vertices) changed[static_cast<size_t>(v)] = 1;
+  std::vector<int> rows;
+  for (int v = 0; v < n; ++v) {
+    if (changed[static_cast<size_t>(v)]) rows.push_back(v);
+  }
+  // Each changed row u sets its arcs u → v (and v → u) as BuildGtspInstance computes them, the
+  // cost of the smaller vertex to the larger; an arc between two changed rows is set by the
+  // smaller one only, so that no entry is written twice.
+  const bool symmetric = instance_->symmetric();
+  ParallelFor(options_.threads, rows.size(), [&](size_t i) {
+    const int u = rows[i];
+    for (int v = 0; v < n; ++v) {
+      if (v == u || (changed[static_cast<size_t>(v)] && v < u)) continue;
+      if (symmetric) {
+        instance_->SetCost(u, v, u < v ? cost_(u, v) : cost_(v, u));
+      } else {
+        instance_->SetCost(u, v, cost_(u, v));
+        instance_->SetCost(v, u, cost_(v, u));
+      }
+    }
+  });
 }
 
 gtsp::Tour TourSolver::Solve(const gtsp::Tour* warm, const gtsp::SolverOptions& gtsp) const {

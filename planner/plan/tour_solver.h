@@ -31,6 +31,9 @@ struct TourSolverOptions {
   tasks::TaskMetricOptions task_metric;  ///< the two-stage baseline's T-space metric
   /// Passed to every solve: when it fires, the solvers return their best tour so far.
   StopCondition stop;
+  /// Worker threads computing the instance's costs (0 = all cores); the cost must then be
+  /// thread-safe. The instance does not depend on it. Default 1.
+  int threads = 1;
 };
 
 class TourSolver {
@@ -52,12 +55,17 @@ class TourSolver {
   std::optional<gtsp::ExactResult> SolveExact() const;
   /// Rebuilds the instance after the arc costs changed.
   void Rebuild();
+  /// The same when only arcs at `vertices` changed (any order, repeats allowed): on a dense
+  /// instance only their rows and columns are computed again (the instance is then the one
+  /// Rebuild would give), else the whole instance is rebuilt.
+  void Recost(const std::vector<int>& vertices);
   /// True once a heuristic solve stopped on its time cap (the tour then depends on the machine's
   /// speed) rather than on its iteration or stagnation budget.
   bool hit_time_limit() const { return hit_time_limit_; }
 
  private:
   gtsp::Tour TwoStageTour() const;
+  GtspModelOptions ModelOptions() const;
 
   const std::vector<Configuration>& configurations_;
   VertexMetric cost_;

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <vector>
@@ -64,6 +65,36 @@ std::vector<motion::TourStop> StopsOf(const TourSolver& solver, const Problem& p
     stops.push_back({p.configurations[static_cast<size_t>(s.vertex)].q, s.vertex, ""});
   }
   return stops;
+}
+
+// Motion feedback's lazy checks change the arcs at a few vertices: recosting those gives the
+// instance a rebuild gives, entry for entry, on any number of threads; the other arcs are left.
+TEST(MotionFeedbackTest, RecostingTheChangedVerticesGivesTheRebuiltInstance) {
+  Problem p;
+  ArcCosts costs(*p.metric, &p.q);
+  std::vector<double> extra(p.q.size(), 0.0);
+  const auto cost = [&](int u, int v) { return costs(u, v) + extra[u] + extra[v]; };
+  const int n = static_cast<int>(p.q.size());
+  for (const int threads : {1, 2}) {
+    TourSolverOptions so;
+    so.threads = threads;
+    std::fill(extra.begin(), extra.end(), 0.0);
+    TourSolver dut(p.configurations, cost, p.tasks, tasks::Task{}, so);
+    extra[2] = 0.7;
+    extra[5] = 1.3;
+    dut.Recost({5, 2, 5});
+    TourSolver rebuilt(p.configurations, cost, p.tasks, tasks::Task{}, so);
+    for (int u = 0; u < n; ++u) {
+      for (int v = 0; v < n; ++v)
+        EXPECT_EQ(dut.instance().Cost(u, v), rebuilt.instance().Cost(u, v)) << u << "->" << v;
+    }
+    EXPECT_TRUE(dut.instance().symmetric());
+    extra[3] = 0.5;  // not recosted: its arcs keep their old costs
+    dut.Recost({2});
+    EXPECT_EQ(dut.instance().Cost(3, 4), rebuilt.instance().Cost(3, 4));
+    dut.Rebuild();
+    EXPECT_EQ(dut.instance().Cost(3, 4), rebuilt.instance().Cost(3, 4) + 0.5);
+  }
 }
 
 TEST(MotionFeedbackTest, KeepsATourWhoseArcsArePlannedAndProvesItOptimalForTheUpdatedCosts) {

@@ -257,7 +257,30 @@ TEST(PartAwareCostTest, MovesBeyondTheCheckedNeighboursAreCheckedOnRequestAndGoR
   EXPECT_EQ(dut.StraightArmMove(a, c), -1);
   EXPECT_EQ(dut.StraightArmMove(a, d), -1);
   EXPECT_EQ(dut(a, d), indexed(a, d));   // not checked: the straight move's time
+  EXPECT_TRUE(dut.TakeRecosted().empty());
+  const auto costs_now = [&] {
+    std::vector<double> m;
+    for (int u = 0; u < 4; ++u)
+      for (int v = 0; v < 4; ++v) m.push_back(dut(u, v));
+    return m;
+  };
+  const std::vector<double> before = costs_now();
   EXPECT_EQ(dut.CheckArmMovesOf(a), 1);  // a–d found blocked, and its way round takes longer
+  // Every arc whose cost changed has an end among the recosted vertices (here: the whole stop,
+  // whose roadmap changed).
+  const std::vector<int> recosted = dut.TakeRecosted();
+  EXPECT_EQ(recosted, (std::vector<int>{a, w, c, d}));
+  const std::vector<double> after = costs_now();
+  for (int u = 0; u < 4; ++u) {
+    for (int v = 0; v < 4; ++v) {
+      if (after[u * 4 + v] == before[u * 4 + v]) continue;
+      EXPECT_TRUE(std::count(recosted.begin(), recosted.end(), u) ||
+                  std::count(recosted.begin(), recosted.end(), v))
+          << u << "-" << v;
+    }
+  }
+  EXPECT_NE(after[a * 4 + d], before[a * 4 + d]);
+  EXPECT_TRUE(dut.TakeRecosted().empty());  // taken
   EXPECT_EQ(dut.StraightArmMove(a, c), 0);
   EXPECT_EQ(dut.StraightArmMove(a, d), 1);
   EXPECT_EQ(dut(a, c), indexed(a, c));
@@ -272,8 +295,10 @@ TEST(PartAwareCostTest, MovesBeyondTheCheckedNeighboursAreCheckedOnRequestAndGoR
   EXPECT_NEAR(dut(a, d), f.Duration(path), 1e-6);  // the cost is the way the tour motion drives
   EXPECT_EQ(dut.CheckArmMovesOf(a), 0);            // once per vertex
   EXPECT_EQ(dut.CheckArmMove(w, c), 1);            // one move, checked and recorded
+  EXPECT_EQ(dut.TakeRecosted(), (std::vector<int>{w, c}));
   EXPECT_EQ(dut.StraightArmMove(c, w), 1);
   EXPECT_EQ(dut.CheckArmMove(w, d), 0);
+  EXPECT_TRUE(dut.TakeRecosted().empty());  // free: its cost stays the metric's
   const PartAwareCostStats st = dut.stats();
   EXPECT_EQ(st.expanded_vertices, 1);
   EXPECT_EQ(st.expanded_arm_moves, 4);
