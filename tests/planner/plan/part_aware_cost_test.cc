@@ -256,7 +256,7 @@ TEST(PartAwareCostTest, MovesBeyondTheCheckedNeighboursAreCheckedOnRequestAndGoR
   ASSERT_EQ(dut.StraightArmMove(c, d), 0);
   EXPECT_EQ(dut.StraightArmMove(a, c), -1);
   EXPECT_EQ(dut.StraightArmMove(a, d), -1);
-  EXPECT_EQ(dut(a, d), indexed(a, d));   // not checked: the straight move's time
+  EXPECT_EQ(dut(a, d), indexed(a, d));  // not checked: the straight move's time
   EXPECT_TRUE(dut.TakeRecosted().empty());
   const auto costs_now = [&] {
     std::vector<double> m;
