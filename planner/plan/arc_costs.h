@@ -48,6 +48,11 @@ class ArcCosts {
   int CheckArmMovesOf(int u) { return part_aware_ ? part_aware_->CheckArmMovesOf(u) : 0; }
   /// PartAwareCost::CheckArmMove(u, v) (-1 without a part-aware cost).
   int CheckArmMove(int u, int v) { return part_aware_ ? part_aware_->CheckArmMove(u, v) : -1; }
+  /// PartAwareCost::ExpandStopsOf(vertices): the stops newly costed (empty without a part-aware
+  /// cost).
+  std::vector<int> ExpandStopsOf(const std::vector<int>& vertices) {
+    return part_aware_ ? part_aware_->ExpandStopsOf(vertices) : std::vector<int>{};
+  }
   /// PartAwareCost::TakeRecosted() (empty without a part-aware cost).
   std::vector<int> TakeRecosted() {
     return part_aware_ ? part_aware_->TakeRecosted() : std::vector<int>{};

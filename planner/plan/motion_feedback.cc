@@ -39,6 +39,8 @@ MotionFeedback::MotionFeedback(
       options_(std::move(options)) {}
 
 int MotionFeedback::CheckTourArmMoves(const gtsp::Tour& tour, ArcCosts* costs) const {
+  // The base stops the tour uses costed first (PartAwareCostOptions::lazy_stops).
+  const int new_stops = static_cast<int>(costs->ExpandStopsOf(tour).size());
   const std::vector<motion::TourStop> stops = stops_of_(tour);
   std::vector<int> ends;
   for (size_t k = 1; k < stops.size(); ++k) {
@@ -46,7 +48,7 @@ int MotionFeedback::CheckTourArmMoves(const gtsp::Tour& tour, ArcCosts* costs) c
     if (u == v || !costs->SameBase(u, v) || costs->StraightArmMove(u, v) >= 0) continue;
     if (costs->CheckArmMove(u, v) == 1) ends.insert(ends.end(), {u, v});
   }
-  int raised = 0;
+  int raised = new_stops;
   for (const int u : ends) raised += costs->CheckArmMovesOf(u);
   return raised;
 }

@@ -44,10 +44,12 @@ struct MotionFeedbackOptions {
   int threads = 0;
   /// The re-solves' GTSP options (the planner passes a single LNS walk).
   gtsp::SolverOptions resolve;
-  /// Before a tour's arcs are planned: while it holds an arm move outside the part-aware cost's
-  /// checked neighbours whose straight move is blocked, its ends' moves are checked and the GTSP
-  /// re-solved, at most this many times per round, ≥ 0 (lazy checking: a few straight checks and
-  /// a re-solve instead of a round of planning per vertex found). Default 16.
+  /// Before a tour's arcs are planned: while it uses a base stop the part-aware cost has not
+  /// costed (PartAwareCostOptions::lazy_stops) or holds an arm move outside its checked
+  /// neighbours whose straight move is blocked, the stop is costed or the move's ends' moves are
+  /// checked, and the GTSP re-solved, at most this many times per round, ≥ 0 (lazy checking: a
+  /// few straight checks and a re-solve instead of a round of planning per vertex found).
+  /// Default 16.
   int max_lazy_resolves = 16;
 };
 

@@ -202,7 +202,13 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
                              const CollisionChecker& checker, const Eigen::VectorXd& fold,
                              const motion::MotionOptions& motion, const motion::RobotLimits& limits,
                              PartAwareCostOptions options)
-    : indexed_(&indexed), checker_(&checker), fold_(fold), motion_(motion) {
+    : indexed_(&indexed),
+      configurations_(configurations),
+      limits_(limits),
+      options_(options),
+      checker_(&checker),
+      fold_(fold),
+      motion_(motion) {
   MANITOUR_DEMAND(options.sweep_step_m > 0 && options.arm_neighbours >= 0 &&
                   options.fold_anchor_tries >= 0 && options.arm_via_steps >= 0);
   k_config_ = indexed.metric().options().k_config;
@@ -211,25 +217,71 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
   fold_paths_.resize(configurations.size());
   MANITOUR_DEMAND(fold.size() == indexed.metric().size() &&
                   limits.lower.size() == indexed.metric().size());
-  const Build in(indexed, configurations, checker, fold, motion, limits, options);
+  build_ =
+      std::make_unique<Build>(indexed, configurations_, checker, fold_, motion_, limits_, options_);
+  const Build& in = *build_;
   SetUpFloor(in);
-  using Clock = std::chrono::steady_clock;
-  const auto since = [](Clock::time_point t0) {
-    return std::chrono::duration<double>(Clock::now() - t0).count();
-  };
-  auto t0 = Clock::now();
-  if (options.fold_paths && in.nb == 3) CostFolds(in);
-  stats_.folds_s = since(t0);
-  t0 = Clock::now();
-  if (options.arm_neighbours > 0) CostArmMoves(in);
-  stats_.arm_moves_s = since(t0);
-  if (!base_time_.empty()) CostBaseMoves(in);
   for (const Configuration& c : configurations) task_.push_back(c.task);
+  stop_members_.resize(in.num_stops);
+  for (size_t v = 0; v < in.n; ++v)
+    stop_members_[static_cast<size_t>(indexed.stop(static_cast<int>(v)))].push_back(
+        static_cast<int>(v));
+  stop_expanded_.assign(in.num_stops, 0);
+  if (options.arm_neighbours > 0) roadmaps_.resize(in.num_stops);
+  if (!base_time_.empty()) CostBaseMoves(in);
   vertex_free_ = in.vertex_free;
   coarse_ = in.coarse;
   threads_ = options.threads;
   expanded_.assign(configurations.size(), 0);
   recosted_.assign(configurations.size(), 0);
+  if (!options.lazy_stops) {
+    std::vector<int> all(in.num_stops);
+    for (size_t b = 0; b < in.num_stops; ++b) all[b] = static_cast<int>(b);
+    ExpandStops(all);
+  }
+  TakeRecosted();  // the costs as constructed: nothing changed yet
+}
+
+std::vector<int> PartAwareCost::ExpandStops(const std::vector<int>& stops) {
+  std::vector<int> fresh;
+  for (const int b : stops) {
+    if (b < 0 || static_cast<size_t>(b) >= stop_expanded_.size() ||
+        stop_expanded_[static_cast<size_t>(b)])
+      continue;
+    stop_expanded_[static_cast<size_t>(b)] = 1;
+    fresh.push_back(b);
+  }
+  if (fresh.empty()) return fresh;
+  std::sort(fresh.begin(), fresh.end());
+  const Build& in = *build_;
+  using Clock = std::chrono::steady_clock;
+  const auto since = [](Clock::time_point t0) {
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+  };
+  auto t0 = Clock::now();
+  if (options_.fold_paths && in.nb == 3) CostFolds(in, fresh);
+  stats_.folds_s += since(t0);
+  t0 = Clock::now();
+  if (options_.arm_neighbours > 0) CostArmMoves(in, fresh);
+  stats_.arm_moves_s += since(t0);
+  for (const int b : fresh) {
+    for (const int v : stop_members_[static_cast<size_t>(b)]) recosted_[static_cast<size_t>(v)] = 1;
+  }
+  stats_.expanded_stops += static_cast<int>(fresh.size());
+  return fresh;
+}
+
+std::vector<int> PartAwareCost::ExpandStopsOf(const std::vector<int>& vertices) {
+  std::vector<int> stops;
+  for (const int v : vertices) {
+    if (v >= 0 && static_cast<size_t>(v) < task_.size()) stops.push_back(indexed_->stop(v));
+  }
+  return ExpandStops(stops);
+}
+
+bool PartAwareCost::StopExpanded(int stop) const {
+  return stop >= 0 && static_cast<size_t>(stop) < stop_expanded_.size() &&
+         stop_expanded_[static_cast<size_t>(stop)];
 }
 
 std::vector<int> PartAwareCost::TakeRecosted() {
@@ -249,6 +301,7 @@ bool PartAwareCost::StraightMoveIsFree(int u, int w) const {
 
 int PartAwareCost::CheckArmMove(int u, int v) {
   if (u == v || !indexed_->SameBase(u, v)) return -1;
+  ExpandStops({indexed_->stop(u)});
   const int known = StraightArmMove(u, v);
   if (known >= 0) return known;
   const bool blocked = !StraightMoveIsFree(u, v);
@@ -262,14 +315,14 @@ int PartAwareCost::CheckArmMove(int u, int v) {
 int PartAwareCost::CheckArmMovesOf(int u) {
   if (u < 0 || static_cast<size_t>(u) >= expanded_.size() || expanded_[static_cast<size_t>(u)])
     return 0;
-  expanded_[static_cast<size_t>(u)] = 1;
   const int b = indexed_->stop(u);
   if (roadmaps_.empty()) return 0;  // no arm moves costed (arm_neighbours 0)
+  ExpandStops({b});
+  expanded_[static_cast<size_t>(u)] = 1;
   ++stats_.expanded_vertices;
-  std::vector<int> members, others;
-  for (int w = 0; w < static_cast<int>(task_.size()); ++w) {
-    if (indexed_->stop(w) != b) continue;
-    members.push_back(w);
+  const std::vector<int>& members = stop_members_[static_cast<size_t>(b)];
+  std::vector<int> others;
+  for (const int w : members) {
     if (task_[static_cast<size_t>(w)] != task_[static_cast<size_t>(u)] && StraightArmMove(u, w) < 0)
       others.push_back(w);
   }
@@ -337,10 +390,10 @@ void PartAwareCost::SetUpFloor(const Build& in) {
   }
 }
 
-void PartAwareCost::CostFolds(const Build& in) {
+void PartAwareCost::CostFolds(const Build& in, const std::vector<int>& stops) {
   const int nb = in.nb;
   const Eigen::Index dofs = in.dofs;
-  const size_t n = in.n, num_stops = in.num_stops;
+  const size_t num_stops = in.num_stops;
   const PartAwareCostOptions& options = in.options;
   const CollisionChecker& checker = in.checker;
   const motion::MotionOptions& motion = in.motion;
@@ -364,21 +417,27 @@ void PartAwareCost::CostFolds(const Build& in) {
     size_t path;        // that path (index into `planned`)
     size_t index;       // the waypoint's index in it
   };
-  // The straight fold moves, checked in parallel (independent checks: the same on every run).
-  std::vector<char> straight_free(n, 0);
-  ParallelFor(options.threads, n, [&](size_t v) {
-    const Eigen::VectorXd folded = in.Folded(in.q(static_cast<int>(v)));
-    straight_free[v] = in.vertex_free[v] && checker.IsFreeWithMargin(folded, in.margin) &&
-                       motion::SweptPathIsFree(checker, {in.q(static_cast<int>(v)), folded},
-                                               in.coarse, in.margin, nullptr, true);
+  // The straight fold moves of the stops' vertices, checked in parallel (independent checks: the
+  // same on every run).
+  std::vector<int> vertices;
+  for (const int b : stops) {
+    const std::vector<int>& mine = stop_members_[static_cast<size_t>(b)];
+    vertices.insert(vertices.end(), mine.begin(), mine.end());
+  }
+  std::vector<char> straight_free(vertices.size(), 0);
+  ParallelFor(options.threads, vertices.size(), [&](size_t i) {
+    const int v = vertices[i];
+    const Eigen::VectorXd folded = in.Folded(in.q(v));
+    straight_free[i] =
+        in.vertex_free[static_cast<size_t>(v)] && checker.IsFreeWithMargin(folded, in.margin) &&
+        motion::SweptPathIsFree(checker, {in.q(v), folded}, in.coarse, in.margin, nullptr, true);
   });
   // The blocked ones, stop by stop (in parallel: a stop's anchors are its own, and each
   // planning problem is seeded by itself), in vertex order within a stop.
   std::vector<std::vector<int>> blocked_of(num_stops);
-  for (size_t v = 0; v < n; ++v) {
-    if (!straight_free[v])
-      blocked_of[static_cast<size_t>(indexed_->stop(static_cast<int>(v)))].push_back(
-          static_cast<int>(v));
+  for (size_t i = 0; i < vertices.size(); ++i) {
+    if (!straight_free[i])
+      blocked_of[static_cast<size_t>(indexed_->stop(vertices[i]))].push_back(vertices[i]);
   }
   std::vector<PartAwareCostStats> per_stop(num_stops);
   const auto fold_stop = [&](size_t stop) {
@@ -452,7 +511,8 @@ void PartAwareCost::CostFolds(const Build& in) {
       planned.push_back(path.waypoints);
     }
   };
-  ParallelFor(options.threads, num_stops, fold_stop);
+  ParallelFor(options.threads, stops.size(),
+              [&](size_t i) { fold_stop(static_cast<size_t>(stops[i])); });
   for (const PartAwareCostStats& st : per_stop) {
     stats_.blocked_folds += st.blocked_folds;
     stats_.anchored_folds += st.anchored_folds;
@@ -461,26 +521,20 @@ void PartAwareCost::CostFolds(const Build& in) {
   }
 }
 
-void PartAwareCost::CostArmMoves(const Build& in) {
+void PartAwareCost::CostArmMoves(const Build& in, const std::vector<int>& stops) {
   const int nb = in.nb;
   const Eigen::Index dofs = in.dofs;
-  const size_t n = in.n;
   const PartAwareCostOptions& options = in.options;
   const Eigen::VectorXd& fold = in.fold;
   const std::vector<Configuration>& configurations = in.configurations;
   // Arm moves on one stop: each vertex's nearest vertices of other tasks, checked straight (in
   // parallel: independent checks, the same on every run).
-  const int stops = indexed_->num_stops();  // 1 for a fixed base
-  roadmaps_.resize(static_cast<size_t>(stops));
-  std::vector<std::vector<int>> members(static_cast<size_t>(stops));
-  for (size_t v = 0; v < n; ++v)
-    members[static_cast<size_t>(indexed_->stop(static_cast<int>(v)))].push_back(
-        static_cast<int>(v));
+  const std::vector<std::vector<int>>& members = stop_members_;
   // The pairs to check, once each: (u, w, metric), u < w.
   std::vector<std::tuple<int, int, double>> pairs;
   std::unordered_map<int64_t, size_t> pair_index;  // key → index into pairs
   std::vector<char> via_wanted;  // among the arm_via_neighbours nearest of either end
-  for (int b = 0; b < stops; ++b) {
+  for (const int b : stops) {
     const std::vector<int>& mine = members[static_cast<size_t>(b)];
     for (const int u : mine) {
       std::vector<std::pair<double, int>> near;
@@ -567,7 +621,7 @@ void PartAwareCost::CostArmMoves(const Build& in) {
       }
     });
   }
-  std::vector<bool> any_blocked(static_cast<size_t>(stops), false);
+  std::vector<bool> any_blocked(members.size(), false);
   for (size_t i = 0; i < pairs.size(); ++i) {
     const auto& [u, w, t] = pairs[i];
     ++stats_.checked_arm_moves;
@@ -579,7 +633,7 @@ void PartAwareCost::CostArmMoves(const Build& in) {
   }
   // Each stop with a blocked move gets its roadmap: the free checked moves, the blocked ones
   // through their vias, and the fold moves (along their fold paths).
-  for (int b = 0; b < stops; ++b) {
+  for (const int b : stops) {
     if (!any_blocked[static_cast<size_t>(b)]) continue;  // nothing to go around on this stop
     roadmaps_[static_cast<size_t>(b)] = NewRoadmap(members[static_cast<size_t>(b)]);
   }

@@ -68,6 +68,12 @@ struct PartAwareCostOptions {
   /// The floor grid covers the base stops' bounding box grown by this (m), ≥ 0. Default 2.
   double workspace_pad_m = 2.0;
   motion::FloorPathOptions floor;
+  /// The fold and arm moves of a base stop are costed when the planner first asks for the stop
+  /// (ExpandStops: a tour that uses it), not up front: a tour uses a few of the base candidates,
+  /// and the other stops' arcs cost the C-space metric meanwhile (their straight moves, a lower
+  /// bound), so that a tour moving onto one makes it costed in turn. A stop's costs are the same
+  /// whenever it is costed. False: every stop costed by the constructor. Default true.
+  bool lazy_stops = true;
 };
 
 /// The resolution of the part-aware cost's straight-move checks: the tour motion's, coarsened to
@@ -92,6 +98,7 @@ struct PartAwareCostStats {
   int expanded_arm_moves = 0;  ///< straight arm moves checked later (CheckArmMove, CheckArmMovesOf)
   int expanded_blocked = 0;    ///< ... blocked
   int detoured_base_pairs = 0;  ///< pairs of base stops whose straight drive is blocked
+  int expanded_stops = 0;       ///< base stops whose fold and arm moves were costed
   double folds_s = 0.0;         ///< time spent checking and planning the fold moves
   double arm_moves_s = 0.0;     ///< time spent checking the arm moves on each stop
 };
@@ -110,6 +117,15 @@ class PartAwareCost : public motion::FoldPathSource {
 
   /// The arc cost (s) from vertex u to vertex v (symmetric).
   double operator()(int u, int v) const;
+  /// Costs the fold and arm moves of those of `stops` not costed yet (all of them when
+  /// `lazy_stops` is false, by the constructor), in parallel; returns those newly costed,
+  /// ascending. Their vertices' arcs changed (TakeRecosted). Not safe to call while another
+  /// thread reads the costs.
+  std::vector<int> ExpandStops(const std::vector<int>& stops);
+  /// ExpandStops for the stops of `vertices` (a tour).
+  std::vector<int> ExpandStopsOf(const std::vector<int>& vertices);
+  /// The stop's fold and arm moves are costed.
+  bool StopExpanded(int stop) const;
 
   /// The fold term of vertex v (s): its planned fold move's duration when the straight one is
   /// blocked, else the metric's.
@@ -157,8 +173,8 @@ class PartAwareCost : public motion::FoldPathSource {
   // The constructor's stages: the floor grid, the fold moves, the arm moves on each stop, the base
   // term of each pair of stops.
   void SetUpFloor(const Build& in);
-  void CostFolds(const Build& in);
-  void CostArmMoves(const Build& in);
+  void CostFolds(const Build& in, const std::vector<int>& stops);
+  void CostArmMoves(const Build& in, const std::vector<int>& stops);
   void CostBaseMoves(const Build& in);
   /// A roadmap over `members` (one stop's vertices) joined to the fold pose along their fold
   /// moves (for a mobile base), without arm moves yet.
@@ -172,6 +188,13 @@ class PartAwareCost : public motion::FoldPathSource {
   double StopsBaseTime(int a, int b, bool* detoured) const;
 
   const IndexedCspaceMetric* indexed_;
+  // The constructor's inputs, kept for the stops costed later (ExpandStops).
+  std::vector<Configuration> configurations_;
+  motion::RobotLimits limits_;
+  PartAwareCostOptions options_;
+  std::unique_ptr<Build> build_;
+  std::vector<std::vector<int>> stop_members_;  ///< per base stop: its vertices, ascending
+  std::vector<char> stop_expanded_;             ///< per base stop: costed (ExpandStops)
   /// The straight drive between two stops is checked as the tour motion checks it (the floor
   /// grid's own check is conservative: cells, inflated footprints) before a floor path is costed.
   const CollisionChecker* checker_ = nullptr;

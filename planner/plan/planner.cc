@@ -254,6 +254,8 @@ Plan MakePlan(const PlanInputs& in, const PlannerOptions& options, const PlanCon
   // The ways around the part and the obstacles, before the solve (part_aware_cost.h).
   PartAwareCostOptions part_aware_options;
   part_aware_options.threads = options.configs.threads;
+  // The exported instance is the whole one: every stop costed.
+  part_aware_options.lazy_stops = options.export_gtsp_path.empty();
   PartAwareCost part_aware(costs.indexed(), plan.configurations, *in.checker, in.fold,
                            motion_options,
                            MotionLimits(model, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(),
@@ -267,24 +269,41 @@ Plan MakePlan(const PlanInputs& in, const PlannerOptions& options, const PlanCon
   TourSolver solver(
       plan.configurations, [&costs](int u, int v) { return costs(u, v); }, in.tasks,
       StartTask(model, in.start), tso);
-  plan.stats.time_s["gtsp_model"] = Since(t0);
-  const PartAwareCostStats pa = part_aware.stats();
-  plan.stats.time_s["gtsp_model_folds"] = pa.folds_s;
-  plan.stats.time_s["gtsp_model_arm_moves"] = pa.arm_moves_s;
+  double model_s = Since(t0);
   if (!options.export_gtsp_path.empty())
     WriteGtspMilliseconds(solver.instance(), options.export_gtsp_path);
 
-  // Step 8: the tour, proved optimal by the exact solver on small instances.
+  // Step 8: the tour, proved optimal by the exact solver on small instances. The base stops a tour
+  // uses are costed as it reaches them (PartAwareCostOptions::lazy_stops: the others cost the
+  // metric, a lower bound), and the GTSP re-solved from it, until the tour's stops are all costed.
   report("gtsp", 0, 1);
   t0 = Clock::now();
+  const gtsp::SolverOptions resolve = FeedbackOptionsFor(options).resolve;
+  int lazy_resolves = 0;
+  double expand_s = 0.0;  // costing stops, counted in the model's time
+  const auto cost_stops_of = [&](const gtsp::Tour& t) {
+    const auto t1 = Clock::now();
+    const bool changed = !costs.ExpandStopsOf(t).empty();
+    if (changed) solver.Recost(costs.TakeRecosted());
+    expand_s += Since(t1);
+    return changed;
+  };
   gtsp::Tour tour = solver.Solve(nullptr, options.gtsp);
-  if (solver.exact_allowed()) {
-    if (const auto exact = solver.SolveExact()) {
-      plan.stats.tour_optimal = true;
-      if (exact->cost < gtsp::TourCost(solver.instance(), tour) - 1e-9) tour = exact->tour;
+  for (;;) {
+    while (!control.stop() && cost_stops_of(tour)) {
+      tour = solver.Solve(&tour, resolve);
+      ++lazy_resolves;
     }
+    if (!solver.exact_allowed()) break;
+    const auto exact = solver.SolveExact();
+    if (!exact) break;
+    if (!control.stop() && cost_stops_of(exact->tour)) continue;  // the proof was for bounds
+    plan.stats.tour_optimal = true;
+    if (exact->cost < gtsp::TourCost(solver.instance(), tour) - 1e-9) tour = exact->tour;
+    break;
   }
-  double solve_s = Since(t0);
+  double solve_s = Since(t0) - expand_s;
+  model_s += expand_s;
   report("gtsp", 1, 1);
 
   // Step 9: motions, first fed back into the GTSP (motion_feedback.h), then for the tour kept (also
@@ -304,7 +323,6 @@ Plan MakePlan(const PlanInputs& in, const PlannerOptions& options, const PlanCon
     return stops;
   };
   double motions_s = 0.0;
-  int lazy_resolves = 0;
   std::optional<MotionFeedback> feedback;
   if (options.plan_motions && tso.joint && options.motion_feedback_rounds > 0 &&
       solver.instance().num_clusters() > 1 && !stopped("gtsp", &plan)) {
@@ -323,7 +341,7 @@ Plan MakePlan(const PlanInputs& in, const PlannerOptions& options, const PlanCon
     plan.stats.motion_feedback_rounds = fr.resolves;
     plan.stats.motion_feedback_arcs = costs.planned_arcs();
     plan.stats.motion_feedback_last_new_arcs = fr.last_new_arcs;
-    lazy_resolves = fr.lazy_resolves;
+    lazy_resolves += fr.lazy_resolves;
     motions_s += fr.motions_s;
     solve_s += fr.solve_s;
     if (fr.stopped) {
@@ -344,6 +362,7 @@ Plan MakePlan(const PlanInputs& in, const PlannerOptions& options, const PlanCon
                            {"expanded_vertices", pa_end.expanded_vertices},
                            {"expanded_arm_moves", pa_end.expanded_arm_moves},
                            {"expanded_blocked", pa_end.expanded_blocked},
+                           {"expanded_stops", pa_end.expanded_stops},
                            {"lazy_resolves", lazy_resolves}};
   plan.tour = steps_of(tour);
   if (!plan.stats.interrupted) stopped("gtsp", &plan);
@@ -376,6 +395,9 @@ Plan MakePlan(const PlanInputs& in, const PlannerOptions& options, const PlanCon
   // comparable between methods).
   plan.stats.tour_cost_s = CycleCost(tour, [&costs](int u, int v) { return costs.Metric(u, v); });
   plan.stats.time_s["gtsp_solve"] = solve_s;
+  plan.stats.time_s["gtsp_model"] = model_s;
+  plan.stats.time_s["gtsp_model_folds"] = pa_end.folds_s;
+  plan.stats.time_s["gtsp_model_arm_moves"] = pa_end.arm_moves_s;
   plan.stats.gtsp_hit_time_limit = solver.hit_time_limit();
   if (options.plan_motions) plan.stats.time_s["motions"] = motions_s;
   FillStats(gen, &plan);

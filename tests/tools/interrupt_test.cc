@@ -27,12 +27,13 @@ std::string Run(const std::string& cmd) {
   return out;
 }
 
-void InterruptAfter(double seconds, const std::string& name) {
+void InterruptAfter(double seconds, const std::string& name,
+                    const std::string& scene = "scenes/airfoil-small/scene.yaml") {
   const fs::path dir = fs::temp_directory_path() / ("manitour_interrupt_" + name);
   fs::remove_all(dir);
-  const std::string cmd = "sh -c '" + std::string(MANITOUR_BINARY_DIR) +
-                          "/manitour plan scenes/airfoil-small/scene.yaml --out " + dir.string() +
-                          " 2>&1 & pid=$!; sleep " + std::to_string(seconds) +
+  const std::string cmd = "sh -c '" + std::string(MANITOUR_BINARY_DIR) + "/manitour plan " + scene +
+                          " --out " + dir.string() + " 2>&1 & pid=$!; sleep " +
+                          std::to_string(seconds) +
                           "; kill -INT $pid; wait $pid; echo \"exit=$?\"'";
   const std::string out = Run(cmd);
   SCOPED_TRACE(out);
@@ -61,8 +62,9 @@ TEST(InterruptTest, EarlyInterruptWritesNothingOrAWholePlanAndSaysWhich) {
   InterruptAfter(0.8, "early");
 }
 
+// The airfoil (~30 s to plan): still planning after 6 s on a machine several times faster.
 TEST(InterruptTest, LateInterruptWritesNothingOrAWholePlanAndSaysWhich) {
-  InterruptAfter(3.0, "late");
+  InterruptAfter(6.0, "late", "scenes/airfoil/scene.yaml");
 }
 
 }  // namespace

@@ -198,6 +198,7 @@ TEST(MotionFeedbackTest, ATourMoveNobodyCheckedIsCheckedAndRepricedBeforeItIsPla
   ArcCosts costs(*p.metric, &p.q);
   PartAwareCostOptions po;
   po.arm_neighbours = 1;
+  po.lazy_stops = false;
   PartAwareCost aware(costs.indexed(), p.configurations, p.world, p.fold, p.motion, p.limits, po);
   costs.SetPartAware(&aware);
   // (1, 1) → (−1, −1) crosses the square and neither end checked it: each end's nearest vertex of

@@ -139,7 +139,17 @@ TEST(PartAwareCostTest, BlockedArmMoveGoesRoundThroughAViaAndTheTourMotionDrives
   const Eigen::VectorXd& fold = f.fold;
   const motion::RobotLimits& limits = f.limits;
   const motion::MotionOptions& motion = f.motion;
-  const PartAwareCost dut(indexed, Configs(q), world, fold, motion, limits);
+  PartAwareCost dut(indexed, Configs(q), world, fold, motion, limits);
+  // Costed lazily (the default): the stop's moves cost the metric until a tour uses it.
+  EXPECT_EQ(dut.StraightArmMove(0, 1), -1);
+  EXPECT_EQ(dut(0, 1), indexed(0, 1));
+  EXPECT_FALSE(dut.StopExpanded(indexed.stop(0)));
+  EXPECT_TRUE(dut.TakeRecosted().empty());
+  EXPECT_EQ(dut.ExpandStopsOf({1, 0}), (std::vector<int>{indexed.stop(0)}));
+  EXPECT_TRUE(dut.StopExpanded(indexed.stop(0)));
+  EXPECT_EQ(dut.TakeRecosted(), (std::vector<int>{0, 1}));  // the stop's vertices
+  EXPECT_TRUE(dut.ExpandStopsOf({0, 1}).empty());           // once
+  EXPECT_EQ(dut.stats().expanded_stops, 1);
   EXPECT_EQ(dut.StraightArmMove(0, 1), 1);
   EXPECT_EQ(dut.stats().via_arm_moves, 1);
   // The midpoint (0, 0) drawn toward the fold pose: 1/4 and 1/2 of the way leave the path through
@@ -172,7 +182,8 @@ TEST(PartAwareCostTest, WithoutAViaABlockedArmMoveGoesRoundThroughTheFoldPoseAnd
   const Eigen::VectorXd &u = q[0], &w = q[1];
   const IndexedCspaceMetric indexed(*f.metric, &q);
   PartAwareCostOptions o;
-  o.arm_via_steps = 0;  // no via: only the roadmap, whose one way round is the fold pose
+  o.arm_via_steps = 0;   // no via: only the roadmap, whose one way round is the fold pose
+  o.lazy_stops = false;  // every stop costed up front
   const PartAwareCost dut(indexed, Configs(q), f.world, f.fold, f.motion, f.limits, o);
   EXPECT_EQ(dut.StraightArmMove(0, 1), 1);
   EXPECT_EQ(dut.stats().via_arm_moves, 0);
@@ -192,7 +203,9 @@ TEST(PartAwareCostTest, ABlockedFoldIsDrivenAsCostedBothWays) {
   b << 0, 4, 0, -0.1, -1;
   const std::vector<Eigen::VectorXd> q = {a, b};
   const IndexedCspaceMetric indexed(*f.metric, &q);
-  const PartAwareCost dut(indexed, Configs(q), f.world, f.fold, f.motion, f.limits);
+  PartAwareCostOptions o;
+  o.lazy_stops = false;  // every stop costed up front
+  const PartAwareCost dut(indexed, Configs(q), f.world, f.fold, f.motion, f.limits, o);
   EXPECT_EQ(dut.stats().blocked_folds, 2);
   ASSERT_NE(dut.FoldPath(0), nullptr);
   ASSERT_NE(dut.FoldPath(1), nullptr);
@@ -224,6 +237,7 @@ TEST(PartAwareCostTest, OptimisticCostsKeepTheEstimateOfAnArcPlannedAtIt) {
   ArcCosts costs(*f.metric, &q);
   PartAwareCost aware(costs.indexed(), Configs(q), f.world, f.fold, f.motion, f.limits);
   costs.SetPartAware(&aware);
+  costs.ExpandStopsOf({0, 1});
   const double straight = costs.indexed()(0, 1), estimate = costs.Metric(0, 1);
   ASSERT_GT(estimate, straight + 0.1);  // the way round
   costs.SetOptimistic(true);
@@ -251,6 +265,7 @@ TEST(PartAwareCostTest, MovesBeyondTheCheckedNeighboursAreCheckedOnRequestAndGoR
   const IndexedCspaceMetric indexed(*f.metric, &q);
   PartAwareCostOptions o;
   o.arm_neighbours = 1;
+  o.lazy_stops = false;
   PartAwareCost dut(indexed, Configs(q), f.world, f.fold, f.motion, f.limits, o);
   ASSERT_EQ(dut.StraightArmMove(a, w), 1);
   ASSERT_EQ(dut.StraightArmMove(c, d), 0);
