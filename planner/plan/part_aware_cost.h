@@ -1,8 +1,10 @@
 #pragma once
 /// @file
-/// The GTSP's arc cost with the way around the part and the obstacles (issue 11, part 4), computed
-/// before the solve. It is the C-space metric (cspace_metric.h) except where a straight move is
-/// blocked — checked in the CollisionChecker, the geometry the motions are planned in:
+/// The GTSP's arc cost with the way around the part and the obstacles (issue 11, part 4): the base
+/// moves before the solve, the fold and arm moves of each base stop when a tour first uses the
+/// stop (lazy_stops; until then they cost the metric, a lower bound, and the planner re-solves
+/// once they are costed). It is the C-space metric (cspace_metric.h) except where a straight move
+/// is blocked — checked in the CollisionChecker, the geometry the motions are planned in:
 ///  - fold and unfold moves: every vertex's move to the fold pose is checked; a blocked one costs
 ///    the duration of its fold path (planned both ways, or joined onto a path planned for another
 ///    configuration of its stop, then tightened), which the tour motion then drives both ways, so

@@ -94,8 +94,10 @@ struct PlanStats {
   bool tour_optimal = false;  ///< proved optimal by the exact GTSP solver
   double motion_time_s = 0;   ///< predicted duration of the time-parametrised motions
   /// GTSP re-solves in motion feedback (PlannerOptions::motion_feedback_rounds; the lazy ones
-  /// after unchecked blocked arm moves included, counted in part_aware["lazy_resolves"]), and the
-  /// arcs whose cost became their planned duration.
+  /// after unchecked blocked arm moves or stops costed on the way included), and the arcs whose
+  /// cost became their planned duration. part_aware["lazy_resolves"] counts every re-solve after
+  /// lazily costed arcs: those of motion feedback and those before it, when the first tours
+  /// reached base stops not costed yet (PartAwareCostOptions::lazy_stops).
   int motion_feedback_rounds = 0;
   int motion_feedback_arcs = 0;
   /// Arcs (and fold moves) re-costed in the last feedback round; 0 = converged (nothing new was

@@ -251,7 +251,8 @@ Plan MakePlan(const PlanInputs& in, const PlannerOptions& options, const PlanCon
   std::vector<Eigen::VectorXd> vertex_q;
   for (const Configuration& c : plan.configurations) vertex_q.push_back(c.q);
   ArcCosts costs(metric, &vertex_q);
-  // The ways around the part and the obstacles, before the solve (part_aware_cost.h).
+  // The ways around the part and the obstacles (part_aware_cost.h): the base moves now, each
+  // stop's fold and arm moves when a tour first uses the stop.
   PartAwareCostOptions part_aware_options;
   part_aware_options.threads = options.configs.threads;
   // The exported instance is the whole one: every stop costed.
