@@ -234,7 +234,7 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
   threads_ = options.threads;
   expanded_.assign(configurations.size(), 0);
   recosted_.assign(configurations.size(), 0);
-  if (!options.lazy_stops) {
+  if (!options.lazy_stops || in.num_stops == 1) {  // one stop (a fixed base): every tour uses it
     std::vector<int> all(in.num_stops);
     for (size_t b = 0; b < in.num_stops; ++b) all[b] = static_cast<int>(b);
     ExpandStops(all);

@@ -74,7 +74,8 @@ struct PartAwareCostOptions {
   /// (ExpandStops: a tour that uses it), not up front: a tour uses a few of the base candidates,
   /// and the other stops' arcs cost the C-space metric meanwhile (their straight moves, a lower
   /// bound), so that a tour moving onto one makes it costed in turn. A stop's costs are the same
-  /// whenever it is costed. False: every stop costed by the constructor. Default true.
+  /// whenever it is costed. False (and for a single stop: a fixed base): every stop costed by the
+  /// constructor. Default true.
   bool lazy_stops = true;
 };
 

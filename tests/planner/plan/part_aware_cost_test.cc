@@ -139,17 +139,7 @@ TEST(PartAwareCostTest, BlockedArmMoveGoesRoundThroughAViaAndTheTourMotionDrives
   const Eigen::VectorXd& fold = f.fold;
   const motion::RobotLimits& limits = f.limits;
   const motion::MotionOptions& motion = f.motion;
-  PartAwareCost dut(indexed, Configs(q), world, fold, motion, limits);
-  // Costed lazily (the default): the stop's moves cost the metric until a tour uses it.
-  EXPECT_EQ(dut.StraightArmMove(0, 1), -1);
-  EXPECT_EQ(dut(0, 1), indexed(0, 1));
-  EXPECT_FALSE(dut.StopExpanded(indexed.stop(0)));
-  EXPECT_TRUE(dut.TakeRecosted().empty());
-  EXPECT_EQ(dut.ExpandStopsOf({1, 0}), (std::vector<int>{indexed.stop(0)}));
-  EXPECT_TRUE(dut.StopExpanded(indexed.stop(0)));
-  EXPECT_EQ(dut.TakeRecosted(), (std::vector<int>{0, 1}));  // the stop's vertices
-  EXPECT_TRUE(dut.ExpandStopsOf({0, 1}).empty());           // once
-  EXPECT_EQ(dut.stats().expanded_stops, 1);
+  const PartAwareCost dut(indexed, Configs(q), world, fold, motion, limits);
   EXPECT_EQ(dut.StraightArmMove(0, 1), 1);
   EXPECT_EQ(dut.stats().via_arm_moves, 1);
   // The midpoint (0, 0) drawn toward the fold pose: 1/4 and 1/2 of the way leave the path through
@@ -174,6 +164,40 @@ TEST(PartAwareCostTest, BlockedArmMoveGoesRoundThroughAViaAndTheTourMotionDrives
   const motion::TourMotion planned =
       motion::PlanTourMotion(world, limits, fold, {{u, 0, ""}, {w, 1, "b"}}, motion);
   EXPECT_LE(tm.predicted_s, planned.predicted_s + 1e-6);
+}
+
+// Costed lazily (the default): a stop's moves cost the metric until a tour uses it, then what they
+// cost when every stop is costed up front.
+TEST(PartAwareCostTest, AStopIsCostedWhenATourUsesItAsItWouldBeUpFront) {
+  const ViaWorld f;
+  std::vector<Eigen::VectorXd> q = f.across;  // one stop: a move across the square
+  Eigen::VectorXd far(5);
+  far << 0, 4, 0, 0.1, 1.5;  // another stop
+  q.push_back(far);
+  const IndexedCspaceMetric indexed(*f.metric, &q);
+  ASSERT_EQ(indexed.num_stops(), 2);
+  PartAwareCost dut(indexed, Configs(q), f.world, f.fold, f.motion, f.limits);
+  PartAwareCostOptions eager;
+  eager.lazy_stops = false;
+  const PartAwareCost reference(indexed, Configs(q), f.world, f.fold, f.motion, f.limits, eager);
+  ASSERT_EQ(reference.StraightArmMove(0, 1), 1);
+  const int stop = indexed.stop(0);
+  EXPECT_EQ(dut.StraightArmMove(0, 1), -1);
+  EXPECT_EQ(dut(0, 1), indexed(0, 1));
+  EXPECT_FALSE(dut.StopExpanded(stop));
+  EXPECT_TRUE(dut.TakeRecosted().empty());
+  EXPECT_EQ(dut.ExpandStopsOf({1, 0}), (std::vector<int>{stop}));
+  EXPECT_TRUE(dut.StopExpanded(stop));
+  EXPECT_FALSE(dut.StopExpanded(indexed.stop(2)));
+  EXPECT_EQ(dut.TakeRecosted(), (std::vector<int>{0, 1}));  // the stop's vertices
+  EXPECT_TRUE(dut.ExpandStopsOf({0, 1}).empty());           // once
+  EXPECT_EQ(dut.stats().expanded_stops, 1);
+  EXPECT_EQ(dut.StraightArmMove(0, 1), 1);
+  EXPECT_EQ(dut(0, 1), reference(0, 1));
+  EXPECT_GT(dut(0, 1), indexed(0, 1) + 0.1);
+  EXPECT_EQ(dut.ArmVia(0, 1), reference.ArmVia(0, 1));
+  EXPECT_EQ(dut.fold_s(0), reference.fold_s(0));
+  EXPECT_EQ(reference.stats().expanded_stops, 2);
 }
 
 TEST(PartAwareCostTest, WithoutAViaABlockedArmMoveGoesRoundThroughTheFoldPoseAndSaysSo) {
