@@ -168,6 +168,8 @@ struct PartAwareCost::Build {
     return vertex_free[static_cast<size_t>(u)] && vertex_free[static_cast<size_t>(v)] &&
            motion::SweptPathIsFree(checker, w, coarse, margin, nullptr, true);
   }
+  // The straight move between configurations u and v passes the swept checks.
+  bool FreeStraight(int u, int v) const { return FreeBetween(u, v, {q(u), q(v)}); }
   void Tighten(std::vector<Eigen::VectorXd>* path) const;
 };
 
@@ -221,7 +223,6 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
       std::make_unique<Build>(indexed, configurations_, checker, fold_, motion_, limits_, options_);
   const Build& in = *build_;
   SetUpFloor(in);
-  for (const Configuration& c : configurations) task_.push_back(c.task);
   stop_members_.resize(in.num_stops);
   for (size_t v = 0; v < in.n; ++v)
     stop_members_[static_cast<size_t>(indexed.stop(static_cast<int>(v)))].push_back(
@@ -229,9 +230,6 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
   stop_expanded_.assign(in.num_stops, 0);
   if (options.arm_neighbours > 0) roadmaps_.resize(in.num_stops);
   if (!base_time_.empty()) CostBaseMoves(in);
-  vertex_free_ = in.vertex_free;
-  coarse_ = in.coarse;
-  threads_ = options.threads;
   expanded_.assign(configurations.size(), 0);
   recosted_.assign(configurations.size(), 0);
   if (!options.lazy_stops || in.num_stops == 1) {  // one stop (a fixed base): every tour uses it
@@ -274,7 +272,8 @@ std::vector<int> PartAwareCost::ExpandStops(const std::vector<int>& stops) {
 std::vector<int> PartAwareCost::ExpandStopsOf(const std::vector<int>& vertices) {
   std::vector<int> stops;
   for (const int v : vertices) {
-    if (v >= 0 && static_cast<size_t>(v) < task_.size()) stops.push_back(indexed_->stop(v));
+    if (v >= 0 && static_cast<size_t>(v) < configurations_.size())
+      stops.push_back(indexed_->stop(v));
   }
   return ExpandStops(stops);
 }
@@ -293,18 +292,12 @@ std::vector<int> PartAwareCost::TakeRecosted() {
   return out;
 }
 
-bool PartAwareCost::StraightMoveIsFree(int u, int w) const {
-  return vertex_free_[static_cast<size_t>(u)] && vertex_free_[static_cast<size_t>(w)] &&
-         motion::SweptPathIsFree(*checker_, {indexed_->q(u), indexed_->q(w)}, coarse_,
-                                 motion_.path.margin_m, nullptr, true);
-}
-
 int PartAwareCost::CheckArmMove(int u, int v) {
   if (u == v || !indexed_->SameBase(u, v)) return -1;
   ExpandStops({indexed_->stop(u)});
   const int known = StraightArmMove(u, v);
   if (known >= 0) return known;
-  const bool blocked = !StraightMoveIsFree(u, v);
+  const bool blocked = !build_->FreeStraight(u, v);
   arm_blocked_[PairKey(u, v)] = blocked;
   if (blocked) recosted_[static_cast<size_t>(u)] = recosted_[static_cast<size_t>(v)] = 1;
   ++stats_.expanded_arm_moves;
@@ -323,7 +316,9 @@ int PartAwareCost::CheckArmMovesOf(int u) {
   const std::vector<int>& members = stop_members_[static_cast<size_t>(b)];
   std::vector<int> others;
   for (const int w : members) {
-    if (task_[static_cast<size_t>(w)] != task_[static_cast<size_t>(u)] && StraightArmMove(u, w) < 0)
+    if (configurations_[static_cast<size_t>(w)].task !=
+            configurations_[static_cast<size_t>(u)].task &&
+        StraightArmMove(u, w) < 0)
       others.push_back(w);
   }
   if (!roadmaps_[static_cast<size_t>(b)]) {
@@ -338,8 +333,8 @@ int PartAwareCost::CheckArmMovesOf(int u) {
     }
   }
   std::vector<char> blocked(others.size(), 0);
-  ParallelFor(threads_, others.size(),
-              [&](size_t i) { blocked[i] = !StraightMoveIsFree(u, others[i]); });
+  ParallelFor(options_.threads, others.size(),
+              [&](size_t i) { blocked[i] = !build_->FreeStraight(u, others[i]); });
   // The free moves join the roadmap (shorter ways round for every blocked move of the stop).
   Roadmap& rm = *roadmaps_[static_cast<size_t>(b)];
   for (size_t i = 0; i < others.size(); ++i) {
@@ -560,7 +555,7 @@ void PartAwareCost::CostArmMoves(const Build& in, const std::vector<int>& stops)
   std::vector<char> blocked(pairs.size(), 0);
   ParallelFor(options.threads, pairs.size(), [&](size_t i) {
     const int u = std::get<0>(pairs[i]), w = std::get<1>(pairs[i]);
-    blocked[i] = !in.FreeBetween(u, w, {in.q(u), in.q(w)});
+    blocked[i] = !in.FreeStraight(u, w);
   });
   // A blocked move's way round, drawn toward the fold pose (away from the part) by the smallest
   // of 1/k, 2/k, …, 1 that makes the path free at the coarse resolution (k = arm_via_steps):

@@ -173,8 +173,8 @@ class PartAwareCost : public motion::FoldPathSource {
  private:
   struct Roadmap;
   struct Build;
-  // The constructor's stages: the floor grid, the fold moves, the arm moves on each stop, the base
-  // term of each pair of stops.
+  // The stages: the floor grid and the base term of each pair of stops (the constructor), the fold
+  // moves and the arm moves of a stop (ExpandStops).
   void SetUpFloor(const Build& in);
   void CostFolds(const Build& in, const std::vector<int>& stops);
   void CostArmMoves(const Build& in, const std::vector<int>& stops);
@@ -185,8 +185,6 @@ class PartAwareCost : public motion::FoldPathSource {
   /// The roadmap of u's stop when u and v are both on it (their nodes in *iu, *iv), else null.
   const Roadmap* RoadmapOf(int u, int v, int* iu, int* iv) const;
   double ArmDetour(int u, int v) const;
-  /// The straight arm move from u to w passes the costs' check (both ends free with the margin).
-  bool StraightMoveIsFree(int u, int w) const;
   /// The base term between stops a and b; `detoured`: the straight drive is blocked.
   double StopsBaseTime(int a, int b, bool* detoured) const;
 
@@ -211,13 +209,7 @@ class PartAwareCost : public motion::FoldPathSource {
   std::vector<double> base_time_;                         ///< B × B, upper triangle
   std::unordered_map<int64_t, bool> arm_blocked_;         ///< checked straight arm moves (PairKey)
   std::vector<std::unique_ptr<Roadmap>> roadmaps_;        ///< per base stop
-  // For CheckArmMovesOf: each vertex's task, whether its configuration is free with the margin,
-  // the straight-move checks' resolution, the threads, and the vertices already expanded.
-  std::vector<int> task_;
-  std::vector<char> vertex_free_;
-  motion::SweepResolution coarse_;
-  int threads_ = 1;
-  std::vector<char> expanded_;
+  std::vector<char> expanded_;  ///< per vertex: CheckArmMovesOf checked its every arm move
   std::vector<char> recosted_;  ///< per vertex: its arcs changed since TakeRecosted
   PartAwareCostStats stats_;
 };
