@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "planner/common/demand.h"
 
@@ -35,32 +36,40 @@ double SynchronizedTime(const double* distance, const double* v_max, const doubl
   return duration;
 }
 
-RotateDriveRotateMove PlanRotateDriveRotate(double yaw1, double dx, double dy, double yaw2,
-                                            const DiffDriveLimits& limits, double min_drive_m) {
+RotateDriveRotateMoves RotateDriveRotateCandidates(double yaw1, double dx, double dy, double yaw2,
+                                                   const DiffDriveLimits& limits,
+                                                   double min_drive_m) {
   auto wrap = [](double a) { return std::remainder(a, 2.0 * M_PI); };
   auto turn_time = [&](double angle) {
     return RestToRestTime(std::abs(angle), limits.w_radps, limits.alpha_radps2);
   };
-  RotateDriveRotateMove best;
+  RotateDriveRotateMoves out;
   const double distance = std::hypot(dx, dy);
   if (distance <= min_drive_m) {
-    best.heading = yaw1;
-    best.turn2 = wrap(yaw2 - yaw1);
-    best.time_s = turn_time(best.turn2);
-    return best;
+    RotateDriveRotateMove& m = out.moves[out.count++];
+    m.heading = yaw1;
+    m.turn2 = wrap(yaw2 - yaw1);
+    m.time_s = turn_time(m.turn2);
+    return out;
   }
   const double drive_s = RestToRestTime(distance, limits.v_lin_mps, limits.a_lin_mps2);
   const double forward = std::atan2(dy, dx);
   for (int k = 0; k < (limits.reverse ? 2 : 1); ++k) {
-    RotateDriveRotateMove m;
+    RotateDriveRotateMove& m = out.moves[out.count++];
     m.turn1 = wrap(forward + k * M_PI - yaw1);
     m.heading = yaw1 + m.turn1;
     m.turn2 = wrap(yaw2 - m.heading);
     m.distance = distance;
     m.time_s = turn_time(m.turn1) + drive_s + turn_time(m.turn2);
-    if (k == 0 || m.time_s < best.time_s) best = m;
   }
-  return best;
+  if (out.count == 2 && out.moves[1].time_s < out.moves[0].time_s)
+    std::swap(out.moves[0], out.moves[1]);
+  return out;
+}
+
+RotateDriveRotateMove PlanRotateDriveRotate(double yaw1, double dx, double dy, double yaw2,
+                                            const DiffDriveLimits& limits, double min_drive_m) {
+  return RotateDriveRotateCandidates(yaw1, dx, dy, yaw2, limits, min_drive_m).moves[0];
 }
 
 }  // namespace manitour

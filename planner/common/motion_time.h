@@ -48,5 +48,16 @@ struct RotateDriveRotateMove {
 };
 RotateDriveRotateMove PlanRotateDriveRotate(double yaw1, double dx, double dy, double yaw2,
                                             const DiffDriveLimits& limits, double min_drive_m);
+/// The candidates PlanRotateDriveRotate chooses from: driving forward and, with `reverse`,
+/// backward, the faster first (forward on a tie; PlanRotateDriveRotate's choice), for a caller
+/// that falls back on the other when the first is blocked. One (a pure rotation) below
+/// `min_drive_m`.
+struct RotateDriveRotateMoves {
+  RotateDriveRotateMove moves[2];
+  int count = 0;
+};
+RotateDriveRotateMoves RotateDriveRotateCandidates(double yaw1, double dx, double dy, double yaw2,
+                                                   const DiffDriveLimits& limits,
+                                                   double min_drive_m);
 
 }  // namespace manitour

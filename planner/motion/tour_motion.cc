@@ -45,12 +45,10 @@ bool SameBase(const Eigen::VectorXd& a, const Eigen::VectorXd& b, int num_base_d
          std::abs(WrapAngle(a[2] - b[2])) < options.base_tol_rad;
 }
 
-std::vector<Eigen::VectorXd> RotateDriveRotate(const Eigen::VectorXd& a, const Eigen::VectorXd& b,
-                                               const DiffDriveLimits& limits) {
-  // Turn towards the goal position (or away from it, driving backwards, when that is faster),
-  // drive straight, turn to the goal yaw: the move whose time the C-space metric predicts.
-  const RotateDriveRotateMove m =
-      PlanRotateDriveRotate(a[2], b[0] - a[0], b[1] - a[1], b[2], limits, 1e-4);
+namespace {
+// The waypoints of the rotate–drive–rotate move m from a to b (full configurations).
+std::vector<Eigen::VectorXd> MoveWaypoints(const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                                           const RotateDriveRotateMove& m) {
   std::vector<Eigen::VectorXd> w{a};
   Eigen::VectorXd q = a;
   if (m.distance > 0) {
@@ -64,6 +62,20 @@ std::vector<Eigen::VectorXd> RotateDriveRotate(const Eigen::VectorXd& a, const E
   end[2] = q[2] + m.turn2;
   if (std::abs(m.turn2) > 1e-9 || w.size() == 1) w.push_back(end);
   return w;
+}
+
+// The rotate–drive–rotate candidates from a to b (RotateDriveRotateCandidates), the faster first.
+RotateDriveRotateMoves Candidates(const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                                  const DiffDriveLimits& limits) {
+  return RotateDriveRotateCandidates(a[2], b[0] - a[0], b[1] - a[1], b[2], limits, 1e-4);
+}
+}  // namespace
+
+std::vector<Eigen::VectorXd> RotateDriveRotate(const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                                               const DiffDriveLimits& limits) {
+  // Turn towards the goal position (or away from it, driving backwards, when that is faster),
+  // drive straight, turn to the goal yaw: the move whose time the C-space metric predicts.
+  return MoveWaypoints(a, b, Candidates(a, b, limits).moves[0]);
 }
 
 namespace {
@@ -163,34 +175,9 @@ constexpr int kDiffDriveDraws = 64;
 std::vector<Eigen::VectorXd> DiffDriveAlong(const CollisionChecker& checker,
                                             const Eigen::VectorXd& a, const Eigen::VectorXd& b,
                                             const MotionOptions& options, int halvings) {
-  const auto wrap = [](double x) { return std::remainder(x, 2.0 * M_PI); };
-  const auto turn_s = [&](double angle) {
-    return RestToRestTime(std::abs(angle), options.base.w_radps, options.base.alpha_radps2);
-  };
-  std::vector<double> headings;
-  const double dx = b[0] - a[0], dy = b[1] - a[1];
-  if (std::hypot(dx, dy) > 1e-4) {
-    const double forward = std::atan2(dy, dx);
-    headings.push_back(forward);
-    if (options.base.reverse) headings.push_back(forward + M_PI);
-    const auto time = [&](double h) { return turn_s(wrap(h - a[2])) + turn_s(wrap(b[2] - h)); };
-    std::stable_sort(headings.begin(), headings.end(),
-                     [&](double x, double y) { return time(x) < time(y); });
-  }
-  for (size_t k = 0; k < std::max<size_t>(headings.size(), 1); ++k) {
-    std::vector<Eigen::VectorXd> w{a};
-    Eigen::VectorXd q = a;
-    if (!headings.empty()) {
-      const double turn = wrap(headings[k] - a[2]);
-      q[2] = a[2] + turn;
-      if (std::abs(turn) > 1e-9) w.push_back(q);
-      q[0] = b[0];
-      q[1] = b[1];
-      w.push_back(q);
-    }
-    const double last = wrap(b[2] - q[2]);
-    q[2] += last;
-    if (std::abs(last) > 1e-9 || w.size() == 1) w.push_back(q);
+  const RotateDriveRotateMoves moves = Candidates(a, b, options.base);
+  for (int k = 0; k < moves.count; ++k) {
+    const std::vector<Eigen::VectorXd> w = MoveWaypoints(a, b, moves.moves[k]);
     bool free = true;
     for (size_t i = 1; i < w.size() && free; ++i)
       free = SegmentIsFree(checker, w[i - 1], w[i], options.path);
