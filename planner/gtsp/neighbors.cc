@@ -29,6 +29,9 @@ ClusterCentroids ComputeClusterCentroids(const Instance& inst) {
 
 namespace {
 
+// The quadrant (0–3) of a point at (dx, dy) from a cluster's centroid: +1 east (dx ≥ 0), +2 north.
+int Quadrant(double dx, double dy) { return (dx >= 0.0 ? 1 : 0) + (dy >= 0.0 ? 2 : 0); }
+
 // The k clusters of `order` (all clusters but `a`, nearest first) kept for `a`: the k/2 nearest,
 // then, round robin over the four quadrants around a's centroid, the nearest of each quadrant not
 // yet kept (LKH's quadrant candidates). On clumped points (759fl3795) the nearest clusters all lie
@@ -39,7 +42,7 @@ void QuadrantSelection(int a, const std::vector<int>& order, const ClusterCentro
   int count = 0;
   for (; count < k / 2; ++count) out[count] = order[count], taken[order[count]] = 1;
   auto quadrant = [&](int b) {
-    return (centroids.x[b] >= centroids.x[a] ? 1 : 0) + (centroids.y[b] >= centroids.y[a] ? 2 : 0);
+    return Quadrant(centroids.x[b] - centroids.x[a], centroids.y[b] - centroids.y[a]);
   };
   int cursor[4] = {k / 2, k / 2, k / 2, k / 2};
   while (count < k) {
@@ -119,7 +122,7 @@ ClusterNeighbors GridNeighbors(const Instance& inst, int k, const Deadline& dead
               const double d2 = dx * dx + dy * dy;
               found.emplace_back(d2, b);
               if (quadrants) {
-                const int q = (dx >= 0.0 ? 1 : 0) + (dy >= 0.0 ? 2 : 0);
+                const int q = Quadrant(dx, dy);
                 if (d2 < near1[q]) {
                   near2[q] = near1[q], near1[q] = d2;
                 } else if (d2 < near2[q]) {
