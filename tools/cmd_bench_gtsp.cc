@@ -8,6 +8,7 @@
 
 #include "planner/common/atomic_file.h"
 #include "planner/common/error.h"
+#include "planner/common/text.h"
 #include "planner/gtsp/gtsplib.h"
 #include "planner/gtsp/solver.h"
 #include "tools/command.h"
@@ -112,12 +113,8 @@ int RunBenchGtsp(int argc, char** argv) {
         instance.name.empty() ? std::filesystem::path(file).stem().string() : instance.name;
     double opt = -1.0;
     for (const auto& [key, value] : optima) {
-      auto lower = [](std::string x) {
-        for (char& ch : x) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-        return x;
-      };
-      if (lower(key) == lower(name) ||
-          lower(key) == lower(std::filesystem::path(file).stem().string())) {
+      if (ToLower(key) == ToLower(name) ||
+          ToLower(key) == ToLower(std::filesystem::path(file).stem().string())) {
         opt = value;
       }
     }

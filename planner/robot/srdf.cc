@@ -5,6 +5,7 @@
 
 #include "planner/common/atomic_file.h"
 #include "planner/common/error.h"
+#include "planner/common/text.h"
 
 namespace manitour::robot {
 namespace {
@@ -51,8 +52,7 @@ std::vector<DisabledCollision> ParseSrdfDisabledCollisions(const std::string& te
           "disable_collisions needs attributes link1 and link2, found '" + attributes + "'"));
     }
     Attribute(attributes, "reason", &pair.reason);
-    std::transform(pair.reason.begin(), pair.reason.end(), pair.reason.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    pair.reason = ToLower(pair.reason);
     pairs.push_back(pair);
   }
   return pairs;

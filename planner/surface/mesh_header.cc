@@ -13,6 +13,7 @@
 
 #include "planner/common/atomic_file.h"
 #include "planner/common/error.h"
+#include "planner/common/text.h"
 
 namespace manitour::surface {
 
@@ -42,15 +43,9 @@ bool ParseCount(const std::string& token, unsigned long long* value) {
 
 // assimp's PLY reader takes a .ply file whose first three letters are "ply" in any case
 // ("PLY\r", "plyJfo…"), and never returns on such a header without its end_header (mesh_fuzz).
-std::string Lower(std::string text) {
-  std::transform(text.begin(), text.end(), text.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return text;
-}
-
 bool IsPlyByName(const std::string& head, const std::string& name) {
-  return Lower(std::filesystem::path(name).extension().string()) == ".ply" &&
-         Lower(head.substr(0, 3)) == "ply";
+  return ToLower(std::filesystem::path(name).extension().string()) == ".ply" &&
+         ToLower(head.substr(0, 3)) == "ply";
 }
 
 void CheckPly(const std::string& head, size_t file_size, const std::string& name) {
@@ -146,7 +141,7 @@ void CheckMeshHeader(const std::string& head, size_t file_size, const std::strin
     CheckPly(head, file_size, name);
     return;
   }
-  const bool off_name = Lower(std::filesystem::path(name).extension().string()) == ".off";
+  const bool off_name = ToLower(std::filesystem::path(name).extension().string()) == ".off";
   for (const char* off : {"OFF", "COFF", "NOFF", "CNOFF", "STOFF", "4OFF", "nOFF"}) {
     if (off_name || head.compare(0, std::strlen(off), off) == 0) {
       CheckOff(head, file_size, name);
