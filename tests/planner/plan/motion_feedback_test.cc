@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -67,6 +68,32 @@ std::vector<motion::TourStop> StopsOf(const TourSolver& solver, const Problem& p
   return stops;
 }
 
+// A tour solver over `costs` and motion feedback in `world` with `max_rounds` rounds, every solve
+// (first and re-solves) of 200 LNS iterations.
+struct SolverAndFeedback {
+  SolverAndFeedback(const Problem& p, ArcCosts* costs, const CollisionChecker& world,
+                    int max_rounds)
+      : solver(
+            p.configurations, [costs](int u, int v) { return (*costs)(u, v); }, p.tasks,
+            tasks::Task{}, SolverOptions()),
+        stops_of([this, &p](const gtsp::Tour& t) { return StopsOf(solver, p, t); }),
+        feedback(world, p.limits, p.fold, p.motion, stops_of, FeedbackOptions(max_rounds)) {}
+  static TourSolverOptions SolverOptions() {
+    TourSolverOptions so;
+    so.gtsp.max_iterations = 200;
+    return so;
+  }
+  static MotionFeedbackOptions FeedbackOptions(int max_rounds) {
+    MotionFeedbackOptions fo;
+    fo.max_rounds = max_rounds;
+    fo.resolve.max_iterations = 200;
+    return fo;
+  }
+  TourSolver solver;
+  std::function<std::vector<motion::TourStop>(const gtsp::Tour&)> stops_of;
+  MotionFeedback feedback;
+};
+
 // Motion feedback's lazy checks change the arcs at a few vertices: recosting those gives the
 // instance a rebuild gives, entry for entry, on any number of threads; the other arcs are left.
 TEST(MotionFeedbackTest, RecostingTheChangedVerticesGivesTheRebuiltInstance) {
@@ -100,21 +127,13 @@ TEST(MotionFeedbackTest, RecostingTheChangedVerticesGivesTheRebuiltInstance) {
 TEST(MotionFeedbackTest, KeepsATourWhoseArcsArePlannedAndProvesItOptimalForTheUpdatedCosts) {
   Problem p;
   ArcCosts costs(*p.metric, &p.q);
-  TourSolverOptions so;
-  so.gtsp.max_iterations = 200;
-  TourSolver solver(
-      p.configurations, [&costs](int u, int v) { return costs(u, v); }, p.tasks, tasks::Task{}, so);
-  ASSERT_TRUE(solver.exact_allowed());
-  const auto exact = solver.SolveExact();
+  SolverAndFeedback f(p, &costs, p.world, 6);
+  ASSERT_TRUE(f.solver.exact_allowed());
+  const auto exact = f.solver.SolveExact();
   ASSERT_TRUE(exact.has_value());
-  const auto stops_of = [&](const gtsp::Tour& t) { return StopsOf(solver, p, t); };
-  MotionFeedbackOptions fo;
-  fo.max_rounds = 6;
-  fo.resolve.max_iterations = 200;
-  MotionFeedback dut(p.world, p.limits, p.fold, p.motion, stops_of, fo);
   int rounds_seen = 0;
-  const MotionFeedbackResult r =
-      dut.Run(exact->tour, true, &costs, &solver, StopCondition{}, [&](int) { ++rounds_seen; });
+  const MotionFeedbackResult r = f.feedback.Run(exact->tour, true, &costs, &f.solver,
+                                                StopCondition{}, [&](int) { ++rounds_seen; });
   EXPECT_FALSE(r.stopped);
   EXPECT_GE(rounds_seen, 1);
   // Some straight line of the first tour or of a later one crosses the square: at least one arc
@@ -122,8 +141,8 @@ TEST(MotionFeedbackTest, KeepsATourWhoseArcsArePlannedAndProvesItOptimalForTheUp
   ASSERT_GE(costs.planned_arcs(), 1);
   // The kept tour costs no more, with the planned durations, than the exact optimum of the final
   // costs (it is that optimum when proven).
-  solver.Rebuild();
-  const auto final_exact = solver.SolveExact();
+  f.solver.Rebuild();
+  const auto final_exact = f.solver.SolveExact();
   ASSERT_TRUE(final_exact.has_value());
   const double kept = CycleCost(r.tour, [&costs](int u, int v) { return costs(u, v); });
   if (r.proven) {
@@ -145,19 +164,11 @@ TEST(MotionFeedbackTest, TheTourMotionReusesThePlannedArcsAndEqualsPlanningItAga
   Problem p;
   p.motion.path.max_time_s = 60;  // iteration budgets only: the same problem gives the same path
   ArcCosts costs(*p.metric, &p.q);
-  TourSolverOptions so;
-  so.gtsp.max_iterations = 200;
-  TourSolver solver(
-      p.configurations, [&costs](int u, int v) { return costs(u, v); }, p.tasks, tasks::Task{}, so);
-  const auto stops_of = [&](const gtsp::Tour& t) { return StopsOf(solver, p, t); };
-  MotionFeedbackOptions fo;
-  fo.max_rounds = 3;
-  fo.resolve.max_iterations = 200;
-  MotionFeedback dut(p.world, p.limits, p.fold, p.motion, stops_of, fo);
+  SolverAndFeedback f(p, &costs, p.world, 3);
   const MotionFeedbackResult r =
-      dut.Run(solver.SolveExact()->tour, true, &costs, &solver, StopCondition{}, {});
-  const std::vector<motion::TourStop> stops = stops_of(r.tour);
-  const motion::TourMotion reused = dut.TourMotionOf(stops);
+      f.feedback.Run(f.solver.SolveExact()->tour, true, &costs, &f.solver, StopCondition{}, {});
+  const std::vector<motion::TourStop> stops = f.stops_of(r.tour);
+  const motion::TourMotion reused = f.feedback.TourMotionOf(stops);
   const motion::TourMotion planned =
       motion::PlanTourMotion(p.world, p.limits, p.fold, stops, p.motion);
   ASSERT_EQ(reused.legs.size(), planned.legs.size());
@@ -205,17 +216,10 @@ TEST(MotionFeedbackTest, ATourMoveNobodyCheckedIsCheckedAndRepricedBeforeItIsPla
   // another task is at (0, ±1.2).
   ASSERT_EQ(aware.StraightArmMove(1, 3), -1);
   ASSERT_EQ(aware.stats().blocked_arm_moves, 0);  // every move checked up front is free
-  TourSolverOptions so;
-  so.gtsp.max_iterations = 200;
-  TourSolver solver(
-      p.configurations, [&costs](int u, int v) { return costs(u, v); }, p.tasks, tasks::Task{}, so);
-  const auto stops_of = [&](const gtsp::Tour& t) { return StopsOf(solver, p, t); };
-  MotionFeedbackOptions fo;
-  fo.max_rounds = 0;  // the lazy checks, then one round of planning
-  fo.resolve.max_iterations = 200;
-  MotionFeedback dut(p.world, p.limits, p.fold, p.motion, stops_of, fo);
+  SolverAndFeedback f(p, &costs, p.world, 0);     // the lazy checks, then one round of planning
   const double before = costs(1, 3);
-  const MotionFeedbackResult r = dut.Run({0, 1, 3, 4}, false, &costs, &solver, StopCondition{}, {});
+  const MotionFeedbackResult r =
+      f.feedback.Run({0, 1, 3, 4}, false, &costs, &f.solver, StopCondition{}, {});
   EXPECT_GE(r.lazy_resolves, 1);
   EXPECT_EQ(aware.StraightArmMove(1, 3), 1);
   EXPECT_GT(costs(1, 3), before + 0.1);  // its way round
@@ -254,17 +258,10 @@ TEST(MotionFeedbackTest, AFoldWithNoPathPricesOutEveryBaseChangeAtItsVertex) {
   for (const auto& c : p.configurations) p.q.push_back(c.q);
   p.tasks.resize(2);
   ArcCosts costs(*p.metric, &p.q);
-  TourSolverOptions so;
-  so.gtsp.max_iterations = 200;
-  TourSolver solver(
-      p.configurations, [&costs](int u, int v) { return costs(u, v); }, p.tasks, tasks::Task{}, so);
-  const auto stops_of = [&](const gtsp::Tour& t) { return StopsOf(solver, p, t); };
-  MotionFeedbackOptions fo;
-  fo.max_rounds = 0;  // plan the tour's arcs once
-  MotionFeedback dut(world, p.limits, p.fold, p.motion, stops_of, fo);
+  SolverAndFeedback f(p, &costs, world, 0);  // plan the tour's arcs once
   const double arm = costs(0, 1), change_13 = costs(1, 3);
   ASSERT_LT(change_13, 100.0);
-  dut.Run({0, 1, 2}, false, &costs, &solver, StopCondition{}, {});
+  f.feedback.Run({0, 1, 2}, false, &costs, &f.solver, StopCondition{}, {});
   // 1 → 2 was planned: its fold (at 1) and unfold (into 2) found no path. Every base change at 1
   // or 2 now costs an hour more, planned or not (1 → 3 was not); the arm move 0 → 1 is unchanged.
   EXPECT_GE(costs(1, 2), 3600.0);
