@@ -2,6 +2,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -98,7 +99,9 @@ int RunPlan(int argc, char** argv) {
   int threads = -1, feedback = -1;
   bool json = false, no_motions = false, compare = false;
   app.add_option("SCENE", scene_file, "scene file (scene.yaml)")->required();
-  app.add_option("--out", out_dir, "output folder for plan.json (default: renders/<scene folder>)");
+  app.add_option("--out", out_dir,
+                 "output folder for plan.json (created when missing), or the file itself when the "
+                 "name ends in .json (default: renders/<scene folder>)");
   app.add_option("--method", method, "clustered | naive | two-stage");
   app.add_option("--seed", seed, "top-level seed (default: the scene's)");
   app.add_option("--threads", threads, "worker threads (default: the scene's; 0 = all cores)");
@@ -125,7 +128,18 @@ int RunPlan(int argc, char** argv) {
   if (seed != 0) options.configs.seed = seed;
   if (threads >= 0) options.configs.threads = threads;
   if (feedback >= 0) options.motion_feedback_rounds = feedback;
-  if (compare) return RunCompare(setup, options, out_dir, json);
+  if (compare) {
+    if (std::filesystem::path(out_dir).extension() == ".json" &&
+        !std::filesystem::is_directory(out_dir)) {
+      throw InputError(
+          "--out: --compare writes a folder (one plan per method, compare.json, "
+          "report.html), not the file '" +
+          out_dir + "'");
+    }
+    return RunCompare(setup, options, out_dir, json);
+  }
+  // Before planning: a folder that cannot be made is said at once, not after the plan.
+  const std::string out = JsonOutputPath(out_dir, "plan.json");
   options.plan_motions = !no_motions;
   options.export_gtsp_path = export_gtsp;
   plan::PlanControl control;
@@ -141,7 +155,6 @@ int RunPlan(int argc, char** argv) {
                  InterruptName().c_str(), p.stats.interrupted_in.c_str());
     return InterruptExitCode();
   }
-  const std::string out = out_dir + "/plan.json";
   plan::WritePlan(out, p);
   plan::PrintUnreachedSummary(p,
                               setup.scene.tool.standoff_m);  // issue 11: shared causes, on stderr

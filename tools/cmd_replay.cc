@@ -16,20 +16,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Where replay.json goes for `--out OUT`: beside the plan without OUT; OUT itself when it names a
-// .json file; else OUT is a folder, created when it does not exist yet (with its parents).
+// Where replay.json goes for `--out OUT`: beside the plan without OUT (JsonOutputPath).
 std::string ReplayJsonPath(const std::string& plan_file, const std::string& out) {
   if (out.empty()) return (fs::path(plan_file).parent_path() / "replay.json").string();
-  const fs::path path(out);
-  const bool is_file = !fs::is_directory(path) && out.back() != '/' && path.extension() == ".json";
-  const fs::path dir = is_file ? path.parent_path() : path;
-  std::error_code ec;
-  if (!dir.empty()) fs::create_directories(dir, ec);
-  if (!dir.empty() && !fs::is_directory(dir)) {
-    throw InputError("--out: cannot create the folder '" + dir.string() + "'" +
-                     (ec ? ": " + ec.message() : std::string(" (a file of that name exists)")));
-  }
-  return is_file ? out : (path / "replay.json").string();
+  return JsonOutputPath(out, "replay.json");
 }
 
 int RunReplay(int argc, char** argv) {

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "planner/common/error.h"
 #include "planner/common/stop_condition.h"
 
 namespace manitour::tools {
@@ -15,6 +16,22 @@ namespace manitour::tools {
 std::string DefaultOutDir(const std::string& scene_file) {
   const auto dir = std::filesystem::absolute(scene_file).parent_path();
   return "renders/" + dir.filename().string();
+}
+
+std::string JsonOutputPath(const std::string& out, const std::string& name,
+                           const std::string& option) {
+  namespace fs = std::filesystem;
+  const fs::path path(out);
+  const bool is_file =
+      !out.empty() && !fs::is_directory(path) && out.back() != '/' && path.extension() == ".json";
+  const fs::path dir = is_file ? path.parent_path() : path;
+  std::error_code ec;
+  if (!dir.empty()) fs::create_directories(dir, ec);
+  if (!dir.empty() && !fs::is_directory(dir)) {
+    throw InputError(option + ": cannot create the folder '" + dir.string() + "'" +
+                     (ec ? ": " + ec.message() : std::string(" (a file of that name exists)")));
+  }
+  return is_file ? out : (path / name).string();
 }
 
 double PeakRssMb() {

@@ -1,5 +1,5 @@
-// `manitour replay PLAN --out OUT`: OUT is a folder (created when missing) unless it names a .json
-// file.
+// `manitour replay PLAN --out OUT` and `manitour plan SCENE --out OUT`: OUT is a folder (created
+// when missing) unless it names a .json file.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -45,6 +45,26 @@ TEST_F(ReplayOutTest, ANameEndingInJsonIsAFile) {
       "replay " + (dir_ / "plan.json").string() + " --json --out " + out.string(), false);
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_TRUE(fs::is_regular_file(out));
+}
+
+// plan's --out as replay's: a name ending in .json is the plan file itself (not a folder of that
+// name holding plan.json).
+TEST_F(ReplayOutTest, PlanWritesANameEndingInJsonAsTheFile) {
+  const fs::path out = dir_ / "plans" / "pylon.json";
+  const auto r =
+      RunManitour("plan scenes/pylon/scene.yaml --json --no-motions --out " + out.string(), false);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(fs::is_regular_file(out));
+  EXPECT_FALSE(fs::exists(out / "plan.json"));
+}
+
+// --compare writes a folder of plans: a file name is refused before planning, exit 2.
+TEST_F(ReplayOutTest, PlanCompareRefusesAJsonFileName) {
+  const fs::path out = dir_ / "compare.json";
+  const auto r = RunManitour("plan scenes/pylon/scene.yaml --compare --out " + out.string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("--compare writes a folder"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out));
 }
 
 }  // namespace
