@@ -44,7 +44,10 @@ const char* const kViewerJs = R"JS(
   V.antialias = !softwareRenderer();
   const canvas = document.createElement('canvas');
   let gl = null;
-  try { gl = canvas.getContext('webgl', {antialias: V.antialias}) || canvas.getContext('experimental-webgl'); }
+  // An opaque canvas (the scene has a background colour): the compositor copies it instead of
+  // blending it over the page, which in a software compositor is 30 → 40 frames/s.
+  const attributes = {antialias: V.antialias, alpha: false};
+  try { gl = canvas.getContext('webgl', attributes) || canvas.getContext('experimental-webgl', attributes); }
   catch (e) { gl = null; }
   if (!gl) {
     fail('This browser cannot show the 3D view: WebGL is not available. The rest of the report ' +
@@ -53,7 +56,7 @@ const char* const kViewerJs = R"JS(
   }
   V.webgl = true;
   THREE.Object3D.DefaultUp.set(0, 0, 1);
-  const renderer = new THREE.WebGLRenderer({canvas: canvas, context: gl, antialias: V.antialias});
+  const renderer = new THREE.WebGLRenderer({canvas: canvas, context: gl, antialias: V.antialias, alpha: false});
   renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
   holder.appendChild(canvas);
   const scene = new THREE.Scene();
@@ -86,6 +89,37 @@ const char* const kViewerJs = R"JS(
     return new THREE.MeshLambertMaterial(Object.assign({side: THREE.DoubleSide}, params));
   }
   const lineMaterial = new THREE.LineBasicMaterial({vertexColors: THREE.VertexColors});
+  // SwiftShader pays about half a millisecond a draw call: the meshes of one rigid thing (a robot
+  // body with the bodies fixed on it, the obstacles, the arrows, the stop discs) are baked into one
+  // vertex-coloured mesh in the frame of `root`, drawn with one Lambert program.
+  const bakeMatrix = new THREE.Matrix4(), bakeInverse = new THREE.Matrix4(), bakeNormal = new THREE.Matrix3();
+  const bakeVector = new THREE.Vector3();
+  function bake(root, params) {
+    root.updateMatrixWorld(true);
+    if (bakeInverse.invert) bakeInverse.copy(root.matrixWorld).invert(); else bakeInverse.getInverse(root.matrixWorld);
+    const positions = [], normals = [], colors = [];
+    root.traverse(function (o) {
+      if (!o.isMesh) return;
+      const g = o.geometry.index ? o.geometry.toNonIndexed() : o.geometry;
+      if (!g.getAttribute('normal')) g.computeVertexNormals();
+      bakeMatrix.multiplyMatrices(bakeInverse, o.matrixWorld);
+      bakeNormal.getNormalMatrix(bakeMatrix);
+      const p = g.getAttribute('position').array, n = g.getAttribute('normal').array, c = o.material.color;
+      for (let k = 0; k < p.length; k += 3) {
+        bakeVector.set(p[k], p[k + 1], p[k + 2]).applyMatrix4(bakeMatrix);
+        positions.push(bakeVector.x, bakeVector.y, bakeVector.z);
+        bakeVector.set(n[k], n[k + 1], n[k + 2]).applyMatrix3(bakeNormal).normalize();
+        normals.push(bakeVector.x, bakeVector.y, bakeVector.z);
+        colors.push(c.r, c.g, c.b);
+      }
+    });
+    if (positions.length === 0) return null;
+    const g = new THREE.BufferGeometry();
+    g.setAttribute('position', new THREE.Float32BufferAttribute(positions, 3));
+    g.setAttribute('normal', new THREE.Float32BufferAttribute(normals, 3));
+    g.setAttribute('color', new THREE.Float32BufferAttribute(colors, 3));
+    return new THREE.Mesh(g, lambert(Object.assign({vertexColors: THREE.VertexColors}, params || {})));
+  }
   function line(points, hex) {
     const g = new THREE.BufferGeometry().setFromPoints(points), c = new THREE.Color(hex), rgb = [];
     for (let i = 0; i < points.length; ++i) rgb.push(c.r, c.g, c.b);
@@ -122,59 +156,81 @@ const char* const kViewerJs = R"JS(
   }
   // Static scene: part and obstacles.
   const bounds = new THREE.Box3();
+  const partGroup = new THREE.Group(), obstacleGroup = new THREE.Group();
   for (const s of data.statics) {
-    const material = lambert({
-      color: s.part ? new THREE.Color(0.72, 0.77, 0.84) : color(s.rgba),
-      transparent: s.part, opacity: s.part ? 0.85 : 1});
-    const obj = shapeObject(s, material, true);
-    obj.name = s.name;
-    scene.add(obj);
+    const obj = shapeObject(s, lambert({color: s.part ? new THREE.Color(0.72, 0.77, 0.84) : color(s.rgba)}), true);
+    (s.part ? partGroup : obstacleGroup).add(obj);
     bounds.expandByObject(obj);
   }
-  // Tasks: arrows along the approach axis, ending at the task. The arrows of one colour are one
-  // mesh (one draw call: the airfoil's 336 arrows as separate meshes cost 672 draw calls a frame);
-  // userData.faceTask maps each triangle to its task for picking.
-  // Few sides and an open shaft (its ends are inside the head and the part): 20 triangles an arrow.
-  const shaftGeometry = new THREE.CylinderBufferGeometry(0.006, 0.006, 0.07, 6, 1, true).toNonIndexed();
-  shaftGeometry.translate(0, -0.065, 0);
-  const headGeometry = new THREE.ConeBufferGeometry(0.016, 0.03, 8).toNonIndexed();
-  headGeometry.translate(0, -0.015, 0);
-  // +y of the arrow's geometry points along the axis; the tip is at the origin.
-  const arrowPositions = [], arrowNormals = [];
-  for (const g of [shaftGeometry, headGeometry]) {
-    arrowPositions.push(...g.getAttribute('position').array);
-    arrowNormals.push(...g.getAttribute('normal').array);
+  const partMesh = bake(partGroup, {transparent: true, opacity: 0.85});
+  if (partMesh) { partMesh.name = 'part'; scene.add(partMesh); }
+  const obstacleMesh = bake(obstacleGroup);
+  if (obstacleMesh) { obstacleMesh.name = 'obstacles'; scene.add(obstacleMesh); }
+  // Tasks: arrows along the approach axis, ending at the task, all in one mesh (one draw call: the
+  // airfoil's 336 arrows as separate meshes cost 672 draw calls a frame); userData.faceTask maps
+  // each triangle to its task for picking. Drawn by hand with few triangles, indexed (SwiftShader
+  // sets up every triangle on the CPU: three.js's cylinder and cone were 36 triangles an arrow,
+  // three quarters of the airfoil's; they still cost it 8 frames/s of 36): an open three-sided
+  // shaft (its ends are inside the head and the part), a four-sided pyramid with its base; 12
+  // triangles. +y is along the axis, the tip at the origin.
+  const arrowPositions = [], arrowNormals = [], arrowIndex = [];
+  function arrowVertex(x, y, z, nx, ny, nz) {
+    arrowPositions.push(x, y, z);
+    const l = Math.hypot(nx, ny, nz);
+    arrowNormals.push(nx / l, ny / l, nz / l);
+    return arrowPositions.length / 3 - 1;
   }
-  const buckets = new Map();
+  const shaftR = 0.006, shaftY0 = -0.1, shaftY1 = -0.03, headR = 0.016, headH = 0.03;
+  for (let k = 0; k < 3; ++k) {
+    const a0 = k * 2 * Math.PI / 3, a1 = a0 + 2 * Math.PI / 3;
+    const v = [a0, a1].map(function (a) {
+      const x = shaftR * Math.cos(a), z = shaftR * Math.sin(a);
+      return [arrowVertex(x, shaftY0, z, x, 0, z), arrowVertex(x, shaftY1, z, x, 0, z)];
+    });
+    arrowIndex.push(v[0][0], v[1][1], v[1][0], v[0][0], v[0][1], v[1][1]);
+  }
+  const apex = arrowVertex(0, 0, 0, 0, 1, 0), ring = [], cap = [];
+  for (let k = 0; k < 4; ++k) {
+    const a = k * Math.PI / 2, x = headR * Math.cos(a), z = headR * Math.sin(a);
+    ring.push(arrowVertex(x, -headH, z, x * headH / headR, headR, z * headH / headR));
+    cap.push(arrowVertex(x, -headH, z, 0, -1, 0));
+  }
+  for (let k = 0; k < 4; ++k) arrowIndex.push(apex, ring[(k + 1) % 4], ring[k]);
+  arrowIndex.push(cap[0], cap[1], cap[2], cap[0], cap[2], cap[3]);
+  const arrowPositionsAll = [], arrowNormalsAll = [], arrowColors = [], arrowIndexAll = [], faceTask = [];
   const arrowMatrix = new THREE.Matrix4(), normalMatrix = new THREE.Matrix3(), v3 = new THREE.Vector3();
   const drawnTasks = new Set();
   data.tasks.forEach(function (t, i) {
-    if (!buckets.has(t.color)) buckets.set(t.color, {positions: [], normals: [], faceTask: []});
-    const bucket = buckets.get(t.color);
+    const c = new THREE.Color(t.color);
     const q = new THREE.Quaternion().setFromUnitVectors(
         new THREE.Vector3(0, 1, 0), new THREE.Vector3(t.axis[0], t.axis[1], t.axis[2]).normalize());
     arrowMatrix.compose(new THREE.Vector3(t.p[0], t.p[1], t.p[2]), q, new THREE.Vector3(1, 1, 1));
     normalMatrix.getNormalMatrix(arrowMatrix);
+    const first = arrowPositionsAll.length / 3;
+    for (const k of arrowIndex) arrowIndexAll.push(first + k);
     for (let k = 0; k < arrowPositions.length; k += 3) {
       v3.set(arrowPositions[k], arrowPositions[k + 1], arrowPositions[k + 2]).applyMatrix4(arrowMatrix);
-      bucket.positions.push(v3.x, v3.y, v3.z);
+      arrowPositionsAll.push(v3.x, v3.y, v3.z);
       v3.set(arrowNormals[k], arrowNormals[k + 1], arrowNormals[k + 2]).applyMatrix3(normalMatrix).normalize();
-      bucket.normals.push(v3.x, v3.y, v3.z);
+      arrowNormalsAll.push(v3.x, v3.y, v3.z);
+      arrowColors.push(c.r, c.g, c.b);
     }
-    for (let f = 0; f < arrowPositions.length / 9; ++f) bucket.faceTask.push(i);
+    for (let f = 0; f < arrowIndex.length / 3; ++f) faceTask.push(i);
     drawnTasks.add(i);
     bounds.expandByPoint(new THREE.Vector3(t.p[0], t.p[1], t.p[2]));
   });
   const targets = [];
-  buckets.forEach(function (bucket, hex) {
+  if (faceTask.length > 0) {
     const g = new THREE.BufferGeometry();
-    g.setAttribute('position', new THREE.Float32BufferAttribute(bucket.positions, 3));
-    g.setAttribute('normal', new THREE.Float32BufferAttribute(bucket.normals, 3));
-    const mesh = new THREE.Mesh(g, lambert({color: new THREE.Color(hex)}));
-    mesh.userData.faceTask = bucket.faceTask;
+    g.setIndex(arrowIndexAll);
+    g.setAttribute('position', new THREE.Float32BufferAttribute(arrowPositionsAll, 3));
+    g.setAttribute('normal', new THREE.Float32BufferAttribute(arrowNormalsAll, 3));
+    g.setAttribute('color', new THREE.Float32BufferAttribute(arrowColors, 3));
+    const mesh = new THREE.Mesh(g, lambert({vertexColors: THREE.VertexColors}));
+    mesh.userData.faceTask = faceTask;
     scene.add(mesh);
     targets.push(mesh);
-  });
+  }
   V.taskMarkers = drawnTasks.size;
   // Base stops: discs with their number; the base's path; the tool's path.
   function label(text, fill) {
@@ -188,16 +244,15 @@ const char* const kViewerJs = R"JS(
     sprite.scale.set(0.18, 0.18, 1);
     return sprite;
   }
-  const basePath = [];
+  const basePath = [], discs = new THREE.Group();
   if (data.start) basePath.push(new THREE.Vector3(data.start[0], data.start[1], 0.03));
   data.stops.forEach(function (s, i) {
     const disc = new THREE.Mesh(new THREE.CylinderBufferGeometry(0.27, 0.27, 0.008, 32),
-                                lambert({color: new THREE.Color(s.color), transparent: true, opacity: 0.45,
-                                         depthWrite: false}));
+                                lambert({color: new THREE.Color(s.color)}));
     disc.rotation.x = Math.PI / 2;
     // Overlapping discs do not fight for depth: each a little higher, none writing depth.
     disc.position.set(s.pose[0], s.pose[1], 0.004 + 0.001 * i);
-    scene.add(disc);
+    discs.add(disc);
     const l = label(String(i + 1), s.color);
     l.position.set(s.pose[0], s.pose[1], 0.12);
     scene.add(l);
@@ -205,6 +260,8 @@ const char* const kViewerJs = R"JS(
     bounds.expandByPoint(new THREE.Vector3(s.pose[0] - 0.3, s.pose[1] - 0.3, 0));
     bounds.expandByPoint(new THREE.Vector3(s.pose[0] + 0.3, s.pose[1] + 0.3, 0));
   });
+  const discMesh = bake(discs, {transparent: true, opacity: 0.45, depthWrite: false});
+  if (discMesh) scene.add(discMesh);
   if (data.start) basePath.push(basePath[0].clone());
   if (basePath.length > 1) {
     scene.add(line(basePath, 0x333333));
@@ -225,6 +282,13 @@ const char* const kViewerJs = R"JS(
     bodies[f.to].add(g);
     g.position.set(f.pos[0], f.pos[1], f.pos[2]);
     g.quaternion.copy(quat(f.quat));
+  }
+  // Each body left in the scene (the moving ones and those fixed on the world) is one mesh.
+  const robotRoots = bodies.filter(function (g) { return g.parent === scene; });
+  for (const g of robotRoots) {
+    const mesh = bake(g);
+    for (let k = g.children.length - 1; k >= 0; --k) g.remove(g.children[k]);
+    if (mesh) g.add(mesh);
   }
   // Sampled poses of anim.moving: int16 little-endian, mm and quaternion × 32767.
   const anim = data.anim, nb = anim.bodies, nt = anim.t.length, moving = anim.moving;
@@ -366,7 +430,7 @@ const char* const kViewerJs = R"JS(
   // The robot's bounding box on the canvas (CSS pixels from its top left), or null.
   V.robotScreenBox = function () {
     const box = new THREE.Box3();
-    for (const b of bodies) box.expandByObject(b);
+    for (const b of robotRoots) box.expandByObject(b);
     if (box.isEmpty()) return null;
     const w = canvas.clientWidth, h = canvas.clientHeight;
     let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
