@@ -104,6 +104,264 @@ void FillStats(const ConfigGenResult& gen, Plan* plan) {
   s.ik_solves = gen.ik_solves;
 }
 
+// Progress reports and the caller's stop condition.
+struct Stage {
+  const PlanControl& control;
+  void Report(const char* stage, int done, int total) const {
+    if (control.progress) control.progress(stage, done, total);
+  }
+  // Whether the caller stopped the plan; if so, records where.
+  bool Stopped(const char* stage, Plan* plan) const {
+    if (!control.stop()) return false;
+    plan->stats.interrupted = true;
+    plan->stats.interrupted_in = stage;
+    return true;
+  }
+};
+
+// Every motion problem seeded by itself: an arc planned twice (motion feedback, then the tour)
+// gets the same path, and a plan does not depend on what the process planned before.
+motion::MotionOptions PlanMotionOptions(const robot::RobotModel& model,
+                                        const PlannerOptions& options) {
+  motion::MotionOptions m = options.motion;
+  if (m.path.seed == 0) m.path.seed = DeriveSeed(options.configs.seed, "motion");
+  if (m.path.lever_arm_m.size() == 0) m.path.lever_arm_m = motion::LeverArms(model);
+  return m;
+}
+
+// Steps 2–6 (configurations.h): the plan's configurations (the start first), fictitious tasks,
+// base candidates and unreached tasks.
+ConfigGenResult GenerateStage(const PlanInputs& in, const PlannerOptions& options,
+                              const Stage& stage, Plan* plan) {
+  stage.Report("configurations", 0, 0);
+  const robot::RobotModel& model = *in.model;
+  ConfigGenOptions config_options = options.configs;
+  if (model.num_base_joints() == 3 && in.fold.size() == model.num_q())
+    config_options.fold = in.fold;  // every base must let the robot fold (it drives folded)
+  ConfigGenResult gen =
+      GenerateConfigurations(model, *in.checker, in.tasks, in.part, config_options);
+  plan->fictitious_tasks = gen.fictitious;
+  plan->base_candidates = gen.bases;
+  plan->unreached = gen.unreached;
+  plan->stats.time_s = gen.time_s;
+  plan->configurations.push_back({in.start, -1, -1});
+  plan->configurations.insert(plan->configurations.end(), gen.configurations.begin(),
+                              gen.configurations.end());
+  return gen;
+}
+
+std::vector<Eigen::VectorXd> VertexConfigurations(const std::vector<Configuration>& configs) {
+  std::vector<Eigen::VectorXd> q;
+  q.reserve(configs.size());
+  for (const Configuration& c : configs) q.push_back(c.q);
+  return q;
+}
+
+PartAwareCostOptions PlanPartAwareOptions(const PlannerOptions& options) {
+  PartAwareCostOptions o;
+  o.threads = options.configs.threads;
+  o.lazy_stops = options.export_gtsp_path.empty();  // the exported instance is the whole one
+  return o;
+}
+
+// Step 7: the GTSP instance (arc_costs.h): the C-space metric, the ways around the part and the
+// obstacles (part_aware_cost.h: the base moves now, each stop's fold and arm moves when a tour
+// first uses the stop; corrected by motion feedback), and the solver over them. The parts refer
+// to each other: built in place, never copied.
+struct TourModel {
+  TourModel(const PlanInputs& in_, const PlannerOptions& options, const PlanControl& control,
+            const std::vector<Configuration>& configurations_)
+      : in(in_),
+        configurations(configurations_),
+        mo(ResolveMetricOptions(*in_.model, options, in_.fold)),
+        metric(mo),
+        vertex_q(VertexConfigurations(configurations_)),
+        costs(metric, &vertex_q),
+        part_aware(costs.indexed(), configurations_, *in_.checker, in_.fold,
+                   PlanMotionOptions(*in_.model, options),
+                   MotionLimits(*in_.model, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(),
+                                options.arm_accel, options.prismatic_accel),
+                   PlanPartAwareOptions(options)),
+        tso(TourOptionsFor(options)) {
+    costs.SetPartAware(&part_aware);
+    tso.stop = control.stop;
+    solver.emplace(
+        configurations, [this](int u, int v) { return costs(u, v); }, in.tasks,
+        StartTask(*in.model, in.start), tso);
+    if (!options.export_gtsp_path.empty())
+      WriteGtspMilliseconds(solver->instance(), options.export_gtsp_path);
+  }
+  TourModel(const TourModel&) = delete;
+  TourModel& operator=(const TourModel&) = delete;
+
+  // Costs the base stops of `t` not costed yet and recosts their vertices; whether any was.
+  bool CostStopsOf(const gtsp::Tour& t) {
+    const bool changed = !costs.ExpandStopsOf(t).empty();
+    if (changed) solver->Recost(costs.TakeRecosted());
+    return changed;
+  }
+  std::vector<TourStep> Steps(const gtsp::Tour& t) const {
+    return TourSteps(solver->instance(), t, configurations, mo.base_tolerance_m + 1e-9,
+                     mo.base_tolerance_rad + 1e-9, mo.base_dofs);
+  }
+  std::vector<motion::TourStop> Stops(const gtsp::Tour& t) const {
+    std::vector<motion::TourStop> stops;
+    for (const auto& s : Steps(t)) {
+      stops.push_back({configurations[static_cast<size_t>(s.vertex)].q, s.vertex,
+                       s.task >= 0 ? in.tasks[static_cast<size_t>(s.task)].name : ""});
+    }
+    return stops;
+  }
+
+  const PlanInputs& in;
+  const std::vector<Configuration>& configurations;
+  const CspaceMetricOptions mo;
+  const CspaceMetric metric;
+  const std::vector<Eigen::VectorXd> vertex_q;
+  ArcCosts costs;
+  PartAwareCost part_aware;
+  TourSolverOptions tso;
+  std::optional<TourSolver> solver;
+};
+
+// The tour and where the time of steps 7–9 went.
+struct TourTimes {
+  gtsp::Tour tour;
+  double model_s = 0.0;  // the model, and the stops costed when tours reached them
+  double solve_s = 0.0;
+  double motions_s = 0.0;
+  int lazy_resolves = 0;
+};
+
+// Step 8: the tour, proved optimal by the exact solver on small instances. The base stops a tour
+// uses are costed as it reaches them (PartAwareCostOptions::lazy_stops: the others cost the
+// metric, a lower bound), and the GTSP re-solved from it, until the tour's stops are all costed.
+TourTimes SolveTour(TourModel* m, const PlannerOptions& options, const PlanControl& control,
+                    const Stage& stage, Plan* plan) {
+  TourTimes times;
+  stage.Report("gtsp", 0, 1);
+  const auto t0 = Clock::now();
+  const gtsp::SolverOptions resolve = FeedbackOptionsFor(options).resolve;
+  double expand_s = 0.0;  // costing stops, counted in the model's time
+  const auto cost_stops_of = [&](const gtsp::Tour& t) {
+    const auto t1 = Clock::now();
+    const bool changed = m->CostStopsOf(t);
+    expand_s += Since(t1);
+    return changed;
+  };
+  const TourSolver& solver = *m->solver;
+  gtsp::Tour tour = solver.Solve(nullptr, options.gtsp);
+  for (;;) {
+    while (!control.stop() && cost_stops_of(tour)) {
+      tour = solver.Solve(&tour, resolve);
+      ++times.lazy_resolves;
+    }
+    if (!solver.exact_allowed()) break;
+    const auto exact = solver.SolveExact();
+    if (!exact) break;
+    if (!control.stop() && cost_stops_of(exact->tour)) continue;  // the proof was for bounds
+    plan->stats.tour_optimal = true;
+    if (exact->cost < gtsp::TourCost(solver.instance(), tour) - 1e-9) tour = exact->tour;
+    break;
+  }
+  times.solve_s = Since(t0) - expand_s;
+  times.model_s = expand_s;
+  times.tour = std::move(tour);
+  stage.Report("gtsp", 1, 1);
+  return times;
+}
+
+// Step 9a: motion feedback (motion_feedback.h): the tour's arcs planned and their durations fed
+// back into the GTSP, re-solved until the tour's time is its cost. Returns the feedback (its
+// planned arcs are reused for the tour's motions) when it ran.
+std::optional<MotionFeedback> FeedbackStage(TourModel* m, const PlannerOptions& options,
+                                            const PlanControl& control, const Stage& stage,
+                                            const motion::MotionOptions& motion_options,
+                                            TourTimes* times, Plan* plan) {
+  std::optional<MotionFeedback> feedback;
+  if (!options.plan_motions || !m->tso.joint || options.motion_feedback_rounds <= 0 ||
+      m->solver->instance().num_clusters() <= 1 || stage.Stopped("gtsp", plan)) {
+    return feedback;
+  }
+  feedback.emplace(
+      *m->in.checker, plan->limits, m->in.fold, motion_options,
+      [m](const gtsp::Tour& t) { return m->Stops(t); }, FeedbackOptionsFor(options));
+  Progress progress("motion feedback",
+                    static_cast<std::size_t>(options.motion_feedback_rounds) + 1);
+  const MotionFeedbackResult fr = feedback->Run(
+      times->tour, plan->stats.tour_optimal, &m->costs, &*m->solver, control.stop, [&](int round) {
+        progress.Update(static_cast<std::size_t>(round));
+        stage.Report("motion feedback", round, options.motion_feedback_rounds + 1);
+      });
+  progress.Finish();
+  times->tour = fr.tour;
+  plan->stats.tour_optimal = fr.proven;
+  plan->stats.motion_feedback_rounds = fr.resolves;
+  plan->stats.motion_feedback_arcs = m->costs.planned_arcs();
+  plan->stats.motion_feedback_last_new_arcs = fr.last_new_arcs;
+  times->lazy_resolves += fr.lazy_resolves;
+  times->motions_s += fr.motions_s;
+  times->solve_s += fr.solve_s;
+  if (fr.stopped) {
+    plan->stats.interrupted = true;
+    plan->stats.interrupted_in = "motion feedback";
+  }
+  return feedback;
+}
+
+// Step 9b: the motions of the tour kept (motion/tour_motion.h), the arcs planned during feedback
+// reused; on a provable instance also the other way round, the faster direction kept.
+void MotionStage(const TourModel& m, const MotionFeedback* feedback,
+                 const motion::MotionOptions& motion_options, const Stage& stage, TourTimes* times,
+                 Plan* plan) {
+  stage.Report("motions", 0, 1);
+  const auto t0 = Clock::now();
+  gtsp::Tour& tour = times->tour;
+  motion::TourMotion tm = feedback ? feedback->TourMotionOf(m.Stops(tour))
+                                   : motion::PlanTourMotion(*m.in.checker, plan->limits, m.in.fold,
+                                                            m.Stops(tour), motion_options);
+  if (feedback && m.solver->exact_allowed() && tour.size() > 2) {
+    // The costs are symmetric, the planned paths are not (each problem is seeded by its start
+    // and goal).
+    gtsp::Tour reversed(tour.rbegin(), tour.rend());
+    motion::TourMotion back = feedback->TourMotionOf(m.Stops(reversed));
+    if (back.failures.size() <= tm.failures.size() && back.predicted_s < tm.predicted_s - 1e-6) {
+      tour = std::move(reversed);
+      tm = std::move(back);
+      plan->tour = m.Steps(tour);
+    }
+  }
+  plan->legs = std::move(tm.legs);
+  plan->motion_failures = std::move(tm.failures);
+  plan->stats.motion_time_s = tm.predicted_s;
+  times->motions_s += Since(t0);
+  stage.Report("motions", 1, 1);
+}
+
+// The tour's cost under the part-aware metric (the costs given to the GTSP before feedback;
+// comparable between methods), what the part-aware cost found (with the arm moves motion
+// feedback checked later) and the times of steps 7–9.
+void FillTourStats(const TourModel& m, const TourTimes& times, bool plan_motions, Plan* plan) {
+  const PartAwareCostStats pa = m.part_aware.stats();
+  plan->stats.part_aware = {
+      {"blocked_folds", pa.blocked_folds},         {"anchored_folds", pa.anchored_folds},
+      {"planned_folds", pa.planned_folds},         {"unfolded_vertices", pa.unfolded_vertices},
+      {"checked_arm_moves", pa.checked_arm_moves}, {"blocked_arm_moves", pa.blocked_arm_moves},
+      {"via_arm_moves", pa.via_arm_moves},         {"detoured_base_pairs", pa.detoured_base_pairs},
+      {"expanded_vertices", pa.expanded_vertices}, {"expanded_arm_moves", pa.expanded_arm_moves},
+      {"expanded_blocked", pa.expanded_blocked},   {"expanded_stops", pa.expanded_stops},
+      {"lazy_resolves", times.lazy_resolves}};
+  const ArcCosts& costs = m.costs;
+  plan->stats.tour_cost_s =
+      CycleCost(times.tour, [&costs](int u, int v) { return costs.Metric(u, v); });
+  plan->stats.time_s["gtsp_solve"] = times.solve_s;
+  plan->stats.time_s["gtsp_model"] = times.model_s;
+  plan->stats.time_s["gtsp_model_folds"] = pa.folds_s;
+  plan->stats.time_s["gtsp_model_arm_moves"] = pa.arm_moves_s;
+  plan->stats.gtsp_hit_time_limit = m.solver->hit_time_limit();
+  if (plan_motions) plan->stats.time_s["motions"] = times.motions_s;
+}
+
 }  // namespace
 
 ConfigGenOptions DefaultConfigGenOptions() {
@@ -204,203 +462,38 @@ motion::RobotLimits MotionLimits(const robot::RobotModel& model, const Eigen::Ve
 
 Plan MakePlan(const PlanInputs& in, const PlannerOptions& options, const PlanControl& control) {
   MANITOUR_DEMAND(in.model && in.checker);
-  const robot::RobotModel& model = *in.model;
   const auto t_total = Clock::now();
-  const auto report = [&control](const char* stage, int done, int total) {
-    if (control.progress) control.progress(stage, done, total);
-  };
-  const auto stopped = [&](const char* stage, Plan* plan) {
-    if (!control.stop()) return false;
-    plan->stats.interrupted = true;
-    plan->stats.interrupted_in = stage;
-    return true;
-  };
+  const Stage stage{control};
   Plan plan = NewPlan(in, options);
-  // Every motion problem seeded by itself: an arc planned twice (motion feedback, then the tour)
-  // gets the same path, and a plan does not depend on what the process planned before.
-  motion::MotionOptions motion_options = options.motion;
-  if (motion_options.path.seed == 0)
-    motion_options.path.seed = DeriveSeed(options.configs.seed, "motion");
-  if (motion_options.path.lever_arm_m.size() == 0)
-    motion_options.path.lever_arm_m = motion::LeverArms(model);
+  motion::MotionOptions motion_options = PlanMotionOptions(*in.model, options);
 
-  // Steps 2–6: clustering, fictitious tasks, base candidates, reachability (configurations.h).
-  report("configurations", 0, 0);
-  ConfigGenOptions config_options = options.configs;
-  if (model.num_base_joints() == 3 && in.fold.size() == model.num_q())
-    config_options.fold = in.fold;  // every base must let the robot fold (it drives folded)
-  const ConfigGenResult gen =
-      GenerateConfigurations(model, *in.checker, in.tasks, in.part, config_options);
-  plan.fictitious_tasks = gen.fictitious;
-  plan.base_candidates = gen.bases;
-  plan.unreached = gen.unreached;
-  plan.stats.time_s = gen.time_s;
-  plan.configurations.push_back({in.start, -1, -1});
-  plan.configurations.insert(plan.configurations.end(), gen.configurations.begin(),
-                             gen.configurations.end());
-  if (stopped("configurations", &plan)) {
+  // Steps 2–6: clustering, fictitious tasks, base candidates, reachability.
+  const ConfigGenResult gen = GenerateStage(in, options, stage, &plan);
+  if (stage.Stopped("configurations", &plan)) {
     FillStats(gen, &plan);
     return plan;
   }
-
-  // Step 7: the GTSP instance over the C-space metric (arc_costs.h: corrected by motion feedback).
-  auto t0 = Clock::now();
-  const CspaceMetricOptions mo = ResolveMetricOptions(model, options, in.fold);
-  const int nb = mo.base_dofs;
-  const CspaceMetric metric(mo);
-  std::vector<Eigen::VectorXd> vertex_q;
-  for (const Configuration& c : plan.configurations) vertex_q.push_back(c.q);
-  ArcCosts costs(metric, &vertex_q);
-  // The ways around the part and the obstacles (part_aware_cost.h): the base moves now, each
-  // stop's fold and arm moves when a tour first uses the stop.
-  PartAwareCostOptions part_aware_options;
-  part_aware_options.threads = options.configs.threads;
-  // The exported instance is the whole one: every stop costed.
-  part_aware_options.lazy_stops = options.export_gtsp_path.empty();
-  PartAwareCost part_aware(costs.indexed(), plan.configurations, *in.checker, in.fold,
-                           motion_options,
-                           MotionLimits(model, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(),
-                                        options.arm_accel, options.prismatic_accel),
-                           part_aware_options);
-  motion_options.floor = part_aware.floor();
-  motion_options.fold_paths = &part_aware;
-  costs.SetPartAware(&part_aware);
-  TourSolverOptions tso = TourOptionsFor(options);
-  tso.stop = control.stop;
-  TourSolver solver(
-      plan.configurations, [&costs](int u, int v) { return costs(u, v); }, in.tasks,
-      StartTask(model, in.start), tso);
-  double model_s = Since(t0);
-  if (!options.export_gtsp_path.empty())
-    WriteGtspMilliseconds(solver.instance(), options.export_gtsp_path);
-
-  // Step 8: the tour, proved optimal by the exact solver on small instances. The base stops a tour
-  // uses are costed as it reaches them (PartAwareCostOptions::lazy_stops: the others cost the
-  // metric, a lower bound), and the GTSP re-solved from it, until the tour's stops are all costed.
-  report("gtsp", 0, 1);
-  t0 = Clock::now();
-  const gtsp::SolverOptions resolve = FeedbackOptionsFor(options).resolve;
-  int lazy_resolves = 0;
-  double expand_s = 0.0;  // costing stops, counted in the model's time
-  const auto cost_stops_of = [&](const gtsp::Tour& t) {
-    const auto t1 = Clock::now();
-    const bool changed = !costs.ExpandStopsOf(t).empty();
-    if (changed) solver.Recost(costs.TakeRecosted());
-    expand_s += Since(t1);
-    return changed;
-  };
-  gtsp::Tour tour = solver.Solve(nullptr, options.gtsp);
-  for (;;) {
-    while (!control.stop() && cost_stops_of(tour)) {
-      tour = solver.Solve(&tour, resolve);
-      ++lazy_resolves;
-    }
-    if (!solver.exact_allowed()) break;
-    const auto exact = solver.SolveExact();
-    if (!exact) break;
-    if (!control.stop() && cost_stops_of(exact->tour)) continue;  // the proof was for bounds
-    plan.stats.tour_optimal = true;
-    if (exact->cost < gtsp::TourCost(solver.instance(), tour) - 1e-9) tour = exact->tour;
-    break;
-  }
-  double solve_s = Since(t0) - expand_s;
-  model_s += expand_s;
-  report("gtsp", 1, 1);
-
-  // Step 9: motions, first fed back into the GTSP (motion_feedback.h), then for the tour kept (also
-  // when the caller stopped the plan: the solvers returned their best tour so far).
-  const auto [lo, hi] = Workspace(in, plan.configurations, nb);
-  plan.limits = MotionLimits(model, lo, hi, options.arm_accel, options.prismatic_accel);
-  const auto steps_of = [&](const gtsp::Tour& t) {
-    return TourSteps(solver.instance(), t, plan.configurations, mo.base_tolerance_m + 1e-9,
-                     mo.base_tolerance_rad + 1e-9, nb);
-  };
-  const auto stops_of = [&](const gtsp::Tour& t) {
-    std::vector<motion::TourStop> stops;
-    for (const auto& s : steps_of(t)) {
-      stops.push_back({plan.configurations[static_cast<size_t>(s.vertex)].q, s.vertex,
-                       s.task >= 0 ? in.tasks[static_cast<size_t>(s.task)].name : ""});
-    }
-    return stops;
-  };
-  double motions_s = 0.0;
-  std::optional<MotionFeedback> feedback;
-  if (options.plan_motions && tso.joint && options.motion_feedback_rounds > 0 &&
-      solver.instance().num_clusters() > 1 && !stopped("gtsp", &plan)) {
-    feedback.emplace(*in.checker, plan.limits, in.fold, motion_options, stops_of,
-                     FeedbackOptionsFor(options));
-    Progress progress("motion feedback",
-                      static_cast<std::size_t>(options.motion_feedback_rounds) + 1);
-    const MotionFeedbackResult fr =
-        feedback->Run(tour, plan.stats.tour_optimal, &costs, &solver, control.stop, [&](int round) {
-          progress.Update(static_cast<std::size_t>(round));
-          report("motion feedback", round, options.motion_feedback_rounds + 1);
-        });
-    progress.Finish();
-    tour = fr.tour;
-    plan.stats.tour_optimal = fr.proven;
-    plan.stats.motion_feedback_rounds = fr.resolves;
-    plan.stats.motion_feedback_arcs = costs.planned_arcs();
-    plan.stats.motion_feedback_last_new_arcs = fr.last_new_arcs;
-    lazy_resolves += fr.lazy_resolves;
-    motions_s += fr.motions_s;
-    solve_s += fr.solve_s;
-    if (fr.stopped) {
-      plan.stats.interrupted = true;
-      plan.stats.interrupted_in = "motion feedback";
-    }
-  }
-  // What the part-aware cost found, with the arm moves motion feedback checked later.
-  const PartAwareCostStats pa_end = part_aware.stats();
-  plan.stats.part_aware = {{"blocked_folds", pa_end.blocked_folds},
-                           {"anchored_folds", pa_end.anchored_folds},
-                           {"planned_folds", pa_end.planned_folds},
-                           {"unfolded_vertices", pa_end.unfolded_vertices},
-                           {"checked_arm_moves", pa_end.checked_arm_moves},
-                           {"blocked_arm_moves", pa_end.blocked_arm_moves},
-                           {"via_arm_moves", pa_end.via_arm_moves},
-                           {"detoured_base_pairs", pa_end.detoured_base_pairs},
-                           {"expanded_vertices", pa_end.expanded_vertices},
-                           {"expanded_arm_moves", pa_end.expanded_arm_moves},
-                           {"expanded_blocked", pa_end.expanded_blocked},
-                           {"expanded_stops", pa_end.expanded_stops},
-                           {"lazy_resolves", lazy_resolves}};
-  plan.tour = steps_of(tour);
-  if (!plan.stats.interrupted) stopped("gtsp", &plan);
+  // Step 7: the GTSP instance over the part-aware C-space metric.
+  const auto t_model = Clock::now();
+  TourModel model(in, options, control, plan.configurations);
+  const double model_s = Since(t_model);
+  motion_options.floor = model.part_aware.floor();
+  motion_options.fold_paths = &model.part_aware;
+  // Step 8: the tour, its base stops costed as it reaches them, proved on small instances.
+  TourTimes times = SolveTour(&model, options, control, stage, &plan);
+  times.model_s += model_s;
+  // Step 9: motions, first fed back into the GTSP, then for the tour kept (also when the caller
+  // stopped the plan: the solvers returned their best tour so far).
+  const auto [lo, hi] = Workspace(in, plan.configurations, model.mo.base_dofs);
+  plan.limits = MotionLimits(*in.model, lo, hi, options.arm_accel, options.prismatic_accel);
+  const std::optional<MotionFeedback> feedback =
+      FeedbackStage(&model, options, control, stage, motion_options, &times, &plan);
+  plan.tour = model.Steps(times.tour);
+  if (!plan.stats.interrupted) stage.Stopped("gtsp", &plan);
   if (options.plan_motions && (control.motions_after_stop || !plan.stats.interrupted)) {
-    report("motions", 0, 1);
-    t0 = Clock::now();
-    // The arcs planned during feedback are the tour's legs: reused, not planned again.
-    motion::TourMotion tm = feedback ? feedback->TourMotionOf(stops_of(tour))
-                                     : motion::PlanTourMotion(*in.checker, plan.limits, in.fold,
-                                                              stops_of(tour), motion_options);
-    if (feedback && solver.exact_allowed() && tour.size() > 2) {
-      // The costs are symmetric, the planned paths are not (each problem is seeded by its start
-      // and goal): on an instance small enough to prove, the tour is also planned the other way
-      // round and the faster direction kept.
-      gtsp::Tour reversed(tour.rbegin(), tour.rend());
-      motion::TourMotion back = feedback->TourMotionOf(stops_of(reversed));
-      if (back.failures.size() <= tm.failures.size() && back.predicted_s < tm.predicted_s - 1e-6) {
-        tour = std::move(reversed);
-        tm = std::move(back);
-        plan.tour = steps_of(tour);
-      }
-    }
-    plan.legs = std::move(tm.legs);
-    plan.motion_failures = std::move(tm.failures);
-    plan.stats.motion_time_s = tm.predicted_s;
-    motions_s += Since(t0);
-    report("motions", 1, 1);
+    MotionStage(model, feedback ? &*feedback : nullptr, motion_options, stage, &times, &plan);
   }
-  // The tour's cost under the part-aware metric (the costs given to the GTSP before feedback;
-  // comparable between methods).
-  plan.stats.tour_cost_s = CycleCost(tour, [&costs](int u, int v) { return costs.Metric(u, v); });
-  plan.stats.time_s["gtsp_solve"] = solve_s;
-  plan.stats.time_s["gtsp_model"] = model_s;
-  plan.stats.time_s["gtsp_model_folds"] = pa_end.folds_s;
-  plan.stats.time_s["gtsp_model_arm_moves"] = pa_end.arm_moves_s;
-  plan.stats.gtsp_hit_time_limit = solver.hit_time_limit();
-  if (options.plan_motions) plan.stats.time_s["motions"] = motions_s;
+  FillTourStats(model, times, options.plan_motions, &plan);
   FillStats(gen, &plan);
   plan.stats.time_s["total"] = Since(t_total);
   return plan;
