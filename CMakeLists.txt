@@ -131,9 +131,13 @@ install(FILES ${PROJECT_BINARY_DIR}/manitourConfig.cmake ${PROJECT_BINARY_DIR}/m
 # ---- The manitour command ----------------------------------------------------------------------------
 file(GLOB tool_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tools/*.cc)
 add_executable(manitour ${tool_srcs})
-target_link_libraries(manitour PRIVATE manitour_sim manitour_planner manitour_kdl CLI11::CLI11)
+target_link_libraries(manitour PRIVATE manitour_sim manitour_planner CLI11::CLI11)
 target_compile_definitions(manitour PRIVATE MANITOUR_VERSION="${PROJECT_VERSION}")
-install(TARGETS manitour RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# `bench ik`'s comparator: KDL in its own process, without OMPL (tools/kdl_ik/main.cc says why).
+add_executable(manitour-kdl-ik tools/kdl_ik/main.cc)
+target_link_libraries(manitour-kdl-ik PRIVATE manitour_kdl Eigen3::Eigen nlohmann_json::nlohmann_json)
+add_dependencies(manitour manitour-kdl-ik)
+install(TARGETS manitour manitour-kdl-ik RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # ---- Tests ---------------------------------------------------------------------------------------------
 # tests/planner/<module>/*_test.cc link that module; tests/sim/*_test.cc link the sim library; any
@@ -146,7 +150,7 @@ foreach(src ${test_srcs})
   get_filename_component(test_name ${src} NAME_WE)
   string(REPLACE "/" ";" parts ${rel})
   list(GET parts 0 top)
-  set(libs manitour_sim manitour_planner manitour_kdl)
+  set(libs manitour_sim manitour_planner)
   if(top STREQUAL "planner")
     list(GET parts 1 module)
     set(libs manitour_${module})

@@ -1,8 +1,11 @@
 // `manitour bench ik [--samples N] [--seed S] [--urdf FILE] [--json]`: success rate and time per
 // solve of manitour's IK against KDL's ChainIkSolverPos_LMA on the same targets (issue 4). Targets
 // are FK of random collision-free configurations (MuJoCo checker on the robot alone), so they are
-// reachable; for whole_5dof the generating base also lies in the target's BaseRegion.
-#include <link.h>
+// reachable; for whole_5dof the generating base also lies in the target's BaseRegion. KDL runs in
+// its own process, manitour-kdl-ik beside this binary (tools/kdl_ik/main.cc says why).
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -11,10 +14,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
-#include <kdl/chain.hpp>
-#include <kdl/chainfksolverpos_recursive.hpp>
-#include <kdl/chainiksolverpos_lma.hpp>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <string>
@@ -33,36 +34,63 @@ namespace manitour::tools {
 namespace {
 
 namespace fs = std::filesystem;
+using nlohmann::json;
 using Clock = std::chrono::steady_clock;
 
-// The KDL chain of model joints [first, n): a fixed segment for each folded origin, then the joint.
-KDL::Chain KdlChain(const robot::RobotModel& model, int first) {
-  const auto frame = [](const Eigen::Matrix3d& R, const Eigen::Vector3d& p) {
-    return KDL::Frame(KDL::Rotation(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0),
-                                    R(2, 1), R(2, 2)),
-                      KDL::Vector(p.x(), p.y(), p.z()));
-  };
-  KDL::Chain chain;
-  for (int i = first; i < model.num_q(); ++i) {
-    const robot::Joint& j = model.joints()[i];
-    chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::None), frame(j.R_prev, j.p_prev)));
-    const KDL::Joint::JointType type =
-        j.type == robot::JointType::kRevolute ? KDL::Joint::RotAxis : KDL::Joint::TransAxis;
-    chain.addSegment(KDL::Segment(j.name,
-                                  KDL::Joint(j.name, KDL::Vector::Zero(),
-                                             KDL::Vector(j.axis.x(), j.axis.y(), j.axis.z()), type),
-                                  KDL::Frame::Identity()));
-  }
-  chain.addSegment(
-      KDL::Segment(KDL::Joint(KDL::Joint::None), frame(model.R_last_tool(), model.p_last_tool())));
-  return chain;
+json FrameJson(const Eigen::Matrix3d& R, const Eigen::Vector3d& p) {
+  return {{"R", {R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1), R(2, 2)}},
+          {"p", {p.x(), p.y(), p.z()}}};
 }
 
-KDL::Frame ToKdl(const Eigen::Isometry3d& X) {
-  const Eigen::Matrix3d& R = X.linear();
-  return KDL::Frame(KDL::Rotation(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0),
-                                  R(2, 1), R(2, 2)),
-                    KDL::Vector(X.translation().x(), X.translation().y(), X.translation().z()));
+// The chain of model joints [first, n) for manitour-kdl-ik: each joint's origin in its parent,
+// its axis and limits (null when unbounded), then the tool frame.
+json KdlChainJson(const robot::RobotModel& model, int first) {
+  json joints = json::array();
+  const auto bound = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
+  for (int i = first; i < model.num_q(); ++i) {
+    const robot::Joint& j = model.joints()[static_cast<size_t>(i)];
+    json o = FrameJson(j.R_prev, j.p_prev);
+    o["axis"] = {j.axis.x(), j.axis.y(), j.axis.z()};
+    o["prismatic"] = j.type != robot::JointType::kRevolute;
+    o["lower"] = bound(j.lower);
+    o["upper"] = bound(j.upper);
+    joints.push_back(o);
+  }
+  return {{"joints", joints}, {"tool", FrameJson(model.R_last_tool(), model.p_last_tool())}};
+}
+
+// Runs manitour-kdl-ik (beside this binary) on `request`; its JSON answer.
+json RunKdl(const json& request) {
+  std::error_code ec;
+  const fs::path helper = fs::read_symlink("/proc/self/exe", ec).parent_path() / "manitour-kdl-ik";
+  if (ec || !fs::is_regular_file(helper)) {
+    throw std::runtime_error("bench ik: " + helper.string() +
+                             " not found (it is built with manitour: make build)");
+  }
+  const fs::path dir = fs::temp_directory_path();
+  const std::string tag = "manitour_kdl_" + std::to_string(::getpid());
+  const fs::path in_file = dir / (tag + ".in.json"), out_file = dir / (tag + ".out.json");
+  std::ofstream(in_file) << request.dump();
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 0, in_file.c_str(), O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 1, out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                   0600);
+  std::string name = helper.string();
+  char* argv[] = {name.data(), nullptr};
+  pid_t pid = 0;
+  const int err = ::posix_spawn(&pid, name.c_str(), &actions, nullptr, argv, environ);
+  posix_spawn_file_actions_destroy(&actions);
+  int status = 0;
+  if (err == 0) ::waitpid(pid, &status, 0);
+  json answer;
+  std::ifstream out(out_file);
+  const bool parsed = err == 0 && WIFEXITED(status) && WEXITSTATUS(status) == 0 &&
+                      (answer = json::parse(out, nullptr, false), !answer.is_discarded());
+  fs::remove(in_file, ec);
+  fs::remove(out_file, ec);
+  if (!parsed) throw std::runtime_error("bench ik: " + name + " failed (its message is above)");
+  return answer;
 }
 
 struct Sample {
@@ -85,44 +113,7 @@ Stats Summarise(std::vector<double> times_us, int successes) {
   return s;
 }
 
-// Debian 12's libompl.so.16 exports an instantiation of Eigen::JacobiSVD<MatrixXd>::allocate built
-// with another Eigen layout; being loaded before liborocos-kdl, it interposes KDL's own, and KDL's
-// LMA then aborts in JacobiSVD::matrixU(). The bench re-executes itself once with liborocos-kdl
-// preloaded, so that KDL binds to its own instantiation (the bench does not use OMPL).
-void PreloadKdlOnce(int argc, char** argv) {
-  if (std::getenv("MANITOUR_BENCH_IK_PRELOADED") != nullptr) return;
-  std::string kdl_path;
-  dl_iterate_phdr(
-      [](dl_phdr_info* info, std::size_t, void* out) {
-        const std::string name = info->dlpi_name != nullptr ? info->dlpi_name : "";
-        if (name.find("liborocos-kdl") == std::string::npos) return 0;
-        *static_cast<std::string*>(out) = name;
-        return 1;
-      },
-      &kdl_path);
-  if (kdl_path.empty()) return;
-  std::string preload = kdl_path;
-  if (const char* old = std::getenv("LD_PRELOAD"); old != nullptr && *old != '\0')
-    preload += std::string(":") + old;
-  setenv("LD_PRELOAD", preload.c_str(), 1);
-  setenv("MANITOUR_BENCH_IK_PRELOADED", "1", 1);
-  // In a sanitizer build the preloaded library comes before the ASan runtime, which ASan refuses by
-  // default; the order is harmless here (KDL is not instrumented).
-  std::string asan = "verify_asan_link_order=0";
-  if (const char* old = std::getenv("ASAN_OPTIONS"); old != nullptr && *old != '\0')
-    asan = std::string(old) + ":" + asan;
-  setenv("ASAN_OPTIONS", asan.c_str(), 1);
-  std::vector<std::string> args = {"manitour", "bench", "ik"};
-  for (int i = 1; i < argc; ++i) args.push_back(argv[i]);
-  std::vector<char*> cargs;
-  for (std::string& a : args) cargs.push_back(a.data());
-  cargs.push_back(nullptr);
-  std::fflush(stdout);
-  execv("/proc/self/exe", cargs.data());  // returns only on failure: then run as is
-}
-
 int RunBenchIk(int argc, char** argv) {
-  PreloadKdlOnce(argc, argv);
   CLI::App app{"IK benchmark: manitour's solver against KDL's ChainIkSolverPos_LMA.", argv[0]};
   int samples = 1000;
   uint64_t seed = 1;
@@ -226,52 +217,36 @@ int RunBenchIk(int argc, char** argv) {
     // of the ranges first, then random restarts (same attempt budget); success = converged within
     // limits.
     const int first = mode.whole ? 0 : nb;
-    const KDL::Chain chain = KdlChain(model, first);
-    const int dof = static_cast<int>(chain.getNrOfJoints());
-    Eigen::Matrix<double, 6, 1> L = Eigen::Matrix<double, 6, 1>::Ones();
-    KDL::ChainIkSolverPos_LMA kdl(chain, L);
-    KDL::ChainFkSolverPos_recursive kdl_fk(chain);
+    nlohmann::json request = KdlChainJson(model, first);
     Eigen::VectorXd mid = model.Neutral();
     for (int i = nb; i < n; ++i) mid[i] = 0.5 * (model.joints()[i].lower + model.joints()[i].upper);
-    std::vector<double> kdl_times;
-    int kdl_ok = 0;
-    std::mt19937_64 kdl_rng(DeriveSeed(seed, "bench ik kdl"));
+    nlohmann::json init = nlohmann::json::array(), fk_q = init, goals = init;
+    for (int i = first; i < n; ++i) {
+      init.push_back(model.joints()[static_cast<size_t>(i)].is_virtual_base ? 0.0 : mid[i]);
+      fk_q.push_back(targets[0].q[i]);
+    }
+    Eigen::Vector3d fk_goal = Eigen::Vector3d::Zero();
     for (int k = 0; k < samples; ++k) {
       const Sample& s = targets[k];
-      const Eigen::Isometry3d X_goal = s.target.Goal();
-      Eigen::Isometry3d X_WT_full = robot::ToolPose(model, s.q, &data);
-      (void)X_goal;
+      const Eigen::Isometry3d X_WT_full = robot::ToolPose(model, s.q, &data);
       const Eigen::Isometry3d X_ref =
           mode.whole ? X_WT_full : robot::BasePose(s.q[0], s.q[1], s.q[2]).inverse() * X_WT_full;
-      const KDL::Frame goal = ToKdl(X_ref);
-      KDL::JntArray q_init(dof), q_out(dof);
-      const auto t0 = Clock::now();
-      bool good = false;
-      for (int a = 0; a < kdl_attempts && !good; ++a) {
-        for (int i = 0; i < dof; ++i) {
-          const robot::Joint& j = model.joints()[first + i];
-          q_init(i) = a == 0 ? (j.is_virtual_base ? s.region.center_xy.x() * 0 : mid[first + i])
-                             : std::uniform_real_distribution<double>(
-                                   std::isfinite(j.lower) ? j.lower : -2.0,
-                                   std::isfinite(j.upper) ? j.upper : 2.0)(kdl_rng);
-        }
-        if (kdl.CartToJnt(q_init, goal, q_out) < 0) continue;
-        good = true;
-        for (int i = 0; i < dof; ++i) {
-          const robot::Joint& j = model.joints()[first + i];
-          if (q_out(i) < j.lower || q_out(i) > j.upper) good = false;
-        }
-      }
-      kdl_times.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
-      kdl_ok += good;
-      if (k == 0) {  // the KDL chain reproduces the planner's FK
-        KDL::JntArray qk(dof);
-        for (int i = 0; i < dof; ++i) qk(i) = s.q[first + i];
-        KDL::Frame f;
-        kdl_fk.JntToCart(qk, f);
-        kdl_fk_error = std::max(kdl_fk_error, (f.p - goal.p).Norm());
-      }
+      goals.push_back(FrameJson(X_ref.linear(), X_ref.translation()));
+      if (k == 0) fk_goal = X_ref.translation();
     }
+    request["init"] = init;
+    request["fk_q"] = fk_q;
+    request["goals"] = goals;
+    request["attempts"] = kdl_attempts;
+    request["seed"] = DeriveSeed(seed, "bench ik kdl");
+    const nlohmann::json answer = RunKdl(request);
+    const std::vector<double> kdl_times = answer.at("times_us").get<std::vector<double>>();
+    int kdl_ok = 0;
+    for (const nlohmann::json& v : answer.at("ok")) kdl_ok += v.get<int>();
+    // The KDL chain reproduces the planner's FK.
+    const std::vector<double> fk_p = answer.at("fk_p").get<std::vector<double>>();
+    kdl_fk_error =
+        std::max(kdl_fk_error, (Eigen::Vector3d(fk_p[0], fk_p[1], fk_p[2]) - fk_goal).norm());
     const Stats theirs = Summarise(kdl_times, kdl_ok);
     modes[mode.name] = {
         {"success_rate", ours.success_rate},
