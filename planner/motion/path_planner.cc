@@ -17,6 +17,7 @@
 #include <mutex>
 
 #include "planner/common/demand.h"
+#include "planner/common/random.h"
 
 namespace manitour::motion {
 
@@ -50,10 +51,7 @@ std::uint_fast32_t ProblemSeed(uint64_t seed, const Eigen::VectorXd& a, const Ei
   uint64_t h = seed;
   auto mix = [&h](uint64_t x) {
     h ^= x + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
-    uint64_t z = h + 0x9e3779b97f4a7c15ull;
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    h = z ^ (z >> 31);
+    h = Mix64(h + 0x9e3779b97f4a7c15ull);
   };
   for (const Eigen::VectorXd* q : {&a, &b}) {
     for (Eigen::Index i = 0; i < q->size(); ++i) {
@@ -68,13 +66,12 @@ std::uint_fast32_t ProblemSeed(uint64_t seed, const Eigen::VectorXd& a, const Ei
 }  // namespace
 
 namespace {
-// 0 (unseeded: OMPL's global generator) stays 0; otherwise a distinct nonzero seed per use.
+// 0 (unseeded: OMPL's global generator) stays 0; otherwise a distinct nonzero 32-bit seed per use
+// (OMPL's generators take 32 bits; DeriveSeed's 64 would change every planned path).
 std::uint_fast32_t SubSeed(std::uint_fast32_t seed, uint32_t use) {
   if (seed == 0) return 0;
-  uint64_t z = (static_cast<uint64_t>(seed) << 8 | use) + 0x9e3779b97f4a7c15ull;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-  return static_cast<std::uint_fast32_t>((z ^ (z >> 31)) & 0xffffffffu) | 1u;
+  const uint64_t z = Mix64((static_cast<uint64_t>(seed) << 8 | use) + 0x9e3779b97f4a7c15ull);
+  return static_cast<std::uint_fast32_t>(z & 0xffffffffu) | 1u;
 }
 
 // OMPL's uniform sampler, planner and simplifier with their generators seeded locally (their
