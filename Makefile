@@ -5,7 +5,7 @@ ASAN_DIR    ?= build/asan
 JOBS        ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build demo test test-asan bench clean format check-format fuzz fuzz-smoke fuzz-build
+.PHONY: all deps configure build demo test test-asan bench clean format check-format tidy fuzz fuzz-smoke fuzz-build
 
 all: build
 
@@ -65,3 +65,10 @@ format:
 
 check-format:
 	@tools/check_format.sh
+
+# clang-tidy with .clang-tidy's checks on the libraries (planner/, sim/): ~10 minutes on 2 cores.
+tidy: build
+	@tools/install_deps.sh tidy
+	run-clang-tidy-14 -p $(BUILD_DIR) -j $(JOBS) -quiet '$(CURDIR)/(planner|sim)/.*\.cc$$' 2>&1 | \
+	  tee $(BUILD_DIR)/tidy.log | grep -E 'warning:|error:' | sort -u; \
+	! grep -qE 'warning:|error:' $(BUILD_DIR)/tidy.log

@@ -166,6 +166,7 @@ MetricValidation ValidateMetric(const SceneSetup& setup, const plan::Plan& plan,
     motion_options.path.lever_arm_m = motion::LeverArms(*setup.model);
   }
   std::vector<Eigen::VectorXd> vertex_q;
+  vertex_q.reserve(cfg.size());
   for (const plan::Configuration& c : cfg) vertex_q.push_back(c.q);
   const plan::IndexedCspaceMetric indexed(metric, &vertex_q);
   const plan::PartAwareCost part_aware(indexed, cfg, *setup.checker, setup.fold, motion_options,
@@ -201,6 +202,7 @@ MetricValidation ValidateMetric(const SceneSetup& setup, const plan::Plan& plan,
         if (!fresh) it->second = std::min(it->second, d);
       }
       std::vector<std::pair<double, int>> by_cost;
+      by_cost.reserve(nearest.size());
       for (const auto& [task, d] : nearest) by_cost.emplace_back(d, task);
       std::sort(by_cost.begin(), by_cost.end());
       if (by_cost.size() > static_cast<size_t>(vo.neighbours))

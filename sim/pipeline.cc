@@ -35,7 +35,7 @@ nlohmann::json ReplayAndReport(const SceneSetup& setup, const plan::Plan& plan,
   if (!out.report_dir.empty()) o.pose_sample_hz = 10.0;  // the report's 3D view
   const PlanReplay replay = ReplayPlan(setup, plan, o);
   if (out.stop()) throw Interrupted("the replay");
-  const nlohmann::json j = ReplayJson(replay, o);
+  nlohmann::json j = ReplayJson(replay, o);
   std::string json_path = out.replay_json;
   if (json_path.empty() && !out.report_dir.empty()) json_path = out.report_dir + "/replay.json";
   if (!json_path.empty()) WriteFileAtomic(json_path, j.dump(1) + "\n");

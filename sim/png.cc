@@ -10,7 +10,7 @@ namespace manitour::sim {
 namespace {
 
 const std::array<uint32_t, 256>& CrcTable() {
-  static const std::array<uint32_t, 256> table = [] {
+  static const std::array<uint32_t, 256> kTable = [] {
     std::array<uint32_t, 256> t{};
     for (uint32_t n = 0; n < 256; ++n) {
       uint32_t c = n;
@@ -19,7 +19,7 @@ const std::array<uint32_t, 256>& CrcTable() {
     }
     return t;
   }();
-  return table;
+  return kTable;
 }
 
 uint32_t Crc(const std::string& bytes, size_t from) {

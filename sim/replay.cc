@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <set>
+#include <utility>
 
 #include "planner/common/demand.h"
 #include "planner/common/error.h"
@@ -80,7 +81,9 @@ double AxisAngle(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
 
 Replayer::Replayer(std::shared_ptr<const Scene> scene, std::vector<std::string> joint_names,
                    ReplayOptions options)
-    : scene_(std::move(scene)), joint_names_(std::move(joint_names)), options_(options) {
+    : scene_(std::move(scene)),
+      joint_names_(std::move(joint_names)),
+      options_(std::move(std::move(options))) {
   MANITOUR_DEMAND(scene_ != nullptr);
   const mjModel& m = scene_->model();
   qpos_ = scene_->QposAddresses(joint_names_);

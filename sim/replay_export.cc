@@ -142,6 +142,7 @@ namespace {
 // thrown.
 bool RunProgram(std::vector<std::string> args, const StopCondition& stop) {
   std::vector<char*> argv;
+  argv.reserve(args.size());
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
   posix_spawn_file_actions_t actions;

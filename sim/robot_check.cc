@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <set>
 
@@ -42,8 +43,8 @@ CheckedJoint FromUrdf(const urdf::Joint& j) {
            : j.type == urdf::Joint::CONTINUOUS ? "continuous"
                                                : "revolute";
   if (j.type == urdf::Joint::CONTINUOUS) {
-    c.lower = -INFINITY;
-    c.upper = INFINITY;
+    c.lower = -std::numeric_limits<double>::infinity();
+    c.upper = std::numeric_limits<double>::infinity();
   } else if (j.limits) {
     c.lower = j.limits->lower;
     c.upper = j.limits->upper;
@@ -85,7 +86,7 @@ std::string GuessToolFrame(const urdf::ModelInterface& model) {
 // A camera on the robot's bodies at the pose in `d`.
 CameraView RobotView(const Scene& scene, const mjData& d) {
   const mjModel& m = scene.model();
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
   for (int b = 1; b < m.nbody; ++b) {
     if (scene.Kind(b) != BodyKind::kRobot) continue;
     const Eigen::Vector3d p(d.xpos[3 * b], d.xpos[3 * b + 1], d.xpos[3 * b + 2]);

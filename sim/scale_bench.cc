@@ -62,12 +62,12 @@ struct StageGroup {
   const char* color;
 };
 const std::vector<StageGroup>& Groups() {
-  static const std::vector<StageGroup> groups = {
+  static const std::vector<StageGroup> kGroups = {
       {"configurations", {"clustering", "fictitious", "bases", "reachability"}, "#2ca02c"},
       {"gtsp_model", {"gtsp_model"}, "#ff7f0e"},
       {"gtsp_solve", {"gtsp_solve"}, "#1f77b4"},
       {"motions", {"motions"}, "#d62728"}};
-  return groups;
+  return kGroups;
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 
 #include "planner/common/demand.h"
 #include "planner/common/error.h"
@@ -42,8 +43,8 @@ void CheckPose(const Eigen::Isometry3d& X, const std::string& field) {
 }
 
 struct Bounds {
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY);
-  Eigen::Vector3d hi = Eigen::Vector3d::Constant(-INFINITY);
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector3d hi = Eigen::Vector3d::Constant(-std::numeric_limits<double>::infinity());
   void Add(const Eigen::Vector3d& p) {
     lo = lo.cwiseMin(p);
     hi = hi.cwiseMax(p);
@@ -93,7 +94,7 @@ std::string ConvexPieceGeoms(const std::string& path, double scale, const std::s
   // every geom pair of two overlapping bodies (a cost per geom), so groups balance the two.
   const size_t n = pieces.pieces.size();
   std::vector<Eigen::Vector3d> centre(n, Eigen::Vector3d::Zero());
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
   for (size_t k = 0; k < n; ++k) {
     for (const Eigen::Vector3d& p : pieces.pieces[k]) centre[k] += p;
     centre[k] /= static_cast<double>(std::max<size_t>(pieces.pieces[k].size(), 1));

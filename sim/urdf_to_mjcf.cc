@@ -10,6 +10,7 @@
 #include <mutex>
 #include <random>
 #include <set>
+#include <utility>
 
 #include "planner/common/atomic_file.h"
 #include "planner/common/demand.h"
@@ -95,9 +96,9 @@ struct Servo {
 
 class Emitter {
  public:
-  Emitter(const urdf::ModelInterface& model, const std::string& source,
+  Emitter(const urdf::ModelInterface& model, std::string source,
           const UrdfConversionOptions& options)
-      : model_(model), source_(source), options_(options) {}
+      : model_(model), source_(std::move(source)), options_(options) {}
 
   void set_servos(std::map<std::string, Servo> servos) { servos_ = std::move(servos); }
   void set_floor_resting(std::set<std::string> bodies) { floor_resting_ = std::move(bodies); }
@@ -303,7 +304,7 @@ class Emitter {
 
   // The clustered copy of mesh asset `mesh` (made once per asset).
   std::string FastMeshAsset(const std::string& mesh) {
-    const std::string name = mesh + "_fast";
+    std::string name = mesh + "_fast";
     if (!out_->assets.count(name + ".stl")) {
       out_->assets[name + ".stl"] =
           SimplifyBinaryStl(out_->assets.at(mesh + ".stl"),
@@ -332,7 +333,7 @@ class Emitter {
     const std::string key = path + "|" + Vec(mesh.scale.x, mesh.scale.y, mesh.scale.z);
     auto it = mesh_names_.find(key);
     if (it != mesh_names_.end()) return it->second;
-    const std::string name = "robot_mesh_" + std::to_string(mesh_names_.size());
+    std::string name = "robot_mesh_" + std::to_string(mesh_names_.size());
     if (!fs::exists(path)) {
       throw InputError(source_ + ": mesh '" + mesh.filename + "' not found (looked for " + path +
                        ")");

@@ -19,6 +19,10 @@ packages=(
 if [ "${1:-}" = "fuzz" ]; then
   packages+=(clang libclang-rt-14-dev)
 fi
+# `install_deps.sh tidy`: also clang-tidy (`make tidy`).
+if [ "${1:-}" = "tidy" ]; then
+  packages+=(clang-tidy-14)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -182,7 +182,7 @@ std::vector<double> ReadNumberList(const YAML::Node& node, const Where& where, s
 
 std::filesystem::path ReadPath(const YAML::Node& node, const Where& where,
                                const std::filesystem::path& base) {
-  const std::filesystem::path path(ReadString(node, where));
+  std::filesystem::path path(ReadString(node, where));
   if (path.is_absolute() || base.empty()) return path;
   return base / path;
 }

@@ -62,6 +62,10 @@ double ReadDouble(const YAML::Node& node, const Where& where, double lo, double 
                   bool lo_open = false);
 /// An integer in [lo, hi].
 int64_t ReadInt(const YAML::Node& node, const Where& where, int64_t lo, int64_t hi);
+/// ReadInt for an int field: [lo, hi] within int, so the value fits.
+inline int ReadInt32(const YAML::Node& node, const Where& where, int lo, int hi) {
+  return static_cast<int>(ReadInt(node, where, lo, hi));
+}
 /// A non-negative integer that fits 64 bits.
 uint64_t ReadUint64(const YAML::Node& node, const Where& where);
 /// A non-empty string scalar.

@@ -13,7 +13,11 @@ constexpr double kGeoRadiusKm = 6378.388;
 constexpr double kGeomRadiusM = 6378388.0;
 constexpr double kPi = 3.14159265358979323846264;
 
-double Nint(double x) { return static_cast<double>(static_cast<long long>(x + 0.5)); }
+// TSPLIB's nint, as its documentation defines it (distances are non-negative).
+double Nint(double x) {
+  return static_cast<double>(
+      static_cast<long long>(x + 0.5));  // NOLINT(bugprone-incorrect-roundings)
+}
 
 }  // namespace
 

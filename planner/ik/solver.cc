@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "planner/common/demand.h"
 #include "planner/common/parallel.h"
@@ -107,8 +108,8 @@ struct Solver::Attempt {
   int pinned_joint = -1;  // first chain joint (not the base) at a limit
 };
 
-Solver::Solver(const robot::RobotModel& model, const IkOptions& options)
-    : model_(&model), options_(options), data_(model) {
+Solver::Solver(const robot::RobotModel& model, IkOptions options)
+    : model_(&model), options_(std::move(options)), data_(model) {
   options_.Validate();
   const int n = model.num_q();
   lower_ = model.lower_limits();

@@ -24,7 +24,7 @@ namespace manitour::ik {
 class Solver {
  public:
   /// `model` must outlive the solver. @throws InputError if the options are invalid.
-  explicit Solver(const robot::RobotModel& model, const IkOptions& options = {});
+  explicit Solver(const robot::RobotModel& model, IkOptions options = {});
 
   const IkOptions& options() const { return options_; }
   const robot::RobotModel& model() const { return *model_; }

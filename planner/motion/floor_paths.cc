@@ -78,7 +78,9 @@ int FloorPaths::CellOf(const Eigen::Vector2d& p) const {
 
 Eigen::Vector2d FloorPaths::Center(int cell) const {
   return lo_ +
-         cell_ * Eigen::Vector2d(static_cast<double>(cell % nx_), static_cast<double>(cell / nx_));
+         cell_ * Eigen::Vector2d(static_cast<double>(cell % nx_),
+                                 static_cast<double>(
+                                     cell / nx_));  // NOLINT(bugprone-integer-division): the row
 }
 
 bool FloorPaths::CellFree(int cell) const {
@@ -154,7 +156,7 @@ FloorPath FloorPaths::Path(const Eigen::Vector3d& a, const Eigen::Vector3d& b) c
   std::vector<double> g(n, std::numeric_limits<double>::infinity());
   std::vector<int> parent(n, -1);
   using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
   const Eigen::Vector2d goal_c = Center(goal);
   g[static_cast<size_t>(start)] = 0;
   open.push({(Center(start) - goal_c).norm(), start});
@@ -199,12 +201,12 @@ FloorPath FloorPaths::Path(const Eigen::Vector3d& a, const Eigen::Vector3d& b) c
     const double turn = (limits_.reverse && std::abs(back) < std::abs(fwd)) ? back : fwd;
     if (std::abs(turn) > 1e-9) {
       yaw += turn;
-      w.push_back(Eigen::Vector3d(corners[i - 1].x(), corners[i - 1].y(), yaw));
+      w.emplace_back(corners[i - 1].x(), corners[i - 1].y(), yaw);
     }
-    w.push_back(Eigen::Vector3d(corners[i].x(), corners[i].y(), yaw));
+    w.emplace_back(corners[i].x(), corners[i].y(), yaw);
   }
   const double last = Wrap(b.z() - yaw);
-  if (std::abs(last) > 1e-9) w.push_back(Eigen::Vector3d(b.x(), b.y(), yaw + last));
+  if (std::abs(last) > 1e-9) w.emplace_back(b.x(), b.y(), yaw + last);
   out.found = true;
   out.waypoints = std::move(w);
   out.time_s = Duration(out.waypoints);

@@ -177,7 +177,7 @@ std::vector<Eigen::VectorXd> DiffDriveAlong(const CollisionChecker& checker,
                                             const MotionOptions& options, int halvings) {
   const RotateDriveRotateMoves moves = Candidates(a, b, options.base);
   for (int k = 0; k < moves.count; ++k) {
-    const std::vector<Eigen::VectorXd> w = MoveWaypoints(a, b, moves.moves[k]);
+    std::vector<Eigen::VectorXd> w = MoveWaypoints(a, b, moves.moves[k]);
     bool free = true;
     for (size_t i = 1; i < w.size() && free; ++i)
       free = SegmentIsFree(checker, w[i - 1], w[i], options.path);

@@ -230,6 +230,7 @@ struct Generator {
   void ClusteredRound(int round, const std::vector<int>& subset) {
     auto t0 = Clock::now();
     std::vector<tasks::Task> points;
+    points.reserve(subset.size());
     for (int t : subset) points.push_back(tasks[static_cast<size_t>(t)]);
     tasks::IsodataOptions iso = opt.isodata;
     iso.seed = DeriveSeed(opt.seed, "isodata" + std::to_string(round));
@@ -284,6 +285,7 @@ struct Generator {
 
   void NaiveRound(int round, const std::vector<int>& subset) {
     std::vector<tasks::Task> targets;
+    targets.reserve(subset.size());
     for (int t : subset) targets.push_back(tasks[static_cast<size_t>(t)]);
     Reach(Flatten(MakeBases(targets, round, {}, subset, opt.n_config)), round);
   }

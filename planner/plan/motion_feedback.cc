@@ -36,7 +36,7 @@ MotionFeedback::MotionFeedback(
       fold_(fold),
       motion_(motion),
       stops_of_(std::move(stops_of)),
-      options_(std::move(options)) {}
+      options_(options) {}
 
 int MotionFeedback::CheckTourArmMoves(const gtsp::Tour& tour, ArcCosts* costs) const {
   // The base stops the tour uses costed first (PartAwareCostOptions::lazy_stops).

@@ -59,7 +59,7 @@ struct PartAwareCost::Roadmap {
     tree.prev.assign(adj.size(), -1);
     tree.prev_edge.assign(adj.size(), -1);
     using Item = std::pair<double, int>;
-    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
     tree.dist[static_cast<size_t>(source)] = 0;
     open.push({0, source});
     while (!open.empty()) {

@@ -56,7 +56,7 @@ PartAwareCost::~PartAwareCost() = default;
 PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
                              const std::vector<Configuration>& configurations,
                              const CollisionChecker& checker, const Eigen::VectorXd& fold,
-                             const motion::MotionOptions& motion, const motion::RobotLimits& limits,
+                             motion::MotionOptions motion, const motion::RobotLimits& limits,
                              PartAwareCostOptions options)
     : indexed_(&indexed),
       configurations_(configurations),
@@ -64,7 +64,7 @@ PartAwareCost::PartAwareCost(const IndexedCspaceMetric& indexed,
       options_(options),
       checker_(&checker),
       fold_(fold),
-      motion_(motion) {
+      motion_(std::move(motion)) {
   MANITOUR_DEMAND(options.sweep_step_m > 0 && options.arm_neighbours >= 0 &&
                   options.fold_anchor_tries >= 0 && options.arm_via_steps >= 0);
   k_config_ = indexed.metric().options().k_config;

@@ -114,7 +114,7 @@ class PartAwareCost : public motion::FoldPathSource {
   /// `limits` its joint limits, speeds and accelerations.
   PartAwareCost(const IndexedCspaceMetric& indexed,
                 const std::vector<Configuration>& configurations, const CollisionChecker& checker,
-                const Eigen::VectorXd& fold, const motion::MotionOptions& motion,
+                const Eigen::VectorXd& fold, motion::MotionOptions motion,
                 const motion::RobotLimits& limits, PartAwareCostOptions options = {});
   ~PartAwareCost() override;
 

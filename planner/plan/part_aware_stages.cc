@@ -220,7 +220,7 @@ void PartAwareCost::CostArmMoves(const Build& in, const std::vector<int>& stops)
           state = DeriveSeed(state, static_cast<uint64_t>(family));
           bool any = false;
           for (Eigen::Index j = nb; j < dofs; ++j) {
-            mask[static_cast<size_t>(j)] = (state >> (j % 60)) & 1u;
+            mask[static_cast<size_t>(j)] = static_cast<char>((state >> (j % 60)) & 1u);
             any = any || mask[static_cast<size_t>(j)];
           }
           if (!any) continue;

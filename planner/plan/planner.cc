@@ -169,17 +169,17 @@ PartAwareCostOptions PlanPartAwareOptions(const PlannerOptions& options) {
 // first uses the stop; corrected by motion feedback), and the solver over them. The parts refer
 // to each other: built in place, never copied.
 struct TourModel {
-  TourModel(const PlanInputs& in_, const PlannerOptions& options, const PlanControl& control,
-            const std::vector<Configuration>& configurations_)
-      : in(in_),
-        configurations(configurations_),
-        mo(ResolveMetricOptions(*in_.model, options, in_.fold)),
+  TourModel(const PlanInputs& inputs, const PlannerOptions& options, const PlanControl& control,
+            const std::vector<Configuration>& configs)
+      : in(inputs),
+        configurations(configs),
+        mo(ResolveMetricOptions(*inputs.model, options, inputs.fold)),
         metric(mo),
-        vertex_q(VertexConfigurations(configurations_)),
+        vertex_q(VertexConfigurations(configs)),
         costs(metric, &vertex_q),
-        part_aware(costs.indexed(), configurations_, *in_.checker, in_.fold,
-                   PlanMotionOptions(*in_.model, options),
-                   MotionLimits(*in_.model, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(),
+        part_aware(costs.indexed(), configs, *inputs.checker, inputs.fold,
+                   PlanMotionOptions(*inputs.model, options),
+                   MotionLimits(*inputs.model, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(),
                                 options.arm_accel, options.prismatic_accel),
                    PlanPartAwareOptions(options)),
         tso(TourOptionsFor(options)) {

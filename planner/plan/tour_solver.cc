@@ -9,12 +9,12 @@
 namespace manitour::plan {
 
 TourSolver::TourSolver(const std::vector<Configuration>& configurations, VertexMetric cost,
-                       const std::vector<tasks::Task>& tasks, const tasks::Task& start_task,
+                       const std::vector<tasks::Task>& tasks, tasks::Task start_task,
                        TourSolverOptions options)
     : configurations_(configurations),
       cost_(std::move(cost)),
       tasks_(tasks),
-      start_task_(start_task),
+      start_task_(std::move(start_task)),
       options_(std::move(options)) {
   instance_ = std::make_unique<gtsp::Instance>(
       BuildGtspInstance(configurations_, cost_, ModelOptions(), &cluster_task_));
@@ -91,6 +91,7 @@ gtsp::Tour TourSolver::TwoStageTour() const {
   const gtsp::Instance& instance = *instance_;
   const int m = instance.num_clusters();
   std::vector<tasks::Task> nodes;
+  nodes.reserve(m);
   for (int c = 0; c < m; ++c) {
     nodes.push_back(cluster_task_[c] < 0 ? start_task_
                                          : tasks_[static_cast<size_t>(cluster_task_[c])]);

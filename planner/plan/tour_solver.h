@@ -42,7 +42,7 @@ class TourSolver {
   /// plan's tasks and `start_task` the start's tool pose (the two-stage baseline's TSP nodes).
   /// The references must outlive the solver.
   TourSolver(const std::vector<Configuration>& configurations, VertexMetric cost,
-             const std::vector<tasks::Task>& tasks, const tasks::Task& start_task,
+             const std::vector<tasks::Task>& tasks, tasks::Task start_task,
              TourSolverOptions options);
 
   const gtsp::Instance& instance() const { return *instance_; }

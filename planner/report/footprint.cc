@@ -20,9 +20,9 @@ std::vector<Eigen::Vector2d> ConvexHull(std::vector<Eigen::Vector2d> p) {
   };
   std::vector<Eigen::Vector2d> h(2 * p.size());
   size_t k = 0;
-  for (size_t i = 0; i < p.size(); ++i) {
-    while (k >= 2 && cross(h[k - 2], h[k - 1], p[i]) <= 0) --k;
-    h[k++] = p[i];
+  for (const auto& point : p) {
+    while (k >= 2 && cross(h[k - 2], h[k - 1], point) <= 0) --k;
+    h[k++] = point;
   }
   for (size_t i = p.size() - 1, t = k + 1; i > 0; --i) {
     while (k >= t && cross(h[k - 2], h[k - 1], p[i - 1]) <= 0) --k;
@@ -39,7 +39,7 @@ std::vector<Eigen::Vector3d> WorldPoints(const Shape& s, const std::vector<Mesh>
     case Shape::Type::kMesh:
       if (s.mesh >= 0 && s.mesh < static_cast<int>(meshes.size())) {
         for (const auto& v : meshes[static_cast<size_t>(s.mesh)].vertices)
-          local.push_back(v.cast<double>());
+          local.emplace_back(v.cast<double>());
       }
       break;
     case Shape::Type::kBox:
@@ -67,7 +67,7 @@ std::vector<Eigen::Vector3d> WorldPoints(const Shape& s, const std::vector<Mesh>
 
 std::vector<Eigen::Vector2d> Footprint(const Shape& shape, const std::vector<Mesh>& meshes) {
   std::vector<Eigen::Vector2d> xy;
-  for (const auto& p : WorldPoints(shape, meshes)) xy.push_back(p.head<2>());
+  for (const auto& p : WorldPoints(shape, meshes)) xy.emplace_back(p.head<2>());
   return ConvexHull(std::move(xy));
 }
 
@@ -89,7 +89,7 @@ Mesh SimplifyMesh(const Mesh& mesh, size_t max_triangles) {
       auto it = index.find(key);
       if (it == index.end()) {
         it = index.emplace(key, static_cast<int>(sum.size())).first;
-        sum.push_back(Eigen::Vector3f::Zero());
+        sum.emplace_back(Eigen::Vector3f::Zero());
         count.push_back(0);
       }
       sum[static_cast<size_t>(it->second)] += mesh.vertices[i];
@@ -98,7 +98,7 @@ Mesh SimplifyMesh(const Mesh& mesh, size_t max_triangles) {
     }
     Mesh m;
     for (size_t i = 0; i < sum.size(); ++i)
-      m.vertices.push_back(sum[i] / static_cast<float>(count[i]));
+      m.vertices.emplace_back(sum[i] / static_cast<float>(count[i]));
     std::set<std::array<int, 3>> seen;
     for (const auto& t : mesh.triangles) {
       const Eigen::Vector3i r(remap[static_cast<size_t>(t[0])], remap[static_cast<size_t>(t[1])],

@@ -15,7 +15,8 @@
 namespace manitour::report {
 
 std::string Base64(const std::string& bytes) {
-  static const char* kTable = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  static const char* const kTable =
+      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
   std::string out;
   out.reserve((bytes.size() + 2) / 3 * 4);
   size_t i = 0;
@@ -53,7 +54,7 @@ std::string Percent(double value, double reference) {
   return (p >= 0 ? "+" : "") + Fixed(p, 1) + " %";
 }
 
-const char* kStyle =
+const char* const kStyle =
     "body{font-family:system-ui,sans-serif;max-width:1100px;margin:1.5em auto;color:#222;padding:0 "
     "1em}"
     "table{border-collapse:collapse;margin:0.5em 0}th,td{border:1px solid #ccc;padding:3px 8px;"
@@ -156,7 +157,7 @@ std::string TopViewSection(const ReportInputs& in) {
   if (!p.configurations.empty() && p.configurations[0].q.size() >= 2) {
     const Eigen::Vector2d start(p.configurations[0].q[0], p.configurations[0].q[1]);
     v.base_path.push_back(start);
-    for (const auto& s : v.stops) v.base_path.push_back(s.head<2>());
+    for (const auto& s : v.stops) v.base_path.emplace_back(s.head<2>());
     v.base_path.push_back(start);
   }
   return "<h2>Top view</h2>\n" + TopViewSvg(v, 900, 560) +

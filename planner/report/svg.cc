@@ -10,8 +10,8 @@ namespace manitour::report {
 
 namespace {
 
-const char* kPalette[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#393b79", "#9467bd",
-                          "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
+const char* const kPalette[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#393b79", "#9467bd",
+                                "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
 
 std::string Num(double v) {
   char buf[32];

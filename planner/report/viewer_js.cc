@@ -94,31 +94,39 @@ const char* const kViewerJs = R"JS(
   // vertex-coloured mesh in the frame of `root`, drawn with one Lambert program.
   const bakeMatrix = new THREE.Matrix4(), bakeInverse = new THREE.Matrix4(), bakeNormal = new THREE.Matrix3();
   const bakeVector = new THREE.Vector3();
+  function newColoured() { return {positions: [], normals: [], colors: [], index: null}; }
+  // Appends the vertices of flat position and normal arrays `p`, `n` moved by `matrix`, coloured `c`.
+  function appendMoved(out, p, n, matrix, c) {
+    bakeNormal.getNormalMatrix(matrix);
+    for (let k = 0; k < p.length; k += 3) {
+      bakeVector.set(p[k], p[k + 1], p[k + 2]).applyMatrix4(matrix);
+      out.positions.push(bakeVector.x, bakeVector.y, bakeVector.z);
+      bakeVector.set(n[k], n[k + 1], n[k + 2]).applyMatrix3(bakeNormal).normalize();
+      out.normals.push(bakeVector.x, bakeVector.y, bakeVector.z);
+      out.colors.push(c.r, c.g, c.b);
+    }
+  }
+  function colouredMesh(out, params) {
+    const g = new THREE.BufferGeometry();
+    if (out.index) g.setIndex(out.index);
+    g.setAttribute('position', new THREE.Float32BufferAttribute(out.positions, 3));
+    g.setAttribute('normal', new THREE.Float32BufferAttribute(out.normals, 3));
+    g.setAttribute('color', new THREE.Float32BufferAttribute(out.colors, 3));
+    return new THREE.Mesh(g, lambert(Object.assign({vertexColors: THREE.VertexColors}, params || {})));
+  }
   function bake(root, params) {
     root.updateMatrixWorld(true);
     if (bakeInverse.invert) bakeInverse.copy(root.matrixWorld).invert(); else bakeInverse.getInverse(root.matrixWorld);
-    const positions = [], normals = [], colors = [];
+    const out = newColoured();
     root.traverse(function (o) {
       if (!o.isMesh) return;
       const g = o.geometry.index ? o.geometry.toNonIndexed() : o.geometry;
       if (!g.getAttribute('normal')) g.computeVertexNormals();
       bakeMatrix.multiplyMatrices(bakeInverse, o.matrixWorld);
-      bakeNormal.getNormalMatrix(bakeMatrix);
-      const p = g.getAttribute('position').array, n = g.getAttribute('normal').array, c = o.material.color;
-      for (let k = 0; k < p.length; k += 3) {
-        bakeVector.set(p[k], p[k + 1], p[k + 2]).applyMatrix4(bakeMatrix);
-        positions.push(bakeVector.x, bakeVector.y, bakeVector.z);
-        bakeVector.set(n[k], n[k + 1], n[k + 2]).applyMatrix3(bakeNormal).normalize();
-        normals.push(bakeVector.x, bakeVector.y, bakeVector.z);
-        colors.push(c.r, c.g, c.b);
-      }
+      appendMoved(out, g.getAttribute('position').array, g.getAttribute('normal').array, bakeMatrix,
+                  o.material.color);
     });
-    if (positions.length === 0) return null;
-    const g = new THREE.BufferGeometry();
-    g.setAttribute('position', new THREE.Float32BufferAttribute(positions, 3));
-    g.setAttribute('normal', new THREE.Float32BufferAttribute(normals, 3));
-    g.setAttribute('color', new THREE.Float32BufferAttribute(colors, 3));
-    return new THREE.Mesh(g, lambert(Object.assign({vertexColors: THREE.VertexColors}, params || {})));
+    return out.positions.length === 0 ? null : colouredMesh(out, params);
   }
   function line(points, hex) {
     const g = new THREE.BufferGeometry().setFromPoints(points), c = new THREE.Color(hex), rgb = [];
@@ -197,36 +205,25 @@ const char* const kViewerJs = R"JS(
   }
   for (let k = 0; k < 4; ++k) arrowIndex.push(apex, ring[(k + 1) % 4], ring[k]);
   arrowIndex.push(cap[0], cap[1], cap[2], cap[0], cap[2], cap[3]);
-  const arrowPositionsAll = [], arrowNormalsAll = [], arrowColors = [], arrowIndexAll = [], faceTask = [];
-  const arrowMatrix = new THREE.Matrix4(), normalMatrix = new THREE.Matrix3(), v3 = new THREE.Vector3();
+  const arrows = newColoured(), faceTask = [];
+  arrows.index = [];
+  const arrowMatrix = new THREE.Matrix4();
   const drawnTasks = new Set();
   data.tasks.forEach(function (t, i) {
     const c = new THREE.Color(t.color);
     const q = new THREE.Quaternion().setFromUnitVectors(
         new THREE.Vector3(0, 1, 0), new THREE.Vector3(t.axis[0], t.axis[1], t.axis[2]).normalize());
     arrowMatrix.compose(new THREE.Vector3(t.p[0], t.p[1], t.p[2]), q, new THREE.Vector3(1, 1, 1));
-    normalMatrix.getNormalMatrix(arrowMatrix);
-    const first = arrowPositionsAll.length / 3;
-    for (const k of arrowIndex) arrowIndexAll.push(first + k);
-    for (let k = 0; k < arrowPositions.length; k += 3) {
-      v3.set(arrowPositions[k], arrowPositions[k + 1], arrowPositions[k + 2]).applyMatrix4(arrowMatrix);
-      arrowPositionsAll.push(v3.x, v3.y, v3.z);
-      v3.set(arrowNormals[k], arrowNormals[k + 1], arrowNormals[k + 2]).applyMatrix3(normalMatrix).normalize();
-      arrowNormalsAll.push(v3.x, v3.y, v3.z);
-      arrowColors.push(c.r, c.g, c.b);
-    }
+    const first = arrows.positions.length / 3;
+    for (const k of arrowIndex) arrows.index.push(first + k);
+    appendMoved(arrows, arrowPositions, arrowNormals, arrowMatrix, c);
     for (let f = 0; f < arrowIndex.length / 3; ++f) faceTask.push(i);
     drawnTasks.add(i);
     bounds.expandByPoint(new THREE.Vector3(t.p[0], t.p[1], t.p[2]));
   });
   const targets = [];
   if (faceTask.length > 0) {
-    const g = new THREE.BufferGeometry();
-    g.setIndex(arrowIndexAll);
-    g.setAttribute('position', new THREE.Float32BufferAttribute(arrowPositionsAll, 3));
-    g.setAttribute('normal', new THREE.Float32BufferAttribute(arrowNormalsAll, 3));
-    g.setAttribute('color', new THREE.Float32BufferAttribute(arrowColors, 3));
-    const mesh = new THREE.Mesh(g, lambert({vertexColors: THREE.VertexColors}));
+    const mesh = colouredMesh(arrows);
     mesh.userData.faceTask = faceTask;
     scene.add(mesh);
     targets.push(mesh);

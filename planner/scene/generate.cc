@@ -82,7 +82,7 @@ fs::path FindRobotUrdf(const fs::path& start) {
   std::error_code ec;
   for (fs::path dir = fs::weakly_canonical(fs::absolute(start), ec); !dir.empty();
        dir = dir.parent_path()) {
-    const fs::path candidate = dir / "models" / "tiago" / "tiago.urdf";
+    fs::path candidate = dir / "models" / "tiago" / "tiago.urdf";
     if (fs::is_regular_file(candidate, ec)) return candidate;
     if (dir == dir.parent_path()) break;
   }

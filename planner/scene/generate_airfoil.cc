@@ -92,6 +92,7 @@ GeneratedScene GenerateAirfoil(const AirfoilOptions& options) {
   const Eigen::Vector2d cut_top = surface(cut_x[0], +1), cut_bottom = surface(cut_x[1], -1);
 
   std::vector<double> rows;
+  rows.reserve(kUpperRows);
   for (int r = 0; r < kUpperRows; ++r) {
     rows.push_back(kFirstRow + (kLastRow - kFirstRow) * r / (kUpperRows - 1));
   }

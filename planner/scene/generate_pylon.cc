@@ -43,13 +43,13 @@ GeneratedScene GeneratePylon() {
 
   // X = +x (into the front face), Y = +y, Z = +z: the identity for every hole.
   int index = 0;
-  for (int row = 0; row < 2; ++row) {
+  for (double row : kRowZ) {
     for (int col = 0; col < kColumns; ++col) {
       tasks::Task task;
       char name[16];
       std::snprintf(name, sizeof(name), "h%02d", ++index);
       task.name = name;
-      task.p = Eigen::Vector3d(kFrontX, kColumnY0 + kColumnStep * col, kRowZ[row]);
+      task.p = Eigen::Vector3d(kFrontX, kColumnY0 + kColumnStep * col, row);
       task.q = Eigen::Quaterniond::Identity();
       scene.tasks_P.push_back(task);
     }

@@ -23,7 +23,7 @@ namespace fs = std::filesystem;
 using Family = GeneratedScene (*)(zoo::Draw&);
 
 const std::vector<std::pair<std::string, Family>>& Registry() {
-  static const std::vector<std::pair<std::string, Family>> registry = {
+  static const std::vector<std::pair<std::string, Family>> kRegistry = {
       {"cylinder", zoo::Cylinder},
       {"barrel-out", zoo::BarrelOut},
       {"barrel-in", zoo::BarrelIn},
@@ -34,7 +34,7 @@ const std::vector<std::pair<std::string, Family>>& Registry() {
       {"stand", zoo::Stand},
       {"obstacles", zoo::Obstacles},
       {"wall", zoo::Wall}};
-  return registry;
+  return kRegistry;
 }
 
 using internal::List;
@@ -45,12 +45,12 @@ using internal::RpyOf;
 }  // namespace
 
 const std::vector<std::string>& ZooFamilies() {
-  static const std::vector<std::string> names = [] {
+  static const std::vector<std::string> kNames = [] {
     std::vector<std::string> n;
     for (const auto& [name, fn] : Registry()) n.push_back(name);
     return n;
   }();
-  return names;
+  return kNames;
 }
 
 bool IsZooFamily(const std::string& name) {

@@ -14,7 +14,7 @@ namespace {
 using internal::MapFields;
 using internal::Where;
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr int64_t kMaxCount = 1000000;
+constexpr int kMaxCount = 1000000;
 constexpr double kMaxWorkspaceM = 1000;  // |x|, |y|, |z| of a pose in the world (m)
 
 Eigen::Vector3d ToVector3(const std::vector<double>& v) { return {v[0], v[1], v[2]}; }
@@ -160,13 +160,13 @@ void ReadMetric(const YAML::Node& node, const Where& where, const std::filesyste
 void ReadIsodata(const YAML::Node& node, const Where& where, IsodataSpec* iso) {
   MapFields f(node, where, {"k_init", "n_min", "i_max", "sigma_max", "l_min", "p_max", "alpha"});
   if (YAML::Node n = f.Optional("k_init"))
-    iso->k_init = ReadInt(n, f.Child("k_init"), 1, kMaxCount);
-  if (YAML::Node n = f.Optional("n_min")) iso->n_min = ReadInt(n, f.Child("n_min"), 1, kMaxCount);
-  if (YAML::Node n = f.Optional("i_max")) iso->i_max = ReadInt(n, f.Child("i_max"), 1, kMaxCount);
+    iso->k_init = ReadInt32(n, f.Child("k_init"), 1, kMaxCount);
+  if (YAML::Node n = f.Optional("n_min")) iso->n_min = ReadInt32(n, f.Child("n_min"), 1, kMaxCount);
+  if (YAML::Node n = f.Optional("i_max")) iso->i_max = ReadInt32(n, f.Child("i_max"), 1, kMaxCount);
   if (YAML::Node n = f.Optional("sigma_max"))
     iso->sigma_max_m = ReadDouble(n, f.Child("sigma_max"), 0, kInf, true);
   if (YAML::Node n = f.Optional("l_min")) iso->l_min_m = ReadDouble(n, f.Child("l_min"), 0, kInf);
-  if (YAML::Node n = f.Optional("p_max")) iso->p_max = ReadInt(n, f.Child("p_max"), 0, kMaxCount);
+  if (YAML::Node n = f.Optional("p_max")) iso->p_max = ReadInt32(n, f.Child("p_max"), 0, kMaxCount);
   if (YAML::Node n = f.Optional("alpha")) {
     iso->alpha = ReadDouble(n, f.Child("alpha"), 0, 1, true);
     if (iso->alpha >= 1)
@@ -177,13 +177,13 @@ void ReadIsodata(const YAML::Node& node, const Where& where, IsodataSpec* iso) {
 void ReadPlanner(const YAML::Node& node, const Where& where, PlannerSpec* planner) {
   MapFields f(node, where, {"ik_branches", "time_limit_s", "threads", "motion_feedback"});
   if (YAML::Node n = f.Optional("ik_branches"))
-    planner->ik_branches = ReadInt(n, f.Child("ik_branches"), 1, 64);
+    planner->ik_branches = ReadInt32(n, f.Child("ik_branches"), 1, 64);
   if (YAML::Node n = f.Optional("time_limit_s"))
     planner->time_limit_s = ReadDouble(n, f.Child("time_limit_s"), 0, kInf, true);
   if (YAML::Node n = f.Optional("threads"))
-    planner->threads = ReadInt(n, f.Child("threads"), 0, 1024);
+    planner->threads = ReadInt32(n, f.Child("threads"), 0, 1024);
   if (YAML::Node n = f.Optional("motion_feedback")) {
-    planner->motion_feedback = ReadInt(n, f.Child("motion_feedback"), 0, 100);
+    planner->motion_feedback = ReadInt32(n, f.Child("motion_feedback"), 0, 100);
   }
 }
 
@@ -242,7 +242,7 @@ Scene ParseScene(const std::string& yaml_text, const std::filesystem::path& path
   }
   if (YAML::Node n = f.Optional("isodata")) ReadIsodata(n, f.Child("isodata"), &scene.isodata);
   if (YAML::Node n = f.Optional("n_config"))
-    scene.n_config = ReadInt(n, f.Child("n_config"), 1, 10000);
+    scene.n_config = ReadInt32(n, f.Child("n_config"), 1, 10000);
   if (YAML::Node n = f.Optional("seed")) scene.seed = ReadUint64(n, f.Child("seed"));
   if (YAML::Node n = f.Optional("planner")) ReadPlanner(n, f.Child("planner"), &scene.planner);
   return scene;

@@ -29,7 +29,7 @@ class BinaryBuilder {
                 std::vector<int>& order)
       : boxes_(boxes), options_(options), order_(order) {
     centroids_.reserve(boxes.size());
-    for (const auto& b : boxes) centroids_.push_back(b.center());
+    for (const auto& b : boxes) centroids_.emplace_back(b.center());
   }
 
   std::vector<BinaryNode> nodes;
@@ -62,7 +62,8 @@ class BinaryBuilder {
   int Split(int first, int count, const Eigen::AlignedBox3d& box,
             const Eigen::AlignedBox3d& centres) {
     const int bins = options_.bins;
-    const Eigen::Vector3d lo = centres.min(), extent = centres.sizes();
+    const Eigen::Vector3d& lo = centres.min();
+    const Eigen::Vector3d extent = centres.sizes();
     auto bin_of = [&](int t, int axis) {
       const double x = (centroids_[t][axis] - lo[axis]) * (bins / extent[axis]);
       // Written so that a NaN lands in bin 0 instead of being cast.

@@ -95,10 +95,10 @@ std::vector<Eigen::Vector3d> PiecePoints(const TriangleMesh& mesh, const std::ve
     if (!(len > 0)) continue;
     const Eigen::Vector3d n = n_sum / len;
     if (closed) {
-      points.push_back(p - thickness * n);
+      points.emplace_back(p - thickness * n);
     } else {
-      points.push_back(p - 0.5 * thickness * n);
-      points.push_back(p + 0.5 * thickness * n);
+      points.emplace_back(p - 0.5 * thickness * n);
+      points.emplace_back(p + 0.5 * thickness * n);
     }
   }
   return points;
@@ -152,7 +152,8 @@ Eigen::Vector3d Centroid(const TriangleMesh& mesh, int t) {
 }
 
 // Splits `tris` at the median of its triangle centroids along `direction` (unit).
-std::pair<std::vector<int>, std::vector<int>> Split(const TriangleMesh& mesh, std::vector<int> tris,
+std::pair<std::vector<int>, std::vector<int>> Split(const TriangleMesh& mesh,
+                                                    const std::vector<int>& tris,
                                                     const Eigen::Vector3d& direction) {
   std::vector<std::pair<double, int>> keyed;
   keyed.reserve(tris.size());
@@ -179,7 +180,7 @@ std::pair<std::vector<int>, std::vector<int>> BestSplit(const TriangleMesh& mesh
   for (const Eigen::Vector3d& c : {d, Eigen::Vector3d(d - d.dot(n) * n)}) {
     if (c.norm() > 1e-12) directions.push_back(c.normalized());
   }
-  for (int axis = 0; axis < 3; ++axis) directions.push_back(Eigen::Vector3d::Unit(axis));
+  for (int axis = 0; axis < 3; ++axis) directions.emplace_back(Eigen::Vector3d::Unit(axis));
   constexpr size_t kSampleTriangles = 256, kSampleVertices = 512;
   std::pair<std::vector<int>, std::vector<int>> best;
   double best_score = std::numeric_limits<double>::infinity();

@@ -18,6 +18,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 namespace manitour::surface::internal {
@@ -44,8 +45,8 @@ class TriangleBounds {
   };
 
   /// `origin` is the frame of the float planes (the mesh's centre keeps their rounding small).
-  explicit TriangleBounds(const Eigen::Vector3d& origin = Eigen::Vector3d::Zero())
-      : origin_(origin) {}
+  explicit TriangleBounds(Eigen::Vector3d origin = Eigen::Vector3d::Zero())
+      : origin_(std::move(origin)) {}
 
   /// Appends triangle (a, b, c) as entry size() − 1.
   void Add(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c);

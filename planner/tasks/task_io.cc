@@ -31,7 +31,7 @@ std::vector<std::string> SplitCsv(const std::string& line) {
   std::string cell;
   std::istringstream ss(line);
   while (std::getline(ss, cell, ',')) out.push_back(Trim(cell));
-  if (!line.empty() && line.back() == ',') out.push_back("");
+  if (!line.empty() && line.back() == ',') out.emplace_back("");
   return out;
 }
 

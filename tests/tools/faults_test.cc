@@ -81,7 +81,8 @@ TEST(FaultsTest, FullDiskWhileWritingThePlanIsACleanErrorAndLeavesNoPlan) {
 TEST(FaultsTest, OutputFolderThatCannotBeCreatedIsNamed) {
   const auto r = testing::RunManitour("plan " + kPylon + " --out /proc/manitour_cannot_be_here");
   EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_TRUE(Matches(r.output, "manitour: error: /proc/manitour_cannot_be_here.*cannot"))
+  EXPECT_TRUE(Matches(
+      r.output, "manitour: error: --out: cannot create the folder '/proc/manitour_cannot_be_here'"))
       << r.output;
 }
 
