@@ -88,9 +88,13 @@ MotionFeedbackOptions FeedbackOptionsFor(const PlannerOptions& options) {
   f.max_rounds = options.motion_feedback_rounds;
   f.tolerance = options.motion_feedback_tolerance;
   f.threads = options.configs.threads;
-  f.resolve = options.gtsp;  // re-solves repair the tour: one LNS walk
+  // Re-solves repair the tour (a few arcs changed): one LNS walk from it, stopped after 0.3 ×
+  // clusters iterations without a better tour. 1 × clusters (until session 12) cost the airfoil
+  // 10.2 s of GTSP in 19 lazy re-solves for a worse tour (225.89 s against 225.70 s with 0.3,
+  // 5.8 s); the zoo's plans are the same.
+  f.resolve = options.gtsp;
   f.resolve.population_size = 1;
-  f.resolve.stagnation_per_cluster = std::min(f.resolve.stagnation_per_cluster, 1.0);
+  f.resolve.stagnation_per_cluster = std::min(f.resolve.stagnation_per_cluster, 0.3);
   return f;
 }
 
