@@ -186,6 +186,206 @@ json PlanToJson(const Plan& plan) {
   return j;
 }
 
+// base_candidates: poses, rounds and the tasks they were placed for.
+void ReadBaseCandidates(const internal::Field& root, size_t n, Plan* p) {
+  const internal::Field bases = root.At("base_candidates");
+  for (size_t i = 0, m = bases.ListSize(kMaxItems); i < m; ++i) {
+    const internal::Field b = bases.Item(i);
+    BaseCandidate c;
+    c.pose = b.At("pose").FiniteVector(3);
+    c.round = static_cast<int>(b.At("round").Int(1, 3));
+    c.fictitious = ReadIndex(b.At("fictitious"), p->fictitious_tasks.size(), true);
+    c.task = ReadIndex(b.At("task"), p->tasks.size(), true);
+    const internal::Field q = b.At("q");
+    c.q = q.FiniteVector();
+    if (c.q.size() != 0 && static_cast<size_t>(c.q.size()) != n) {
+      q.Fail("expected " + std::to_string(n) + " values (one per joint name), found " +
+             std::to_string(c.q.size()));
+    }
+    p->base_candidates.push_back(c);
+  }
+}
+
+// configurations (the start first) and the tour over them.
+void ReadConfigurationsAndTour(const internal::Field& root, size_t n, Plan* p) {
+  const internal::Field configurations = root.At("configurations");
+  const size_t num_configurations = configurations.ListSize(kMaxItems);
+  if (num_configurations == 0)
+    configurations.Fail("expected at least the start configuration, found none");
+  for (size_t i = 0; i < num_configurations; ++i) {
+    const internal::Field c = configurations.Item(i);
+    Configuration cfg{c.At("q").FiniteVector(n), ReadIndex(c.At("task"), p->tasks.size(), true),
+                      ReadIndex(c.At("base"), p->base_candidates.size(), true)};
+    p->configurations.push_back(cfg);
+  }
+  const internal::Field tour = root.At("tour");
+  const size_t tour_size = tour.ListSize(kMaxItems);
+  for (size_t i = 0; i < tour_size; ++i) {
+    const internal::Field s = tour.Item(i);
+    p->tour.push_back({ReadIndex(s.At("vertex"), num_configurations, false),
+                       ReadIndex(s.At("task"), p->tasks.size(), true),
+                       static_cast<int>(s.At("base_stop").Int(0, static_cast<int64_t>(tour_size))),
+                       s.At("predicted_cost_s").Number(0, 1e300)});
+  }
+}
+
+// unreached_tasks with their diagnosis.
+void ReadUnreached(const internal::Field& root, const std::string& source, Plan* p) {
+  const internal::Field unreached = root.At("unreached_tasks");
+  for (size_t i = 0, m = unreached.ListSize(kMaxItems); i < m; ++i) {
+    const internal::Field u = unreached.Item(i);
+    const std::string name = u.At("task").String();
+    int index = -1;
+    for (size_t t = 0; t < p->tasks.size(); ++t) {
+      if (p->tasks[t].name == name) index = static_cast<int>(t);
+    }
+    if (index < 0) u.At("task").Fail("names unknown task '" + name + "'");
+    UnreachedTask ut;
+    ut.task = index;
+    ut.reason = u.At("reason").String();
+    // The diagnosis (issue 11); plans written before it have only the reason.
+    if (u.Has("cause")) {
+      ut.cause = UnreachedCauseFromString(u.At("cause").String(),
+                                          source + ": field '" + u.At("cause").path() + "'");
+    }
+    if (u.Has("link")) ut.link = u.At("link").String();
+    if (u.Has("other")) ut.other = u.At("other").String();
+    if (u.Has("count")) ut.count = static_cast<int>(u.At("count").Int(0, INT32_MAX));
+    if (u.Has("total")) ut.total = static_cast<int>(u.At("total").Int(0, INT32_MAX));
+    for (auto [key, field] : {std::pair<const char*, double*>{"distance_m", &ut.distance_m},
+                              {"reach_m", &ut.reach_m},
+                              {"standoff_needed_m", &ut.standoff_needed_m}}) {
+      if (u.Has(key)) *field = u.At(key).Number();
+    }
+    p->unreached.push_back(ut);
+  }
+}
+
+// limits: the joints' bounds, speeds and accelerations (the base's are not used).
+void ReadLimits(const internal::Field& root, size_t n, Plan* p) {
+  const internal::Field lim = root.At("limits");
+  const internal::Field num_base = lim.At("num_base_dofs");
+  p->limits.num_base_dofs = static_cast<int>(num_base.Int(0, 3));
+  if (p->limits.num_base_dofs != 0 && p->limits.num_base_dofs != 3) {
+    num_base.Fail("expected 0 (fixed base) or 3 (x, y, yaw), found " +
+                  std::to_string(p->limits.num_base_dofs));
+  }
+  if (static_cast<size_t>(p->limits.num_base_dofs) >= n) {
+    num_base.Fail("expected fewer base coordinates than the " + std::to_string(n) + " joint names");
+  }
+  p->limits.lower = lim.At("lower").Vector(n);
+  p->limits.upper = lim.At("upper").Vector(n);
+  p->limits.v_max = lim.At("v_max").Vector(n);
+  p->limits.a_max = lim.At("a_max").Vector(n);
+  for (size_t i = 0; i < n; ++i) {
+    const auto k = static_cast<Eigen::Index>(i);
+    const double lo = p->limits.lower[k], hi = p->limits.upper[k];
+    if (!(lo <= hi) || lo == HUGE_VAL || hi == -HUGE_VAL) {
+      lim.At("upper").Item(i).Fail("expected an upper limit at or above the lower limit " +
+                                   internal::DescribeJson(lim.At("lower").value()[i]));
+    }
+    if (k < p->limits.num_base_dofs) continue;  // base entries are not used
+    for (const char* key : {"v_max", "a_max"}) {
+      const double v = (key[0] == 'v' ? p->limits.v_max : p->limits.a_max)[k];
+      if (!(v > 0) || !std::isfinite(v)) {
+        lim.At(key).Item(i).Fail("expected a finite limit > 0 for joint '" + p->joint_names[i] +
+                                 "', found " + internal::DescribeJson(lim.At(key).value()[i]));
+      }
+    }
+  }
+}
+
+// motion: the sampling period, the margin and the base's limits.
+void ReadMotion(const internal::Field& root, Plan* p) {
+  const internal::Field mo = root.At("motion");
+  p->motion.timing.dt_s = mo.At("dt_s").Number(0, 0.1);
+  if (!(p->motion.timing.dt_s > 0))
+    mo.At("dt_s").Fail("expected a sampling period in (0, 0.1] s, found 0");
+  p->motion.path.margin_m = mo.At("margin_m").Number(0, 1e3);
+  const internal::Field base = mo.At("base");
+  const std::pair<const char*, double*> base_limits[] = {
+      {"v_lin_mps", &p->motion.base.v_lin_mps},
+      {"a_lin_mps2", &p->motion.base.a_lin_mps2},
+      {"w_radps", &p->motion.base.w_radps},
+      {"alpha_radps2", &p->motion.base.alpha_radps2}};
+  for (const auto& [key, value] : base_limits) {
+    *value = base.At(key).Number(0, 1e300);
+    if (!(*value > 0)) base.At(key).Fail("expected a limit > 0, found 0");
+  }
+}
+
+// legs: kind, ends, predicted time and waypoints (not yet sampled).
+void ReadLegs(const internal::Field& root, size_t n, Plan* p) {
+  const internal::Field legs = root.At("legs");
+  for (size_t i = 0, m = legs.ListSize(kMaxItems); i < m; ++i) {
+    const internal::Field l = legs.Item(i);
+    Leg leg;
+    const internal::Field kind = l.At("kind");
+    const std::string kind_name = kind.String();
+    if (kind_name != "arm" && kind_name != "fold" && kind_name != "base" && kind_name != "unfold") {
+      kind.Fail("expected arm, fold, base or unfold, found '" + kind_name + "'");
+    }
+    leg.kind = LegKindFromString(kind_name);
+    if (leg.kind == LegKind::kBase && p->limits.num_base_dofs == 0) {
+      kind.Fail("a base leg in a plan without base coordinates (limits.num_base_dofs 0)");
+    }
+    leg.from_vertex = ReadIndex(l.At("from_vertex"), p->configurations.size(), true);
+    leg.to_vertex = ReadIndex(l.At("to_vertex"), p->configurations.size(), true);
+    leg.to_task = l.At("task").String();
+    leg.predicted_s = l.At("predicted_s").Number(0, 1e300);
+    const internal::Field waypoints = l.At("waypoints");
+    const size_t num_waypoints = waypoints.ListSize(kMaxItems);
+    if (num_waypoints == 0) waypoints.Fail("expected at least one waypoint, found none");
+    for (size_t w = 0; w < num_waypoints; ++w)
+      leg.waypoints.push_back(waypoints.Item(w).FiniteVector(n));
+    p->legs.push_back(std::move(leg));
+  }
+}
+
+// stats (optional, each field too).
+void ReadStats(const internal::Field& root, Plan* p) {
+  if (root.Has("stats")) {
+    const internal::Field s = root.At("stats");
+    auto count = [&](const char* key, int* out) {
+      if (s.Has(key)) *out = static_cast<int>(s.At(key).Int(0, INT32_MAX));
+    };
+    auto number = [&](const char* key, double* out) {
+      if (s.Has(key)) *out = s.At(key).Number();
+    };
+    count("tasks", &p->stats.tasks);
+    count("fictitious_tasks", &p->stats.fictitious_tasks);
+    count("base_candidates", &p->stats.base_candidates);
+    count("configurations", &p->stats.configurations);
+    count("base_stops", &p->stats.base_stops);
+    count("ik_solves", &p->stats.ik_solves);
+    number("tour_cost_s", &p->stats.tour_cost_s);
+    if (s.Has("tour_optimal")) p->stats.tour_optimal = s.At("tour_optimal").Bool();
+    number("motion_time_s", &p->stats.motion_time_s);
+    count("motion_feedback_rounds", &p->stats.motion_feedback_rounds);
+    count("motion_feedback_arcs", &p->stats.motion_feedback_arcs);
+    if (s.Has("gtsp_hit_time_limit"))
+      p->stats.gtsp_hit_time_limit = s.At("gtsp_hit_time_limit").Bool();
+    if (s.Has("interrupted")) p->stats.interrupted = s.At("interrupted").Bool();
+    if (s.Has("interrupted_in")) p->stats.interrupted_in = s.At("interrupted_in").String();
+    if (s.Has("time_s")) {
+      const internal::Field t = s.At("time_s");
+      if (!t.value().is_object())
+        t.Fail("expected an object of stage times, found " + internal::DescribeJson(t.value()));
+      for (auto it = t.value().begin(); it != t.value().end(); ++it) {
+        p->stats.time_s[it.key()] = t.At(it.key()).Number();
+      }
+    }
+    if (s.Has("part_aware")) {
+      const internal::Field t = s.At("part_aware");
+      if (!t.value().is_object())
+        t.Fail("expected an object of counts, found " + internal::DescribeJson(t.value()));
+      for (auto it = t.value().begin(); it != t.value().end(); ++it) {
+        p->stats.part_aware[it.key()] = static_cast<int>(t.At(it.key()).Int(0, INT32_MAX));
+      }
+    }
+  }
+}
+
 Plan PlanFromJson(const json& j, const std::string& source) {
   const internal::Field root(j, source, "");
   if (!j.is_object() || !j.contains("format") || j.at("format") != "manitour-plan") {
@@ -215,185 +415,19 @@ Plan PlanFromJson(const json& j, const std::string& source) {
   for (size_t i = 0, m = fictitious.ListSize(kMaxItems); i < m; ++i) {
     p.fictitious_tasks.push_back(ReadTask(fictitious.Item(i)));
   }
-  const internal::Field bases = root.At("base_candidates");
-  for (size_t i = 0, m = bases.ListSize(kMaxItems); i < m; ++i) {
-    const internal::Field b = bases.Item(i);
-    BaseCandidate c;
-    c.pose = b.At("pose").FiniteVector(3);
-    c.round = static_cast<int>(b.At("round").Int(1, 3));
-    c.fictitious = ReadIndex(b.At("fictitious"), p.fictitious_tasks.size(), true);
-    c.task = ReadIndex(b.At("task"), p.tasks.size(), true);
-    const internal::Field q = b.At("q");
-    c.q = q.FiniteVector();
-    if (c.q.size() != 0 && static_cast<size_t>(c.q.size()) != n) {
-      q.Fail("expected " + std::to_string(n) + " values (one per joint name), found " +
-             std::to_string(c.q.size()));
-    }
-    p.base_candidates.push_back(c);
-  }
-  const internal::Field configurations = root.At("configurations");
-  const size_t num_configurations = configurations.ListSize(kMaxItems);
-  if (num_configurations == 0)
-    configurations.Fail("expected at least the start configuration, found none");
-  for (size_t i = 0; i < num_configurations; ++i) {
-    const internal::Field c = configurations.Item(i);
-    Configuration cfg{c.At("q").FiniteVector(n), ReadIndex(c.At("task"), p.tasks.size(), true),
-                      ReadIndex(c.At("base"), p.base_candidates.size(), true)};
-    p.configurations.push_back(cfg);
-  }
-  const internal::Field tour = root.At("tour");
-  const size_t tour_size = tour.ListSize(kMaxItems);
-  for (size_t i = 0; i < tour_size; ++i) {
-    const internal::Field s = tour.Item(i);
-    p.tour.push_back({ReadIndex(s.At("vertex"), num_configurations, false),
-                      ReadIndex(s.At("task"), p.tasks.size(), true),
-                      static_cast<int>(s.At("base_stop").Int(0, static_cast<int64_t>(tour_size))),
-                      s.At("predicted_cost_s").Number(0, 1e300)});
-  }
-  const internal::Field unreached = root.At("unreached_tasks");
-  for (size_t i = 0, m = unreached.ListSize(kMaxItems); i < m; ++i) {
-    const internal::Field u = unreached.Item(i);
-    const std::string name = u.At("task").String();
-    int index = -1;
-    for (size_t t = 0; t < p.tasks.size(); ++t) {
-      if (p.tasks[t].name == name) index = static_cast<int>(t);
-    }
-    if (index < 0) u.At("task").Fail("names unknown task '" + name + "'");
-    UnreachedTask ut;
-    ut.task = index;
-    ut.reason = u.At("reason").String();
-    // The diagnosis (issue 11); plans written before it have only the reason.
-    if (u.Has("cause")) {
-      ut.cause = UnreachedCauseFromString(u.At("cause").String(),
-                                          source + ": field '" + u.At("cause").path() + "'");
-    }
-    if (u.Has("link")) ut.link = u.At("link").String();
-    if (u.Has("other")) ut.other = u.At("other").String();
-    if (u.Has("count")) ut.count = static_cast<int>(u.At("count").Int(0, INT32_MAX));
-    if (u.Has("total")) ut.total = static_cast<int>(u.At("total").Int(0, INT32_MAX));
-    for (auto [key, field] : {std::pair<const char*, double*>{"distance_m", &ut.distance_m},
-                              {"reach_m", &ut.reach_m},
-                              {"standoff_needed_m", &ut.standoff_needed_m}}) {
-      if (u.Has(key)) *field = u.At(key).Number();
-    }
-    p.unreached.push_back(ut);
-  }
-
-  const internal::Field lim = root.At("limits");
-  const internal::Field num_base = lim.At("num_base_dofs");
-  p.limits.num_base_dofs = static_cast<int>(num_base.Int(0, 3));
-  if (p.limits.num_base_dofs != 0 && p.limits.num_base_dofs != 3) {
-    num_base.Fail("expected 0 (fixed base) or 3 (x, y, yaw), found " +
-                  std::to_string(p.limits.num_base_dofs));
-  }
-  if (static_cast<size_t>(p.limits.num_base_dofs) >= n) {
-    num_base.Fail("expected fewer base coordinates than the " + std::to_string(n) + " joint names");
-  }
-  p.limits.lower = lim.At("lower").Vector(n);
-  p.limits.upper = lim.At("upper").Vector(n);
-  p.limits.v_max = lim.At("v_max").Vector(n);
-  p.limits.a_max = lim.At("a_max").Vector(n);
-  for (size_t i = 0; i < n; ++i) {
-    const auto k = static_cast<Eigen::Index>(i);
-    const double lo = p.limits.lower[k], hi = p.limits.upper[k];
-    if (!(lo <= hi) || lo == HUGE_VAL || hi == -HUGE_VAL) {
-      lim.At("upper").Item(i).Fail("expected an upper limit at or above the lower limit " +
-                                   internal::DescribeJson(lim.At("lower").value()[i]));
-    }
-    if (k < p.limits.num_base_dofs) continue;  // base entries are not used
-    for (const char* key : {"v_max", "a_max"}) {
-      const double v = (key[0] == 'v' ? p.limits.v_max : p.limits.a_max)[k];
-      if (!(v > 0) || !std::isfinite(v)) {
-        lim.At(key).Item(i).Fail("expected a finite limit > 0 for joint '" + p.joint_names[i] +
-                                 "', found " + internal::DescribeJson(lim.At(key).value()[i]));
-      }
-    }
-  }
-  const internal::Field mo = root.At("motion");
-  p.motion.timing.dt_s = mo.At("dt_s").Number(0, 0.1);
-  if (!(p.motion.timing.dt_s > 0))
-    mo.At("dt_s").Fail("expected a sampling period in (0, 0.1] s, found 0");
-  p.motion.path.margin_m = mo.At("margin_m").Number(0, 1e3);
-  const internal::Field base = mo.At("base");
-  const std::pair<const char*, double*> base_limits[] = {
-      {"v_lin_mps", &p.motion.base.v_lin_mps},
-      {"a_lin_mps2", &p.motion.base.a_lin_mps2},
-      {"w_radps", &p.motion.base.w_radps},
-      {"alpha_radps2", &p.motion.base.alpha_radps2}};
-  for (const auto& [key, value] : base_limits) {
-    *value = base.At(key).Number(0, 1e300);
-    if (!(*value > 0)) base.At(key).Fail("expected a limit > 0, found 0");
-  }
+  ReadBaseCandidates(root, n, &p);
+  ReadConfigurationsAndTour(root, n, &p);
+  ReadUnreached(root, source, &p);
+  ReadLimits(root, n, &p);
+  ReadMotion(root, &p);
   p.fold = root.At("fold").FiniteVector(n);
 
-  const internal::Field legs = root.At("legs");
-  for (size_t i = 0, m = legs.ListSize(kMaxItems); i < m; ++i) {
-    const internal::Field l = legs.Item(i);
-    Leg leg;
-    const internal::Field kind = l.At("kind");
-    const std::string kind_name = kind.String();
-    if (kind_name != "arm" && kind_name != "fold" && kind_name != "base" && kind_name != "unfold") {
-      kind.Fail("expected arm, fold, base or unfold, found '" + kind_name + "'");
-    }
-    leg.kind = LegKindFromString(kind_name);
-    if (leg.kind == LegKind::kBase && p.limits.num_base_dofs == 0) {
-      kind.Fail("a base leg in a plan without base coordinates (limits.num_base_dofs 0)");
-    }
-    leg.from_vertex = ReadIndex(l.At("from_vertex"), num_configurations, true);
-    leg.to_vertex = ReadIndex(l.At("to_vertex"), num_configurations, true);
-    leg.to_task = l.At("task").String();
-    leg.predicted_s = l.At("predicted_s").Number(0, 1e300);
-    const internal::Field waypoints = l.At("waypoints");
-    const size_t num_waypoints = waypoints.ListSize(kMaxItems);
-    if (num_waypoints == 0) waypoints.Fail("expected at least one waypoint, found none");
-    for (size_t w = 0; w < num_waypoints; ++w)
-      leg.waypoints.push_back(waypoints.Item(w).FiniteVector(n));
-    p.legs.push_back(std::move(leg));
-  }
+  ReadLegs(root, n, &p);
   // Bound the references before sampling them (a tiny speed limit or dt_s would not end).
   CheckMotionBudget(p.legs, p.limits, p.motion, source);
   for (Leg& leg : p.legs) leg.points = motion::LegReference(leg, p.limits, p.motion);
 
-  if (root.Has("stats")) {
-    const internal::Field s = root.At("stats");
-    auto count = [&](const char* key, int* out) {
-      if (s.Has(key)) *out = static_cast<int>(s.At(key).Int(0, INT32_MAX));
-    };
-    auto number = [&](const char* key, double* out) {
-      if (s.Has(key)) *out = s.At(key).Number();
-    };
-    count("tasks", &p.stats.tasks);
-    count("fictitious_tasks", &p.stats.fictitious_tasks);
-    count("base_candidates", &p.stats.base_candidates);
-    count("configurations", &p.stats.configurations);
-    count("base_stops", &p.stats.base_stops);
-    count("ik_solves", &p.stats.ik_solves);
-    number("tour_cost_s", &p.stats.tour_cost_s);
-    if (s.Has("tour_optimal")) p.stats.tour_optimal = s.At("tour_optimal").Bool();
-    number("motion_time_s", &p.stats.motion_time_s);
-    count("motion_feedback_rounds", &p.stats.motion_feedback_rounds);
-    count("motion_feedback_arcs", &p.stats.motion_feedback_arcs);
-    if (s.Has("gtsp_hit_time_limit"))
-      p.stats.gtsp_hit_time_limit = s.At("gtsp_hit_time_limit").Bool();
-    if (s.Has("interrupted")) p.stats.interrupted = s.At("interrupted").Bool();
-    if (s.Has("interrupted_in")) p.stats.interrupted_in = s.At("interrupted_in").String();
-    if (s.Has("time_s")) {
-      const internal::Field t = s.At("time_s");
-      if (!t.value().is_object())
-        t.Fail("expected an object of stage times, found " + internal::DescribeJson(t.value()));
-      for (auto it = t.value().begin(); it != t.value().end(); ++it) {
-        p.stats.time_s[it.key()] = t.At(it.key()).Number();
-      }
-    }
-    if (s.Has("part_aware")) {
-      const internal::Field t = s.At("part_aware");
-      if (!t.value().is_object())
-        t.Fail("expected an object of counts, found " + internal::DescribeJson(t.value()));
-      for (auto it = t.value().begin(); it != t.value().end(); ++it) {
-        p.stats.part_aware[it.key()] = static_cast<int>(t.At(it.key()).Int(0, INT32_MAX));
-      }
-    }
-  }
+  ReadStats(root, &p);
   return p;
 }
 

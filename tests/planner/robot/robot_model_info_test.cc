@@ -1,5 +1,4 @@
 #include <gtest/gtest.h>
-#include <regex.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -9,19 +8,12 @@
 #include "planner/common/error.h"
 #include "planner/robot/kinematics.h"
 #include "planner/robot/model_info.h"
+#include "tests/support/regex.h"
 
 namespace manitour::robot {
 namespace {
 
-// POSIX extended regex search (std::regex trips GCC 12's -Wmaybe-uninitialized under the
-// sanitizers).
-bool Matches(const std::string& text, const char* pattern) {
-  regex_t re;
-  if (regcomp(&re, pattern, REG_EXTENDED | REG_NOSUB) != 0) return false;
-  const bool found = regexec(&re, text.c_str(), 0, nullptr, 0) == 0;
-  regfree(&re);
-  return found;
-}
+using manitour::testing::Matches;
 
 namespace fs = std::filesystem;
 const fs::path kTiagoDir = fs::path(MANITOUR_SOURCE_DIR) / "models" / "tiago";

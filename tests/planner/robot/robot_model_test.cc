@@ -1,25 +1,17 @@
 #include "planner/robot/robot_model.h"
 
 #include <gtest/gtest.h>
-#include <regex.h>
 
 #include <cmath>
 #include <string>
 
 #include "planner/common/error.h"
+#include "tests/support/regex.h"
 
 namespace manitour::robot {
 namespace {
 
-// POSIX extended regex search (std::regex trips GCC 12's -Wmaybe-uninitialized under the
-// sanitizers).
-bool Matches(const std::string& text, const char* pattern) {
-  regex_t re;
-  if (regcomp(&re, pattern, REG_EXTENDED | REG_NOSUB) != 0) return false;
-  const bool found = regexec(&re, text.c_str(), 0, nullptr, 0) == 0;
-  regfree(&re);
-  return found;
-}
+using manitour::testing::Matches;
 
 const std::string kTiagoUrdf = std::string(MANITOUR_SOURCE_DIR) + "/models/tiago/tiago.urdf";
 

@@ -3,7 +3,6 @@
 #include "planner/robot/tool.h"
 
 #include <gtest/gtest.h>
-#include <regex.h>
 
 #include <filesystem>
 #include <fstream>
@@ -12,6 +11,7 @@
 #include "planner/common/error.h"
 #include "planner/robot/kinematics.h"
 #include "planner/robot/model_info.h"
+#include "tests/support/regex.h"
 
 namespace manitour::robot {
 namespace {
@@ -19,13 +19,7 @@ namespace {
 namespace fs = std::filesystem;
 const fs::path kTiagoDir = fs::path(MANITOUR_SOURCE_DIR) / "models" / "tiago";
 
-bool Matches(const std::string& text, const char* pattern) {
-  regex_t re;
-  if (regcomp(&re, pattern, REG_EXTENDED | REG_NOSUB) != 0) return false;
-  const bool found = regexec(&re, text.c_str(), 0, nullptr, 0) == 0;
-  regfree(&re);
-  return found;
-}
+using manitour::testing::Matches;
 
 // A two-joint arm with a flange and a drill whose tip is a link 0.15 m along the flange's X axis,
 // and a camera beside the tip.
