@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "planner/common/atomic_file.h"
 #include "planner/tasks/task_io.h"
@@ -17,10 +18,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 using testing::RunManitour;
 
-fs::path TempDir(const std::string& name) {
-  return testing::FreshTempDir("manitour_scale_" + name + "_" + std::to_string(::getpid()));
-}
-
 json Bench(const fs::path& dir) {
   const auto r = RunManitour(
       "bench scale --tasks 16,32 --no-motions --seed 3 --threads 2 --json --out " + dir.string(),
@@ -29,7 +26,24 @@ json Bench(const fs::path& dir) {
   return json::parse(r.output);
 }
 
-TEST(ScaleTest, BenchPrintsOneRowPerSizeAndTheSameSeedPlansTheSameTour) {
+// Each test's folders are removed when it ends, pass or fail (the suite leaves nothing in /tmp).
+class ScaleTest : public ::testing::Test {
+ protected:
+  fs::path TempDir(const std::string& name) {
+    dirs_.push_back(
+        testing::FreshTempDir("manitour_scale_" + name + "_" + std::to_string(::getpid())));
+    return dirs_.back();
+  }
+  void TearDown() override {
+    std::error_code ec;
+    for (const fs::path& d : dirs_) fs::remove_all(d, ec);
+  }
+
+ private:
+  std::vector<fs::path> dirs_;
+};
+
+TEST_F(ScaleTest, BenchPrintsOneRowPerSizeAndTheSameSeedPlansTheSameTour) {
   const fs::path a = TempDir("a"), b = TempDir("b");
   const json first = Bench(a);
   ASSERT_EQ(first["rows"].size(), 2u);
@@ -69,7 +83,7 @@ TEST(ScaleTest, BenchPrintsOneRowPerSizeAndTheSameSeedPlansTheSameTour) {
   }
 }
 
-TEST(ScaleTest, SceneGenerateWritesExactlyTheAskedHoles) {
+TEST_F(ScaleTest, SceneGenerateWritesExactlyTheAskedHoles) {
   const fs::path dir = TempDir("generate");
   const auto r = RunManitour("scene generate scale --tasks 37 --json --out " + dir.string());
   ASSERT_EQ(r.status, 0) << r.output;
