@@ -20,8 +20,10 @@ using VertexMetric = std::function<double(int u, int v)>;
 
 struct GtspModelOptions {
   /// Largest vertex count for a dense matrix (n² doubles); above it costs are computed on demand.
-  /// Default 3000 (72 MB).
-  int dense_limit = 3000;
+  /// Default 5000 (200 MB): a dense instance is recosted row by row when lazy checks change a
+  /// vertex's arcs, an on-demand one is rebuilt with its cache (the 1,000-task scale part, 4,701
+  /// vertices: GTSP 60.0 → 13.1 s, the dense fill +19 s, a 2.5 % better tour).
+  int dense_limit = 5000;
   /// Cache entries of the on-demand oracle. Default 1 << 22.
   std::size_t cache_entries = std::size_t{1} << 22;
   /// The metric is symmetric (the C-space metric is): half of the dense matrix is evaluated and
