@@ -28,7 +28,8 @@ while [ "$i" -le "$runs" ]; do
       if (r.error) { console.log("run " + run + ", " + mode + ": error: " + r.error); process.exit(1); }
       const f = (v, d) => v === null || v === undefined ? "-" : v.toFixed(d);
       console.log("run " + run + ", " + mode + ": first frame " + f(r.first_frame_ms, 0) +
-                  " ms after navigation (DOMContentLoaded " + f(r.dom_content_loaded_ms, 0) + " ms, load " +
+                  " ms after navigation (with lines and labels " + f(r.complete_frame_ms, 0) +
+                  " ms; DOMContentLoaded " + f(r.dom_content_loaded_ms, 0) + " ms, load " +
                   f(r.load_event_ms, 0) + " ms); playback " + f(r.fps, 1) + " frames/s (" + r.frames +
                   " frames in " + f(r.play_ms, 0) + " ms, median gap " + f(r.frame_gap_ms.median, 1) +
                   " ms, worst " + f(r.frame_gap_ms.max, 1) + " ms); " + r.draw_calls + " draw calls, " +

@@ -11,8 +11,9 @@
 /// The page exposes `window.manitourViewer` for tests: `ready`, `webgl`, `taskMarkers` (count),
 /// `duration`, `setTime(t)`, `taskScreenPosition(i)`, `frameTimes` (requestAnimationFrame
 /// stamps, ms), and for benchmarks `firstFrameMs` (performance.now() at the first frame drawn:
-/// ms since navigation started), `frames` (drawn so far), `drawCalls` and `triangles` (last
-/// frame).
+/// ms since navigation started; it draws the surfaces, the lines and labels follow a frame later),
+/// `completeFrameMs` (the first frame with everything), `frames` (drawn so far), `drawCalls` and
+/// `triangles` (last frame).
 ///
 /// three.js comes from Debian's `libjs-three` (r111, /usr/share/javascript/three/three.min.js):
 /// a system package like every other dependency, no lockfile or network at build time.

@@ -6,10 +6,11 @@ const char* const kViewerJs = R"JS(
 (function () {
   'use strict';
   // firstFrameMs: performance.now() (ms since navigation started) when the first frame was
-  // drawn; frames: frames drawn so far; drawCalls, triangles: of the last frame.
+  // drawn (the surfaces); completeFrameMs: when the first frame with the lines and labels too was;
+  // frames: frames drawn so far; drawCalls, triangles: of the last frame.
   const V = window.manitourViewer = {ready: false, webgl: false, taskMarkers: 0, duration: 0,
                                      frameTimes: [], time: 0, frames: 0, firstFrameMs: null,
-                                     drawCalls: 0, triangles: 0, programs: 0};
+                                     completeFrameMs: null, drawCalls: 0, triangles: 0, programs: 0};
   const data = JSON.parse(document.getElementById('viewer-data').textContent);
   const holder = document.getElementById('viewer');
   const ui = document.getElementById('viewer-ui');
@@ -457,6 +458,14 @@ const char* const kViewerJs = R"JS(
   window.addEventListener('resize', resize);
   resize();
   V.setTime(0);
+  // The first frame draws the surfaces (one shader program); the lines and labels, whose two
+  // programs SwiftShader takes ~0.5 s to compile, come with the next frame: the part, the robot
+  // and the tasks show that much sooner on a machine without a GPU.
+  const later = [];
+  scene.traverse(function (o) {
+    if ((o.isLine || o.isSprite) && o.visible) later.push(o);
+  });
+  for (const o of later) o.visible = false;
   function frame(ms) {
     V.frameTimes.push(ms);
     if (V.frameTimes.length > 600) V.frameTimes.shift();
@@ -470,7 +479,12 @@ const char* const kViewerJs = R"JS(
     V.drawCalls = renderer.info.render.calls;
     V.triangles = renderer.info.render.triangles;
     V.programs = renderer.info.programs ? renderer.info.programs.length : 0;
-    if (V.firstFrameMs === null) V.firstFrameMs = performance.now();
+    if (V.firstFrameMs === null) {
+      V.firstFrameMs = performance.now();
+      for (const o of later) o.visible = true;
+    } else if (V.completeFrameMs === null) {
+      V.completeFrameMs = performance.now();
+    }
     requestAnimationFrame(frame);
   }
   requestAnimationFrame(frame);

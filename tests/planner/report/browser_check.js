@@ -90,10 +90,10 @@ async function main() {
   // Timings in the page's clock (ms since navigation started), once the first frame is drawn.
   const timings = `(async () => {
     const V = window.manitourViewer;
-    while (V.webgl && V.firstFrameMs === null) await new Promise((r) => setTimeout(r, 10));
+    while (V.webgl && V.completeFrameMs === null) await new Promise((r) => setTimeout(r, 10));
     while (performance.getEntriesByType('navigation')[0].loadEventEnd === 0) await new Promise((r) => setTimeout(r, 10));
     const n = performance.getEntriesByType('navigation')[0];
-    return {first_frame_ms: V.firstFrameMs, dom_content_loaded_ms: n.domContentLoadedEventEnd,
+    return {first_frame_ms: V.firstFrameMs, complete_frame_ms: V.completeFrameMs, dom_content_loaded_ms: n.domContentLoadedEventEnd,
             load_event_ms: n.loadEventEnd, draw_calls: V.drawCalls, triangles: V.triangles, programs: V.programs, antialias: V.antialias,
             marks: Object.fromEntries(performance.getEntriesByType('mark').map((m) => [m.name, m.startTime]))};
   })()`;

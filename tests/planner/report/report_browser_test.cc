@@ -141,8 +141,8 @@ TEST_F(ReportBrowserTest, BenchModeMeasuresTheFirstFrameAndTheFramesDuringPlayba
   const json r = Check(html_, "--bench");
   ASSERT_FALSE(r.contains("error")) << r.dump();
   EXPECT_TRUE(r.at("console_errors").empty()) << r.at("console_errors").dump();
-  for (const char* k : {"first_frame_ms", "dom_content_loaded_ms", "load_event_ms", "fps",
-                        "play_ms", "draw_calls", "triangles", "programs"}) {
+  for (const char* k : {"first_frame_ms", "complete_frame_ms", "dom_content_loaded_ms",
+                        "load_event_ms", "fps", "play_ms", "draw_calls", "triangles", "programs"}) {
     ASSERT_TRUE(r.at(k).is_number()) << k << ": " << r.dump();
     EXPECT_GT(r.at(k).get<double>(), 0.0) << k;
   }
@@ -150,6 +150,8 @@ TEST_F(ReportBrowserTest, BenchModeMeasuresTheFirstFrameAndTheFramesDuringPlayba
   EXPECT_GT(r.at("frames").get<int>(), 1);
   EXPECT_GT(r.at("played_s").get<double>(), 0.5) << r.dump();
   EXPECT_EQ(r.at("programs"), 3);  // one Lambert, one line, one sprite program (viewer_js.cc)
+  // The surfaces first, the lines and labels with a later frame.
+  EXPECT_GT(r.at("complete_frame_ms").get<double>(), r.at("first_frame_ms").get<double>());
   EXPECT_TRUE(r.at("frame_gap_ms").at("median").is_number()) << r.dump();
   std::printf("first frame %.0f ms after navigation, %.1f frames/s (%d draw calls)\n",
               r.at("first_frame_ms").get<double>(), r.at("fps").get<double>(),
