@@ -65,6 +65,17 @@ struct Outcome {
   std::string log;    ///< stdout and stderr
 };
 
+// Whether process `pid` has a handler for `signal` (the SigCgt mask of /proc/PID/status).
+bool Catches(pid_t pid, int signal) {
+  std::ifstream status("/proc/" + std::to_string(pid) + "/status");
+  for (std::string line; std::getline(status, line);) {
+    if (line.rfind("SigCgt:", 0) != 0) continue;
+    const unsigned long long mask = std::stoull(line.substr(7), nullptr, 16);
+    return (mask >> (signal - 1)) & 1u;
+  }
+  return false;
+}
+
 // Runs `manitour ARGS` from the source folder; sends `signal` after `delay_s` (no signal when
 // `delay_s` < 0) and waits for the exit.
 Outcome RunAndSignal(const std::vector<std::string>& args, double delay_s, int signal,
@@ -87,6 +98,17 @@ Outcome RunAndSignal(const std::vector<std::string>& args, double delay_s, int s
   auto t_signal = Clock::now();
   if (delay_s >= 0) {
     std::this_thread::sleep_for(std::chrono::duration<double>(delay_s));
+    // A signal before the command installs its handler (while a loaded machine still loads the
+    // libraries, before main) kills any program: wait until the child catches it (SigCgt in
+    // /proc/PID/status), at most 5 s, so that the test checks the command's handling.
+    for (const auto t_wait = Clock::now();
+         !Catches(pid, signal) && Clock::now() - t_wait < std::chrono::seconds(5);) {
+      siginfo_t info{};
+      if (::waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOHANG | WNOWAIT) == 0 &&
+          info.si_pid == pid)
+        break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
     t_signal = Clock::now();
     siginfo_t info{};
     o.finished_first =
@@ -182,7 +204,8 @@ void KillAtRandomPoints(const std::vector<std::string>& args, const fs::path& di
   ASSERT_TRUE(full.exited && full.status == 0) << full.log;
   const Snapshot previous = Take(dir);
   std::mt19937_64 rng(seed);
-  // From 0.5 s: the handler is installed once the libraries are loaded (~0.25 s under load).
+  // From 0.5 s (the handler is installed once the libraries are loaded, ~0.25 s; RunAndSignal
+  // waits for it when a loaded machine is slower).
   std::uniform_real_distribution<double> when(0.5, 0.9 * full.run_s);
   for (int k = 0; k < kills; ++k) {
     const int signal = k % 2 == 0 ? SIGINT : SIGTERM;
