@@ -27,14 +27,22 @@ std::string Run(const std::string& cmd) {
   return out;
 }
 
+// Shell: waits (at most 5 s) until process $pid catches SIGINT (bit 1 of SigCgt in
+// /proc/$pid/status): on a loaded machine a signal could land while the libraries still load,
+// before the command installs its handler, and kill it whatever the command does.
+const std::string kWaitForHandler =
+    "i=0; while [ $i -lt 500 ]; do c=$(sed -n \"s/^SigCgt:[[:space:]]*//p\" /proc/$pid/status "
+    "2>/dev/null); case \"${c#${c%?}}\" in 2|3|6|7|a|b|e|f) break;; esac; [ -z \"$c\" ] && "
+    "break; sleep 0.01; i=$((i+1)); done;";
+
 void InterruptAfter(double seconds, const std::string& name,
                     const std::string& scene = "scenes/airfoil-small/scene.yaml") {
   const fs::path dir = fs::temp_directory_path() / ("manitour_interrupt_" + name);
   fs::remove_all(dir);
   const std::string cmd = "sh -c '" + std::string(MANITOUR_BINARY_DIR) + "/manitour plan " + scene +
                           " --out " + dir.string() + " 2>&1 & pid=$!; sleep " +
-                          std::to_string(seconds) +
-                          "; kill -INT $pid; wait $pid; echo \"exit=$?\"'";
+                          std::to_string(seconds) + "; " + kWaitForHandler +
+                          " kill -INT $pid; wait $pid; echo \"exit=$?\"'";
   const std::string out = Run(cmd);
   SCOPED_TRACE(out);
   EXPECT_NE(out.find("exit=130"), std::string::npos);
