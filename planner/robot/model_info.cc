@@ -66,7 +66,7 @@ ToolInfo ReadTool(const std::filesystem::path& path, const YAML::Node& node) {
         Fail(path, value, "tool.working_point: expected {offset: m} or {link: NAME}");
       }
       const std::string kind = Key(path, value.begin()->first, "tool.working_point");
-      const YAML::Node& v = value.begin()->second;
+      const YAML::Node v = value.begin()->second;  // a copy: the iterator's value is a temporary
       if (kind == "offset") {
         tool.working_offset_m = Number(path, v, "tool.working_point.offset");
         if (!(tool.working_offset_m >= 0) || !std::isfinite(tool.working_offset_m)) {
