@@ -2,7 +2,6 @@
 #include <unistd.h>
 
 #include <cstdio>
-#include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -129,8 +128,7 @@ int RunPlan(int argc, char** argv) {
   if (threads >= 0) options.configs.threads = threads;
   if (feedback >= 0) options.motion_feedback_rounds = feedback;
   if (compare) {
-    if (std::filesystem::path(out_dir).extension() == ".json" &&
-        !std::filesystem::is_directory(out_dir)) {
+    if (NamesJsonFile(out_dir)) {
       throw InputError(
           "--out: --compare writes a folder (one plan per method, compare.json, "
           "report.html), not the file '" +

@@ -18,17 +18,21 @@ std::string DefaultOutDir(const std::string& scene_file) {
   return "renders/" + dir.filename().string();
 }
 
-std::string JsonOutputPath(const std::string& out, const std::string& name,
-                           const std::string& option) {
+bool NamesJsonFile(const std::string& out) {
+  const std::filesystem::path path(out);
+  return !out.empty() && out.back() != '/' && path.extension() == ".json" &&
+         !std::filesystem::is_directory(path);
+}
+
+std::string JsonOutputPath(const std::string& out, const std::string& name) {
   namespace fs = std::filesystem;
   const fs::path path(out);
-  const bool is_file =
-      !out.empty() && !fs::is_directory(path) && out.back() != '/' && path.extension() == ".json";
+  const bool is_file = NamesJsonFile(out);
   const fs::path dir = is_file ? path.parent_path() : path;
   std::error_code ec;
   if (!dir.empty()) fs::create_directories(dir, ec);
   if (!dir.empty() && !fs::is_directory(dir)) {
-    throw InputError(option + ": cannot create the folder '" + dir.string() + "'" +
+    throw InputError("--out: cannot create the folder '" + dir.string() + "'" +
                      (ec ? ": " + ec.message() : std::string(" (a file of that name exists)")));
   }
   return is_file ? out : (path / name).string();

@@ -17,11 +17,14 @@ namespace manitour::tools {
 /// renders/<name of the scene's folder>.
 std::string DefaultOutDir(const std::string& scene_file);
 
+/// Whether `--out OUT` names a .json file rather than a folder: it ends in .json, not in '/', and
+/// is not an existing folder.
+bool NamesJsonFile(const std::string& out);
+
 /// Where a command's `name` (plan.json, replay.json) goes for `--out OUT`: OUT itself when it
-/// names a .json file (and is not a folder); else OUT/name, with OUT created when missing (and
-/// its parents). @throws InputError naming `option` when the folder cannot be created.
-std::string JsonOutputPath(const std::string& out, const std::string& name,
-                           const std::string& option = "--out");
+/// names a .json file (NamesJsonFile); else OUT/name, with OUT created when missing (and its
+/// parents). @throws InputError naming --out when the folder cannot be created.
+std::string JsonOutputPath(const std::string& out, const std::string& name);
 
 /// The process's peak resident memory so far (MB = 2^20 bytes; getrusage's ru_maxrss), for the
 /// `--json` outputs of plan and replay (issue 15: `peak_rss_mb`).
