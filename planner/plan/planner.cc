@@ -173,16 +173,16 @@ PartAwareCostOptions PlanPartAwareOptions(const PlannerOptions& options) {
 // first uses the stop; corrected by motion feedback), and the solver over them. The parts refer
 // to each other: built in place, never copied.
 struct TourModel {
+  // `motion`: the plan's motion options (PlanMotionOptions), copied by the part-aware cost.
   TourModel(const PlanInputs& inputs, const PlannerOptions& options, const PlanControl& control,
-            const std::vector<Configuration>& configs)
+            const std::vector<Configuration>& configs, const motion::MotionOptions& motion)
       : in(inputs),
         configurations(configs),
         mo(ResolveMetricOptions(*inputs.model, options, inputs.fold)),
         metric(mo),
         vertex_q(VertexConfigurations(configs)),
         costs(metric, &vertex_q),
-        part_aware(costs.indexed(), configs, *inputs.checker, inputs.fold,
-                   PlanMotionOptions(*inputs.model, options),
+        part_aware(costs.indexed(), configs, *inputs.checker, inputs.fold, motion,
                    MotionLimits(*inputs.model, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(),
                                 options.arm_accel, options.prismatic_accel),
                    PlanPartAwareOptions(options)),
@@ -479,7 +479,7 @@ Plan MakePlan(const PlanInputs& in, const PlannerOptions& options, const PlanCon
   }
   // Step 7: the GTSP instance over the part-aware C-space metric.
   const auto t_model = Clock::now();
-  TourModel model(in, options, control, plan.configurations);
+  TourModel model(in, options, control, plan.configurations, motion_options);
   const double model_s = Since(t_model);
   motion_options.floor = model.part_aware.floor();
   motion_options.fold_paths = &model.part_aware;
