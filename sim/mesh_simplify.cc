@@ -75,8 +75,9 @@ std::vector<Triangle> Cluster(const std::vector<Triangle>& in, const Eigen::Vect
 
 }  // namespace
 
-std::string SimplifyBinaryStl(const std::string& stl, uint32_t max_triangles) {
+std::string SimplifyBinaryStl(const std::string& stl, uint32_t max_triangles, double* cell_m) {
   MANITOUR_DEMAND(max_triangles >= 4);
+  if (cell_m) *cell_m = 0.0;
   if (surface::StlBinaryTriangleCount(stl) <= max_triangles) return stl;
   const std::vector<Triangle> in = surface::StlBinaryTriangles(stl);
   Eigen::Vector3f lo = in[0][0], hi = in[0][0];
@@ -87,14 +88,23 @@ std::string SimplifyBinaryStl(const std::string& stl, uint32_t max_triangles) {
     }
   }
   // A closed surface in n cells per side keeps about 4 n² triangles: start above that, then
-  // coarsen.
+  // coarsen. A long or flat part fills fewer cells: refine while the copy stays within the count
+  // (at most 8 steps), so that it keeps as much detail as the count allows.
   int cells = std::max(2, static_cast<int>(std::ceil(std::sqrt(max_triangles / 2.0))));
   std::vector<Triangle> out = Cluster(in, lo, hi, cells);
+  for (int step = 0; step < 8 && out.size() < max_triangles; ++step) {
+    const int finer = static_cast<int>(cells / 0.85) + 1;
+    std::vector<Triangle> refined = Cluster(in, lo, hi, finer);
+    if (refined.size() > max_triangles) break;
+    cells = finer;
+    out = std::move(refined);
+  }
   while (out.size() > max_triangles && cells > 2) {
     cells = std::max(2, static_cast<int>(cells * 0.85));
     out = Cluster(in, lo, hi, cells);
   }
   if (out.size() < 4) return stl;  // nothing left worth drawing: keep the original
+  if (cell_m) *cell_m = std::max((hi - lo).maxCoeff(), 1e-9f) / static_cast<float>(cells);
   return WriteTriangles(out);
 }
 

@@ -14,6 +14,9 @@ namespace manitour::sim {
 /// A binary STL with at most `max_triangles` triangles (>= 4) made from `stl` by vertex clustering;
 /// `stl` itself when it has no more (or when clustering would leave fewer than 4). Triangle normals
 /// are recomputed, duplicates and degenerate triangles dropped.
-std::string SimplifyBinaryStl(const std::string& stl, uint32_t max_triangles);
+/// `cell_m`, when given, receives the clustering cell's side (vertices moved by at most its
+/// diagonal), or 0 when `stl` was returned as it is.
+std::string SimplifyBinaryStl(const std::string& stl, uint32_t max_triangles,
+                              double* cell_m = nullptr);
 
 }  // namespace manitour::sim

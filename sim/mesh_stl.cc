@@ -6,13 +6,16 @@
 
 #include <Eigen/Geometry>
 #include <assimp/Importer.hpp>
+#include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <limits>
 
 #include "planner/common/error.h"
 #include "planner/surface/mesh.h"
 #include "planner/surface/mesh_header.h"
 #include "planner/surface/stl_io.h"
+#include "sim/mesh_simplify.h"
 
 namespace manitour::sim {
 
@@ -28,6 +31,9 @@ std::string MeshFileToBinaryStl(const std::string& path, const Eigen::Vector3d& 
   if (!scene || !scene->mRootNode) {
     throw InputError(path + ": cannot read mesh: " + importer.GetErrorString());
   }
+  unsigned long long faces = 0;
+  for (unsigned i = 0; i < scene->mNumMeshes; ++i) faces += scene->mMeshes[i]->mNumFaces;
+  surface::CheckTriangleCount(faces, path);  // the formats whose header does not count them
   // Every triangle with its own three vertices, as binary STL stores them.
   surface::TriangleMesh soup;
   for (unsigned i = 0; i < scene->mNumMeshes; ++i) {
@@ -51,7 +57,17 @@ std::string MeshFileToBinaryStl(const std::string& path, const Eigen::Vector3d& 
   if (soup.triangles.empty()) {
     throw InputError(path + ": mesh has no triangles (expected a surface mesh)");
   }
-  return surface::FormatStlBinary(soup, "manitour binary STL");
+  const std::string stl = surface::FormatStlBinary(soup, "manitour binary STL");
+  if (soup.triangles.size() <= kMujocoMaxStlTriangles) return stl;
+  double cell_m = 0.0;
+  std::string fitted = SimplifyBinaryStl(stl, kMujocoMaxStlTriangles, &cell_m);
+  std::fprintf(
+      stderr,
+      "manitour: warning: %s: %zu triangles, more than the %u MuJoCo reads from one mesh: "
+      "simulated as a %u-triangle copy (vertex clustering, vertices moved up to %.1f mm)\n",
+      path.c_str(), soup.triangles.size(), kMujocoMaxStlTriangles,
+      surface::StlBinaryTriangleCount(fitted), 1e3 * std::sqrt(3.0) * cell_m);
+  return fitted;
 }
 
 void BinaryStlBounds(const std::string& stl, Eigen::Vector3d* lo, Eigen::Vector3d* hi) {

@@ -395,6 +395,36 @@ std::vector<double> JointInertiaBound(const mjModel& m, mjData* d) {
   return bound;
 }
 
+// MuJoCo 2.2.2's XML reader (tinyxml2) refuses elements nested 100 deep; a body holds its geoms and
+// sites one level further in, inside <mujoco> and <worldbody>: 96 nested bodies is the most it
+// compiles (found by converting chains of growing length).
+constexpr int kMaxBodyDepth = 96;
+
+// A URDF whose link tree is deeper than MuJoCo reads is refused here, naming the chain, rather than
+// by MuJoCo's parser quoting a line of the generated MJCF.
+void CheckLinkDepth(const urdf::ModelInterface& model, const std::string& source) {
+  const urdf::LinkConstSharedPtr root = model.getRoot();
+  if (!root) return;
+  std::vector<std::pair<const urdf::Link*, int>> stack = {{root.get(), 1}};
+  const urdf::Link* deepest = root.get();
+  int depth = 1;
+  while (!stack.empty()) {
+    const auto [link, d] = stack.back();
+    stack.pop_back();
+    if (d > depth) {
+      depth = d;
+      deepest = link;
+    }
+    for (const auto& child : link->child_links) stack.emplace_back(child.get(), d + 1);
+  }
+  if (depth > kMaxBodyDepth) {
+    throw InputError(
+        source + ": links nested " + std::to_string(depth) + " deep (from '" + root->name +
+        "' to '" + deepest->name + "'); MuJoCo reads at most " + std::to_string(kMaxBodyDepth) +
+        " nested bodies: merge the links that hang on fixed joints into their parents");
+  }
+}
+
 void ValidateOptions(const UrdfConversionOptions& o) {
   if (!(o.servo_frequency_hz > 0)) throw InputError("servo_frequency_hz must be > 0");
   if (!(o.base_servo_frequency_hz > 0)) throw InputError("base_servo_frequency_hz must be > 0");
@@ -433,6 +463,7 @@ RobotMjcf ConvertUrdf(const std::string& urdf_xml, const std::string& source,
   ValidateOptions(options);
   CheckXmlNesting(urdf_xml, source);  // urdfdom's TinyXML recurses per nested element
   const urdf::ModelInterfaceSharedPtr model = robot::ParseUrdf(urdf_xml, source);
+  CheckLinkDepth(*model, source);
 
   // Inertias: all invalid links at once, before MuJoCo sees one (it would reject them one per run).
   const std::vector<robot::InvalidInertia> invalid = InvalidInertias(*model);

@@ -62,7 +62,7 @@ Problem LoadProblem(const std::filesystem::path& scene_file) {
   mo.pose = s.part.X_WP;
   mo.scale = s.part.scale;
   p.part = std::make_unique<surface::Bvh>(surface::LoadMesh(s.part.mesh, mo));
-  p.tasks = tasks::TransformTasks(s.part.X_WP, tasks::ReadTasks(s.tasks.file));
+  p.tasks = tasks::TransformTasks(s.part.X_WP, tasks::ReadTasks(s.tasks.file, s.tasks.max_count));
   if (p.tasks.empty()) throw InputError(s.tasks.file.string() + ": no tasks");
   p.options = PlannerOptionsFromScene(s, p.model.get(), p.model_info ? &*p.model_info : nullptr);
   return p;

@@ -199,7 +199,7 @@ RobotModel RobotModel::FromUrdfString(const std::string& urdf_xml, const RobotMo
   }
   if (model.num_q() > kMaxDof) {
     fail("the chain has " + std::to_string(model.num_q()) + " joints; at most " +
-         std::to_string(kMaxDof) + " are supported");
+         std::to_string(kMaxDof) + " are supported (kMaxDof, planner/robot/robot_model.h)");
   }
   model.R_tool_ = X_acc.linear();
   model.p_tool_ = X_acc.translation();

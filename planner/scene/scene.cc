@@ -15,7 +15,8 @@ using internal::MapFields;
 using internal::Where;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr int kMaxCount = 1000000;
-constexpr double kMaxWorkspaceM = 1000;  // |x|, |y|, |z| of a pose in the world (m)
+constexpr int kMaxTaskCount = 100000000;  // tasks.max_count: beyond this the 1 GiB input cap binds
+constexpr double kMaxWorkspaceM = 1000;   // |x|, |y|, |z| of a pose in the world (m)
 
 Eigen::Vector3d ToVector3(const std::vector<double>& v) { return {v[0], v[1], v[2]}; }
 
@@ -85,11 +86,14 @@ void ReadPart(const YAML::Node& node, const Where& where, const std::filesystem:
 
 void ReadTasks(const YAML::Node& node, const Where& where, const std::filesystem::path& base,
                TasksSpec* tasks) {
-  MapFields f(node, where, {"file", "kind"});
+  MapFields f(node, where, {"file", "kind", "max_count"});
   tasks->file = internal::ReadPath(f.Required("file"), f.Child("file"), base);
   if (YAML::Node n = f.Optional("kind")) {
     tasks->kind =
         ReadChoice(n, f.Child("kind"), {"axis", "pose"}) == 0 ? TaskKind::kAxis : TaskKind::kPose;
+  }
+  if (YAML::Node n = f.Optional("max_count")) {
+    tasks->max_count = static_cast<size_t>(ReadInt32(n, f.Child("max_count"), 1, kMaxTaskCount));
   }
 }
 

@@ -18,6 +18,7 @@
 
 #include "planner/common/metric_kinds.h"
 #include "planner/tasks/task.h"
+#include "planner/tasks/task_io.h"
 
 namespace manitour::scene {
 
@@ -60,6 +61,9 @@ struct PartSpec {
 struct TasksSpec {
   std::filesystem::path file;       ///< required; CSV `name,x,y,z,qw,qx,qy,qz` in the part frame
   TaskKind kind = TaskKind::kAxis;  ///< `axis` or `pose`
+  /// `max_count`: the most tasks the file may hold (a larger file is refused at its first task
+  /// over the limit); default tasks::kDefaultMaxTasks.
+  size_t max_count = tasks::kDefaultMaxTasks;
 };
 
 /// A fixed obstacle in the world: a box (full side lengths) or a mesh, with its pose.

@@ -202,6 +202,9 @@ TriangleMesh LoadMesh(const std::filesystem::path& path, const MeshLoadOptions& 
   if (!scene || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || !scene->mRootNode) {
     throw InputError(name + ": cannot read mesh: " + importer.GetErrorString());
   }
+  unsigned long long faces = 0;
+  for (unsigned i = 0; i < scene->mNumMeshes; ++i) faces += scene->mMeshes[i]->mNumFaces;
+  CheckTriangleCount(faces, name);  // the formats whose header does not count them
   TriangleMesh mesh;
   AddNode(scene, scene->mRootNode, aiMatrix4x4(), mesh);
   for (const auto& v : mesh.vertices) {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -72,6 +73,7 @@ void CheckPly(const std::string& head, size_t file_size, const std::string& name
     // Every entry takes at least one byte, in ASCII and in binary.
     if (count > file_size || total + count > file_size)
       TooMany(name, "'" + element + "' entries", count, file_size);
+    if (element == "face") CheckTriangleCount(count, name);
     total += count;
   }
   // Without it assimp's PLY reader never returns (fuzz finding).
@@ -123,13 +125,38 @@ void CheckOff(const std::string& head, size_t file_size, const std::string& name
     if (count > file_size || total + count > file_size) {
       TooMany(name, i == 0 ? "vertices" : "faces", count, file_size);
     }
+    if (i == 1) CheckTriangleCount(count, name);
     total += count;
   }
 }
 
 }  // namespace
 
+size_t MaxMeshTriangles() {
+  const char* env = std::getenv("MANITOUR_MAX_TRIANGLES");
+  if (env != nullptr && *env != '\0') {
+    char* end = nullptr;
+    const unsigned long long n = std::strtoull(env, &end, 10);
+    if (*end == '\0' && n > 0 && n < (1ull << 40)) return static_cast<size_t>(n);
+  }
+  return kDefaultMaxMeshTriangles;
+}
+
+void CheckTriangleCount(unsigned long long triangles, const std::string& name) {
+  if (triangles <= MaxMeshTriangles()) return;
+  throw InputError(name + ": " + std::to_string(triangles) + " triangles, more than the " +
+                   std::to_string(MaxMeshTriangles()) +
+                   " a mesh may have (simplify it, or set MANITOUR_MAX_TRIANGLES to raise the "
+                   "limit)");
+}
+
 void CheckMeshHeader(const std::string& head, size_t file_size, const std::string& name) {
+  // A binary STL: its triangle count at bytes 80..83 and exactly the size it implies.
+  if (head.size() >= 84 && file_size >= 84) {
+    uint32_t count = 0;
+    std::memcpy(&count, head.data() + 80, sizeof count);  // little-endian, as x86-64
+    if (84 + 50ull * count == file_size) CheckTriangleCount(count, name);
+  }
   // A text mesh (an ASCII PLY, even one whose magic word is damaged) holds no NUL byte: assimp's
   // PLY reader crashes on one in the vertex data (found by the mesh fuzz target).
   const size_t ascii = head.find("format ascii");

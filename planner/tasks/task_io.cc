@@ -66,9 +66,17 @@ void Finish(Task& t, std::unordered_map<std::string, int>& seen, const std::stri
   t.q.coeffs() /= n;
 }
 
+InputError TooManyTasks(const std::string& source, int line, size_t max_tasks) {
+  return InputError(AtLine(source, line,
+                           "more than " + std::to_string(max_tasks) +
+                               " tasks, the most a plan takes by default (a scene's "
+                               "tasks.max_count raises it)"));
+}
+
 }  // namespace
 
-std::vector<Task> ParseTasksCsv(const std::string& text, const std::string& source) {
+std::vector<Task> ParseTasksCsv(const std::string& text, const std::string& source,
+                                size_t max_tasks) {
   std::istringstream in(text);
   std::string raw;
   int line = 0;
@@ -117,6 +125,7 @@ std::vector<Task> ParseTasksCsv(const std::string& text, const std::string& sour
                               "expected " + std::to_string(header_size) + " columns, found " +
                                   std::to_string(cells.size())));
     }
+    if (tasks.size() == max_tasks) throw TooManyTasks(source, line, max_tasks);
     Task t;
     t.name = cells[column_of[0]];
     double v[7];
@@ -136,7 +145,8 @@ std::vector<Task> ParseTasksCsv(const std::string& text, const std::string& sour
   return tasks;
 }
 
-std::vector<Task> ParseTasksYaml(const std::string& text, const std::string& source) {
+std::vector<Task> ParseTasksYaml(const std::string& text, const std::string& source,
+                                 size_t max_tasks) {
   const YAML::Node doc = yaml::Load(text, source);
   if (!doc || doc.IsNull())
     throw InputError(AtLine(source, 0, "empty task file: expected a list of tasks"));
@@ -149,6 +159,7 @@ std::vector<Task> ParseTasksYaml(const std::string& text, const std::string& sou
     yaml::Fail(yaml::Where{source, list_key}, root,
                "expected a list of tasks {name, xyz, quat}, found " + yaml::Describe(root));
   }
+  if (root.size() > max_tasks) throw TooManyTasks(source, yaml::LineOf(root[max_tasks]), max_tasks);
   std::vector<Task> tasks;
   std::unordered_map<std::string, int> seen;
   for (size_t i = 0; i < root.size(); ++i) {
@@ -169,10 +180,12 @@ std::vector<Task> ParseTasksYaml(const std::string& text, const std::string& sou
   return tasks;
 }
 
-std::vector<Task> ReadTasks(const std::filesystem::path& path) {
+std::vector<Task> ReadTasks(const std::filesystem::path& path, size_t max_tasks) {
   const std::string ext = path.extension().string();
-  if (ext == ".csv") return ParseTasksCsv(ReadFile(path), path.string());
-  if (ext == ".yaml" || ext == ".yml") return ParseTasksYaml(ReadFile(path), path.string());
+  if (ext == ".csv") return ParseTasksCsv(ReadFile(path), path.string(), max_tasks);
+  if (ext == ".yaml" || ext == ".yml") {
+    return ParseTasksYaml(ReadFile(path), path.string(), max_tasks);
+  }
   throw InputError(path.string() + ": task file: expected extension .csv, .yaml or .yml, found '" +
                    ext + "'");
 }

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 
@@ -24,6 +25,27 @@ TEST(MeshHeaderTest, CountsTheFileCanHoldAreAccepted) {
   EXPECT_NO_THROW(CheckMeshHeader(kPlyTriangle, kPlyTriangle.size(), "t.ply"));
   EXPECT_NO_THROW(CheckMeshHeader("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", 40, "t.off"));
   EXPECT_NO_THROW(CheckMeshHeader("solid x\nendsolid x\n", 19, "t.stl"));
+}
+
+TEST(MeshHeaderTest, MoreTrianglesThanTheLimitAreRefusedFromTheHeader) {
+  // A binary STL header counting 10⁷ triangles, in a file of exactly the size that implies.
+  std::string stl(80, ' ');
+  const uint32_t n = 10000000;
+  stl.append(reinterpret_cast<const char*>(&n), 4);
+  ExpectInputError([&] { CheckMeshHeader(stl, 84 + 50ull * n, "big.stl"); },
+                   "^big\\.stl: 10000000 triangles, more than the 2000000 a mesh may have "
+                   "\\(simplify it, or set MANITOUR_MAX_TRIANGLES to raise the limit\\)$");
+  // The same count in a file of another size is not a binary STL header (an ASCII file starting
+  // with these bytes): left to the reader.
+  EXPECT_NO_THROW(CheckMeshHeader(stl, 84 + 50ull * n + 1, "big.stl"));
+  std::string ply = kPlyTriangle;
+  ply.replace(ply.find("element face 1"), 14, "element face 2000001");
+  ExpectInputError([&] { CheckMeshHeader(ply, 1ull << 30, "big.ply"); },
+                   "^big\\.ply: 2000001 triangles, more than the 2000000");
+  ExpectInputError([] { CheckMeshHeader("OFF\n3 2000001 0\n", 1ull << 30, "big.off"); },
+                   "^big\\.off: 2000001 triangles");
+  EXPECT_NO_THROW(CheckMeshHeader("OFF\n3 2000000 0\n", 1ull << 30, "ok.off"));
+  EXPECT_EQ(MaxMeshTriangles(), kDefaultMaxMeshTriangles);
 }
 
 // Found by the mesh fuzz target: assimp's PLY reader crashes on a NUL byte in ASCII vertex data,

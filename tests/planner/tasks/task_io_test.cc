@@ -111,6 +111,22 @@ TEST(TaskIoTest, YamlErrorsNameTheLine) {
   ExpectInputError([] { ParseTasksYaml("- [1, 2\n", "t.yaml"); }, "^t.yaml:[0-9]+: invalid YAML");
 }
 
+TEST(TaskIoTest, MoreTasksThanTheLimitAreRefusedAtTheFirstOneOver) {
+  const std::string csv =
+      "name,x,y,z,qw,qx,qy,qz\na,0,0,0,1,0,0,0\nb,0,0,0,1,0,0,0\n"
+      "c,0,0,0,1,0,0,0\n";
+  EXPECT_EQ(ParseTasksCsv(csv, "t.csv", 3).size(), 3u);
+  ExpectInputError([&] { ParseTasksCsv(csv, "t.csv", 2); },
+                   "^t\\.csv:4: more than 2 tasks, the most a plan takes by default \\(a scene's "
+                   "tasks\\.max_count raises it\\)$");
+  const std::string yaml =
+      "- {name: a, xyz: [0, 0, 0], quat: [1, 0, 0, 0]}\n"
+      "- {name: b, xyz: [0, 0, 0], quat: [1, 0, 0, 0]}\n";
+  EXPECT_EQ(ParseTasksYaml(yaml, "t.yaml", 2).size(), 2u);
+  ExpectInputError([&] { ParseTasksYaml(yaml, "t.yaml", 1); }, "^t\\.yaml:2: more than 1 tasks");
+  EXPECT_EQ(kDefaultMaxTasks, 10000u);
+}
+
 TEST(TaskIoTest, CsvRoundTripsExactlyThroughAFile) {
   std::vector<Task> tasks(3);
   for (int i = 0; i < 3; ++i) {
