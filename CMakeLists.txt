@@ -3,6 +3,7 @@ project(manitour VERSION 0.1.0 LANGUAGES C CXX)
 
 # ---- Options -------------------------------------------------------------------------------------
 option(MANITOUR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(MANITOUR_TSAN "Build with ThreadSanitizer (make test-tsan: the multi-threaded parts)" OFF)
 option(MANITOUR_WERROR "Treat warnings as errors" ON)
 option(MANITOUR_FUZZ "Build only the libFuzzer targets of tests/fuzz (clang; `make fuzz`)" OFF)
 
@@ -32,6 +33,13 @@ if(MANITOUR_SANITIZE)
   # glibc's and ASan's malloc both return 16-byte-aligned blocks on x86-64: keep the normal allocator.
   add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
+if(MANITOUR_TSAN)
+  if(MANITOUR_SANITIZE)
+    message(FATAL_ERROR "MANITOUR_TSAN and MANITOUR_SANITIZE exclude each other (two build folders)")
+  endif()
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer -Wno-error=tsan)
+  add_link_options(-fsanitize=thread)
+endif()
 
 # ---- Dependencies (Debian 12 packages; see tools/install_deps.sh) --------------------------------
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -47,7 +55,7 @@ find_package(orocos_kdl REQUIRED)
 find_package(GTest REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(OSMESA REQUIRED osmesa)  # headers (the library is loaded at run time)
 
 # OMPL 1.5.2 ships no target and a broken .pc file: wrap its variables in one.
 add_library(manitour_ompl INTERFACE)
@@ -78,6 +86,12 @@ function(manitour_module name dir)
     add_library(manitour_${name} STATIC ${srcs})
     target_include_directories(manitour_${name} PUBLIC ${include_dirs})
     target_link_libraries(manitour_${name} PUBLIC ${M_DEPS})
+    if(MANITOUR_SANITIZE)
+      # The installed libraries are instrumented: a project linking them (tests/install/) needs the
+      # sanitizer runtimes and the same Eigen allocator setting.
+      target_link_options(manitour_${name} INTERFACE -fsanitize=address,undefined)
+      target_compile_definitions(manitour_${name} INTERFACE EIGEN_MALLOC_ALREADY_ALIGNED=1)
+    endif()
   else()
     add_library(manitour_${name} INTERFACE)
     target_include_directories(manitour_${name} INTERFACE ${include_dirs})
@@ -102,8 +116,10 @@ add_library(manitour_planner INTERFACE)
 target_link_libraries(manitour_planner INTERFACE manitour_plan manitour_report)
 
 # sim/: MuJoCo, OSMesa, ffmpeg (as a process).
-manitour_module(sim     sim             DEPS manitour_planner mujoco::mujoco PkgConfig::OSMESA assimp::assimp
-                                             urdfdom::urdfdom_model)
+# OSMesa is loaded when the first frame is rendered (sim/renderer.h), not linked: its headers only.
+manitour_module(sim     sim             DEPS manitour_planner mujoco::mujoco assimp::assimp
+                                             urdfdom::urdfdom_model ${CMAKE_DL_LIBS})
+target_include_directories(manitour_sim PRIVATE ${OSMESA_INCLUDE_DIRS})
 
 # The whole library (planner + simulator), as installed: manitour::manitour.
 add_library(manitour_library INTERFACE)
@@ -185,6 +201,6 @@ endif()
 # ---- Python module and its tests (python/, tests/python/, examples/) ---------------------------------
 # Not with the sanitizers: an instrumented extension cannot load into the uninstrumented python3.
 option(MANITOUR_PYTHON "Build the manitour Python module (pybind11) and its pytest suite" ON)
-if(MANITOUR_PYTHON AND NOT MANITOUR_SANITIZE)
+if(MANITOUR_PYTHON AND NOT MANITOUR_SANITIZE AND NOT MANITOUR_TSAN)
   add_subdirectory(python)
 endif()

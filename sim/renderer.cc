@@ -1,11 +1,13 @@
 #include "sim/renderer.h"
 
 #include <GL/osmesa.h>
+#include <dlfcn.h>
 
 #include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <stdexcept>
 
 #include "planner/common/error.h"
@@ -34,7 +36,75 @@ void CapPlaneGrid(mjModel* m, int max_quads_per_side) {
   }
 }
 
+// The OSMesa and GL entry points the renderer calls. They are looked up in libOSMesa when the
+// first renderer is made, not linked: a machine without OSMesa still plans and replays, and only
+// what renders says what is missing. MuJoCo finds its own GL functions through the library loaded
+// here (RTLD_GLOBAL: it asks the process for OSMesaGetProcAddress).
+#define MANITOUR_GL_FUNCTIONS(X) \
+  X(OSMesaCreateContextExt);     \
+  X(OSMesaMakeCurrent);          \
+  X(OSMesaDestroyContext);       \
+  X(glBegin);                    \
+  X(glBindTexture);              \
+  X(glColor3fv);                 \
+  X(glDepthFunc);                \
+  X(glDepthMask);                \
+  X(glDepthRange);               \
+  X(glDisable);                  \
+  X(glEnable);                   \
+  X(glEnd);                      \
+  X(glFinish);                   \
+  X(glGetString);                \
+  X(glLoadIdentity);             \
+  X(glMatrixMode);               \
+  X(glPolygonMode);              \
+  X(glPopAttrib);                \
+  X(glPopMatrix);                \
+  X(glPushAttrib);               \
+  X(glPushMatrix);               \
+  X(glShadeModel);               \
+  X(glTexParameteri);            \
+  X(glVertex3f);
+
+struct GlApi {
+#define MANITOUR_GL_POINTER(name) decltype(&::name) name = nullptr
+  MANITOUR_GL_FUNCTIONS(MANITOUR_GL_POINTER)
+#undef MANITOUR_GL_POINTER
+};
+
+GlApi LoadGlApi() {
+  const char* env = std::getenv("MANITOUR_OSMESA");
+  const std::string library = env != nullptr && *env != '\0' ? env : kOsmesaLibrary;
+  void* handle = ::dlopen(library.c_str(), RTLD_NOW | RTLD_GLOBAL);
+  if (handle == nullptr) {
+    const char* why = ::dlerror();
+    throw InputError("off-screen rendering needs OSMesa, which cannot be loaded (" +
+                     std::string(why != nullptr ? why : library) +
+                     "): install the Debian package libosmesa6, or set MANITOUR_OSMESA to the "
+                     "library's path");
+  }
+  GlApi api;
+  const auto load = [&](const char* name) {
+    void* function = ::dlsym(handle, name);
+    if (function == nullptr) {
+      throw InputError("off-screen rendering needs OSMesa: " + library + " has no " + name);
+    }
+    return function;
+  };
+#define MANITOUR_GL_LOAD(name) api.name = reinterpret_cast<decltype(api.name)>(load(#name))
+  MANITOUR_GL_FUNCTIONS(MANITOUR_GL_LOAD)
+#undef MANITOUR_GL_LOAD
+  return api;  // the library stays loaded for the process
+}
+
+const GlApi& GlFunctions() {
+  static const GlApi api = LoadGlApi();  // a failed load throws and is tried again next time
+  return api;
+}
+
 }  // namespace
+
+void RequireOffscreenRendering() { GlFunctions(); }
 
 struct OffscreenRenderer::Gl {
   OSMesaContext context = nullptr;
@@ -56,6 +126,7 @@ CameraView OverviewCamera(const Scene& scene, double fovy_deg) {
 
 OffscreenRenderer::OffscreenRenderer(const mjModel& model, const RenderOptions& options)
     : options_(options), model_(CopyModel(model)), gl_(new Gl) {
+  const GlApi& gl = GlFunctions();  // first: a machine without OSMesa is told before any work
   for (const auto& [value, name] :
        {std::pair{options.width, "width"}, {options.height, "height"}}) {
     if (value < 16 || value > 4096) {
@@ -80,15 +151,15 @@ OffscreenRenderer::OffscreenRenderer(const mjModel& model, const RenderOptions& 
     if (m->tex_type[i] == mjTEXTURE_SKYBOX) gl_->skybox = i;
   }
 
-  gl_->context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
+  gl_->context = gl.OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
   if (!gl_->context) throw std::runtime_error("OSMesa: cannot create a GL context");
   gl_->buffer.resize(static_cast<size_t>(options.width) * options.height * 4);
-  if (!OSMesaMakeCurrent(gl_->context, gl_->buffer.data(), GL_UNSIGNED_BYTE, options.width,
-                         options.height)) {
-    OSMesaDestroyContext(gl_->context);
+  if (!gl.OSMesaMakeCurrent(gl_->context, gl_->buffer.data(), GL_UNSIGNED_BYTE, options.width,
+                            options.height)) {
+    gl.OSMesaDestroyContext(gl_->context);
     throw std::runtime_error("OSMesa: cannot make the GL context current");
   }
-  if (const GLubyte* name = glGetString(GL_RENDERER)) {
+  if (const GLubyte* name = gl.glGetString(GL_RENDERER)) {
     gl_renderer_ = reinterpret_cast<const char*>(name);
   }
   mjv_defaultOption(&gl_->option);
@@ -113,19 +184,21 @@ OffscreenRenderer::OffscreenRenderer(const mjModel& model, const RenderOptions& 
     for (int i = 0; i < gl_->con.ntexture; ++i) {
       const bool flat = gl_->con.textureType[i] == mjTEXTURE_2D;
       const GLenum target = flat ? GL_TEXTURE_2D : GL_TEXTURE_CUBE_MAP;
-      glBindTexture(target, gl_->con.texture[i]);
-      glTexParameteri(target, GL_TEXTURE_MIN_FILTER, flat ? GL_LINEAR_MIPMAP_NEAREST : GL_LINEAR);
+      gl.glBindTexture(target, gl_->con.texture[i]);
+      gl.glTexParameteri(target, GL_TEXTURE_MIN_FILTER,
+                         flat ? GL_LINEAR_MIPMAP_NEAREST : GL_LINEAR);
     }
-    glBindTexture(GL_TEXTURE_2D, 0);
-    glBindTexture(GL_TEXTURE_CUBE_MAP, 0);
+    gl.glBindTexture(GL_TEXTURE_2D, 0);
+    gl.glBindTexture(GL_TEXTURE_CUBE_MAP, 0);
   }
   rgb_.resize(static_cast<size_t>(options.width) * options.height * 3);
 }
 
 OffscreenRenderer::~OffscreenRenderer() {
+  const GlApi& gl = GlFunctions();
   mjr_freeContext(&gl_->con);
   mjv_freeScene(&gl_->scene);
-  OSMesaDestroyContext(gl_->context);
+  gl.OSMesaDestroyContext(gl_->context);
 }
 
 // The skybox costs a cube-map lookup at every pixel (a quarter of a fast frame). In fast mode the
@@ -133,6 +206,7 @@ OffscreenRenderer::~OffscreenRenderer() {
 // the skybox texture's side face at the elevation of each band of the screen.
 void OffscreenRenderer::DrawSkyGradient(const mjvCamera& camera) {
   if (gl_->skybox < 0) return;
+  const GlApi& gl = GlFunctions();
   const mjModel& m = *model_;
   const int w = m.tex_width[gl_->skybox];
   const unsigned char* face = m.tex_rgb + m.tex_adr[gl_->skybox];  // face 0: a side, row 0 up
@@ -148,37 +222,37 @@ void OffscreenRenderer::DrawSkyGradient(const mjvCamera& camera) {
     const unsigned char* texel = face + 3 * (static_cast<size_t>(row) * w + w / 2);
     for (int k = 0; k < 3; ++k) color[b][k] = texel[k] / 255.0f;
   }
-  glPushAttrib(GL_ALL_ATTRIB_BITS);
-  glMatrixMode(GL_PROJECTION);
-  glPushMatrix();
-  glLoadIdentity();
-  glMatrixMode(GL_MODELVIEW);
-  glPushMatrix();
-  glLoadIdentity();
+  gl.glPushAttrib(GL_ALL_ATTRIB_BITS);
+  gl.glMatrixMode(GL_PROJECTION);
+  gl.glPushMatrix();
+  gl.glLoadIdentity();
+  gl.glMatrixMode(GL_MODELVIEW);
+  gl.glPushMatrix();
+  gl.glLoadIdentity();
   for (const GLenum cap : {GL_LIGHTING, GL_TEXTURE_2D, GL_TEXTURE_CUBE_MAP, GL_BLEND, GL_FOG,
                            GL_CULL_FACE, GL_STENCIL_TEST, GL_ALPHA_TEST, GL_TEXTURE_GEN_S,
                            GL_TEXTURE_GEN_T, GL_TEXTURE_GEN_R, GL_COLOR_MATERIAL}) {
-    glDisable(cap);
+    gl.glDisable(cap);
   }
-  glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
-  glShadeModel(GL_SMOOTH);
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LEQUAL);  // only where nothing was drawn: the depth buffer is still 1
-  glDepthMask(GL_FALSE);
-  glDepthRange(0.0, 1.0);
-  glBegin(GL_QUAD_STRIP);
+  gl.glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  gl.glShadeModel(GL_SMOOTH);
+  gl.glEnable(GL_DEPTH_TEST);
+  gl.glDepthFunc(GL_LEQUAL);  // only where nothing was drawn: the depth buffer is still 1
+  gl.glDepthMask(GL_FALSE);
+  gl.glDepthRange(0.0, 1.0);
+  gl.glBegin(GL_QUAD_STRIP);
   for (int b = 0; b <= kBands; ++b) {
     const float y = -1.0f + 2.0f * b / kBands;
-    glColor3fv(color[b].data());
-    glVertex3f(-1.0f, y, 1.0f);
-    glVertex3f(1.0f, y, 1.0f);
+    gl.glColor3fv(color[b].data());
+    gl.glVertex3f(-1.0f, y, 1.0f);
+    gl.glVertex3f(1.0f, y, 1.0f);
   }
-  glEnd();
-  glMatrixMode(GL_PROJECTION);
-  glPopMatrix();
-  glMatrixMode(GL_MODELVIEW);
-  glPopMatrix();
-  glPopAttrib();
+  gl.glEnd();
+  gl.glMatrixMode(GL_PROJECTION);
+  gl.glPopMatrix();
+  gl.glMatrixMode(GL_MODELVIEW);
+  gl.glPopMatrix();
+  gl.glPopAttrib();
 }
 
 void OffscreenRenderer::Render(mjData* data, const CameraView& view, std::vector<uint8_t>* rgb) {
@@ -195,7 +269,8 @@ void OffscreenRenderer::Render(mjData* data, const CameraView& view, std::vector
   mjr_setBuffer(mjFB_OFFSCREEN, &gl_->con);
   mjr_render(viewport, &gl_->scene, &gl_->con);
   if (options_.fast) DrawSkyGradient(cam);
-  glFinish();  // mjr_readPixels would wait as well; here the wait is counted as drawing
+  GlFunctions()
+      .glFinish();  // mjr_readPixels would wait as well; here the wait is counted as drawing
   const auto t2 = Clock::now();
   rgb->resize(static_cast<size_t>(options_.width) * options_.height * 3);
   mjr_readPixels(rgb->data(), nullptr, viewport, &gl_->con);

@@ -26,6 +26,15 @@
 
 namespace manitour::sim {
 
+/// The OSMesa library loaded when the first renderer is made (not linked: a machine without it
+/// plans and replays; what renders says what is missing). MANITOUR_OSMESA names another one.
+inline constexpr const char* kOsmesaLibrary = "libOSMesa.so.8";
+
+/// Loads OSMesa (once per process).
+/// @throws InputError naming the library, the loader's reason and the Debian package when it
+///   cannot be loaded.
+void RequireOffscreenRendering();
+
 struct RenderOptions {
   int width = 640;   ///< pixels, in [16, 4096]
   int height = 480;  ///< pixels, in [16, 4096]

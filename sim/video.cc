@@ -169,10 +169,15 @@ CameraView ToolView(const Scene& scene, const mjData& d, const CameraView& fallb
 }  // namespace
 
 VideoRecorder::VideoRecorder(const Scene& scene, const VideoOptions& options)
-    : scene_(scene),
-      options_(Validated(options)),
-      renderer_(scene.model(), options.render),
-      overview_(OverviewCamera(scene)) {
+    : scene_(scene), options_(Validated(options)), overview_(OverviewCamera(scene)) {
+  try {
+    renderer_ = std::make_unique<OffscreenRenderer>(scene.model(), options.render);
+  } catch (const InputError& e) {
+    // No OSMesa: a replay that asked for a video goes on without it, as without ffmpeg.
+    if (options.mp4_path.empty()) throw;
+    Fail(e.what());
+    return;
+  }
   if (!options.keyframe_dir.empty()) fs::create_directories(options.keyframe_dir);
   if (!options.mp4_path.empty()) {
     if (!OnPath("ffmpeg")) {
@@ -251,19 +256,19 @@ void VideoRecorder::OnStep(const mjModel& m, const mjData& d, int leg, double t_
       break;
     }
     const auto t0 = std::chrono::steady_clock::now();
-    renderer_.Render(data, ViewFor(d), frame);
+    renderer_->Render(data, ViewFor(d), frame);
     render_ms_ +=
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     pipe_->Submit(frame);
     ++frames_;
   }
   if (!task_done.empty()) {
-    if (!options_.keyframe_dir.empty()) {
+    if (!options_.keyframe_dir.empty() && renderer_) {
       char index[16];
       std::snprintf(index, sizeof(index), "%03d", tasks_);
       const std::string name = "task_" + std::string(index) + "_" + SafeName(task_done) + ".png";
       const std::string path = (fs::path(options_.keyframe_dir) / name).string();
-      renderer_.RenderPng(data, ToolView(scene_, d, overview_), path);
+      renderer_->RenderPng(data, ToolView(scene_, d, overview_), path);
       keyframes_.push_back(path);
     }
     ++tasks_;

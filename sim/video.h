@@ -58,7 +58,8 @@ class VideoRecorder {
   double render_ms_total() const { return render_ms_; }  ///< wall ms spent rendering frames
   /// Wall ms OnStep spent waiting for ffmpeg to take a frame (0 while the encoder keeps up).
   double encoder_wait_ms_total() const;
-  const OffscreenRenderer& renderer() const { return renderer_; }
+  /// Null when rendering is unavailable (no OSMesa: video_error() says so).
+  const OffscreenRenderer* renderer() const { return renderer_.get(); }
 
  private:
   class FramePipe;
@@ -69,7 +70,7 @@ class VideoRecorder {
 
   const Scene& scene_;
   VideoOptions options_;
-  OffscreenRenderer renderer_;
+  std::unique_ptr<OffscreenRenderer> renderer_;
   CameraView overview_;
   FILE* ffmpeg_ = nullptr;
   std::unique_ptr<FramePipe> pipe_;  // writer thread into ffmpeg_

@@ -1,5 +1,5 @@
 // The failures users meet outside their inputs: a full disk (a file-size limit stands in for it),
-// an output folder that cannot be created, ffmpeg missing from PATH. Each is one clean error line
+// an output folder that cannot be created, ffmpeg or OSMesa missing. Each is one clean error line
 // with exit status 2 and leaves no half-written output; the plan stays written when only the video
 // fails.
 #include <gtest/gtest.h>
@@ -100,6 +100,40 @@ TEST(FaultsTest, MissingFfmpegIsACleanErrorAndThePlanStays) {
   EXPECT_FALSE(fs::exists(dir / "v.mp4"));
   // Only the video failed: the replay itself is written, without a video.
   ExpectReplayWithoutVideo(dir / "replay.json");
+  ExpectNoTemporaries(dir);
+  fs::remove_all(dir);
+}
+
+// OSMesa is loaded when something renders: the binary does not need it to start, and a missing
+// one (MANITOUR_OSMESA naming a library that is not there stands in for an uninstalled package) is
+// named by what renders; a replay still writes replay.json, without the video.
+TEST(FaultsTest, MissingOsmesaIsNamedByWhatRendersAndTheReplayStays) {
+  const auto needed = Shell("readelf -d " + kBinary);
+  ASSERT_EQ(needed.status, 0) << needed.output;
+  EXPECT_TRUE(Matches(needed.output, ".*NEEDED.*libmujoco.*")) << needed.output;
+  EXPECT_FALSE(Matches(needed.output, ".*OSMesa.*")) << needed.output;
+
+  const fs::path dir = TempDir();
+  const std::string missing = "MANITOUR_OSMESA=" + (dir / "libOSMesa.so.8").string() + " ";
+  const auto plan =
+      Shell(missing + kBinary + " plan " + kSmall + " --out " + dir.string() + " --json");
+  ASSERT_EQ(plan.status, 0) << plan.output;
+  const std::string why =
+      "off-screen rendering needs OSMesa, which cannot be loaded \\(.*libOSMesa\\.so\\.8: cannot "
+      "open shared object file: No such file or directory\\): install the Debian package "
+      "libosmesa6, or set MANITOUR_OSMESA to the library's path\n";
+  const auto replay = Shell(missing + kBinary + " replay " + (dir / "plan.json").string() +
+                            " --video " + (dir / "v.mp4").string());
+  EXPECT_EQ(replay.status, 2) << replay.output;
+  EXPECT_TRUE(Matches(replay.output, "manitour: error: .*v\\.mp4: cannot write the video: " + why))
+      << replay.output;
+  ExpectReplayWithoutVideo(dir / "replay.json");
+  EXPECT_FALSE(fs::exists(dir / "v.mp4"));
+  const auto render = Shell(missing + kBinary + " render --urdf " + MANITOUR_SOURCE_DIR +
+                            "/models/tiago/tiago.urdf --out " + (dir / "robot.png").string());
+  EXPECT_EQ(render.status, 2) << render.output;
+  EXPECT_TRUE(Matches(render.output, "manitour: error: " + why)) << render.output;
+  EXPECT_FALSE(fs::exists(dir / "robot.png"));
   ExpectNoTemporaries(dir);
   fs::remove_all(dir);
 }
