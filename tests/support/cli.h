@@ -43,12 +43,21 @@ inline CommandResult RunManitour(const std::string& args, bool merge_stderr = tr
 }
 
 /// Runs `build/manitour ARGS` (stderr merged) under `ulimit -v VMEM_KB` and `timeout TIMEOUT_S`: a
-/// hang exits 124, an out-of-memory abort or a crash shows as a status other than 2.
+/// hang exits 124, an out-of-memory abort or a crash shows as a status other than 2. An
+/// AddressSanitizer build (make test-asan) cannot start under an address-space cap (its shadow
+/// memory reserves terabytes of addresses): there the same amount is ASan's resident-memory limit,
+/// which ends the process with a status other than 2 when crossed.
 inline CommandResult RunManitourCapped(const std::string& args, long vmem_kb = 8000000,
                                        int timeout_s = 60) {
-  return RunShell("ulimit -v " + std::to_string(vmem_kb) + "; timeout " +
-                  std::to_string(timeout_s) + " " + std::string(MANITOUR_BINARY_DIR) +
-                  "/manitour " + args + " 2>&1");
+#if defined(__SANITIZE_ADDRESS__)
+  const std::string cap =
+      "export ASAN_OPTIONS=\"${ASAN_OPTIONS:+$ASAN_OPTIONS:}hard_rss_limit_mb=" +
+      std::to_string(vmem_kb / 1024) + "\"; ";
+#else
+  const std::string cap = "ulimit -v " + std::to_string(vmem_kb) + "; ";
+#endif
+  return RunShell(cap + "timeout " + std::to_string(timeout_s) + " " +
+                  std::string(MANITOUR_BINARY_DIR) + "/manitour " + args + " 2>&1");
 }
 
 }  // namespace manitour::testing
