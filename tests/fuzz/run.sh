@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Usage: run.sh [BUILD_DIR] [SECONDS] [TARGET…]. Runs every libFuzzer target of BUILD_DIR (or the
+# Usage: [FUZZ_RUNS=N] run.sh [BUILD_DIR] [SECONDS] [TARGET…]. Runs every libFuzzer target of BUILD_DIR (or the
 # TARGETs named) for SECONDS each on a working copy of its seed corpus
 # (tests/fuzz/corpus/<target>/, with tests/fuzz/dict/<target>.dict when present), 1 s per input and
 # 2 GB at most (FUZZ_TIMEOUT=seconds per input overrides the 1 s; CI's smoke run allows 10 s so
@@ -15,6 +15,10 @@ timeout=${FUZZ_TIMEOUT:-1}
 # local run with the same seed tried); unset, each run explores anew.
 seed=()
 [ -n "${FUZZ_SEED:-}" ] && seed=("-seed=$FUZZ_SEED")
+# FUZZ_RUNS stops each target after that many executions (the SECONDS still cap it), e.g. 1000000
+# for the issue's table.
+runs=()
+[ -n "${FUZZ_RUNS:-}" ] && runs=("-runs=$FUZZ_RUNS")
 only=" ${*:3} "  # optional target names (e.g. plan_json mesh); all when none
 here=$(cd "$(dirname "$0")" && pwd)
 status=0
@@ -33,7 +37,7 @@ for exe in "$build"/*_fuzz; do
   log="$build/fuzz-$name.log"
   ASAN_OPTIONS=detect_leaks=0:allocator_may_return_null=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
     "$exe" -max_total_time="$seconds" -timeout="$timeout" -rss_limit_mb=2048 -malloc_limit_mb=2048 -max_len=65536 \
-    -print_final_stats=1 -artifact_prefix="$findings/" "${seed[@]}" "${dict[@]}" "$work" >"$log" 2>&1
+    -print_final_stats=1 -artifact_prefix="$findings/" "${seed[@]}" "${runs[@]}" "${dict[@]}" "$work" >"$log" 2>&1
   rc=$?
   stat() { awk -v key="stat::$1:" '$1 == key {v = $2} END {print v}' "$log"; }
   execs=$(stat number_of_executed_units)
