@@ -10,8 +10,13 @@
 namespace manitour::plan {
 
 void ApplyCalibration(const std::string& path, CspaceMetricOptions* options) {
+  ParseCalibration(ReadFile(path), path, options);
+}
+
+void ParseCalibration(const std::string& text, const std::string& path,
+                      CspaceMetricOptions* options) {
   // metric: {k_config, k_base, arm, profile}, every key optional (the file validate-metric writes).
-  const YAML::Node root = yaml::Load(ReadFile(path), path);
+  const YAML::Node root = yaml::Load(text, path);
   yaml::MapFields top(root, yaml::Where{path, ""}, {"metric"});
   yaml::MapFields m(top.Required("metric"), top.Child("metric"),
                     {"k_config", "k_base", "arm", "profile"});

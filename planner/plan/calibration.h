@@ -13,4 +13,8 @@ namespace manitour::plan {
 /// @throws InputError naming the file and key when it is unreadable or malformed.
 void ApplyCalibration(const std::string& path, CspaceMetricOptions* options);
 
+/// The same on the file's text; `source` names it in error messages.
+void ParseCalibration(const std::string& text, const std::string& source,
+                      CspaceMetricOptions* options);
+
 }  // namespace manitour::plan

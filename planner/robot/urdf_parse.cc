@@ -3,7 +3,9 @@
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <map>
 #include <mutex>
+#include <string>
 
 #include "planner/common/error.h"
 
@@ -50,6 +52,22 @@ urdf::ModelInterfaceSharedPtr ParseUrdf(const std::string& urdf_xml, const std::
     throw InputError(source + ": not a valid URDF (expected a <robot> with links and joints): " +
                      (!model ? (reason.empty() ? std::string("urdfdom could not parse it") : reason)
                              : std::string("no root link")));
+  }
+  // urdfdom accepts a joint from a link to itself and a link that is the child of two joints
+  // (fuzz finding: the tree then loops, and walking it never ends): a URDF is a tree.
+  std::map<std::string, std::string> parent_joint_of;  // child link → its joint
+  for (const auto& [name, joint] : model->joints_) {
+    if (!joint) continue;
+    if (joint->parent_link_name == joint->child_link_name) {
+      throw InputError(source + ": joint '" + name + "' joins link '" + joint->child_link_name +
+                       "' to itself (expected a tree of links)");
+    }
+    const auto [it, inserted] = parent_joint_of.emplace(joint->child_link_name, name);
+    if (!inserted) {
+      throw InputError(source + ": link '" + joint->child_link_name +
+                       "' is the child of two joints, '" + it->second + "' and '" + name +
+                       "' (expected a tree of links)");
+    }
   }
   return model;
 }

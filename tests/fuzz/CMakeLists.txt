@@ -32,15 +32,21 @@ fuzz_module(surface SOURCES planner/surface/*.cc DEPS fuzz_tasks assimp::assimp)
 fuzz_module(scene   SOURCES planner/scene/scene.cc DEPS fuzz_robot fuzz_tasks)
 fuzz_module(motion  SOURCES planner/motion/*.cc DEPS fuzz_robot manitour_ompl)
 fuzz_module(planio  SOURCES planner/plan/plan.cc planner/plan/plan_io.cc planner/plan/json_fields.cc planner/plan/plan_check.cc
+                    planner/plan/calibration.cc
                     DEPS fuzz_motion fuzz_tasks)
+
+# The URDF → MJCF conversion and MuJoCo's compilation of it (MuJoCo itself is not instrumented).
+fuzz_module(mjcf    SOURCES sim/urdf_to_mjcf.cc sim/mj_model.cc sim/mesh_stl.cc sim/mesh_simplify.cc
+                            sim/mujoco_warnings.cc
+                    DEPS fuzz_robot fuzz_surface mujoco::mujoco)
 
 set(targets "")
 file(GLOB fuzz_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_fuzz.cc)
 foreach(src ${fuzz_srcs})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE fuzz_planio fuzz_scene fuzz_surface fuzz_gtsp fuzz_robot fuzz_tasks
-                                        fuzz_common)
+  target_link_libraries(${name} PRIVATE fuzz_planio fuzz_scene fuzz_mjcf fuzz_surface fuzz_gtsp fuzz_robot
+                                        fuzz_tasks fuzz_common)
   target_link_options(${name} PRIVATE ${fuzz_flags} -fsanitize=fuzzer)
   list(APPEND targets ${name})
 endforeach()

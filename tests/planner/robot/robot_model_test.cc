@@ -169,6 +169,34 @@ TEST(RobotModelTest, DeeplyNestedXmlIsAnInputErrorNotAStackOverflow) {
   EXPECT_THROW(RobotModel::FromUrdfString(urdf, {}, "deep.urdf"), InputError);
 }
 
+// Found by the urdf fuzz target: urdfdom accepts these, and the link tree then loops (the planner
+// failed an internal check; the MJCF conversion would recurse forever).
+TEST(RobotModelTest, JointsThatMakeTheLinksLoopAreAnInputErrorNamingThem) {
+  const std::string head =
+      "<robot name=\"r\"><link name=\"base\"/><link name=\"l1\"/><link name=\"l2\"/>"
+      "<joint name=\"j1\" type=\"revolute\"><parent link=\"base\"/><child link=\"l1\"/>"
+      "<axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\" velocity=\"1\" effort=\"1\"/></joint>"
+      "<joint name=\"j2\" type=\"fixed\"><parent link=\"l1\"/><child link=\"l2\"/></joint>";
+  RobotModelOptions options;
+  options.tool_frame = "l2";
+  const auto error_of = [&](const std::string& urdf) -> std::string {
+    try {
+      RobotModel::FromUrdfString(urdf, options, "loop.urdf");
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  EXPECT_EQ(error_of(head + "<joint name=\"j3\" type=\"fixed\"><parent link=\"l2\"/>"
+                            "<child link=\"l2\"/></joint></robot>"),
+            "loop.urdf: joint 'j3' joins link 'l2' to itself (expected a tree of links)");
+  EXPECT_EQ(error_of(head + "<joint name=\"j3\" type=\"fixed\"><parent link=\"base\"/>"
+                            "<child link=\"l2\"/></joint></robot>"),
+            "loop.urdf: link 'l2' is the child of two joints, 'j2' and 'j3' (expected a tree of "
+            "links)");
+  EXPECT_NO_THROW(RobotModel::FromUrdfString(head + "</robot>", options, "tree.urdf"));
+}
+
 TEST(RobotModelTest, NotAUrdfIsAnInputErrorNamingTheFile) {
   EXPECT_THROW(
       {
