@@ -49,7 +49,11 @@ std::string FormatSceneYaml(const GeneratedScene& scene, const std::string& urdf
       << "robot: {urdf: " << urdf << ", tool_frame: tool_tip}\n"
       << "part: {mesh: part.stl, pose: {xyz: " << List(scene.part_xyz)
       << ", rpy: " << List(scene.part_rpy) << "}, scale: 1}\n"
-      << "tasks: {file: tasks.csv, kind: axis}\n"
+      << "tasks: {file: tasks.csv, kind: axis"
+      << (scene.tasks_P.size() > tasks::kDefaultMaxTasks
+              ? ", max_count: " + std::to_string(scene.tasks_P.size())
+              : std::string())
+      << "}\n"
       << ObstaclesYaml(scene.obstacles);
   const IsodataSpec& iso = scene.isodata;
   // The standoff is the tool's working point's (the TIAGo's closed fingertips, 0.10 m past

@@ -67,10 +67,12 @@ void Finish(Task& t, std::unordered_map<std::string, int>& seen, const std::stri
 }
 
 InputError TooManyTasks(const std::string& source, int line, size_t max_tasks) {
-  return InputError(AtLine(source, line,
-                           "more than " + std::to_string(max_tasks) +
-                               " tasks, the most a plan takes by default (a scene's "
-                               "tasks.max_count raises it)"));
+  return InputError(AtLine(
+      source, line,
+      "more than " + std::to_string(max_tasks) +
+          (max_tasks == kDefaultMaxTasks ? " tasks, the most a plan takes by default (a scene's "
+                                           "tasks.max_count raises it)"
+                                         : " tasks, the scene's tasks.max_count")));
 }
 
 }  // namespace

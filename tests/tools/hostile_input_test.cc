@@ -12,6 +12,7 @@
 
 #include "tests/support/cli.h"
 #include "tests/support/regex.h"
+#include "tests/support/temp_dir_fixture.h"
 
 namespace manitour {
 namespace {
@@ -21,22 +22,9 @@ using testing::Matches;
 
 const fs::path kSource = MANITOUR_SOURCE_DIR;
 
-class HostileInputTest : public ::testing::Test {
+class HostileInputTest : public testing::TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("manitour_hostile_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  fs::path Write(const std::string& name, const std::string& text) const {
-    const fs::path p = dir_ / name;
-    std::ofstream(p, std::ios::binary) << text;
-    return p;
-  }
+  HostileInputTest() : TempDirTest("manitour_hostile_") {}
   // A pylon scene in dir_ with `replace` applied to its lines (key → new line).
   fs::path Scene(const std::string& part_line, const std::string& tasks_line,
                  const std::string& extra = "") const {
@@ -62,8 +50,6 @@ class HostileInputTest : public ::testing::Test {
     EXPECT_EQ(r.output.find("json.exception"), std::string::npos) << r.output;
     EXPECT_EQ(r.output.find("internal error"), std::string::npos) << r.output;
   }
-
-  fs::path dir_;
 };
 
 TEST_F(HostileInputTest, DevicesAsInputsAreRefusedBeforeReading) {

@@ -16,6 +16,7 @@
 
 #include "tests/support/cli.h"
 #include "tests/support/regex.h"
+#include "tests/support/temp_dir_fixture.h"
 
 namespace manitour {
 namespace {
@@ -26,22 +27,9 @@ using testing::Matches;
 const fs::path kSource = MANITOUR_SOURCE_DIR;
 constexpr long kFourGiB = 4L << 20;  // KiB
 
-class SizeLimitsTest : public ::testing::Test {
+class SizeLimitsTest : public testing::TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("manitour_size_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  fs::path Write(const std::string& name, const std::string& text) const {
-    const fs::path p = dir_ / name;
-    std::ofstream(p, std::ios::binary) << text;
-    return p;
-  }
+  SizeLimitsTest() : TempDirTest("manitour_size_") {}
   fs::path Scene(const std::string& part_mesh, const std::string& tasks_line) const {
     return Write("scene.yaml", "robot: {urdf: " + (kSource / "models/tiago/tiago.urdf").string() +
                                    "}\npart: {mesh: " + part_mesh +
@@ -52,8 +40,6 @@ class SizeLimitsTest : public ::testing::Test {
     return "tasks: {file: " + (kSource / "scenes/pylon/tasks.csv").string() + "}";
   }
   static std::string PylonPart() { return (kSource / "scenes/pylon/part.stl").string(); }
-
-  fs::path dir_;
 };
 
 using Triangle = std::array<std::array<float, 3>, 3>;
@@ -137,7 +123,9 @@ TEST_F(SizeLimitsTest, TasksMaxCountRaisesOrLowersTheLimit) {
   testing::CommandResult r =
       testing::RunManitourCapped("plan " + low + " --no-motions --out " + (dir_ / "low").string());
   EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_TRUE(Matches(r.output, "manitour: error: .*tasks\\.csv:19: more than 17 tasks"))
+  EXPECT_TRUE(Matches(r.output,
+                      "manitour: error: .*tasks\\.csv:19: more than 17 tasks, the "
+                      "scene's tasks\\.max_count\n"))
       << r.output;
   const std::string high =
       Scene(PylonPart(), "tasks: {file: " + tasks + ", max_count: 18}").string();

@@ -8,12 +8,26 @@
 #include <set>
 
 #include "planner/common/error.h"
+#include "planner/scene/generate.h"
 #include "planner/surface/bvh.h"
 #include "planner/surface/stl_io.h"
 #include "planner/tasks/task_io.h"
 
 namespace manitour::scene {
 namespace {
+
+// A part with more holes than a task file may hold by default says so in its scene.
+TEST(GenerateScaleTest, SceneOverTheDefaultTaskLimitRaisesIt) {
+  ScaleOptions o;
+  o.tasks = static_cast<int>(tasks::kDefaultMaxTasks) + 1;
+  EXPECT_NE(FormatSceneYaml(GenerateScale(o), "r.urdf")
+                .find("tasks: {file: tasks.csv, kind: axis, max_count: 10001}\n"),
+            std::string::npos);
+  o.tasks = 300;
+  EXPECT_NE(
+      FormatSceneYaml(GenerateScale(o), "r.urdf").find("tasks: {file: tasks.csv, kind: axis}\n"),
+      std::string::npos);
+}
 
 TEST(GenerateScaleTest, ExactlyNHolesOnAClosedTankPointingInside) {
   for (int n : {1, 8, 37, 300}) {

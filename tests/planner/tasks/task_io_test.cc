@@ -117,8 +117,7 @@ TEST(TaskIoTest, MoreTasksThanTheLimitAreRefusedAtTheFirstOneOver) {
       "c,0,0,0,1,0,0,0\n";
   EXPECT_EQ(ParseTasksCsv(csv, "t.csv", 3).size(), 3u);
   ExpectInputError([&] { ParseTasksCsv(csv, "t.csv", 2); },
-                   "^t\\.csv:4: more than 2 tasks, the most a plan takes by default \\(a scene's "
-                   "tasks\\.max_count raises it\\)$");
+                   "^t\\.csv:4: more than 2 tasks, the scene's tasks\\.max_count$");
   const std::string yaml =
       "- {name: a, xyz: [0, 0, 0], quat: [1, 0, 0, 0]}\n"
       "- {name: b, xyz: [0, 0, 0], quat: [1, 0, 0, 0]}\n";
