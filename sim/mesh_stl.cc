@@ -57,7 +57,7 @@ std::string MeshFileToBinaryStl(const std::string& path, const Eigen::Vector3d& 
   if (soup.triangles.empty()) {
     throw InputError(path + ": mesh has no triangles (expected a surface mesh)");
   }
-  const std::string stl = surface::FormatStlBinary(soup, "manitour binary STL");
+  std::string stl = surface::FormatStlBinary(soup, "manitour binary STL");
   if (soup.triangles.size() <= kMujocoMaxStlTriangles) return stl;
   double cell_m = 0.0;
   std::string fitted = SimplifyBinaryStl(stl, kMujocoMaxStlTriangles, &cell_m);

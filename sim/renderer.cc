@@ -67,6 +67,7 @@ void CapPlaneGrid(mjModel* m, int max_quads_per_side) {
   X(glVertex3f);
 
 struct GlApi {
+// NOLINTNEXTLINE(bugprone-macro-parentheses): the argument is a function's name, not an expression
 #define MANITOUR_GL_POINTER(name) decltype(&::name) name = nullptr
   MANITOUR_GL_FUNCTIONS(MANITOUR_GL_POINTER)
 #undef MANITOUR_GL_POINTER
@@ -98,8 +99,8 @@ GlApi LoadGlApi() {
 }
 
 const GlApi& GlFunctions() {
-  static const GlApi api = LoadGlApi();  // a failed load throws and is tried again next time
-  return api;
+  static const GlApi kApi = LoadGlApi();  // a failed load throws and is tried again next time
+  return kApi;
 }
 
 }  // namespace
