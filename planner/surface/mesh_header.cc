@@ -101,10 +101,13 @@ void CheckOff(const std::string& head, size_t file_size, const std::string& name
       if (keyword) {
         keyword = false;
         const size_t off = w.find("OFF");
-        if (off == std::string::npos) return;  // assimp reports the header itself
-        skip = w.substr(0, off).find('n') != std::string::npos ? 1 : 0;
-        w = w.substr(off + 3);
-        if (w.empty()) continue;
+        // A .off file without the keyword: assimp reads the counts from its first word on (fuzz
+        // finding: "6666666661 …" asked for 28 GB).
+        if (off != std::string::npos) {
+          skip = w.substr(0, off).find('n') != std::string::npos ? 1 : 0;
+          w = w.substr(off + 3);
+          if (w.empty()) continue;
+        }
       }
       if (skip > 0) {
         --skip;

@@ -27,6 +27,16 @@ TEST(MeshHeaderTest, CountsTheFileCanHoldAreAccepted) {
   EXPECT_NO_THROW(CheckMeshHeader("solid x\nendsolid x\n", 19, "t.stl"));
 }
 
+// Found by the mesh fuzz target: a .off file without the OFF keyword, whose first word assimp
+// takes as the vertex count (it asked for 28 GB).
+TEST(MeshHeaderTest, OffFileWithoutItsKeywordHasItsCountsChecked) {
+  const std::string off = "6666666661 \n \n6540 \x01";
+  ExpectInputError([&] { CheckMeshHeader(off, off.size(), "k.off"); },
+                   "^k\\.off: header declares 6666666661 vertices, more than the file's 20 bytes "
+                   "can hold$");
+  EXPECT_NO_THROW(CheckMeshHeader("3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", 36, "k.off"));
+}
+
 TEST(MeshHeaderTest, MoreTrianglesThanTheLimitAreRefusedFromTheHeader) {
   // A binary STL header counting 10⁷ triangles, in a file of exactly the size that implies.
   std::string stl(80, ' ');
