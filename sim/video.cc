@@ -171,13 +171,14 @@ CameraView ToolView(const Scene& scene, const mjData& d, const CameraView& fallb
 VideoRecorder::VideoRecorder(const Scene& scene, const VideoOptions& options)
     : scene_(scene), options_(Validated(options)), overview_(OverviewCamera(scene)) {
   try {
-    renderer_ = std::make_unique<OffscreenRenderer>(scene.model(), options.render);
+    RequireOffscreenRendering();
   } catch (const InputError& e) {
     // No OSMesa: a replay that asked for a video goes on without it, as without ffmpeg.
     if (options.mp4_path.empty()) throw;
     Fail(e.what());
     return;
   }
+  renderer_ = std::make_unique<OffscreenRenderer>(scene.model(), options.render);
   if (!options.keyframe_dir.empty()) fs::create_directories(options.keyframe_dir);
   if (!options.mp4_path.empty()) {
     if (!OnPath("ffmpeg")) {
