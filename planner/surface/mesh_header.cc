@@ -133,6 +133,41 @@ void CheckOff(const std::string& head, size_t file_size, const std::string& name
   }
 }
 
+bool IsColladaByName(const std::string& head, const std::string& name) {
+  return ToLower(std::filesystem::path(name).extension().string()) == ".dae" ||
+         head.find("<COLLADA") != std::string::npos;
+}
+
+// assimp 5.2.4's COLLADA reader crashes (a null pointer) on a data array whose count attribute is
+// missing, empty, zero or negative, and reserves whatever count it is given (mesh fuzz findings).
+void CheckCollada(const std::string& text, size_t file_size, const std::string& name) {
+  static const char* const kArrays[] = {"<float_array", "<int_array",   "<bool_array",
+                                        "<Name_array",  "<IDREF_array", "<SIDREF_array",
+                                        "<token_array"};
+  for (const char* tag : kArrays) {
+    const size_t tag_size = std::strlen(tag);
+    for (size_t at = text.find(tag); at != std::string::npos; at = text.find(tag, at + 1)) {
+      const size_t end = text.find('>', at);
+      const std::string element = text.substr(at, end == std::string::npos ? 256 : end - at);
+      const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n'));
+      const std::string where = name + ":" + std::to_string(line) + ": COLLADA <" + (tag + 1) + ">";
+      const size_t count_at = element.find(" count=\"", tag_size);
+      if (count_at == std::string::npos) {
+        throw InputError(where + " has no count attribute (expected count=\"N\", N > 0)");
+      }
+      const size_t value_at = count_at + 8;
+      const std::string value = element.substr(value_at, element.find('"', value_at) - value_at);
+      unsigned long long count = 0;
+      if (!ParseCount(value, &count) || count == 0) {
+        throw InputError(where + ": expected count=\"N\" with N > 0, found count=\"" + value +
+                         "\"");
+      }
+      if (count > file_size)
+        TooMany(name, std::string("<") + (tag + 1) + "> values", count, file_size);
+    }
+  }
+}
+
 }  // namespace
 
 size_t MaxMeshTriangles() {
@@ -167,6 +202,7 @@ void CheckMeshHeader(const std::string& head, size_t file_size, const std::strin
       head.find("ply") < ascii) {
     throw InputError(name + ": ASCII PLY contains a NUL byte (a binary or damaged file?)");
   }
+  if (IsColladaByName(head, name)) CheckCollada(head, file_size, name);
   if (StartsWithWord(head, "ply") || IsPlyByName(head, name)) {
     CheckPly(head, file_size, name);
     return;
@@ -197,7 +233,9 @@ void CheckMeshFile(const std::filesystem::path& path) {
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(name + ": cannot open mesh file");
-  std::string head(std::min(size, kHeadBytes), '\0');
+  // A COLLADA file's arrays can be anywhere in it: the whole file (at most MaxInputBytes()).
+  const bool collada = ToLower(path.extension().string()) == ".dae";
+  std::string head(collada ? size : std::min(size, kHeadBytes), '\0');
   in.read(head.data(), static_cast<std::streamsize>(head.size()));
   head.resize(static_cast<size_t>(in.gcount()));
   CheckMeshHeader(head, size, name);

@@ -90,6 +90,27 @@ TEST_F(HostileInputTest, PlyHeaderDeclaringAbsurdCountsIsRefused) {
                    "file's [0-9]+ bytes can hold");
 }
 
+// Found by the mesh fuzz target: assimp's COLLADA reader dereferences a null pointer on a data
+// array without a count (the command died of SIGSEGV, printing nothing).
+TEST_F(HostileInputTest, ColladaPartWithAnArrayWithoutCountIsRefusedNotACrash) {
+  const fs::path dae = Write(
+      "part.dae",
+      "<?xml version=\"1.0\"?>\n<COLLADA xmlns=\"http://www.collada.org/2005/11/COLLADASchema\" "
+      "version=\"1.4.1\"><library_geometries><geometry id=\"t\"><mesh><source id=\"p\">"
+      "<float_array id=\"pa\">0 0 0 1 0 0 0 1 0</float_array><technique_common><accessor "
+      "source=\"#pa\" count=\"3\" stride=\"3\"><param name=\"X\" type=\"float\"/><param "
+      "name=\"Y\" type=\"float\"/><param name=\"Z\" type=\"float\"/></accessor>"
+      "</technique_common></source><vertices id=\"v\"><input semantic=\"POSITION\" "
+      "source=\"#p\"/></vertices><triangles count=\"1\"><input semantic=\"VERTEX\" "
+      "source=\"#v\" offset=\"0\"/><p>0 1 2</p></triangles></mesh></geometry>"
+      "</library_geometries><library_visual_scenes><visual_scene id=\"s\"><node id=\"n\">"
+      "<instance_geometry url=\"#t\"/></node></visual_scene></library_visual_scenes><scene>"
+      "<instance_visual_scene url=\"#s\"/></scene></COLLADA>\n");
+  ExpectCleanError("plan " + Scene("part: {mesh: " + dae.string() + "}", PylonTasks()).string(),
+                   ".*part\\.dae:2: COLLADA <float_array> has no count attribute \\(expected "
+                   "count=\"N\", N > 0\\)");
+}
+
 TEST_F(HostileInputTest, ObstacleMeshWithNanVertexIsRefusedLikeThePart) {
   // A binary STL of one triangle whose second vertex has x = NaN.
   std::string stl(80, ' ');

@@ -37,6 +37,28 @@ TEST(MeshHeaderTest, OffFileWithoutItsKeywordHasItsCountsChecked) {
   EXPECT_NO_THROW(CheckMeshHeader("3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", 36, "k.off"));
 }
 
+// Found by the mesh fuzz target: assimp's COLLADA reader crashes on a data array without a
+// positive count, and reserves any count it is given.
+TEST(MeshHeaderTest, ColladaArraysWithoutAPositiveCountAreRefused) {
+  const auto dae = [](const std::string& count) {
+    return "<?xml version=\"1.0\"?>\n<COLLADA version=\"1.4.1\">\n<library_geometries>\n"
+           "<float_array id=\"p\"" +
+           count + ">0 0 0 1 0 0 0 1 0</float_array>\n</library_geometries></COLLADA>\n";
+  };
+  const std::string ok = dae(" count=\"9\"");
+  EXPECT_NO_THROW(CheckMeshHeader(ok, ok.size(), "m.dae"));
+  for (const std::string bad : {"", " count=\"\"", " count=\"0\"", " count=\"-5\""}) {
+    const std::string text = dae(bad);
+    ExpectInputError([&] { CheckMeshHeader(text, text.size(), "m.dae"); },
+                     "^m\\.dae:4: COLLADA <float_array>( has no count attribute|: expected "
+                     "count=\"N\" with N > 0, found count=\"-?[0-9]*\")");
+  }
+  const std::string huge = dae(" count=\"400000000\"");
+  ExpectInputError([&] { CheckMeshHeader(huge, huge.size(), "m.dae"); },
+                   "^m\\.dae: header declares 400000000 <float_array> values, more than the "
+                   "file's [0-9]+ bytes can hold$");
+}
+
 TEST(MeshHeaderTest, MoreTrianglesThanTheLimitAreRefusedFromTheHeader) {
   // A binary STL header counting 10⁷ triangles, in a file of exactly the size that implies.
   std::string stl(80, ' ');
