@@ -166,6 +166,20 @@ void CheckCollada(const std::string& text, size_t file_size, const std::string& 
         TooMany(name, std::string("<") + (tag + 1) + "> values", count, file_size);
     }
   }
+  // Index lists: assimp reads a stray character inside one as a huge index and allocates for it
+  // (mesh fuzz finding: "0 3`2 1" in a <p> took gigabytes).
+  for (const char* tag : {"<p>", "<v>", "<vcount>", "<h>"}) {
+    for (size_t at = text.find(tag); at != std::string::npos; at = text.find(tag, at + 1)) {
+      const size_t begin = at + std::strlen(tag);
+      const size_t end = std::min(text.find('<', begin), text.size());
+      const size_t bad = text.find_first_not_of("0123456789 \t\r\n", begin);
+      if (bad < end) {
+        const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n'));
+        throw InputError(name + ":" + std::to_string(line) + ": COLLADA " + tag +
+                         " holds a character that is no digit or space (expected indices)");
+      }
+    }
+  }
 }
 
 }  // namespace

@@ -53,6 +53,12 @@ TEST(MeshHeaderTest, ColladaArraysWithoutAPositiveCountAreRefused) {
                      "^m\\.dae:4: COLLADA <float_array>( has no count attribute|: expected "
                      "count=\"N\" with N > 0, found count=\"-?[0-9]*\")");
   }
+  const std::string stray = ok + "<p>0 3`2 1</p>";
+  ExpectInputError([&] { CheckMeshHeader(stray, stray.size(), "m.dae"); },
+                   "^m\\.dae:6: COLLADA <p> holds a character that is no digit or space "
+                   "\\(expected indices\\)$");
+  const std::string indices = ok + "<p>0 3 2\n 1</p><vcount>3</vcount>";
+  EXPECT_NO_THROW(CheckMeshHeader(indices, indices.size(), "m.dae"));
   const std::string huge = dae(" count=\"400000000\"");
   ExpectInputError([&] { CheckMeshHeader(huge, huge.size(), "m.dae"); },
                    "^m\\.dae: header declares 400000000 <float_array> values, more than the "
