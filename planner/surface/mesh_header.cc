@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <vector>
 
@@ -55,6 +56,16 @@ void CheckPly(const std::string& head, size_t file_size, const std::string& name
   std::getline(in, line);  // "ply"
   unsigned long long total = 0;
   bool ended = false;
+  bool ascii = false;
+  std::set<std::string> declared;
+  // The elements in order: name, count, and whether the first property is a list (faces).
+  struct Element {
+    std::string name;
+    unsigned long long count = 0;
+    bool list_first = false;
+    bool has_property = false;
+  };
+  std::vector<Element> elements;
   while (std::getline(in, line)) {
     std::istringstream words(line);
     std::string keyword, element, count_text;
@@ -63,8 +74,24 @@ void CheckPly(const std::string& head, size_t file_size, const std::string& name
       ended = true;
       break;
     }
+    if (keyword == "format") {
+      std::string format;
+      words >> format;
+      ascii = format == "ascii";
+    }
+    if (keyword == "property" && !elements.empty() && !elements.back().has_property) {
+      std::string type;
+      words >> type;
+      elements.back().list_first = type == "list";
+      elements.back().has_property = true;
+    }
     if (keyword != "element") continue;
     words >> element >> count_text;
+    // assimp merges a second element of the same name into the first and then fails an
+    // assertion in its triangulation (abort; mesh fuzz finding).
+    if (!declared.insert(element).second) {
+      throw InputError(name + ": PLY header: element '" + element + "' declared twice");
+    }
     unsigned long long count = 0;
     if (!ParseCount(count_text, &count)) {
       throw InputError(name + ": PLY header: expected a count after 'element " + element +
@@ -75,6 +102,24 @@ void CheckPly(const std::string& head, size_t file_size, const std::string& name
       TooMany(name, "'" + element + "' entries", count, file_size);
     if (element == "face") CheckTriangleCount(count, name);
     total += count;
+    elements.push_back({element, count});
+  }
+  // An ASCII body, one entry per line: a face with fewer than three indices makes assimp fail an
+  // assertion in its triangulation (abort; mesh fuzz finding, e.g. a body with more vertex lines
+  // than the header declares). Checked as far as the bytes given reach.
+  if (ended && ascii) {
+    for (const Element& e : elements) {
+      for (unsigned long long i = 0; i < e.count && std::getline(in, line); ++i) {
+        if (!e.list_first) continue;
+        std::istringstream words(line);
+        long long n = -1;
+        words >> n;
+        if (n < 3) {
+          throw InputError(name + ": PLY '" + e.name + "' entry " + std::to_string(i) +
+                           ": expected a list of at least 3 indices, found '" + line + "'");
+        }
+      }
+    }
   }
   // Without it assimp's PLY reader never returns (fuzz finding).
   if (!ended && head.size() >= kHeadBytes) {

@@ -39,6 +39,26 @@ TEST(MeshHeaderTest, OffFileWithoutItsKeywordHasItsCountsChecked) {
 
 // Found by the mesh fuzz target: assimp's COLLADA reader crashes on a data array without a
 // positive count, and reserves any count it is given.
+// Found by the mesh fuzz target: assimp aborts (a failed assertion in its triangulation) on a
+// PLY header that declares the same element twice.
+// Found by the mesh fuzz target: a face of fewer than three indices (here a vertex line read as
+// a face, the header declaring one vertex too few) makes assimp abort in its triangulation.
+TEST(MeshHeaderTest, AsciiPlyFaceOfFewerThanThreeIndicesIsRefused) {
+  std::string ply = kPlyTriangle;
+  ply.replace(ply.find("element vertex 3"), 16, "element vertex 2");
+  ExpectInputError([&] { CheckMeshHeader(ply, ply.size(), "short.ply"); },
+                   "^short\\.ply: PLY 'face' entry 0: expected a list of at least 3 indices, found "
+                   "'0 1 0'$");
+}
+
+TEST(MeshHeaderTest, PlyElementDeclaredTwiceIsRefused) {
+  std::string ply = kPlyTriangle;
+  ply.replace(ply.find("end_header"), 10,
+              "element face 1\nproperty list uchar int vertex_indices\nend_header");
+  ExpectInputError([&] { CheckMeshHeader(ply, ply.size(), "twice.ply"); },
+                   "^twice\\.ply: PLY header: element 'face' declared twice$");
+}
+
 TEST(MeshHeaderTest, ColladaArraysWithoutAPositiveCountAreRefused) {
   const auto dae = [](const std::string& count) {
     return "<?xml version=\"1.0\"?>\n<COLLADA version=\"1.4.1\">\n<library_geometries>\n"
