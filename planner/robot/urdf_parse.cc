@@ -38,7 +38,10 @@ urdf::ModelInterfaceSharedPtr ParseUrdf(const std::string& urdf_xml, const std::
     CapturingHandler handler;
     console_bridge::useOutputHandler(&handler);
     try {
-      model = urdf::parseURDF(urdf_xml);
+      // TinyXML 2.6.2 steps over a UTF-8 character by its lead byte's length: a lead byte in the
+      // last three bytes made it read past the text's end (urdf fuzz finding, ASan
+      // heap-buffer-overflow in TiXmlBase::ReadName). Whitespace after the root is still XML.
+      model = urdf::parseURDF(urdf_xml + "\n\n\n\n");
     } catch (const std::exception& e) {
       handler.first_error = e.what();
     }

@@ -197,6 +197,16 @@ TEST(RobotModelTest, JointsThatMakeTheLinksLoopAreAnInputErrorNamingThem) {
   EXPECT_NO_THROW(RobotModel::FromUrdfString(head + "</robot>", options, "tree.urdf"));
 }
 
+// Found by the urdf fuzz target (ASan: TinyXML read past the text): a UTF-8 lead byte at the very
+// end of the text. An InputError, and under make test-asan no overflow.
+TEST(RobotModelTest, Utf8LeadByteAtTheEndIsAnInputErrorNotAnOverflow) {
+  for (const char* tail : {"<ax\xc4", "<ax\xe2", "<ax\xf0"}) {
+    EXPECT_THROW(RobotModel::FromUrdfString(
+                     std::string("<robot name=\"r\"><link name=\"a\"/>") + tail, {}, "tail.urdf"),
+                 InputError);
+  }
+}
+
 TEST(RobotModelTest, NotAUrdfIsAnInputErrorNamingTheFile) {
   EXPECT_THROW(
       {
