@@ -53,14 +53,17 @@ void WriteFileAtomic(const fs::path& path, const std::string& contents) {
   WriteFileAtomic(path, [&](std::ostream& out) { out.write(contents.data(), contents.size()); });
 }
 
+size_t PositiveFromEnvironment(const char* name) {
+  const char* env = std::getenv(name);
+  if (env == nullptr || *env == '\0') return 0;
+  char* end = nullptr;
+  const unsigned long long n = std::strtoull(env, &end, 10);
+  return *end == '\0' && n > 0 && n < (1ull << 40) ? static_cast<size_t>(n) : 0;
+}
+
 size_t MaxInputBytes() {
-  const char* env = std::getenv("MANITOUR_MAX_INPUT_MB");
-  if (env != nullptr && *env != '\0') {
-    char* end = nullptr;
-    const unsigned long long mb = std::strtoull(env, &end, 10);
-    if (*end == '\0' && mb > 0 && mb < (1ull << 40)) return static_cast<size_t>(mb) << 20;
-  }
-  return kDefaultMaxInputBytes;
+  const size_t mb = PositiveFromEnvironment("MANITOUR_MAX_INPUT_MB");
+  return mb > 0 ? mb << 20 : kDefaultMaxInputBytes;
 }
 
 std::string ReadFile(const fs::path& path) {

@@ -26,6 +26,10 @@ inline constexpr size_t kDefaultMaxInputBytes = size_t{1} << 30;
 /// when set to a positive integer, else kDefaultMaxInputBytes.
 size_t MaxInputBytes();
 
+/// The environment variable `name` as a positive integer below 2⁴⁰, or 0 when it is unset, empty or
+/// anything else (the limits' overrides: MANITOUR_MAX_INPUT_MB, MANITOUR_MAX_TRIANGLES).
+size_t PositiveFromEnvironment(const char* name);
+
 /// Reads a whole regular file of at most MaxInputBytes(). @throws InputError naming the path when
 /// it cannot be opened or read, is a folder, a device, a pipe or a socket, or is too large.
 std::string ReadFile(const std::filesystem::path& path);

@@ -178,6 +178,12 @@ void CheckOff(const std::string& head, size_t file_size, const std::string& name
   }
 }
 
+// The 1-based line of byte `at` of `text`.
+int LineAt(const std::string& text, size_t at) {
+  return 1 + static_cast<int>(
+                 std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+}
+
 bool IsColladaByName(const std::string& head, const std::string& name) {
   return ToLower(std::filesystem::path(name).extension().string()) == ".dae" ||
          head.find("<COLLADA") != std::string::npos;
@@ -194,17 +200,18 @@ void CheckCollada(const std::string& text, size_t file_size, const std::string& 
     for (size_t at = text.find(tag); at != std::string::npos; at = text.find(tag, at + 1)) {
       const size_t end = text.find('>', at);
       const std::string element = text.substr(at, end == std::string::npos ? 256 : end - at);
-      const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n'));
-      const std::string where = name + ":" + std::to_string(line) + ": COLLADA <" + (tag + 1) + ">";
+      const auto where = [&] {  // only for an error: counting lines per array is O(file)
+        return name + ":" + std::to_string(LineAt(text, at)) + ": COLLADA <" + (tag + 1) + ">";
+      };
       const size_t count_at = element.find(" count=\"", tag_size);
       if (count_at == std::string::npos) {
-        throw InputError(where + " has no count attribute (expected count=\"N\", N > 0)");
+        throw InputError(where() + " has no count attribute (expected count=\"N\", N > 0)");
       }
       const size_t value_at = count_at + 8;
       const std::string value = element.substr(value_at, element.find('"', value_at) - value_at);
       unsigned long long count = 0;
       if (!ParseCount(value, &count) || count == 0) {
-        throw InputError(where + ": expected count=\"N\" with N > 0, found count=\"" + value +
+        throw InputError(where() + ": expected count=\"N\" with N > 0, found count=\"" + value +
                          "\"");
       }
       if (count > file_size)
@@ -219,8 +226,7 @@ void CheckCollada(const std::string& text, size_t file_size, const std::string& 
       const size_t end = std::min(text.find('<', begin), text.size());
       const size_t bad = text.find_first_not_of("0123456789 \t\r\n", begin);
       if (bad < end) {
-        const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n'));
-        throw InputError(name + ":" + std::to_string(line) + ": COLLADA " + tag +
+        throw InputError(name + ":" + std::to_string(LineAt(text, at)) + ": COLLADA " + tag +
                          " holds a character that is no digit or space (expected indices)");
       }
     }
@@ -230,13 +236,8 @@ void CheckCollada(const std::string& text, size_t file_size, const std::string& 
 }  // namespace
 
 size_t MaxMeshTriangles() {
-  const char* env = std::getenv("MANITOUR_MAX_TRIANGLES");
-  if (env != nullptr && *env != '\0') {
-    char* end = nullptr;
-    const unsigned long long n = std::strtoull(env, &end, 10);
-    if (*end == '\0' && n > 0 && n < (1ull << 40)) return static_cast<size_t>(n);
-  }
-  return kDefaultMaxMeshTriangles;
+  const size_t n = PositiveFromEnvironment("MANITOUR_MAX_TRIANGLES");
+  return n > 0 ? n : kDefaultMaxMeshTriangles;
 }
 
 void CheckTriangleCount(unsigned long long triangles, const std::string& name) {
